@@ -1,0 +1,43 @@
+"""Install xen as a pip package and as an ament_python ROS 2 package."""
+from glob import glob
+
+from setuptools import find_packages, setup
+
+PACKAGE = "xen"
+
+setup(
+    name=PACKAGE,
+    version="0.1.0",
+    description="Xen expert ensemble: online anomaly detection for self-driving cars as ROS 2 nodes",
+    packages=find_packages(include=["xen_core", "xen_core.*", "xen_ros", "xen_ros.*"]),
+    package_data={"xen_core": ["weights/*.pt", "weights/*.md", "weights/*.json", "data/*"]},
+    include_package_data=True,
+    data_files=[
+        ("share/ament_index/resource_index/packages", ["resource/" + PACKAGE]),
+        ("share/" + PACKAGE, ["package.xml"]),
+        ("share/" + PACKAGE + "/config", glob("config/*")),
+        ("share/" + PACKAGE + "/launch", glob("launch/*.py")),
+    ],
+    python_requires=">=3.10",
+    install_requires=[
+        # torch is capped below 2.14: a newer release is a multi-GB CUDA build here (DEVELOPERS.md).
+        "torch>=2.2,<2.14",
+        "numpy>=1.24",
+        "scipy>=1.10",
+        "filterpy>=1.4.5",
+        "opencv-python-headless>=4.8",
+        "rosbags>=0.10",
+        "tqdm>=4.60",
+        "matplotlib>=3.7",
+    ],
+    extras_require={
+        "ros": ["ros-jazzy-rclpy[fastrtps]", "ros-jazzy-common-interfaces"],
+        "test": ["pytest>=7", "scikit-learn>=1.3"],
+    },
+    zip_safe=True,
+    entry_points={
+        "console_scripts": [
+            "xen = xen_ros.cli:main",
+        ],
+    },
+)

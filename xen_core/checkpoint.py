@@ -1,0 +1,105 @@
+"""Checkpoints: weights that always travel with their config and calibration.
+
+A checkpoint is one ``torch.save`` file holding a plain dict::
+
+    {"format": "xen-checkpoint", "version": 1,
+     "expert": "scene" | "interaction" | "behavior" | <baseline name>,
+     "config": {...},          # everything needed to rebuild the model
+     "state_dict": {...},      # torch tensors
+     "calibration": {...},     # Calibration.to_dict() of its scores on the training data
+     "meta": {...}}            # data, command, validation loss, licence, ...
+
+It is loaded with ``weights_only=True``, so a file cannot run code. A missing,
+truncated or foreign file raises :class:`XenError` at start-up, never a silent
+default.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import torch
+
+from xen_core.calibration import Calibration
+from xen_core.errors import XenError
+
+FORMAT = "xen-checkpoint"
+VERSION = 1
+WEIGHTS_DIR = Path(__file__).resolve().parent / "weights"
+
+
+@dataclass
+class Checkpoint:
+    """A loaded checkpoint. ``calibration`` may be empty for a model not yet calibrated."""
+
+    expert: str
+    config: dict[str, Any]
+    state_dict: dict[str, torch.Tensor]
+    calibration: Calibration = field(default_factory=Calibration)
+    meta: dict[str, Any] = field(default_factory=dict)
+    path: Path | None = None
+
+    def save(self, path: str | Path) -> None:
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        torch.save(
+            {
+                "format": FORMAT,
+                "version": VERSION,
+                "expert": self.expert,
+                "config": self.config,
+                "state_dict": {k: v.detach().cpu() for k, v in self.state_dict.items()},
+                "calibration": self.calibration.to_dict(),
+                "meta": self.meta,
+            },
+            path,
+        )
+        self.path = path
+
+
+def load_checkpoint(path: str | Path, expert: str | None = None) -> Checkpoint:
+    """Load and validate a checkpoint.
+
+    Args:
+        path: The ``.pt`` file.
+        expert: When given, the checkpoint must be for this expert.
+
+    Raises:
+        XenError: If the file is missing, corrupt, not a xen checkpoint, for
+            another expert, or lacks its config or calibration.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise XenError(f"{path}: no such checkpoint file")
+    try:
+        d = torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as e:  # torch raises many types for a bad file
+        raise XenError(f"{path}: corrupt or unreadable checkpoint ({type(e).__name__}: {str(e).splitlines()[0][:200]})") from None
+    if not isinstance(d, dict) or d.get("format") != FORMAT:
+        raise XenError(f"{path}: not a xen checkpoint (no format tag {FORMAT!r})")
+    if d.get("version") != VERSION:
+        raise XenError(f"{path}: checkpoint version {d.get('version')} is not supported (expected {VERSION})")
+    for key in ("expert", "config", "state_dict", "calibration"):
+        if key not in d:
+            raise XenError(f"{path}: checkpoint lacks {key!r}")
+    if expert is not None and d["expert"] != expert:
+        raise XenError(f"{path}: checkpoint is for the {d['expert']!r} expert, not {expert!r}")
+    calibration = Calibration.from_dict(d["calibration"], f"{path}: calibration")
+    return Checkpoint(d["expert"], d["config"], d["state_dict"], calibration, d.get("meta", {}), path)
+
+
+def default_checkpoint_path(expert: str) -> Path:
+    """The shipped default checkpoint of an expert (``xen_core/weights/<expert>.pt``)."""
+    return WEIGHTS_DIR / f"{expert}.pt"
+
+
+def resolve_checkpoint(path: str | Path | None, expert: str) -> Checkpoint:
+    """Load ``path``, or the shipped default of ``expert`` when ``path`` is None."""
+    if path is None:
+        p = default_checkpoint_path(expert)
+        if not p.is_file():
+            raise XenError(f"no default {expert} checkpoint shipped at {p}; pass --checkpoint or train one with "
+                           f"'xen train {expert}'")
+        path = p
+    return load_checkpoint(path, expert)

@@ -1,0 +1,99 @@
+"""The ROS-free half of the ``xen`` command line.
+
+Each command lives in its own module of this package with two functions:
+``add_parser(subparsers)`` registers the command and its ``--help`` text and
+sets ``func``; the function takes the parsed ``argparse.Namespace`` and
+returns an exit status. ``xen_ros.cli`` adds the ROS commands (``run``,
+``bag``, ``demo``, ...) to the same parser.
+
+Expert training and scoring are nested: ``xen train <expert>`` and
+``xen score <expert>``. Each expert module (``xen_core.cli.scene`` /
+``interaction`` / ``behavior``) provides ``add_train(subparsers)`` and
+``add_score(subparsers)``.
+"""
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from typing import Callable, Sequence
+
+from xen_core.errors import XenError
+
+#: Top-level commands of xen_core, in ``--help`` order.
+CORE_COMMANDS = ["calibrate", "calibration", "fuse", "metrics", "classify", "info"]
+#: Modules that add ``train <expert>`` / ``score <expert>`` sub-commands.
+EXPERT_MODULES = ["scene", "interaction", "behavior"]
+
+
+class HelpFormatter(argparse.RawDescriptionHelpFormatter, argparse.ArgumentDefaultsHelpFormatter):
+    """Keep the hand-written layout of descriptions and show defaults."""
+
+
+def _import(name: str):
+    try:
+        return importlib.import_module(f"xen_core.cli.{name}")
+    except ModuleNotFoundError as e:
+        if e.name == f"xen_core.cli.{name}":
+            return None  # command not implemented in this build
+        raise
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    """Add the xen_core commands to a sub-parser set."""
+    for name in CORE_COMMANDS:
+        mod = _import(name)
+        if mod is not None:
+            mod.add_parser(sub)
+    experts = [m for m in (_import(n) for n in EXPERT_MODULES) if m is not None]
+    if experts:
+        train = sub.add_parser("train", help="train an expert on normal data", formatter_class=HelpFormatter,
+                               description="Train an expert on normal data only. The checkpoint carries the "
+                                           "weights, the model config and the calibration of its scores.")
+        tsub = train.add_subparsers(dest="expert", metavar="EXPERT", required=True)
+        score = sub.add_parser("score", help="score clips with an expert, writing the scores CSV",
+                               formatter_class=HelpFormatter,
+                               description="Score clips with an expert and write the per-frame scores CSV "
+                                           "(clip,frame,<expert columns>) that 'xen fuse' reads.")
+        ssub = score.add_subparsers(dest="expert", metavar="EXPERT", required=True)
+        for m in experts:
+            m.add_train(tsub)
+            m.add_score(ssub)
+
+
+def build_parser(extra: Sequence[Callable[[argparse._SubParsersAction], None]] = ()) -> argparse.ArgumentParser:
+    """The ``xen`` parser with the core commands and any ``extra`` registrars."""
+    parser = argparse.ArgumentParser(
+        prog="xen",
+        formatter_class=HelpFormatter,
+        description="Xen expert ensemble: online anomaly detection for self-driving cars.\n"
+                    "Run 'xen COMMAND --help' for the options of a command.",
+    )
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+    register(sub)
+    for reg in extra:
+        reg(sub)
+    return parser
+
+
+def run(argv: Sequence[str] | None = None,
+        extra: Sequence[Callable[[argparse._SubParsersAction], None]] = ()) -> int:
+    """Parse ``argv`` and run the command; a :class:`XenError` becomes a one-line reason and status 2."""
+    parser = build_parser(extra)
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except XenError as e:
+        print(f"xen {args.command}: error: {e}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print(f"xen {args.command}: interrupted", file=sys.stderr)
+        return 130
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    return run(argv)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

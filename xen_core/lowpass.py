@@ -1,0 +1,79 @@
+r"""Causal Butterworth low-pass filter for the interaction and behavior scores.
+
+The paper smooths :math:`s^{int}_t` and :math:`s^{beh}_t` with a digital
+low-pass Butterworth filter of order 2 and cut-off 0.2 Hz (Sec. 6). A digital
+IIR filter is the difference equation
+
+.. math::
+    a_0 y_t = \sum_{k=0}^{M} b_k x_{t-k} - \sum_{k=1}^{N} a_k y_{t-k},
+
+with coefficients :math:`(b, a)` from the bilinear transform of the analogue
+Butterworth prototype (``scipy.signal.butter``). We run it in transposed
+direct form II, one sample at a time, from a zero initial state at the start
+of every clip: exactly what ``scipy.signal.lfilter(b, a, x)`` computes for the
+whole sequence, but causal, so it can run online.
+"""
+from __future__ import annotations
+
+from typing import Iterable
+
+import numpy as np
+from scipy import signal
+
+from xen_core.errors import XenError
+
+
+class ButterworthLowPass:
+    """Order-``order`` Butterworth low-pass, stepped one sample at a time.
+
+    Args:
+        fs: Sample rate of the score stream in Hz (the model rate, 10 Hz by default).
+        cutoff: Cut-off frequency in Hz (0.2 Hz in the paper).
+        order: Filter order (2 in the paper).
+    """
+
+    def __init__(self, fs: float = 10.0, cutoff: float = 0.2, order: int = 2) -> None:
+        if not fs > 0:
+            raise XenError(f"low-pass sample rate must be > 0 Hz, got {fs}")
+        if not 0 < cutoff < fs / 2:
+            raise XenError(f"low-pass cut-off must be in (0, fs/2) = (0, {fs / 2}) Hz, got {cutoff}")
+        self.fs, self.cutoff, self.order = float(fs), float(cutoff), int(order)
+        b, a = signal.butter(self.order, self.cutoff, btype="low", fs=self.fs)
+        self.b = b / a[0]
+        self.a = a / a[0]
+        self.z = np.zeros(max(len(self.a), len(self.b)) - 1)
+        self.reset()
+
+    def reset(self) -> None:
+        """Zero the filter state (start of a clip)."""
+        self.z[:] = 0.0
+
+    def update(self, x: float) -> float:
+        """Filter one sample and return the output (transposed direct form II)."""
+        x = float(x)
+        y = self.b[0] * x + self.z[0]
+        n = len(self.z)
+        for i in range(n - 1):
+            self.z[i] = self.b[i + 1] * x + self.z[i + 1] - self.a[i + 1] * y
+        self.z[n - 1] = self.b[n] * x - self.a[n] * y
+        return float(y)
+
+    def filter_sequence(self, xs: Iterable[float]) -> np.ndarray:
+        """Reset, then filter a whole clip sample by sample."""
+        self.reset()
+        return np.array([self.update(x) for x in xs], dtype=float)
+
+
+def smooth_clip(values: Iterable[float], fs: float = 10.0, cutoff: float = 0.2, order: int = 2) -> np.ndarray:
+    """Low-pass one clip's raw scores as the fusion sees them.
+
+    NaN ("no score") passes through as NaN and does not advance the filter:
+    the filter runs over the scores that arrived, from a zero state at the
+    clip's start. ``xen calibrate`` and the fusion both use this rule, so the
+    calibration is fitted on exactly the signal that the fusion normalises.
+    """
+    lp = ButterworthLowPass(fs, cutoff, order)
+    out = []
+    for v in values:
+        out.append(np.nan if v is None or np.isnan(v) else lp.update(v))
+    return np.array(out, dtype=float)

@@ -1,0 +1,51 @@
+"""Subsampling a stream to the model rate by time stamp, not by frame count.
+
+A 30 Hz camera feeding a 10 Hz model keeps every third frame only if its
+stamps are regular. Stamps jitter and drop, so we keep the first frame at or
+after each tick of a fixed grid ``t0 + k / rate`` (with a quarter-period
+tolerance for stamp jitter). The grid is anchored on the first frame, so the
+kept rate equals the model rate on average, whatever the input rate.
+"""
+from __future__ import annotations
+
+import math
+
+
+class RateSubsampler:
+    """Decide, frame by frame, whether a stamp is due at ``rate_hz``.
+
+    Args:
+        rate_hz: Target rate in Hz. ``0`` or ``None`` keeps every frame.
+        tolerance: Fraction of a period by which a frame may come early.
+    """
+
+    def __init__(self, rate_hz: float | None = 10.0, tolerance: float = 0.25) -> None:
+        self.period = 0.0 if not rate_hz else 1.0 / float(rate_hz)
+        self.tolerance = float(tolerance)
+        self.reset()
+
+    def reset(self) -> None:
+        """Forget the grid; the next frame is kept and anchors a new one."""
+        self.next_due: float | None = None
+        self.last: float | None = None
+
+    def update(self, t: float) -> bool:
+        """Return True when the frame stamped ``t`` (seconds) should be processed.
+
+        A stamp earlier than the previous one (a bag loop, a clock reset)
+        re-anchors the grid.
+        """
+        if self.last is not None and t < self.last:
+            self.reset()
+        self.last = t
+        if self.period == 0.0:
+            return True
+        if self.next_due is None:
+            self.next_due = t + self.period
+            return True
+        if t + self.tolerance * self.period >= self.next_due:
+            # Advance the grid past t so that a long gap does not trigger a burst.
+            steps = max(1, math.floor((t + self.tolerance * self.period - self.next_due) / self.period) + 1)
+            self.next_due += steps * self.period
+            return True
+        return False

@@ -1,0 +1,1 @@
+"""xen_ros: thin rclpy nodes that convert messages and call xen_core."""

@@ -1,0 +1,1 @@
+"""ROS-side xen commands (run, bag, demo, ...): one module per command."""
