@@ -137,6 +137,8 @@ def read_scores_csv(path: str | Path, columns: Iterable[str] | None = None) -> d
             c: np.array([_parse_float(r.get(c, ""), f"{path}: clip {clip} frame {f} column {c}") for f, r in group])
             for c in columns
         }
+        if all(np.isnan(v).all() for v in cols.values()):
+            raise XenError(f"{path}: clip {clip!r} is empty: no score in any of {','.join(columns)}")
         out[clip] = ClipScores(frames, cols)
     return out
 

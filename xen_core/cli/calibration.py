@@ -1,0 +1,50 @@
+"""``xen calibration show``: the calibration carried by checkpoints, as calibration.json."""
+from __future__ import annotations
+
+import argparse
+import json
+
+from xen_core.calibration import Calibration
+from xen_core.checkpoint import default_checkpoint_path, load_checkpoint
+from xen_core.errors import XenError
+
+DEFAULT_EXPERTS = ("scene", "interaction", "behavior")
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    from xen_core.cli import HelpFormatter
+
+    p = sub.add_parser("calibration", help="show the calibration carried by checkpoints",
+                       formatter_class=HelpFormatter,
+                       description="Work with the calibration that travels inside each checkpoint.")
+    s = p.add_subparsers(dest="action", metavar="ACTION", required=True)
+    show = s.add_parser(
+        "show", help="print (and optionally write) the merged calibration of checkpoints",
+        formatter_class=HelpFormatter,
+        description="Print the calibration (mean, std, threshold per expert score) carried by the named\n"
+                    "checkpoints, or by the shipped defaults when none is named, and optionally write it as\n"
+                    "calibration.json for 'xen fuse'.\n\nexample:\n  xen calibration show -o calibration.json")
+    show.add_argument("checkpoints", nargs="*", help="checkpoint files (default: the shipped ones)")
+    show.add_argument("-o", "--output", help="write the merged calibration JSON here")
+    show.set_defaults(func=run)
+
+
+def merged_calibration(paths: list[str] | None = None) -> Calibration:
+    """Merge the calibrations of checkpoints (default: every shipped default checkpoint)."""
+    if not paths:
+        paths = [str(default_checkpoint_path(e)) for e in DEFAULT_EXPERTS if default_checkpoint_path(e).is_file()]
+        if not paths:
+            raise XenError("no shipped checkpoint found; name checkpoint files")
+    cal = Calibration()
+    for p in paths:
+        cal = cal.merged(load_checkpoint(p).calibration)
+    return cal
+
+
+def run(args: argparse.Namespace) -> int:
+    cal = merged_calibration(args.checkpoints)
+    print(json.dumps(cal.to_dict(), indent=2))
+    if args.output:
+        cal.save(args.output)
+        print(f"wrote {args.output}")
+    return 0

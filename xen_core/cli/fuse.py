@@ -1,0 +1,48 @@
+"""``xen fuse``: Kalman fusion of per-frame expert scores (paper Sec. 5)."""
+from __future__ import annotations
+
+import argparse
+
+from xen_core import EXPERTS
+from xen_core.calibration import Calibration
+from xen_core.fusion import START_MODES, XenFusion, fuse_clip, parse_experts
+from xen_core.scores_io import read_scores_csv, write_scores_csv
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    from xen_core.cli import HelpFormatter
+
+    p = sub.add_parser(
+        "fuse", help="fuse expert scores into the final anomaly score",
+        formatter_class=HelpFormatter,
+        description="Low-pass int/beh (0.2 Hz), normalise every expert with the calibration, and fuse them with\n"
+                    "the Kalman filter of paper Sec. 5.2, clip by clip. Writes\n"
+                    "clip,frame,score,threshold,alarm,x_<expert>... (alarm = score > threshold).\n"
+                    "Empty cells: leading = expert not ready (observed as the normal value 0), later = missing\n"
+                    "(that component's update is skipped).\n\n"
+                    "example:\n  xen fuse scores.csv --calibration calibration.json --experts SIB -o fused.csv")
+    p.add_argument("scores", help="scores CSV with columns clip,frame and any of ffp,str,int,beh")
+    p.add_argument("--calibration", required=True, help="calibration JSON (xen calibrate / xen calibration show)")
+    p.add_argument("--experts", default=None,
+                   help="experts to fuse: a list like ffp,str,int or a variant S, SI, SIB "
+                        "(default: every expert column in the CSV)")
+    p.add_argument("--start", choices=START_MODES, default="all",
+                   help="'all': initialise until every expert has scored (Table 2); 'immediate': filter from frame 2")
+    p.add_argument("-o", "--output", required=True, help="fused CSV to write")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    cal = Calibration.load(args.calibration)
+    experts = parse_experts(args.experts) if args.experts else None
+    clips = read_scores_csv(args.scores, experts)
+    if experts is None:
+        experts = tuple(e for e in EXPERTS if any(e in c.columns for c in clips.values()))
+    fusion = XenFusion(cal, experts, args.start)
+    out = {name: fuse_clip(fusion, clip) for name, clip in clips.items()}
+    write_scores_csv(args.output, out)
+    n = sum(len(c) for c in out.values())
+    alarms = sum(int(c.columns["alarm"].sum()) for c in out.values())
+    print(f"fused {','.join(experts)} ({args.start}) over {len(out)} clip(s), {n} frames, "
+          f"tau={fusion.threshold:.4f}, {alarms} alarm frame(s); wrote {args.output}")
+    return 0

@@ -1,0 +1,55 @@
+"""``xen info``: parameters and FLOPs of every model next to the paper's Table 7."""
+from __future__ import annotations
+
+import argparse
+import importlib
+import json
+
+#: Packages that expose ``describe() -> list[dict]`` (model, profile, params, flops, paper_params, paper_flops, note).
+MODEL_PACKAGES = ["xen_core.scene", "xen_core.interaction", "xen_core.behavior", "xen_core.baselines"]
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    from xen_core.cli import HelpFormatter
+
+    p = sub.add_parser("info", help="parameter counts and FLOPs of the models vs the paper's Table 7",
+                       formatter_class=HelpFormatter,
+                       description="Build every model (no weights needed) and print its parameter count and\n"
+                                   "FLOPs per forward pass next to the paper's Table 7.")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(func=run)
+
+
+def collect() -> list[dict]:
+    rows: list[dict] = []
+    for name in MODEL_PACKAGES:
+        try:
+            mod = importlib.import_module(name)
+        except ModuleNotFoundError as e:
+            if e.name == name:
+                continue
+            raise
+        if hasattr(mod, "describe"):
+            rows += mod.describe()
+    return rows
+
+
+def _fmt(n: float | None, unit: str = "") -> str:
+    if n is None:
+        return "-"
+    for div, suffix in ((1e9, "G"), (1e6, "M"), (1e3, "k")):
+        if abs(n) >= div:
+            return f"{n / div:.2f}{suffix}{unit}"
+    return f"{n:.0f}{unit}"
+
+
+def run(args: argparse.Namespace) -> int:
+    rows = collect()
+    if args.json:
+        print(json.dumps(rows, indent=2))
+        return 0
+    print(f"{'model':<22} {'profile':<8} {'params':>9} {'paper':>9} {'FLOPs':>9} {'paper':>9}  note")
+    for r in rows:
+        print(f"{r['model']:<22} {r.get('profile') or '-':<8} {_fmt(r['params']):>9} {_fmt(r.get('paper_params')):>9} "
+              f"{_fmt(r.get('flops')):>9} {_fmt(r.get('paper_flops')):>9}  {r.get('note', '')}")
+    return 0

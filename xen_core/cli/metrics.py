@@ -1,0 +1,55 @@
+"""``xen metrics``: frame-level AUC and F1 under the realistic protocol (paper Sec. 6.1)."""
+from __future__ import annotations
+
+import argparse
+import json
+
+import numpy as np
+
+from xen_core.errors import XenError
+from xen_core.metrics import PROTOCOLS, evaluate
+from xen_core.scores_io import read_labels_csv, read_scores_csv
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    from xen_core.cli import HelpFormatter
+
+    p = sub.add_parser(
+        "metrics", help="AUC and F1 of fused or expert scores against labels",
+        formatter_class=HelpFormatter,
+        description="Concatenate every clip and compute frame-level AUC and F1. The default 'realistic'\n"
+                    "protocol uses the scores as they are; 'minmax' first min-max normalises each clip, as older\n"
+                    "papers did (optimistic, impossible online). F1 uses score > threshold, with the threshold\n"
+                    "from --threshold, else the fused CSV's threshold column, else the best-F1 cut.\n\n"
+                    "example:\n  xen metrics fused.csv --labels labels.csv")
+    p.add_argument("scores", help="fused CSV (xen fuse) or scores CSV (xen score)")
+    p.add_argument("--labels", required=True, help="labels CSV: clip,frame,label[,category][,ego]")
+    p.add_argument("--column", default="score", help="score column to evaluate (score, ffp, str, int or beh)")
+    p.add_argument("--protocol", choices=PROTOCOLS, default="realistic", help="evaluation protocol")
+    p.add_argument("--threshold", type=float, default=None, help="alarm threshold for F1")
+    p.add_argument("--fill", type=float, default=None,
+                   help="value for empty score cells (default: the column's lowest score, i.e. 'normal')")
+    p.add_argument("-o", "--output", help="also write the JSON here")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    scores = read_scores_csv(args.scores, [args.column])
+    threshold = args.threshold
+    if threshold is None and args.protocol == "realistic":
+        try:
+            th = read_scores_csv(args.scores, ["threshold"])
+        except XenError:
+            th = None
+        if th:
+            values = np.concatenate([c.columns["threshold"] for c in th.values()])
+            values = values[np.isfinite(values)]
+            if len(values):
+                threshold = float(values[0])
+    result = evaluate(scores, read_labels_csv(args.labels), args.column, args.protocol, threshold, args.fill)
+    text = json.dumps(result, indent=2)
+    print(text)
+    if args.output:
+        with open(args.output, "w") as f:
+            f.write(text + "\n")
+    return 0

@@ -1,0 +1,166 @@
+r"""GRU-AE of the interaction expert (Sec. 4.2), its anchor-box transform and its loss.
+
+Pure PyTorch, no I/O. Sizes are those of Sec. 6 ("Interaction expert"):
+
+* :math:`T_{int} = 3`;
+* :math:`\phi_{encoder}`: FC(32) - ReLU - FC(64) - ReLU on the flattened pair ``[X_k^i, X_k^j]`` (8 values);
+* encoder GRU, hidden 128, eq. (im-encoder);
+* :math:`\phi_z`: FC(4) - ReLU, the bottleneck (Sec. 6: ReLU after every FC layer but the last of
+  :math:`\psi_{decoder}`, so the bottleneck has one too);
+* decoder input ``[P_{k-1}^i, P_{k-1}^j, z]`` (12 values), :math:`\phi_{decoder}` = FC(32) - ReLU - FC(64) - ReLU,
+  decoder GRU 128 started from zeros (z is concatenated to the input, not used as the initial state),
+  :math:`\psi_{decoder}` = FC(64) - ReLU - FC(8), eq. (im-decoder);
+* a learned start-of-sequence state :math:`P_0` (8 values) generates :math:`P_1`.
+"""
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+
+import torch
+from torch import nn
+
+#: Lower bound of lambda_std in eq. (im-loss), in normalised image units. See ``docs/interaction_behavior.md``:
+#: 2e-3 is about 2.5 px horizontally / 0.75 px vertically on a 1242x375 KITTI frame, the annotation/detection
+#: jitter of a box that does not move. Below it the box STD is noise, and 1/lambda_std would make the loss of
+#: a parked car explode. On the KITTI training windows it clips about 5% of the pairs (measured, see docs).
+TAU_STD = 2e-3
+
+
+@dataclass
+class InteractionConfig:
+    """Hyperparameters of the GRU-AE (Sec. 6)."""
+
+    t_int: int = 3
+    encoder_fc: tuple[int, int] = (32, 64)
+    hidden: int = 128
+    z_dim: int = 4
+    decoder_fc: tuple[int, int] = (32, 64)
+    psi_fc: tuple[int, int] = (64, 8)
+    n_max: int = 20
+    tau_std: float = TAU_STD
+
+    def to_dict(self) -> dict:
+        d = asdict(self)
+        return {k: list(v) if isinstance(v, tuple) else v for k, v in d.items()}
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "InteractionConfig":
+        known = {k: (tuple(v) if isinstance(v, list) else v) for k, v in d.items() if k in cls.__dataclass_fields__}
+        return cls(**known)
+
+
+def anchor_transform(anchor: torch.Tensor, p: torch.Tensor) -> torch.Tensor:
+    """eq. (new-box-from-anchor-box): boxes from an anchor box and parameters ``P = [p^x, p^y, p^w, p^h]``.
+
+    Args:
+        anchor: ``(..., 4)`` anchor boxes ``[c^x, c^y, w, h]``, broadcast against ``p``.
+        p: ``(..., 4)`` parameters.
+
+    Returns:
+        ``[c^x + p^x, c^y + p^y, w e^{p^w}, h e^{p^h}]``.
+    """
+    return torch.cat([anchor[..., :2] + p[..., :2], anchor[..., 2:] * torch.exp(p[..., 2:])], dim=-1)
+
+
+def inverse_anchor_transform(anchor: torch.Tensor, box: torch.Tensor) -> torch.Tensor:
+    """The parameters that map ``anchor`` onto ``box`` (inverse of :func:`anchor_transform`)."""
+    return torch.cat([box[..., :2] - anchor[..., :2], torch.log(box[..., 2:] / anchor[..., 2:])], dim=-1)
+
+
+def loss_scales(x: torch.Tensor, tau_std: float = TAU_STD) -> tuple[torch.Tensor, torch.Tensor]:
+    r""":math:`\lambda_h` and :math:`\lambda_{std}` of eq. (im-loss) for pair windows ``x`` of shape (B, T, 8).
+
+    :math:`\lambda_h = \frac{1}{2T}\sum_{id}\sum_k h_k^{id}`;
+    :math:`\lambda_{std} = \max(\tau_{std}, \frac18 \sum_{id}\sum_{y} \mathrm{STD}(y^{id}_{1:T}))`, with the
+    population STD (divide by T; the paper does not say, and T = 3 is too short for the unbiased estimator
+    to matter much).
+    """
+    b = x.reshape(*x.shape[:-1], 2, 4)
+    lam_h = b[..., 3].mean(dim=(-1, -2))  # mean over k and id
+    lam_std = b.std(dim=-3, unbiased=False).mean(dim=(-1, -2))  # STD over k, mean over 2 ids x 4 coords
+    return lam_h, torch.clamp(lam_std, min=tau_std)
+
+
+def interaction_loss(x_tilde: torch.Tensor, x: torch.Tensor, tau_std: float = TAU_STD) -> torch.Tensor:
+    r"""eq. (im-loss), per pair: :math:`L^{ij} = \sum_{id}\sum_k (\lambda_h^{-1}\lambda_{std}^{-1}\|\tilde X_k^{id} - X_k^{id}\|_2^2)^{1/2}`.
+
+    Args:
+        x_tilde: (B, T, 8) reconstructed pair boxes.
+        x: (B, T, 8) original pair boxes.
+        tau_std: Lower bound of :math:`\lambda_{std}`.
+
+    Returns:
+        (B,) the loss of each pair; also the anomaly score of the pair.
+    """
+    lam_h, lam_std = loss_scales(x, tau_std)
+    sq = ((x_tilde - x) ** 2).reshape(*x.shape[:-1], 2, 4).sum(-1)  # (B, T, 2): ||.||^2 per box
+    scale = (lam_h * lam_std)[:, None, None]
+    # A tiny epsilon keeps the gradient of sqrt finite at a perfect reconstruction.
+    return torch.sqrt(sq / scale + 1e-12).sum(dim=(-1, -2))
+
+
+def _mlp(sizes: list[int], last_relu: bool) -> nn.Sequential:
+    layers: list[nn.Module] = []
+    for n, (a, b) in enumerate(zip(sizes[:-1], sizes[1:])):
+        layers.append(nn.Linear(a, b))
+        if n < len(sizes) - 2 or last_relu:
+            layers.append(nn.ReLU())
+    return nn.Sequential(*layers)
+
+
+class GRUAE(nn.Module):
+    """The trajectory-pair GRU autoencoder of Fig. (im)."""
+
+    def __init__(self, config: InteractionConfig | None = None) -> None:
+        super().__init__()
+        c = self.config = config or InteractionConfig()
+        self.phi_encoder = _mlp([8, *c.encoder_fc], last_relu=True)
+        self.encoder = nn.GRUCell(c.encoder_fc[-1], c.hidden)
+        self.phi_z = _mlp([c.hidden, c.z_dim], last_relu=True)
+        self.phi_decoder = _mlp([8 + c.z_dim, *c.decoder_fc], last_relu=True)
+        self.decoder = nn.GRUCell(c.decoder_fc[-1], c.hidden)
+        self.psi_decoder = _mlp([c.hidden, *c.psi_fc], last_relu=False)
+        self.sos = nn.Parameter(torch.zeros(8))  # the SOS state P_0
+
+    def encode(self, x: torch.Tensor) -> torch.Tensor:
+        """eq. (im-encoder) over the window, then z = phi_z(h_T). x: (B, T, 8) -> z: (B, z_dim)."""
+        h = x.new_zeros(x.shape[0], self.config.hidden)
+        for k in range(x.shape[1]):
+            h = self.encoder(self.phi_encoder(x[:, k]), h)
+        return self.phi_z(h)
+
+    def decode(self, z: torch.Tensor, steps: int) -> torch.Tensor:
+        """eq. (im-decoder): P_1..P_T, autoregressive from the SOS state. Returns (B, T, 8)."""
+        p = self.sos.expand(z.shape[0], 8)
+        h = z.new_zeros(z.shape[0], self.config.hidden)
+        out = []
+        for _ in range(steps):
+            h = self.decoder(self.phi_decoder(torch.cat([p, z], dim=-1)), h)
+            p = self.psi_decoder(h)
+            out.append(p)
+        return torch.stack(out, dim=1)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        """Reconstruct pair windows: x (B, T, 8) -> X~ (B, T, 8), anchors at k = 1 (eq. new-box-from-anchor-box)."""
+        p = self.decode(self.encode(x), x.shape[1])
+        anchor = x[:, :1].reshape(-1, 1, 2, 4)
+        return anchor_transform(anchor, p.reshape(*p.shape[:-1], 2, 4)).reshape(p.shape)
+
+    def pair_loss(self, x: torch.Tensor) -> torch.Tensor:
+        """(B,) eq. (im-loss) of each pair window: the training objective and the anomaly score."""
+        return interaction_loss(self(x), x, self.config.tau_std)
+
+
+def count_macs(config: InteractionConfig | None = None) -> int:
+    """Multiply-accumulates of one pair-window forward pass (Linear and GRU matrix products only)."""
+    c = config or InteractionConfig()
+
+    def mlp(sizes):
+        return sum(a * b for a, b in zip(sizes[:-1], sizes[1:]))
+
+    def gru(i, h):
+        return 3 * (i * h + h * h)
+
+    enc = mlp([8, *c.encoder_fc]) + gru(c.encoder_fc[-1], c.hidden)
+    dec = mlp([8 + c.z_dim, *c.decoder_fc]) + gru(c.decoder_fc[-1], c.hidden) + mlp([c.hidden, *c.psi_fc])
+    return c.t_int * (enc + dec) + c.hidden * c.z_dim
