@@ -225,8 +225,13 @@ class XenFusion:
                           tuple(e for e, v in zip(self.experts, z) if v is not None))
 
 
-def fuse_clip(fusion: XenFusion, clip: "ClipScores") -> "ClipScores":
+def fuse_clip(fusion: XenFusion, clip: "ClipScores", normalized: bool = False) -> "ClipScores":
     """Run :class:`XenFusion` over one clip's raw scores, frame by frame, from a reset.
+
+    Args:
+        fusion: The pipeline (it is reset first).
+        clip: Raw expert scores (NaN = no score).
+        normalized: Also return the normalised observations as ``z_<expert>`` columns (for plots).
 
     Returns:
         A ``ClipScores`` with columns ``score``, ``threshold``, ``alarm`` (0/1)
@@ -246,4 +251,7 @@ def fuse_clip(fusion: XenFusion, clip: "ClipScores") -> "ClipScores":
     }
     for e in fusion.experts:
         cols[f"x_{e}"] = np.array([r.states[e] for r in rows])
+    if normalized:
+        for e in fusion.experts:
+            cols[f"z_{e}"] = np.array([np.nan if r.normalized[e] is None else r.normalized[e] for r in rows])
     return ClipScores(clip.frames.copy(), cols)

@@ -13,7 +13,7 @@ from typing import Sequence
 from xen_core import cli as core_cli
 
 #: Modules of xen_ros.commands that add ROS commands, in --help order.
-ROS_COMMANDS = ["run", "bag", "demo", "evaluate", "bench"]
+ROS_COMMANDS = ["run", "bag", "demo", "bench"]
 
 
 def register(sub: argparse._SubParsersAction) -> None:

@@ -19,11 +19,13 @@ from dataclasses import asdict, dataclass
 import torch
 from torch import nn
 
-#: Lower bound of lambda_std in eq. (im-loss), in normalised image units. See ``docs/interaction_behavior.md``:
-#: 2e-3 is about 2.5 px horizontally / 0.75 px vertically on a 1242x375 KITTI frame, the annotation/detection
-#: jitter of a box that does not move. Below it the box STD is noise, and 1/lambda_std would make the loss of
-#: a parked car explode. On the KITTI training windows it clips about 5% of the pairs (measured, see docs).
-TAU_STD = 2e-3
+#: Lower bound tau_std of lambda_std in eq. (im-loss), in normalised image units: one pixel on a ~1000-px
+#: wide image. A box whose coordinates move by less than a pixel (STD) over the window is indistinguishable
+#: from a static one under detector quantisation/jitter, so a smaller lambda_std is noise, and 1/lambda_std
+#: would make the loss of a parked car explode. Measured on the KITTI training windows (0000-0012) it clips
+#: ~10% of the queued pairs (lambda_std median 3.9e-3), bounding their weight at ~2x that of a median pair.
+#: See docs/interaction_behavior.md.
+TAU_STD = 1e-3
 
 
 @dataclass

@@ -267,13 +267,14 @@ def count_macs(module: nn.Module, *inputs: torch.Tensor, convention: str = "true
 
 def complexity(profile: SceneProfile, size: tuple[int, int] = SCENE_SIZE) -> dict[str, dict[str, int]]:
     """Params, true MACs and thop-convention MACs (batch 1 at ``size``) of OFP, FFP, STR and their sum."""
-    nets = SceneNets(profile)
-    h, w = size
-    parts = {
-        "ofp": (nets.ofp, (torch.zeros(1, 2 * (T_FFP - 1), h, w),)),
-        "ffp": (nets.ffp, (torch.zeros(1, 3, h, w), torch.zeros(1, 2, h, w))),
-        "str": (nets.str, (torch.zeros(1, 3, h, w),)),
-    }
+    with torch.device("meta"):  # shapes only: no memory, no arithmetic
+        nets = SceneNets(profile)
+        h, w = size
+        parts = {
+            "ofp": (nets.ofp, (torch.zeros(1, 2 * (T_FFP - 1), h, w),)),
+            "ffp": (nets.ffp, (torch.zeros(1, 3, h, w), torch.zeros(1, 2, h, w))),
+            "str": (nets.str, (torch.zeros(1, 3, h, w),)),
+        }
     out = {k: {"params": count_params(m), "macs": count_macs(m, *x), "macs_thop": count_macs(m, *x, convention="thop")}
            for k, (m, x) in parts.items()}
     out["scene"] = {k: sum(v[k] for v in out.values()) for k in ("params", "macs", "macs_thop")}

@@ -1,0 +1,99 @@
+"""``xen evaluate``: the paper's tables (realistic protocol) on a DoTA folder or a folder of clips."""
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+from xen_core.errors import XenError
+
+EXPERT_FILES = {"scene": "scene.pt", "interaction": "interaction.pt", "behavior": "behavior.pt"}
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    from xen_core.cli import HelpFormatter
+
+    p = sub.add_parser(
+        "evaluate", help="score a data set with every expert, fuse each variant, write the report",
+        formatter_class=HelpFormatter,
+        description="Score every clip with the scene, interaction and behavior experts (at the model rate, as the\n"
+                    "ROS nodes do), fuse each variant (S, SI, SIB) with each start mode, and write report.md and\n"
+                    "report.json (paper Tables 2, 3 and 4: overall, ego / non-ego, per category; AUC and F1 under\n"
+                    "the realistic protocol), scores.csv, and one PNG per clip.\n\n"
+                    "formats:\n"
+                    "  dota   ROOT/metadata_<split>.json, ROOT/<split>_split.txt, ROOT/frames/<clip>/images/%06d.jpg,\n"
+                    "         optional ROOT/tracks/<clip>.csv from your own detector + tracker\n"
+                    "  clips  ROOT/<clip>/ with frames or one video, optional tracks.csv, and labels.csv or\n"
+                    "         meta.json {anomaly_start, anomaly_end (exclusive), fps, category}\n\n"
+                    "examples:\n"
+                    "  xen evaluate --dataset ../shared/data/dad --format clips -o out/eval-dad\n"
+                    "  xen evaluate --dataset /data/DoTA --format dota --split val -o out/eval-dota")
+    p.add_argument("--dataset", required=True, help="the data set folder")
+    p.add_argument("--format", choices=("dota", "clips"), required=True, help="data set layout")
+    p.add_argument("--split", default="val", help="DoTA split to evaluate")
+    p.add_argument("--fps", type=float, default=None, help="frame rate of 'clips' frame folders (default 20, DAD)")
+    p.add_argument("--checkpoints", default=None,
+                   help="folder with scene.pt / interaction.pt / behavior.pt (missing ones: the shipped defaults)")
+    p.add_argument("--variants", default="S,SI,SIB", help="fused variants to report")
+    p.add_argument("--start", default="all,immediate", help="start modes to report (all, immediate)")
+    p.add_argument("--limit", type=int, default=None, help="evaluate only the first N clips")
+    p.add_argument("-o", "--output", required=True, help="report folder")
+    p.set_defaults(func=run)
+
+
+def load_scorers(folder: str | None) -> dict:
+    """The three experts' streaming scorers, from ``folder`` or the shipped defaults."""
+    from xen_core.behavior import BehaviorScorer
+    from xen_core.interaction import InteractionScorer
+    from xen_core.scene import SceneScorer
+
+    classes = {"scene": SceneScorer, "interaction": InteractionScorer, "behavior": BehaviorScorer}
+    out = {}
+    for name, cls in classes.items():
+        path = None
+        if folder is not None:
+            cand = Path(folder) / EXPERT_FILES[name]
+            path = cand if cand.is_file() else None
+        out[name] = cls.from_checkpoint(path)
+    return out
+
+
+def run(args: argparse.Namespace) -> int:
+    from tqdm import tqdm
+
+    from xen_core.calibration import Calibration
+    from xen_core.datasets import load_clips, load_dota
+    from xen_core.evaluate import score_clip, write_report
+    from xen_core.fusion import START_MODES
+
+    variants = [v.strip().upper() for v in args.variants.split(",") if v.strip()]
+    starts = [s.strip() for s in args.start.split(",") if s.strip()]
+    bad = [s for s in starts if s not in START_MODES]
+    if bad or not starts:
+        raise XenError(f"--start takes a list of {','.join(START_MODES)}, got {args.start!r}")
+    if args.checkpoints is not None and not Path(args.checkpoints).is_dir():
+        raise XenError(f"{args.checkpoints}: no such checkpoint folder")
+    clips = load_dota(args.dataset, args.split) if args.format == "dota" else load_clips(args.dataset, args.fps)
+    if args.limit:
+        clips = clips[: args.limit]
+    scorers = load_scorers(args.checkpoints)
+    cal = Calibration()
+    for s in scorers.values():
+        cal = cal.merged(s.calibration)
+    raw, labels, n_frames = {}, {}, 0
+    t0 = time.perf_counter()
+    for clip in tqdm(clips, desc="evaluate", unit="clip"):
+        raw[clip.name] = score_clip(clip, scorers)
+        labels[clip.name] = clip.labels
+        n_frames += len(raw[clip.name])
+    dt = time.perf_counter() - t0
+    report = write_report(Path(args.output), raw, labels, cal, variants, starts,
+                          title=f"xen evaluation: {Path(args.dataset).name} ({args.format})")
+    report["timing"] = {"frames_scored": n_frames, "seconds": dt, "seconds_per_1000_frames": 1000 * dt / max(n_frames, 1)}
+    import json
+
+    (Path(args.output) / "report.json").write_text(json.dumps(report, indent=2) + "\n")
+    print((Path(args.output) / "report.md").read_text())
+    print(f"scored {n_frames} frames of {len(clips)} clip(s) in {dt:.1f} s "
+          f"({1000 * dt / max(n_frames, 1):.0f} s per 1000 frames); wrote {args.output}")
+    return 0
