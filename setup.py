@@ -10,7 +10,7 @@ setup(
     version="0.1.0",
     description="Xen expert ensemble: online anomaly detection for self-driving cars as ROS 2 nodes",
     packages=find_packages(include=["xen_core", "xen_core.*", "xen_ros", "xen_ros.*"]),
-    package_data={"xen_core": ["weights/*.pt", "weights/*.md", "weights/*.json", "data/*"]},
+    package_data={"xen_core": ["weights/*.pt", "weights/*.md", "weights/*.json", "data/demo/*"]},
     include_package_data=True,
     data_files=[
         ("share/ament_index/resource_index/packages", ["resource/" + PACKAGE]),
@@ -38,6 +38,10 @@ setup(
     entry_points={
         "console_scripts": [
             "xen = xen_ros.cli:main",
+            "scene_expert = xen_ros.scene_node:main",
+            "interaction_expert = xen_ros.interaction_node:main",
+            "behavior_expert = xen_ros.behavior_node:main",
+            "fusion = xen_ros.fusion_node:main",
         ],
     },
 )

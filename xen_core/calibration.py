@@ -44,11 +44,14 @@ from typing import Mapping
 import numpy as np
 from scipy import integrate, stats
 
-from xen_core import EXPERTS, LOWPASS_EXPERTS, MODEL_RATE_HZ
+from xen_core import BASELINES, EXPERTS, LOWPASS_EXPERTS, MODEL_RATE_HZ
 from xen_core.errors import XenError
 from xen_core.lowpass import smooth_clip
 
-DEFAULT_SUPPORT = {"ffp": "real", "str": "positive", "int": "positive", "beh": "positive"}
+DEFAULT_SUPPORT = {"ffp": "real", "str": "positive", "int": "positive", "beh": "positive",
+                   # Baselines: Conv-AE's MSE and FOL's STD are positive; AnoPred is -PSNR like ffp; the
+                   # FOL-Ensemble map mean is positive.
+                   "conv_ae": "positive", "anopred": "real", "fol": "positive", "fol_ensemble": "positive"}
 DEFAULT_ALPHA = 0.95
 FLOOR_FRACTION = 1e-3
 GRID_POINTS = 8192
@@ -208,9 +211,10 @@ class Calibration:
     def from_dict(cls, d: Mapping, where: str = "calibration") -> "Calibration":
         if not isinstance(d, Mapping) or not isinstance(d.get("experts"), Mapping):
             raise XenError(f"{where}: not a xen calibration (no 'experts' object)")
-        unknown = [k for k in d["experts"] if k not in EXPERTS]
+        unknown = [k for k in d["experts"] if k not in EXPERTS + BASELINES]
         if unknown:
-            raise XenError(f"{where}: unknown expert(s) {','.join(unknown)}; expected any of {','.join(EXPERTS)}")
+            raise XenError(f"{where}: unknown score(s) {','.join(unknown)}; expected any of "
+                           f"{','.join(EXPERTS + BASELINES)}")
         lp = d.get("lowpass", {})
         return cls({k: ExpertCalibration.from_dict(v, f"{where}: expert {k}") for k, v in d["experts"].items()},
                    float(d.get("alpha", DEFAULT_ALPHA)), float(d.get("fs", MODEL_RATE_HZ)),
@@ -255,7 +259,7 @@ def calibrate_clips(
         experts: Columns to calibrate (default: all expert columns present).
     """
     support = {**DEFAULT_SUPPORT, **(support or {})}
-    names = experts or [e for e in EXPERTS if any(e in c.columns for c in clips.values())]
+    names = experts or [e for e in EXPERTS + BASELINES if any(e in c.columns for c in clips.values())]
     cal = Calibration(alpha=alpha, fs=fs, lowpass_order=order, lowpass_cutoff=cutoff)
     for name in names:
         pooled = []

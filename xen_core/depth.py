@@ -38,6 +38,8 @@ scene size in pixels (``None`` for the first frame of a clip; MiDaS ignores it).
 """
 from __future__ import annotations
 
+import math
+import warnings
 from pathlib import Path
 from typing import Any, Protocol, runtime_checkable
 
@@ -51,8 +53,10 @@ from xen_core.errors import XenError
 MIDAS_CLIP = 2000.0
 #: Global bound of the inverse time-to-contact, per frame at the model rate:
 #: 1/tau = 0.5 per frame is a time to contact of 2 frames (0.2 s at 10 Hz).
-#: Chosen on the normal-driving data: the 99.9th percentile of normal frames
-#: there lies below it (docs/scene.md), so it clips only near-collisions.
+#: Chosen on the normal-driving data (DIS fast, 10 Hz): the per-clip 99th
+#: percentiles of 1/tau are 0.01-0.33 and the 99.9th 0.10-0.80 (docs/scene.md),
+#: so the bound clips about 0.1% of normal pixels and keeps the range for
+#: approaching objects.
 EXPANSION_BOUND = 0.5
 
 
@@ -70,16 +74,29 @@ class DepthProvider(Protocol):
         ...
 
 
+def _gaussian_kernels(sigma: float) -> tuple[np.ndarray, np.ndarray]:
+    """A unit-sum Gaussian and its derivative, truncated at 4 sigma; the derivative is
+    normalised so that it returns exactly 1 on the ramp x (exact on linear fields)."""
+    r = max(1, int(math.ceil(4.0 * sigma)))
+    x = np.arange(-r, r + 1, dtype=np.float64)
+    g = np.exp(-0.5 * (x / sigma) ** 2)
+    g /= g.sum()
+    dg = x * g  # correlation kernel (odd): sum_j dg[j] f(i + x_j) estimates f'(i)
+    dg /= np.sum(dg * x)  # exactly 1 on the ramp f(x) = x
+    return g, dg
+
+
 def flow_divergence(flow: np.ndarray, sigma: float = 4.0) -> np.ndarray:
     """Divergence :math:`\\partial_x u + \\partial_y v` of a (H, W, 2) flow, smoothed at ``sigma`` pixels.
 
-    Uses derivative-of-Gaussian filters (``scipy.ndimage.gaussian_filter``
-    with ``order=1``), nearest-edge extension.
+    Derivative-of-Gaussian filters (separable: derivative along one axis,
+    smoothing along the other), nearest-edge extension.
     """
+    g, dg = _gaussian_kernels(float(sigma))
     u = flow[..., 0].astype(np.float64)
     v = flow[..., 1].astype(np.float64)
-    du_dx = ndimage.gaussian_filter(u, sigma, order=(0, 1), mode="nearest")
-    dv_dy = ndimage.gaussian_filter(v, sigma, order=(1, 0), mode="nearest")
+    du_dx = ndimage.correlate1d(ndimage.correlate1d(u, dg, axis=1, mode="nearest"), g, axis=0, mode="nearest")
+    dv_dy = ndimage.correlate1d(ndimage.correlate1d(v, dg, axis=0, mode="nearest"), g, axis=1, mode="nearest")
     return (du_dx + dv_dy).astype(np.float32)
 
 
@@ -114,7 +131,8 @@ class ExpansionDisparity:
 
 
 class MiDaSDisparity:
-    """MiDaS disparity from a local TorchScript file (``torch.jit.save`` of a traced MiDaS).
+    """MiDaS disparity from a local TorchScript file (``torch.jit.save`` of a traced MiDaS) or a
+    ``torch.export`` archive (``.pt2``).
 
     The input image is resized to ``net_size``, normalised (``imagenet``
     mean/std for MiDaS v2.1, ``half`` = (x - 0.5)/0.5 for DPT models), the
@@ -122,7 +140,8 @@ class MiDaSDisparity:
     Sec. 6) and divided by it: no per-image min-max.
 
     Args:
-        weights: TorchScript file. (A pickled ``nn.Module`` is refused: loading it could run code.)
+        weights: TorchScript ``.pt`` or ``torch.export`` ``.pt2`` file. (A pickled ``nn.Module``
+            is refused: loading it could run code.)
         net_size: Network input (H, W), multiples of 32.
         normalize: ``imagenet`` or ``half``.
         clip: Global disparity bound.
@@ -141,10 +160,15 @@ class MiDaSDisparity:
         if normalize not in self._NORM:
             raise XenError(f"unknown MiDaS normalisation {normalize!r}; expected imagenet or half")
         try:
-            self.model = torch.jit.load(str(path), map_location="cpu").eval()
+            if path.suffix == ".pt2":  # torch.export archive
+                self.model = torch.export.load(str(path)).module()
+            else:
+                with warnings.catch_warnings():  # torch.jit is deprecated in torch >= 2.9 but still loads
+                    warnings.simplefilter("ignore", DeprecationWarning)
+                    self.model = torch.jit.load(str(path), map_location="cpu").eval()
         except Exception as e:
-            raise XenError(f"{path}: not a TorchScript MiDaS model ({type(e).__name__}: "
-                           f"{str(e).splitlines()[0][:160]})") from None
+            raise XenError(f"{path}: not a TorchScript (.pt) or torch.export (.pt2) MiDaS model "
+                           f"({type(e).__name__}: {str(e).splitlines()[0][:160]})") from None
         self.torch = torch
         self.weights, self.net_size, self.normalize, self.clip = str(path), (int(net_size[0]), int(net_size[1])), normalize, float(clip)
         mean, std = self._NORM[normalize]

@@ -421,8 +421,9 @@ def read_tracks(
             when it must be resampled.
 
     Raises:
-        XenError: Unknown format, missing file, bad content, a clip without
-            any object, or two files with the same clip name.
+        XenError: Unknown format, missing file, bad content, an empty clip (no frame
+            at all; a DoTA clip whose frames have no object is valid and scores 0), or two
+            files with the same clip name.
     """
     if fmt not in FORMATS:
         raise XenError(f"unknown tracks format {fmt!r}; expected one of {','.join(FORMATS)}")
@@ -440,8 +441,8 @@ def read_tracks(
         if not p.is_file():
             raise XenError(f"{p}: no such tracks file")
         clip = reader(p, size)
-        if not clip.boxes or not any(clip.boxes.values()):
-            raise XenError(f"{p}: empty clip (no object boxes)")
+        if not clip.boxes:  # a DoTA clip lists its frames even when none has an object: that one is valid
+            raise XenError(f"{p}: empty clip (no frame with an object box)")
         if fps:
             clip.fps = float(fps)
         if clip.name in out:
@@ -495,3 +496,28 @@ def score_clips(scorer, clips: Mapping[str, TrackClip], column: str, rate_hz: fl
             values.append(np.nan if s is None else float(s))
         out[name] = ClipScores(np.array(frames, dtype=np.int64), {column: np.array(values, dtype=float)})
     return out
+
+
+def synthetic_clip(name: str = "synthetic", n_frames: int = 60, n_tracks: int = 6, seed: int = 0,
+                   noise: float = 0.001, fps: float = 10.0) -> TrackClip:
+    """Generated normal-looking traffic for tests and demos: boxes with smooth constant-velocity motion.
+
+    Each track appears at a random frame, lives 20-60 frames, moves with a small constant velocity in
+    normalised units per frame, slowly grows (approaching) and has Gaussian jitter ``noise``.
+    """
+    rng = np.random.default_rng(seed)
+    boxes: dict[int, dict[int, np.ndarray]] = {f: {} for f in range(n_frames)}
+    for tid in range(n_tracks):
+        start = int(rng.integers(0, max(1, n_frames // 3)))
+        life = int(rng.integers(20, 61))
+        c = np.array([rng.uniform(0.2, 0.8), rng.uniform(0.45, 0.65)])
+        v = np.array([rng.normal(0, 0.004), rng.normal(0, 0.001)])
+        size = np.array([rng.uniform(0.04, 0.12), 0.0])
+        size[1] = size[0] * rng.uniform(0.6, 1.0) * 1242 / 375 / 2
+        grow = rng.uniform(0.995, 1.01)
+        for f in range(start, min(n_frames, start + life)):
+            k = f - start
+            box = np.array([*(c + v * k), *(size * grow**k)]) + rng.normal(0, noise, 4) * np.array([1, 1, 0.5, 0.5])
+            if 0 < box[0] < 1 and 0 < box[1] < 1:
+                boxes[f][tid] = box
+    return TrackClip(name, boxes, (1242, 375), fps)

@@ -176,11 +176,11 @@ class XenNode(Node):
         self.get_logger().warning(f"bad input ({reason}): {detail}" if detail else f"bad input ({reason})",
                                   throttle_duration_sec=5.0)
 
-    def guarded(self, fn: Callable[[Any], None]) -> Callable[[Any], None]:
-        """Wrap a subscription callback so that no exception escapes it (counted as ``internal_error``)."""
-        def cb(msg: Any) -> None:
+    def guarded(self, fn: Callable[..., None]) -> Callable[..., None]:
+        """Wrap a callback so that no exception escapes it (counted as ``internal_error``)."""
+        def cb(*args: Any) -> None:
             try:
-                fn(msg)
+                fn(*args)
             except cv.ConversionError as e:
                 self.bad(e.reason, str(e))
             except Exception as e:  # a node never dies of one message

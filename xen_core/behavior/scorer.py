@@ -97,6 +97,7 @@ class BehaviorScorer:
         missing_inputs: Counts of steps where a needed flow / image was not given (zeros used instead).
         last_scores: ``{"scaled": s, "unscaled": s}`` of the last step (both are always computed).
         last_objects: Number N of objects in the last score.
+        last_counts: ``{track_id: number of predictions for the last step}`` (footnote bookkeeping).
     """
 
     expert = "behavior"
@@ -147,6 +148,7 @@ class BehaviorScorer:
         self.preds: dict[int, dict[int, np.ndarray]] = {}  # tid -> {step made: (delta, 4)}
         self.last_scores = {"scaled": None, "unscaled": None}
         self.last_objects = 0
+        self.last_counts: dict[int, int] = {}
 
     def _forget(self, tid: int) -> None:
         for d in (self.h_box, self.h_flow, self.preds):
@@ -183,8 +185,10 @@ class BehaviorScorer:
             self._forget(tid)
         # 1. score time t from the predictions made before t
         scaled, unscaled = [], []
+        self.last_counts = {}
         for tid in list(self.preds):
             p = self.predictions_for(tid, t)
+            self.last_counts[tid] = len(p)
             if len(p) >= 2:
                 scaled.append(object_score(p, True))
                 unscaled.append(object_score(p, False))

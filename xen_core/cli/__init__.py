@@ -23,7 +23,7 @@ from xen_core.errors import XenError
 #: Top-level commands of xen_core, in ``--help`` order.
 CORE_COMMANDS = ["calibrate", "calibration", "fuse", "metrics", "classify", "evaluate", "info"]
 #: Modules that add ``train <expert>`` / ``score <expert>`` sub-commands.
-EXPERT_MODULES = ["scene", "interaction", "behavior"]
+EXPERT_MODULES = ["scene", "interaction", "behavior", "baselines"]
 
 
 class HelpFormatter(argparse.RawDescriptionHelpFormatter, argparse.ArgumentDefaultsHelpFormatter):

@@ -116,10 +116,10 @@ def train_interaction(
             opt.zero_grad()
             loss.backward()
             opt.step()
-            hist["train_loss"].append(float(loss))
+            hist["train_loss"].append(float(loss.detach()))
             step += 1
             bar.update(1)
-            bar.set_postfix(loss=f"{float(loss):.4g}", best_val=f"{best:.4g}")
+            bar.set_postfix(loss=f"{float(loss.detach()):.4g}", best_val=f"{best:.4g}")
             if max_steps and step >= max_steps:
                 break
         v = evaluate(model, xv) if len(xv) else float(np.mean(hist["train_loss"][-steps_per_epoch:]))
@@ -141,7 +141,7 @@ def train_interaction(
     calibration = calibrate_clips(scores, fs=rate_hz, experts=["int"])
     m = {"validation_loss": best, "validation_split": "clips" if val_names else "samples",
          "train_clips": train_names, "val_clips": val_names, "n_train_windows": hist["n_train"],
-         "n_val_windows": hist["n_val"], "epochs": len(hist["val_loss"]), "steps": step, "seed": seed,
+         "n_val_windows": hist["n_val"], "epochs": len(hist["val_loss"]), "val_loss_per_epoch": hist["val_loss"], "steps": step, "seed": seed,
          "batch_size": batch_size, "lr": lr, "optimizer": "Adam (no weight decay)", "rate_hz": rate_hz,
          "bad_boxes_in_calibration": scorer.bad_boxes, **(meta or {})}
     ck = Checkpoint("interaction", config.to_dict(), model.state_dict(), calibration, m)

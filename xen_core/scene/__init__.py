@@ -35,8 +35,9 @@ def describe() -> list[dict]:
             "flops": int(c["macs_thop"]),
             "paper_params": int(PAPER_PARAMS),
             "paper_flops": int(PAPER_FLOPS),
-            "note": (f"OFP+FFP+STR at {SCENE_SIZE[0]}x{SCENE_SIZE[1]}; flops = MACs as thop counts them "
-                     f"(Table 7's convention, not MACs x 2); true MACs {c['macs'] / 1e9:.2f}G; "
-                     f"flow/disparity providers excluded as in Table 7"),
+            "note": (f"OFP+FFP+STR at {SCENE_SIZE[0]}x{SCENE_SIZE[1]}, widths OFP {list(prof.ofp_widths)}, "
+                     f"FFP {prof.ffp_width}, STR {list(prof.str_widths)}; flops = MACs per frame, ConvTranspose2d "
+                     f"per output position (Table 7's convention, as thop; not x2); per input position "
+                     f"{c['macs'] / 1e9:.2f}G; flow and disparity providers excluded, as in Table 7"),
         })
     return out

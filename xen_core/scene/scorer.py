@@ -98,6 +98,9 @@ class SceneScorer:
 
     def __init__(self, nets: SceneNets, config: dict[str, Any], calibration: Calibration | None = None,
                  flow: FlowProvider | None = None, depth: DepthProvider | None = None) -> None:
+        # Subnormal floats (activations/weights below 1e-38) make CPU convolutions 5-10x slower;
+        # flushing them to zero changes no score measurably. Process-wide torch setting.
+        torch.set_flush_denormal(True)
         self.nets = nets.eval()
         self.config = config
         self.calibration = calibration if calibration is not None else Calibration()

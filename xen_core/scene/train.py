@@ -180,7 +180,7 @@ def train_ffp(nets: SceneNets, clips: Sequence[ClipData], train: Sequence[tuple[
             opt.zero_grad()
             loss.backward()
             opt.step()
-            losses.append(float(loss))
+            losses.append(loss.item())
             bar.set_postfix(loss=f"{np.mean(losses[-20:]):.4f}")
             steps += 1
             if max_steps is not None and steps >= max_steps:
@@ -274,7 +274,7 @@ def train_str(nets: SceneNets, clips: Sequence[ClipData], train: Sequence[tuple[
             opt.zero_grad()
             loss.backward()
             opt.step()
-            losses.append(float(loss))
+            losses.append(loss.item())
             bar.set_postfix(loss=f"{np.mean(losses[-20:]):.4f}")
             steps += 1
             if max_steps is not None and steps >= max_steps:
@@ -360,7 +360,7 @@ def split_samples(clips: Sequence[ClipData], val_names: Sequence[str], indices: 
 
 
 def train_scene(sources: Sequence[Any], profile: SceneProfile, *, val: Sequence[str] | None = None,
-                epochs_ffp: int = 8, epochs_str: int = 10, batch: int = BATCH_SIZE, lr: float = LEARNING_RATE,
+                epochs_ffp: int = 10, epochs_str: int = 12, batch: int = BATCH_SIZE, lr: float = LEARNING_RATE,
                 seed: int = 0, flow: FlowProvider | None = None, depth: DepthProvider | None = None,
                 size: tuple[int, int] = SCENE_SIZE, rate: float = MODEL_RATE_HZ, hflip: bool = True,
                 max_steps: int | None = None, progress: bool = True, log: Callable[[str], None] | None = print,
@@ -390,6 +390,7 @@ def train_scene(sources: Sequence[Any], profile: SceneProfile, *, val: Sequence[
     from xen_core.video import Source, iter_frames, parse_source
 
     t0 = time.time()
+    torch.set_flush_denormal(True)  # subnormals slow CPU convs 5-10x (see SceneScorer)
     torch.manual_seed(seed)
     rng = np.random.default_rng(seed)
     flow = flow or make_flow_provider({"name": "dis", "preset": profile.flow_preset})

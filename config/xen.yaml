@@ -1,0 +1,69 @@
+# xen ROS 2 graph: every parameter and topic name of every node, in one file.
+# Used by `xen run --params config/xen.yaml` and `ros2 launch xen xen.launch.py params:=...`.
+# Topic names are relative (resolved in the node's namespace) and can also be remapped
+# with --ros-args -r old:=new. Empty checkpoint = the shipped default xen_core/weights/<expert>.pt.
+
+/**:
+  ros__parameters:
+    qos_depth: 10              # history depth of subscriptions/publishers
+    jump_threshold: 1.0        # s: a stamp this much earlier than the last one = time jump (bag loop) -> reset
+    diagnostics_period: 1.0    # s between /diagnostics messages
+    diagnostics_topic: diagnostics
+
+scene_expert:
+  ros__parameters:
+    checkpoint: ""
+    model_rate: 10.0           # Hz the model was trained at; faster cameras are subsampled by stamp
+    image_topic: camera/image_raw
+    image_transport: raw       # raw (sensor_msgs/Image) | compressed (<image_topic>/compressed)
+    scores_topic: xen/scene/scores
+
+interaction_expert:
+  ros__parameters:
+    checkpoint: ""
+    model_rate: 10.0
+    boxes_topic: tracks
+    boxes_type: auto           # auto | cloud (sensor_msgs/PointCloud2 box cloud) | vision_msgs
+    image_width: 0             # px the boxes refer to; 0 = from camera_info_topic
+    image_height: 0
+    camera_info_topic: camera/camera_info
+    max_boxes: 256             # more boxes in one frame are cut (counted as too_many_boxes); 0 = no limit
+    scores_topic: xen/interaction/scores
+
+behavior_expert:
+  ros__parameters:
+    checkpoint: ""
+    model_rate: 10.0
+    boxes_topic: tracks
+    boxes_type: auto
+    image_width: 0             # 0 = from the camera image, else camera_info_topic
+    image_height: 0
+    camera_info_topic: camera/camera_info
+    max_boxes: 256
+    image_topic: camera/image_raw   # used only when the model needs flow/image; "" = no camera
+    image_transport: raw
+    pair_timeout: 0.5          # s a box message waits for the image of its stamp
+    scores_topic: xen/behavior/scores
+
+fusion:
+  ros__parameters:
+    experts: ffp,str,int,beh   # or a variant S, SI, SIB (xen run sets it from --experts)
+    start: all                 # all (paper Table 2) | immediate
+    calibration: ""            # calibration JSON; "" = merged from the checkpoints below
+    scene_checkpoint: ""
+    interaction_checkpoint: ""
+    behavior_checkpoint: ""
+    scene_scores_topic: xen/scene/scores
+    interaction_scores_topic: xen/interaction/scores
+    behavior_scores_topic: xen/behavior/scores
+    max_wait: 0.5              # s a stamp waits for every running expert (steady time)
+    stale_after: 1.0           # s without a message (ROS time or stamp time) -> expert stale
+    alarm_mode: threshold      # threshold (paper: score > tau) | hysteresis | k_of_n
+    alarm_on_margin: 0.0       # hysteresis: on above tau + margin
+    alarm_off_margin: 0.0      # hysteresis: off below tau - margin
+    alarm_k: 3                 # k_of_n
+    alarm_n: 5
+    alarm_transient_local: true
+    score_topic: anomaly_score
+    alarm_topic: anomaly_alarm
+    state_topic: xen/fusion/state

@@ -1,0 +1,181 @@
+"""Behavior expert: RoIAlign, score terms, lost-track bookkeeping, hidden states, causality, training."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+
+from xen_core.behavior import BehaviorConfig, BehaviorModel, BehaviorScorer, describe, parse_inputs
+from xen_core.behavior.roi_align import roi_align
+from xen_core.behavior.scorer import flow_features, object_score
+from xen_core.errors import XenError
+from xen_core.tracks import synthetic_clip
+
+
+def test_roi_align_linear_field_is_exact_at_bin_centres():
+    h, w = 40, 60
+    ii, jj = np.meshgrid(np.arange(h) + 0.5, np.arange(w) + 0.5, indexing="ij")
+    field = torch.tensor(np.stack([0.3 * jj + 0.1 * ii + 2.0, -0.2 * jj + 0.5 * ii]), dtype=torch.float32)
+    box = torch.tensor([[10.0, 5.0, 35.0, 30.0]])
+    out = roi_align(field, box, out=5, sampling_ratio=2)[0].numpy()
+    cx = 10.0 + (np.arange(5) + 0.5) * 5.0
+    cy = 5.0 + (np.arange(5) + 0.5) * 5.0
+    Y, X = np.meshgrid(cy, cx, indexing="ij")
+    np.testing.assert_allclose(out[0], 0.3 * X + 0.1 * Y + 2.0, rtol=1e-5)
+    np.testing.assert_allclose(out[1], -0.2 * X + 0.5 * Y, rtol=1e-5, atol=1e-5)
+    assert roi_align(field, torch.zeros(0, 4)).shape == (0, 2, 5, 5)
+
+
+def test_flow_features_normalised_units():
+    flow = np.zeros((384, 672, 2), np.float32)
+    flow[..., 0], flow[..., 1] = 6.72, -3.84  # uniform motion in pixels of the flow field
+    f = flow_features(flow, np.array([[0.5, 0.5, 0.2, 0.2], [0.1, 0.9, 0.1, 0.1]]))
+    assert f.shape == (2, 50)
+    np.testing.assert_allclose(f[:, :25].numpy(), 0.01, rtol=1e-5)
+    np.testing.assert_allclose(f[:, 25:].numpy(), -0.01, rtol=1e-5)
+
+
+def test_object_score_terms_hand_values():
+    preds = np.array([[0.50, 0.5, 0.1, 0.2], [0.52, 0.5, 0.1, 0.2], [0.54, 0.5, 0.1, 0.4]])
+    std_sum = np.std([0.50, 0.52, 0.54]) + np.std([0.2, 0.2, 0.4])
+    assert object_score(preds, scaled=False) == pytest.approx(std_sum / 4)
+    assert object_score(preds, scaled=True) == pytest.approx(std_sum / 4 / np.mean([0.2, 0.2, 0.4]))
+    # Fig. (height-scaling): same shift, small box -> higher scaled score
+    small = np.array([[0.5, 0.5, 0.02, 0.04], [0.51, 0.5, 0.02, 0.04]])
+    large = np.array([[0.5, 0.5, 0.2, 0.4], [0.51, 0.5, 0.2, 0.4]])
+    assert object_score(small, False) == pytest.approx(object_score(large, False))
+    assert object_score(small, True) > object_score(large, True)
+
+
+class _ConstantVelocityDecoder(BehaviorModel):
+    """Predicts cx + 0.01 k for the k-th step ahead, all else copied from the anchor."""
+
+    def decode(self, anchor, h_box, h_flow, e_image=None):
+        k = torch.arange(1, self.config.delta + 1, dtype=anchor.dtype)
+        out = anchor[:, None].repeat(1, self.config.delta, 1)
+        out[..., 0] += 0.01 * k
+        return out
+
+
+def test_lost_track_bookkeeping_follows_the_footnote():
+    delta, h = 10, 0.2
+    s = BehaviorScorer(_ConstantVelocityDecoder(BehaviorConfig()))
+    box = [0.5, 0.5, 0.1, h]  # a static object; prediction for t made at s is 0.5 + 0.01 (t - s)
+    seen = 15  # present at steps 0 .. 14
+    for t in range(seen):
+        v = s.update({1: box})
+        if t < 2:
+            assert v is None  # no object can have two predictions yet
+            continue
+        n = min(t, delta)  # footnote: t - 1 predictions in the first delta steps (1-based t)
+        assert s.last_counts == {1: n}
+        assert v == pytest.approx(0.01 * np.std(np.arange(1, n + 1)) / 4 / h, rel=1e-5)
+        assert s.last_objects == 1
+    for m in range(1, 13):  # lost: m steps after the last sighting, Delta t_lost = m - 1
+        t = seen - 1 + m
+        v = s.update({})
+        n = delta - (m - 1)
+        if m <= delta:
+            assert s.last_counts == {1: n}  # footnote: delta - Delta t_lost predictions
+        if n >= 2:
+            assert v == pytest.approx(0.01 * np.std(np.arange(m, delta + 1)) / 4 / h, rel=1e-5)
+            assert s.last_objects == 1
+        else:
+            assert v == 0.0 and s.last_objects == 0
+    assert 1 not in s.preds and 1 not in s.h_box  # forgotten after delta steps
+    assert s.last_scores["unscaled"] == 0.0
+
+
+def test_hidden_state_carried_since_first_appearance_and_through_gaps():
+    torch.manual_seed(0)
+    model = BehaviorModel(BehaviorConfig())
+    s = BehaviorScorer(model)
+    boxes = [np.array([0.3 + 0.01 * k, 0.5, 0.1, 0.2]) for k in range(6)]
+    s.update({7: boxes[0]})
+    s.update({7: boxes[1], 8: boxes[0]})
+    s.update({8: boxes[1]})  # 7 missing for one step: state kept
+    for b in boxes[2:]:
+        s.update({7: b})
+    h = torch.zeros(1, 512)
+    with torch.no_grad():
+        for b in boxes:
+            h, _ = model.encode(torch.tensor(b[None], dtype=torch.float32), None, h, None)
+    torch.testing.assert_close(s.h_box[7], h)
+
+
+def test_no_objects_scores_zero_and_bad_boxes_are_counted():
+    s = BehaviorScorer(BehaviorModel(BehaviorConfig()))
+    assert s.update({}) is None and s.update({}) is None
+    assert s.update({}) == 0.0
+    assert s.update({1: [np.nan, 0.5, 0.1, 0.1], 2: [2.0, 0.5, 0.1, 0.1]}) == 0.0
+    assert s.bad_boxes == 2 and s.bad_box_reasons == {"nonfinite": 1, "out_of_image": 1}
+
+
+def test_causality_prefix_scores_do_not_change():
+    torch.manual_seed(0)
+    frames = [b for _, b in synthetic_clip(n_frames=40, n_tracks=5, seed=4).iter_frames()]
+    s = BehaviorScorer(BehaviorModel(BehaviorConfig()))
+    full = [s.update(b) for b in frames]
+    s.reset()
+    prefix = [s.update(b) for b in frames[:25]]
+    assert prefix == full[:25] and any(v for v in full if v)
+
+
+def test_modalities_run_and_image_needs_weights(monkeypatch, tmp_path):
+    from xen_core.behavior import backbone as bb
+
+    assert parse_inputs("box+flow") == ("box", "flow") and parse_inputs("image,box,flow") == ("box", "flow", "image")
+    with pytest.raises(XenError):
+        parse_inputs("box,image")  # not a Table 6 row
+    torch.manual_seed(0)
+    rng = np.random.default_rng(0)
+    flow = rng.normal(0, 2, (384, 672, 2)).astype(np.float32)
+    image = rng.integers(0, 255, (360, 640, 3), dtype=np.uint8)
+    boxes = {1: [0.5, 0.5, 0.1, 0.2], 2: [0.2, 0.6, 0.05, 0.1]}
+    s = BehaviorScorer(BehaviorModel(BehaviorConfig(inputs=("box", "flow"))))
+    vals = [s.update(boxes, flow=flow if k else None) for k in range(4)]
+    assert vals[3] > 0 and s.missing_inputs == {"flow": 1} and s.inputs == ("box", "flow")
+    cfg = BehaviorConfig(inputs=("box", "flow", "image"))
+    s = BehaviorScorer(BehaviorModel(cfg), backbone=bb.MobileNetV2Trunk().eval())  # random trunk: shapes only
+    vals = [s.update(boxes, flow=flow, image=image) for _ in range(3)]
+    assert vals[2] > 0
+    monkeypatch.setattr(bb, "WEIGHTS_FILE", tmp_path / "none.pt")
+    with pytest.raises(XenError, match="fetch_backbone_weights"):
+        BehaviorScorer(BehaviorModel(cfg))
+
+
+def test_backbone_weights_load_when_fetched():
+    from xen_core.behavior import backbone as bb
+
+    if not bb.WEIGHTS_FILE.is_file():
+        pytest.skip(f"MobileNetV2 weights not fetched ({bb.SETUP_COMMAND})")
+    net = bb.load_backbone()
+    out = net(bb.preprocess(np.zeros((360, 640, 3), np.uint8), (256, 256)))
+    assert out.shape == (1, 320, 8, 8) and not any(p.requires_grad for p in net.parameters())
+
+
+def test_training_loss_falls_box_only(tmp_path):
+    from xen_core.behavior.train import train_behavior
+
+    torch.set_num_threads(1)
+    clips = {f"c{k}": synthetic_clip(f"c{k}", n_frames=60, n_tracks=6, seed=k, noise=0.0005) for k in range(4)}
+    ck, hist = train_behavior(clips, BehaviorConfig(), epochs=50, max_steps=25, lr=5e-4, seed=0, progress=False)
+    tl = hist["train_loss"]
+    assert np.mean(tl[-5:]) < 0.5 * np.mean(tl[:3])
+    assert "beh" in ck.calibration.experts and "calibration_unscaled" in ck.meta
+    path = tmp_path / "beh.pt"
+    ck.save(path)
+    s = BehaviorScorer.from_checkpoint(path)
+    su = BehaviorScorer.from_checkpoint(path, score="unscaled")
+    frames = [b for _, b in clips["c1"].iter_frames()]
+    a, b = [s.update(f) for f in frames], [su.update(f) for f in frames]
+    assert s.score_mode == "scaled" and su.score_mode == "unscaled" and a != b
+    assert su.calibration["beh"].threshold != s.calibration["beh"].threshold
+
+
+def test_describe_rows():
+    rows = {r["profile"]: r for r in describe()}
+    assert set(rows) == {"box", "box+flow", "box+flow+image"}
+    bf = rows["box+flow"]
+    assert 3.0e6 < bf["params"] < 3.5e6 and 10.0e6 < bf["flops"] < 11.0e6
+    assert rows["box+flow+image"]["flops"] == pytest.approx(10.74e6, rel=0.01)

@@ -1,0 +1,347 @@
+"""End-to-end: bag -> `xen run` (four node processes) -> `xen bag play --clock` -> `xen bag record` -> CSV.
+
+* ``test_e2e_real_experts_match_offline``: tiny real checkpoints are trained
+  (``xen train <expert> --max-steps``) on a generated clip; the offline scores
+  come from ``xen score`` + ``xen fuse``; the graph output must be the same per
+  frame (float32) and have the same count.
+* ``test_e2e_fake_scorers_match_offline``: the same graph with the fake scorers
+  of ``test_ros_nodes`` (``scorer_class`` parameter), compared with XenFusion
+  stepped offline over the same fakes. Exercises the process/bag machinery
+  even when an expert package cannot train here.
+* ``test_fault_kill_interaction_expert``: the interaction expert is killed
+  during the replay; fusion keeps publishing every frame, /diagnostics names
+  the stale expert, the launcher restarts it and ``int`` contributes again.
+
+Every child gets ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST, its own
+ROS_DOMAIN_ID and a temporary ROS_LOG_DIR.
+"""
+from __future__ import annotations
+
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+pytest.importorskip("rclpy", reason="rclpy (ros-jazzy-rclpy) not importable")
+
+pytestmark = [pytest.mark.slow, pytest.mark.ros]
+
+REPO = Path(__file__).resolve().parents[1]
+W, H, FPS = 320, 180, 10.0
+
+
+def _env(tmp: Path, domain: int) -> dict:
+    env = {k: v for k, v in os.environ.items()}
+    env.update(ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST", ROS_DOMAIN_ID=str(domain), ROS_LOG_DIR=str(tmp / "roslog"),
+               PYTHONPATH=os.pathsep.join([str(REPO / "test"), str(REPO), env.get("PYTHONPATH", "")]),
+               PYTHONUNBUFFERED="1")
+    env.pop("FASTRTPS_DEFAULT_PROFILES_FILE", None)  # xen uses its shipped profile
+    return env
+
+
+def _xen(*args, env, timeout=300, check=True) -> subprocess.CompletedProcess:
+    r = subprocess.run([sys.executable, "-m", "xen_ros.cli", *map(str, args)], env=env, capture_output=True,
+                       text=True, timeout=timeout)
+    if check and r.returncode != 0:
+        raise AssertionError(f"xen {' '.join(map(str, args))} failed ({r.returncode}):\n{r.stdout}\n{r.stderr}")
+    return r
+
+
+def make_clip(tmp: Path, n: int, seed: int = 0) -> tuple[Path, Path]:
+    """A frame folder 001.png.. of a moving pattern and a MOT-style tracks.csv of three moving boxes."""
+    import cv2
+
+    rng = np.random.default_rng(seed)
+    frames = tmp / "clip"
+    frames.mkdir()
+    base = rng.integers(0, 256, (H, W * 2, 3), dtype=np.uint8)
+    base = cv2.GaussianBlur(base, (9, 9), 3)
+    rows = ["frame,track_id,label,x1,y1,x2,y2,score"]
+    for k in range(n):
+        img = np.ascontiguousarray(base[:, 2 * k: 2 * k + W])
+        boxes = {1: (20 + 3 * k, 60, 40, 30), 2: (200 - 2 * k, 90, 50, 40), 3: (150, 40 + k, 30, 30)}
+        for tid, (x, y, bw, bh) in boxes.items():
+            if tid == 3 and k % 10 >= 7:
+                continue  # a track that comes and goes
+            cv2.rectangle(img, (x, y), (x + bw, y + bh), (255, 255 * (tid % 2), 0), -1)
+            rows.append(f"{k + 1},{tid},car,{x},{y},{x + bw},{y + bh},0.9")
+        cv2.imwrite(str(frames / f"{k + 1:03d}.png"), cv2.cvtColor(img, cv2.COLOR_RGB2BGR))
+    tracks = tmp / "tracks.csv"
+    tracks.write_text("\n".join(rows) + "\n")
+    return frames, tracks
+
+
+def write_params(path: Path, node_params: dict) -> Path:
+    import yaml
+
+    d = yaml.safe_load((REPO / "config" / "xen.yaml").read_text())
+    d["/**"]["ros__parameters"].update(qos_depth=200)
+    for node, p in node_params.items():
+        d[node]["ros__parameters"].update(p)
+    path.write_text(yaml.safe_dump(d))
+    return path
+
+
+class Graph:
+    """`xen run` + `xen bag record` as subprocesses; stops them with SIGINT like a user."""
+
+    TOPICS = ["/anomaly_score", "/anomaly_alarm", "/xen/fusion/state", "/xen/scene/scores",
+              "/xen/interaction/scores", "/xen/behavior/scores", "/diagnostics"]
+
+    def __init__(self, tmp: Path, env: dict, params: Path) -> None:
+        self.tmp, self.env = tmp, env
+        self.log = open(tmp / "run.log", "w+")
+        self.run = subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "run", "--params", str(params),
+                                     "--use-sim-time", "--restart-delay", "0.5"], env=env, stdout=self.log,
+                                    stderr=subprocess.STDOUT, text=True)
+        self.out = tmp / "out_bag"
+        self.rec_log = open(tmp / "record.log", "w+")
+        self.rec = subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "bag", "record", "-o", str(self.out),
+                                     *self.TOPICS], env=env, stdout=self.rec_log, stderr=subprocess.STDOUT)
+
+    def wait_ready(self, timeout: float = 120.0) -> None:
+        """Until every node has made its subscriptions (i.e. loaded its model) and the recorder subscribed."""
+        import rclpy
+
+        ctx = rclpy.Context()
+        os.environ["ROS_DOMAIN_ID"] = self.env["ROS_DOMAIN_ID"]
+        rclpy.init(context=ctx)
+        node = rclpy.create_node("xen_e2e_probe", context=ctx)
+        try:
+            t_end = time.monotonic() + timeout
+            while time.monotonic() < t_end:
+                ok = (node.count_subscribers("/camera/image_raw") >= 1 and node.count_subscribers("/tracks") >= 2
+                      and all(node.count_subscribers(t) >= 2 for t in self.TOPICS[3:6])  # fusion + recorder
+                      and node.count_subscribers("/anomaly_score") >= 1)
+                if ok:
+                    return
+                if self.run.poll() is not None:
+                    break
+                time.sleep(0.2)
+            raise AssertionError(f"graph not ready:\n{self.text()}")
+        finally:
+            node.destroy_node()
+            rclpy.shutdown(context=ctx)
+
+    def text(self) -> str:
+        self.log.flush()
+        return (self.tmp / "run.log").read_text() + "\n--- record ---\n" + (self.tmp / "record.log").read_text()
+
+    def pid_of(self, name: str) -> int:
+        pids = re.findall(rf"started {name} \(pid (\d+)\)", (self.tmp / "run.log").read_text())
+        return int(pids[-1])
+
+    def stop(self) -> None:
+        for p in (self.rec, self.run):
+            if p.poll() is None:
+                p.send_signal(signal.SIGINT)
+        for p in (self.rec, self.run):
+            try:
+                p.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                p.kill()
+                p.wait()
+        self.log.close()
+        self.rec_log.close()
+
+
+def play(bag: Path, env: dict, rate: float = 1.0) -> None:
+    _xen("bag", "play", bag, "--clock", "--rate", rate, "--wait-for-subscribers", 10, "--delay", 1.0,
+         "--no-progress", env=env, timeout=600)
+
+
+def read_fused_csv(path: Path):
+    from xen_core.scores_io import read_scores_csv
+
+    return next(iter(read_scores_csv(path, ["score", "threshold", "alarm"]).values()))
+
+
+def run_graph_on_bag(tmp: Path, env: dict, params: Path, bag: Path, settle: float = 3.0, during=None,
+                     rate: float = 1.0):
+    g = Graph(tmp, env, params)
+    try:
+        g.wait_ready()
+        if during is None:
+            play(bag, env, rate)
+        else:
+            during(g)
+        time.sleep(settle)  # the last frames (bounded wait) and the recorder's queue
+    finally:
+        g.stop()
+    assert g.run.returncode == 0, g.text()
+    return g
+
+
+def compare(tmp: Path, env: dict, bag: Path, offline_frames, offline_score, n: int) -> None:
+    from xen_ros.bag import read_outputs
+
+    _xen("bag", "to-csv", tmp / "out_bag", "--like", bag, "-o", tmp / "online_scores.csv",
+         "--fused", tmp / "online_fused.csv", env=env)
+    on = read_fused_csv(tmp / "online_fused.csv")
+    _, states, anomaly = read_outputs(tmp / "out_bag")
+    assert len(on) == n and len(anomaly) == n, f"online {len(on)} fused rows, {len(anomaly)} /anomaly_score, want {n}"
+    np.testing.assert_array_equal(on.frames, offline_frames)
+    # /anomaly_score is Float32: the same value as the stamped state, frame by frame, and as offline
+    np.testing.assert_array_equal(np.float32(anomaly), np.float32([s["score"] for _, s in states]))
+    np.testing.assert_allclose(np.float32(anomaly), np.float32(offline_score), rtol=2e-6, atol=2e-6)
+
+
+# ----------------------------------------------------------------------------------------------- fakes
+def test_e2e_fake_scorers_match_offline(tmp_path):
+    from test_ros_nodes import FakeBehavior, FakeInteraction, FakeScene, offline_fused
+
+    from xen_core.video import read_clip
+
+    n = 30
+    env = _env(tmp_path, 60 + os.getpid() % 30)
+    frames, tracks = make_clip(tmp_path, n)
+    bag = tmp_path / "bag"
+    _xen("bag", "from-video", frames, "--fps", FPS, "--tracks", tracks, "-o", bag, env=env)
+    cal = FakeScene.calibration.merged(FakeInteraction.calibration).merged(FakeBehavior.calibration)
+    cal.save(tmp_path / "cal.json")
+    box = {"image_width": W, "image_height": H}
+    params = write_params(tmp_path / "params.yaml", {
+        "scene_expert": {"scorer_class": "test_ros_nodes:FakeScene"},
+        "interaction_expert": {"scorer_class": "test_ros_nodes:FakeInteraction", **box},
+        "behavior_expert": {"scorer_class": "test_ros_nodes:FakeBehavior", **box},
+        "fusion": {"calibration": str(tmp_path / "cal.json"), "max_wait": 3.0, "stale_after": 5.0}})
+    run_graph_on_bag(tmp_path, env, params, bag)
+    # offline: the same fakes over the same frames and tracks
+    from xen_core.tracks import read_tracks
+
+    clip = read_clip(frames, FPS, None)
+    tb = next(iter(read_tracks(tracks, "csv", (W, H), FPS).values())).boxes
+    px = [{t: [b[0] * W, b[1] * H, b[2] * W, b[3] * H] for t, b in tb.get(f.number, {}).items()} for f in clip]
+    expect, _ = offline_fused([f.rgb for f in clip], px, W, H)
+    compare(tmp_path, env, bag, np.arange(1, n + 1), [e.score for e in expect], n)
+
+
+# ----------------------------------------------------------------------------------------------- real experts
+def _train_real(tmp: Path, env: dict, frames: Path, tracks: Path) -> dict[str, Path]:
+    for mod in ("xen_core.cli.scene", "xen_core.cli.interaction", "xen_core.cli.behavior"):
+        try:
+            __import__(mod)
+        except ImportError as e:
+            pytest.skip(f"expert command {mod} not available yet ({e})")
+    ck = {"scene": tmp / "scene.pt", "interaction": tmp / "interaction.pt", "behavior": tmp / "behavior.pt"}
+    runs = {
+        "scene": ["train", "scene", "--frames", f"{frames}@{FPS:g}", "--profile", "edge", "--size", 64, 64,
+                  "--max-steps", 2, "--quiet", "-o", ck["scene"]],
+        "interaction": ["train", "interaction", "--tracks", tracks, "--format", "csv", "--image-size", f"{W}x{H}",
+                        "--fps", FPS, "--max-steps", 3, "--no-progress", "-o", ck["interaction"]],
+        "behavior": ["train", "behavior", "--tracks", tracks, "--format", "csv", "--image-size", f"{W}x{H}",
+                     "--fps", FPS, "--inputs", "box", "--max-steps", 3, "--no-progress", "-o", ck["behavior"]],
+    }
+    for name, args in runs.items():
+        r = _xen(*args, env=env, timeout=600, check=False)
+        if r.returncode != 0:
+            pytest.skip(f"cannot train a tiny {name} checkpoint here: {(r.stderr or r.stdout).strip()[-300:]}")
+    return ck
+
+
+def test_e2e_real_experts_match_offline(tmp_path):
+    from xen_core.scores_io import ClipScores, read_scores_csv, write_scores_csv
+
+    n = 30
+    env = _env(tmp_path, 30 + os.getpid() % 30)
+    frames, tracks = make_clip(tmp_path, n)
+    ck = _train_real(tmp_path, env, frames, tracks)
+    # offline: xen score x3 -> one scores CSV -> xen fuse
+    _xen("score", "scene", "--frames", f"{frames}@{FPS:g}", "--checkpoint", ck["scene"], "--quiet",
+         "-o", tmp_path / "s_scene.csv", env=env, timeout=600)
+    for e in ("interaction", "behavior"):
+        _xen("score", e, "--tracks", tracks, "--format", "csv", "--image-size", f"{W}x{H}", "--fps", FPS,
+             "--checkpoint", ck[e], "--no-progress", "-o", tmp_path / f"s_{e}.csv", env=env, timeout=600)
+    parts = [next(iter(read_scores_csv(tmp_path / f"s_{e}.csv").values()))
+             for e in ("scene", "interaction", "behavior")]
+    frames_idx = parts[0].frames
+    cols = {}
+    for p in parts:
+        idx = {int(f): i for i, f in enumerate(p.frames)}
+        for c, v in p.columns.items():
+            cols[c] = np.array([v[idx[int(f)]] if int(f) in idx else np.nan for f in frames_idx])
+    write_scores_csv(tmp_path / "offline_scores.csv", {"clip": ClipScores(frames_idx, cols)})
+    _xen("calibration", "show", ck["scene"], ck["interaction"], ck["behavior"], "-o", tmp_path / "cal.json",
+         env=env)
+    _xen("fuse", tmp_path / "offline_scores.csv", "--calibration", tmp_path / "cal.json", "--experts", "SIB",
+         "-o", tmp_path / "offline_fused.csv", env=env)
+    off = read_fused_csv(tmp_path / "offline_fused.csv")
+    # online
+    bag = tmp_path / "bag"
+    _xen("bag", "from-video", frames, "--fps", FPS, "--tracks", tracks, "-o", bag, env=env)
+    box = {"image_width": W, "image_height": H}
+    params = write_params(tmp_path / "params.yaml", {
+        "scene_expert": {"checkpoint": str(ck["scene"])},
+        "interaction_expert": {"checkpoint": str(ck["interaction"]), **box},
+        "behavior_expert": {"checkpoint": str(ck["behavior"]), **box},
+        "fusion": {"scene_checkpoint": str(ck["scene"]), "interaction_checkpoint": str(ck["interaction"]),
+                   "behavior_checkpoint": str(ck["behavior"]), "max_wait": 5.0, "stale_after": 10.0}})
+    run_graph_on_bag(tmp_path, env, params, bag, settle=6.0)
+    compare(tmp_path, env, bag, off.frames, off.columns["score"], len(off))
+    # the per-expert raw scores are the offline ones too
+    on_s = next(iter(read_scores_csv(tmp_path / "online_scores.csv").values()))
+    for c in ("ffp", "str", "int", "beh"):
+        np.testing.assert_allclose(on_s.columns[c], cols[c], rtol=1e-6, atol=1e-7, equal_nan=True)
+
+
+# ----------------------------------------------------------------------------------------------- fault
+def test_fault_kill_interaction_expert(tmp_path):
+    from xen_ros import conversions as cv
+    from xen_ros.bag import _any_reader, read_outputs
+
+    n = 100
+    env = _env(tmp_path, 90 + os.getpid() % 9)
+    frames, tracks = make_clip(tmp_path, n)
+    bag = tmp_path / "bag"
+    _xen("bag", "from-video", frames, "--fps", FPS, "--tracks", tracks, "-o", bag, env=env)
+    from test_ros_nodes import FakeBehavior, FakeInteraction, FakeScene
+
+    cal = FakeScene.calibration.merged(FakeInteraction.calibration).merged(FakeBehavior.calibration)
+    cal.save(tmp_path / "cal.json")
+    box = {"image_width": W, "image_height": H}
+    params = write_params(tmp_path / "params.yaml", {
+        "scene_expert": {"scorer_class": "test_ros_nodes:FakeScene"},
+        "interaction_expert": {"scorer_class": "test_ros_nodes:FakeInteraction", **box},
+        "behavior_expert": {"scorer_class": "test_ros_nodes:FakeBehavior", **box},
+        "fusion": {"calibration": str(tmp_path / "cal.json"), "max_wait": 0.3, "stale_after": 0.6}})
+
+    def during(g: Graph) -> None:
+        player = subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "bag", "play", str(bag), "--clock",
+                                   "--wait-for-subscribers", "10", "--delay", "1", "--no-progress"], env=env,
+                                  stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        time.sleep(4.0)  # about a third of the replay
+        os.kill(g.pid_of("interaction_expert"), signal.SIGKILL)
+        assert player.wait(timeout=120) == 0
+
+    g = run_graph_on_bag(tmp_path, env, params, bag, settle=3.0, during=during)
+    log = g.text()
+    assert "interaction_expert" in log and "exited with status -9; restarting" in log, log
+    assert len(re.findall(r"started interaction_expert", log)) >= 2
+    _, states, anomaly = read_outputs(tmp_path / "out_bag")
+    stamps = [s for s, _ in states]
+    assert stamps == [round(k * 1e8) for k in range(n)], "fusion must publish every frame"
+    assert len(anomaly) == n
+    contrib = ["int" in st["contributed"] for _, st in states]
+    first_gap = contrib.index(False, 5)
+    assert not any(contrib[first_gap:first_gap + 5]), "int missing after the kill"
+    assert contrib[-1] and contrib[-10], "int contributes again after the restart"
+    # /diagnostics names the stale expert, then clears it
+    r = _any_reader(tmp_path / "out_bag")
+    msgs = []
+    try:
+        for c, _, raw in r.messages():
+            if c.topic == "/diagnostics":
+                for s in r.deserialize(raw, c.msgtype).status:
+                    if s.name == "xen: fusion":
+                        msgs.append(s.message)
+    finally:
+        r.close()
+    stale = [i for i, m in enumerate(msgs) if "stale: interaction" in m]
+    assert stale, msgs
+    assert any("stale" not in m for m in msgs[stale[-1] + 1:]), "the stale flag clears after the restart"

@@ -1,0 +1,315 @@
+"""In-process tests of the xen nodes with small fake scorers (one executor, no subprocess).
+
+The fakes have the expert API (``from_checkpoint``/``reset``/``update``,
+``calibration``, ``bad_boxes``) and are deterministic, so the fused output of
+the graph can be compared with :class:`xen_core.fusion.XenFusion` stepped
+offline over the same frames. ``test_ros_e2e.py`` also uses them (by dotted
+path ``test_ros_nodes:FakeScene`` ...) when the real experts cannot run.
+"""
+from __future__ import annotations
+
+import math
+import os
+import time
+
+import numpy as np
+import pytest
+
+rclpy = pytest.importorskip("rclpy", reason="rclpy (ros-jazzy-rclpy) not importable")
+
+from xen_core.calibration import Calibration, ExpertCalibration  # noqa: E402
+from xen_core.errors import XenError  # noqa: E402
+from xen_core.fusion import XenFusion  # noqa: E402
+from xen_core.tracks import sanitize_boxes  # noqa: E402
+
+pytestmark = pytest.mark.ros
+
+
+def fake_calibration(names) -> Calibration:
+    table = {"ffp": (-0.5, 0.2, -0.2, "real"), "str": (0.3, 0.1, 0.5, "positive"),
+             "int": (0.5, 0.2, 0.8, "positive"), "beh": (0.2, 0.1, 0.35, "positive")}
+    return Calibration({n: ExpertCalibration(*table[n]) for n in names})
+
+
+class FakeScene:
+    """ffp/str from image statistics; not ready on the first frame after reset."""
+
+    calibration = fake_calibration(("ffp", "str"))
+
+    @classmethod
+    def from_checkpoint(cls, path=None):
+        return cls()
+
+    def __init__(self):
+        self.reset()
+
+    def reset(self):
+        self.n = 0
+
+    def update(self, rgb):
+        if not (isinstance(rgb, np.ndarray) and rgb.dtype == np.uint8 and rgb.ndim == 3 and rgb.shape[2] == 3):
+            raise XenError("expected RGB uint8")
+        self.n += 1
+        if self.n < 2:
+            return {"ffp": None, "str": None}
+        return {"ffp": float(rgb.mean()) / 255.0 - 1.0, "str": float(rgb[..., 0].std()) / 100.0}
+
+
+class _BoxFake:
+    def __init__(self):
+        self.bad_boxes = 0
+        self.reset()
+
+    def reset(self):
+        self.n = 0
+        self.prev: dict = {}
+
+    def _clean(self, boxes):
+        clean, counts = sanitize_boxes(boxes)
+        self.bad_boxes += sum(counts.values())
+        return clean
+
+
+class FakeInteraction(_BoxFake):
+    """int = mean |displacement| of tracks over the last frame (+0.1 per box); None for 2 frames."""
+
+    calibration = fake_calibration(("int",))
+
+    @classmethod
+    def from_checkpoint(cls, path=None):
+        return cls()
+
+    def update(self, boxes):
+        b = self._clean(boxes)
+        self.n += 1
+        d = [float(np.abs(b[t][:2] - self.prev[t][:2]).sum()) for t in b if t in self.prev]
+        self.prev = b
+        if self.n < 3:
+            return None
+        return (float(np.mean(d)) if d else 0.0) + 0.1 * len(b)
+
+
+class FakeBehavior(_BoxFake):
+    """Box-only: beh = mean box area * 10 + frame parity; None on the first frame."""
+
+    calibration = fake_calibration(("beh",))
+    inputs = ("box",)
+
+    @classmethod
+    def from_checkpoint(cls, path=None):
+        return cls()
+
+    def update(self, boxes, flow=None, image=None):
+        b = self._clean(boxes)
+        self.n += 1
+        if self.n < 2:
+            return None
+        return float(np.mean([v[2] * v[3] for v in b.values()]) * 10 if b else 0.0) + 0.01 * (self.n % 2)
+
+
+FAKES = {"scene": FakeScene, "interaction": FakeInteraction, "behavior": FakeBehavior}
+
+
+def make_clip(n: int, w: int = 32, h: int = 18, seed: int = 0):
+    """n frames and per-frame boxes {tid: [cx, cy, bw, bh]} in pixels (moving tracks)."""
+    rng = np.random.default_rng(seed)
+    frames = [rng.integers(0, 256, (h, w, 3), dtype=np.uint8) for _ in range(n)]
+    boxes = []
+    for k in range(n):
+        fb = {1: [4.0 + k, 5.0, 4.0, 3.0], 2: [20.0, 8.0 + 0.5 * k, 6.0, 4.0]}
+        if k % 4 == 3:
+            fb[9] = [10.0, 10.0, 2.0, 2.0]
+        boxes.append(fb)
+    return frames, boxes
+
+
+def offline_fused(frames, boxes, w, h, experts=("ffp", "str", "int", "beh")):
+    """What `xen score` + `xen fuse` compute with the fakes: every frame scored, then XenFusion."""
+    sc, it, bh = FakeScene(), FakeInteraction(), FakeBehavior()
+    cal = sc.calibration.merged(it.calibration).merged(bh.calibration)
+    fusion = XenFusion(cal, experts)
+    out = []
+    for rgb, fb in zip(frames, boxes):
+        nb = {t: [b[0] / w, b[1] / h, b[2] / w, b[3] / h] for t, b in fb.items()}
+        raw = {**sc.update(rgb), "int": it.update(nb), "beh": bh.update(nb)}
+        out.append(fusion.update(raw))
+    return out, cal
+
+
+class Graph:
+    """The four nodes plus a test node in one executor."""
+
+    def __init__(self, overrides=None, cal=None):
+        from rclpy.executors import SingleThreadedExecutor
+        from rclpy.parameter import Parameter
+
+        from xen_ros.behavior_node import BehaviorExpertNode
+        from xen_ros.fusion_node import FusionNode
+        from xen_ros.interaction_node import InteractionExpertNode
+        from xen_ros.scene_node import SceneExpertNode
+
+        self.ctx = rclpy.Context()
+        rclpy.init(context=self.ctx)
+        ov = {"image_width": 32, "image_height": 18, "qos_depth": 50, "max_wait": 2.0, "stale_after": 100.0,
+              **(overrides or {})}
+
+        def params(*names):
+            return [Parameter(k, value=v) for k, v in ov.items() if k in names]
+
+        common = ("qos_depth", "jump_threshold", "diagnostics_period")
+        box = common + ("image_width", "image_height", "max_boxes", "boxes_type")
+        self.scene = SceneExpertNode(scorer=FakeScene(), context=self.ctx, parameter_overrides=params(*common))
+        self.inter = InteractionExpertNode(scorer=FakeInteraction(), context=self.ctx, parameter_overrides=params(*box))
+        self.beh = BehaviorExpertNode(scorer=FakeBehavior(), context=self.ctx, parameter_overrides=params(*box))
+        if cal is None:
+            cal = FakeScene.calibration.merged(FakeInteraction.calibration).merged(FakeBehavior.calibration)
+        self.fusion = FusionNode(calibration=cal, context=self.ctx, parameter_overrides=params(
+            *common, "max_wait", "stale_after", "alarm_mode", "experts"))
+        self.io = rclpy.create_node("xen_test_io", context=self.ctx)
+        from diagnostic_msgs.msg import DiagnosticArray
+        from rclpy.qos import QoSProfile, ReliabilityPolicy
+        from sensor_msgs.msg import Image, PointCloud2
+        from std_msgs.msg import Float32
+
+        q = QoSProfile(depth=50, reliability=ReliabilityPolicy.RELIABLE)
+        self.img_pub = self.io.create_publisher(Image, "camera/image_raw", q)
+        self.box_pub = self.io.create_publisher(PointCloud2, "tracks", q)
+        self.scores, self.states, self.diags = [], [], []
+        self.io.create_subscription(Float32, "anomaly_score", lambda m: self.scores.append(m.data), q)
+        self.io.create_subscription(DiagnosticArray, "xen/fusion/state", self.states.append, q)
+        self.io.create_subscription(DiagnosticArray, "diagnostics", self.diags.append, q)
+        self.ex = SingleThreadedExecutor(context=self.ctx)
+        for n in (self.scene, self.inter, self.beh, self.fusion, self.io):
+            self.ex.add_node(n)
+        self.spin_until(lambda: self.img_pub.get_subscription_count() and self.box_pub.get_subscription_count() >= 2,
+                        5.0)
+
+    def spin_until(self, cond, timeout):
+        t_end = time.monotonic() + timeout
+        while time.monotonic() < t_end:
+            if cond():
+                return True
+            self.ex.spin_once(timeout_sec=0.02)
+        return bool(cond())
+
+    def publish(self, k, rgb, boxes_px, stamp_ns=None, image=None, cloud=None):
+        from xen_ros import conversions as cv
+
+        stamp = k * 100_000_000 if stamp_ns is None else stamp_ns
+        self.img_pub.publish(image if image is not None else cv.rgb_to_image(rgb, stamp))
+        self.box_pub.publish(cloud if cloud is not None else cv.boxes_to_cloud(
+            cv.Boxes.from_pixels([(t, *b) for t, b in boxes_px.items()]), stamp))
+
+    def close(self):
+        self.ex.shutdown()
+        for n in (self.scene, self.inter, self.beh, self.fusion, self.io):
+            n.destroy_node()
+        rclpy.shutdown(context=self.ctx)
+
+
+@pytest.fixture()
+def graph():
+    g = Graph()
+    yield g
+    g.close()
+
+
+def test_online_equals_offline_frame_by_frame(graph):
+    from xen_ros import conversions as cv
+
+    frames, boxes = make_clip(12)
+    expect, _ = offline_fused(frames, boxes, 32, 18)
+    for k, (rgb, fb) in enumerate(zip(frames, boxes)):
+        graph.publish(k, rgb, fb)
+        assert graph.spin_until(lambda: len(graph.states) > k, 10.0), f"frame {k} not fused"
+    assert len(graph.scores) == len(expect) == 12
+    for k, (got, st_msg, exp) in enumerate(zip(graph.scores, graph.states, expect)):
+        stamp, st = cv.msg_to_fusion_state(st_msg)
+        assert stamp == k * 100_000_000
+        assert np.float32(got) == np.float32(exp.score)
+        assert st["score"] == pytest.approx(exp.score, rel=1e-12, abs=1e-12)
+        assert st["alarm_raw"] == exp.alarm and st["threshold"] == pytest.approx(exp.threshold)
+        for e in ("ffp", "str", "int", "beh"):
+            assert st[f"x_{e}"] == pytest.approx(exp.states[e], rel=1e-12, abs=1e-12)
+        assert set(st["contributed"]) == set(exp.contributed)
+
+
+def test_bad_inputs_counted_no_frame_lost(graph):
+    from xen_ros import conversions as cv
+
+    frames, boxes = make_clip(10)
+    for k, (rgb, fb) in enumerate(zip(frames, boxes)):
+        stamp = k * 100_000_000
+        if k == 3:  # a wrong encoding and a NaN box
+            bad = cv.rgb_to_image(rgb, stamp)
+            bad.encoding = "yuv422"
+            graph.publish(k, rgb, fb, image=bad, cloud=cv.boxes_to_cloud(
+                cv.Boxes.from_pixels([(1, math.nan, 1, 1, 1), (2, 5, 5, 2, 2)]), stamp))
+        elif k == 4:  # a truncated image and 1000 boxes in one frame
+            short = cv.rgb_to_image(rgb, stamp)
+            short.data = bytes(short.data[:100])
+            many = cv.Boxes.from_pixels([(i, 16, 9, 1, 1) for i in range(1000)])
+            graph.publish(k, rgb, fb, image=short, cloud=cv.boxes_to_cloud(many, stamp))
+        else:
+            if k == 6:  # out-of-order stamps: an image and a box cloud older than the last frame
+                graph.publish(0, frames[0], boxes[0], stamp_ns=450_000_000)
+            graph.publish(k, rgb, fb)
+        assert graph.spin_until(lambda: len(graph.states) > k, 10.0), f"frame {k} not fused"
+    stamps = [cv.msg_to_fusion_state(m)[0] for m in graph.states]
+    assert stamps == [k * 100_000_000 for k in range(10)]  # every frame fused, the bad ones too
+    st = [cv.msg_to_fusion_state(m)[1] for m in graph.states]
+    assert "ffp" not in st[3]["contributed"] and "ffp" not in st[4]["contributed"]
+    assert "int" in st[3]["contributed"] and "ffp" in st[5]["contributed"]
+    c = graph.scene.bad_counts
+    assert c["encoding"] == 1 and c["size"] == 1 and c["out_of_order"] == 1
+    assert graph.inter.bad_counts["too_many_boxes"] == 1 and graph.inter.bad_counts["out_of_order"] == 1
+    assert graph.inter.scorer.bad_boxes == 1  # the NaN box, dropped by the expert's sanitiser
+    # /diagnostics carries the counts
+    assert graph.spin_until(lambda: any(
+        kv.key == "bad_encoding" and kv.value == "1" for m in graph.diags for s in m.status
+        if s.name == "xen: scene_expert" for kv in s.values), 5.0)
+
+
+def test_time_jump_resets_everything(graph):
+    from xen_ros import conversions as cv
+
+    n = 14  # 1.3 s: the jump back at the loop is more than jump_threshold (1 s)
+    frames, boxes = make_clip(n)
+    expect, _ = offline_fused(frames, boxes, 32, 18)
+    for loop in range(2):
+        for k, (rgb, fb) in enumerate(zip(frames, boxes)):
+            graph.publish(k, rgb, fb, stamp_ns=5_000_000_000 + k * 100_000_000)
+            assert graph.spin_until(lambda: len(graph.states) > loop * n + k, 10.0)
+    got = [cv.msg_to_fusion_state(m)[1] for m in graph.states]
+    assert [g["score"] for g in got[n:]] == pytest.approx([g["score"] for g in got[:n]], rel=1e-12)
+    assert [g["score"] for g in got[:n]] == pytest.approx([e.score for e in expect], rel=1e-12)
+    assert got[n]["reset"] and not got[n + 1]["reset"]
+    assert graph.fusion.resets == 1 and graph.scene.resets == 1 and graph.inter.resets == 1
+
+
+def test_stale_expert_is_named_and_recovers():
+    from xen_ros import conversions as cv
+
+    g = Graph({"max_wait": 0.3, "stale_after": 0.5})
+    try:
+        frames, boxes = make_clip(30)
+        from sensor_msgs.msg import PointCloud2
+
+        g.ex.remove_node(g.inter)  # the interaction expert stops answering
+        for k in range(15):
+            g.publish(k, frames[k], boxes[k])
+            assert g.spin_until(lambda: len(g.states) > k, 5.0), f"frame {k} not fused"
+            g.spin_until(lambda: False, 0.1)
+        st = [cv.msg_to_fusion_state(m)[1] for m in g.states]
+        assert all("int" not in s["contributed"] for s in st)
+        assert g.fusion.state["interaction"].stale
+        assert "interaction" in g.fusion.diagnostics_values()[1]
+        g.ex.add_node(g.inter)
+        for k in range(15, 30):
+            g.publish(k, frames[k], boxes[k])
+            assert g.spin_until(lambda: len(g.states) > k, 5.0)
+        st = [cv.msg_to_fusion_state(m)[1] for m in g.states]
+        assert not g.fusion.state["interaction"].stale
+        assert "int" in st[-1]["contributed"]
+    finally:
+        g.close()

@@ -1,0 +1,287 @@
+"""Scene expert: losses, score, frame-count rules, causality, training, checkpoint and CLI."""
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+import torch
+from torch import nn
+
+from xen_core.checkpoint import default_checkpoint_path, load_checkpoint
+from xen_core.cli import run as xen_run
+from xen_core.depth import ExpansionDisparity
+from xen_core.errors import XenError
+from xen_core.flow import DISFlow
+from xen_core.scene import PROFILES, SceneScorer, describe
+from xen_core.scene.losses import (
+    LAMBDA_D,
+    LAMBDA_TV,
+    ffp_loss,
+    gradient_loss,
+    neg_psnr,
+    smooth_l1_flow_loss,
+    str_loss,
+    tv_loss,
+)
+from xen_core.scene.model import OFP, SceneNets, SceneProfile, count_macs, count_params
+from xen_core.scene.train import (
+    calibration_scores,
+    extract_clip,
+    ffp_indices,
+    scene_config,
+    str_indices,
+    train_ffp,
+    train_scene,
+    train_str,
+)
+from xen_core.scene.scorer import SceneFeatures
+
+torch.set_num_threads(2)
+TINY = SceneProfile("tiny", (4, 8), 4, (4, 2), "ultrafast")
+SIZE = (32, 32)
+
+
+# ----------------------------------------------------------------------------------------- losses
+def test_gradient_loss_hand_computed():
+    pred = torch.tensor([[1.0, 2.0], [4.0, 8.0]]).view(1, 1, 2, 2)
+    target = torch.tensor([[0.0, 0.0], [0.0, 1.0]]).view(1, 1, 2, 2)
+    # i (rows): ||4-1|-|0-0|| = 3, ||8-2|-|1-0|| = 5; j (cols): ||2-1|-0| = 1, ||8-4|-|1-0|| = 3
+    assert gradient_loss(pred, target, "sum").item() == pytest.approx(3 + 5 + 1 + 3)
+    assert gradient_loss(pred, target, "mean").item() == pytest.approx((3 + 5) / 2 + (1 + 3) / 2)
+    assert gradient_loss(target, target, "sum").item() == 0.0
+
+
+def test_tv_loss_hand_computed():
+    x = torch.tensor([[1.0, 2.0], [4.0, 8.0]]).view(1, 1, 2, 2)
+    # (4-1)^2 + (8-2)^2 + (2-1)^2 + (8-4)^2 = 9 + 36 + 1 + 16
+    assert tv_loss(x, "sum").item() == pytest.approx(62.0)
+    assert tv_loss(x, "mean").item() == pytest.approx((9 + 36) / 2 + (1 + 16) / 2)
+    assert tv_loss(torch.ones(1, 3, 5, 5), "sum").item() == 0.0
+
+
+def test_smooth_l1_and_ffp_loss_hand_computed():
+    pred = torch.tensor([0.5, 2.0, -3.0]).view(1, 3, 1, 1)
+    zero = torch.zeros_like(pred)
+    # 0.5 * 0.5^2 = 0.125; |2| - 0.5 = 1.5; |-3| - 0.5 = 2.5
+    assert smooth_l1_flow_loss(pred, zero, "sum").item() == pytest.approx(0.125 + 1.5 + 2.5)
+    img = torch.tensor([[0.0, 1.0]]).view(1, 1, 1, 2).expand(1, 3, 1, 2)
+    pimg = torch.zeros(1, 3, 1, 2)
+    flow, pflow = torch.zeros(1, 2, 1, 1), torch.full((1, 2, 1, 1), 2.0)
+    total, parts = ffp_loss(pimg, img, pflow, flow, "sum")
+    # L2 = 3 * 1; grad (j only) = 3 * |0 - 1|; L_of = 2 * 1.5; equal weights
+    assert parts == pytest.approx({"l2": 3.0, "grad": 3.0, "of": 3.0})
+    assert total.item() == pytest.approx(9.0)
+
+
+def test_str_loss_matches_the_objective_by_hand():
+    target = torch.zeros(1, 3, 2, 2)
+    recon = torch.zeros(1, 3, 2, 2)
+    recon[0, 0] = torch.tensor([[1.0, 0.0], [0.0, 0.0]])  # flow u: L1 = 1, TV = 1 + 1
+    recon[0, 2] = torch.tensor([[0.0, 0.0], [0.5, 0.0]])  # disparity: L1 = 0.5, TV = 0.25 + 0.25
+    expected = (LAMBDA_D * 0.5 + 1.0) + LAMBDA_TV * (LAMBDA_D * 0.5 + 2.0)
+    assert str_loss(recon, target, reduction="sum").item() == pytest.approx(expected)
+    # per-sample score ("none") = the mean-reduced loss of that sample
+    two = torch.cat([recon, torch.zeros_like(recon)])
+    per = str_loss(two, torch.zeros_like(two), reduction="none")
+    assert per.shape == (2,) and per[1].item() == 0.0
+    assert per[0].item() == pytest.approx(str_loss(recon, target, reduction="mean").item())
+
+
+def test_neg_psnr_against_opencv(rng):
+    a = rng.random((2, 3, 16, 16))
+    b = np.clip(a + rng.normal(0, 0.05, a.shape), 0, 1)
+    s = neg_psnr(torch.from_numpy(a), torch.from_numpy(b))
+    for k in range(2):
+        ref = cv2.PSNR(a[k].transpose(1, 2, 0).astype(np.float64), b[k].transpose(1, 2, 0).astype(np.float64), 1.0)
+        assert s[k].item() == pytest.approx(-ref, rel=1e-9)
+    # MSE 0.01 -> -20 dB
+    assert neg_psnr(torch.full((1, 3, 4, 4), 0.5), torch.full((1, 3, 4, 4), 0.6)).item() == pytest.approx(-20.0)
+
+
+# ------------------------------------------------------------------------------------ complexity
+def test_mac_counter_hand_computed():
+    conv = nn.Conv2d(3, 5, 3, padding=1)
+    assert count_macs(conv, torch.zeros(1, 3, 8, 8)) == 5 * 8 * 8 * 3 * 9
+    up = nn.ConvTranspose2d(6, 4, 2, stride=2)
+    x = torch.zeros(1, 6, 4, 4)
+    assert count_macs(up, x) == 6 * 4 * 4 * 4 * 4  # each input element feeds cout * k * k outputs
+    assert count_macs(up, x, convention="thop") == 4 * 8 * 8 * 6 * 4  # thop: conv formula on the output
+    # the AnoPred / Liu et al. u-net (12 in, 3 out) is AnoPred's row of Table 7: 7.7M, 42.2G
+    anopred = OFP((64, 128, 256, 512), t_ffp=7)
+    anopred.out = nn.Conv2d(64, 3, 3, padding=1)
+    assert count_params(anopred) / 1e6 == pytest.approx(7.7, abs=0.05)
+    assert count_macs(anopred, torch.zeros(1, 12, 256, 256), convention="thop") / 1e9 == pytest.approx(42.2, abs=0.3)
+
+
+def test_describe_profiles_against_table7():
+    rows = {d["profile"]: d for d in describe()}
+    assert set(rows) == {"paper", "edge"}
+    for d in rows.values():
+        assert set(d) == {"model", "profile", "params", "flops", "paper_params", "paper_flops", "note"}
+        assert d["paper_params"] == 8_100_000 and d["paper_flops"] == 57_900_000_000
+    assert rows["paper"]["params"] == pytest.approx(8.1e6, rel=0.03)
+    assert rows["paper"]["flops"] == pytest.approx(57.9e9, rel=0.03)
+    assert 0.05e6 < rows["edge"]["params"] < 0.5e6
+    assert rows["edge"]["flops"] < rows["paper"]["flops"] / 20
+
+
+def test_networks_keep_the_resolution():
+    nets = SceneNets(PROFILES["edge"])
+    with torch.no_grad():
+        fhat = nets.ofp(torch.zeros(2, 6, 64, 64))
+        assert fhat.shape == (2, 2, 64, 64)
+        img = nets.ffp(torch.zeros(2, 3, 64, 64), fhat)
+        assert img.shape == (2, 3, 64, 64) and img.abs().max() <= 1
+        assert nets.str(torch.zeros(2, 3, 64, 64)).shape == (2, 3, 64, 64)
+
+
+# --------------------------------------------------------------------------------- generated clip
+def _scene_frames(rng, n=12, h=72, w=128, speed=(2.0, 1.0), zoom=0.0):
+    """A textured scene translating (and optionally zooming): a clip with real motion."""
+    base = cv2.GaussianBlur(rng.random((h * 2, w * 2)).astype(np.float32), (0, 0), 3.0)
+    base = (255 * (base - base.min()) / (base.max() - base.min())).astype(np.uint8)
+    base = cv2.merge([base, np.roll(base, 7, 0), np.roll(base, 13, 1)])
+    frames = []
+    for k in range(n):
+        s = 1.0 + zoom * k
+        m = np.float32([[s, 0, -w / 2 + speed[0] * k], [0, s, -h / 2 + speed[1] * k]])
+        frames.append(cv2.warpAffine(base, m, (w, h), flags=cv2.WARP_INVERSE_MAP | cv2.INTER_LINEAR,
+                                     borderMode=cv2.BORDER_REFLECT))
+    return frames
+
+
+def _scorer(seed=0):
+    torch.manual_seed(seed)
+    cfg = scene_config(TINY, DISFlow("ultrafast"), ExpansionDisparity(), SIZE)
+    return SceneScorer(SceneNets(TINY), cfg)
+
+
+def _run(scorer, frames):
+    scorer.reset()
+    return [scorer.update(f) for f in frames]
+
+
+def test_frame_count_rules(rng):
+    out = _run(_scorer(), _scene_frames(rng, 7))
+    assert [o["str"] is None for o in out] == [True, True, True, False, False, False, False]  # STR from T_ffp = 4
+    assert [o["ffp"] is None for o in out] == [True, True, True, True, False, False, False]  # FFP from T_ffp + 1
+    assert all(np.isfinite(o["ffp"]) and o["ffp"] < 0 for o in out[4:])
+    assert all(np.isfinite(o["str"]) and o["str"] > 0 for o in out[3:])
+
+
+def test_causality_and_reset(rng):
+    frames = _scene_frames(rng, 10)
+    scorer = _scorer()
+    full = _run(scorer, frames)
+    prefix = _run(scorer, frames[:6])
+    assert prefix == full[:6]  # a prefix's scores do not change when later frames are appended
+    assert _run(scorer, frames) == full  # reset() forgets the previous clip
+
+
+def test_scorer_rejects_bad_frames(rng):
+    scorer = _scorer()
+    good = _scene_frames(rng, 1)[0]
+    for bad in (good.astype(np.float32), good[..., 0], good[..., :2], np.zeros((4, 4, 3), np.uint8), "x"):
+        with pytest.raises(XenError, match="RGB uint8|too small"):
+            scorer.update(bad)
+    scorer.update(good)  # the stream still works after a rejected frame
+
+
+# -------------------------------------------------------------------------------------- training
+def _clips(rng, n_clips=2, n=10):
+    feats = SceneFeatures(DISFlow("ultrafast"), ExpansionDisparity(), SIZE)
+    return [extract_clip(f"c{k}", [type("F", (), {"number": i + 1, "rgb": f}) for i, f in
+                                   enumerate(_scene_frames(rng, n, speed=(1.5 + k, 0.5), zoom=0.01 * k))], feats)
+            for k in range(n_clips)]
+
+
+def test_sample_indices(rng):
+    clip = _clips(rng, 1, 8)[0]
+    assert len(clip) == 8 and clip.flows.shape == (7, *SIZE, 2) and clip.disps.shape == (8, *SIZE)
+    assert ffp_indices(clip) == [3, 4, 5, 6]  # needs f_{t-3:t-1}, f_t and I_{t+1}
+    assert str_indices(clip) == [3, 4, 5, 6, 7]
+
+
+def test_training_steps_lower_the_losses(rng):
+    torch.manual_seed(0)
+    clips = _clips(rng)
+    nets = SceneNets(TINY)
+    samples = [(c, t) for c in range(len(clips)) for t in ffp_indices(clips[c])]
+    r = train_ffp(nets, clips, samples, [], epochs=8, lr=2e-3, rng=np.random.default_rng(0), progress=False)
+    assert r.train_loss[-1] < 0.8 * r.train_loss[0]
+    samples = [(c, t) for c in range(len(clips)) for t in str_indices(clips[c])]
+    before = [p.clone() for p in nets.ofp.parameters()]
+    r = train_str(nets, clips, samples, [], epochs=8, lr=2e-3, rng=np.random.default_rng(0), progress=False)
+    assert r.train_loss[-1] < 0.8 * r.train_loss[0]
+    assert all(torch.equal(a, b) for a, b in zip(before, nets.ofp.parameters()))  # OFP frozen in the STR stage
+
+
+def _write_folder(d: Path, frames, start=1):
+    d.mkdir(parents=True)
+    for i, f in enumerate(frames):
+        cv2.imwrite(str(d / f"{start + i:04d}.png"), cv2.cvtColor(f, cv2.COLOR_RGB2BGR))
+    return d
+
+
+def test_train_checkpoint_score_roundtrip(tmp_path, rng):
+    a = _write_folder(tmp_path / "clipA", _scene_frames(rng, 12, speed=(2.0, 0.5)))
+    b = _write_folder(tmp_path / "clipB", _scene_frames(rng, 10, speed=(1.0, 1.0)), start=101)
+    ckpt = train_scene([f"{a}@10", f"{b}@10"], TINY, epochs_ffp=1, epochs_str=1, size=SIZE,
+                       flow=DISFlow("ultrafast"), progress=False, log=None)
+    assert ckpt.meta["clips"]["clipB"]["role"] == "validation"
+    cal = ckpt.calibration
+    assert cal["ffp"].support == "real" and cal["str"].support == "positive"
+    assert cal["ffp"].n == 12 - 4 and cal["str"].n == 12 - 3  # training clip only, its scored frames
+    path = tmp_path / "scene.pt"
+    ckpt.save(path)
+    loaded = load_checkpoint(path, "scene")
+    scorer = SceneScorer.from_checkpoint(path)
+    assert scorer.calibration["str"].mean == pytest.approx(cal["str"].mean)
+    # offline (CLI) == the streaming scorer == the training-time calibration pass
+    out = tmp_path / "scores.csv"
+    assert xen_run(["score", "scene", "--frames", str(a), "--fps", "10", "--checkpoint", str(path), "-o", str(out),
+                    "--quiet"]) == 0
+    rows = list(csv.DictReader(out.open()))
+    assert [r["clip"] for r in rows] == ["clipA"] * 12
+    assert [int(r["frame"]) for r in rows] == list(range(1, 13))
+    assert [r["str"] == "" for r in rows[:4]] == [True, True, True, False]
+    assert [r["ffp"] == "" for r in rows[:5]] == [True, True, True, True, False]
+    feats = SceneFeatures(DISFlow("ultrafast"), ExpansionDisparity(), SIZE)
+    from xen_core.video import read_clip
+
+    clip = extract_clip("clipA", read_clip(a, fps=10), feats)
+    ref = calibration_scores(SceneScorer.from_loaded(loaded), clip)
+    got = np.array([float(r["str"]) if r["str"] else np.nan for r in rows])
+    np.testing.assert_allclose(got, ref.columns["str"], rtol=1e-6, equal_nan=True)
+    # a 20 fps folder is resampled to 10 Hz and keeps its file numbers
+    assert xen_run(["score", "scene", "--frames", f"{b}@20", "--checkpoint", str(path), "-o", str(out),
+                    "--quiet"]) == 0
+    assert [int(r["frame"]) for r in csv.DictReader(out.open())] == list(range(101, 111, 2))
+
+
+def test_cli_errors_exit_2(tmp_path, capsys):
+    assert xen_run(["score", "scene", "--frames", str(tmp_path / "nope"), "--fps", "10", "-o",
+                    str(tmp_path / "s.csv"), "--checkpoint", str(tmp_path / "none.pt")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "error" in err[0]
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    assert xen_run(["train", "scene", "--frames", str(empty), "--fps", "10", "-o", str(tmp_path / "c.pt")]) == 2
+    assert "no image files" in capsys.readouterr().err
+
+
+def test_shipped_checkpoint_scores_a_dad_clip(shared_data):
+    path = default_checkpoint_path("scene")
+    if not path.is_file():
+        pytest.skip(f"no shipped scene checkpoint at {path}")
+    from xen_core.video import iter_frames
+
+    scorer = SceneScorer.from_checkpoint(None)
+    assert {"ffp", "str"} <= set(scorer.calibration.experts)
+    clip = sorted((shared_data / "dad").iterdir())[0]
+    out = [scorer.update(f.rgb) for f in iter_frames(clip, fps=20)]
+    assert len(out) == 50 and out[3]["str"] is not None and out[4]["ffp"] is not None
+    assert all(np.isfinite(o["ffp"]) for o in out[4:])

@@ -1,0 +1,105 @@
+"""``xen train behavior`` and ``xen score behavior`` (Sec. 4.3)."""
+from __future__ import annotations
+
+import argparse
+
+from xen_core import MODEL_RATE_HZ
+from xen_core.cli import HelpFormatter
+from xen_core.cli.interaction import (TRACKS_HELP, add_tracks_args, add_train_common, load_clips, set_threads,
+                                      train_meta, write_scores)
+from xen_core.errors import XenError
+
+FRAMES_HELP = """\
+Frames (--frames, one per --tracks file, same order): a folder of images whose stem is the
+frame number (DAD: 001.jpg ..), or a video whose k-th frame (0-based) is frame k+1 for csv
+tracks and frame k for kitti/dota. Needed for the flow and image modalities only; flow is
+OpenCV DIS at 384x672 between consecutive model-rate frames (xen_core.flow)."""
+
+
+def _frames(args: argparse.Namespace, clips) -> dict:
+    from xen_core.behavior.frames import FrameSource
+
+    if not args.frames:
+        return {}
+    if len(args.frames) != len(clips):
+        raise XenError(f"--frames needs one folder or video per tracks file: {len(args.frames)} for {len(clips)}")
+    base = 1 if args.format == "csv" else 0
+    return {name: FrameSource(path, base) for name, path in zip(clips, args.frames)}
+
+
+def _train(args: argparse.Namespace) -> int:
+    from xen_core.behavior.model import BehaviorConfig, parse_inputs
+    from xen_core.behavior.train import train_behavior
+
+    set_threads(args)
+    inputs = parse_inputs(args.inputs)
+    clips = load_clips(args)
+    frames = _frames(args, clips)
+    if len(inputs) > 1 and not frames:
+        raise XenError(f"--inputs {','.join(inputs)} needs --frames (KITTI labels have no frames: use --inputs box)")
+    cfg = BehaviorConfig(inputs=inputs, score=args.score)
+    ck, hist = train_behavior(clips, cfg, frames, epochs=args.epochs, max_steps=args.max_steps,
+                              batch_size=args.batch_size, lr=args.lr, val_fraction=args.val_fraction,
+                              seed=args.seed, progress=not args.no_progress, meta=train_meta(args, clips))
+    ck.save(args.output)
+    cal = ck.calibration["beh"]
+    print(f"wrote {args.output}: inputs {'+'.join(inputs)}, {hist['n_train']} train / {hist['n_val']} val windows, "
+          f"{hist['steps']} steps, best validation MSE {hist['best_val_loss']:.3g}, "
+          f"calibrated tau_beh = {cal.threshold:.4g} ({args.score})")
+    return 0
+
+
+def _score(args: argparse.Namespace) -> int:
+    from xen_core.behavior.frames import StreamInputs
+    from xen_core.behavior.scorer import BehaviorScorer
+    from xen_core.tracks import score_clips
+
+    set_threads(args)
+    clips = load_clips(args)
+    scorer = BehaviorScorer.from_checkpoint(args.checkpoint, args.score)
+    frames = _frames(args, clips)
+    if len(scorer.inputs) > 1 and not frames:
+        raise XenError(f"this checkpoint needs {'+'.join(scorer.inputs)}: give --frames")
+    extra = StreamInputs(frames, scorer.inputs) if len(scorer.inputs) > 1 else None
+    scores = score_clips(scorer, clips, "beh", MODEL_RATE_HZ, progress=not args.no_progress, extra=extra)
+    write_scores(scores, args.output, "beh")
+    n = sum(len(s) for s in scores.values())
+    msg = (f"wrote {args.output}: {len(scores)} clip(s), {n} frames at {MODEL_RATE_HZ:g} Hz "
+           f"(raw s_beh, {scorer.score_mode}, inputs {'+'.join(scorer.inputs)})")
+    if scorer.bad_boxes:
+        msg += f"; dropped {scorer.bad_boxes} bad box(es): {scorer.bad_box_reasons}"
+    if scorer.missing_inputs:
+        msg += f"; frames without {dict(scorer.missing_inputs)} (zeros used)"
+    print(msg)
+    return 0
+
+
+def add_train(sub: argparse._SubParsersAction) -> None:
+    from xen_core.behavior.train import BATCH_SIZE, LEARNING_RATE
+
+    p = sub.add_parser("behavior", help="train the behavior expert (FOL-style, Sec. 4.3) on normal tracks",
+                       formatter_class=HelpFormatter,
+                       description="Train the behavior expert's future-object-localisation network on normal "
+                                   "tracks and store its calibration.\n\n" + TRACKS_HELP + "\n\n" + FRAMES_HELP)
+    add_tracks_args(p)
+    add_train_common(p, epochs=5, batch=BATCH_SIZE, lr=LEARNING_RATE)
+    p.add_argument("--inputs", default="box", help="modalities: box | box,flow | box,flow,image (Table 6)")
+    p.add_argument("--frames", nargs="+", default=None, metavar="PATH", help="frames per tracks file (flow/image)")
+    p.add_argument("--score", choices=["scaled", "unscaled"], default="scaled",
+                   help="score the checkpoint defaults to: scaled by the predicted height (Xen) or FOL's unscaled")
+    p.set_defaults(func=_train)
+
+
+def add_score(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("behavior", help="score tracks with the behavior expert (column beh)",
+                       formatter_class=HelpFormatter,
+                       description="Stream tracks frame by frame through the behavior expert, exactly as the online "
+                                   "node, and write the raw (unfiltered) s_beh per model-rate frame (the first two "
+                                   "frames of a clip are empty cells).\n\n" + TRACKS_HELP + "\n\n" + FRAMES_HELP)
+    add_tracks_args(p)
+    p.add_argument("--checkpoint", default=None, help="behavior checkpoint (default: the shipped one)")
+    p.add_argument("--frames", nargs="+", default=None, metavar="PATH", help="frames per tracks file (flow/image)")
+    p.add_argument("--score", choices=["scaled", "unscaled"], default=None,
+                   help="scaled (Xen) or unscaled (FOL) score (default: the checkpoint's)")
+    p.add_argument("-o", "--output", required=True, metavar="SCORES_CSV", help="scores CSV to write")
+    p.set_defaults(func=_score)

@@ -1,0 +1,120 @@
+"""``xen bag``: make, play, record and convert ROS 2 bags (sqlite3 or mcap) with the rosbags library."""
+from __future__ import annotations
+
+import argparse
+import sys
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    from xen_core.cli import HelpFormatter
+    from xen_ros.bag import DEFAULT_TOPICS, STORAGES
+
+    p = sub.add_parser("bag", help="make, play, record and convert ROS 2 bags", formatter_class=HelpFormatter,
+                       description="ROS 2 bags without rosbag2: the pure-Python rosbags library (sqlite3, mcap).")
+    bsub = p.add_subparsers(dest="bag_command", metavar="SUBCOMMAND", required=True)
+
+    v = bsub.add_parser("from-video", formatter_class=HelpFormatter, help="write a bag from a video or frame folder",
+                        description="Turn a dashcam clip (video or frame folder) and optional tracks into a bag of\n"
+                                    "sensor_msgs/Image (+ CameraInfo) and box clouds (sensor_msgs/PointCloud2).\n"
+                                    "Stamps are START + (frame - first frame) / fps.\n\n"
+                                    "example:\n  xen bag from-video clip.mp4 --tracks tracks.csv -o clip_bag")
+    v.add_argument("source", metavar="VIDEO|FRAMES_DIR", help="video file or frame folder (PATH[@FPS][:FIRST-LAST])")
+    v.add_argument("--tracks", default=None, help="tracks file of the clip (MOT-style csv, kitti or dota)")
+    v.add_argument("--tracks-format", default="csv", choices=["csv", "kitti", "dota"], help="format of --tracks")
+    v.add_argument("--fps", type=float, default=10.0, help="frame rate of a frame folder (a video's own rate wins)")
+    v.add_argument("--rate", type=float, default=None, help="subsample the bag to this rate (default: every frame)")
+    v.add_argument("--start", type=float, default=0.0, help="stamp (s) of the first frame")
+    v.add_argument("--image-topic", default=DEFAULT_TOPICS["image"], help="camera topic")
+    v.add_argument("--info-topic", default=DEFAULT_TOPICS["info"], help="CameraInfo topic")
+    v.add_argument("--boxes-topic", default=DEFAULT_TOPICS["boxes"], help="box cloud topic")
+    v.add_argument("--compressed", action="store_true", help="write JPEG CompressedImage on <image-topic>/compressed")
+    v.add_argument("--encoding", default="rgb8", choices=["rgb8", "bgr8", "mono8"], help="raw image encoding")
+    v.add_argument("--storage", default="mcap", choices=STORAGES, help="bag storage format")
+    v.add_argument("-o", "--output", required=True, help="bag folder to create")
+    v.set_defaults(func=run_from_video)
+
+    pl = bsub.add_parser("play", formatter_class=HelpFormatter, help="publish a bag at its timing",
+                         description="Publish a bag at its recorded timing (scaled by --rate), optionally with\n"
+                                     "/clock. Types come from the bag's own definitions: vision_msgs detections are\n"
+                                     "published as the box cloud when vision_msgs is not installed.\n\n"
+                                     "example:\n  xen bag play clip_bag --clock --rate 0.5")
+    pl.add_argument("bag", help="bag folder (or .mcap / .db3 file)")
+    pl.add_argument("--rate", type=float, default=1.0, help="speed factor")
+    pl.add_argument("--clock", action="store_true", help="publish /clock from the bag time (for use_sim_time)")
+    pl.add_argument("--loop", action="store_true", help="start again at the end")
+    pl.add_argument("--loops", type=int, default=None, help="with --loop: stop after this many passes")
+    pl.add_argument("--topics", nargs="+", default=None, help="only these topics")
+    pl.add_argument("--delay", type=float, default=0.5, help="seconds to wait before the first message (discovery)")
+    pl.add_argument("--wait-for-subscribers", type=float, default=0.0, metavar="SEC",
+                    help="wait up to SEC seconds until every topic has a subscriber")
+    pl.add_argument("--qos-depth", type=int, default=100, help="history depth of the reliable publishers")
+    pl.add_argument("--no-progress", action="store_true", help="no progress bar")
+    pl.set_defaults(func=run_play)
+
+    r = bsub.add_parser("record", formatter_class=HelpFormatter, help="record topics until Ctrl-C",
+                        description="Record raw messages of the topics until Ctrl-C (or --duration); the bag is\n"
+                                    "closed cleanly.\n\nexample:\n"
+                                    "  xen bag record -o out_bag /anomaly_score /anomaly_alarm /xen/fusion/state \\\n"
+                                    "      /xen/scene/scores /xen/interaction/scores /xen/behavior/scores")
+    r.add_argument("topics", nargs="+", metavar="TOPIC", help="topics to record")
+    r.add_argument("-o", "--output", required=True, help="bag folder to create")
+    r.add_argument("--storage", default="mcap", choices=STORAGES, help="bag storage format")
+    r.add_argument("--duration", type=float, default=None, help="stop after this many seconds")
+    r.add_argument("--use-sim-time", action="store_true", help="log times from /clock instead of the system clock")
+    r.set_defaults(func=run_record)
+
+    c = bsub.add_parser("to-csv", formatter_class=HelpFormatter, help="recorded scores -> scores / fused CSV",
+                        description="Write the expert scores recorded in a bag as the scores CSV\n"
+                                    "(clip,frame,ffp,str,int,beh) and the fusion states as the fused CSV of\n"
+                                    "'xen fuse' (clip,frame,score,threshold,alarm,x_<expert>...).\n"
+                                    "frame = first_frame + round((stamp - start) * fps), from the options, else the\n"
+                                    "metadata of --like (the from-video bag), else 10 Hz, 1, 0 s.\n\n"
+                                    "example:\n  xen bag to-csv out_bag --like clip_bag -o scores.csv --fused fused.csv")
+    c.add_argument("bag", help="recorded bag")
+    c.add_argument("-o", "--output", default=None, help="scores CSV to write")
+    c.add_argument("--fused", default=None, help="fused CSV to write")
+    c.add_argument("--like", default=None, help="bag written by 'xen bag from-video' (frame numbering, clip name)")
+    c.add_argument("--fps", type=float, default=None, help="frame rate for the stamp -> frame mapping")
+    c.add_argument("--first-frame", type=int, default=None, help="frame number of stamp START")
+    c.add_argument("--start", type=float, default=None, help="stamp (s) of the first frame")
+    c.add_argument("--clip", default=None, help="clip name")
+    c.set_defaults(func=run_to_csv)
+
+
+def run_from_video(args: argparse.Namespace) -> int:
+    from xen_ros.bag import from_video
+
+    s = from_video(args.source, args.output, args.tracks, args.tracks_format, args.fps, args.rate, args.start,
+                   args.image_topic, args.info_topic, args.boxes_topic,
+                   "compressed" if args.compressed else "raw", args.encoding, storage=args.storage)
+    print(f"wrote {args.output}: {s['frames']} frames {s['size'][0]}x{s['size'][1]} at {s['fps']:g} fps "
+          f"(first frame {s['first_frame']}), {s['boxes']} boxes; topics {', '.join(s['topics'])}")
+    return 0
+
+
+def run_play(args: argparse.Namespace) -> int:
+    from xen_ros.bag import play
+
+    n = play(args.bag, args.rate, args.clock, args.loop, args.topics, args.delay, args.wait_for_subscribers,
+             qos_depth=args.qos_depth, progress=not args.no_progress, loops=args.loops)
+    print(f"published {n} messages", file=sys.stderr)
+    return 0
+
+
+def run_record(args: argparse.Namespace) -> int:
+    from xen_ros.bag import record
+
+    record(args.output, args.topics, args.storage, args.duration, args.use_sim_time)
+    return 0
+
+
+def run_to_csv(args: argparse.Namespace) -> int:
+    from xen_core.errors import XenError
+    from xen_ros.bag import to_csv
+
+    if args.output is None and args.fused is None:
+        raise XenError("give -o scores.csv and/or --fused fused.csv")
+    r = to_csv(args.bag, args.output, args.fused, args.fps, args.first_frame, args.start, args.clip, args.like)
+    print(f"wrote {r['score_frames']} score rows" + (f" to {args.output}" if args.output else "")
+          + (f", {r['fused_frames']} fused rows to {args.fused}" if args.fused else ""))
+    return 0

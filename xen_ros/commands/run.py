@@ -1,0 +1,45 @@
+"""``xen run``: start the whole graph (scene, interaction, behavior experts and fusion), one process each."""
+from __future__ import annotations
+
+import argparse
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    from xen_core.cli import HelpFormatter
+
+    p = sub.add_parser(
+        "run", help="run the xen ROS 2 graph (one process per node)", formatter_class=HelpFormatter,
+        description="Start the expert nodes and the fusion node as separate processes with one params file.\n"
+                    "Ctrl-C stops every node cleanly; a node that dies is reported and restarted.\n"
+                    "Sets FASTRTPS_DEFAULT_PROFILES_FILE to config/fastdds_shm.xml (32 MB shared memory for\n"
+                    "camera images) unless you set it.\n\n"
+                    "examples:\n  xen run\n  xen run --params my.yaml --experts scene,interaction --use-sim-time\n"
+                    "  xen bag play my_bag --clock   # in another terminal")
+    p.add_argument("--params", default=None, help="params YAML (default: the shipped config/xen.yaml)")
+    p.add_argument("--experts", default="scene,interaction,behavior",
+                   help="expert nodes to start (comma-separated: scene, interaction, behavior)")
+    p.add_argument("--fusion-experts", default=None,
+                   help="scores the fusion fuses (default: those of the started experts, e.g. ffp,str,int)")
+    p.add_argument("--use-sim-time", action="store_true", help="every node follows /clock (bag replay)")
+    p.add_argument("--no-restart", action="store_true", help="do not restart a node that dies")
+    p.add_argument("--restart-delay", type=float, default=1.0, help="seconds before restarting a dead node")
+    p.add_argument("--max-restarts", type=int, default=None, help="give up on a node after this many restarts")
+    p.add_argument("--shutdown-timeout", type=float, default=5.0,
+                   help="seconds to wait after Ctrl-C before forcing a node down")
+    p.add_argument("--ros-args", dest="ros_args", nargs=argparse.REMAINDER, default=[],
+                   help="extra --ros-args for every node (must come last), e.g. --ros-args -p qos_depth:=20")
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from xen_ros.bag import config_file
+    from xen_ros.launcher import Launcher, parse_expert_nodes
+
+    ros_args = list(args.ros_args)
+    if args.use_sim_time:
+        ros_args += ["-p", "use_sim_time:=true"]
+    launcher = Launcher(args.params or config_file("xen.yaml"), parse_expert_nodes(args.experts), ros_args,
+                        restart=not args.no_restart, restart_delay=args.restart_delay,
+                        max_restarts=args.max_restarts, shutdown_timeout=args.shutdown_timeout,
+                        fusion_experts=args.fusion_experts)
+    return launcher.run()
