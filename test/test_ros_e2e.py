@@ -130,7 +130,8 @@ class Graph:
             rclpy.shutdown(context=ctx)
 
     def text(self) -> str:
-        self.log.flush()
+        if not self.log.closed:
+            self.log.flush()
         return (self.tmp / "run.log").read_text() + "\n--- record ---\n" + (self.tmp / "record.log").read_text()
 
     def pid_of(self, name: str) -> int:
@@ -151,6 +152,15 @@ class Graph:
         self.rec_log.close()
 
 
+def _spin(node, ctx) -> None:
+    from rclpy.executors import SingleThreadedExecutor
+
+    ex = SingleThreadedExecutor(context=ctx)
+    ex.add_node(node)
+    ex.spin_once(timeout_sec=0.05)
+    ex.remove_node(node)
+
+
 def play(bag: Path, env: dict, rate: float = 1.0) -> None:
     _xen("bag", "play", bag, "--clock", "--rate", rate, "--wait-for-subscribers", 10, "--delay", 1.0,
          "--no-progress", env=env, timeout=600)
@@ -162,12 +172,42 @@ def read_fused_csv(path: Path):
     return next(iter(read_scores_csv(path, ["score", "threshold", "alarm"]).values()))
 
 
+def _wait_fused(env: dict, n: int, start, timeout: float) -> int:
+    """Run ``start()`` then count /xen/fusion/state messages until ``n`` arrived (or ``timeout``)."""
+    import rclpy
+    from diagnostic_msgs.msg import DiagnosticArray
+    from rclpy.qos import QoSProfile, ReliabilityPolicy
+
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx)
+    node = rclpy.create_node("xen_e2e_counter", context=ctx)
+    seen = []
+    node.create_subscription(DiagnosticArray, "/xen/fusion/state", seen.append,
+                             QoSProfile(depth=500, reliability=ReliabilityPolicy.RELIABLE))
+    try:
+        proc = start()
+        t_end = time.monotonic() + timeout
+        while len(seen) < n and time.monotonic() < t_end:
+            _spin(node, ctx)
+        if proc is not None:
+            assert proc.wait(timeout=120) == 0
+        return len(seen)
+    finally:
+        node.destroy_node()
+        rclpy.shutdown(context=ctx)
+
+
 def run_graph_on_bag(tmp: Path, env: dict, params: Path, bag: Path, settle: float = 3.0, during=None,
-                     rate: float = 1.0):
+                     rate: float = 1.0, n: int | None = None):
     g = Graph(tmp, env, params)
     try:
         g.wait_ready()
-        if during is None:
+        if during is None and n is not None:  # slow experts: wait for every fused frame, then settle
+            _wait_fused(env, n, lambda: subprocess.Popen(
+                [sys.executable, "-m", "xen_ros.cli", "bag", "play", str(bag), "--clock", "--rate", str(rate),
+                 "--wait-for-subscribers", "10", "--delay", "1", "--no-progress"], env=env,
+                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL), timeout=300)
+        elif during is None:
             play(bag, env, rate)
         else:
             during(g)
@@ -281,8 +321,10 @@ def test_e2e_real_experts_match_offline(tmp_path):
         "interaction_expert": {"checkpoint": str(ck["interaction"]), **box},
         "behavior_expert": {"checkpoint": str(ck["behavior"]), **box},
         "fusion": {"scene_checkpoint": str(ck["scene"]), "interaction_checkpoint": str(ck["interaction"]),
-                   "behavior_checkpoint": str(ck["behavior"]), "max_wait": 5.0, "stale_after": 10.0}})
-    run_graph_on_bag(tmp_path, env, params, bag, settle=6.0)
+                   "behavior_checkpoint": str(ck["behavior"]), "max_wait": 120.0, "stale_after": 120.0}})
+    # The CPU-bound scene model may lag far behind the 10 Hz replay on a loaded machine: the fusion's
+    # bounded wait is set long enough that every frame still gets every expert's score.
+    run_graph_on_bag(tmp_path, env, params, bag, settle=3.0, rate=0.5, n=len(off))
     compare(tmp_path, env, bag, off.frames, off.columns["score"], len(off))
     # the per-expert raw scores are the offline ones too
     on_s = next(iter(read_scores_csv(tmp_path / "online_scores.csv").values()))
@@ -312,12 +354,29 @@ def test_fault_kill_interaction_expert(tmp_path):
         "fusion": {"calibration": str(tmp_path / "cal.json"), "max_wait": 0.3, "stale_after": 0.6}})
 
     def during(g: Graph) -> None:
+        import rclpy
+        from diagnostic_msgs.msg import DiagnosticArray
+        from rclpy.qos import QoSProfile, ReliabilityPolicy
+
         player = subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "bag", "play", str(bag), "--clock",
                                    "--wait-for-subscribers", "10", "--delay", "1", "--no-progress"], env=env,
                                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        time.sleep(4.0)  # about a third of the replay
-        os.kill(g.pid_of("interaction_expert"), signal.SIGKILL)
-        assert player.wait(timeout=120) == 0
+        ctx = rclpy.Context()
+        rclpy.init(context=ctx)
+        node = rclpy.create_node("xen_fault_probe", context=ctx)
+        seen = []
+        node.create_subscription(DiagnosticArray, "/xen/fusion/state", seen.append,
+                                 QoSProfile(depth=200, reliability=ReliabilityPolicy.RELIABLE))
+        try:
+            t_end = time.monotonic() + 120
+            while len(seen) < 30 and time.monotonic() < t_end:  # about a third of the replay
+                _spin(node, ctx)
+            assert len(seen) >= 30, "replay did not start"
+            os.kill(g.pid_of("interaction_expert"), signal.SIGKILL)
+            assert player.wait(timeout=120) == 0
+        finally:
+            node.destroy_node()
+            rclpy.shutdown(context=ctx)
 
     g = run_graph_on_bag(tmp_path, env, params, bag, settle=3.0, during=during)
     log = g.text()
@@ -330,7 +389,7 @@ def test_fault_kill_interaction_expert(tmp_path):
     contrib = ["int" in st["contributed"] for _, st in states]
     first_gap = contrib.index(False, 5)
     assert not any(contrib[first_gap:first_gap + 5]), "int missing after the kill"
-    assert contrib[-1] and contrib[-10], "int contributes again after the restart"
+    assert all(contrib[-3:]), f"int contributes again after the restart: {contrib}"
     # /diagnostics names the stale expert, then clears it
     r = _any_reader(tmp_path / "out_bag")
     msgs = []

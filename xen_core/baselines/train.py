@@ -172,7 +172,7 @@ def train_steps(kind: str, model: torch.nn.Module, config, clips: Sequence[ClipF
         opt.zero_grad()
         loss.backward()
         opt.step()
-        losses.append(float(loss))
+        losses.append(float(loss.detach()))
     return losses
 
 
@@ -250,11 +250,11 @@ def train_image_baseline(
             opt.zero_grad()
             loss.backward()
             opt.step()
-            hist["train_loss"].append(float(loss))
-            ep_losses.append(float(loss))
+            hist["train_loss"].append(float(loss.detach()))
+            ep_losses.append(float(loss.detach()))
             step += 1
             bar.update(1)
-            bar.set_postfix(loss=f"{float(loss):.4g}", best_val=f"{best:.4g}")
+            bar.set_postfix(loss=f"{float(loss.detach()):.4g}", best_val=f"{best:.4g}")
             if step >= total:
                 break
         v = evaluate(kind, model, config, valc, va_items) if va_items else float(np.mean(ep_losses))
@@ -279,5 +279,7 @@ def train_image_baseline(
          "optimizer": "Adam (no weight decay)", "seed": seed, "rate_hz": rate, "hflip": hflip,
          "train_clips": hist["train_clips"], "val_clips": hist["val_clips"],
          "frames_train": int(sum(len(c) for c in train)), "frames_val": int(sum(len(c) for c in valc)),
+         "train_loss_first10": float(np.mean(hist["train_loss"][:10])),
+         "train_loss_last10": float(np.mean(hist["train_loss"][-10:])), "val_loss_per_epoch": hist["val_loss"],
          "train_seconds": seconds, **(meta or {})}
     return Checkpoint(kind, config.to_dict(), model.state_dict(), cal, m), hist

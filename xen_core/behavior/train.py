@@ -37,6 +37,7 @@ BATCH_SIZE = 16  # Table 8
 LEARNING_RATE = 5e-4  # Table 8
 WINDOW = 48
 BURN_IN = 16
+POSITIONS = 12  # decoded loss steps per training window (of up to WINDOW - BURN_IN = 32)
 
 
 @dataclass
@@ -135,8 +136,13 @@ def windows(runs: list[Run], window: int = WINDOW, burn_in: int = BURN_IN) -> li
 
 
 def batch_loss(model: BehaviorModel, runs: list[Run], wins: list[tuple[int, int, int, int]],
-               trunk: torch.Tensor | None) -> tuple[torch.Tensor, int]:
-    """Summed squared error and number of (step, k, coordinate) terms of a batch of windows."""
+               trunk: torch.Tensor | None, positions: int | None = None,
+               rng: np.random.Generator | None = None) -> tuple[torch.Tensor, int]:
+    """Summed squared error and number of (step, k, coordinate) terms of a batch of windows.
+
+    ``positions``: decode at most this many random loss steps per window (training only: the decoder's
+    delta steps dominate the cost, and neighbouring steps carry nearly the same gradient).
+    """
     c = model.config
     B = len(wins)
     T = max(stop - a for _, a, stop, _ in wins)
@@ -160,7 +166,10 @@ def batch_loss(model: BehaviorModel, runs: list[Run], wins: list[tuple[int, int,
     for b, (n, a, stop, first) in enumerate(wins):
         r = runs[n]
         L = len(r.boxes)
-        for t in range(first, stop):
+        steps = [t for t in range(first, stop) if t < L - 1]
+        if positions and rng is not None and len(steps) > positions:
+            steps = sorted(rng.choice(steps, positions, replace=False).tolist())
+        for t in steps:
             fut = np.zeros((c.delta, 4), np.float32)
             m = np.zeros((c.delta, 1), np.float32)
             kmax = min(c.delta, L - 1 - t)
@@ -210,6 +219,7 @@ def train_behavior(
     progress: bool = True,
     meta: dict | None = None,
     backbone: torch.nn.Module | None = None,
+    positions: int | None = POSITIONS,
 ) -> tuple[Checkpoint, dict]:
     """Train the behavior model, calibrate its scores on the training clips, return the checkpoint.
 
@@ -220,6 +230,7 @@ def train_behavior(
         epochs, max_steps, batch_size, lr, val_fraction, seed, rate_hz, fps, progress, meta:
             as for :func:`xen_core.interaction.train.train_interaction`.
         backbone: Frozen MobileNetV2 trunk (loaded from the local weights file when needed).
+        positions: Loss steps decoded per training window (None: all); validation uses all.
 
     Returns:
         ``(checkpoint, history)``.
@@ -258,7 +269,7 @@ def train_behavior(
         model.train()
         order = rng.permutation(len(w_train))
         for s in range(0, len(order), batch_size):
-            sq, n = batch_loss(model, runs, [w_train[i] for i in order[s:s + batch_size]], trunk)
+            sq, n = batch_loss(model, runs, [w_train[i] for i in order[s:s + batch_size]], trunk, positions, rng)
             loss = sq / max(1, n)  # MSE
             opt.zero_grad()
             loss.backward()
@@ -292,6 +303,7 @@ def train_behavior(
          "val_clips": val_names, "n_train_windows": len(w_train), "n_val_windows": len(w_val),
          "epochs": len(hist["val_loss"]), "val_loss_per_epoch": hist["val_loss"], "steps": step, "seed": seed, "batch_size": batch_size, "lr": lr,
          "optimizer": "Adam (no weight decay)", "rate_hz": rate_hz, "inputs": list(config.inputs),
+         "window": WINDOW, "burn_in": BURN_IN, "positions_per_window": positions,
          f"calibration_{other}": cal_other.to_dict(), "bad_boxes_in_calibration": scorer.bad_boxes,
          **(meta or {})}
     ck = Checkpoint("behavior", config.to_dict(), model.state_dict(), cal, m)

@@ -53,8 +53,8 @@ def add_train(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--val", nargs="*", default=None, metavar="CLIP",
                    help="clip names (folder name / video stem) held out for validation; default: the last "
                         "source, or the last 15%% of the only clip")
-    p.add_argument("--epochs-ffp", type=int, default=10, help="epochs of the OFP+FFP stage")
-    p.add_argument("--epochs-str", type=int, default=12, help="epochs of the STR stage")
+    p.add_argument("--epochs-ffp", type=int, default=6, help="epochs of the OFP+FFP stage")
+    p.add_argument("--epochs-str", type=int, default=10, help="epochs of the STR stage")
     p.add_argument("--batch", type=int, default=4, help="batch size (Table 8)")
     p.add_argument("--lr", type=float, default=2e-4, help="Adam learning rate (Table 8)")
     p.add_argument("--seed", type=int, default=0, help="random seed")

@@ -360,7 +360,7 @@ def split_samples(clips: Sequence[ClipData], val_names: Sequence[str], indices: 
 
 
 def train_scene(sources: Sequence[Any], profile: SceneProfile, *, val: Sequence[str] | None = None,
-                epochs_ffp: int = 10, epochs_str: int = 12, batch: int = BATCH_SIZE, lr: float = LEARNING_RATE,
+                epochs_ffp: int = 6, epochs_str: int = 10, batch: int = BATCH_SIZE, lr: float = LEARNING_RATE,
                 seed: int = 0, flow: FlowProvider | None = None, depth: DepthProvider | None = None,
                 size: tuple[int, int] = SCENE_SIZE, rate: float = MODEL_RATE_HZ, hflip: bool = True,
                 max_steps: int | None = None, progress: bool = True, log: Callable[[str], None] | None = print,
