@@ -27,12 +27,16 @@ def main() -> None:
     ap.add_argument("scores", type=Path)
     ap.add_argument("-o", "--output", type=Path, required=True)
     ap.add_argument("--checkpoint", type=Path, default=None)
+    ap.add_argument("--clip", default=None, help="clip to plot (default: the first in the CSV)")
     ap.add_argument("--crash", type=int, default=90, help="frame of the accident")
     ap.add_argument("--trained-until", type=int, default=60, help="last frame that was training data (0: none)")
     ap.add_argument("--fps", type=float, default=20.0, help="input frame rate, for the time axis")
     args = ap.parse_args()
     clips = read_scores_csv(args.scores, ["ffp", "str"])
-    name, c = next(iter(clips.items()))
+    name = args.clip or next(iter(clips))
+    if name not in clips:
+        raise SystemExit(f"clip {name!r} not in {args.scores}; it has {','.join(clips)}")
+    c = clips[name]
     cal = resolve_checkpoint(args.checkpoint, "scene").calibration
     fig, axes = plt.subplots(2, 1, figsize=(7.5, 4.8), sharex=True)
     t = (c.frames - 1) / args.fps

@@ -12,9 +12,10 @@
 2. Injected anomalies, per held-out clip ``--variants`` seeded copies per type:
    * ``swerve``: one track (seen for >= 30 consecutive frames) swerves sideways: its centre moves by
      ``A`` box widths along a half sine over 1 s (out and back, peak lateral speed ~1.6 widths/s);
-   * ``collision``: two tracks present together for >= 25 frames: over 1 s the second one's box is pulled
-     onto the first (centre and size interpolated linearly to coincide), stays stuck to it for 0.5 s,
-     then disappears (wreck occluded / lost by the tracker).
+   * ``collision``: two tracks present together for >= 26 frames: over 1 s the second one's box closes
+     onto the first (centre and size interpolated linearly to coincide); at contact the first one is
+     pushed sideways by 0.3 of its width over 0.2 s (and stays displaced), the second stays stuck to it
+     for 0.5 s, then disappears (wreck occluded / lost by the tracker).
    Positives are the manipulated frames of each variant, scored by streaming the whole variant clip from
    its first frame; negatives are all frames of the unmodified held-out clips. Reported: frame-level
    ROC AUC (sklearn) of the raw and of the low-passed score, for each expert (behavior also unscaled,
@@ -72,8 +73,14 @@ def inject_swerve(clip: TrackClip, rng: np.random.Generator, amplitude: float) -
     return out, list(range(s, s + SWERVE_LEN + 1))
 
 
-def inject_collision(clip: TrackClip, rng: np.random.Generator) -> tuple[TrackClip, list[int]] | None:
-    """Pull track j onto track i over COLLIDE_LEN frames, keep it stuck STUCK_LEN frames, then drop it."""
+def inject_collision(clip: TrackClip, rng: np.random.Generator, push: float = 0.3
+                     ) -> tuple[TrackClip, list[int]] | None:
+    """Track j closes onto track i over COLLIDE_LEN frames and hits it.
+
+    The centre and size of j are interpolated linearly onto i's; at contact i is pushed by ``push`` of its
+    width along the approach direction over 2 frames (and keeps that offset: it was displaced), j stays
+    stuck to i for STUCK_LEN frames and then disappears (wreck occluded / lost by the tracker).
+    """
     need = COLLIDE_LEN + STUCK_LEN + 1
     present = {t: set(f for f, b in clip.boxes.items() if t in b) for t in clip.track_ids()}
     cands = []
@@ -81,7 +88,7 @@ def inject_collision(clip: TrackClip, rng: np.random.Generator) -> tuple[TrackCl
     for n, i in enumerate(ids):
         for j in ids[n + 1:]:
             common = sorted(present[i] & present[j])
-            run = []
+            run: list[int] = []
             for f in common:
                 run = run + [f] if run and f == run[-1] + 1 else [f]
                 if len(run) >= need + 10:
@@ -94,10 +101,16 @@ def inject_collision(clip: TrackClip, rng: np.random.Generator) -> tuple[TrackCl
         i, j = j, i
     s = f0 + 10
     out = copy.deepcopy(clip)
+    contact = s + COLLIDE_LEN
+    direction = np.sign(out.boxes[contact][i][0] - out.boxes[s][j][0]) or 1.0
+    dx = push * out.boxes[contact][i][2] * direction
+    for f in sorted(out.boxes):
+        if f > contact and i in out.boxes[f]:
+            out.boxes[f][i] = out.boxes[f][i] + np.array([dx * min(1.0, (f - contact) / 2), 0, 0, 0])
     for k in range(need):
         bi, bj = out.boxes[s + k][i], out.boxes[s + k][j]
         a = min(1.0, k / COLLIDE_LEN)
-        out.boxes[s + k][j] = bj + a * (bi - bj) + (0.0 if a < 1 else 0.05) * np.array([bi[2], 0, 0, 0])
+        out.boxes[s + k][j] = bj + a * (bi - bj)
     for f in list(out.boxes):
         if f >= s + need:
             out.boxes[f].pop(j, None)

@@ -469,19 +469,18 @@ def record(output: str | Path, topics: Sequence[str], storage: str = "mcap", dur
 
 
 # ----------------------------------------------------------------------------------------------- to-csv
-def read_outputs(bag: str | Path) -> tuple[dict[int, dict[str, float | None]], dict[int, dict[str, Any]], list]:
+def read_outputs(bag: str | Path) -> tuple[dict[str, list], list[tuple[int, dict[str, Any]]], list[float]]:
     """Scores and fusion states of a recorded bag, by stamp (ns); also the ``/anomaly_score`` values.
 
     Returns:
-        ``(scores, states, anomaly_scores)``: ``{stamp: {expert: raw or None}}`` from every
-        score message, ``{stamp: fusion state}`` from ``xen/fusion/state``, and the
-        list of ``/anomaly_score`` values in bag order. A stamp seen twice (a bag
-        loop) starts a new segment: use :func:`split_segments`.
+        ``(scores, states, anomaly_scores)``: ``{topic: [(stamp, {expert: raw or None})]}`` of
+        the score messages (each topic in arrival order), ``[(stamp, fusion state)]`` from
+        ``xen/fusion/state``, and the ``/anomaly_score`` values, in bag order.
     """
     from xen_ros import conversions as cv
 
     reader = _any_reader(bag)
-    scores: list[tuple[int, dict]] = []
+    scores: dict[str, list[tuple[int, dict]]] = {}
     states: list[tuple[int, dict]] = []
     anomaly: list[float] = []
     try:
@@ -493,7 +492,7 @@ def read_outputs(bag: str | Path) -> tuple[dict[int, dict[str, float | None]], d
                     states.append(cv.msg_to_fusion_state(msg))
                 elif any(n.startswith(cv.SCORE_PREFIX) for n in names):
                     try:
-                        scores.append(cv.diagnostic_to_scores(msg))
+                        scores.setdefault(c.topic, []).append(cv.diagnostic_to_scores(msg))
                     except cv.ConversionError:
                         continue
             elif c.msgtype == "std_msgs/msg/Float32" and c.topic.endswith("anomaly_score"):
@@ -566,7 +565,15 @@ def to_csv(bag: str | Path, output: str | Path | None, fused: str | Path | None 
     if output is not None:
         if not scores:
             raise XenError(f"{bag}: no expert score messages (xen/<expert> statuses)")
-        segs = _merge(scores)
+        # Segment each topic on its own (experts lag differently), then join segment k of every topic.
+        per_topic = [_merge(items) for items in scores.values()]
+        segs = []
+        for k in range(max(len(p) for p in per_topic)):
+            seg: dict[int, dict] = {}
+            for p in per_topic:
+                for stamp, vals in (p[k] if k < len(p) else {}).items():
+                    seg.setdefault(stamp, {}).update(vals)
+            segs.append(seg)
         columns = [e for e in EXPERTS if any(e in v for seg in segs for v in seg.values())]
         clips = clips_of(segs, columns)
         write_scores_csv(output, clips, columns)

@@ -99,6 +99,7 @@ def _add_image_train(sub, name: str, what: str, extra: str) -> None:
     p.add_argument("--seed", type=int, default=0, help="random seed")
     p.add_argument("--rate", type=float, default=MODEL_RATE_HZ, help="model rate in Hz")
     p.add_argument("--no-hflip", action="store_true", help="no horizontal-flip augmentation")
+    p.add_argument("--licence", default=None, help="licence of the training data, stored in the checkpoint meta")
     p.add_argument("--threads", type=int, default=2, help="torch CPU threads")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
     p.set_defaults(func=run_train_image, baseline=NAMES[name])
@@ -124,7 +125,8 @@ def run_train_image(args: argparse.Namespace) -> int:
     except XenError as e:
         raise XenError(f"--size: {e}") from None
     sources = _sources(args.frames, args.fps)
-    meta = {"command": _command(), "data": [str(s) for s in sources], "profile": args.profile}
+    meta = {"command": _command(), "data": [str(s) for s in sources], "profile": args.profile,
+            "licence": args.licence}
     ckpt, hist = train_image_baseline(args.baseline, sources, config, val=args.val, epochs=args.epochs,
                                       batch=args.batch, lr=args.lr, max_steps=args.max_steps, seed=args.seed,
                                       rate=args.rate, hflip=not args.no_hflip, progress=not args.quiet,
@@ -169,6 +171,7 @@ def _add_fol_train(sub) -> None:
     p.add_argument("--max-steps", type=int, default=None, help="cap the optimiser steps (smoke runs)")
     p.add_argument("--seed", type=int, default=0, help="random seed")
     p.add_argument("--rate", type=float, default=MODEL_RATE_HZ, help="model rate in Hz")
+    p.add_argument("--licence", default=None, help="licence of the training data, stored in the checkpoint meta")
     p.add_argument("--threads", type=int, default=2, help="torch CPU threads")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
     p.set_defaults(func=run_train_fol)
@@ -201,7 +204,8 @@ def run_train_fol(args: argparse.Namespace) -> int:
         tracks = read_tracks(args.tracks, args.tracks_format, args.image_size, args.fps)
     if not tracks:
         raise XenError("no tracks to train on")
-    meta = {"command": _command(), "data": [str(t) for t in args.tracks] + [str(f) for f in (args.frames or [])]}
+    meta = {"command": _command(), "data": [str(t) for t in args.tracks] + [str(f) for f in (args.frames or [])],
+            "licence": args.licence}
     ckpt, hist = train_fol(tracks, frames, args.profile, config.inputs, epochs=args.epochs, max_steps=args.max_steps,
                            batch_size=args.batch, lr=args.lr, val_fraction=args.val_fraction, seed=args.seed,
                            rate_hz=args.rate, sources=sources, progress=not args.quiet, meta=meta)
@@ -235,6 +239,7 @@ def _add_ensemble_train(sub) -> None:
     p.add_argument("--sigma-scale", type=float, default=0.25, help="Gaussian sigma as a fraction of the box size")
     p.add_argument("-o", "--output", required=True, type=Path, metavar="CHECKPOINT", help="checkpoint to write")
     p.add_argument("--rate", type=float, default=MODEL_RATE_HZ, help="model rate in Hz")
+    p.add_argument("--licence", default=None, help="licence of the training data, stored in the checkpoint meta")
     p.add_argument("--threads", type=int, default=2, help="torch CPU threads")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
     p.set_defaults(func=run_train_ensemble)
@@ -251,7 +256,7 @@ def run_train_ensemble(args: argparse.Namespace) -> int:
     paired = _paired_tracks(srcs, args.tracks, args.tracks_format, args.image_size)
     tracks = {c: (t.boxes if t is not None else None) for c, t in paired.items()}
     meta = {"command": _command(), "data": [str(s) for s in srcs] + [str(t) for t in (args.tracks or [])],
-            "rate_hz": args.rate}
+            "rate_hz": args.rate, "licence": args.licence}
     ckpt = build_fol_ensemble(ap, fol, {s.clip: s for s in srcs}, tracks, args.rate, args.sigma_scale,
                               progress=not args.quiet, meta=meta)
     ckpt.save(args.output)
