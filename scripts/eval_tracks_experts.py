@@ -58,7 +58,7 @@ def _runs(clip: TrackClip, tid: int) -> list[list[int]]:
     return runs + ([cur] if cur else [])
 
 
-def inject_swerve(clip: TrackClip, rng: np.random.Generator, amplitude: float) -> tuple[TrackClip, list[int]] | None:
+def inject_swerve(clip: TrackClip, rng: np.random.Generator, amplitude: float):
     """A half-sine lateral excursion of ``amplitude`` box widths over SWERVE_LEN frames of one long track."""
     cands = [(t, r) for t in clip.track_ids() for r in _runs(clip, t) if len(r) >= 30]
     if not cands:
@@ -70,11 +70,10 @@ def inject_swerve(clip: TrackClip, rng: np.random.Generator, amplitude: float) -
     for k in range(SWERVE_LEN + 1):
         b = out.boxes[s + k][tid]
         b[0] += sign * amplitude * b[2] * np.sin(np.pi * k / SWERVE_LEN)
-    return out, list(range(s, s + SWERVE_LEN + 1))
+    return out, list(range(s, s + SWERVE_LEN + 1)), (tid,)
 
 
-def inject_collision(clip: TrackClip, rng: np.random.Generator, push: float = 0.3
-                     ) -> tuple[TrackClip, list[int]] | None:
+def inject_collision(clip: TrackClip, rng: np.random.Generator, push: float = 0.3):
     """Track j closes onto track i over COLLIDE_LEN frames and hits it.
 
     The centre and size of j are interpolated linearly onto i's; at contact i is pushed by ``push`` of its
@@ -114,7 +113,39 @@ def inject_collision(clip: TrackClip, rng: np.random.Generator, push: float = 0.
     for f in list(out.boxes):
         if f >= s + need:
             out.boxes[f].pop(j, None)
-    return out, list(range(s, s + need))
+    return out, list(range(s, s + need)), (min(i, j), max(i, j))
+
+
+def _units(scorer, clip: TrackClip, frames=None):
+    """Per-frame unit scores: {frame: {unit: score}} (pairs for interaction, objects for behavior)."""
+    scorer.reset()
+    out = {}
+    for f, boxes in clip.iter_frames(10.0, 10.0):
+        scorer.update(boxes)
+        if frames is None or f in frames:
+            if hasattr(scorer, "last_pairs"):
+                out[f] = {(min(i, j), max(i, j)): l for i, j, _, l in scorer.last_pairs}
+            else:
+                out[f] = {(t,): v for t, v in scorer.last_object_scores.items()}
+    return out
+
+
+def unit_level(int_s, beh_s, clips, injected) -> dict:
+    res = {}
+    for ex, scorer in (("int", int_s), ("beh", beh_s)):
+        neg = np.array([v for c in clips.values() for fr in _units(scorer, c).values() for v in fr.values()])
+        for kind, lst in injected.items():
+            pos = []
+            for c, frames, unit in lst:
+                for fr in _units(scorer, c, set(frames)).values():
+                    if ex == "int" and kind == "swerve":  # every queued pair with the swerving track
+                        pos += [v for u, v in fr.items() if unit[0] in u]
+                    elif ex == "beh" and kind == "collision":  # either of the two colliding objects
+                        pos += [v for u, v in fr.items() if u[0] in unit]
+                    elif tuple(unit) in fr:
+                        pos.append(fr[tuple(unit)])
+            res[f"{ex}/{kind}"] = {"auc": auc(neg, np.array(pos)), "positives": len(pos), "negatives": len(neg)}
+    return res
 
 
 def auc(neg: np.ndarray, pos: np.ndarray) -> float:
@@ -138,13 +169,16 @@ def main(argv=None) -> int:
     t0 = time.time()
     clips = read_tracks(args.tracks, "kitti")
     rng = np.random.default_rng(args.seed)
-    injected: dict[str, list[tuple[TrackClip, list[int]]]] = {"swerve": [], "collision": []}
+    injected: dict[str, list[tuple[TrackClip, list[int], tuple]]] = {"swerve": [], "collision": []}
     for name, clip in clips.items():
         for v in range(args.variants):
             for kind in injected:
                 r = inject_swerve(clip, rng, args.swerve_amplitude) if kind == "swerve" else inject_collision(clip, rng)
                 if r is not None:
                     r[0].name = f"{name}_{kind}{v}"
+                    # Scores are causal (tested), so frames after the anomaly window cannot change the scores
+                    # inside it: cut them to halve the work.
+                    r[0].boxes = {f: b for f, b in r[0].boxes.items() if f <= r[1][-1]}
                     injected[kind].append(r)
 
     experts = {}
@@ -163,7 +197,7 @@ def main(argv=None) -> int:
         m = score_modes(scorer, cs, 10.0, None)
         return {mode: {k: v.columns["beh"] for k, v in d.items()} for mode, d in m.items()}
 
-    variants = {kind: {c.name: c for c, _ in lst} for kind, lst in injected.items()}
+    variants = {kind: {c.name: c for c, _, _ in lst} for kind, lst in injected.items()}
     res_int = {"normal": run_int(int_s, clips), **{k: run_int(int_s, v) for k, v in variants.items()}}
     res_int_r = {"normal": run_int(int_rand, clips), **{k: run_int(int_rand, v) for k, v in variants.items()}}
     res_beh = {"normal": run_beh(beh_s, clips), **{k: run_beh(beh_s, v) for k, v in variants.items()}}
@@ -196,7 +230,7 @@ def main(argv=None) -> int:
             neg_lp = np.concatenate([lp(v) for v in r["normal"].values()])
             for kind, lst in injected.items():
                 pos_raw, pos_lp = [], []
-                for c, frames in lst:
+                for c, frames, _ in lst:
                     v = r[kind][c.name]
                     idx = [f - c.first_frame for f in frames]
                     pos_raw.append(v[idx])
@@ -215,6 +249,9 @@ def main(argv=None) -> int:
         report["false_alarms"]["beh_unscaled"] = {"tau": cu.threshold, "frames": int(ok.sum()),
                                                   "lowpassed_above_tau": float(np.mean(smooth[ok] > cu.threshold)),
                                                   "raw_above_tau": float(np.mean(raw[ok] > cu.threshold))}
+    # Unit-level diagnostic: does the injected pair / object itself score higher than normal pairs / objects?
+    # (s_int and s_beh average over all queued pairs / tracked objects, which dilutes one anomalous unit.)
+    report["unit_auc"] = unit_level(int_s, beh_s, clips, injected)
     report["seconds"] = time.time() - t0
 
     print(f"held-out clips {', '.join(report['held_out'])}; variants {report['variants']}")
@@ -225,6 +262,9 @@ def main(argv=None) -> int:
     print("\n| expert/model/anomaly | AUC raw | AUC low-passed | positives | negatives |\n|---|---|---|---|---|")
     for k, a in report["auc"].items():
         print(f"| {k} | {a['raw']:.3f} | {a['lowpassed']:.3f} | {a['positives']} | {a['negatives']} |")
+    print("\nunit level (injected pair / object vs all normal pairs / objects, raw):")
+    for k, a in report["unit_auc"].items():
+        print(f"| {k} | {a['auc']:.3f} | {a['positives']} | {a['negatives']} |")
     if args.output:
         args.output.parent.mkdir(parents=True, exist_ok=True)
         args.output.write_text(json.dumps(report, indent=2) + "\n")

@@ -104,10 +104,14 @@ class RateMeter:
 
 
 class Latency:
-    """Per-frame latency samples (ms) of the last report period: last, mean, max."""
+    """Per-frame latency samples (ms) over a sliding window of the last ``window`` frames.
 
-    def __init__(self) -> None:
-        self.samples: deque[float] = deque(maxlen=10000)
+    ``report`` gives the last value and the window's p50, p99 and max, so a
+    benchmark can read percentiles straight from ``/diagnostics``.
+    """
+
+    def __init__(self, window: int = 1000) -> None:
+        self.samples: deque[float] = deque(maxlen=window)
         self.last = math.nan
 
     def add(self, ms: float) -> None:
@@ -115,10 +119,13 @@ class Latency:
         self.last = ms
 
     def report(self, prefix: str) -> dict[str, float]:
-        s = list(self.samples)
-        self.samples.clear()
-        return {f"{prefix}_last_ms": self.last, f"{prefix}_mean_ms": sum(s) / len(s) if s else math.nan,
-                f"{prefix}_max_ms": max(s) if s else math.nan}
+        s = sorted(self.samples)
+
+        def pct(q: float) -> float:
+            return s[min(len(s) - 1, int(round(q * (len(s) - 1))))] if s else math.nan
+
+        return {f"{prefix}_last_ms": self.last, f"{prefix}_p50_ms": pct(0.50), f"{prefix}_p99_ms": pct(0.99),
+                f"{prefix}_max_ms": s[-1] if s else math.nan, f"{prefix}_frames": float(len(s))}
 
 
 def load_class(path: str) -> type:

@@ -98,6 +98,7 @@ class BehaviorScorer:
         last_scores: ``{"scaled": s, "unscaled": s}`` of the last step (both are always computed).
         last_objects: Number N of objects in the last score.
         last_counts: ``{track_id: number of predictions for the last step}`` (footnote bookkeeping).
+        last_object_scores: ``{track_id: its term of the last score}`` (objects with >= 2 predictions).
     """
 
     expert = "behavior"
@@ -149,6 +150,7 @@ class BehaviorScorer:
         self.last_scores = {"scaled": None, "unscaled": None}
         self.last_objects = 0
         self.last_counts: dict[int, int] = {}
+        self.last_object_scores: dict[int, float] = {}
 
     def _forget(self, tid: int) -> None:
         for d in (self.h_box, self.h_flow, self.preds):
@@ -186,12 +188,14 @@ class BehaviorScorer:
         # 1. score time t from the predictions made before t
         scaled, unscaled = [], []
         self.last_counts = {}
+        self.last_object_scores = {}
         for tid in list(self.preds):
             p = self.predictions_for(tid, t)
             self.last_counts[tid] = len(p)
             if len(p) >= 2:
                 scaled.append(object_score(p, True))
                 unscaled.append(object_score(p, False))
+                self.last_object_scores[tid] = scaled[-1] if self.score_mode == "scaled" else unscaled[-1]
             for s in [s for s in self.preds[tid] if t - s >= self.delta]:
                 del self.preds[tid][s]  # no longer needed for any future step
         self.last_objects = len(scaled)
