@@ -179,3 +179,14 @@ def test_describe_rows():
     bf = rows["box+flow"]
     assert 3.0e6 < bf["params"] < 3.5e6 and 10.0e6 < bf["flops"] < 11.0e6
     assert rows["box+flow+image"]["flops"] == pytest.approx(10.74e6, rel=0.01)
+
+
+def test_shipped_default_checkpoint_is_box_only():
+    from xen_core.checkpoint import default_checkpoint_path
+
+    if not default_checkpoint_path("behavior").is_file():
+        pytest.skip("no shipped behavior checkpoint")
+    s = BehaviorScorer.from_checkpoint(None)
+    assert s.inputs == ("box",) and s.calibration["beh"].threshold > 0
+    assert "non-commercial" in s.meta["licence"] and "0013" not in s.meta["train_clips"] + s.meta["val_clips"]
+    assert BehaviorScorer.from_checkpoint(None, score="unscaled").calibration["beh"].threshold > 0

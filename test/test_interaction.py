@@ -181,3 +181,13 @@ def test_cli_errors_and_score(tmp_path, capsys):
     sc = read_scores_csv(tmp_path / "s.csv")["clipA"]
     assert list(sc.frames[:3]) == [1, 3, 5]  # 20 fps in, 10 Hz model rate, input frame numbers kept
     assert np.isnan(sc.columns["int"][:2]).all() and (sc.columns["int"][2:] > 0).all()
+
+
+def test_shipped_default_checkpoint():
+    from xen_core.checkpoint import default_checkpoint_path
+
+    if not default_checkpoint_path("interaction").is_file():
+        pytest.skip("no shipped interaction checkpoint")
+    s = InteractionScorer.from_checkpoint(None)
+    assert s.calibration["int"].threshold > 0 and "non-commercial" in s.meta["licence"]
+    assert "0013" not in s.meta["train_clips"] + s.meta["val_clips"]  # held out for the false-alarm numbers
