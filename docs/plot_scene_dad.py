@@ -30,7 +30,7 @@ def main() -> None:
     ap.add_argument("--clip", default=None, help="clip to plot (default: the first in the CSV)")
     ap.add_argument("--crash", type=int, default=90, help="frame of the accident")
     ap.add_argument("--trained-until", type=int, default=60, help="last frame that was training data (0: none)")
-    ap.add_argument("--fps", type=float, default=20.0, help="input frame rate, for the time axis")
+    ap.add_argument("--fps", type=float, default=20.0, help="input frame rate (axis label only)")
     args = ap.parse_args()
     clips = read_scores_csv(args.scores, ["ffp", "str"])
     name = args.clip or next(iter(clips))
@@ -39,18 +39,22 @@ def main() -> None:
     c = clips[name]
     cal = resolve_checkpoint(args.checkpoint, "scene").calibration
     fig, axes = plt.subplots(2, 1, figsize=(7.5, 4.8), sharex=True)
-    t = (c.frames - 1) / args.fps
+    t = c.frames
     for ax, key, label in zip(axes, ("ffp", "str"), (r"$s^{ffp} = -$PSNR [dB]", r"$s^{str} = L_{str}$")):
         ax.plot(t, c.columns[key], "o-", ms=3, lw=1.2, label=key)
         if key in cal.experts:
-            ax.axhline(cal[key].threshold, color="k", ls="--", lw=0.8, label=r"threshold $\tau$ ($\alpha$=0.95)")
-        ax.axvline((args.crash - 1) / args.fps, color="r", lw=1.2, label=f"crash (frame {args.crash})")
+            th = cal[key].threshold
+            ax.axhline(th, color="k", ls="--", lw=0.8, label=r"threshold $\tau$ ($\alpha$=0.95)")
+            v = c.columns[key][np.isfinite(c.columns[key])]
+            lo, hi = min(v.min(), th), max(v.max(), th)
+            ax.set_ylim(lo - 0.08 * (hi - lo), hi + 0.15 * (hi - lo))
+        ax.axvline(args.crash, color="r", lw=1.2, label=f"crash (frame {args.crash})")
         if args.trained_until:
-            ax.axvspan(0, (args.trained_until - 1) / args.fps, color="0.9", label=f"training data (frames 1-{args.trained_until})")
+            ax.axvspan(1, args.trained_until, color="0.9", label=f"training data (frames 1-{args.trained_until})")
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
     axes[0].legend(fontsize=7, loc="upper left")
-    axes[1].set_xlabel(f"time [s] (input frame = 1 + {args.fps:g} t)")
+    axes[1].set_xlabel(f"input frame ({args.fps:g} fps, scored at the 10 Hz model rate: every 2nd frame)")
     fig.suptitle(f"Scene expert (shipped edge checkpoint) on DAD clip {name}", fontsize=10)
     fig.tight_layout()
     args.output.parent.mkdir(parents=True, exist_ok=True)

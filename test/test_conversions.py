@@ -9,7 +9,7 @@ import pytest
 pytest.importorskip("rclpy", reason="rclpy (ros-jazzy-rclpy) not importable")
 
 from xen_ros import conversions as cv  # noqa: E402
-from xen_ros.alarm import AlarmGate  # noqa: E402
+from xen_core.alarm import AlarmGate  # noqa: E402
 
 
 def test_image_encodings_and_padding(rng):

@@ -96,3 +96,13 @@ def test_subsampler_resets_on_backwards_jump_and_is_causal():
     prefix = _kept(np.arange(40) / 30.0, 10.0)
     assert prefix == _kept(np.arange(80) / 30.0, 10.0)[: len(prefix)]
     assert _kept([0.0, 0.01, 0.02], 0) == [0.0, 0.01, 0.02]
+
+
+def test_grid_anchor_keeps_the_same_stamps_when_the_first_frames_are_missed():
+    stamps = np.arange(60) / 30.0
+    full = _kept(stamps, 10.0)
+    s = RateSubsampler(10.0, grid=True)
+    late = [t for t in stamps[4:] if s.update(t)]  # a node that missed the first 4 frames
+    assert late == [t for t in full if t >= stamps[4]]
+    g = RateSubsampler(10.0, grid=True)
+    assert [t for t in stamps if g.update(t)] == full  # from t = 0 the anchors agree

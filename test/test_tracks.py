@@ -131,3 +131,20 @@ def test_split_and_synthetic():
     c1, c2 = synthetic_clip(seed=3), synthetic_clip(seed=3)
     assert all(np.array_equal(c1.boxes[f][t], c2.boxes[f][t]) for f in c1.boxes for t in c1.boxes[f])
     assert clip_name(__import__("pathlib").Path("/x/000478/tracks.csv")) == "000478"
+
+
+def test_csv_tracks_keep_the_same_frames_as_the_images(tmp_path):
+    """A track that starts late is resampled on the clip's image clock (frame 1 = t 0), as online."""
+    import numpy as np
+
+    from xen_core.timing import RateSubsampler
+    from xen_core.tracks import read_tracks
+
+    p = tmp_path / "clip.csv"
+    p.write_text("frame,track_id,label,x1,y1,x2,y2,score\n"
+                 + "".join(f"{f},1,car,10,10,20,20,0.9\n" for f in range(4, 60)))
+    clip = read_tracks(p, "csv", (100, 100), 25.0)["clip"]
+    kept = [f for f, _ in clip.iter_frames(25.0, 10.0)]
+    sub = RateSubsampler(10.0)
+    images = [n for n in range(1, 60) if sub.update((n - 1) / 25.0)]  # what video.iter_frames keeps
+    assert kept == images and kept[0] == 1

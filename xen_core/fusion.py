@@ -178,6 +178,42 @@ class FusionStep:
     contributed: tuple[str, ...]
 
 
+class ScoreNormalizer:
+    """One expert's raw score -> the signal that the fusion normalises, step by step.
+
+    ``int`` and ``beh`` go through the causal Butterworth low-pass first; then
+    eq. (score-normalization) :math:`\bar s = (s - \mu)/\sigma`. A missing score
+    (None/NaN) does not advance the filter. The fusion and each expert node's
+    per-expert output use this one class.
+
+    Args:
+        expert: ``ffp``, ``str``, ``int`` or ``beh``.
+        calibration: Its ``fs`` and low-pass settings are used; without an entry for
+            ``expert`` the normalised value is None.
+    """
+
+    def __init__(self, expert: str, calibration: Calibration) -> None:
+        self.expert = expert
+        self.cal = calibration.experts.get(expert)
+        self.lowpass = (ButterworthLowPass(calibration.fs, calibration.lowpass_cutoff, calibration.lowpass_order)
+                        if expert in LOWPASS_EXPERTS else None)
+
+    def reset(self) -> None:
+        if self.lowpass is not None:
+            self.lowpass.reset()
+
+    def update(self, raw: float | None) -> tuple[float | None, float | None]:
+        """Returns ``(signal, normalised)``: the (low-passed) score and its normalised value, or Nones."""
+        if raw is None or not np.isfinite(raw):
+            return None, None
+        v = self.lowpass.update(float(raw)) if self.lowpass is not None else float(raw)
+        return v, (None if self.cal is None else float(self.cal.normalize(v)))
+
+    def above_threshold(self, signal: float | None) -> bool:
+        """The expert alone alarms: its signal is above its own threshold τ_exp."""
+        return bool(self.cal is not None and signal is not None and signal > self.cal.threshold)
+
+
 class XenFusion:
     """Raw expert scores in, fused score out: low-pass -> normalise -> Kalman (Sec. 5).
 
@@ -193,30 +229,22 @@ class XenFusion:
     def __init__(self, calibration: Calibration, experts: Sequence[str] = EXPERTS, start: str = "all") -> None:
         self.experts = parse_experts(list(experts))
         self.calibration = calibration
-        self.cal = [calibration[e] for e in self.experts]
+        for e in self.experts:
+            calibration[e]  # every expert in use needs a calibration (XenError otherwise)
+        self.normalizers = [ScoreNormalizer(e, calibration) for e in self.experts]
         self.threshold = calibration.ensemble_threshold(self.experts)
         self.kalman = KalmanFusion(self.experts, start)
-        self.lowpass = {e: ButterworthLowPass(calibration.fs, calibration.lowpass_cutoff, calibration.lowpass_order)
-                        for e in self.experts if e in LOWPASS_EXPERTS}
         self.reset()
 
     def reset(self) -> None:
         """Start a new clip (zero filter states, Kalman not initialised)."""
         self.kalman.reset()
-        for lp in self.lowpass.values():
-            lp.reset()
+        for n in self.normalizers:
+            n.reset()
 
     def update(self, raw: Mapping[str, float | None]) -> FusionStep:
         """Fuse one frame of raw scores ``{expert: score or None}`` (absent key = None)."""
-        z: list[float | None] = []
-        for e, cal in zip(self.experts, self.cal):
-            v = raw.get(e)
-            if v is None or not np.isfinite(v):
-                z.append(None)
-                continue
-            if e in self.lowpass:
-                v = self.lowpass[e].update(v)
-            z.append(float(cal.normalize(v)))
+        z = [n.update(raw.get(e))[1] for e, n in zip(self.experts, self.normalizers)]
         x = self.kalman.update(z)
         score = float(x[-1])
         return FusionStep(score, self.threshold, score > self.threshold,

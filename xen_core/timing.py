@@ -17,11 +17,16 @@ class RateSubsampler:
     Args:
         rate_hz: Target rate in Hz. ``0`` or ``None`` keeps every frame.
         tolerance: Fraction of a period by which a frame may come early.
+        grid: Anchor the grid on multiples of the period (``k / rate``) instead of
+            on the first frame. Online nodes use it, so that every node keeps the
+            same stamps even when one of them missed the first frames; for a clip
+            whose first stamp is 0 (offline) both anchors are the same.
     """
 
-    def __init__(self, rate_hz: float | None = 10.0, tolerance: float = 0.25) -> None:
+    def __init__(self, rate_hz: float | None = 10.0, tolerance: float = 0.25, grid: bool = False) -> None:
         self.period = 0.0 if not rate_hz else 1.0 / float(rate_hz)
         self.tolerance = float(tolerance)
+        self.grid = grid
         self.reset()
 
     def reset(self) -> None:
@@ -41,8 +46,12 @@ class RateSubsampler:
         if self.period == 0.0:
             return True
         if self.next_due is None:
-            self.next_due = t + self.period
-            return True
+            anchor = math.floor(t / self.period + 1e-6) * self.period if self.grid else t
+            if anchor < t - 1e-9:
+                self.next_due = anchor + self.period  # the anchor itself is not a frame
+            else:
+                self.next_due = t + self.period
+                return True
         if t + self.tolerance * self.period >= self.next_due:
             # Advance the grid past t so that a long gap does not trigger a burst.
             steps = max(1, math.floor((t + self.tolerance * self.period - self.next_due) / self.period) + 1)

@@ -62,6 +62,8 @@ class TrackClip:
         fps: Input frame rate (Hz), if known.
         labels: ``{track_id: class label}`` where the format has one.
         source: The file it was read from.
+        first_image: Number of the clip's first image (1 for MOT-style CSV, 0 for KITTI and DoTA);
+            frames before the first box are still frames of the clip.
     """
 
     name: str
@@ -70,6 +72,7 @@ class TrackClip:
     fps: float | None = None
     labels: dict[int, str] = field(default_factory=dict)
     source: Path | None = None
+    first_image: int | None = None
 
     @property
     def first_frame(self) -> int:
@@ -79,23 +82,30 @@ class TrackClip:
     def last_frame(self) -> int:
         return max(self.boxes)
 
+    @property
+    def start(self) -> int:
+        """The clip's first frame: its first image, or its first box when that is unknown."""
+        return self.first_frame if self.first_image is None else min(self.first_image, self.first_frame)
+
     def frame_range(self) -> range:
-        """Every frame from the first to the last one with a box (frames without boxes included)."""
-        return range(self.first_frame, self.last_frame + 1)
+        """Every frame from the clip's first image to the last box (frames without boxes included)."""
+        return range(self.start, self.last_frame + 1)
 
     def iter_frames(self, fps: float | None = None, rate_hz: float | None = None) -> Iterator[tuple[int, dict[int, np.ndarray]]]:
         """Yield ``(frame, boxes)`` for every frame of the range kept at ``rate_hz``.
 
         Frames without boxes yield an empty dict. Resampling uses
-        :class:`xen_core.timing.RateSubsampler` on stamps ``frame / fps``, the
-        same rule as the online node.
+        :class:`xen_core.timing.RateSubsampler` on stamps ``(frame - start) / fps``:
+        the same stamps as ``xen_core.video.iter_frames`` and ``xen bag from-video``
+        give the clip's images, so the box experts keep the same frames offline
+        and online.
         """
         from xen_core.timing import RateSubsampler
 
         fps = fps or self.fps
         sub = RateSubsampler(rate_hz if (rate_hz and fps) else None)
         for f in self.frame_range():
-            if fps and rate_hz and not sub.update(f / fps):
+            if fps and rate_hz and not sub.update((f - self.start) / fps):
                 continue
             yield f, self.boxes.get(f, {})
 
@@ -345,7 +355,7 @@ def read_csv_tracks(path: Path, image_size: tuple[int, int]) -> TrackClip:
             _add(boxes, frame, tid, _normalise(x1, y1, x2, y2, image_size), where)
             if row.get("label"):
                 labels.setdefault(tid, row["label"].strip())
-    return TrackClip(clip_name(path), boxes, image_size, None, labels, path)
+    return TrackClip(clip_name(path), boxes, image_size, None, labels, path, first_image=1)
 
 
 def read_kitti_tracks(path: Path, image_size: tuple[int, int]) -> TrackClip:
@@ -368,7 +378,7 @@ def read_kitti_tracks(path: Path, image_size: tuple[int, int]) -> TrackClip:
             x1, y1, x2, y2 = (_num(parts[k], f"{where}: field {k + 1}") for k in (6, 7, 8, 9))
             _add(boxes, frame, tid, _normalise(x1, y1, x2, y2, image_size), where)
             labels.setdefault(tid, parts[2])
-    return TrackClip(clip_name(path), boxes, image_size, DEFAULT_FPS["kitti"], labels, path)
+    return TrackClip(clip_name(path), boxes, image_size, DEFAULT_FPS["kitti"], labels, path, first_image=0)
 
 
 def read_dota_tracks(path: Path, image_size: tuple[int, int]) -> TrackClip:
@@ -402,7 +412,7 @@ def read_dota_tracks(path: Path, image_size: tuple[int, int]) -> TrackClip:
             if obj.get("category"):
                 labels.setdefault(tid, str(obj["category"]))
     name = str(d.get("video_name") or path.stem)
-    return TrackClip(name, boxes, image_size, DEFAULT_FPS["dota"], labels, path)
+    return TrackClip(name, boxes, image_size, DEFAULT_FPS["dota"], labels, path, first_image=0)
 
 
 def read_tracks(

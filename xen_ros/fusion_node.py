@@ -46,7 +46,7 @@ from xen_core.calibration import Calibration
 from xen_core.checkpoint import resolve_checkpoint
 from xen_core.fusion import START_MODES, XenFusion, parse_experts
 from xen_ros import conversions as cv
-from xen_ros.alarm import ALARM_MODES, AlarmGate
+from xen_core.alarm import ALARM_MODES, AlarmGate
 from xen_ros.node_base import StampOrder, XenNode, spin_node, steady_clock
 
 #: Expert node -> the scores it publishes.

@@ -8,10 +8,10 @@
 * :class:`StampOrder` classifies each message stamp as new, a reset (a jump
   back by more than ``jump_threshold`` seconds: a bag loop or a clock reset) or
   out of order (older than or equal to the last one: dropped and counted).
-* :class:`GridSubsampler` is :class:`xen_core.timing.RateSubsampler` anchored on
-  the absolute grid ``k / rate``: every node (and the offline tools, whose
-  clips start at t = 0) keeps the same stamps of a faster camera, even when a
-  node missed the first frame.
+* Frames are subsampled to the model rate by :class:`xen_core.timing.RateSubsampler`
+  with ``grid=True`` (anchored on ``k / rate``): every node (and the offline
+  tools, whose clips start at t = 0) keeps the same stamps of a faster camera,
+  even when a node missed the first frame.
 * :class:`ExpertNode` is the common part of the three expert nodes: the scorer
   (loaded from its checkpoint), the order/rate gate, and the score message.
 """
@@ -30,9 +30,10 @@ from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, qos_profile_sensor_data
 
-from xen_core import LOWPASS_EXPERTS, MODEL_RATE_HZ
+from xen_core import MODEL_RATE_HZ
+from xen_core.calibration import Calibration
 from xen_core.errors import XenError
-from xen_core.lowpass import ButterworthLowPass
+from xen_core.fusion import ScoreNormalizer
 from xen_core.timing import RateSubsampler
 from xen_ros import conversions as cv
 
@@ -61,27 +62,6 @@ class StampOrder:
             self.last = ns
             return self.RESET
         return self.DUPLICATE if ns == self.last else self.OLD
-
-
-class GridSubsampler:
-    """:class:`RateSubsampler` at ``rate_hz``, with its grid anchored on multiples of the period."""
-
-    def __init__(self, rate_hz: float | None) -> None:
-        self.rate = float(rate_hz or 0.0)
-        self.sub = RateSubsampler(self.rate or None)
-        self.started = False
-
-    def reset(self) -> None:
-        self.sub.reset()
-        self.started = False
-
-    def update(self, t: float) -> bool:
-        if not self.started and self.rate > 0:
-            anchor = math.floor(t * self.rate + 1e-6) / self.rate
-            if anchor < t - 1e-9:
-                self.sub.update(anchor)  # anchors the grid at k / rate; the anchor itself is not a frame
-            self.started = True
-        return self.sub.update(t)
 
 
 class RateMeter:
@@ -262,13 +242,11 @@ class ExpertNode(XenNode):
         if scorer is None:
             scorer = load_class(cls_path or self.DEFAULT_CLASS).from_checkpoint(ckpt or None)
         self.scorer = scorer
-        cal = getattr(scorer, "calibration", None)
-        self.cal = {e: cal.experts[e] for e in self.SCORES if cal is not None and e in cal.experts}
-        fs = getattr(cal, "fs", MODEL_RATE_HZ)
-        self.smooth = {e: ButterworthLowPass(fs, getattr(cal, "lowpass_cutoff", 0.2), getattr(cal, "lowpass_order", 2))
-                       for e in self.SCORES if e in LOWPASS_EXPERTS}
+        cal = getattr(scorer, "calibration", None) or Calibration()
+        self.cal = {e: cal.experts[e] for e in self.SCORES if e in cal.experts}
+        self.normalizers = {e: ScoreNormalizer(e, cal) for e in self.SCORES}
         self.order = StampOrder(self.jump_threshold)
-        self.subsampler = GridSubsampler(self.model_rate)
+        self.subsampler = RateSubsampler(self.model_rate or None, grid=True)
         self.pub = self.create_publisher(_diag_type(), self.scores_topic, self.qos_depth)
         self.skipped = 0
         self.not_ready = 0
@@ -280,8 +258,8 @@ class ExpertNode(XenNode):
         """A time jump: restart the scorer and the rate grid."""
         self.scorer.reset()
         self.subsampler.reset()
-        for lp in self.smooth.values():
-            lp.reset()
+        for n in self.normalizers.values():
+            n.reset()
         self.resets += 1
         self.get_logger().info("time jump back: stream reset")
 
@@ -305,12 +283,10 @@ class ExpertNode(XenNode):
         for e in self.SCORES:
             v = raw.get(e)
             v = None if v is None or not math.isfinite(v) else float(v)
-            sm = self.smooth[e].update(v) if (e in self.smooth and v is not None) else None
-            judged = sm if e in self.smooth else v
-            cal = self.cal.get(e)
-            values[e] = cv.ScoreValue(v, None if (cal is None or judged is None) else float(cal.normalize(judged)),
-                                      bool(cal is not None and judged is not None and judged > cal.threshold),
-                                      sm, message)
+            norm = self.normalizers[e]
+            signal, z = norm.update(v)
+            values[e] = cv.ScoreValue(v, z, norm.above_threshold(signal),
+                                      signal if norm.lowpass is not None else None, message)
         if all(s.raw is None for s in values.values()):
             self.not_ready += 1
         self.pub.publish(cv.scores_to_diagnostic(stamp_ns, frame_id, values, self.get_name()))
