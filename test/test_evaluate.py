@@ -116,3 +116,32 @@ def test_clips_loader_on_shared_dad(shared_data):
     for c in clips:
         assert c.fps == 20.0 and c.tracks is not None
         assert list(c.labels.frames[c.labels.labels == 1]) == list(range(90, 101))
+
+
+class FakeBaseline:
+    column = "conv_ae"
+    inputs = ("image",)
+
+    def __init__(self):
+        self.calibration = Calibration({"conv_ae": ExpertCalibration(0.5, 0.1, 0.7, "positive")})
+
+    def reset(self):
+        self.n = 0
+
+    def update(self, rgb, boxes=None, flow=None):
+        self.n += 1
+        return float(rgb.std() / 255) if self.n >= 3 else None
+
+
+def test_baselines_are_rows_beside_xen(tmp_path):
+    make_dota(tmp_path / "dota")
+    clips = load_dota(tmp_path / "dota")
+    scorers = {"scene": FakeScene()}
+    base = {"conv_ae": FakeBaseline()}
+    raw = {c.name: score_clip(c, scorers, baselines=base) for c in clips}
+    assert set(raw[clips[0].name].columns) == {"ffp", "str", "conv_ae"}
+    assert np.isnan(raw[clips[0].name].columns["conv_ae"][:2]).all()
+    cal = scorers["scene"].calibration.merged(base["conv_ae"].calibration)
+    rep = write_report(tmp_path / "out", raw, {c.name: c.labels for c in clips}, cal, ["S"], ["all"])
+    assert list(rep["methods"]) == ["ffp", "str", "conv_ae", "Xen-S"]
+    assert rep["methods"]["conv_ae"]["threshold"] == 0.7

@@ -27,7 +27,7 @@ from typing import Iterable, Mapping, Sequence
 
 import numpy as np
 
-from xen_core import EXPERTS, LOWPASS_EXPERTS, MODEL_RATE_HZ
+from xen_core import BASELINES, EXPERTS, LOWPASS_EXPERTS, MODEL_RATE_HZ
 from xen_core.calibration import Calibration
 from xen_core.datasets import EvalClip
 from xen_core.errors import XenError
@@ -74,7 +74,7 @@ def methods(raw: Mapping[str, ClipScores], fused: Mapping[str, Mapping[str, Clip
     from xen_core.lowpass import smooth_clip
 
     rows = []
-    for e in EXPERTS:
+    for e in EXPERTS + BASELINES:
         if e not in calibration.experts or not all(e in c.columns for c in raw.values()):
             continue
         cal = calibration[e]
@@ -190,7 +190,8 @@ def write_report(out_dir: Path, raw: Mapping[str, ClipScores], labels: Mapping[s
     return report
 
 
-def score_clip(clip: EvalClip, scorers: Mapping[str, object], rate: float = MODEL_RATE_HZ) -> ClipScores:
+def score_clip(clip: EvalClip, scorers: Mapping[str, object], rate: float = MODEL_RATE_HZ,
+               baselines: Mapping[str, object] | None = None) -> ClipScores:
     """Score one clip with every scorer, frame by frame at the model rate.
 
     Args:
@@ -198,17 +199,21 @@ def score_clip(clip: EvalClip, scorers: Mapping[str, object], rate: float = MODE
         scorers: Any of ``{"scene": SceneScorer, "interaction": InteractionScorer,
             "behavior": BehaviorScorer}``.
         rate: Model rate in Hz.
+        baselines: ``{column: baseline scorer}`` (``xen_core.baselines.SCORERS``), each
+            stepped as ``update(rgb, boxes)`` on the same frames.
     """
     from xen_core.video import iter_frames
 
+    baselines = dict(baselines or {})
     tracks = None
-    if clip.tracks is not None and ("interaction" in scorers or "behavior" in scorers):
+    wants_boxes = any("box" in getattr(b, "inputs", ()) for b in baselines.values())
+    if clip.tracks is not None and ("interaction" in scorers or "behavior" in scorers or wants_boxes):
         from xen_core.tracks import read_tracks
 
         first = next(iter_frames(clip.frames, clip.fps, rate))
         h, w = first.rgb.shape[:2]
         tracks = next(iter(read_tracks(clip.tracks, "csv", (w, h), clip.fps).values())).boxes
-    for s in scorers.values():
+    for s in [*scorers.values(), *baselines.values()]:
         s.reset()
     beh = scorers.get("behavior")
     need_flow = beh is not None and "flow" in getattr(beh, "inputs", ())
@@ -218,7 +223,7 @@ def score_clip(clip: EvalClip, scorers: Mapping[str, object], rate: float = MODE
         from xen_core.flow import DISFlow
 
         flow_provider = DISFlow()
-    frames, cols = [], {e: [] for e in EXPERTS}
+    frames, cols = [], {e: [] for e in EXPERTS + tuple(baselines)}
     prev = None
     for fr in iter_frames(clip.frames, clip.fps, rate):
         frames.append(fr.number)
@@ -235,10 +240,12 @@ def score_clip(clip: EvalClip, scorers: Mapping[str, object], rate: float = MODE
             if need_image:
                 kw["image"] = fr.rgb
             row["beh"] = beh.update(boxes, **kw)
+        for c, b in baselines.items():
+            row[c] = b.update(fr.rgb, boxes)
         prev = fr.rgb
-        for e in EXPERTS:
+        for e in cols:
             v = row.get(e)
             cols[e].append(np.nan if v is None else float(v))
     present = {"scene": ("ffp", "str"), "interaction": ("int",), "behavior": ("beh",)}
-    keep = [e for k in scorers for e in present[k]]
-    return ClipScores(np.array(frames, dtype=np.int64), {e: np.array(cols[e]) for e in EXPERTS if e in keep})
+    keep = [e for k in scorers for e in present[k]] + list(baselines)
+    return ClipScores(np.array(frames, dtype=np.int64), {e: np.array(cols[e]) for e in cols if e in keep})

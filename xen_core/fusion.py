@@ -179,7 +179,7 @@ class FusionStep:
 
 
 class ScoreNormalizer:
-    """One expert's raw score -> the signal that the fusion normalises, step by step.
+    r"""One expert's raw score -> the signal that the fusion normalises, step by step.
 
     ``int`` and ``beh`` go through the causal Butterworth low-pass first; then
     eq. (score-normalization) :math:`\bar s = (s - \mu)/\sigma`. A missing score

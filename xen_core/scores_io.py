@@ -25,7 +25,7 @@ from typing import Iterable, Mapping, Sequence
 
 import numpy as np
 
-from xen_core import EXPERTS
+from xen_core import BASELINES, EXPERTS
 from xen_core.errors import XenError
 
 
@@ -122,9 +122,10 @@ def read_scores_csv(path: str | Path, columns: Iterable[str] | None = None) -> d
     path = Path(path)
     header, rows = _open_rows(path, ["clip", "frame"])
     if columns is None:
-        columns = [c for c in EXPERTS if c in header]
+        columns = [c for c in EXPERTS + BASELINES if c in header]
         if not columns:
-            raise XenError(f"{path}: no score column; expected any of {','.join(EXPERTS)}, found {','.join(header)}")
+            raise XenError(f"{path}: no score column; expected any of {','.join(EXPERTS + BASELINES)}, "
+                           f"found {','.join(header)}")
     else:
         columns = list(columns)
         missing = [c for c in columns if c not in header]

@@ -78,7 +78,8 @@ def restrict_tracks(clip, first: int | None, last: int | None, name: str):
         raise XenError(f"{clip.source}: no box in frames {lo}-{hi}")
     boxes.setdefault(lo, {})
     boxes.setdefault(hi, {})
-    return TrackClip(name, dict(sorted(boxes.items())), clip.image_size, clip.fps, clip.labels, clip.source)
+    return TrackClip(name, dict(sorted(boxes.items())), clip.image_size, clip.fps, clip.labels, clip.source,
+                     first_image=lo)
 
 
 def train_fol(
