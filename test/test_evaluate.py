@@ -89,6 +89,28 @@ def test_dota_loader_reads_layout_and_exclusive_end(tmp_path):
         load_dota(tmp_path, "train")
 
 
+def test_dota_annotation_json_is_read_and_cross_checked(tmp_path, shared_data):
+    import shutil
+
+    from xen_core.datasets import read_dota_annotation
+
+    sample = shared_data / "dota" / "annotations_sample" / "J-j5eIHg8I0_001654.json"
+    a = read_dota_annotation(sample)
+    assert a["ego_involve"] is False and a["anomaly_end"] == 41 and a["n_labels"] == 41
+    names = make_dota(tmp_path)
+    ann = json.loads(sample.read_text())
+    ann.update(video_name=names[1], num_frames=30, anomaly_start=15, anomaly_end=25, ego_involve=True)
+    (tmp_path / "annotations").mkdir()
+    (tmp_path / "annotations" / f"{names[1]}.json").write_text(json.dumps(ann))
+    clip = load_dota(tmp_path)[1]
+    assert clip.annotation is not None and clip.labels.ego == 1  # the annotation's flag wins
+    ann["anomaly_end"] = 26
+    (tmp_path / "annotations" / f"{names[1]}.json").write_text(json.dumps(ann))
+    with pytest.raises(XenError, match="disagrees"):
+        load_dota(tmp_path)
+    shutil.rmtree(tmp_path / "annotations")
+
+
 def test_report_on_fixture(tmp_path):
     make_dota(tmp_path / "dota")
     clips = load_dota(tmp_path / "dota")

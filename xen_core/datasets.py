@@ -58,6 +58,7 @@ class EvalClip:
     fps: float
     labels: ClipLabels
     tracks: Path | None = None
+    annotation: Path | None = None
 
 
 def dota_code(anomaly_class: str) -> str:
@@ -74,6 +75,24 @@ def window_labels(frames: np.ndarray, start: int, end: int, category: str | None
     frames = np.asarray(frames, dtype=np.int64)
     ego = None if category is None else int(not category.endswith("-N"))
     return ClipLabels(frames, ((frames >= start) & (frames < end)).astype(np.int64), category, ego)
+
+
+def read_dota_annotation(path: str | Path) -> dict:
+    """A DoTA per-clip annotation JSON (``annotations_sample/`` format) without its per-frame labels.
+
+    Raises:
+        XenError: When the file is not valid JSON or lacks the clip fields.
+    """
+    path = Path(path)
+    try:
+        d = json.loads(path.read_text())
+    except (OSError, json.JSONDecodeError) as e:
+        raise XenError(f"{path}: not a readable DoTA annotation ({e})") from None
+    missing = [k for k in ("video_name", "num_frames", "anomaly_start", "anomaly_end", "ego_involve", "labels")
+               if k not in d]
+    if missing:
+        raise XenError(f"{path}: DoTA annotation lacks {','.join(missing)}")
+    return {k: v for k, v in d.items() if k != "labels"} | {"n_labels": len(d["labels"])}
 
 
 def load_dota(root: str | Path, split: str = "val", require_frames: bool = True) -> list[EvalClip]:
@@ -106,8 +125,19 @@ def load_dota(root: str | Path, split: str = "val", require_frames: bool = True)
             continue
         code = dota_code(m["anomaly_class"])
         labels = window_labels(np.arange(int(m["num_frames"])), int(m["anomaly_start"]), int(m["anomaly_end"]), code)
+        ann = root / "annotations" / f"{name}.json"
+        if ann.is_file():
+            # The per-clip annotation must agree with the metadata; its ego flag is the authority.
+            a = read_dota_annotation(ann)
+            for k in ("anomaly_start", "anomaly_end", "num_frames"):
+                if int(a[k]) != int(m[k]):
+                    raise XenError(f"{ann}: {k} = {a[k]} disagrees with {meta_path.name} ({m[k]})")
+            labels.ego = int(bool(a["ego_involve"]))
+        # DoTA's own boxes mark only the anomalous participants (a label leak), so they are never used
+        # as tracks: the object experts read ROOT/tracks/<clip>.csv from the user's own tracker.
         tracks = root / "tracks" / f"{name}.csv"
-        clips.append(EvalClip(name, frames_dir, 10.0, labels, tracks if tracks.is_file() else None))
+        clips.append(EvalClip(name, frames_dir, 10.0, labels, tracks if tracks.is_file() else None,
+                              ann if ann.is_file() else None))
     if not clips:
         raise XenError(f"{root}: no clip of split {split!r} has frames under frames/<clip>/images/")
     return clips

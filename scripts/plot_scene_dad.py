@@ -1,7 +1,7 @@
 """Plot a clip's scene-expert scores (from ``xen score scene``) with the crash frame marked.
 
     xen score scene --frames ../shared/data/dad/000478 --fps 20 -o /tmp/scene_dad.csv
-    python docs/plot_scene_dad.py /tmp/scene_dad.csv -o docs/img/scene_dad_000478.png
+    python scripts/plot_scene_dad.py /tmp/scene_dad.csv -o docs/img/scene_dad_000478.png
 
 The dashed lines are the checkpoint's calibrated thresholds (alpha = 0.95 on
 its training clips); the shaded span is the part of the clip that was in the
