@@ -13,6 +13,7 @@
 scene_expert:
   ros__parameters:
     checkpoint: ""
+    threads: 2                 # torch threads; the experts share the CPU
     model_rate: 10.0           # Hz the model was trained at; faster cameras are subsampled by stamp
     image_topic: camera/image_raw
     image_transport: raw       # raw (sensor_msgs/Image) | compressed (<image_topic>/compressed)
@@ -21,6 +22,7 @@ scene_expert:
 interaction_expert:
   ros__parameters:
     checkpoint: ""
+    threads: 1
     model_rate: 10.0
     boxes_topic: tracks
     boxes_type: auto           # auto | cloud (sensor_msgs/PointCloud2 box cloud) | vision_msgs
@@ -33,6 +35,7 @@ interaction_expert:
 behavior_expert:
   ros__parameters:
     checkpoint: ""
+    threads: 1
     model_rate: 10.0
     boxes_topic: tracks
     boxes_type: auto

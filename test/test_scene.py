@@ -124,7 +124,7 @@ def test_describe_profiles_against_table7():
         assert d["paper_params"] == 8_100_000 and d["paper_flops"] == 57_900_000_000
     assert rows["paper"]["params"] == pytest.approx(8.1e6, rel=0.03)
     assert rows["paper"]["flops"] == pytest.approx(57.9e9, rel=0.03)
-    assert 0.05e6 < rows["edge"]["params"] < 0.5e6
+    assert 0.02e6 < rows["edge"]["params"] < 0.5e6
     assert rows["edge"]["flops"] < rows["paper"]["flops"] / 20
 
 

@@ -226,6 +226,7 @@ class ExpertNode(XenNode):
     EXPERT = ""
     SCORES: tuple[str, ...] = ()
     DEFAULT_CLASS = ""
+    DEFAULT_THREADS = 1
 
     def __init__(self, name: str, scorer: Any = None, **kwargs: Any) -> None:
         super().__init__(name, **kwargs)
@@ -239,6 +240,13 @@ class ExpertNode(XenNode):
                                              "by stamp; 0 keeps every frame", read_only=True))
         self.scores_topic = self.declare("scores_topic", f"xen/{self.EXPERT}/scores",
                                          "per-expert scores (diagnostic_msgs/DiagnosticArray)", read_only=True)
+        threads = int(self.declare("threads", self.DEFAULT_THREADS,
+                                   "torch intra-op threads of this node (0: torch's default). Several nodes share "
+                                   "the CPU: small recurrent models are fastest on one thread", read_only=True))
+        if threads > 0:
+            import torch
+
+            torch.set_num_threads(threads)
         if scorer is None:
             scorer = load_class(cls_path or self.DEFAULT_CLASS).from_checkpoint(ckpt or None)
         self.scorer = scorer

@@ -25,6 +25,7 @@ class SceneExpertNode(ExpertNode):
     EXPERT = "scene"
     SCORES = ("ffp", "str")
     DEFAULT_CLASS = "xen_core.scene:SceneScorer"
+    DEFAULT_THREADS = 2  # convolutions at 256x256 gain from a second core
 
     def __init__(self, scorer: Any = None, **kwargs: Any) -> None:
         super().__init__("scene_expert", scorer=scorer, **kwargs)

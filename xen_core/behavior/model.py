@@ -25,6 +25,8 @@ from dataclasses import asdict, dataclass
 import torch
 from torch import nn
 
+from xen_core.nn import mlp
+
 from xen_core.behavior.backbone import OUT_CHANNELS, STRIDE
 from xen_core.errors import XenError
 from xen_core.interaction.model import anchor_transform
@@ -78,13 +80,6 @@ class BehaviorConfig:
         return h // 4, w // 4
 
 
-def _mlp(sizes: list[int], last_relu: bool) -> nn.Sequential:
-    layers: list[nn.Module] = []
-    for n, (a, b) in enumerate(zip(sizes[:-1], sizes[1:])):
-        layers.append(nn.Linear(a, b))
-        if n < len(sizes) - 2 or last_relu:
-            layers.append(nn.ReLU())
-    return nn.Sequential(*layers)
 
 
 class BehaviorModel(nn.Module):
@@ -94,12 +89,12 @@ class BehaviorModel(nn.Module):
         super().__init__()
         c = self.config = config or BehaviorConfig()
         c.inputs = parse_inputs(c.inputs)
-        self.phi_box = _mlp([4, *c.box_fc], last_relu=True)
+        self.phi_box = mlp([4, *c.box_fc], last_relu=True)
         self.gru_box = nn.GRUCell(c.box_fc[-1], c.hidden)
         self.use_flow = "flow" in c.inputs
         self.use_image = "image" in c.inputs
         if self.use_flow:
-            self.phi_flow = _mlp([c.flow_dim, *c.flow_fc], last_relu=True)
+            self.phi_flow = mlp([c.flow_dim, *c.flow_fc], last_relu=True)
             self.gru_flow = nn.GRUCell(c.flow_fc[-1], c.hidden)
         if self.use_image:
             gh, gw = c.image_grid
@@ -110,9 +105,9 @@ class BehaviorModel(nn.Module):
                 nn.Conv2d(c.image_conv[0], c.image_conv[1], 3, padding=1), nn.MaxPool2d(2), nn.ReLU(),
                 nn.Flatten(), nn.Linear(c.image_conv[1] * gh * gw, c.image_fc), nn.ReLU())
         fusion_in = c.hidden + (c.image_fc if self.use_image else 0)
-        self.phi_fusion = _mlp([fusion_in, *c.fusion_fc], last_relu=False)
+        self.phi_fusion = mlp([fusion_in, *c.fusion_fc], last_relu=False)
         self.decoder = nn.GRUCell(4, c.fusion_fc[-1])
-        self.psi_box = _mlp([c.fusion_fc[-1], *c.psi_fc], last_relu=False)
+        self.psi_box = mlp([c.fusion_fc[-1], *c.psi_fc], last_relu=False)
 
     def init_state(self, n: int) -> tuple[torch.Tensor, torch.Tensor | None]:
         """Zero hidden states of the encoder GRUs for n new tracks (Fig. bm: initialised to zeros)."""

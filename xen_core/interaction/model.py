@@ -19,6 +19,8 @@ from dataclasses import asdict, dataclass
 import torch
 from torch import nn
 
+from xen_core.nn import mlp
+
 #: Lower bound tau_std of lambda_std in eq. (im-loss), in normalised image units: one pixel on a ~1000-px
 #: wide image. A box whose coordinates move by less than a pixel (STD) over the window is indistinguishable
 #: from a static one under detector quantisation/jitter, so a smaller lambda_std is noise, and 1/lambda_std
@@ -101,13 +103,6 @@ def interaction_loss(x_tilde: torch.Tensor, x: torch.Tensor, tau_std: float = TA
     return torch.sqrt(sq / scale + 1e-12).sum(dim=(-1, -2))
 
 
-def _mlp(sizes: list[int], last_relu: bool) -> nn.Sequential:
-    layers: list[nn.Module] = []
-    for n, (a, b) in enumerate(zip(sizes[:-1], sizes[1:])):
-        layers.append(nn.Linear(a, b))
-        if n < len(sizes) - 2 or last_relu:
-            layers.append(nn.ReLU())
-    return nn.Sequential(*layers)
 
 
 class GRUAE(nn.Module):
@@ -116,12 +111,12 @@ class GRUAE(nn.Module):
     def __init__(self, config: InteractionConfig | None = None) -> None:
         super().__init__()
         c = self.config = config or InteractionConfig()
-        self.phi_encoder = _mlp([8, *c.encoder_fc], last_relu=True)
+        self.phi_encoder = mlp([8, *c.encoder_fc], last_relu=True)
         self.encoder = nn.GRUCell(c.encoder_fc[-1], c.hidden)
-        self.phi_z = _mlp([c.hidden, c.z_dim], last_relu=True)
-        self.phi_decoder = _mlp([8 + c.z_dim, *c.decoder_fc], last_relu=True)
+        self.phi_z = mlp([c.hidden, c.z_dim], last_relu=True)
+        self.phi_decoder = mlp([8 + c.z_dim, *c.decoder_fc], last_relu=True)
         self.decoder = nn.GRUCell(c.decoder_fc[-1], c.hidden)
-        self.psi_decoder = _mlp([c.hidden, *c.psi_fc], last_relu=False)
+        self.psi_decoder = mlp([c.hidden, *c.psi_fc], last_relu=False)
         self.sos = nn.Parameter(torch.zeros(8))  # the SOS state P_0
 
     def encode(self, x: torch.Tensor) -> torch.Tensor:

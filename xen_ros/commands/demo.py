@@ -44,6 +44,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                         "or <video stem>.tracks.csv beside the video)")
     p.add_argument("--fps", type=float, default=None, help="frame rate of a frame folder (a video's own rate wins)")
     p.add_argument("--experts", default="scene,interaction,behavior", help="expert nodes to run")
+    p.add_argument("--rate", type=float, default=0.5,
+                   help="replay speed: the 2-core CPU this was built on cannot run all four nodes at 10 Hz "
+                        "beside the player (see 'xen bench'); use 1 on a faster machine")
     p.add_argument("--mark", type=int, default=None, help="frame to mark on the plot (e.g. 90 for DAD crashes)")
     p.add_argument("-o", "--output", default=None, help="output folder (default: ./xen-demo/<clip>)")
     p.add_argument("--startup", type=float, default=60.0, help="seconds to wait for the nodes to come up")
@@ -96,13 +99,15 @@ def run(args: argparse.Namespace) -> int:
         shutil.rmtree(bag)
     source = f"{clip}@{args.fps}" if args.fps else str(clip)
     print(f"[xen demo] 1/4 building a bag from {clip}" + (f" with tracks {tracks}" if tracks else " (no tracks)"))
-    info = from_video(source, bag, tracks=str(tracks) if tracks else None, fps=args.fps, progress=True)
+    # The bag holds the model-rate frames only: the nodes would drop the others anyway, and on a small CPU
+    # the extra image traffic costs the scene expert its real-time budget.
+    info = from_video(source, bag, tracks=str(tracks) if tracks else None, fps=args.fps, rate=10.0, progress=True)
     print(f"[xen demo] 2/4 starting the graph ({args.experts} + fusion)")
     log = open(out / "graph.log", "w")
     graph = subprocess.Popen(_xen("run", "--use-sim-time", "--experts", args.experts), env=env, stdout=log,
                              stderr=subprocess.STDOUT, start_new_session=True)
     try:
-        rows = _watch_and_play(bag, env, graph, args.startup)
+        rows = _watch_and_play(bag, env, graph, args.startup, args.rate)
     finally:
         if graph.poll() is None:
             os.killpg(graph.pid, signal.SIGINT)
@@ -123,7 +128,8 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-def _watch_and_play(bag: Path, env: dict[str, str], graph: subprocess.Popen, startup: float) -> list[dict]:
+def _watch_and_play(bag: Path, env: dict[str, str], graph: subprocess.Popen, startup: float,
+                    rate: float = 1.0) -> list[dict]:
     """Subscribe to the fusion outputs, replay the bag with /clock, and collect one row per fused frame."""
     import rclpy
     from rclpy.parameter import Parameter
@@ -163,8 +169,9 @@ def _watch_and_play(bag: Path, env: dict[str, str], graph: subprocess.Popen, sta
             rclpy.spin_once(node, timeout_sec=0.5)
         else:
             raise XenError(f"the nodes did not come up within {startup:.0f} s; see graph.log")
-        print("[xen demo] 3/4 replaying the bag with /clock")
-        player = subprocess.Popen(_xen("bag", "play", str(bag), "--clock", "--no-progress", "--delay", "2.0",
+        print(f"[xen demo] 3/4 replaying the bag with /clock at {rate:g}x speed")
+        player = subprocess.Popen(_xen("bag", "play", str(bag), "--clock", "--rate", str(rate), "--no-progress",
+                                       "--delay", "2.0",
                                        "--wait-for-subscribers", "20"), env=env)
         while player.poll() is None:
             rclpy.spin_once(node, timeout_sec=0.1)
