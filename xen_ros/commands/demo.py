@@ -44,9 +44,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                         "or <video stem>.tracks.csv beside the video)")
     p.add_argument("--fps", type=float, default=None, help="frame rate of a frame folder (a video's own rate wins)")
     p.add_argument("--experts", default="scene,interaction,behavior", help="expert nodes to run")
-    p.add_argument("--rate", type=float, default=0.5,
-                   help="replay speed: the 2-core CPU this was built on cannot run all four nodes at 10 Hz "
-                        "beside the player (see 'xen bench'); use 1 on a faster machine")
+    p.add_argument("--rate", type=float, default=1.0,
+                   help="replay speed factor; below 1 on a machine too slow to run the four nodes at 10 Hz "
+                        "(the fusion then reports a stale expert)")
     p.add_argument("--mark", type=int, default=None, help="frame to mark on the plot (e.g. 90 for DAD crashes)")
     p.add_argument("-o", "--output", default=None, help="output folder (default: ./xen-demo/<clip>)")
     p.add_argument("--startup", type=float, default=60.0, help="seconds to wait for the nodes to come up")
