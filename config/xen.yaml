@@ -60,6 +60,7 @@ fusion:
     interaction_scores_topic: xen/interaction/scores
     behavior_scores_topic: xen/behavior/scores
     max_wait: 0.5              # s a stamp waits for every running expert (steady time)
+    model_rate: 10.0           # Hz grid: scores in the same 1/rate cell are one frame
     stale_after: 1.0           # s without a message (ROS time or stamp time) -> expert stale
     alarm_mode: threshold      # threshold (paper: score > tau) | hysteresis | k_of_n
     alarm_on_margin: 0.0       # hysteresis: on above tau + margin

@@ -313,3 +313,22 @@ def test_stale_expert_is_named_and_recovers():
         assert "int" in st[-1]["contributed"]
     finally:
         g.close()
+
+
+def test_scores_in_one_grid_cell_are_one_frame(graph):
+    """The scene expert lost the on-grid image and scored the next one (33 ms later): still one frame."""
+    from xen_ros import conversions as cv
+
+    frames, boxes = make_clip(6)
+    for k, (rgb, fb) in enumerate(zip(frames, boxes)):
+        t = k * 100_000_000
+        graph.img_pub.publish(cv.rgb_to_image(rgb, t + 33_000_000))
+        graph.box_pub.publish(cv.boxes_to_cloud(cv.Boxes.from_pixels([(i, *b) for i, b in fb.items()]), t))
+        assert graph.spin_until(lambda: len(graph.states) > k, 10.0), f"frame {k} not fused"
+    graph.spin_until(lambda: False, 0.5)
+    assert len(graph.states) == 6  # not 12 half-frames
+    for k, m in enumerate(graph.states):
+        stamp, st = cv.msg_to_fusion_state(m)
+        assert round(stamp * 1e-8) == k
+    _, last = cv.msg_to_fusion_state(graph.states[-1])
+    assert set(last["contributed"]) == {"ffp", "str", "int", "beh"}

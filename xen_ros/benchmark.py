@@ -33,6 +33,7 @@ from typing import Any
 import numpy as np
 
 from xen_core.errors import XenError
+from xen_ros.launcher import EXPERT_NODES, FUSION
 
 FRAME_SIZE = (480, 640)  # H, W
 TICKS = os.sysconf("SC_CLK_TCK")
@@ -151,7 +152,9 @@ def _children(pid: int) -> dict[str, int]:
             continue
         for part in cmd:
             if part.startswith(b"xen_ros.") and part.endswith(b"_node"):
-                out[part.decode()[len("xen_ros."):-len("_node")]] = int(d.name)
+                module = part.decode()
+                names = {m: n for n, m, *_ in (*EXPERT_NODES.values(), FUSION)}
+                out[names.get(module, module)] = int(d.name)
     return out
 
 
@@ -172,10 +175,15 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
     node = rclpy.create_node("xen_bench_driver")
     arrivals: list[float] = []
     states: list[int] = []
+    complete: list[bool] = []
     diag: dict[str, dict[str, str]] = {}
     node.create_subscription(Float32, "anomaly_score", lambda m: arrivals.append(time.time()), 1000)
-    node.create_subscription(DiagnosticArray, "xen/fusion/state",
-                             lambda m: states.append(cv.stamp_to_ns(m.header.stamp)), 1000)
+    def on_state(msg):
+        stamp, st = cv.msg_to_fusion_state(msg)
+        states.append(stamp)
+        complete.append(len(st.get("contributed", ())) == 4)
+
+    node.create_subscription(DiagnosticArray, "xen/fusion/state", on_state, 1000)
 
     def on_diag(msg):
         for st in msg.status:
@@ -242,6 +250,7 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
     lat = [1e3 * (a - s / 1e9) for a, s in zip(arrivals, states)]
     result.update({
         "published": published, "expected_model_frames": expected, "fused": len(states),
+        "fused_with_all_experts": int(sum(complete)),
         "dropped": max(expected - len(states), 0), "drop_ratio": max(expected - len(states), 0) / max(expected, 1),
         "latency_p50_ms": pct(lat, 50), "latency_p99_ms": pct(lat, 99), "latency_max_ms": pct(lat, 100),
         "nodes": {}, "log": log.name,
@@ -331,11 +340,11 @@ def markdown(report: dict[str, Any]) -> str:
         for k, v in e["offline"].items():
             lines.append(f"| {k} | {_f(v['p50_ms'])} | {_f(v['p99_ms'])} | {_f(v['fps'])} |")
         lines += ["", "Graph (four node processes, live 640x480 input, model rate 10 Hz):", "",
-                  "| input | e2e p50 ms | e2e p99 ms | fused / expected | dropped | node: compute p50/p99 ms, CPU %, peak RSS MB |",
-                  "|---|---|---|---|---|---|"]
+                  "| input | e2e p50 ms | e2e p99 ms | fused / expected | with all 4 scores | dropped | node: compute p50/p99 ms, CPU %, peak RSS MB |",
+                  "|---|---|---|---|---|---|---|"]
         for g in e["graph"]:
             nodes = "; ".join(f"{n}: {_f(v['compute_p50_ms'])}/{_f(v['compute_p99_ms'])}, {_f(v['cpu_percent'], 0)}%, "
                               f"{_f(v['peak_rss_mb'], 0)}" for n, v in sorted(g["nodes"].items()))
             lines.append(f"| {g['rate_hz']:g} Hz | {_f(g['latency_p50_ms'])} | {_f(g['latency_p99_ms'])} | "
-                         f"{g['fused']}/{g['expected_model_frames']} | {g['dropped']} ({100 * g['drop_ratio']:.0f}%) | {nodes} |")
+                         f"{g['fused']}/{g['expected_model_frames']} | {g['fused_with_all_experts']} | {g['dropped']} ({100 * g['drop_ratio']:.0f}%) | {nodes} |")
     return "\n".join(lines) + "\n"

@@ -42,6 +42,7 @@ from typing import Any
 
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
+from xen_core import MODEL_RATE_HZ
 from xen_core.calibration import Calibration
 from xen_core.checkpoint import resolve_checkpoint
 from xen_core.fusion import START_MODES, XenFusion, parse_experts
@@ -98,6 +99,10 @@ class FusionNode(XenNode):
                          read_only=True) for src in SOURCES}
         self.max_wait = float(d("max_wait", 0.5, "seconds (steady time) a stamp waits for every running expert "
                                                  "after its first score arrived"))
+        self.model_rate = float(d("model_rate", MODEL_RATE_HZ, "Hz of the experts' frame grid: scores whose stamps "
+                                  "fall in the same 1/rate cell are one frame (an expert that lost the on-grid "
+                                  "image keeps the next one); 0 matches exact stamps only", read_only=True))
+        self.cells: dict[int, int] = {}  # grid cell -> the stamp that stands for that frame
         self.stale_ns = int(float(d("stale_after", 1.0, "an expert that sent nothing for this long (s, ROS time "
                                                         "or stamp time) is stale and not waited for")) * 1e9)
         alarm_mode = d("alarm_mode", "threshold", f"alarm rule: {', '.join(ALARM_MODES)}; threshold = the "
@@ -169,6 +174,7 @@ class FusionNode(XenNode):
             return
         if st.epoch > self.epoch:
             self.time_jump(st.epoch)
+        stamp = self.frame_stamp(stamp)
         if self.last_fused is not None and stamp <= self.last_fused:
             self.bad("late", f"{src} score for {stamp * 1e-9:.9f} s arrived after that frame was fused")
             self._alive(src, st, stamp)
@@ -180,6 +186,22 @@ class FusionNode(XenNode):
             self.epoch_first = stamp
         self.newest = stamp if self.newest is None else max(self.newest, stamp)
         self.try_fuse()
+
+    def frame_stamp(self, stamp: int) -> int:
+        """The stamp that stands for the model-rate frame of ``stamp`` (the first one seen in its grid cell).
+
+        Every expert subsamples its input on the same grid, so without losses all of them report the same
+        stamps and this is the identity. When one expert lost the on-grid image (best-effort camera QoS) it
+        scores the next image instead; matching by grid cell keeps that score in the same fused frame.
+        """
+        if self.model_rate <= 0:
+            return stamp
+        cell = round(stamp * 1e-9 * self.model_rate)
+        key = self.cells.setdefault(cell, stamp)
+        if len(self.cells) > 1000:  # forget cells long fused
+            for c in sorted(self.cells)[:500]:
+                del self.cells[c]
+        return key
 
     def _alive(self, src: str, st: SourceState, stamp: int) -> None:
         st.seen, st.last_rx, st.messages = True, self.now_ns(), st.messages + 1
@@ -196,6 +218,7 @@ class FusionNode(XenNode):
         self.gate.reset()
         self.epoch = epoch
         self.last_fused = self.newest = self.epoch_first = None
+        self.cells.clear()
         for st in self.state.values():
             st.last_stamp = None
             st.last_rx = self.now_ns()

@@ -80,6 +80,9 @@ class Launcher:
         from xen_ros.bag import ensure_fastdds_profile
 
         self.profile = ensure_fastdds_profile(self.env)
+        # Four processes share the CPU: torch's OpenMP workers must sleep, not spin, when idle, or a
+        # waiting node steals the cores of a computing one. The user's own setting wins.
+        self.env.setdefault("OMP_WAIT_POLICY", "PASSIVE")
         base = ["--ros-args", "--params-file", str(self.params), *ros_args]
         scores = fusion_experts or ",".join(s for e in experts for s in EXPERT_NODES[e][2])
         self.children = [Child(EXPERT_NODES[e][0], [sys.executable, "-m", EXPERT_NODES[e][1], *base])
