@@ -286,6 +286,8 @@ def params_for(profile_ckpt: Path | None, workdir: Path) -> Path:
     if profile_ckpt is not None:
         cfg["scene_expert"]["ros__parameters"]["checkpoint"] = str(profile_ckpt)
         cfg["fusion"]["ros__parameters"]["scene_checkpoint"] = str(profile_ckpt)
+    for node in ("interaction_expert", "behavior_expert"):
+        cfg[node]["ros__parameters"].update(image_width=FRAME_SIZE[1], image_height=FRAME_SIZE[0])
     # Live bench: wall-clock stamps, a generous bounded wait so slow experts show as latency, not loss.
     cfg["fusion"]["ros__parameters"]["max_wait"] = 1.0
     out = workdir / f"params-{'paper' if profile_ckpt else 'edge'}.yaml"

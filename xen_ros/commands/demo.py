@@ -104,7 +104,11 @@ def run(args: argparse.Namespace) -> int:
     info = from_video(source, bag, tracks=str(tracks) if tracks else None, fps=args.fps, rate=10.0, progress=True)
     print(f"[xen demo] 2/4 starting the graph ({args.experts} + fusion)")
     log = open(out / "graph.log", "w")
-    graph = subprocess.Popen(_xen("run", "--use-sim-time", "--experts", args.experts), env=env, stdout=log,
+    # The box experts normalise by the image size: give it to them, so that the first frames do not wait
+    # for a CameraInfo message that may arrive after the first boxes.
+    w, h = info["size"] if isinstance(info, dict) and info.get("size") else (0, 0)
+    size_args = ["--ros-args", "-p", f"image_width:={w}", "-p", f"image_height:={h}"] if w and h else []
+    graph = subprocess.Popen(_xen("run", "--use-sim-time", "--experts", args.experts, *size_args), env=env, stdout=log,
                              stderr=subprocess.STDOUT, start_new_session=True)
     try:
         rows = _watch_and_play(bag, env, graph, args.startup, args.rate)
