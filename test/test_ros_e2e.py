@@ -334,7 +334,6 @@ def test_e2e_real_experts_match_offline(tmp_path):
 
 # ----------------------------------------------------------------------------------------------- fault
 def test_fault_kill_interaction_expert(tmp_path):
-    from xen_ros import conversions as cv
     from xen_ros.bag import _any_reader, read_outputs
 
     n = 100

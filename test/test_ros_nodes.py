@@ -9,7 +9,6 @@ path ``test_ros_nodes:FakeScene`` ...) when the real experts cannot run.
 from __future__ import annotations
 
 import math
-import os
 import time
 
 import numpy as np
@@ -293,8 +292,6 @@ def test_stale_expert_is_named_and_recovers():
     g = Graph({"max_wait": 0.3, "stale_after": 0.5})
     try:
         frames, boxes = make_clip(30)
-        from sensor_msgs.msg import PointCloud2
-
         g.ex.remove_node(g.inter)  # the interaction expert stops answering
         for k in range(15):
             g.publish(k, frames[k], boxes[k])

@@ -135,8 +135,6 @@ def test_split_and_synthetic():
 
 def test_csv_tracks_keep_the_same_frames_as_the_images(tmp_path):
     """A track that starts late is resampled on the clip's image clock (frame 1 = t 0), as online."""
-    import numpy as np
-
     from xen_core.timing import RateSubsampler
     from xen_core.tracks import read_tracks
 

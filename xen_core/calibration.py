@@ -39,7 +39,7 @@ import json
 import math
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Mapping
+from typing import TYPE_CHECKING, Mapping
 
 import numpy as np
 from scipy import integrate, stats
@@ -47,6 +47,9 @@ from scipy import integrate, stats
 from xen_core import BASELINES, EXPERTS, LOWPASS_EXPERTS, MODEL_RATE_HZ
 from xen_core.errors import XenError
 from xen_core.lowpass import smooth_clip
+
+if TYPE_CHECKING:
+    from xen_core.scores_io import ClipScores
 
 DEFAULT_SUPPORT = {"ffp": "real", "str": "positive", "int": "positive", "beh": "positive",
                    # Baselines: Conv-AE's MSE and FOL's STD are positive; AnoPred is -PSNR like ffp; the

@@ -46,7 +46,7 @@ and ``xen fuse`` run the same code on raw expert scores.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Mapping, Sequence
+from typing import TYPE_CHECKING, Mapping, Sequence
 
 import numpy as np
 from filterpy.kalman import KalmanFilter
@@ -55,6 +55,9 @@ from xen_core import EXPERTS, LOWPASS_EXPERTS
 from xen_core.calibration import Calibration
 from xen_core.errors import XenError
 from xen_core.lowpass import ButterworthLowPass
+
+if TYPE_CHECKING:
+    from xen_core.scores_io import ClipScores
 
 START_MODES = ("all", "immediate")
 #: The paper's ensembles (Sec. 6.1).

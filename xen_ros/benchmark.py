@@ -22,7 +22,6 @@ import json
 import math
 import os
 import platform
-import signal
 import subprocess
 import sys
 import tempfile
@@ -33,7 +32,7 @@ from typing import Any
 import numpy as np
 
 from xen_core.errors import XenError
-from xen_ros.launcher import EXPERT_NODES, FUSION
+from xen_ros.launcher import EXPERT_NODES, FUSION, stop_group
 
 FRAME_SIZE = (480, 640)  # H, W
 TICKS = os.sysconf("SC_CLK_TCK")
@@ -236,12 +235,7 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
     finally:
         node.destroy_node()
         rclpy.try_shutdown()
-        if graph.poll() is None:
-            os.killpg(graph.pid, signal.SIGINT)
-            try:
-                graph.wait(20)
-            except subprocess.TimeoutExpired:
-                os.killpg(graph.pid, signal.SIGKILL)
+        stop_group(graph)
         log.close()
     from xen_core.timing import RateSubsampler
 

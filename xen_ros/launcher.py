@@ -33,6 +33,18 @@ EXPERT_NODES = {
 FUSION = ("fusion", "xen_ros.fusion_node")
 
 
+def stop_group(proc: subprocess.Popen, timeout: float = 20.0) -> None:
+    """Ctrl-C a process started with ``start_new_session=True`` (and its children); kill it after ``timeout``."""
+    if proc.poll() is not None:
+        return
+    os.killpg(proc.pid, signal.SIGINT)
+    try:
+        proc.wait(timeout)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+
+
 def parse_expert_nodes(text: str) -> list[str]:
     names = [t.strip() for t in text.split(",") if t.strip()]
     bad = [n for n in names if n not in EXPERT_NODES]

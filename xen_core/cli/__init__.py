@@ -26,6 +26,15 @@ CORE_COMMANDS = ["calibrate", "calibration", "fuse", "metrics", "classify", "eva
 EXPERT_MODULES = ["scene", "interaction", "behavior", "baselines"]
 
 
+def set_threads(n: int) -> None:
+    """``--threads``: torch intra-op threads (small recurrent models are fastest on one busy core)."""
+    if n < 1:
+        raise XenError(f"--threads must be >= 1, got {n}")
+    import torch
+
+    torch.set_num_threads(n)
+
+
 class HelpFormatter(argparse.RawDescriptionHelpFormatter, argparse.ArgumentDefaultsHelpFormatter):
     """Keep the hand-written layout of descriptions and show defaults."""
 

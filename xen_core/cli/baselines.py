@@ -7,7 +7,7 @@ import sys
 from pathlib import Path
 
 from xen_core import MODEL_RATE_HZ
-from xen_core.cli import HelpFormatter
+from xen_core.cli import HelpFormatter, set_threads
 from xen_core.errors import XenError
 
 SOURCE_HELP = ("frame folders or videos; PATH[@FPS][:FIRST-LAST] gives a folder's frame rate and keeps input "
@@ -18,14 +18,6 @@ TRACKS_HELP = ("tracks files, one per --frames source and in the same order ('no
 NAMES = {"conv-ae": "conv_ae", "anopred": "anopred", "fol": "fol", "fol-ensemble": "fol_ensemble"}
 DATA_NOTE = ("Train on normal driving only, e.g. ../shared/data/normal_driving/*, udacity/solidWhiteRight.mp4 and "
              "the first 60 frames of the DAD clips (dad/<clip>@20:1-60).")
-
-
-def _threads(n: int) -> None:
-    import torch
-
-    if n < 1:
-        raise XenError(f"--threads must be >= 1, got {n}")
-    torch.set_num_threads(n)
 
 
 def _sources(specs: list[str], fps: float | None):
@@ -109,7 +101,7 @@ def run_train_image(args: argparse.Namespace) -> int:
     from xen_core.baselines import anopred, conv_ae
     from xen_core.baselines.train import train_image_baseline
 
-    _threads(args.threads)
+    set_threads(args.threads)
     if args.max_steps is not None and args.max_steps < 1:
         raise XenError("--max-steps must be >= 1")
     if args.rate <= 0:
@@ -181,7 +173,7 @@ def run_train_fol(args: argparse.Namespace) -> int:
     from xen_core.baselines.fol import fol_config, train_fol
     from xen_core.tracks import read_tracks
 
-    _threads(args.threads)
+    set_threads(args.threads)
     config = fol_config(args.profile, args.inputs)
     if args.epochs < 1 or args.batch < 1 or not args.lr > 0:
         raise XenError("--epochs and --batch must be >= 1 and --lr > 0")
@@ -249,7 +241,7 @@ def run_train_ensemble(args: argparse.Namespace) -> int:
     from xen_core.baselines.fol_ensemble import build_fol_ensemble
     from xen_core.checkpoint import resolve_checkpoint
 
-    _threads(args.threads)
+    set_threads(args.threads)
     ap = resolve_checkpoint(args.anopred, "anopred")
     fol = resolve_checkpoint(args.fol, "fol")
     srcs = _sources(args.frames, args.fps)
@@ -318,7 +310,7 @@ def run_score(args: argparse.Namespace) -> int:
     from xen_core.baselines import SCORERS, score_source
     from xen_core.scores_io import write_scores_csv
 
-    _threads(args.threads)
+    set_threads(args.threads)
     sources = _sources(args.frames, args.fps)
     tracks = {s.clip: None for s in sources}
     if getattr(args, "tracks", None):

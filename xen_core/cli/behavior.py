@@ -31,7 +31,7 @@ def _train(args: argparse.Namespace) -> int:
     from xen_core.behavior.model import BehaviorConfig, parse_inputs
     from xen_core.behavior.train import train_behavior
 
-    set_threads(args)
+    set_threads(args.threads)
     inputs = parse_inputs(args.inputs)
     clips = load_clips(args)
     frames = _frames(args, clips)
@@ -54,7 +54,7 @@ def _score(args: argparse.Namespace) -> int:
     from xen_core.behavior.scorer import BehaviorScorer
     from xen_core.tracks import score_clips
 
-    set_threads(args)
+    set_threads(args.threads)
     clips = load_clips(args)
     scorer = BehaviorScorer.from_checkpoint(args.checkpoint, args.score)
     frames = _frames(args, clips)

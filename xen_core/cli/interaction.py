@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 
 from xen_core import MODEL_RATE_HZ
-from xen_core.cli import HelpFormatter
+from xen_core.cli import HelpFormatter, set_threads
 from xen_core.errors import XenError
 
 FORMAT_BY_SUFFIX = {".txt": "kitti", ".csv": "csv", ".json": "dota"}
@@ -76,12 +76,6 @@ def load_clips(args: argparse.Namespace):
     return read_tracks(files, fmt, args.image_size, args.fps or MODEL_RATE_HZ)
 
 
-def set_threads(args: argparse.Namespace) -> None:
-    import torch
-
-    if args.threads < 1:
-        raise XenError(f"--threads must be >= 1, got {args.threads}")
-    torch.set_num_threads(args.threads)
 
 
 def add_train_common(p: argparse.ArgumentParser, epochs: int, batch: int, lr: float) -> None:
@@ -114,7 +108,7 @@ def _train(args: argparse.Namespace) -> int:
     from xen_core.interaction.model import InteractionConfig
     from xen_core.interaction.train import train_interaction
 
-    set_threads(args)
+    set_threads(args.threads)
     clips = load_clips(args)
     cfg = InteractionConfig(tau_std=args.tau_std)
     ck, hist = train_interaction(clips, cfg, epochs=args.epochs, max_steps=args.max_steps,
@@ -132,7 +126,7 @@ def _score(args: argparse.Namespace) -> int:
     from xen_core.interaction.scorer import InteractionScorer
     from xen_core.tracks import score_clips
 
-    set_threads(args)
+    set_threads(args.threads)
     clips = load_clips(args)
     scorer = InteractionScorer.from_checkpoint(args.checkpoint)
     scores = score_clips(scorer, clips, "int", MODEL_RATE_HZ, progress=not args.no_progress)

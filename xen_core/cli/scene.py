@@ -9,19 +9,11 @@ from pathlib import Path
 import numpy as np
 
 from xen_core import MODEL_RATE_HZ
-from xen_core.cli import HelpFormatter
+from xen_core.cli import HelpFormatter, set_threads
 from xen_core.errors import XenError
 
 SOURCE_HELP = ("frame folders or videos; PATH[@FPS][:FIRST-LAST] gives a folder's frame rate and keeps input "
                "frames FIRST..LAST (e.g. dad/000478@20:1-60)")
-
-
-def _threads(n: int) -> None:
-    import torch
-
-    if n < 1:
-        raise XenError(f"--threads must be >= 1, got {n}")
-    torch.set_num_threads(n)
 
 
 def _sources(specs: list[str], fps: float | None):
@@ -82,7 +74,7 @@ def run_train(args: argparse.Namespace) -> int:
     from xen_core.scene.model import get_profile
     from xen_core.scene.train import train_scene
 
-    _threads(args.threads)
+    set_threads(args.threads)
     for name in ("epochs_ffp", "epochs_str", "batch"):
         if getattr(args, name) < 1:
             raise XenError(f"--{name.replace('_', '-')} must be >= 1")
@@ -156,7 +148,7 @@ def run_score(args: argparse.Namespace) -> int:
     from xen_core.scene import SceneScorer
     from xen_core.scores_io import write_scores_csv
 
-    _threads(args.threads)
+    set_threads(args.threads)
     sources = _sources(args.frames, args.fps)
     scorer = SceneScorer.from_checkpoint(args.checkpoint, args.raft_weights, args.midas_weights)
     clips = score_clips(scorer, sources, progress=not args.quiet)

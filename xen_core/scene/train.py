@@ -39,7 +39,7 @@ from xen_core.errors import XenError
 from xen_core.flow import FlowProvider, make_flow_provider
 from xen_core.scene.losses import LAMBDA_D, LAMBDA_TV, ffp_loss, neg_psnr, str_loss
 from xen_core.scene.model import SCENE_SIZE, T_FFP, SceneNets, SceneProfile
-from xen_core.scene.scorer import SceneFeatures, SceneScorer, build_nets, flow_tensor, image_tensor
+from xen_core.scene.scorer import SceneFeatures, SceneScorer, flow_tensor, image_tensor
 from xen_core.scores_io import ClipScores
 from xen_core.video import Frame
 

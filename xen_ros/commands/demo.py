@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import signal
 import subprocess
 import sys
 import tempfile
@@ -80,6 +79,7 @@ def _xen(*args: str) -> list[str]:
 
 def run(args: argparse.Namespace) -> int:
     from xen_ros.bag import from_video
+    from xen_ros.launcher import stop_group
 
     clip = Path(args.clip) if args.clip else DEMO_CLIP
     if not clip.exists():
@@ -113,12 +113,7 @@ def run(args: argparse.Namespace) -> int:
     try:
         rows = _watch_and_play(bag, env, graph, args.startup, args.rate)
     finally:
-        if graph.poll() is None:
-            os.killpg(graph.pid, signal.SIGINT)
-            try:
-                graph.wait(20)
-            except subprocess.TimeoutExpired:
-                os.killpg(graph.pid, signal.SIGKILL)
+        stop_group(graph)
         log.close()
     if not rows:
         raise XenError(f"no fused score arrived; see {out / 'graph.log'}")
@@ -140,7 +135,7 @@ def _watch_and_play(bag: Path, env: dict[str, str], graph: subprocess.Popen, sta
     from rclpy.qos import QoSDurabilityPolicy, QoSProfile, QoSReliabilityPolicy
     from std_msgs.msg import Bool, Float32
 
-    from xen_ros.conversions import msg_to_fusion_state, stamp_to_ns
+    from xen_ros.conversions import msg_to_fusion_state
 
     rclpy.init()
     node = rclpy.create_node("xen_demo_monitor", parameter_overrides=[Parameter("use_sim_time", value=True)])
