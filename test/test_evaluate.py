@@ -167,3 +167,33 @@ def test_baselines_are_rows_beside_xen(tmp_path):
     rep = write_report(tmp_path / "out", raw, {c.name: c.labels for c in clips}, cal, ["S"], ["all"])
     assert list(rep["methods"]) == ["ffp", "str", "conv_ae", "Xen-S"]
     assert rep["methods"]["conv_ae"]["threshold"] == 0.7
+
+
+def _run_evaluate(args, tmp_path):
+    import subprocess
+    import sys
+
+    p = subprocess.run([sys.executable, "-m", "xen_ros.cli", "evaluate", *args], capture_output=True, text=True,
+                       timeout=900, cwd=tmp_path)
+    assert p.returncode == 0, p.stderr[-3000:]
+    return p
+
+
+@pytest.mark.slow
+def test_evaluate_cli_with_shipped_checkpoints_on_dota_fixture(tmp_path):
+    make_dota(tmp_path / "dota", n_clips=2, T=24)
+    _run_evaluate(["--dataset", str(tmp_path / "dota"), "--format", "dota", "--variants", "S,SIB,fol",
+                   "-o", str(tmp_path / "out")], tmp_path)
+    rep = json.loads((tmp_path / "out" / "report.json").read_text())
+    assert {"Xen-S", "Xen-SIB", "Xen-SIB*", "fol", "ffp", "beh"} <= set(rep["methods"])
+    assert rep["methods"]["Xen-SIB"]["n_frames"] == 48 and rep["timing"]["frames_scored"] == 48
+    assert len(list((tmp_path / "out" / "plots").glob("*.png"))) == 2
+
+
+@pytest.mark.slow
+def test_evaluate_cli_on_shared_dad(tmp_path, shared_data):
+    _run_evaluate(["--dataset", str(shared_data / "dad"), "--format", "clips", "--limit", "2",
+                   "-o", str(tmp_path / "out")], tmp_path)
+    rep = json.loads((tmp_path / "out" / "report.json").read_text())
+    assert rep["methods"]["Xen-SIB"]["n_frames"] == 100  # 2 clips x 100 frames at 20 fps -> 50 at 10 Hz each
+    assert rep["methods"]["Xen-SIB"]["n_positive"] == 10  # kept frames 91, 93, 95, 97, 99 of each clip

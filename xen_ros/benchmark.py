@@ -3,8 +3,8 @@
 What it measures, for each scene profile (``edge`` = the shipped checkpoint,
 ``paper`` = the Table-7-sized widths with untrained weights, for timing only):
 
-* offline scoring throughput per expert (frames per second, and p50/p99 ms
-  per ``update``) on 640x480 frames of the bundled clip;
+* offline scoring throughput per expert and per baseline (frames per second,
+  and p50/p99 ms per ``update``) on 640x480 frames of the bundled clip;
 * the graph, as ``xen run`` starts it, fed live by a driver process at 10 Hz
   and 30 Hz (640x480 ``rgb8`` images + box clouds, wall-clock stamps): the
   end-to-end latency from the image stamp to ``/anomaly_score`` arriving at
@@ -113,6 +113,19 @@ def offline_throughput(scene_ckpt: Path | None, frames, boxes) -> dict[str, dict
             prev = rgb
         ms = ms[2:]  # first calls include lazy initialisation
         out[name] = {"p50_ms": pct(ms, 50), "p99_ms": pct(ms, 99), "fps": 1e3 / max(np.mean(ms), 1e-9), "frames": len(ms)}
+    from xen_core.baselines import SCORERS
+
+    for name, cls in SCORERS.items():  # the paper's baselines, timed the same way
+        s = cls.from_checkpoint(None)
+        s.reset()
+        ms = []
+        for rgb, b in zip(frames, boxes):
+            t0 = time.perf_counter()
+            s.update(rgb, b)
+            ms.append(1e3 * (time.perf_counter() - t0))
+        ms = ms[2:]
+        out[name] = {"p50_ms": pct(ms, 50), "p99_ms": pct(ms, 99), "fps": 1e3 / max(np.mean(ms), 1e-9),
+                     "frames": len(ms)}
     t = []
     for a, b in zip(frames[:-1], frames[1:]):
         t0 = time.perf_counter()
