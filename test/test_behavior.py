@@ -190,3 +190,23 @@ def test_shipped_default_checkpoint_is_box_only():
     assert s.inputs == ("box",) and s.calibration["beh"].threshold > 0
     assert "non-commercial" in s.meta["licence"] and "0013" not in s.meta["train_clips"] + s.meta["val_clips"]
     assert BehaviorScorer.from_checkpoint(None, score="unscaled").calibration["beh"].threshold > 0
+
+
+def test_video_frame_source_rewinds_for_a_second_pass(tmp_path):
+    """Training reads a clip twice (inputs, then calibration): a video source must rewind."""
+    import cv2
+    import numpy as np
+
+    from xen_core.behavior.frames import FrameSource
+
+    path = tmp_path / "clip.avi"
+    w = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*"MJPG"), 10.0, (32, 24))
+    for k in range(8):
+        w.write(np.full((24, 32, 3), 30 * k, np.uint8))
+    w.release()
+    src = FrameSource(path)
+    late = src.get(6)
+    early = src.get(2)  # an earlier frame after a later one
+    assert early is not None and late is not None
+    assert abs(float(early.mean()) - 30.0) < 8 and abs(float(late.mean()) - 150.0) < 8
+    assert src.get(9) is None

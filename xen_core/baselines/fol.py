@@ -128,7 +128,7 @@ def train_fol(
         missing = [c for c in tracks if c not in frames]
         if missing:
             raise XenError(f"no frames for tracks clip(s) {','.join(missing[:3])}")
-        frame_sources = {c: _rewindable(FrameSource)(frames[c], frame_base=1) for c in tracks}
+        frame_sources = {c: FrameSource(frames[c], frame_base=1) for c in tracks}
     t0 = time.time()
     ck_beh, hist = train_behavior(dict(tracks), config, frame_sources, epochs=epochs, max_steps=max_steps,
                                   batch_size=batch_size, lr=lr, val_fraction=val_fraction, seed=seed,
@@ -152,24 +152,6 @@ def train_fol(
          "val_loss_per_epoch": list(hist["val_loss"]), "train_seconds": time.time() - t0, **(meta or {})}
     cfg = {**config.to_dict(), "profile": profile}
     return Checkpoint("fol", cfg, model.state_dict(), cal, m), hist
-
-
-def _rewindable(base):
-    """A :class:`~xen_core.behavior.frames.FrameSource` that reopens a video asked for an earlier frame.
-
-    ``train_behavior`` reads every clip twice (training inputs, then its own calibration pass) with the
-    same source; the behavior expert's video source only reads forward.
-    """
-
-    class Rewindable(base):
-        def get(self, frame: int):
-            if self.cap is not None and frame < self._next:
-                self.cap.release()
-                self.cap = self._cv2.VideoCapture(str(self.path))
-                self._next = self.frame_base
-            return super().get(frame)
-
-    return Rewindable
 
 
 class _BoxOnly:

@@ -57,7 +57,11 @@ class FrameSource:
                 raise XenError(f"{p}: cannot read image")
             return bgr[..., ::-1].copy()
         if frame < self._next:
-            raise XenError(f"{self.path}: frames must be read in increasing order ({frame} after {self._next - 1})")
+            # An earlier frame (a second pass over the clip, e.g. training then calibration): rewind by
+            # reopening the video, since seeking is not frame-exact for every codec.
+            self.cap.release()
+            self.cap = self._cv2.VideoCapture(str(self.path))
+            self._next = self.frame_base
         img = None
         while self._next <= frame:
             ok, img = self.cap.read()
