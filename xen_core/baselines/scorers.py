@@ -91,26 +91,34 @@ class _Scorer:
         return False
 
 
-class ConvAEScorer(_Scorer):
-    """Conv-AE: pixel MSE of the reconstruction of frame t from the stack :math:`I_{t-9:t}`."""
+class _ImageScorer(_Scorer):
+    """An image baseline: one network built from its config dataclass (``MODEL(CONFIG.from_dict(...))``)."""
 
-    column = "conv_ae"
-    inputs = ("image",)
+    MODEL: type = torch.nn.Module
+    CONFIG: type = object
 
-    def __init__(self, model: ConvAE, calibration: Calibration | None = None, meta: dict | None = None) -> None:
+    def __init__(self, model: torch.nn.Module, calibration: Calibration | None = None, meta: dict | None = None) -> None:
         self.model = model.eval()
-        self.config: ConvAEConfig = model.config
+        self.config = model.config
         self._init_common(calibration, meta)
         self.reset()
 
     @classmethod
-    def from_checkpoint_obj(cls, ck: Checkpoint) -> "ConvAEScorer":
+    def from_checkpoint_obj(cls, ck: Checkpoint):
         where = ck.path or "checkpoint"
         try:
-            model = ConvAE(ConvAEConfig.from_dict(ck.config))
+            model = cls.MODEL(cls.CONFIG.from_dict(ck.config))
         except TypeError as e:
-            raise XenError(f"{where}: bad conv_ae config ({e})") from None
-        return cls(_load(model, ck.state_dict, "conv_ae", where), ck.calibration, ck.meta)
+            raise XenError(f"{where}: bad {cls.column} config ({e})") from None
+        return cls(_load(model, ck.state_dict, cls.column, where), ck.calibration, ck.meta)
+
+
+class ConvAEScorer(_ImageScorer):
+    """Conv-AE: pixel MSE of the reconstruction of frame t from the stack :math:`I_{t-9:t}`."""
+
+    column = "conv_ae"
+    inputs = ("image",)
+    MODEL, CONFIG = ConvAE, ConvAEConfig
 
     def reset(self) -> None:
         """Start a new clip: forget the stack."""
@@ -131,7 +139,7 @@ class ConvAEScorer(_Scorer):
         return s
 
 
-class AnoPredScorer(_Scorer):
+class AnoPredScorer(_ImageScorer):
     """AnoPred: :math:`-\\mathrm{PSNR}(\\hat I_t, I_t)`, :math:`\\hat I_t` predicted from :math:`I_{t-4:t-1}`.
 
     The prediction of the next frame is made as soon as frame t is in (so the next update only
@@ -141,21 +149,7 @@ class AnoPredScorer(_Scorer):
 
     column = "anopred"
     inputs = ("image",)
-
-    def __init__(self, model: UNet, calibration: Calibration | None = None, meta: dict | None = None) -> None:
-        self.model = model.eval()
-        self.config: AnoPredConfig = model.config
-        self._init_common(calibration, meta)
-        self.reset()
-
-    @classmethod
-    def from_checkpoint_obj(cls, ck: Checkpoint) -> "AnoPredScorer":
-        where = ck.path or "checkpoint"
-        try:
-            model = UNet(AnoPredConfig.from_dict(ck.config))
-        except TypeError as e:
-            raise XenError(f"{where}: bad anopred config ({e})") from None
-        return cls(_load(model, ck.state_dict, "anopred", where), ck.calibration, ck.meta)
+    MODEL, CONFIG = UNet, AnoPredConfig
 
     def reset(self) -> None:
         """Start a new clip: forget the past frames and the pending prediction."""
