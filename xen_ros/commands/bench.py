@@ -13,7 +13,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         formatter_class=HelpFormatter,
         description="Measure, for the edge and paper scene profiles: offline scoring throughput per expert; the\n"
                     "four-node graph fed live at 10 Hz and 30 Hz (640x480): end-to-end latency image stamp ->\n"
-                    "/anomaly_score (p50/p99), frames dropped, per-node compute p50/p99, CPU %% and peak RSS; and the\n"
+                    "/anomaly_score (p50/p99), frames dropped, per-node compute p50/p99, CPU % and peak RSS; and the\n"
                     "models' parameters and FLOPs next to the paper's Table 7. Writes bench/results/<stamp>.json/.md.\n\n"
                     "example:\n  xen bench --duration 20")
     p.add_argument("--profiles", default="edge,paper", help="scene profiles to measure")
