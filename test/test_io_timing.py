@@ -106,3 +106,11 @@ def test_grid_anchor_keeps_the_same_stamps_when_the_first_frames_are_missed():
     assert late == [t for t in full if t >= stamps[4]]
     g = RateSubsampler(10.0, grid=True)
     assert [t for t in stamps if g.update(t)] == full  # from t = 0 the anchors agree
+
+
+def test_checkpoint_build_rejects_weights_that_do_not_fit(tmp_path):
+    ck = Checkpoint("interaction", {"n": 2}, {"weight": torch.ones(3, 3), "bias": torch.zeros(3)})
+    model = ck.build(lambda cfg: torch.nn.Linear(3, 3), "test")
+    assert torch.equal(model.weight, torch.ones(3, 3)) and not model.training
+    with pytest.raises(XenError, match="do not fit the test model"):
+        ck.build(lambda cfg: torch.nn.Linear(cfg["n"], 3), "test")

@@ -40,6 +40,20 @@ class Checkpoint:
     meta: dict[str, Any] = field(default_factory=dict)
     path: Path | None = None
 
+    def build(self, factory, what: str):
+        """Rebuild a model from this checkpoint: ``factory(config)``, then load the weights.
+
+        Raises:
+            XenError: When the config does not make a model or the weights do not fit it.
+        """
+        where = self.path or "checkpoint"
+        try:
+            model = factory(self.config)
+            model.load_state_dict(dict(self.state_dict))
+        except (TypeError, ValueError, RuntimeError, KeyError) as e:
+            raise XenError(f"{where}: weights do not fit the {what} model ({str(e).splitlines()[0][:200]})") from None
+        return model.eval()
+
     def save(self, path: str | Path) -> None:
         path = Path(path)
         path.parent.mkdir(parents=True, exist_ok=True)

@@ -105,12 +105,7 @@ class _ImageScorer(_Scorer):
 
     @classmethod
     def from_checkpoint_obj(cls, ck: Checkpoint):
-        where = ck.path or "checkpoint"
-        try:
-            model = cls.MODEL(cls.CONFIG.from_dict(ck.config))
-        except TypeError as e:
-            raise XenError(f"{where}: bad {cls.column} config ({e})") from None
-        return cls(_load(model, ck.state_dict, cls.column, where), ck.calibration, ck.meta)
+        return cls(ck.build(lambda cfg: cls.MODEL(cls.CONFIG.from_dict(cfg)), cls.column), ck.calibration, ck.meta)
 
 
 class ConvAEScorer(_ImageScorer):

@@ -235,10 +235,4 @@ class BehaviorScorer:
 
 def model_from_checkpoint(ck: Checkpoint) -> BehaviorModel:
     """Rebuild the behavior model of a checkpoint (XenError on a mismatch)."""
-    try:
-        model = BehaviorModel(BehaviorConfig.from_dict(ck.config))
-        model.load_state_dict(ck.state_dict)
-    except (TypeError, RuntimeError, KeyError) as e:
-        where = ck.path or "checkpoint"
-        raise XenError(f"{where}: weights do not fit the behavior model ({str(e).splitlines()[0][:200]})") from None
-    return model.eval()
+    return ck.build(lambda cfg: BehaviorModel(BehaviorConfig.from_dict(cfg)), "behavior")

@@ -24,7 +24,6 @@ import torch
 
 from xen_core.calibration import Calibration
 from xen_core.checkpoint import Checkpoint, resolve_checkpoint
-from xen_core.errors import XenError
 from xen_core.interaction.model import GRUAE, InteractionConfig
 from xen_core.tracks import TrackBuffer
 
@@ -171,10 +170,4 @@ class InteractionScorer:
 
 def model_from_checkpoint(ck: Checkpoint) -> GRUAE:
     """Rebuild the GRU-AE of a checkpoint (XenError on a config or weights mismatch)."""
-    try:
-        model = GRUAE(InteractionConfig.from_dict(ck.config))
-        model.load_state_dict(ck.state_dict)
-    except (TypeError, RuntimeError, KeyError) as e:
-        where = ck.path or "checkpoint"
-        raise XenError(f"{where}: weights do not fit the interaction model ({str(e).splitlines()[0][:200]})") from None
-    return model.eval()
+    return ck.build(lambda cfg: GRUAE(InteractionConfig.from_dict(cfg)), "interaction")
