@@ -38,10 +38,10 @@ setup(
     entry_points={
         "console_scripts": [
             "xen = xen_ros.cli:main",
-            "scene_expert = xen_ros.scene_node:main",
-            "interaction_expert = xen_ros.interaction_node:main",
-            "behavior_expert = xen_ros.behavior_node:main",
-            "fusion = xen_ros.fusion_node:main",
+            "scene_expert = xen_ros.nodes.scene_node:main",
+            "interaction_expert = xen_ros.nodes.interaction_node:main",
+            "behavior_expert = xen_ros.nodes.behavior_node:main",
+            "fusion = xen_ros.nodes.fusion_node:main",
         ],
     },
 )

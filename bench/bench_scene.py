@@ -18,11 +18,11 @@ import cv2
 import numpy as np
 import torch
 
-from xen_core.depth import ExpansionDisparity
-from xen_core.flow import DISFlow, resize_flow
-from xen_core.scene.model import PROFILES, SCENE_SIZE, SceneNets, complexity
-from xen_core.scene.scorer import SceneScorer, flow_tensor, image_tensor
-from xen_core.scene.train import scene_config
+from xen_core.inputs.depth import ExpansionDisparity
+from xen_core.inputs.flow import DISFlow, resize_flow
+from xen_core.experts.scene.model import PROFILES, SCENE_SIZE, SceneNets, complexity
+from xen_core.experts.scene.scorer import SceneScorer, flow_tensor, image_tensor
+from xen_core.experts.scene.train import scene_config
 
 REPO = Path(__file__).resolve().parents[1]
 DATA = Path(os.environ.get("XEN_SHARED_DATA", REPO.parent / "shared" / "data"))

@@ -34,13 +34,13 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from xen_core.behavior.model import BehaviorModel
-from xen_core.behavior.scorer import BehaviorScorer
-from xen_core.behavior.train import score_modes
-from xen_core.interaction.model import GRUAE
-from xen_core.interaction.scorer import InteractionScorer
-from xen_core.lowpass import smooth_clip
-from xen_core.tracks import TrackClip, read_tracks, score_clips
+from xen_core.experts.behavior.model import BehaviorModel
+from xen_core.experts.behavior.scorer import BehaviorScorer
+from xen_core.experts.behavior.train import score_modes
+from xen_core.experts.interaction.model import GRUAE
+from xen_core.experts.interaction.scorer import InteractionScorer
+from xen_core.scores.lowpass import smooth_clip
+from xen_core.inputs.tracks import TrackClip, read_tracks, score_clips
 
 SWERVE_LEN = 10  # steps (1 s at 10 Hz)
 COLLIDE_LEN = 10
@@ -239,7 +239,7 @@ def main(argv=None) -> int:
                     "raw": auc(neg_raw, np.concatenate(pos_raw)), "lowpassed": auc(neg_lp, np.concatenate(pos_lp)),
                     "positives": int(sum(len(p) for p in pos_raw)), "negatives": int(np.isfinite(neg_raw).sum())}
     if cal_unscaled:
-        from xen_core.calibration import Calibration
+        from xen_core.scores.calibration import Calibration
 
         cu = Calibration.from_dict(cal_unscaled)["beh"]
         normal = experts["beh"][1]["trained_unscaled"]["normal"]

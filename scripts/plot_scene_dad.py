@@ -19,7 +19,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from xen_core.checkpoint import resolve_checkpoint  # noqa: E402
-from xen_core.scores_io import read_scores_csv  # noqa: E402
+from xen_core.scores.io import read_scores_csv  # noqa: E402
 
 
 def main() -> None:

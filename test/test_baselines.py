@@ -80,8 +80,8 @@ def falling(losses: list[float], k: int = 3) -> bool:
 @pytest.fixture(scope="module")
 def fol_ck(tmp_path_factory):
     """A FOL (box+flow, edge widths) trained a few steps on a generated clip with its frames."""
-    from xen_core.tracks import TrackClip
-    from xen_core.video import parse_source
+    from xen_core.inputs.tracks import TrackClip
+    from xen_core.inputs.video import parse_source
 
     d = tmp_path_factory.mktemp("fol")
     frames, boxes = scene(30)
@@ -175,8 +175,8 @@ def test_anopred_scorer_is_neg_psnr_of_the_prediction():
 
 
 def test_fol_scorer_is_the_behavior_scorer_unscaled(fol_ck):
-    from xen_core.behavior.scorer import BehaviorScorer
-    from xen_core.flow import DISFlow
+    from xen_core.experts.behavior.scorer import BehaviorScorer
+    from xen_core.inputs.flow import DISFlow
 
     ck, _, _ = fol_ck
     frames, boxes = scene(20, seed=3)
@@ -213,7 +213,7 @@ def test_object_map_by_hand():
 
 
 def test_fol_ensemble_builds_and_scores_the_fused_map(fol_ck, anopred_ck):
-    from xen_core.video import parse_source
+    from xen_core.inputs.video import parse_source
 
     fck, _, d = fol_ck
     _, boxes = scene(30)
@@ -248,7 +248,7 @@ def test_causality_prefix_scores_do_not_change(kind, fol_ck, anopred_ck):
     elif kind == "fol":
         scorer = FOLScorer.from_checkpoint_obj(fck)
     else:
-        from xen_core.video import parse_source
+        from xen_core.inputs.video import parse_source
 
         _, boxes = scene(30)
         ens = build_fol_ensemble(anopred_ck, fck, {"clip": parse_source(d / "clip", 10.0)}, {"clip": boxes},
@@ -322,7 +322,7 @@ def test_describe_matches_table7_where_the_architecture_does():
 # ------------------------------------------------------------------------------------------ CLI
 def test_cli_train_and_score(tmp_path, capsys):
     from xen_core.cli import run
-    from xen_core.scores_io import read_scores_csv
+    from xen_core.scores.io import read_scores_csv
 
     frames, boxes = scene(24)
     write_folder(tmp_path / "a", frames[:14])
@@ -356,7 +356,7 @@ def test_cli_train_and_score(tmp_path, capsys):
 def test_shipped_checkpoint_scores_a_dad_clip(kind, shared_data):
     from xen_core.baselines import score_source
     from xen_core.checkpoint import default_checkpoint_path
-    from xen_core.tracks import read_tracks
+    from xen_core.inputs.tracks import read_tracks
 
     if not default_checkpoint_path(kind).is_file():
         pytest.skip(f"no shipped {kind} checkpoint")

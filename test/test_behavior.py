@@ -5,11 +5,11 @@ import numpy as np
 import pytest
 import torch
 
-from xen_core.behavior import BehaviorConfig, BehaviorModel, BehaviorScorer, describe, parse_inputs
-from xen_core.behavior.roi_align import roi_align
-from xen_core.behavior.scorer import flow_features, object_score
+from xen_core.experts.behavior import BehaviorConfig, BehaviorModel, BehaviorScorer, describe, parse_inputs
+from xen_core.experts.behavior.roi_align import roi_align
+from xen_core.experts.behavior.scorer import flow_features, object_score
 from xen_core.errors import XenError
-from xen_core.tracks import synthetic_clip
+from xen_core.inputs.tracks import synthetic_clip
 
 
 def test_roi_align_linear_field_is_exact_at_bin_centres():
@@ -122,7 +122,7 @@ def test_causality_prefix_scores_do_not_change():
 
 
 def test_modalities_run_and_image_needs_weights(monkeypatch, tmp_path):
-    from xen_core.behavior import backbone as bb
+    from xen_core.experts.behavior import backbone as bb
 
     assert parse_inputs("box+flow") == ("box", "flow") and parse_inputs("image,box,flow") == ("box", "flow", "image")
     with pytest.raises(XenError):
@@ -145,7 +145,7 @@ def test_modalities_run_and_image_needs_weights(monkeypatch, tmp_path):
 
 
 def test_backbone_weights_load_when_fetched():
-    from xen_core.behavior import backbone as bb
+    from xen_core.experts.behavior import backbone as bb
 
     if not bb.WEIGHTS_FILE.is_file():
         pytest.skip(f"MobileNetV2 weights not fetched ({bb.SETUP_COMMAND})")
@@ -155,7 +155,7 @@ def test_backbone_weights_load_when_fetched():
 
 
 def test_training_loss_falls_box_only(tmp_path):
-    from xen_core.behavior.train import train_behavior
+    from xen_core.experts.behavior.train import train_behavior
 
     torch.set_num_threads(1)
     clips = {f"c{k}": synthetic_clip(f"c{k}", n_frames=60, n_tracks=6, seed=k, noise=0.0005) for k in range(4)}
@@ -197,7 +197,7 @@ def test_video_frame_source_rewinds_for_a_second_pass(tmp_path):
     import cv2
     import numpy as np
 
-    from xen_core.behavior.frames import FrameSource
+    from xen_core.inputs.frames import FrameSource
 
     path = tmp_path / "clip.avi"
     w = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*"MJPG"), 10.0, (32, 24))

@@ -5,10 +5,10 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from xen_core.calibration import Calibration, ExpertCalibration, calibrate_clips, fit_expert
+from xen_core.scores.calibration import Calibration, ExpertCalibration, calibrate_clips, fit_expert
 from xen_core.errors import XenError
-from xen_core.lowpass import smooth_clip
-from xen_core.scores_io import ClipScores
+from xen_core.scores.lowpass import smooth_clip
+from xen_core.scores.io import ClipScores
 
 
 def test_real_support_moments_match_kde_closed_form(rng):

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from xen_core.examples import make_example
-from xen_core.scores_io import read_scores_csv
+from xen_core.scores.io import read_scores_csv
 from xen_ros.cli import main
 
 

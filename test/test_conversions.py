@@ -9,7 +9,7 @@ import pytest
 pytest.importorskip("rclpy", reason="rclpy (ros-jazzy-rclpy) not importable")
 
 from xen_ros import conversions as cv  # noqa: E402
-from xen_core.alarm import AlarmGate  # noqa: E402
+from xen_core.fusion.alarm import AlarmGate  # noqa: E402
 
 
 def test_image_encodings_and_padding(rng):
@@ -115,7 +115,7 @@ def test_scores_round_trip_exact():
 
 
 def test_fusion_state_round_trip():
-    from xen_core.fusion import FusionStep
+    from xen_core.fusion.kalman import FusionStep
 
     step = FusionStep(0.5, 0.25, True, {"ffp": 1.0, "int": -0.5}, {"ffp": 2.0, "int": None}, ("ffp",))
     stamp, st = cv.msg_to_fusion_state(cv.fusion_state_to_msg(7, "cam", step, False, ["interaction"]))

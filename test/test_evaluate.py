@@ -5,10 +5,10 @@ import cv2
 import numpy as np
 import pytest
 
-from xen_core.calibration import Calibration, ExpertCalibration
-from xen_core.datasets import dota_code, load_clips, load_dota
+from xen_core.scores.calibration import Calibration, ExpertCalibration
+from xen_core.eval.datasets import dota_code, load_clips, load_dota
 from xen_core.errors import XenError
-from xen_core.evaluate import score_clip, write_report
+from xen_core.eval.evaluate import score_clip, write_report
 
 
 def make_dota(root, n_clips=4, T=30, size=(64, 48)):
@@ -92,7 +92,7 @@ def test_dota_loader_reads_layout_and_exclusive_end(tmp_path):
 def test_dota_annotation_json_is_read_and_cross_checked(tmp_path, shared_data):
     import shutil
 
-    from xen_core.datasets import read_dota_annotation
+    from xen_core.eval.datasets import read_dota_annotation
 
     sample = shared_data / "dota" / "annotations_sample" / "J-j5eIHg8I0_001654.json"
     a = read_dota_annotation(sample)

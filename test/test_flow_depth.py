@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 import torch
 
-from xen_core.depth import ExpansionDisparity, MiDaSDisparity, flow_divergence, make_depth_provider
+from xen_core.inputs.depth import ExpansionDisparity, MiDaSDisparity, flow_divergence, make_depth_provider
 from xen_core.errors import XenError
-from xen_core.flow import FLOW_SIZE, DISFlow, FlowProvider, make_flow_provider, resize_flow
+from xen_core.inputs.flow import FLOW_SIZE, DISFlow, FlowProvider, make_flow_provider, resize_flow
 
 
 def _texture(rng, h=240, w=320):

@@ -1,11 +1,11 @@
 import numpy as np
 import pytest
 
-from xen_core.calibration import Calibration, ExpertCalibration
+from xen_core.scores.calibration import Calibration, ExpertCalibration
 from xen_core.errors import XenError
-from xen_core.fusion import KalmanFusion, XenFusion, fuse_clip, parse_experts
-from xen_core.lowpass import smooth_clip
-from xen_core.scores_io import ClipScores
+from xen_core.fusion.kalman import KalmanFusion, XenFusion, fuse_clip, parse_experts
+from xen_core.scores.lowpass import smooth_clip
+from xen_core.scores.io import ClipScores
 
 
 def reference_kf(zs, n, start):

@@ -6,10 +6,10 @@ import pytest
 import torch
 
 from xen_core.checkpoint import Checkpoint
-from xen_core.interaction import GRUAE, InteractionConfig, InteractionScorer, describe
-from xen_core.interaction.model import anchor_transform, interaction_loss, inverse_anchor_transform, loss_scales
-from xen_core.interaction.scorer import distance_score, select_pairs
-from xen_core.tracks import synthetic_clip
+from xen_core.experts.interaction import GRUAE, InteractionConfig, InteractionScorer, describe
+from xen_core.experts.interaction.model import anchor_transform, interaction_loss, inverse_anchor_transform, loss_scales
+from xen_core.experts.interaction.scorer import distance_score, select_pairs
+from xen_core.inputs.tracks import synthetic_clip
 
 
 def test_anchor_transform_hand_values():
@@ -132,7 +132,7 @@ def test_causality_prefix_scores_do_not_change():
 
 
 def test_training_loss_falls_and_checkpoint_roundtrip(tmp_path):
-    from xen_core.interaction.train import train_interaction
+    from xen_core.experts.interaction.train import train_interaction
 
     torch.set_num_threads(1)
     clips = {f"c{k}": synthetic_clip(f"c{k}", n_frames=60, n_tracks=8, seed=k) for k in range(4)}
@@ -162,7 +162,7 @@ def test_describe_near_table7():
 
 def test_cli_errors_and_score(tmp_path, capsys):
     from xen_core.cli import run
-    from xen_core.scores_io import read_scores_csv
+    from xen_core.scores.io import read_scores_csv
 
     p = tmp_path / "clipA.csv"
     rows = ["frame,track_id,label,x1,y1,x2,y2,score"]

@@ -2,11 +2,11 @@ import numpy as np
 import pytest
 import torch
 
-from xen_core.calibration import Calibration, ExpertCalibration
+from xen_core.scores.calibration import Calibration, ExpertCalibration
 from xen_core.checkpoint import Checkpoint, load_checkpoint, resolve_checkpoint
 from xen_core.errors import XenError
-from xen_core.scores_io import ClipScores, read_labels_csv, read_scores_csv, write_scores_csv
-from xen_core.timing import RateSubsampler
+from xen_core.scores.io import ClipScores, read_labels_csv, read_scores_csv, write_scores_csv
+from xen_core.inputs.timing import RateSubsampler
 
 
 def test_scores_roundtrip_keeps_empty_cells(tmp_path):

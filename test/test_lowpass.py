@@ -3,7 +3,7 @@ import pytest
 from scipy import signal
 
 from xen_core.errors import XenError
-from xen_core.lowpass import ButterworthLowPass, smooth_clip
+from xen_core.scores.lowpass import ButterworthLowPass, smooth_clip
 
 
 @pytest.mark.parametrize("fs", [10.0, 30.0])

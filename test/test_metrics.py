@@ -1,10 +1,10 @@
 import numpy as np
 import pytest
 
-from xen_core.classify import classify_clip, top_mean
+from xen_core.eval.classify import classify_clip, top_mean
 from xen_core.errors import XenError
-from xen_core.metrics import best_f1, evaluate, f1_at, minmax, roc_auc
-from xen_core.scores_io import ClipLabels, ClipScores
+from xen_core.eval.metrics import best_f1, evaluate, f1_at, minmax, roc_auc
+from xen_core.scores.io import ClipLabels, ClipScores
 
 sklearn_metrics = pytest.importorskip("sklearn.metrics", reason="scikit-learn is the test reference")
 

@@ -167,7 +167,7 @@ def play(bag: Path, env: dict, rate: float = 1.0) -> None:
 
 
 def read_fused_csv(path: Path):
-    from xen_core.scores_io import read_scores_csv
+    from xen_core.scores.io import read_scores_csv
 
     return next(iter(read_scores_csv(path, ["score", "threshold", "alarm"]).values()))
 
@@ -219,7 +219,7 @@ def run_graph_on_bag(tmp: Path, env: dict, params: Path, bag: Path, settle: floa
 
 
 def compare(tmp: Path, env: dict, bag: Path, offline_frames, offline_score, n: int) -> None:
-    from xen_ros.bag import read_outputs
+    from xen_ros.tools.bag import read_outputs
 
     _xen("bag", "to-csv", tmp / "out_bag", "--like", bag, "-o", tmp / "online_scores.csv",
          "--fused", tmp / "online_fused.csv", env=env)
@@ -236,7 +236,7 @@ def compare(tmp: Path, env: dict, bag: Path, offline_frames, offline_score, n: i
 def test_e2e_fake_scorers_match_offline(tmp_path):
     from test_ros_nodes import FakeBehavior, FakeInteraction, FakeScene, offline_fused
 
-    from xen_core.video import read_clip
+    from xen_core.inputs.video import read_clip
 
     n = 30
     env = _env(tmp_path, 60 + os.getpid() % 30)
@@ -253,7 +253,7 @@ def test_e2e_fake_scorers_match_offline(tmp_path):
         "fusion": {"calibration": str(tmp_path / "cal.json"), "max_wait": 3.0, "stale_after": 5.0}})
     run_graph_on_bag(tmp_path, env, params, bag)
     # offline: the same fakes over the same frames and tracks
-    from xen_core.tracks import read_tracks
+    from xen_core.inputs.tracks import read_tracks
 
     clip = read_clip(frames, FPS, None)
     tb = next(iter(read_tracks(tracks, "csv", (W, H), FPS).values())).boxes
@@ -286,7 +286,7 @@ def _train_real(tmp: Path, env: dict, frames: Path, tracks: Path) -> dict[str, P
 
 
 def test_e2e_real_experts_match_offline(tmp_path):
-    from xen_core.scores_io import ClipScores, read_scores_csv, write_scores_csv
+    from xen_core.scores.io import ClipScores, read_scores_csv, write_scores_csv
 
     n = 30
     env = _env(tmp_path, 30 + os.getpid() % 30)
@@ -334,7 +334,7 @@ def test_e2e_real_experts_match_offline(tmp_path):
 
 # ----------------------------------------------------------------------------------------------- fault
 def test_fault_kill_interaction_expert(tmp_path):
-    from xen_ros.bag import _any_reader, read_outputs
+    from xen_ros.tools.bag import _any_reader, read_outputs
 
     n = 100
     env = _env(tmp_path, 90 + os.getpid() % 9)

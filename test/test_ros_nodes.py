@@ -2,7 +2,7 @@
 
 The fakes have the expert API (``from_checkpoint``/``reset``/``update``,
 ``calibration``, ``bad_boxes``) and are deterministic, so the fused output of
-the graph can be compared with :class:`xen_core.fusion.XenFusion` stepped
+the graph can be compared with :class:`xen_core.fusion.kalman.XenFusion` stepped
 offline over the same frames. ``test_ros_e2e.py`` also uses them (by dotted
 path ``test_ros_nodes:FakeScene`` ...) when the real experts cannot run.
 """
@@ -16,10 +16,10 @@ import pytest
 
 rclpy = pytest.importorskip("rclpy", reason="rclpy (ros-jazzy-rclpy) not importable")
 
-from xen_core.calibration import Calibration, ExpertCalibration  # noqa: E402
+from xen_core.scores.calibration import Calibration, ExpertCalibration  # noqa: E402
 from xen_core.errors import XenError  # noqa: E402
-from xen_core.fusion import XenFusion  # noqa: E402
-from xen_core.tracks import sanitize_boxes  # noqa: E402
+from xen_core.fusion.kalman import XenFusion  # noqa: E402
+from xen_core.inputs.tracks import sanitize_boxes  # noqa: E402
 
 pytestmark = pytest.mark.ros
 
@@ -142,10 +142,10 @@ class Graph:
         from rclpy.executors import SingleThreadedExecutor
         from rclpy.parameter import Parameter
 
-        from xen_ros.behavior_node import BehaviorExpertNode
-        from xen_ros.fusion_node import FusionNode
-        from xen_ros.interaction_node import InteractionExpertNode
-        from xen_ros.scene_node import SceneExpertNode
+        from xen_ros.nodes.behavior_node import BehaviorExpertNode
+        from xen_ros.nodes.fusion_node import FusionNode
+        from xen_ros.nodes.interaction_node import InteractionExpertNode
+        from xen_ros.nodes.scene_node import SceneExpertNode
 
         self.ctx = rclpy.Context()
         rclpy.init(context=self.ctx)

@@ -12,11 +12,11 @@ from torch import nn
 
 from xen_core.checkpoint import default_checkpoint_path, load_checkpoint
 from xen_core.cli import run as xen_run
-from xen_core.depth import ExpansionDisparity
+from xen_core.inputs.depth import ExpansionDisparity
 from xen_core.errors import XenError
-from xen_core.flow import DISFlow
-from xen_core.scene import PROFILES, SceneScorer, describe
-from xen_core.scene.losses import (
+from xen_core.inputs.flow import DISFlow
+from xen_core.experts.scene import PROFILES, SceneScorer, describe
+from xen_core.experts.scene.losses import (
     LAMBDA_D,
     LAMBDA_TV,
     ffp_loss,
@@ -26,8 +26,8 @@ from xen_core.scene.losses import (
     str_loss,
     tv_loss,
 )
-from xen_core.scene.model import OFP, SceneNets, SceneProfile, count_macs, count_params
-from xen_core.scene.train import (
+from xen_core.experts.scene.model import OFP, SceneNets, SceneProfile, count_macs, count_params
+from xen_core.experts.scene.train import (
     calibration_scores,
     extract_clip,
     ffp_indices,
@@ -37,7 +37,7 @@ from xen_core.scene.train import (
     train_scene,
     train_str,
 )
-from xen_core.scene.scorer import SceneFeatures
+from xen_core.experts.scene.scorer import SceneFeatures
 
 torch.set_num_threads(2)
 TINY = SceneProfile("tiny", (4, 8), 4, (4, 2), "ultrafast")
@@ -250,7 +250,7 @@ def test_train_checkpoint_score_roundtrip(tmp_path, rng):
     assert [r["str"] == "" for r in rows[:4]] == [True, True, True, False]
     assert [r["ffp"] == "" for r in rows[:5]] == [True, True, True, True, False]
     feats = SceneFeatures(DISFlow("ultrafast"), ExpansionDisparity(), SIZE)
-    from xen_core.video import read_clip
+    from xen_core.inputs.video import read_clip
 
     clip = extract_clip("clipA", read_clip(a, fps=10), feats)
     ref = calibration_scores(SceneScorer.from_loaded(loaded), clip)
@@ -277,7 +277,7 @@ def test_shipped_checkpoint_scores_a_dad_clip(shared_data):
     path = default_checkpoint_path("scene")
     if not path.is_file():
         pytest.skip(f"no shipped scene checkpoint at {path}")
-    from xen_core.video import iter_frames
+    from xen_core.inputs.video import iter_frames
 
     scorer = SceneScorer.from_checkpoint(None)
     assert {"ffp", "str"} <= set(scorer.calibration.experts)

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from xen_core.errors import XenError
-from xen_core.tracks import (TrackBuffer, clip_name, parse_image_size, read_tracks, sanitize_boxes, split_clips,
+from xen_core.inputs.tracks import (TrackBuffer, clip_name, parse_image_size, read_tracks, sanitize_boxes, split_clips,
                              synthetic_clip)
 
 
@@ -135,8 +135,8 @@ def test_split_and_synthetic():
 
 def test_csv_tracks_keep_the_same_frames_as_the_images(tmp_path):
     """A track that starts late is resampled on the clip's image clock (frame 1 = t 0), as online."""
-    from xen_core.timing import RateSubsampler
-    from xen_core.tracks import read_tracks
+    from xen_core.inputs.timing import RateSubsampler
+    from xen_core.inputs.tracks import read_tracks
 
     p = tmp_path / "clip.csv"
     p.write_text("frame,track_id,label,x1,y1,x2,y2,score\n"

@@ -1,4 +1,4 @@
-"""Reading frame folders and videos at the model rate (xen_core.video)."""
+"""Reading frame folders and videos at the model rate (xen_core.inputs.video)."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from xen_core.errors import XenError
-from xen_core.video import iter_frames, parse_source, read_clip, source_fps
+from xen_core.inputs.video import iter_frames, parse_source, read_clip, source_fps
 
 
 def _folder(tmp_path: Path, n: int, start: int = 1, name: str = "clipA") -> Path:

@@ -21,7 +21,7 @@ from typing import Any
 
 import torch
 
-from xen_core.calibration import Calibration
+from xen_core.scores.calibration import Calibration
 from xen_core.errors import XenError
 
 FORMAT = "xen-checkpoint"

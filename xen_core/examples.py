@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from xen_core.scores_io import ClipLabels, ClipScores, write_labels_csv, write_scores_csv
+from xen_core.scores.io import ClipLabels, ClipScores, write_labels_csv, write_scores_csv
 
 T_READY = {"ffp": 5, "str": 4, "int": 3, "beh": 2}
 

@@ -264,7 +264,7 @@ class Boxes:
         """``{track_id: [cx, cy, w, h]}`` divided by the image size, as the experts take them (Sec. 4.2).
 
         Non-finite values pass through unchanged: the experts' own sanitiser
-        (``xen_core.tracks.sanitize_boxes``) drops and counts them, as offline.
+        (``xen_core.inputs.tracks.sanitize_boxes``) drops and counts them, as offline.
         """
         if width <= 0 or height <= 0:
             raise XenError(f"image size must be positive, got {width}x{height}")
@@ -462,7 +462,7 @@ def diagnostic_to_scores(msg: Any) -> tuple[int, dict[str, float | None]]:
 
 def fusion_state_to_msg(stamp_ns: int, frame_id: str, step: Any, alarm: bool, missing: Sequence[str] = (),
                         reset: bool = False, hardware_id: str = "fusion"):
-    """A :class:`xen_core.fusion.FusionStep` -> the fusion-state ``DiagnosticArray`` (layout in the module doc)."""
+    """A :class:`xen_core.fusion.kalman.FusionStep` -> the fusion-state ``DiagnosticArray`` (layout in the module doc)."""
     from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 
     kv = [("score", fmt_float(step.score)), ("threshold", fmt_float(step.threshold)),

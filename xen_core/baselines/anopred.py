@@ -13,7 +13,7 @@ At 256x256 with ``features_root = 64`` it has 7.70M parameters and 42.0G MACs (T
 
 Loss: what we keep of Liu et al.'s objective is the intensity loss :math:`L_{int} = \|\hat I - I\|_2^2`
 and the gradient loss :math:`L_{gd}` (:math:`\alpha = 1`), both with weight 1 as in the original
-(``xen_core.scene.losses``, the same terms as FFP, averaged over elements). We drop the optical-flow
+(``xen_core.experts.scene.losses``, the same terms as FFP, averaged over elements). We drop the optical-flow
 loss (:math:`\lambda_{op} = 2`: it needs a differentiable flow network, FlowNet; our flow is DIS,
 not differentiable) and the adversarial loss (:math:`\lambda_{adv} = 0.05`: a discriminator to train
 that the CPU budget here does not allow). Score: :math:`-\mathrm{PSNR} = 10 \log_{10}\mathrm{MSE}` of
@@ -29,7 +29,7 @@ from torch import nn
 from torch.nn import functional as F
 
 from xen_core.errors import XenError
-from xen_core.scene.losses import gradient_loss, l2_loss
+from xen_core.experts.scene.losses import gradient_loss, l2_loss
 
 #: Table 7.
 PAPER_PARAMS = 7.7e6

@@ -4,11 +4,11 @@ FOL is a recurrent encoder-decoder over an object's past boxes and RoIAlign flow
 predicts its next :math:`\delta = 10` boxes; the anomaly score is the prediction-consistency STD
 eq. (fol-anomaly-score), *unscaled* (no division by the box height, unlike Xen's behavior expert).
 
-We do not re-implement it: the behavior expert (:mod:`xen_core.behavior`) is FOL-style by design
+We do not re-implement it: the behavior expert (:mod:`xen_core.experts.behavior`) is FOL-style by design
 (Sec. 4.3: box and flow GRU encoders, AvgPool fusion, autoregressive decoder from the anchor box).
-FOL here is a :class:`~xen_core.behavior.model.BehaviorModel` with ``inputs = ("box", "flow")`` (no
+FOL here is a :class:`~xen_core.experts.behavior.model.BehaviorModel` with ``inputs = ("box", "flow")`` (no
 image pipeline) and ``score = "unscaled"``, trained with the behavior expert's trainer
-(:func:`xen_core.behavior.train.train_behavior`: MSE on future boxes, Adam, batch 16, lr 5e-4), in a
+(:func:`xen_core.experts.behavior.train.train_behavior`: MSE on future boxes, Adam, batch 16, lr 5e-4), in a
 checkpoint of its own (``expert = "fol"``) calibrated on its own raw (not low-passed) unscaled scores.
 
 Deviations from the original FOL, named in ``docs/baselines.md``:
@@ -26,7 +26,7 @@ from pathlib import Path
 from typing import Mapping, Sequence
 
 from xen_core import MODEL_RATE_HZ
-from xen_core.behavior.model import BehaviorConfig, BehaviorModel, count_macs, parse_inputs
+from xen_core.experts.behavior.model import BehaviorConfig, BehaviorModel, count_macs, parse_inputs
 from xen_core.checkpoint import Checkpoint
 from xen_core.errors import XenError
 
@@ -64,12 +64,12 @@ def model_from_config(config: Mapping, state_dict: Mapping | None = None, where:
 
 
 def restrict_tracks(clip, first: int | None, last: int | None, name: str):
-    """A copy of a :class:`~xen_core.tracks.TrackClip` kept to frames ``first..last``, renamed.
+    """A copy of a :class:`~xen_core.inputs.tracks.TrackClip` kept to frames ``first..last``, renamed.
 
     Frames ``first`` and ``last`` are made present (possibly empty) so that the clip's frame range,
     and so the model-rate grid of :meth:`TrackClip.iter_frames`, matches the frames of the source.
     """
-    from xen_core.tracks import TrackClip
+    from xen_core.inputs.tracks import TrackClip
 
     lo = clip.first_frame if first is None else first
     hi = clip.last_frame if last is None else last
@@ -113,11 +113,11 @@ def train_fol(
         meta: Extra checkpoint meta (command, data, licence).
     """
     from xen_core.baselines.scorers import FOLScorer, score_source
-    from xen_core.behavior.frames import FrameSource
-    from xen_core.behavior.train import train_behavior
-    from xen_core.calibration import calibrate_clips
-    from xen_core.scores_io import ClipScores
-    from xen_core.tracks import score_clips
+    from xen_core.inputs.frames import FrameSource
+    from xen_core.experts.behavior.train import train_behavior
+    from xen_core.scores.calibration import calibrate_clips
+    from xen_core.scores.io import ClipScores
+    from xen_core.inputs.tracks import score_clips
 
     config = fol_config(profile, inputs)
     frame_sources = None
@@ -146,7 +146,7 @@ def train_fol(
          "train_clips": hist["train_clips"], "val_clips": hist["val_clips"], "steps": hist["steps"],
          "epochs": len(hist["val_loss"]), "batch_size": batch_size, "lr": lr, "optimizer": "Adam (no weight decay)",
          "seed": seed, "rate_hz": rate_hz, "inputs": list(config.inputs), "profile": profile,
-         "trainer": "xen_core.behavior.train.train_behavior", "calibration_clips": sorted(clips),
+         "trainer": "xen_core.experts.behavior.train.train_behavior", "calibration_clips": sorted(clips),
          "train_loss_first10": float(sum(hist["train_loss"][:10]) / max(1, len(hist["train_loss"][:10]))),
          "train_loss_last10": float(sum(hist["train_loss"][-10:]) / max(1, len(hist["train_loss"][-10:]))),
          "val_loss_per_epoch": list(hist["val_loss"]), "train_seconds": time.time() - t0, **(meta or {})}

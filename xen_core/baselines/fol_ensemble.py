@@ -85,7 +85,7 @@ def measure_scales(anopred_scorer, fol_scorer, sources: Mapping[str, object],
     """Stream the clips through AnoPred and FOL and average the frame MSE and the object terms."""
     from tqdm import tqdm
 
-    from xen_core.video import iter_frames
+    from xen_core.inputs.video import iter_frames
 
     errs, objs = [], []
     for name, src in tqdm(sources.items(), desc="ensemble scales", unit="clip", disable=not progress):
@@ -117,7 +117,7 @@ def build_fol_ensemble(anopred_ck: Checkpoint, fol_ck: Checkpoint, sources: Mapp
         tracks: ``{clip: TrackClip.boxes}`` (None for a clip without tracks).
     """
     from xen_core.baselines.scorers import AnoPredScorer, FOLEnsembleScorer, FOLScorer, score_source
-    from xen_core.calibration import calibrate_clips
+    from xen_core.scores.calibration import calibrate_clips
 
     if anopred_ck.expert != "anopred" or fol_ck.expert != "fol":
         raise XenError(f"fol-ensemble needs an anopred and a fol checkpoint, got {anopred_ck.expert!r} and "

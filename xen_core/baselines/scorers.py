@@ -4,14 +4,14 @@ Every scorer has
 
 * ``column``: its score column (one of :data:`xen_core.BASELINES`) and checkpoint ``expert``;
 * ``inputs``: what :meth:`update` needs, a subset of ``("image", "box", "flow")``;
-* ``calibration``: a :class:`~xen_core.calibration.Calibration` holding ``column``, fitted with
-  :func:`~xen_core.calibration.calibrate_clips` on the scorer's own scores on its training clips;
+* ``calibration``: a :class:`~xen_core.scores.calibration.Calibration` holding ``column``, fitted with
+  :func:`~xen_core.scores.calibration.calibrate_clips` on the scorer's own scores on its training clips;
 * ``from_checkpoint(path_or_None)`` (None: the shipped ``xen_core/weights/<column>.pt``), ``reset()``
   and ``update(rgb, boxes=None, flow=None) -> float | None`` (None while not ready).
 
 ``rgb`` is the frame, RGB uint8 HxWx3, at the model rate; ``boxes`` ``{track_id: [cx, cy, w, h]}``
 normalised; ``flow`` the flow from the previous model-rate frame to this one, (H, W, 2) in pixels of
-that field. FOL and FOL-Ensemble compute the flow themselves with :class:`~xen_core.flow.DISFlow`
+that field. FOL and FOL-Ensemble compute the flow themselves with :class:`~xen_core.inputs.flow.DISFlow`
 (the default provider, as in training) from the previous frame when ``flow`` is None, so
 ``update(rgb, boxes)`` is enough. A frame that is not an RGB uint8 image is counted in
 ``bad_frames`` and skipped (the stream goes on; it returns None for that frame).
@@ -33,7 +33,7 @@ from xen_core import MODEL_RATE_HZ
 from xen_core.baselines.anopred import AnoPredConfig, UNet, error_map, neg_psnr_from_map
 from xen_core.baselines.conv_ae import ConvAE, ConvAEConfig, frame_scores
 from xen_core.baselines.fol_ensemble import SIGMA_SCALE, fuse_maps, object_map
-from xen_core.calibration import Calibration
+from xen_core.scores.calibration import Calibration
 from xen_core.checkpoint import Checkpoint, resolve_checkpoint
 from xen_core.errors import XenError
 
@@ -175,7 +175,7 @@ class FOLScorer(_Scorer):
     """FOL: the behavior expert's streaming scorer with a FOL model and ``score = "unscaled"``.
 
     Attributes:
-        behavior: The wrapped :class:`~xen_core.behavior.scorer.BehaviorScorer`.
+        behavior: The wrapped :class:`~xen_core.experts.behavior.scorer.BehaviorScorer`.
         last_objects: ``[(box, s_i)]`` of the objects in the last score: the object's term of
             eq. (fol-anomaly-score) and its box at t (observed, else the mean prediction for t).
     """
@@ -183,7 +183,7 @@ class FOLScorer(_Scorer):
     column = "fol"
 
     def __init__(self, model, calibration: Calibration | None = None, meta: dict | None = None) -> None:
-        from xen_core.behavior.scorer import BehaviorScorer
+        from xen_core.experts.behavior.scorer import BehaviorScorer
 
         self.behavior = BehaviorScorer(model, Calibration(), meta, score="unscaled")
         self.config = model.config
@@ -191,7 +191,7 @@ class FOLScorer(_Scorer):
         self.use_flow = "flow" in self.config.inputs
         self._flow = None
         if self.use_flow:
-            from xen_core.flow import DISFlow
+            from xen_core.inputs.flow import DISFlow
 
             self._flow = DISFlow()
         self._init_common(calibration, meta)
@@ -222,8 +222,8 @@ class FOLScorer(_Scorer):
             boxes: ``{track_id: [cx, cy, w, h]}`` normalised (None: no object).
             flow: Flow from the previous model-rate frame, (H, W, 2) pixels; computed when None.
         """
-        from xen_core.behavior.scorer import object_score
-        from xen_core.tracks import sanitize_boxes
+        from xen_core.experts.behavior.scorer import object_score
+        from xen_core.inputs.tracks import sanitize_boxes
 
         ok = rgb is not None and self._check(rgb)
         if self.use_flow and flow is None and ok and self._prev is not None:
@@ -307,7 +307,7 @@ def score_source(scorer, source, tracks: Mapping[int, Mapping[int, Sequence[floa
                  rate: float | None = None, progress: bool = False):
     """Score one clip frame by frame: ``ClipScores(frames, {scorer.column: values})`` (NaN = not ready).
 
-    The frames drive the clock (:func:`xen_core.video.iter_frames` at the model rate) and each kept
+    The frames drive the clock (:func:`xen_core.inputs.video.iter_frames` at the model rate) and each kept
     frame's boxes (by input frame number) go to the scorer, exactly as ``xen evaluate`` does.
 
     Args:
@@ -319,8 +319,8 @@ def score_source(scorer, source, tracks: Mapping[int, Mapping[int, Sequence[floa
     """
     from tqdm import tqdm
 
-    from xen_core.scores_io import ClipScores
-    from xen_core.video import iter_frames
+    from xen_core.scores.io import ClipScores
+    from xen_core.inputs.video import iter_frames
 
     scorer.reset()
     frames, values = [], []

@@ -1,7 +1,7 @@
 r"""Training of the image baselines (Conv-AE, AnoPred) on normal frames.
 
 The data pipeline is the toolkit's: every source (frame folder or video, ``PATH[@FPS][:FIRST-LAST]``)
-is read at the model rate with :func:`xen_core.video.iter_frames` and downscaled once to the model
+is read at the model rate with :func:`xen_core.inputs.video.iter_frames` and downscaled once to the model
 resolution (area interpolation, as the scorers do).
 
 * Conv-AE samples: the stack :math:`I_{t-T+1:t}` (T = 10), target the stack itself.
@@ -31,10 +31,10 @@ from xen_core import MODEL_RATE_HZ
 from xen_core.baselines.anopred import AnoPredConfig, UNet, anopred_loss
 from xen_core.baselines.conv_ae import ConvAE, ConvAEConfig, conv_ae_loss
 from xen_core.baselines.scorers import AnoPredScorer, ConvAEScorer, resize_rgb
-from xen_core.calibration import calibrate_clips
+from xen_core.scores.calibration import calibrate_clips
 from xen_core.checkpoint import Checkpoint
 from xen_core.errors import XenError
-from xen_core.scores_io import ClipScores
+from xen_core.scores.io import ClipScores
 
 BATCH_SIZE = 4
 LEARNING_RATE = 2e-4
@@ -54,7 +54,7 @@ class ClipFrames:
 
 
 def load_clip(name: str, frames, size: tuple[int, int]) -> ClipFrames:
-    """Keep ``frames`` (an iterable of :class:`~xen_core.video.Frame`) at ``size``."""
+    """Keep ``frames`` (an iterable of :class:`~xen_core.inputs.video.Frame`) at ``size``."""
     numbers, images = [], []
     for fr in frames:
         numbers.append(fr.number)
@@ -67,7 +67,7 @@ def load_clip(name: str, frames, size: tuple[int, int]) -> ClipFrames:
 def load_sources(sources: Sequence, size: tuple[int, int], rate: float = MODEL_RATE_HZ,
                  progress: bool = False) -> list[ClipFrames]:
     """Every source at the model rate and ``size``; clip names must be unique."""
-    from xen_core.video import iter_frames
+    from xen_core.inputs.video import iter_frames
 
     out, seen = [], set()
     for src in tqdm(sources, desc="read clips", unit="clip", disable=not progress):
@@ -207,7 +207,7 @@ def train_image_baseline(
 
     Args:
         kind: ``conv_ae`` or ``anopred``.
-        sources: :class:`~xen_core.video.Source` list (ignored when ``clips`` is given).
+        sources: :class:`~xen_core.inputs.video.Source` list (ignored when ``clips`` is given).
         config: The model config (a profile, possibly with ``size`` changed).
         val: Clip names held out for validation (default: the last source).
         epochs, batch, lr, max_steps, seed: optimisation (``max_steps`` caps the total steps).

@@ -21,7 +21,7 @@ DATA_NOTE = ("Train on normal driving only, e.g. ../shared/data/normal_driving/*
 
 
 def _sources(specs: list[str], fps: float | None):
-    from xen_core.video import parse_source, source_fps
+    from xen_core.inputs.video import parse_source, source_fps
 
     if fps is not None and not fps > 0:
         raise XenError(f"--fps must be > 0, got {fps}")
@@ -42,8 +42,8 @@ def _command() -> str | None:
 def _paired_tracks(sources, tracks: list[str] | None, fmt: str, image_size: str | None) -> dict:
     """``{clip: TrackClip restricted to the source's frame range, or None}`` for each source."""
     from xen_core.baselines.fol import restrict_tracks
-    from xen_core.tracks import parse_image_size, read_tracks
-    from xen_core.video import iter_frames, source_fps
+    from xen_core.inputs.tracks import parse_image_size, read_tracks
+    from xen_core.inputs.video import iter_frames, source_fps
 
     if not tracks:
         return {s.clip: None for s in sources}
@@ -171,7 +171,7 @@ def _add_fol_train(sub) -> None:
 
 def run_train_fol(args: argparse.Namespace) -> int:
     from xen_core.baselines.fol import fol_config, train_fol
-    from xen_core.tracks import read_tracks
+    from xen_core.inputs.tracks import read_tracks
 
     set_threads(args.threads)
     config = fol_config(args.profile, args.inputs)
@@ -308,7 +308,7 @@ def add_score(sub: argparse._SubParsersAction) -> None:
 
 def run_score(args: argparse.Namespace) -> int:
     from xen_core.baselines import SCORERS, score_source
-    from xen_core.scores_io import write_scores_csv
+    from xen_core.scores.io import write_scores_csv
 
     set_threads(args.threads)
     sources = _sources(args.frames, args.fps)

@@ -13,11 +13,11 @@ FRAMES_HELP = """\
 Frames (--frames, one per --tracks file, same order): a folder of images whose stem is the
 frame number (DAD: 001.jpg ..), or a video whose k-th frame (0-based) is frame k+1 for csv
 tracks and frame k for kitti/dota. Needed for the flow and image modalities only; flow is
-OpenCV DIS at 384x672 between consecutive model-rate frames (xen_core.flow)."""
+OpenCV DIS at 384x672 between consecutive model-rate frames (xen_core.inputs.flow)."""
 
 
 def _frames(args: argparse.Namespace, clips) -> dict:
-    from xen_core.behavior.frames import FrameSource
+    from xen_core.inputs.frames import FrameSource
 
     if not args.frames:
         return {}
@@ -28,8 +28,8 @@ def _frames(args: argparse.Namespace, clips) -> dict:
 
 
 def _train(args: argparse.Namespace) -> int:
-    from xen_core.behavior.model import BehaviorConfig, parse_inputs
-    from xen_core.behavior.train import train_behavior
+    from xen_core.experts.behavior.model import BehaviorConfig, parse_inputs
+    from xen_core.experts.behavior.train import train_behavior
 
     set_threads(args.threads)
     inputs = parse_inputs(args.inputs)
@@ -50,9 +50,9 @@ def _train(args: argparse.Namespace) -> int:
 
 
 def _score(args: argparse.Namespace) -> int:
-    from xen_core.behavior.frames import StreamInputs
-    from xen_core.behavior.scorer import BehaviorScorer
-    from xen_core.tracks import score_clips
+    from xen_core.inputs.frames import StreamInputs
+    from xen_core.experts.behavior.scorer import BehaviorScorer
+    from xen_core.inputs.tracks import score_clips
 
     set_threads(args.threads)
     clips = load_clips(args)
@@ -75,7 +75,7 @@ def _score(args: argparse.Namespace) -> int:
 
 
 def add_train(sub: argparse._SubParsersAction) -> None:
-    from xen_core.behavior.train import BATCH_SIZE, LEARNING_RATE
+    from xen_core.experts.behavior.train import BATCH_SIZE, LEARNING_RATE
 
     p = sub.add_parser("behavior", help="train the behavior expert (FOL-style, Sec. 4.3) on normal tracks",
                        formatter_class=HelpFormatter,

@@ -5,9 +5,9 @@ import argparse
 import json
 
 from xen_core import MODEL_RATE_HZ
-from xen_core.calibration import DEFAULT_ALPHA, DEFAULT_SUPPORT, calibrate_clips
+from xen_core.scores.calibration import DEFAULT_ALPHA, DEFAULT_SUPPORT, calibrate_clips
 from xen_core.errors import XenError
-from xen_core.scores_io import read_scores_csv
+from xen_core.scores.io import read_scores_csv
 
 
 def parse_support(text: str | None) -> dict[str, str]:

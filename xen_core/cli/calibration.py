@@ -4,7 +4,7 @@ from __future__ import annotations
 import argparse
 import json
 
-from xen_core.calibration import Calibration
+from xen_core.scores.calibration import Calibration
 from xen_core.checkpoint import default_checkpoint_path, load_checkpoint
 from xen_core.errors import XenError
 

@@ -58,9 +58,9 @@ def load_baselines(columns: list[str], folder: str | None) -> dict:
 
 def load_scorers(folder: str | None) -> dict:
     """The three experts' streaming scorers, from ``folder`` or the shipped defaults."""
-    from xen_core.behavior import BehaviorScorer
-    from xen_core.interaction import InteractionScorer
-    from xen_core.scene import SceneScorer
+    from xen_core.experts.behavior import BehaviorScorer
+    from xen_core.experts.interaction import InteractionScorer
+    from xen_core.experts.scene import SceneScorer
 
     classes = {"scene": SceneScorer, "interaction": InteractionScorer, "behavior": BehaviorScorer}
     return {name: cls.from_checkpoint(_ckpt(folder, EXPERT_FILES[name])) for name, cls in classes.items()}
@@ -69,13 +69,13 @@ def load_scorers(folder: str | None) -> dict:
 def run(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
-    from xen_core.calibration import Calibration
-    from xen_core.datasets import load_clips, load_dota
-    from xen_core.evaluate import score_clip, write_report
-    from xen_core.fusion import START_MODES
+    from xen_core.scores.calibration import Calibration
+    from xen_core.eval.datasets import load_clips, load_dota
+    from xen_core.eval.evaluate import score_clip, write_report
+    from xen_core.fusion.kalman import START_MODES
 
     from xen_core import BASELINES
-    from xen_core.fusion import VARIANTS
+    from xen_core.fusion.kalman import VARIANTS
 
     rows = [v.strip() for v in args.variants.split(",") if v.strip()]
     variants = [v.upper() for v in rows if v.upper() in VARIANTS]

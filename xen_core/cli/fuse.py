@@ -4,9 +4,9 @@ from __future__ import annotations
 import argparse
 
 from xen_core import EXPERTS
-from xen_core.calibration import Calibration
-from xen_core.fusion import START_MODES, XenFusion, fuse_clip, parse_experts
-from xen_core.scores_io import read_scores_csv, write_scores_csv
+from xen_core.scores.calibration import Calibration
+from xen_core.fusion.kalman import START_MODES, XenFusion, fuse_clip, parse_experts
+from xen_core.scores.io import read_scores_csv, write_scores_csv
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:

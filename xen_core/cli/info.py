@@ -6,7 +6,7 @@ import importlib
 import json
 
 #: Packages that expose ``describe() -> list[dict]`` (model, profile, params, flops, paper_params, paper_flops, note).
-MODEL_PACKAGES = ["xen_core.scene", "xen_core.interaction", "xen_core.behavior", "xen_core.baselines"]
+MODEL_PACKAGES = ["xen_core.experts.scene", "xen_core.experts.interaction", "xen_core.experts.behavior", "xen_core.baselines"]
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:

@@ -67,7 +67,7 @@ def expand_tracks(paths: list[str], fmt: str | None) -> tuple[list[Path], str]:
 
 def load_clips(args: argparse.Namespace):
     """``{clip: TrackClip}`` from the tracks options."""
-    from xen_core.tracks import read_tracks
+    from xen_core.inputs.tracks import read_tracks
 
     files, fmt = expand_tracks(args.tracks, args.format)
     args.format = fmt
@@ -99,14 +99,14 @@ def train_meta(args: argparse.Namespace, clips) -> dict:
 
 
 def write_scores(clips_scores: dict, output: str, column: str) -> None:
-    from xen_core.scores_io import write_scores_csv
+    from xen_core.scores.io import write_scores_csv
 
     write_scores_csv(output, clips_scores, [column])
 
 
 def _train(args: argparse.Namespace) -> int:
-    from xen_core.interaction.model import InteractionConfig
-    from xen_core.interaction.train import train_interaction
+    from xen_core.experts.interaction.model import InteractionConfig
+    from xen_core.experts.interaction.train import train_interaction
 
     set_threads(args.threads)
     clips = load_clips(args)
@@ -123,8 +123,8 @@ def _train(args: argparse.Namespace) -> int:
 
 
 def _score(args: argparse.Namespace) -> int:
-    from xen_core.interaction.scorer import InteractionScorer
-    from xen_core.tracks import score_clips
+    from xen_core.experts.interaction.scorer import InteractionScorer
+    from xen_core.inputs.tracks import score_clips
 
     set_threads(args.threads)
     clips = load_clips(args)
@@ -140,8 +140,8 @@ def _score(args: argparse.Namespace) -> int:
 
 
 def add_train(sub: argparse._SubParsersAction) -> None:
-    from xen_core.interaction.model import TAU_STD
-    from xen_core.interaction.train import BATCH_SIZE, LEARNING_RATE
+    from xen_core.experts.interaction.model import TAU_STD
+    from xen_core.experts.interaction.train import BATCH_SIZE, LEARNING_RATE
 
     p = sub.add_parser("interaction", help="train the interaction expert (GRU-AE, Sec. 4.2) on normal tracks",
                        formatter_class=HelpFormatter,

@@ -7,8 +7,8 @@ import json
 import numpy as np
 
 from xen_core.errors import XenError
-from xen_core.metrics import PROTOCOLS, evaluate
-from xen_core.scores_io import read_labels_csv, read_scores_csv
+from xen_core.eval.metrics import PROTOCOLS, evaluate
+from xen_core.scores.io import read_labels_csv, read_scores_csv
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:

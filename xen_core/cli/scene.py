@@ -17,7 +17,7 @@ SOURCE_HELP = ("frame folders or videos; PATH[@FPS][:FIRST-LAST] gives a folder'
 
 
 def _sources(specs: list[str], fps: float | None):
-    from xen_core.video import parse_source
+    from xen_core.inputs.video import parse_source
 
     if fps is not None and not fps > 0:
         raise XenError(f"--fps must be > 0, got {fps}")
@@ -69,10 +69,10 @@ def add_train(sub: argparse._SubParsersAction) -> None:
 
 
 def run_train(args: argparse.Namespace) -> int:
-    from xen_core.depth import make_depth_provider
-    from xen_core.flow import make_flow_provider
-    from xen_core.scene.model import get_profile
-    from xen_core.scene.train import train_scene
+    from xen_core.inputs.depth import make_depth_provider
+    from xen_core.inputs.flow import make_flow_provider
+    from xen_core.experts.scene.model import get_profile
+    from xen_core.experts.scene.train import train_scene
 
     set_threads(args.threads)
     for name in ("epochs_ffp", "epochs_str", "batch"):
@@ -125,8 +125,8 @@ def score_clips(scorer, sources, progress: bool = True) -> dict:
     """``{clip: ClipScores}`` of ``sources``, streamed frame by frame through ``scorer``."""
     from tqdm import tqdm
 
-    from xen_core.scores_io import ClipScores
-    from xen_core.video import iter_frames
+    from xen_core.scores.io import ClipScores
+    from xen_core.inputs.video import iter_frames
 
     out = {}
     for src in sources:
@@ -145,8 +145,8 @@ def score_clips(scorer, sources, progress: bool = True) -> dict:
 
 
 def run_score(args: argparse.Namespace) -> int:
-    from xen_core.scene import SceneScorer
-    from xen_core.scores_io import write_scores_csv
+    from xen_core.experts.scene import SceneScorer
+    from xen_core.scores.io import write_scores_csv
 
     set_threads(args.threads)
     sources = _sources(args.frames, args.fps)

@@ -7,7 +7,7 @@ import sys
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     from xen_core.cli import HelpFormatter
-    from xen_ros.bag import DEFAULT_TOPICS, STORAGES
+    from xen_ros.tools.bag import DEFAULT_TOPICS, STORAGES
 
     p = sub.add_parser("bag", help="make, play, record and convert ROS 2 bags", formatter_class=HelpFormatter,
                        description="ROS 2 bags without rosbag2: the pure-Python rosbags library (sqlite3, mcap).")
@@ -82,7 +82,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def run_from_video(args: argparse.Namespace) -> int:
-    from xen_ros.bag import from_video
+    from xen_ros.tools.bag import from_video
 
     s = from_video(args.source, args.output, args.tracks, args.tracks_format, args.fps, args.rate, args.start,
                    args.image_topic, args.info_topic, args.boxes_topic,
@@ -93,7 +93,7 @@ def run_from_video(args: argparse.Namespace) -> int:
 
 
 def run_play(args: argparse.Namespace) -> int:
-    from xen_ros.bag import play
+    from xen_ros.tools.bag import play
 
     n = play(args.bag, args.rate, args.clock, args.loop, args.topics, args.delay, args.wait_for_subscribers,
              qos_depth=args.qos_depth, progress=not args.no_progress, loops=args.loops)
@@ -102,7 +102,7 @@ def run_play(args: argparse.Namespace) -> int:
 
 
 def run_record(args: argparse.Namespace) -> int:
-    from xen_ros.bag import record
+    from xen_ros.tools.bag import record
 
     record(args.output, args.topics, args.storage, args.duration, args.use_sim_time)
     return 0
@@ -110,7 +110,7 @@ def run_record(args: argparse.Namespace) -> int:
 
 def run_to_csv(args: argparse.Namespace) -> int:
     from xen_core.errors import XenError
-    from xen_ros.bag import to_csv
+    from xen_ros.tools.bag import to_csv
 
     if args.output is None and args.fused is None:
         raise XenError("give -o scores.csv and/or --fused fused.csv")

@@ -1,4 +1,4 @@
-"""``xen bench``: speed of the experts and of the graph on this machine (see xen_ros.benchmark)."""
+"""``xen bench``: speed of the experts and of the graph on this machine (see xen_ros.tools.benchmark)."""
 from __future__ import annotations
 
 import argparse
@@ -24,7 +24,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from xen_ros.benchmark import run_bench
+    from xen_ros.tools.benchmark import run_bench
 
     rep = run_bench([p.strip() for p in args.profiles.split(",") if p.strip()],
                     [float(r) for r in args.rates.split(",") if r.strip()], args.duration, Path(args.output))

@@ -32,8 +32,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from xen_ros.bag import config_file
-    from xen_ros.launcher import Launcher, parse_expert_nodes
+    from xen_ros.tools.bag import config_file
+    from xen_ros.tools.launcher import Launcher, parse_expert_nodes
 
     ros_args = list(args.ros_args)
     if args.use_sim_time:

@@ -1,0 +1,47 @@
+"""One (de)serialiser for the model configs that travel inside checkpoints.
+
+Every model config is a dataclass that inherits :class:`ModelConfig`. ``to_dict`` gives plain JSON types
+(tuples become lists, nested configs become dicts); ``from_dict`` turns them back, ignoring keys the
+dataclass does not know (older checkpoints carry extra bookkeeping such as ``profile``).
+"""
+from __future__ import annotations
+
+import dataclasses
+import typing
+from typing import Any, Mapping, TypeVar
+
+C = TypeVar("C", bound="ModelConfig")
+
+
+def _plain(v: Any) -> Any:
+    if dataclasses.is_dataclass(v) and not isinstance(v, type):
+        return {f.name: _plain(getattr(v, f.name)) for f in dataclasses.fields(v)}
+    if isinstance(v, (tuple, list)):
+        return [_plain(x) for x in v]
+    if isinstance(v, dict):
+        return {k: _plain(x) for k, x in v.items()}
+    return v
+
+
+class ModelConfig:
+    """Mixin for a model-config dataclass: ``to_dict()`` and ``from_dict(d)``."""
+
+    def to_dict(self) -> dict[str, Any]:
+        """The config as JSON-ready types."""
+        return _plain(self)
+
+    @classmethod
+    def from_dict(cls: type[C], d: Mapping[str, Any]) -> C:
+        """The config from :meth:`to_dict` output; unknown keys are ignored, lists become tuples."""
+        hints = typing.get_type_hints(cls)
+        kw: dict[str, Any] = {}
+        for f in dataclasses.fields(cls):
+            if f.name not in d:
+                continue
+            v, t = d[f.name], hints.get(f.name)
+            if isinstance(t, type) and issubclass(t, ModelConfig) and isinstance(v, Mapping):
+                v = t.from_dict(v)
+            elif isinstance(v, list):
+                v = tuple(v)
+            kw[f.name] = v
+        return cls(**kw)

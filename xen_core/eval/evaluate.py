@@ -1,0 +1,251 @@
+"""``xen evaluate``: score a data set with every expert, fuse each variant, and report (paper Sec. 6).
+
+The report follows the shape of the paper's tables, measured with the
+realistic protocol (no per-clip min-max):
+
+* Table 2: AUC and F1 per method (the single experts, Xen-S, Xen-SI,
+  Xen-SIB, and the ★ variants with ``--start immediate``);
+* Table 3: the same split into ego-involved and non-ego-involved clips;
+* Table 4: AUC and F1 per DoTA category (ST ... UK and their -N counterparts).
+
+F1 is measured at the calibrated threshold (τ_exp for a single expert, the
+ensemble τ for a fused variant), as a deployed detector would alarm; the
+best-F1 is in ``report.json`` too.
+
+Scoring runs each expert's streaming scorer frame by frame at the model
+rate, exactly as the ROS nodes do: the frames drive the clock, and each
+kept frame's boxes (by frame number) go to the interaction and behavior
+experts. A clip without tracks gives the object experts no boxes (score 0).
+"""
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Iterable, Mapping, Sequence
+
+import numpy as np
+
+from xen_core import BASELINES, EXPERTS, LOWPASS_EXPERTS, MODEL_RATE_HZ
+from xen_core.scores.calibration import Calibration
+from xen_core.eval.datasets import EvalClip
+from xen_core.errors import XenError
+from xen_core.fusion.kalman import VARIANTS, XenFusion, fuse_clip
+from xen_core.eval.metrics import DOTA_CODES, evaluate
+from xen_core.scores.io import ClipLabels, ClipScores
+
+CATEGORY_ORDER = list(DOTA_CODES) + [c + "-N" for c in DOTA_CODES]
+
+
+@dataclass
+class Method:
+    """A row of the report: a name, the score column and the clips' scores, and its threshold."""
+
+    name: str
+    scores: dict[str, ClipScores]
+    column: str
+    threshold: float
+
+
+def method_name(variant: str, start: str) -> str:
+    return f"Xen-{variant}" + ("*" if start == "immediate" else "")
+
+
+def fuse_variants(raw: Mapping[str, ClipScores], calibration: Calibration, variants: Sequence[str],
+                  starts: Sequence[str]) -> dict[str, dict[str, ClipScores]]:
+    """``{method name: {clip: fused ClipScores (with z_ columns)}}`` for each variant and start mode."""
+    out = {}
+    for v in variants:
+        if v not in VARIANTS:
+            raise XenError(f"unknown variant {v!r}; expected any of {','.join(VARIANTS)}")
+        for start in starts:
+            fusion = XenFusion(calibration, VARIANTS[v], start)
+            out[method_name(v, start)] = {c: fuse_clip(fusion, s, normalized=True) for c, s in raw.items()}
+    return out
+
+
+def methods(raw: Mapping[str, ClipScores], fused: Mapping[str, Mapping[str, ClipScores]],
+            calibration: Calibration) -> list[Method]:
+    """Rows: each single expert at its raw τ, then every fused variant at the ensemble τ.
+
+    A single expert is scored as the fusion sees it: int/beh after the low-pass.
+    """
+    from xen_core.scores.lowpass import smooth_clip
+
+    rows = []
+    for e in EXPERTS + BASELINES:
+        if e not in calibration.experts or not all(e in c.columns for c in raw.values()):
+            continue
+        cal = calibration[e]
+        sc = {}
+        for name, c in raw.items():
+            v = c.columns[e]
+            if e in LOWPASS_EXPERTS:
+                v = smooth_clip(v, calibration.fs, calibration.lowpass_cutoff, calibration.lowpass_order)
+            sc[name] = ClipScores(c.frames, {e: v})
+        rows.append(Method(e, sc, e, cal.threshold))
+    for name, clips in fused.items():
+        first = next(iter(clips.values()))
+        rows.append(Method(name, dict(clips), "score", float(first.columns["threshold"][0])))
+    return rows
+
+
+def build_report(rows: Sequence[Method], labels: Mapping[str, ClipLabels], calibration: Calibration) -> dict:
+    """Metrics of every row, overall, by ego and by category. Empty expert cells count as normal (its mean)."""
+    report: dict = {"protocol": "realistic", "n_clips": len(labels), "methods": {}}
+    for m in rows:
+        fill = calibration[m.column].mean if m.column in calibration.experts else None
+        report["methods"][m.name] = evaluate(m.scores, labels, m.column, "realistic", m.threshold, fill)
+    return report
+
+
+def _cell(d: Mapping | None, key: str) -> str:
+    if d is None or key not in d or d[key] is None or (isinstance(d[key], float) and math.isnan(d[key])):
+        return "-"
+    return f"{100 * d[key]:.1f}"
+
+
+def report_markdown(report: dict, title: str = "xen evaluation") -> str:
+    """The tables of ``report.json`` as Markdown, in the shape of the paper's Tables 2-4."""
+    ms = report["methods"]
+    lines = [f"# {title}", "",
+             f"Realistic protocol (no per-clip min-max), {report['n_clips']} clip(s). AUC and F1 in %; F1 at the "
+             "calibrated threshold (τ_exp for a single expert, the ensemble τ for Xen). `*`: filtering from "
+             "frame 1 (`--start immediate`).", "",
+             "## Overall (Table 2)", "", "| Method | AUC | F1 | best F1 | frames |", "|---|---|---|---|---|"]
+    for name, r in ms.items():
+        lines.append(f"| {name} | {_cell(r, 'auc')} | {_cell(r, 'f1')} | {_cell(r, 'best_f1')} | {r['n_frames']} |")
+    if any("by_ego" in r for r in ms.values()):
+        lines += ["", "## Ego involved vs non-ego involved (Table 3)", "",
+                  "| Method | ego AUC | ego F1 | non-ego AUC | non-ego F1 |", "|---|---|---|---|---|"]
+        for name, r in ms.items():
+            e = r.get("by_ego", {})
+            lines.append(f"| {name} | {_cell(e.get('ego'), 'auc')} | {_cell(e.get('ego'), 'f1')} | "
+                         f"{_cell(e.get('non_ego'), 'auc')} | {_cell(e.get('non_ego'), 'f1')} |")
+    cats = [c for c in CATEGORY_ORDER if any(c in r.get("by_category", {}) for r in ms.values())]
+    cats += sorted({c for r in ms.values() for c in r.get("by_category", {})} - set(cats))
+    if cats:
+        for metric, label in (("auc", "AUC"), ("f1", "F1")):
+            lines += ["", f"## Per category, {label} (Table 4)", "", "| Method | " + " | ".join(cats) + " |",
+                      "|---|" + "---|" * len(cats)]
+            for name, r in ms.items():
+                bc = r.get("by_category", {})
+                lines.append(f"| {name} | " + " | ".join(_cell(bc.get(c), metric) for c in cats) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def plot_clip(path: Path, clip: str, fused: ClipScores, labels: ClipLabels | None, experts: Iterable[str],
+              title: str | None = None) -> None:
+    """One PNG: each expert's normalised score, the fused score, τ, and the labelled anomaly shaded."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(9, 3.6), dpi=100)
+    f = fused.frames
+    colors = {"ffp": "tab:blue", "str": "tab:cyan", "int": "tab:orange", "beh": "tab:green"}
+    for e in experts:
+        z = fused.columns.get(f"z_{e}")
+        if z is not None:
+            ax.plot(f, z, lw=1, alpha=0.8, color=colors[e], label=f"{e} (normalised)")
+    ax.plot(f, fused.columns["score"], lw=2.2, color="black", label="Xen score")
+    tau = float(fused.columns["threshold"][0])
+    ax.axhline(tau, color="red", ls="--", lw=1.2, label=f"τ = {tau:.2f}")
+    if labels is not None and labels.labels.any():
+        on = labels.frames[labels.labels == 1]
+        ax.axvspan(on.min(), on.max(), color="red", alpha=0.12, label="labelled anomaly")
+    ax.set_xlabel("frame")
+    ax.set_ylabel("score (σ of normal data)")
+    ax.set_title(title or clip)
+    ax.legend(loc="upper left", fontsize=7, ncol=3)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def write_report(out_dir: Path, raw: Mapping[str, ClipScores], labels: Mapping[str, ClipLabels],
+                 calibration: Calibration, variants: Sequence[str], starts: Sequence[str],
+                 plot_method: str | None = None, title: str = "xen evaluation") -> dict:
+    """Fuse, measure and write ``report.json``, ``report.md``, ``scores.csv`` and one PNG per clip."""
+    from xen_core.scores.io import write_scores_csv
+
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    fused = fuse_variants(raw, calibration, variants, starts)
+    rows = methods(raw, fused, calibration)
+    report = build_report(rows, labels, calibration)
+    report["variants"], report["starts"] = list(variants), list(starts)
+    report["calibration"] = calibration.to_dict()
+    (out_dir / "report.json").write_text(json.dumps(report, indent=2) + "\n")
+    (out_dir / "report.md").write_text(report_markdown(report, title))
+    write_scores_csv(out_dir / "scores.csv", raw)
+    name = plot_method or method_name(variants[-1], starts[0])
+    experts = VARIANTS[variants[-1]]
+    for clip, f in fused[name].items():
+        plot_clip(out_dir / "plots" / f"{clip}.png", clip, f, labels.get(clip), experts, f"{clip}: {name}")
+    return report
+
+
+def score_clip(clip: EvalClip, scorers: Mapping[str, object], rate: float = MODEL_RATE_HZ,
+               baselines: Mapping[str, object] | None = None) -> ClipScores:
+    """Score one clip with every scorer, frame by frame at the model rate.
+
+    Args:
+        clip: Where the frames and tracks are.
+        scorers: Any of ``{"scene": SceneScorer, "interaction": InteractionScorer,
+            "behavior": BehaviorScorer}``.
+        rate: Model rate in Hz.
+        baselines: ``{column: baseline scorer}`` (``xen_core.baselines.SCORERS``), each
+            stepped as ``update(rgb, boxes)`` on the same frames.
+    """
+    from xen_core.inputs.video import iter_frames
+
+    baselines = dict(baselines or {})
+    tracks = None
+    wants_boxes = any("box" in getattr(b, "inputs", ()) for b in baselines.values())
+    if clip.tracks is not None and ("interaction" in scorers or "behavior" in scorers or wants_boxes):
+        from xen_core.inputs.tracks import read_tracks
+
+        first = next(iter_frames(clip.frames, clip.fps, rate))
+        h, w = first.rgb.shape[:2]
+        tracks = next(iter(read_tracks(clip.tracks, "csv", (w, h), clip.fps).values())).boxes
+    for s in [*scorers.values(), *baselines.values()]:
+        s.reset()
+    beh = scorers.get("behavior")
+    need_flow = beh is not None and "flow" in getattr(beh, "inputs", ())
+    need_image = beh is not None and "image" in getattr(beh, "inputs", ())
+    flow_provider = None
+    if need_flow:
+        from xen_core.inputs.flow import DISFlow
+
+        flow_provider = DISFlow()
+    frames, cols = [], {e: [] for e in EXPERTS + tuple(baselines)}
+    prev = None
+    for fr in iter_frames(clip.frames, clip.fps, rate):
+        frames.append(fr.number)
+        row: dict[str, float | None] = {}
+        if "scene" in scorers:
+            row.update(scorers["scene"].update(fr.rgb))
+        boxes = tracks.get(fr.number, {}) if tracks is not None else {}
+        if "interaction" in scorers:
+            row["int"] = scorers["interaction"].update(boxes)
+        if beh is not None:
+            kw = {}
+            if need_flow:
+                kw["flow"] = None if prev is None else flow_provider.compute(prev, fr.rgb)
+            if need_image:
+                kw["image"] = fr.rgb
+            row["beh"] = beh.update(boxes, **kw)
+        for c, b in baselines.items():
+            row[c] = b.update(fr.rgb, boxes)
+        prev = fr.rgb
+        for e in cols:
+            v = row.get(e)
+            cols[e].append(np.nan if v is None else float(v))
+    present = {"scene": ("ffp", "str"), "interaction": ("int",), "behavior": ("beh",)}
+    keep = [e for k in scorers for e in present[k]] + list(baselines)
+    return ClipScores(np.array(frames, dtype=np.int64), {e: np.array(cols[e]) for e in cols if e in keep})

@@ -1,0 +1,331 @@
+"""Training of the behavior expert on normal tracks (Sec. 4.3, Table 8).
+
+Each track is cut into contiguous runs at the model rate (a tracker gap ends a run). A training
+window starts at the run's first step with zero hidden states, as in the stream, or further on
+with a burn-in of ``BURN_IN`` steps whose outputs carry no loss (the GRU state since the first
+appearance is approximated by the last ``BURN_IN`` steps; this keeps long parked-car tracks
+affordable). At every loss step t the decoder predicts t+1 .. t+delta from the anchor X_t and
+the loss is the MSE against the future boxes of the track that exist (Sec. 4.3: "We train the
+behavior expert with the mean squared error"). Adam without weight decay, batch 16, learning
+rate 5e-4 (Table 8), constant; the weights with the lowest validation loss are kept.
+
+Flow / image need frames (``frames`` maps a clip to a :class:`~xen_core.inputs.frames.FrameSource`).
+Flow features and MobileNetV2 trunk outputs are computed once per kept frame, exactly as the
+scorer does online (DIS flow from the previous kept frame; zeros on a clip's first frame).
+"""
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+from typing import Mapping
+
+import numpy as np
+import torch
+from tqdm import tqdm
+
+from xen_core import MODEL_RATE_HZ
+from xen_core.inputs.frames import FrameSource, StreamInputs
+from xen_core.experts.behavior.model import BehaviorConfig, BehaviorModel
+from xen_core.experts.behavior.scorer import BehaviorScorer, flow_features
+from xen_core.scores.calibration import calibrate_clips
+from xen_core.checkpoint import Checkpoint
+from xen_core.errors import XenError
+from xen_core.inputs.tracks import TrackClip, sanitize_boxes, split_clips
+
+BATCH_SIZE = 16  # Table 8
+LEARNING_RATE = 5e-4  # Table 8
+WINDOW = 48
+BURN_IN = 16
+POSITIONS = 12  # decoded loss steps per training window (of up to WINDOW - BURN_IN = 32)
+
+
+@dataclass
+class Run:
+    """One contiguous run of a track: boxes (L, 4), flow features (L, 50) or None, image rows (L,) or None."""
+
+    clip: str
+    boxes: np.ndarray
+    flow: np.ndarray | None
+    image_idx: np.ndarray | None
+
+
+def prepare_runs(clips: Mapping[str, TrackClip], config: BehaviorConfig, rate_hz: float = MODEL_RATE_HZ,
+                 fps: float | None = None, frames: Mapping[str, FrameSource] | None = None,
+                 backbone: torch.nn.Module | None = None, progress: bool = False
+                 ) -> tuple[list[Run], torch.Tensor | None]:
+    """Cut tracks into runs and precompute their flow features and trunk outputs.
+
+    Returns:
+        ``(runs, trunk)``: ``trunk`` is (F, 320, h, w) for the image modality (rows indexed by
+        ``Run.image_idx``), else None.
+    """
+    need = [m for m in config.inputs if m != "box"]
+    frames = frames or {}
+    if need:
+        missing = [c for c in clips if c not in frames]
+        if missing:
+            raise XenError(f"--inputs {','.join(config.inputs)} needs frames for every clip; none for "
+                           f"{','.join(missing[:3])} (give --frames)")
+    from xen_core.experts.behavior.backbone import preprocess
+
+    runs: list[Run] = []
+    trunk_rows: list[torch.Tensor] = []
+    for name, clip in tqdm(clips.items(), desc="prepare tracks", unit="clip", disable=not progress):
+        stream = StreamInputs({name: frames[name]}, config.inputs) if need else None
+        open_runs: dict[int, dict] = {}
+        step = -1
+        for f, boxes in clip.iter_frames(fps or clip.fps, rate_hz):
+            step += 1
+            clean, _ = sanitize_boxes(boxes)
+            extra = stream(clip, f) if stream else {}
+            ids = sorted(clean)
+            feats = None
+            if "flow" in config.inputs and ids:
+                fl = extra.get("flow")
+                feats = (np.zeros((len(ids), config.flow_dim), np.float32) if fl is None else
+                         flow_features(fl, np.stack([clean[i] for i in ids]), config.roi).numpy())
+            img_row = -1
+            if "image" in config.inputs and extra.get("image") is not None:
+                with torch.no_grad():
+                    trunk_rows.append(backbone(preprocess(extra["image"], config.image_size))[0])
+                img_row = len(trunk_rows) - 1
+            for n, i in enumerate(ids):
+                r = open_runs.get(i)
+                if r is None or r["last"] != step - 1:
+                    if r is not None:
+                        runs.append(_close(name, r))
+                    r = open_runs[i] = {"boxes": [], "flow": [], "img": []}
+                r["last"] = step
+                r["boxes"].append(clean[i])
+                r["flow"].append(feats[n] if feats is not None else None)
+                r["img"].append(img_row)
+        runs += [_close(name, r) for r in open_runs.values()]
+    runs = [r for r in runs if len(r.boxes) >= 2]
+    if "image" in config.inputs:
+        if not trunk_rows:
+            raise XenError("no frame could be read for the image modality")
+        # a frame without an image uses the zero embedding, as the scorer does: row -1 -> a zero-trunk row
+        trunk_rows.append(torch.zeros_like(trunk_rows[0]))
+        trunk = torch.stack(trunk_rows)
+        return runs, trunk
+    return runs, None
+
+
+def _close(name: str, r: dict) -> Run:
+    flow = np.stack(r["flow"]).astype(np.float32) if r["flow"] and r["flow"][0] is not None else None
+    img = np.array(r["img"], dtype=np.int64) if any(v != -1 for v in r["img"]) or r["img"] else None
+    return Run(name, np.stack(r["boxes"]).astype(np.float32), flow, img)
+
+
+def windows(runs: list[Run], window: int = WINDOW, burn_in: int = BURN_IN) -> list[tuple[int, int, int, int]]:
+    """``(run, start, stop, first_loss_step)`` windows covering every step of every run once with a loss."""
+    out = []
+    for n, r in enumerate(runs):
+        L = len(r.boxes)
+        a = 0
+        while True:
+            stop = min(L, a + window)
+            first = a if a == 0 else a + burn_in
+            if first < stop - 1:  # at least one loss step with a future box
+                out.append((n, a, stop, first))
+            if stop >= L:
+                break
+            a = stop - burn_in
+    return out
+
+
+def batch_loss(model: BehaviorModel, runs: list[Run], wins: list[tuple[int, int, int, int]],
+               trunk: torch.Tensor | None, positions: int | None = None,
+               rng: np.random.Generator | None = None) -> tuple[torch.Tensor, int]:
+    """Summed squared error and number of (step, k, coordinate) terms of a batch of windows.
+
+    ``positions``: decode at most this many random loss steps per window (training only: the decoder's
+    delta steps dominate the cost, and neighbouring steps carry nearly the same gradient).
+    """
+    c = model.config
+    B = len(wins)
+    T = max(stop - a for _, a, stop, _ in wins)
+    box = torch.zeros(B, T, 4)
+    flow = torch.zeros(B, T, c.flow_dim) if model.use_flow else None
+    img = torch.full((B, T), -1, dtype=torch.long) if model.use_image else None
+    for b, (n, a, stop, _) in enumerate(wins):
+        r = runs[n]
+        box[b, :stop - a] = torch.from_numpy(r.boxes[a:stop])
+        if flow is not None:
+            flow[b, :stop - a] = torch.from_numpy(r.flow[a:stop])
+        if img is not None:
+            img[b, :stop - a] = torch.from_numpy(r.image_idx[a:stop])
+    hb, hf = model.init_state(B)
+    hs_b, hs_f = [], []
+    for k in range(T):
+        hb, hf = model.encode(box[:, k], flow[:, k] if flow is not None else None, hb, hf)
+        hs_b.append(hb)
+        hs_f.append(hf)
+    sel_b, sel_k, targets, masks = [], [], [], []
+    for b, (n, a, stop, first) in enumerate(wins):
+        r = runs[n]
+        L = len(r.boxes)
+        steps = [t for t in range(first, stop) if t < L - 1]
+        if positions and rng is not None and len(steps) > positions:
+            steps = sorted(rng.choice(steps, positions, replace=False).tolist())
+        for t in steps:
+            fut = np.zeros((c.delta, 4), np.float32)
+            m = np.zeros((c.delta, 1), np.float32)
+            kmax = min(c.delta, L - 1 - t)
+            if kmax <= 0:
+                continue
+            fut[:kmax] = r.boxes[t + 1:t + 1 + kmax]
+            m[:kmax] = 1
+            sel_b.append(b)
+            sel_k.append(t - a)
+            targets.append(fut)
+            masks.append(m)
+    sb, sk = torch.tensor(sel_b), torch.tensor(sel_k)
+    Hb = torch.stack(hs_b, 1)[sb, sk]
+    Hf = torch.stack(hs_f, 1)[sb, sk] if model.use_flow else None
+    E = None
+    if model.use_image:
+        rows = img[sb, sk]
+        E = model.embed_image(trunk[rows])  # row -1 is the zero-trunk row
+    pred = model.decode(box[sb, sk], Hb, Hf, E)
+    tgt, msk = torch.from_numpy(np.stack(targets)), torch.from_numpy(np.stack(masks))
+    sq = ((pred - tgt) ** 2 * msk).sum()
+    return sq, int(msk.sum().item() * 4)
+
+
+@torch.no_grad()
+def evaluate(model: BehaviorModel, runs: list[Run], wins: list, trunk, batch: int = 64) -> float:
+    model.eval()
+    tot, n = 0.0, 0
+    for s in range(0, len(wins), batch):
+        sq, k = batch_loss(model, runs, wins[s:s + batch], trunk)
+        tot, n = tot + float(sq), n + k
+    return tot / max(1, n)
+
+
+def train_behavior(
+    clips: Mapping[str, TrackClip],
+    config: BehaviorConfig | None = None,
+    frames: Mapping[str, FrameSource] | None = None,
+    epochs: int = 5,
+    max_steps: int | None = None,
+    batch_size: int = BATCH_SIZE,
+    lr: float = LEARNING_RATE,
+    val_fraction: float = 0.15,
+    seed: int = 0,
+    rate_hz: float = MODEL_RATE_HZ,
+    fps: float | None = None,
+    progress: bool = True,
+    meta: dict | None = None,
+    backbone: torch.nn.Module | None = None,
+    positions: int | None = POSITIONS,
+) -> tuple[Checkpoint, dict]:
+    """Train the behavior model, calibrate its scores on the training clips, return the checkpoint.
+
+    Args:
+        clips: Normal-traffic clips.
+        config: Model config; ``config.inputs`` picks the modalities.
+        frames: ``{clip: FrameSource}`` for flow / image.
+        epochs, max_steps, batch_size, lr, val_fraction, seed, rate_hz, fps, progress, meta:
+            as for :func:`xen_core.experts.interaction.train.train_interaction`.
+        backbone: Frozen MobileNetV2 trunk (loaded from the local weights file when needed).
+        positions: Loss steps decoded per training window (None: all); validation uses all.
+
+    Returns:
+        ``(checkpoint, history)``.
+    """
+    config = config or BehaviorConfig()
+    torch.manual_seed(seed)
+    rng = np.random.default_rng(seed)
+    if "image" in config.inputs and backbone is None:
+        from xen_core.experts.behavior.backbone import load_backbone
+
+        backbone = load_backbone()
+    runs, trunk = prepare_runs(clips, config, rate_hz, fps, frames, backbone, progress)
+    if not runs:
+        raise XenError("no track of the training clips is seen on two consecutive model-rate frames")
+    train_names, val_names = split_clips(sorted({r.clip for r in runs}), val_fraction, seed)
+    all_w = windows(runs)
+    if val_names:
+        w_train = [w for w in all_w if runs[w[0]].clip in train_names]
+        w_val = [w for w in all_w if runs[w[0]].clip in val_names]
+    elif val_fraction > 0 and len(all_w) >= 10:
+        perm = rng.permutation(len(all_w))
+        n_val = max(1, int(round(val_fraction * len(all_w))))
+        w_val = [all_w[i] for i in sorted(perm[:n_val])]
+        w_train = [all_w[i] for i in sorted(perm[n_val:])]
+    else:
+        w_train, w_val = all_w, []
+    model = BehaviorModel(config)
+    opt = torch.optim.Adam(model.parameters(), lr=lr, weight_decay=0.0)
+    hist: dict = {"train_loss": [], "val_loss": [], "train_clips": train_names, "val_clips": val_names,
+                  "n_train": len(w_train), "n_val": len(w_val)}
+    best, best_state, step, t0 = math.inf, None, 0, time.time()
+    steps_per_epoch = math.ceil(len(w_train) / batch_size)
+    total = min(epochs * steps_per_epoch, max_steps or 10**12)
+    bar = tqdm(total=total, desc="train behavior", unit="step", disable=not progress)
+    for epoch in range(epochs):
+        model.train()
+        order = rng.permutation(len(w_train))
+        for s in range(0, len(order), batch_size):
+            sq, n = batch_loss(model, runs, [w_train[i] for i in order[s:s + batch_size]], trunk, positions, rng)
+            loss = sq / max(1, n)  # MSE
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+            hist["train_loss"].append(float(loss.detach()))
+            step += 1
+            bar.update(1)
+            bar.set_postfix(mse=f"{float(loss.detach()):.3g}", best_val=f"{best:.3g}")
+            if max_steps and step >= max_steps:
+                break
+        v = evaluate(model, runs, w_val, trunk) if w_val else float(np.mean(hist["train_loss"][-steps_per_epoch:]))
+        hist["val_loss"].append(v)
+        if v < best:
+            best, best_state = v, {k: t.detach().clone() for k, t in model.state_dict().items()}
+        if max_steps and step >= max_steps:
+            break
+    bar.close()
+    model.load_state_dict(best_state)
+    model.eval()
+    hist.update(best_val_loss=best, steps=step, train_seconds=time.time() - t0)
+
+    # Calibrate on the model's own raw scores on its training clips, streamed exactly as online.
+    scorer = BehaviorScorer(model, backbone=backbone)
+    extra = StreamInputs(dict(frames or {}), config.inputs) if len(config.inputs) > 1 else None
+    modes = score_modes(scorer, clips, rate_hz, fps, extra, progress)
+    other = "unscaled" if config.score == "scaled" else "scaled"
+    cal = calibrate_clips(modes[config.score], fs=rate_hz, experts=["beh"])
+    cal_other = calibrate_clips(modes[other], fs=rate_hz, experts=["beh"])
+    m = {"validation_loss": best, "validation_loss_kind": "MSE of normalised boxes over the delta horizon",
+         "validation_split": "clips" if val_names else "windows", "train_clips": train_names,
+         "val_clips": val_names, "n_train_windows": len(w_train), "n_val_windows": len(w_val),
+         "epochs": len(hist["val_loss"]), "val_loss_per_epoch": hist["val_loss"], "steps": step, "seed": seed, "batch_size": batch_size, "lr": lr,
+         "optimizer": "Adam (no weight decay)", "rate_hz": rate_hz, "inputs": list(config.inputs),
+         "window": WINDOW, "burn_in": BURN_IN, "positions_per_window": positions,
+         f"calibration_{other}": cal_other.to_dict(), "bad_boxes_in_calibration": scorer.bad_boxes,
+         **(meta or {})}
+    ck = Checkpoint("behavior", config.to_dict(), model.state_dict(), cal, m)
+    return ck, hist
+
+
+def score_modes(scorer: BehaviorScorer, clips: Mapping[str, TrackClip], rate_hz: float, fps: float | None,
+                extra=None, progress: bool = False) -> dict[str, dict]:
+    """Stream clips through the scorer and keep both score modes: ``{"scaled": {clip: ClipScores}, "unscaled": ...}``."""
+    from xen_core.scores.io import ClipScores
+
+    out: dict[str, dict] = {"scaled": {}, "unscaled": {}}
+    for name, clip in tqdm(clips.items(), desc="score beh", unit="clip", disable=not progress):
+        scorer.reset()
+        if extra is not None:
+            extra.reset()
+        frames, vals = [], {"scaled": [], "unscaled": []}
+        for f, boxes in clip.iter_frames(fps or clip.fps, rate_hz):
+            s = scorer.update(boxes, **(extra(clip, f) if extra is not None else {}))
+            frames.append(f)
+            for mode in vals:
+                vals[mode].append(np.nan if s is None else scorer.last_scores[mode])
+        for mode in vals:
+            out[mode][name] = ClipScores(np.array(frames, np.int64), {"beh": np.array(vals[mode], float)})
+    return out

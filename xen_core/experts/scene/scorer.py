@@ -1,0 +1,187 @@
+r"""Streaming scene-expert scores :math:`s^{ffp}_t` and :math:`s^{str}_t` (Sec. 4.1).
+
+Frame by frame at the model rate (:math:`I_1, I_2, \dots`):
+
+* the flow provider gives :math:`f_{t-1}` (from :math:`I_{t-1}` to :math:`I_t`),
+  computed at 384x672 and resized to the scene size with its values scaled
+  (endnote 1); the depth provider gives :math:`d_t`;
+* once the :math:`T_{ffp}-1` past flows :math:`f_{t-3:t-1}` exist (frame
+  :math:`t = T_{ffp}`), OFP predicts :math:`\hat f_t`; STR reconstructs
+  :math:`[\hat f_t, d_t]` and :math:`s^{str}_t = L_{str}` (eq. str-objective);
+  FFP predicts :math:`\hat I_{t+1}` from :math:`[I_t, \hat f_t]`;
+* at the next frame, :math:`s^{ffp}_{t+1} = 10\log_{10}\mathrm{MSE}(\hat I_{t+1}, I_{t+1})`
+  on [0, 1] images: FFP scores from frame :math:`T_{ffp}+1`.
+
+``xen score scene`` and the ROS node both call :meth:`SceneScorer.update`, so
+online and offline scores are the same.
+"""
+from __future__ import annotations
+
+from collections import deque
+from pathlib import Path
+from typing import Any
+
+import cv2
+import numpy as np
+import torch
+
+from xen_core import MODEL_RATE_HZ
+from xen_core.scores.calibration import Calibration
+from xen_core.checkpoint import Checkpoint, resolve_checkpoint
+from xen_core.inputs.depth import DepthProvider, make_depth_provider
+from xen_core.errors import XenError
+from xen_core.inputs.flow import FlowProvider, _check_rgb, make_flow_provider, resize_flow
+from xen_core.experts.scene.losses import LAMBDA_D, LAMBDA_TV, neg_psnr, str_loss
+from xen_core.experts.scene.model import SCENE_SIZE, T_FFP, SceneNets, profile_from_config
+
+
+def scene_image(rgb: np.ndarray, size: tuple[int, int]) -> np.ndarray:
+    """:math:`I_t` downscaled to ``size`` (area interpolation), uint8 HxWx3."""
+    return cv2.resize(rgb, (size[1], size[0]), interpolation=cv2.INTER_AREA)
+
+
+def image_tensor(img: np.ndarray) -> torch.Tensor:
+    """uint8 HxWx3 (or NxHxWx3) -> float (N, 3, H, W) in [-1, 1] (Sec. 4.1)."""
+    t = torch.from_numpy(np.ascontiguousarray(img))
+    if t.ndim == 3:
+        t = t.unsqueeze(0)
+    return t.permute(0, 3, 1, 2).float() / 127.5 - 1.0
+
+
+def flow_tensor(flows: np.ndarray) -> torch.Tensor:
+    """(..., H, W, 2) pixels -> (N, 2k, H, W): k flows concatenated on channels, oldest first."""
+    t = torch.from_numpy(np.ascontiguousarray(flows, dtype=np.float32))
+    if t.ndim == 3:
+        t = t.unsqueeze(0)
+    if t.ndim == 4:  # (k, H, W, 2) -> one sample
+        t = t.unsqueeze(0)
+    n, k, h, w, _ = t.shape
+    return t.permute(0, 1, 4, 2, 3).reshape(n, 2 * k, h, w)
+
+
+class SceneFeatures:
+    """Per-frame inputs of the scene networks: scene image, flow :math:`f_{t-1}`, disparity :math:`d_t`.
+
+    Args:
+        flow: Flow provider (working resolution, pixels).
+        depth: Disparity provider.
+        size: Scene resolution (H, W).
+    """
+
+    def __init__(self, flow: FlowProvider, depth: DepthProvider, size: tuple[int, int] = SCENE_SIZE) -> None:
+        self.flow, self.depth, self.size = flow, depth, (int(size[0]), int(size[1]))
+        self.reset()
+
+    def reset(self) -> None:
+        self._prev: np.ndarray | None = None
+
+    def update(self, rgb: np.ndarray) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]:
+        """``rgb`` -> (image uint8 at size, flow f_{t-1} at size in px or None on the first frame, d_t)."""
+        _check_rgb(rgb)
+        flow = None
+        if self._prev is not None:
+            flow = resize_flow(self.flow.compute(self._prev, rgb), self.size)  # endnote 1
+        self._prev = rgb
+        return scene_image(rgb, self.size), flow, self.depth.compute(rgb, flow, self.size)
+
+
+class SceneScorer:
+    """Streaming :math:`s^{ffp}` and :math:`s^{str}` of one clip at the model rate.
+
+    Args:
+        nets: Trained OFP/FFP/STR.
+        config: The checkpoint config (size, t_ffp, rate, providers, lambdas).
+        calibration: The checkpoint's calibration of ``ffp`` and ``str``.
+        flow: Flow provider (default: from ``config``).
+        depth: Disparity provider (default: from ``config``).
+    """
+
+    def __init__(self, nets: SceneNets, config: dict[str, Any], calibration: Calibration | None = None,
+                 flow: FlowProvider | None = None, depth: DepthProvider | None = None) -> None:
+        # Subnormal floats (activations/weights below 1e-38) make CPU convolutions 5-10x slower;
+        # flushing them to zero changes no score measurably. Process-wide torch setting.
+        torch.set_flush_denormal(True)
+        self.nets = nets.eval()
+        self.config = config
+        self.calibration = calibration if calibration is not None else Calibration()
+        self.size = tuple(config.get("size", SCENE_SIZE))
+        self.t_ffp = int(config.get("t_ffp", T_FFP))
+        self.rate = float(config.get("rate_hz", MODEL_RATE_HZ))
+        self.lambda_d = float(config.get("lambda_d", LAMBDA_D))
+        self.lambda_tv = float(config.get("lambda_tv", LAMBDA_TV))
+        self.features = SceneFeatures(flow or make_flow_provider(config.get("flow")),
+                                      depth or make_depth_provider(config.get("depth")), self.size)
+        self.reset()
+
+    @classmethod
+    def from_checkpoint(cls, path: str | Path | None = None, raft_weights: str | Path | None = None,
+                        midas_weights: str | Path | None = None) -> "SceneScorer":
+        """Load a scene checkpoint (``None``: the shipped default ``xen_core/weights/scene.pt``).
+
+        Args:
+            path: Checkpoint file or None.
+            raft_weights: Local RAFT weights, for a checkpoint trained with RAFT flow.
+            midas_weights: Local MiDaS TorchScript, for a checkpoint trained with MiDaS.
+        """
+        ckpt = resolve_checkpoint(path, "scene")
+        return cls.from_loaded(ckpt, raft_weights, midas_weights)
+
+    @classmethod
+    def from_loaded(cls, ckpt: Checkpoint, raft_weights: str | Path | None = None,
+                    midas_weights: str | Path | None = None) -> "SceneScorer":
+        """Build from an already loaded :class:`Checkpoint`."""
+        cfg = ckpt.config
+        nets = build_nets(cfg)
+        try:
+            nets.load_state_dict(ckpt.state_dict)
+        except RuntimeError as e:
+            raise XenError(f"{ckpt.path}: weights do not fit the scene config "
+                           f"({str(e).splitlines()[0][:160]})") from None
+        flow = make_flow_provider(cfg.get("flow"), raft_weights)
+        depth = make_depth_provider(cfg.get("depth"), midas_weights)
+        return cls(nets, cfg, ckpt.calibration, flow, depth)
+
+    def reset(self) -> None:
+        """Start a new clip."""
+        self.features.reset()
+        self._flows: deque[np.ndarray] = deque(maxlen=self.t_ffp - 1)
+        self._pending: torch.Tensor | None = None  # \hat I_t predicted at t-1, in [-1, 1]
+        self.frames = 0
+
+    def update(self, rgb: np.ndarray) -> dict[str, float | None]:
+        """Score one RGB uint8 HxWx3 frame at the model rate.
+
+        Returns:
+            ``{"ffp": s_ffp or None, "str": s_str or None}``; ``str`` from the
+            T_ffp-th frame of the clip, ``ffp`` from the (T_ffp+1)-th.
+
+        Raises:
+            XenError: On a frame that is not RGB uint8 HxWx3.
+        """
+        img, flow, disp = self.features.update(rgb)
+        return self.step(img, flow, disp)
+
+    @torch.inference_mode()
+    def step(self, img: np.ndarray, flow: np.ndarray | None, disp: np.ndarray) -> dict[str, float | None]:
+        """One step from precomputed :class:`SceneFeatures` outputs (training calibration uses this)."""
+        self.frames += 1
+        out: dict[str, float | None] = {"ffp": None, "str": None}
+        image = image_tensor(img)
+        if self._pending is not None:
+            # eq. (s_ffp): -PSNR on [0, 1] images
+            out["ffp"] = float(neg_psnr((self._pending + 1) / 2, (image + 1) / 2)[0])
+        if flow is not None:
+            self._flows.append(flow)
+        self._pending = None
+        if len(self._flows) == self.t_ffp - 1:
+            fhat = self.nets.ofp(flow_tensor(np.stack(self._flows)))
+            s = torch.cat([fhat, torch.from_numpy(np.ascontiguousarray(disp))[None, None]], dim=1)
+            rec = self.nets.str(s)
+            out["str"] = float(str_loss(rec, s, self.lambda_d, self.lambda_tv, reduction="none")[0])
+            self._pending = self.nets.ffp(image, fhat)
+        return out
+
+
+def build_nets(cfg: dict[str, Any]) -> SceneNets:
+    """The (untrained) networks a scene config describes."""
+    return SceneNets(profile_from_config(cfg), int(cfg.get("t_ffp", T_FFP)), float(cfg.get("flow_scale", 10.0)))

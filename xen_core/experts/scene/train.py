@@ -1,0 +1,450 @@
+r"""Training the scene expert (Sec. 4.1, Sec. 6, Table 8) on normal driving clips.
+
+1. Every clip is read at the model rate and its inputs are computed once
+   (:class:`~xen_core.experts.scene.scorer.SceneFeatures`: scene image, DIS flow
+   :math:`f_{t-1}` resized with scaling, disparity :math:`d_t`).
+2. **FFP stage**: OFP and FFP jointly, Adam (no weight decay), batch 4, lr 2e-4
+   (Table 8), loss :math:`L_2 + L_{grad} + L_{of}` with equal weights
+   (eq. L_ffp). A sample at time ``t`` is ``(f_{t-3:t-1}, I_t) -> (f_t, I_{t+1})``.
+3. **STR stage**: OFP frozen; :math:`\hat f_t` is computed once for every
+   sample; STR is trained with eq. (str-objective), batch 4, lr 2e-4.
+4. The validation clip(s) are never trained on; each stage keeps the weights
+   of its epoch with the lowest validation loss.
+5. Calibration: the trained :class:`~xen_core.experts.scene.scorer.SceneScorer` is run
+   frame by frame over every training clip (the same code path as
+   ``xen score scene``) and ``calibrate_clips`` fits ``ffp`` (support real)
+   and ``str`` (support positive).
+
+Augmentation (where the paper is silent): a random horizontal flip of the
+whole sample (images, flows with u negated, disparity), since the normal
+data here are ~600 frames.
+"""
+from __future__ import annotations
+
+import copy
+import math
+import time
+from dataclasses import dataclass, field
+from typing import Any, Callable, Iterable, Sequence
+
+import numpy as np
+import torch
+from tqdm import tqdm
+
+from xen_core import MODEL_RATE_HZ
+from xen_core.scores.calibration import calibrate_clips
+from xen_core.checkpoint import Checkpoint
+from xen_core.inputs.depth import DepthProvider, make_depth_provider
+from xen_core.errors import XenError
+from xen_core.inputs.flow import FlowProvider, make_flow_provider
+from xen_core.experts.scene.losses import LAMBDA_D, LAMBDA_TV, ffp_loss, neg_psnr, str_loss
+from xen_core.experts.scene.model import SCENE_SIZE, T_FFP, SceneNets, SceneProfile
+from xen_core.experts.scene.scorer import SceneFeatures, SceneScorer, flow_tensor, image_tensor
+from xen_core.scores.io import ClipScores
+from xen_core.inputs.video import Frame
+
+#: Table 8.
+BATCH_SIZE = 4
+LEARNING_RATE = 2e-4
+
+
+@dataclass
+class ClipData:
+    """One clip's precomputed inputs at the model rate.
+
+    ``flows[j]`` is the flow from frame ``j`` to ``j + 1``; ``disps[j]`` is
+    :math:`d_j`; ``numbers[j]`` the input frame number of frame ``j``.
+    """
+
+    name: str
+    numbers: np.ndarray
+    images: np.ndarray  # (N, H, W, 3) uint8
+    flows: np.ndarray  # (N-1, H, W, 2) float32, pixels
+    disps: np.ndarray  # (N, H, W) float32 in [0, 1]
+
+    def __len__(self) -> int:
+        return len(self.numbers)
+
+
+def extract_clip(name: str, frames: Iterable[Frame], features: SceneFeatures, progress: bool = False) -> ClipData:
+    """Run :class:`SceneFeatures` over a clip once and keep its outputs."""
+    features.reset()
+    numbers, images, flows, disps = [], [], [], []
+    for fr in tqdm(frames, desc=f"flow {name}", unit="frame", disable=not progress, leave=False):
+        img, flow, disp = features.update(fr.rgb)
+        numbers.append(fr.number)
+        images.append(img)
+        disps.append(disp)
+        if flow is not None:
+            flows.append(flow)
+    if not images:
+        raise XenError(f"clip {name}: no frames")
+    h, w = features.size
+    return ClipData(name, np.array(numbers, np.int64), np.stack(images),
+                    np.stack(flows) if flows else np.zeros((0, h, w, 2), np.float32), np.stack(disps))
+
+
+def ffp_indices(clip: ClipData, t_ffp: int = T_FFP) -> list[int]:
+    """Times ``t`` (0-based) with ``f_{t-T+1:t-1}``, ``f_t`` and ``I_{t+1}``: ``T-1 <= t <= N-2``."""
+    return list(range(t_ffp - 1, len(clip) - 1))
+
+
+def str_indices(clip: ClipData, t_ffp: int = T_FFP) -> list[int]:
+    """Times ``t`` (0-based) with ``f_{t-T+1:t-1}`` and ``d_t``: ``T-1 <= t <= N-1``."""
+    return list(range(t_ffp - 1, len(clip)))
+
+
+def _past_flows(clip: ClipData, t: int, t_ffp: int) -> np.ndarray:
+    return clip.flows[t - t_ffp + 1:t]
+
+
+def ffp_batch(clips: Sequence[ClipData], items: Sequence[tuple[int, int]], t_ffp: int = T_FFP,
+              flip: Sequence[bool] | None = None) -> tuple[torch.Tensor, ...]:
+    """Tensors (past flows, I_t, f_t, I_{t+1}) for ``items`` = [(clip index, t)], optionally h-flipped."""
+    past, img, flow, nxt = [], [], [], []
+    for k, (c, t) in enumerate(items):
+        clip = clips[c]
+        p, i0, f, i1 = _past_flows(clip, t, t_ffp), clip.images[t], clip.flows[t], clip.images[t + 1]
+        if flip is not None and flip[k]:
+            p, f = _hflip_flow(p), _hflip_flow(f)
+            i0, i1 = i0[:, ::-1], i1[:, ::-1]
+        past.append(p)
+        img.append(i0)
+        flow.append(f)
+        nxt.append(i1)
+    return (flow_tensor(np.stack(past)), image_tensor(np.stack(img)),
+            flow_tensor(np.stack(flow)[:, None]), image_tensor(np.stack(nxt)))
+
+
+def _hflip_flow(f: np.ndarray) -> np.ndarray:
+    out = f[..., :, ::-1, :].copy()
+    out[..., 0] *= -1.0  # u changes sign under a horizontal flip
+    return out
+
+
+@dataclass
+class TrainResult:
+    """What a stage reports."""
+
+    train_loss: list[float] = field(default_factory=list)
+    val_loss: list[float] = field(default_factory=list)
+    best_epoch: int = -1
+    extra: dict[str, Any] = field(default_factory=dict)
+
+
+def _batches(n: int, batch: int, rng: np.random.Generator) -> list[np.ndarray]:
+    order = rng.permutation(n)
+    return [order[i:i + batch] for i in range(0, n, batch)]
+
+
+def train_ffp(nets: SceneNets, clips: Sequence[ClipData], train: Sequence[tuple[int, int]],
+              val: Sequence[tuple[int, int]], epochs: int, batch: int = BATCH_SIZE, lr: float = LEARNING_RATE,
+              rng: np.random.Generator | None = None, hflip: bool = True, max_steps: int | None = None,
+              progress: bool = True, log: Callable[[str], None] | None = None) -> TrainResult:
+    """Train OFP + FFP jointly with eq. (L_ffp); keep the best-validation weights.
+
+    Args:
+        nets: Networks (OFP and FFP are trained).
+        clips: Precomputed clips.
+        train: Training samples [(clip index, t)].
+        val: Validation samples (may be empty: then the last epoch is kept).
+        epochs: Number of passes over ``train``.
+        batch: Batch size (4, Table 8).
+        lr: Learning rate (2e-4, Table 8).
+        rng: Shuffling / flipping generator.
+        hflip: Random horizontal flips.
+        max_steps: Stop after this many optimiser steps in total (tests).
+        progress: Show a tqdm bar.
+        log: Called with one line per epoch.
+    """
+    rng = rng or np.random.default_rng(0)
+    t_ffp = nets.t_ffp
+    params = list(nets.ofp.parameters()) + list(nets.ffp.parameters())
+    opt = torch.optim.Adam(params, lr=lr, weight_decay=0.0)  # Sec. 6: Adam without weight decay
+    res = TrainResult()
+    best, best_state = math.inf, None
+    steps = 0
+    for ep in range(epochs):
+        nets.ofp.train()
+        nets.ffp.train()
+        losses = []
+        bar = tqdm(_batches(len(train), batch, rng), desc=f"ffp epoch {ep + 1}/{epochs}", unit="batch",
+                   disable=not progress, leave=False)
+        for idx in bar:
+            items = [train[i] for i in idx]
+            flip = rng.random(len(items)) < 0.5 if hflip else None
+            past, img, flow, nxt = ffp_batch(clips, items, t_ffp, flip)
+            fhat = nets.ofp(past)
+            pred = nets.ffp(img, fhat)
+            loss, _ = ffp_loss(pred, nxt, fhat, flow)  # eq. (L_ffp)
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+            losses.append(loss.item())
+            bar.set_postfix(loss=f"{np.mean(losses[-20:]):.4f}")
+            steps += 1
+            if max_steps is not None and steps >= max_steps:
+                break
+        res.train_loss.append(float(np.mean(losses)))
+        v = evaluate_ffp(nets, clips, val) if val else {"loss": res.train_loss[-1]}
+        res.val_loss.append(v["loss"])
+        if log:
+            log(f"ffp epoch {ep + 1}/{epochs}: train {res.train_loss[-1]:.4f} val {v['loss']:.4f}"
+                + (f" (psnr {-v['neg_psnr']:.2f} dB)" if "neg_psnr" in v else ""))
+        if v["loss"] < best:
+            best, best_state, res.best_epoch = v["loss"], copy.deepcopy((nets.ofp.state_dict(), nets.ffp.state_dict())), ep
+            res.extra = v
+        if max_steps is not None and steps >= max_steps:
+            break
+    if best_state is not None:
+        nets.ofp.load_state_dict(best_state[0])
+        nets.ffp.load_state_dict(best_state[1])
+    return res
+
+
+@torch.inference_mode()
+def evaluate_ffp(nets: SceneNets, clips: Sequence[ClipData], items: Sequence[tuple[int, int]],
+                 batch: int = 8) -> dict[str, float]:
+    """Mean L_ffp, its terms, and mean s_ffp (-PSNR) over ``items``."""
+    nets.eval()
+    tot: dict[str, float] = {"loss": 0.0, "l2": 0.0, "grad": 0.0, "of": 0.0, "neg_psnr": 0.0}
+    n = 0
+    for i in range(0, len(items), batch):
+        chunk = items[i:i + batch]
+        past, img, flow, nxt = ffp_batch(clips, chunk, nets.t_ffp)
+        fhat = nets.ofp(past)
+        pred = nets.ffp(img, fhat)
+        loss, parts = ffp_loss(pred, nxt, fhat, flow)
+        k = len(chunk)
+        tot["loss"] += float(loss) * k
+        for key, v in parts.items():
+            tot[key] += v * k
+        tot["neg_psnr"] += float(neg_psnr((pred + 1) / 2, (nxt + 1) / 2).sum())
+        n += k
+    return {k: v / max(n, 1) for k, v in tot.items()}
+
+
+@torch.inference_mode()
+def predict_flows(nets: SceneNets, clips: Sequence[ClipData], items: Sequence[tuple[int, int]], flip: bool = False,
+                  batch: int = 8, progress: bool = False) -> torch.Tensor:
+    """:math:`[\\hat f_t, d_t]` (N, 3, H, W) for STR samples, with the frozen OFP."""
+    nets.ofp.eval()
+    out = []
+    for i in tqdm(range(0, len(items), batch), desc="ofp" + (" (flipped)" if flip else ""), unit="batch",
+                  disable=not progress, leave=False):
+        past, disp = [], []
+        for c, t in items[i:i + batch]:
+            p, d = _past_flows(clips[c], t, nets.t_ffp), clips[c].disps[t]
+            if flip:
+                p, d = _hflip_flow(p), d[:, ::-1]
+            past.append(p)
+            disp.append(d)
+        fhat = nets.ofp(flow_tensor(np.stack(past)))
+        out.append(torch.cat([fhat, torch.from_numpy(np.ascontiguousarray(np.stack(disp)))[:, None]], dim=1))
+    return torch.cat(out) if out else torch.zeros(0, 3, 1, 1)
+
+
+def train_str(nets: SceneNets, clips: Sequence[ClipData], train: Sequence[tuple[int, int]],
+              val: Sequence[tuple[int, int]], epochs: int, batch: int = BATCH_SIZE, lr: float = LEARNING_RATE,
+              lambda_d: float = LAMBDA_D, lambda_tv: float = LAMBDA_TV, rng: np.random.Generator | None = None,
+              hflip: bool = True, max_steps: int | None = None, progress: bool = True,
+              log: Callable[[str], None] | None = None) -> TrainResult:
+    """Train STR with eq. (str-objective), OFP frozen; keep the best-validation weights."""
+    rng = rng or np.random.default_rng(0)
+    for p in nets.ofp.parameters():
+        p.requires_grad_(False)  # Sec. 4.1: OFP is frozen while STR trains
+    x_train = predict_flows(nets, clips, train, progress=progress)
+    x_flip = predict_flows(nets, clips, train, flip=True, progress=progress) if hflip else None
+    x_val = predict_flows(nets, clips, val) if val else None
+    opt = torch.optim.Adam(nets.str.parameters(), lr=lr, weight_decay=0.0)
+    res = TrainResult()
+    best, best_state = math.inf, None
+    steps = 0
+    for ep in range(epochs):
+        nets.str.train()
+        losses = []
+        bar = tqdm(_batches(len(train), batch, rng), desc=f"str epoch {ep + 1}/{epochs}", unit="batch",
+                   disable=not progress, leave=False)
+        for idx in bar:
+            x = x_train[idx]
+            if x_flip is not None:
+                flip = torch.from_numpy(rng.random(len(idx)) < 0.5)
+                x = torch.where(flip.view(-1, 1, 1, 1), x_flip[idx], x)
+            loss = str_loss(nets.str(x), x, lambda_d, lambda_tv)  # eq. (str-objective)
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+            losses.append(loss.item())
+            bar.set_postfix(loss=f"{np.mean(losses[-20:]):.4f}")
+            steps += 1
+            if max_steps is not None and steps >= max_steps:
+                break
+        res.train_loss.append(float(np.mean(losses)))
+        if x_val is not None:
+            nets.str.eval()
+            with torch.inference_mode():
+                v = float(torch.cat([str_loss(nets.str(x_val[i:i + 8]), x_val[i:i + 8], lambda_d, lambda_tv,
+                                              reduction="none") for i in range(0, len(x_val), 8)]).mean())
+        else:
+            v = res.train_loss[-1]
+        res.val_loss.append(v)
+        if log:
+            log(f"str epoch {ep + 1}/{epochs}: train {res.train_loss[-1]:.4f} val {v:.4f}")
+        if v < best:
+            best, best_state, res.best_epoch = v, copy.deepcopy(nets.str.state_dict()), ep
+        if max_steps is not None and steps >= max_steps:
+            break
+    if best_state is not None:
+        nets.str.load_state_dict(best_state)
+    for p in nets.ofp.parameters():
+        p.requires_grad_(True)
+    return res
+
+
+def scene_config(profile: SceneProfile, flow: FlowProvider, depth: DepthProvider,
+                 size: tuple[int, int] = SCENE_SIZE, rate: float = MODEL_RATE_HZ) -> dict[str, Any]:
+    """The checkpoint config: everything :func:`build_nets` and the scorer need."""
+    return {
+        "model": "xen-scene",
+        "profile": profile.to_dict(),
+        "size": [int(size[0]), int(size[1])],
+        "t_ffp": T_FFP,
+        "rate_hz": float(rate),
+        "flow_scale": 10.0,
+        "flow": flow.config(),
+        "depth": depth.config(),
+        "lambda_d": LAMBDA_D,
+        "lambda_tv": LAMBDA_TV,
+        "loss_reduction": "mean",
+        "deviations": [
+            "flow: OpenCV DIS instead of RAFT" if flow.name == "dis" else None,
+            "disparity: inverse time-to-contact from flow divergence instead of MiDaS" if depth.name == "expansion"
+            else None,
+        ],
+    }
+
+
+def calibration_scores(scorer: SceneScorer, clip: ClipData) -> ClipScores:
+    """Stream a precomputed clip through ``scorer.step`` (the ``xen score scene`` code path)."""
+    scorer.reset()
+    ffp, strs = [], []
+    flows = [None] + list(clip.flows)
+    for j in range(len(clip)):
+        s = scorer.step(clip.images[j], flows[j], clip.disps[j])
+        ffp.append(np.nan if s["ffp"] is None else s["ffp"])
+        strs.append(np.nan if s["str"] is None else s["str"])
+    return ClipScores(clip.numbers.copy(), {"ffp": np.array(ffp), "str": np.array(strs)})
+
+
+def split_samples(clips: Sequence[ClipData], val_names: Sequence[str], indices: Callable[[ClipData], list[int]],
+                  val_fraction: float = 0.15) -> tuple[list[tuple[int, int]], list[tuple[int, int]]]:
+    """Training and validation samples: whole clips in ``val_names`` are validation.
+
+    With no validation clip and a single clip, the last ``val_fraction`` of
+    its samples (in time) are validation, less the ``T_ffp`` samples that
+    share frames with the training part.
+    """
+    train, val = [], []
+    for c, clip in enumerate(clips):
+        idx = indices(clip)
+        if clip.name in val_names:
+            val += [(c, t) for t in idx]
+        else:
+            train += [(c, t) for t in idx]
+    if not val_names and len(clips) == 1 and train:
+        n = len(train)
+        cut = int(round(n * (1 - val_fraction)))
+        val = train[cut + T_FFP:]
+        train = train[:cut]
+    return train, val
+
+
+def train_scene(sources: Sequence[Any], profile: SceneProfile, *, val: Sequence[str] | None = None,
+                epochs_ffp: int = 6, epochs_str: int = 10, batch: int = BATCH_SIZE, lr: float = LEARNING_RATE,
+                seed: int = 0, flow: FlowProvider | None = None, depth: DepthProvider | None = None,
+                size: tuple[int, int] = SCENE_SIZE, rate: float = MODEL_RATE_HZ, hflip: bool = True,
+                max_steps: int | None = None, progress: bool = True, log: Callable[[str], None] | None = print,
+                meta: dict[str, Any] | None = None) -> Checkpoint:
+    """Train FFP+OFP, then STR, calibrate, and return the checkpoint (not yet saved).
+
+    Args:
+        sources: :class:`xen_core.inputs.video.Source` objects (or specs) of normal driving.
+        profile: Channel widths.
+        val: Clip names held out for validation. Default: the last source when
+            there are two or more, else the last 15% of the only clip.
+        epochs_ffp: Epochs of the FFP stage.
+        epochs_str: Epochs of the STR stage.
+        batch: Batch size (Table 8: 4).
+        lr: Adam learning rate (Table 8: 2e-4).
+        seed: Seeds torch and the sample shuffling.
+        flow: Flow provider (default: DIS with the profile's preset).
+        depth: Disparity provider (default: the flow-expansion substitute).
+        size: Scene resolution.
+        rate: Model rate in Hz.
+        hflip: Random horizontal-flip augmentation.
+        max_steps: Cap on optimiser steps per stage (smoke tests).
+        progress: tqdm bars.
+        log: Line logger.
+        meta: Extra metadata for the checkpoint.
+    """
+    from xen_core.inputs.video import Source, iter_frames, parse_source
+
+    t0 = time.time()
+    torch.set_flush_denormal(True)  # subnormals slow CPU convs 5-10x (see SceneScorer)
+    torch.manual_seed(seed)
+    rng = np.random.default_rng(seed)
+    flow = flow or make_flow_provider({"name": "dis", "preset": profile.flow_preset})
+    depth = depth or make_depth_provider(None)
+    srcs = [s if isinstance(s, Source) else parse_source(s) for s in sources]
+    if not srcs:
+        raise XenError("no training clips given")
+    names = [s.clip for s in srcs]
+    dup = sorted({n for n in names if names.count(n) > 1})
+    if dup:
+        raise XenError(f"clip names must be unique (folder name / video stem); repeated: {','.join(dup)}")
+    features = SceneFeatures(flow, depth, size)
+    clips = []
+    for s in tqdm(srcs, desc="clips", unit="clip", disable=not progress):
+        clip = extract_clip(s.clip, iter_frames(s, rate=rate), features, progress)
+        if len(clip) < T_FFP + 1:
+            raise XenError(f"{s}: {len(clip)} frame(s) at {rate:g} Hz; FFP needs at least {T_FFP + 1}")
+        clips.append(clip)
+    if val is None:
+        val = [names[-1]] if len(srcs) >= 2 else []
+    unknown = [v for v in val if v not in names]
+    if unknown:
+        raise XenError(f"validation clip(s) {','.join(unknown)} not among the training clips {','.join(names)}")
+    if val and len(val) == len(names):
+        raise XenError("every clip is a validation clip; nothing left to train on")
+    tr_f, va_f = split_samples(clips, val, ffp_indices)
+    tr_s, va_s = split_samples(clips, val, str_indices)
+    if not tr_f:
+        raise XenError("no training sample (clips too short)")
+    if log:
+        log(f"{len(clips)} clip(s), {sum(len(c) for c in clips)} frames at {rate:g} Hz; "
+            f"FFP samples {len(tr_f)} train / {len(va_f)} val; validation: {','.join(val) or 'last 15% of the clip'}")
+    nets = SceneNets(profile)
+    r_ffp = train_ffp(nets, clips, tr_f, va_f, epochs_ffp, batch, lr, rng, hflip, max_steps, progress, log)
+    r_str = train_str(nets, clips, tr_s, va_s, epochs_str, batch, lr, rng=rng, hflip=hflip, max_steps=max_steps,
+                      progress=progress, log=log)
+    config = scene_config(profile, flow, depth, size, rate)
+    config["deviations"] = [d for d in config["deviations"] if d]
+    nets.eval()
+    scorer = SceneScorer(nets, config, None, flow, depth)
+    train_names = [c.name for c in clips if c.name not in val] or [c.name for c in clips]
+    scores = {c.name: calibration_scores(scorer, c) for c in clips if c.name in train_names}
+    calibration = calibrate_clips(scores, fs=rate, experts=["ffp", "str"])
+    info = {
+        "clips": {c.name: {"source": str(s), "frames": len(c), "first": int(c.numbers[0]), "last": int(c.numbers[-1]),
+                           "role": "validation" if c.name in val else "train"} for s, c in zip(srcs, clips)},
+        "frames_train": int(sum(len(c) for c in clips if c.name not in val)),
+        "frames_val": int(sum(len(c) for c in clips if c.name in val)),
+        "samples": {"ffp_train": len(tr_f), "ffp_val": len(va_f), "str_train": len(tr_s), "str_val": len(va_s)},
+        "epochs": {"ffp": epochs_ffp, "str": epochs_str}, "batch": batch, "lr": lr, "seed": seed, "hflip": hflip,
+        "ffp": {"train_loss": r_ffp.train_loss, "val_loss": r_ffp.val_loss, "best_epoch": r_ffp.best_epoch + 1,
+                "val_terms": r_ffp.extra},
+        "str": {"train_loss": r_str.train_loss, "val_loss": r_str.val_loss, "best_epoch": r_str.best_epoch + 1},
+        "train_seconds": round(time.time() - t0, 1),
+        **(meta or {}),
+    }
+    return Checkpoint("scene", config, {k: v.detach().clone() for k, v in nets.state_dict().items()}, calibration, info)

@@ -1,0 +1,288 @@
+r"""Kalman-filter fusion of the expert scores (Sec. 5.2).
+
+Each normalised expert score :math:`\bar s^{exp}_t` is a noisy observation
+of a latent state :math:`x^{exp}_t`, the true likelihood of that anomaly type.
+The final anomaly score :math:`s_t` is one more state, the equal-weight sum
+of the others, eq. (system-dynamics):
+
+.. math::
+    \mathbf x_{t+1} = A \mathbf x_t + \mathbf w_t, \qquad
+    \mathbf y_t = H \mathbf x_t + \mathbf v_t,
+
+with :math:`\mathbf x = [x^{ffp}, x^{str}, x^{int}, x^{beh}, s]^\top`,
+
+.. math::
+    A = \begin{bmatrix} I_n & 0 \\ \tfrac1n \mathbf 1^\top & 0 \end{bmatrix}, \quad
+    H = \begin{bmatrix} I_n & 0 \end{bmatrix},
+
+:math:`Q = P_{1|1} = 0.1 I`, :math:`R = I` (the scores are normalised). For a
+subset of :math:`n` experts (Xen-S: ffp+str, Xen-SI: +int, Xen-SIB: all) the
+same design holds with weights :math:`1/n`. The filter itself is
+``filterpy.kalman.KalmanFilter`` (predict: :math:`x \leftarrow Fx`,
+:math:`P \leftarrow FPF^\top + Q`; update with gain
+:math:`K = PH^\top(HPH^\top + R)^{-1}`).
+
+Initialisation, eq. (kf-initialization):
+:math:`\hat{\mathbf x}_1 = [\bar s_1^{ffp}, \dots, s_1]`, :math:`s_1 = \frac1n\sum \bar s_1^{exp}`.
+
+Start modes (Sec. 6.1):
+
+* ``all`` (Table 2 default): the initialisation is applied at every frame up
+  to and including the first frame at which every expert has a score;
+  predict + update start at the next frame.
+* ``immediate`` (the starred variants): initialise at frame 1, then predict
+  + update from frame 2.
+
+Before an expert can score, its observation is the normal value 0 (the paper
+"assigns a score assuming that the frame is normal"). A score missing later
+in the stream (a dropped message) is not a zero: that component's update is
+skipped by dropping its row of :math:`H` for that step. During the ``all``
+initialisation phase a missing component keeps its previous state value.
+
+The pipeline :class:`XenFusion` also owns the causal 0.2 Hz Butterworth
+low-pass of ``int`` and ``beh`` and the normalisation, so that the fusion node
+and ``xen fuse`` run the same code on raw expert scores.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Mapping, Sequence
+
+import numpy as np
+from filterpy.kalman import KalmanFilter
+
+from xen_core import EXPERTS, LOWPASS_EXPERTS
+from xen_core.scores.calibration import Calibration
+from xen_core.errors import XenError
+from xen_core.scores.lowpass import ButterworthLowPass
+
+if TYPE_CHECKING:
+    from xen_core.scores.io import ClipScores
+
+START_MODES = ("all", "immediate")
+#: The paper's ensembles (Sec. 6.1).
+VARIANTS = {"S": ("ffp", "str"), "SI": ("ffp", "str", "int"), "SIB": ("ffp", "str", "int", "beh")}
+
+
+def parse_experts(text: str | Sequence[str]) -> tuple[str, ...]:
+    """Parse ``"ffp,str"`` or a variant name (``S``, ``SI``, ``SIB``) into expert names in state order."""
+    if isinstance(text, str):
+        if text.upper() in VARIANTS:
+            return VARIANTS[text.upper()]
+        names = [t.strip() for t in text.split(",") if t.strip()]
+    else:
+        names = list(text)
+    bad = [n for n in names if n not in EXPERTS]
+    if bad or not names:
+        raise XenError(f"unknown expert(s) {','.join(bad) or '(none)'}; choose from {','.join(EXPERTS)} "
+                       f"or a variant {','.join(VARIANTS)}")
+    if len(set(names)) != len(names):
+        raise XenError(f"expert listed twice in {','.join(names)}")
+    return tuple(e for e in EXPERTS if e in names)
+
+
+class KalmanFusion:
+    """The 5-state (n+1 for n experts) Kalman filter of Sec. 5.2 on normalised scores.
+
+    Args:
+        experts: Expert names in state order.
+        start: ``"all"`` or ``"immediate"`` (see the module docstring).
+        q: Process noise variance (Q = q I), 0.1 in the paper.
+        r: Observation noise variance (R = r I), 1 in the paper.
+        p0: Initial covariance (P(1|1) = p0 I), 0.1 in the paper.
+    """
+
+    def __init__(self, experts: Sequence[str] = EXPERTS, start: str = "all",
+                 q: float = 0.1, r: float = 1.0, p0: float = 0.1) -> None:
+        if start not in START_MODES:
+            raise XenError(f"start mode must be one of {','.join(START_MODES)}, got {start!r}")
+        self.experts = tuple(experts)
+        self.start = start
+        n = self.n = len(self.experts)
+        self.q, self.r, self.p0 = q, r, p0
+        A = np.eye(n + 1)
+        A[n, n] = 0.0
+        A[n, :n] = 1.0 / n  # eq. (system-dynamics): s_{t+1} = (1/n) sum x^exp_t
+        self.A = A
+        self.H = np.hstack([np.eye(n), np.zeros((n, 1))])
+        self.kf = KalmanFilter(dim_x=n + 1, dim_z=n)
+        self.reset()
+
+    def reset(self) -> None:
+        """Start a new clip: no state, no expert seen yet."""
+        n = self.n
+        self.kf.F = self.A.copy()
+        self.kf.H = self.H.copy()
+        self.kf.Q = self.q * np.eye(n + 1)
+        self.kf.R = self.r * np.eye(n)
+        self.kf.P = self.p0 * np.eye(n + 1)
+        self.kf.x = np.zeros((n + 1, 1))
+        self.seen = np.zeros(n, dtype=bool)
+        self.initialised = False
+        self.filtering = False
+
+    def _initialise(self, z: np.ndarray, present: np.ndarray) -> None:
+        """eq. (kf-initialization), keeping the previous value of a missing component."""
+        x = self.kf.x[:self.n, 0].copy()
+        x[present] = z[present]
+        self.kf.x = np.append(x, x.mean()).reshape(-1, 1)
+        self.kf.P = self.p0 * np.eye(self.n + 1)
+        self.initialised = True
+
+    def update(self, z: Sequence[float | None] | np.ndarray) -> np.ndarray:
+        """Fuse one frame of normalised scores (None / NaN = no score) and return the state.
+
+        Returns:
+            The state estimate ``[x^exp..., s]`` after this frame (a copy).
+        """
+        z = np.array([np.nan if v is None else float(v) for v in z], dtype=float)
+        if z.shape != (self.n,):
+            raise XenError(f"expected {self.n} scores ({','.join(self.experts)}), got {len(z)}")
+        got = np.isfinite(z)
+        self.seen |= got
+        # Not ready yet -> the normal value 0; missing after the first score -> skip the component.
+        obs = np.where(got, z, np.where(self.seen, np.nan, 0.0))
+        present = np.isfinite(obs)
+        if not self.filtering:
+            self._initialise(obs, present)
+            # immediate: filter from frame 2; all: from the frame after every expert has scored.
+            self.filtering = self.start == "immediate" or bool(self.seen.all())
+            return self.state
+        self.kf.predict()
+        if present.any():
+            idx = np.flatnonzero(present)
+            self.kf.update(obs[idx].reshape(-1, 1), R=self.r * np.eye(len(idx)), H=self.H[idx])
+        return self.state
+
+    @property
+    def state(self) -> np.ndarray:
+        return self.kf.x[:, 0].copy()
+
+
+@dataclass
+class FusionStep:
+    """One frame of fused output.
+
+    Attributes:
+        score: The final anomaly score :math:`s_t` (last Kalman state).
+        threshold: The ensemble threshold :math:`\\tau`.
+        alarm: ``score > threshold`` (the paper's rule).
+        states: ``{expert: x^exp_t}``.
+        normalized: ``{expert: normalised observation or None}`` as fed to the filter
+            (after the low-pass for int/beh; None when the score was missing or not ready).
+        contributed: Experts whose score arrived this frame.
+    """
+
+    score: float
+    threshold: float
+    alarm: bool
+    states: dict[str, float]
+    normalized: dict[str, float | None]
+    contributed: tuple[str, ...]
+
+
+class ScoreNormalizer:
+    r"""One expert's raw score -> the signal that the fusion normalises, step by step.
+
+    ``int`` and ``beh`` go through the causal Butterworth low-pass first; then
+    eq. (score-normalization) :math:`\bar s = (s - \mu)/\sigma`. A missing score
+    (None/NaN) does not advance the filter. The fusion and each expert node's
+    per-expert output use this one class.
+
+    Args:
+        expert: ``ffp``, ``str``, ``int`` or ``beh``.
+        calibration: Its ``fs`` and low-pass settings are used; without an entry for
+            ``expert`` the normalised value is None.
+    """
+
+    def __init__(self, expert: str, calibration: Calibration) -> None:
+        self.expert = expert
+        self.cal = calibration.experts.get(expert)
+        self.lowpass = (ButterworthLowPass(calibration.fs, calibration.lowpass_cutoff, calibration.lowpass_order)
+                        if expert in LOWPASS_EXPERTS else None)
+
+    def reset(self) -> None:
+        if self.lowpass is not None:
+            self.lowpass.reset()
+
+    def update(self, raw: float | None) -> tuple[float | None, float | None]:
+        """Returns ``(signal, normalised)``: the (low-passed) score and its normalised value, or Nones."""
+        if raw is None or not np.isfinite(raw):
+            return None, None
+        v = self.lowpass.update(float(raw)) if self.lowpass is not None else float(raw)
+        return v, (None if self.cal is None else float(self.cal.normalize(v)))
+
+    def above_threshold(self, signal: float | None) -> bool:
+        """The expert alone alarms: its signal is above its own threshold τ_exp."""
+        return bool(self.cal is not None and signal is not None and signal > self.cal.threshold)
+
+
+class XenFusion:
+    """Raw expert scores in, fused score out: low-pass -> normalise -> Kalman (Sec. 5).
+
+    This is the one fusion pipeline: the ROS fusion node and ``xen fuse`` both
+    step it frame by frame on raw expert scores.
+
+    Args:
+        calibration: Per-expert mean, std and threshold (and the low-pass settings).
+        experts: Expert names (default: all four). Each needs a calibration.
+        start: ``"all"`` or ``"immediate"``.
+    """
+
+    def __init__(self, calibration: Calibration, experts: Sequence[str] = EXPERTS, start: str = "all") -> None:
+        self.experts = parse_experts(list(experts))
+        self.calibration = calibration
+        for e in self.experts:
+            calibration[e]  # every expert in use needs a calibration (XenError otherwise)
+        self.normalizers = [ScoreNormalizer(e, calibration) for e in self.experts]
+        self.threshold = calibration.ensemble_threshold(self.experts)
+        self.kalman = KalmanFusion(self.experts, start)
+        self.reset()
+
+    def reset(self) -> None:
+        """Start a new clip (zero filter states, Kalman not initialised)."""
+        self.kalman.reset()
+        for n in self.normalizers:
+            n.reset()
+
+    def update(self, raw: Mapping[str, float | None]) -> FusionStep:
+        """Fuse one frame of raw scores ``{expert: score or None}`` (absent key = None)."""
+        z = [n.update(raw.get(e))[1] for e, n in zip(self.experts, self.normalizers)]
+        x = self.kalman.update(z)
+        score = float(x[-1])
+        return FusionStep(score, self.threshold, score > self.threshold,
+                          {e: float(x[i]) for i, e in enumerate(self.experts)},
+                          dict(zip(self.experts, z)),
+                          tuple(e for e, v in zip(self.experts, z) if v is not None))
+
+
+def fuse_clip(fusion: XenFusion, clip: "ClipScores", normalized: bool = False) -> "ClipScores":
+    """Run :class:`XenFusion` over one clip's raw scores, frame by frame, from a reset.
+
+    Args:
+        fusion: The pipeline (it is reset first).
+        clip: Raw expert scores (NaN = no score).
+        normalized: Also return the normalised observations as ``z_<expert>`` columns (for plots).
+
+    Returns:
+        A ``ClipScores`` with columns ``score``, ``threshold``, ``alarm`` (0/1)
+        and one ``x_<expert>`` state column per expert.
+    """
+    from xen_core.scores.io import ClipScores
+
+    fusion.reset()
+    rows = []
+    for i in range(len(clip)):
+        raw = {e: float(clip.columns[e][i]) if e in clip.columns else None for e in fusion.experts}
+        rows.append(fusion.update(raw))
+    cols = {
+        "score": np.array([r.score for r in rows]),
+        "threshold": np.array([r.threshold for r in rows]),
+        "alarm": np.array([int(r.alarm) for r in rows]),
+    }
+    for e in fusion.experts:
+        cols[f"x_{e}"] = np.array([r.states[e] for r in rows])
+    if normalized:
+        for e in fusion.experts:
+            cols[f"z_{e}"] = np.array([np.nan if r.normalized[e] is None else r.normalized[e] for r in rows])
+    return ClipScores(clip.frames.copy(), cols)

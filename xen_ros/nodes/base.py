@@ -1,0 +1,357 @@
+"""What every xen node shares: declared parameters, bad-message counters, /diagnostics, stamp order.
+
+* :class:`XenNode` declares parameters with descriptions, counts bad messages
+  per reason (never raising out of a callback), measures input/output rates and
+  per-frame latency, and publishes one ``DiagnosticStatus`` to ``diagnostics``
+  every ``diagnostics_period`` seconds (on a steady-clock timer, so it runs
+  even while a simulated clock is paused).
+* :class:`StampOrder` classifies each message stamp as new, a reset (a jump
+  back by more than ``jump_threshold`` seconds: a bag loop or a clock reset) or
+  out of order (older than or equal to the last one: dropped and counted).
+* Frames are subsampled to the model rate by :class:`xen_core.inputs.timing.RateSubsampler`
+  with ``grid=True`` (anchored on ``k / rate``): every node (and the offline
+  tools, whose clips start at t = 0) keeps the same stamps of a faster camera,
+  even when a node missed the first frame.
+* :class:`ExpertNode` is the common part of the three expert nodes: the scorer
+  (loaded from its checkpoint), the order/rate gate, and the score message.
+"""
+from __future__ import annotations
+
+import importlib
+import math
+import time
+from collections import Counter, deque
+from typing import Any, Callable, Mapping
+
+import rclpy
+import rclpy.executors
+from rcl_interfaces.msg import ParameterDescriptor
+from rclpy.clock import Clock, ClockType
+from rclpy.node import Node
+from rclpy.qos import QoSProfile, qos_profile_sensor_data
+
+from xen_core import MODEL_RATE_HZ
+from xen_core.scores.calibration import Calibration
+from xen_core.errors import XenError
+from xen_core.fusion.kalman import ScoreNormalizer
+from xen_core.inputs.timing import RateSubsampler
+from xen_ros import conversions as cv
+
+
+class StampOrder:
+    """Order check of message stamps (integer ns).
+
+    Args:
+        jump_s: A stamp earlier than the last one by more than this many seconds is a reset.
+    """
+
+    NEW, RESET, DUPLICATE, OLD = "new", "reset", "duplicate_stamp", "out_of_order"
+
+    def __init__(self, jump_s: float = 1.0) -> None:
+        self.jump = int(jump_s * 1e9)
+        self.last: int | None = None
+
+    def reset(self) -> None:
+        self.last = None
+
+    def classify(self, ns: int) -> str:
+        if self.last is None or ns > self.last:
+            self.last = ns
+            return self.NEW
+        if ns < self.last - self.jump:
+            self.last = ns
+            return self.RESET
+        return self.DUPLICATE if ns == self.last else self.OLD
+
+
+class RateMeter:
+    """Counts events and reports their rate over the last report period (steady time)."""
+
+    def __init__(self) -> None:
+        self.n = 0
+        self.total = 0
+        self.t0 = time.monotonic()
+
+    def tick(self, k: int = 1) -> None:
+        self.n += k
+        self.total += k
+
+    def rate(self) -> float:
+        now = time.monotonic()
+        r = self.n / max(now - self.t0, 1e-9)
+        self.n, self.t0 = 0, now
+        return r
+
+
+class Latency:
+    """Per-frame latency samples (ms) over a sliding window of the last ``window`` frames.
+
+    ``report`` gives the last value and the window's p50, p99 and max, so a
+    benchmark can read percentiles straight from ``/diagnostics``.
+    """
+
+    def __init__(self, window: int = 1000) -> None:
+        self.samples: deque[float] = deque(maxlen=window)
+        self.last = math.nan
+
+    def add(self, ms: float) -> None:
+        self.samples.append(ms)
+        self.last = ms
+
+    def report(self, prefix: str) -> dict[str, float]:
+        s = sorted(self.samples)
+
+        def pct(q: float) -> float:
+            return s[min(len(s) - 1, int(round(q * (len(s) - 1))))] if s else math.nan
+
+        return {f"{prefix}_last_ms": self.last, f"{prefix}_p50_ms": pct(0.50), f"{prefix}_p99_ms": pct(0.99),
+                f"{prefix}_max_ms": s[-1] if s else math.nan, f"{prefix}_frames": float(len(s))}
+
+
+def load_class(path: str) -> type:
+    """``package.module:Class`` or ``package.module.Class`` -> the class."""
+    mod, _, name = path.replace(":", ".").rpartition(".")
+    try:
+        return getattr(importlib.import_module(mod), name)
+    except (ImportError, AttributeError, ValueError) as e:
+        raise XenError(f"cannot load scorer class {path!r}: {e}") from None
+
+
+def steady_clock() -> Clock:
+    return Clock(clock_type=ClockType.STEADY_TIME)
+
+
+class XenNode(Node):
+    """Base node: parameters with descriptions, counters and the /diagnostics status."""
+
+    def __init__(self, name: str, **kwargs: Any) -> None:
+        super().__init__(name, **kwargs)
+        self.qos_depth = int(self.declare("qos_depth", 10, "history depth of every subscription and publisher"))
+        self.jump_threshold = float(self.declare(
+            "jump_threshold", 1.0, "a stamp earlier than the last one by more than this (s) is a time jump "
+                                   "(bag loop): the streams reset; smaller steps back are dropped as out of order"))
+        period = float(self.declare("diagnostics_period", 1.0, "seconds between /diagnostics messages"))
+        self.diag_topic = self.declare("diagnostics_topic", "diagnostics", "diagnostics topic (relative)")
+        self.bad_counts: Counter = Counter()
+        self.meters: dict[str, RateMeter] = {}
+        self.latency = Latency()
+        self.resets = 0
+        self._diag_pub = self.create_publisher(_diag_type(), self.diag_topic, 10)
+        self._diag_timer = self.create_timer(period, self._publish_diagnostics, clock=steady_clock())
+
+    # -- parameters
+    def declare(self, name: str, default: Any, description: str, read_only: bool = False) -> Any:
+        """Declare a parameter with a description and return its value."""
+        return self.declare_parameter(name, default, ParameterDescriptor(
+            description=description, read_only=read_only)).value
+
+    def sensor_qos(self) -> QoSProfile:
+        """SensorDataQoS (best effort, volatile) with the configured depth."""
+        q = QoSProfile(depth=self.qos_depth)
+        q.reliability = qos_profile_sensor_data.reliability
+        q.durability = qos_profile_sensor_data.durability
+        q.history = qos_profile_sensor_data.history
+        return q
+
+    # -- counters
+    def meter(self, name: str) -> RateMeter:
+        return self.meters.setdefault(name, RateMeter())
+
+    def bad(self, reason: str, detail: str = "") -> None:
+        """Count a bad message under ``reason`` and log it (throttled)."""
+        self.bad_counts[reason] += 1
+        self.get_logger().warning(f"bad input ({reason}): {detail}" if detail else f"bad input ({reason})",
+                                  throttle_duration_sec=5.0)
+
+    def guarded(self, fn: Callable[..., None]) -> Callable[..., None]:
+        """Wrap a callback so that no exception escapes it (counted as ``internal_error``)."""
+        def cb(*args: Any) -> None:
+            try:
+                fn(*args)
+            except cv.ConversionError as e:
+                self.bad(e.reason, str(e))
+            except Exception as e:  # a node never dies of one message
+                self.bad("internal_error", f"{type(e).__name__}: {e}")
+        return cb
+
+    # -- diagnostics
+    def diagnostics_values(self) -> tuple[str, str, dict[str, Any]]:
+        """(level, message, values) of this node's status; subclasses extend it."""
+        values: dict[str, Any] = {f"rate_{k}_hz": m.rate() for k, m in self.meters.items()}
+        values.update({f"count_{k}": m.total for k, m in self.meters.items()})
+        values.update(self.latency.report("latency"))
+        values["bad_total"] = sum(self.bad_counts.values())
+        values.update({f"bad_{k}": v for k, v in sorted(self.bad_counts.items())})
+        values["resets"] = self.resets
+        level = "warn" if self.bad_counts else "ok"
+        msg = ("bad input: " + ", ".join(f"{k}={v}" for k, v in sorted(self.bad_counts.items()))
+               if self.bad_counts else "ok")
+        return level, msg, values
+
+    def _publish_diagnostics(self) -> None:
+        try:
+            level, msg, values = self.diagnostics_values()
+            arr = _diag_type()()
+            arr.header.stamp = self.get_clock().now().to_msg()
+            arr.status.append(cv.diagnostic_status(f"xen: {self.get_name()}", level, msg, values,
+                                                   hardware_id=self.get_fully_qualified_name()))
+            self._diag_pub.publish(arr)
+        except Exception as e:
+            self.get_logger().error(f"diagnostics failed: {type(e).__name__}: {e}", throttle_duration_sec=10.0)
+
+    def now_ns(self) -> int:
+        """ROS time now (simulated time when ``use_sim_time`` is set)."""
+        return self.get_clock().now().nanoseconds
+
+
+def _diag_type():
+    from diagnostic_msgs.msg import DiagnosticArray
+
+    return DiagnosticArray
+
+
+class ExpertNode(XenNode):
+    """Common part of the expert nodes.
+
+    Subclasses set ``EXPERT`` (checkpoint kind), ``SCORES`` (score names) and
+    ``DEFAULT_CLASS`` (``module:Class`` of the real scorer), then call
+    :meth:`process` for every frame with its stamp.
+
+    Args:
+        name: Node name.
+        scorer: A ready scorer object (tests); default: load ``DEFAULT_CLASS``
+            (or the ``scorer_class`` parameter) from the ``checkpoint`` parameter.
+    """
+
+    EXPERT = ""
+    SCORES: tuple[str, ...] = ()
+    DEFAULT_CLASS = ""
+    DEFAULT_THREADS = 1
+
+    def __init__(self, name: str, scorer: Any = None, **kwargs: Any) -> None:
+        super().__init__(name, **kwargs)
+        ckpt = self.declare("checkpoint", "", f"{self.EXPERT} expert checkpoint (.pt); empty: the shipped default "
+                                              f"xen_core/weights/{self.EXPERT}.pt", read_only=True)
+        cls_path = self.declare("scorer_class", "", "advanced/testing: module:Class of a scorer with the "
+                                                     "from_checkpoint/reset/update API; empty: the real expert",
+                                read_only=True)
+        self.model_rate = float(self.declare("model_rate", MODEL_RATE_HZ,
+                                             "rate (Hz) the model was trained at; a faster input is subsampled "
+                                             "by stamp; 0 keeps every frame", read_only=True))
+        self.scores_topic = self.declare("scores_topic", f"xen/{self.EXPERT}/scores",
+                                         "per-expert scores (diagnostic_msgs/DiagnosticArray)", read_only=True)
+        threads = int(self.declare("threads", self.DEFAULT_THREADS,
+                                   "torch intra-op threads of this node (0: torch's default). Several nodes share "
+                                   "the CPU: small recurrent models are fastest on one thread", read_only=True))
+        if threads > 0:
+            import torch
+
+            torch.set_num_threads(threads)
+        if scorer is None:
+            scorer = load_class(cls_path or self.DEFAULT_CLASS).from_checkpoint(ckpt or None)
+        self.scorer = scorer
+        cal = getattr(scorer, "calibration", None) or Calibration()
+        self.cal = {e: cal.experts[e] for e in self.SCORES if e in cal.experts}
+        self.normalizers = {e: ScoreNormalizer(e, cal) for e in self.SCORES}
+        self.order = StampOrder(self.jump_threshold)
+        self.subsampler = RateSubsampler(self.model_rate or None, grid=True)
+        self.pub = self.create_publisher(_diag_type(), self.scores_topic, self.qos_depth)
+        self.skipped = 0
+        self.not_ready = 0
+        if not self.cal:
+            self.get_logger().warning(f"the {self.EXPERT} checkpoint has no calibration: scores are published "
+                                      "without normalised value or WARN level")
+
+    def reset_stream(self) -> None:
+        """A time jump: restart the scorer and the rate grid."""
+        self.scorer.reset()
+        self.subsampler.reset()
+        for n in self.normalizers.values():
+            n.reset()
+        self.resets += 1
+        self.get_logger().info("time jump back: stream reset")
+
+    def gate(self, stamp_ns: int) -> bool:
+        """Order and rate gate: True when the frame stamped ``stamp_ns`` is to be scored."""
+        kind = self.order.classify(stamp_ns)
+        if kind == StampOrder.RESET:
+            self.reset_stream()
+        elif kind != StampOrder.NEW:
+            self.bad(kind, f"stamp {stamp_ns * 1e-9:.9f} s is not after the last one {self.order.last * 1e-9:.9f} s")
+            return False
+        if not self.subsampler.update(stamp_ns * 1e-9):
+            self.skipped += 1
+            return False
+        return True
+
+    def publish_scores(self, stamp_ns: int, frame_id: str, raw: Mapping[str, float | None], t_in: float,
+                       message: str = "") -> None:
+        """Publish one frame's raw scores (None = no score) with normalised value and WARN level."""
+        values = {}
+        for e in self.SCORES:
+            v = raw.get(e)
+            v = None if v is None or not math.isfinite(v) else float(v)
+            norm = self.normalizers[e]
+            signal, z = norm.update(v)
+            values[e] = cv.ScoreValue(v, z, norm.above_threshold(signal),
+                                      signal if norm.lowpass is not None else None, message)
+        if all(s.raw is None for s in values.values()):
+            self.not_ready += 1
+        self.pub.publish(cv.scores_to_diagnostic(stamp_ns, frame_id, values, self.get_name()))
+        self.meter("out").tick()
+        self.latency.add((time.monotonic() - t_in) * 1e3)
+
+    def score_frame(self, stamp_ns: int, frame_id: str, t_in: float, fn: Callable[[], Mapping[str, Any]]) -> None:
+        """Run ``fn`` (the scorer update) and publish; a failure publishes an invalid score and is counted."""
+        try:
+            raw = fn()
+            msg = ""
+        except cv.ConversionError as e:
+            self.bad(e.reason, str(e))
+            raw, msg = {}, f"bad input: {e.reason}"
+        except XenError as e:
+            self.bad("rejected", str(e))
+            raw, msg = {}, "bad input: rejected"
+        except Exception as e:
+            self.bad("internal_error", f"{type(e).__name__}: {e}")
+            raw, msg = {}, "internal error"
+        self.publish_scores(stamp_ns, frame_id, raw, t_in, msg)
+
+    def diagnostics_values(self) -> tuple[str, str, dict[str, Any]]:
+        level, msg, values = super().diagnostics_values()
+        values["skipped_by_rate"] = self.skipped
+        values["frames_not_ready"] = self.not_ready
+        bb = getattr(self.scorer, "bad_boxes", None)
+        if bb is not None:
+            values["bad_boxes"] = int(bb)
+            for k, v in (getattr(self.scorer, "bad_box_reasons", None) or {}).items():
+                values[f"bad_boxes_{k}"] = int(v)
+            if bb and level == "ok":
+                level, msg = "warn", f"{bb} bad box(es) dropped"
+        return level, msg, values
+
+
+def spin_node(factory: Callable[[], Node], name: str, args: list[str] | None = None) -> int:
+    """``rclpy.init``, build the node, spin until Ctrl-C / SIGTERM, shut down cleanly. Returns an exit status."""
+    import signal
+    import sys
+
+    rclpy.init(args=args)
+    node = None
+    try:
+        signal.signal(signal.SIGTERM, lambda *_: (_ for _ in ()).throw(KeyboardInterrupt()))
+        node = factory()
+        rclpy.spin(node)
+    except KeyboardInterrupt:
+        pass
+    except XenError as e:
+        print(f"{name}: error: {e}", file=sys.stderr)
+        return 2
+    except rclpy.executors.ExternalShutdownException:
+        pass
+    finally:
+        if node is not None:
+            node.destroy_node()
+        if rclpy.ok():
+            rclpy.shutdown()
+    return 0

@@ -1,0 +1,359 @@
+"""``xen bench``: measured speed of the experts and of the whole graph, from one run.
+
+What it measures, for each scene profile (``edge`` = the shipped checkpoint,
+``paper`` = the Table-7-sized widths with untrained weights, for timing only):
+
+* offline scoring throughput per expert and per baseline (frames per second,
+  and p50/p99 ms per ``update``) on 640x480 frames of the bundled clip;
+* the graph, as ``xen run`` starts it, fed live by a driver process at 10 Hz
+  and 30 Hz (640x480 ``rgb8`` images + box clouds, wall-clock stamps): the
+  end-to-end latency from the image stamp to ``/anomaly_score`` arriving at
+  the driver (p50/p99), frames dropped (model-rate frames published minus
+  fused scores received), per-node compute time per frame (p50/p99 from each
+  node's ``/diagnostics``), CPU percent and peak RSS per node (``/proc``);
+* the parameters and FLOPs of every model next to the paper's Table 7.
+
+Everything is reported as percentiles and ratios of one run; nothing here
+asserts a time. Results go to ``bench/results/<stamp>.json`` and ``.md``.
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+import platform
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from xen_core.errors import XenError
+from xen_ros.tools.launcher import EXPERT_NODES, FUSION, stop_group
+
+FRAME_SIZE = (480, 640)  # H, W
+TICKS = os.sysconf("SC_CLK_TCK")
+
+
+def pct(values, q: float) -> float:
+    v = np.asarray(values, dtype=float)
+    return float(np.percentile(v, q)) if len(v) else math.nan
+
+
+def demo_frames(n: int = 60) -> tuple[list[np.ndarray], list[dict[int, np.ndarray]]]:
+    """``n`` frames of the bundled clip at 640x480 (10 Hz) and their normalised boxes."""
+    import cv2
+
+    from xen_core.inputs.tracks import read_tracks
+    from xen_core.inputs.video import iter_frames
+    from xen_ros.commands.demo import DEMO_CLIP, DEMO_TRACKS
+
+    tracks = next(iter(read_tracks(DEMO_TRACKS, "csv", (640, 360), 25.0).values())).boxes
+    frames, boxes = [], []
+    for fr in iter_frames(DEMO_CLIP, None, 10.0):
+        frames.append(cv2.resize(fr.rgb, (FRAME_SIZE[1], FRAME_SIZE[0]), interpolation=cv2.INTER_AREA))
+        boxes.append(tracks.get(fr.number, {}))
+        if len(frames) == n:
+            break
+    return frames, boxes
+
+
+def paper_scene_checkpoint(path: Path) -> Path:
+    """A scene checkpoint with the ``paper`` widths and random weights (timing only), beside the edge one."""
+    import torch
+
+    from xen_core.checkpoint import Checkpoint, resolve_checkpoint
+    from xen_core.experts.scene.model import SceneNets, get_profile
+
+    edge = resolve_checkpoint(None, "scene")
+    prof = get_profile("paper")
+    cfg = dict(edge.config)
+    cfg["profile"] = prof.to_dict()
+    if isinstance(cfg.get("flow"), dict):
+        cfg["flow"] = {**cfg["flow"], "preset": prof.flow_preset}
+    torch.manual_seed(0)
+    nets = SceneNets(prof, int(cfg.get("t_ffp", 4)))
+    Checkpoint("scene", cfg, nets.state_dict(), edge.calibration,
+               {"note": "UNTRAINED paper-profile widths for timing only; calibration copied from edge"}).save(path)
+    return path
+
+
+def offline_throughput(scene_ckpt: Path | None, frames, boxes) -> dict[str, dict[str, float]]:
+    """Time each expert's streaming ``update`` on the same frames."""
+    from xen_core.experts.behavior import BehaviorScorer
+    from xen_core.inputs.flow import DISFlow
+    from xen_core.experts.interaction import InteractionScorer
+    from xen_core.experts.scene import SceneScorer
+
+    out = {}
+    scorers = {"scene": SceneScorer.from_checkpoint(scene_ckpt), "interaction": InteractionScorer.from_checkpoint(None),
+               "behavior": BehaviorScorer.from_checkpoint(None)}
+    flow = DISFlow()
+    for name, s in scorers.items():
+        s.reset()
+        ms = []
+        prev = None
+        for rgb, b in zip(frames, boxes):
+            t0 = time.perf_counter()
+            if name == "scene":
+                s.update(rgb)
+            elif name == "interaction":
+                s.update(b)
+            else:
+                kw = {}
+                if "flow" in s.inputs:
+                    kw["flow"] = None if prev is None else flow.compute(prev, rgb)
+                if "image" in s.inputs:
+                    kw["image"] = rgb
+                s.update(b, **kw)
+            ms.append(1e3 * (time.perf_counter() - t0))
+            prev = rgb
+        ms = ms[2:]  # first calls include lazy initialisation
+        out[name] = {"p50_ms": pct(ms, 50), "p99_ms": pct(ms, 99), "fps": 1e3 / max(np.mean(ms), 1e-9), "frames": len(ms)}
+    from xen_core.baselines import SCORERS
+
+    for name, cls in SCORERS.items():  # the paper's baselines, timed the same way
+        s = cls.from_checkpoint(None)
+        s.reset()
+        ms = []
+        for rgb, b in zip(frames, boxes):
+            t0 = time.perf_counter()
+            s.update(rgb, b)
+            ms.append(1e3 * (time.perf_counter() - t0))
+        ms = ms[2:]
+        out[name] = {"p50_ms": pct(ms, 50), "p99_ms": pct(ms, 99), "fps": 1e3 / max(np.mean(ms), 1e-9),
+                     "frames": len(ms)}
+    t = []
+    for a, b in zip(frames[:-1], frames[1:]):
+        t0 = time.perf_counter()
+        flow.compute(a, b)
+        t.append(1e3 * (time.perf_counter() - t0))
+    out["dis_flow"] = {"p50_ms": pct(t, 50), "p99_ms": pct(t, 99), "fps": 1e3 / max(np.mean(t), 1e-9), "frames": len(t)}
+    return out
+
+
+def _proc_stats(pid: int) -> tuple[float, int]:
+    """(CPU seconds, peak RSS bytes) of a process."""
+    with open(f"/proc/{pid}/stat") as f:
+        fields = f.read().rsplit(")", 1)[1].split()
+    cpu = (int(fields[11]) + int(fields[12])) / TICKS
+    peak = 0
+    with open(f"/proc/{pid}/status") as f:
+        for line in f:
+            if line.startswith("VmHWM:"):
+                peak = int(line.split()[1]) * 1024
+    return cpu, peak
+
+
+def _children(pid: int) -> dict[str, int]:
+    """Node name -> pid of the launcher's children (by the module in their command line)."""
+    out = {}
+    for d in Path("/proc").iterdir():
+        if not d.name.isdigit():
+            continue
+        try:
+            stat = (d / "stat").read_text()
+            ppid = int(stat.rsplit(")", 1)[1].split()[1])
+            if ppid != pid:
+                continue
+            cmd = (d / "cmdline").read_bytes().split(b"\0")
+        except (OSError, ValueError, IndexError):
+            continue
+        for part in cmd:
+            if part.startswith(b"xen_ros.") and part.endswith(b"_node"):
+                module = part.decode()
+                names = {m: n for n, m, *_ in (*EXPERT_NODES.values(), FUSION)}
+                out[names.get(module, module)] = int(d.name)
+    return out
+
+
+def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env: dict[str, str],
+              startup: float = 90.0) -> dict[str, Any]:
+    """Start the graph, feed it live at ``rate_hz`` for ``duration`` s, and measure."""
+    import rclpy
+    from diagnostic_msgs.msg import DiagnosticArray
+    from std_msgs.msg import Float32
+
+    from xen_ros import conversions as cv
+    from xen_ros.conversions import Boxes
+
+    log = tempfile.NamedTemporaryFile("w", prefix="xen-bench-graph-", suffix=".log", delete=False)
+    graph = subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "run", "--params", str(params), "--no-restart"],
+                             env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+    rclpy.init()
+    node = rclpy.create_node("xen_bench_driver")
+    arrivals: list[float] = []
+    states: list[int] = []
+    complete: list[bool] = []
+    diag: dict[str, dict[str, str]] = {}
+    node.create_subscription(Float32, "anomaly_score", lambda m: arrivals.append(time.time()), 1000)
+    def on_state(msg):
+        stamp, st = cv.msg_to_fusion_state(msg)
+        states.append(stamp)
+        complete.append(len(st.get("contributed", ())) == 4)
+
+    node.create_subscription(DiagnosticArray, "xen/fusion/state", on_state, 1000)
+
+    def on_diag(msg):
+        for st in msg.status:
+            diag[st.name] = {kv.key: kv.value for kv in st.values}
+
+    node.create_subscription(DiagnosticArray, "diagnostics", on_diag, 100)
+    from rclpy.qos import qos_profile_sensor_data
+    from sensor_msgs.msg import CameraInfo, Image, PointCloud2
+
+    pub_img = node.create_publisher(Image, "camera/image_raw", qos_profile_sensor_data)
+    pub_box = node.create_publisher(PointCloud2, "tracks", 100)
+    pub_info = node.create_publisher(CameraInfo, "camera/camera_info", 10)
+    result: dict[str, Any] = {"rate_hz": rate_hz, "duration_s": duration}
+    try:
+        t0 = time.monotonic()
+        while time.monotonic() - t0 < startup:
+            names = {n for n, _ in node.get_node_names_and_namespaces()}
+            if {"fusion", "scene_expert", "interaction_expert", "behavior_expert"} <= names:
+                break
+            if graph.poll() is not None:
+                raise XenError(f"the graph exited during start-up; see {log.name}")
+            rclpy.spin_once(node, timeout_sec=0.2)
+        else:
+            raise XenError(f"the graph did not come up in {startup:.0f} s; see {log.name}")
+        time.sleep(3.0)  # let the models load and warm up
+        pids = _children(graph.pid)
+        cpu0 = {n: _proc_stats(p)[0] for n, p in pids.items()}
+        h, w = FRAME_SIZE
+        period, k, published, stamps = 1.0 / rate_hz, 0, 0, []
+        t_start = time.monotonic()
+        wall0 = time.time()
+        while time.monotonic() - t_start < duration:
+            due = t_start + k * period
+            while time.monotonic() < due:
+                rclpy.spin_once(node, timeout_sec=max(0.0, min(0.005, due - time.monotonic())))
+            ns = time.time_ns()
+            i = k % len(frames)
+            pub_info.publish(cv.camera_info(w, h, ns))
+            b = Boxes.from_pixels([(tid, x * w, y * h, bw * w, bh * h) for tid, (x, y, bw, bh) in boxes[i].items()])
+            pub_box.publish(cv.boxes_to_cloud(b, ns))
+            pub_img.publish(cv.rgb_to_image(frames[i], ns))
+            stamps.append(ns)
+            published += 1
+            k += 1
+        t_end = time.monotonic() + 5.0
+        while time.monotonic() < t_end:
+            rclpy.spin_once(node, timeout_sec=0.05)
+        wall = time.time() - wall0
+        stats = {n: _proc_stats(p) for n, p in pids.items()}
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+        stop_group(graph)
+        log.close()
+    from xen_core.inputs.timing import RateSubsampler
+
+    sub = RateSubsampler(10.0)
+    expected = sum(sub.update(s / 1e9) for s in stamps)
+    lat = [1e3 * (a - s / 1e9) for a, s in zip(arrivals, states)]
+    result.update({
+        "published": published, "expected_model_frames": expected, "fused": len(states),
+        "fused_with_all_experts": int(sum(complete)),
+        "dropped": max(expected - len(states), 0), "drop_ratio": max(expected - len(states), 0) / max(expected, 1),
+        "latency_p50_ms": pct(lat, 50), "latency_p99_ms": pct(lat, 99), "latency_max_ms": pct(lat, 100),
+        "nodes": {}, "log": log.name,
+    })
+    for name, (cpu, peak) in stats.items():
+        d = diag.get(f"xen: {name}", {})
+        result["nodes"][name] = {
+            "cpu_percent": 100 * (cpu - cpu0.get(name, 0.0)) / max(wall, 1e-9), "peak_rss_mb": peak / 2**20,
+            "compute_p50_ms": float(d.get("latency_p50_ms", "nan")), "compute_p99_ms": float(d.get("latency_p99_ms", "nan")),
+        }
+    return result
+
+
+def machine() -> dict[str, Any]:
+    cpu = "unknown"
+    try:
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return {"cpu": cpu, "cores": os.cpu_count(), "python": platform.python_version(), "host": platform.node()}
+
+
+def params_for(profile_ckpt: Path | None, workdir: Path) -> Path:
+    """A copy of ``config/xen.yaml`` pointing the scene expert and fusion at ``profile_ckpt``."""
+    import yaml
+
+    from xen_ros.tools.bag import config_file
+
+    cfg = yaml.safe_load(config_file("xen.yaml").read_text())
+    if profile_ckpt is not None:
+        cfg["scene_expert"]["ros__parameters"]["checkpoint"] = str(profile_ckpt)
+        cfg["fusion"]["ros__parameters"]["scene_checkpoint"] = str(profile_ckpt)
+    for node in ("interaction_expert", "behavior_expert"):
+        cfg[node]["ros__parameters"].update(image_width=FRAME_SIZE[1], image_height=FRAME_SIZE[0])
+    # Live bench: wall-clock stamps, a generous bounded wait so slow experts show as latency, not loss.
+    cfg["fusion"]["ros__parameters"]["max_wait"] = 1.0
+    out = workdir / f"params-{'paper' if profile_ckpt else 'edge'}.yaml"
+    out.write_text(yaml.safe_dump(cfg))
+    return out
+
+
+def run_bench(profiles=("edge", "paper"), rates=(10.0, 30.0), duration: float = 20.0,
+              out_dir: Path = Path("bench/results")) -> dict[str, Any]:
+    from xen_core.cli.info import collect
+    from xen_ros.commands.demo import ros_env
+
+    env = ros_env()
+    os.environ.update({k: v for k, v in env.items() if k.startswith(("ROS_", "FASTRTPS"))})
+    work = Path(tempfile.mkdtemp(prefix="xen-bench-"))
+    frames, boxes = demo_frames()
+    report: dict[str, Any] = {"machine": machine(), "time": time.strftime("%Y-%m-%d %H:%M:%S"),
+                              "models": collect(), "profiles": {}}
+    for prof in profiles:
+        ckpt = paper_scene_checkpoint(work / "scene-paper.pt") if prof == "paper" else None
+        entry: dict[str, Any] = {"offline": offline_throughput(ckpt, frames, boxes), "graph": []}
+        params = params_for(ckpt, work)
+        for r in rates:
+            print(f"[xen bench] {prof}: graph at {r:g} Hz for {duration:g} s", flush=True)
+            entry["graph"].append(graph_run(params, r, duration, frames, boxes, env))
+        report["profiles"][prof] = entry
+    out_dir.mkdir(parents=True, exist_ok=True)
+    stamp = time.strftime("%Y%m%d-%H%M%S")
+    (out_dir / f"{stamp}.json").write_text(json.dumps(report, indent=2) + "\n")
+    md = markdown(report)
+    (out_dir / f"{stamp}.md").write_text(md)
+    report["files"] = [str(out_dir / f"{stamp}.json"), str(out_dir / f"{stamp}.md")]
+    return report
+
+
+def _f(v: float, nd: int = 1) -> str:
+    return "-" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v:.{nd}f}"
+
+
+def markdown(report: dict[str, Any]) -> str:
+    m = report["machine"]
+    lines = [f"Machine: {m['cpu']}, {m['cores']} cores, Python {m['python']}; {report['time']}.", ""]
+    lines += ["| model | profile | params | paper params | FLOPs | paper FLOPs |", "|---|---|---|---|---|---|"]
+    from xen_core.cli.info import _fmt
+
+    for r in report["models"]:
+        lines.append(f"| {r['model']} | {r.get('profile') or '-'} | {_fmt(r['params'])} | {_fmt(r.get('paper_params'))} "
+                     f"| {_fmt(r.get('flops'))} | {_fmt(r.get('paper_flops'))} |")
+    for prof, e in report["profiles"].items():
+        lines += ["", f"### Profile `{prof}`", "", "Offline scoring (one process, 640x480):", "",
+                  "| stage | p50 ms | p99 ms | frames/s |", "|---|---|---|---|"]
+        for k, v in e["offline"].items():
+            lines.append(f"| {k} | {_f(v['p50_ms'])} | {_f(v['p99_ms'])} | {_f(v['fps'])} |")
+        lines += ["", "Graph (four node processes, live 640x480 input, model rate 10 Hz):", "",
+                  "| input | e2e p50 ms | e2e p99 ms | fused / expected | with all 4 scores | dropped | node: compute p50/p99 ms, CPU %, peak RSS MB |",
+                  "|---|---|---|---|---|---|---|"]
+        for g in e["graph"]:
+            nodes = "; ".join(f"{n}: {_f(v['compute_p50_ms'])}/{_f(v['compute_p99_ms'])}, {_f(v['cpu_percent'], 0)}%, "
+                              f"{_f(v['peak_rss_mb'], 0)}" for n, v in sorted(g["nodes"].items()))
+            lines.append(f"| {g['rate_hz']:g} Hz | {_f(g['latency_p50_ms'])} | {_f(g['latency_p99_ms'])} | "
+                         f"{g['fused']}/{g['expected_model_frames']} | {g['fused_with_all_experts']} | {g['dropped']} ({100 * g['drop_ratio']:.0f}%) | {nodes} |")
+    return "\n".join(lines) + "\n"
