@@ -137,7 +137,7 @@ def test_alarm_gate_modes():
 def test_bag_from_frames_round_trip(tmp_path, rng, storage):
     import cv2
 
-    from xen_ros import bag
+    from xen_ros.tools import bag
 
     frames = tmp_path / "clip"
     frames.mkdir()

@@ -1,0 +1,120 @@
+"""The one registry of experts (and baselines): what each scores, from what, with which class and weights.
+
+Every place that needs to know the pipeline reads :data:`REGISTRY`: the launcher and the launch file (which
+nodes to start), the generic expert node (which inputs to subscribe, which scorer to build), the fusion node
+(which score columns come from which topic), ``xen evaluate`` / ``xen score`` / ``xen calibrate`` and the bench.
+Adding an expert means adding one :class:`ExpertSpec` here plus its package under ``xen_core/experts/``.
+
+Scorer classes are named by ``"module:Class"`` strings and imported on first use (:meth:`ExpertSpec.scorer_class`),
+so that reading the registry never imports torch.
+"""
+from __future__ import annotations
+
+import importlib
+from dataclasses import dataclass
+from typing import Any
+
+from xen_core.errors import XenError
+
+#: Inputs a scorer can take from a :class:`xen_core.inputs.frame.Frame`.
+INPUTS = ("image", "boxes")
+
+
+@dataclass(frozen=True)
+class ExpertSpec:
+    """One entry of the registry.
+
+    Attributes:
+        name: Expert name (``scene``); its node is ``<name>_expert``, its topics ``xen/<name>/...``.
+        columns: Score columns it produces, in the scores CSV and the fusion state (``ffp``, ``str``).
+        inputs: What it reads from a frame (``image``, ``boxes``).
+        scorer: ``"module:Class"`` of its streaming scorer (``from_checkpoint``, ``reset``, ``update(frame)``).
+        checkpoint: File name of its shipped default checkpoint in ``xen_core/weights/``.
+        fused: True for the ensemble's experts (Sec. 5), False for the baselines (Table 2), which are
+            calibrated and scored the same way but never fused.
+        lowpass: Columns that go through the causal Butterworth low-pass before normalisation (Sec. 4.2, 4.3).
+    """
+
+    name: str
+    columns: tuple[str, ...]
+    inputs: tuple[str, ...]
+    scorer: str
+    checkpoint: str
+    fused: bool = True
+    lowpass: tuple[str, ...] = ()
+
+    @property
+    def node(self) -> str:
+        """The ROS node name of this expert."""
+        return f"{self.name}_expert"
+
+    @property
+    def scores_topic(self) -> str:
+        """Relative topic of its per-frame scores."""
+        return f"xen/{self.name}/scores"
+
+    @property
+    def calibration_topic(self) -> str:
+        """Relative, latched (transient-local) topic of its calibration (JSON)."""
+        return f"xen/{self.name}/calibration"
+
+    def scorer_class(self) -> Any:
+        """Import and return the scorer class."""
+        mod, _, cls = self.scorer.partition(":")
+        try:
+            return getattr(importlib.import_module(mod), cls)
+        except (ImportError, AttributeError) as e:
+            raise XenError(f"expert {self.name}: cannot load scorer {self.scorer!r}: {e}") from None
+
+
+REGISTRY: dict[str, ExpertSpec] = {
+    s.name: s
+    for s in (
+        ExpertSpec("scene", ("ffp", "str"), ("image",), "xen_core.experts.scene.scorer:SceneScorer", "scene.pt"),
+        ExpertSpec("interaction", ("int",), ("boxes",), "xen_core.experts.interaction.scorer:InteractionScorer",
+                   "interaction.pt", lowpass=("int",)),
+        ExpertSpec("behavior", ("beh",), ("image", "boxes"), "xen_core.experts.behavior.scorer:BehaviorScorer",
+                   "behavior.pt", lowpass=("beh",)),
+        ExpertSpec("conv_ae", ("conv_ae",), ("image",), "xen_core.baselines.scorers:ConvAEScorer", "conv_ae.pt",
+                   fused=False),
+        ExpertSpec("anopred", ("anopred",), ("image",), "xen_core.baselines.scorers:AnoPredScorer", "anopred.pt",
+                   fused=False),
+        ExpertSpec("fol", ("fol",), ("image", "boxes"), "xen_core.baselines.scorers:FOLScorer", "fol.pt",
+                   fused=False),
+        ExpertSpec("fol_ensemble", ("fol_ensemble",), ("image", "boxes"),
+                   "xen_core.baselines.scorers:FOLEnsembleScorer", "fol_ensemble.pt", fused=False),
+    )
+}
+
+
+def fused_experts() -> list[ExpertSpec]:
+    """The ensemble's experts, in the order of the Kalman state's columns (Sec. 5.2)."""
+    return [s for s in REGISTRY.values() if s.fused]
+
+
+def get(name: str) -> ExpertSpec:
+    """The registry entry ``name``; a clear error listing the known names otherwise."""
+    try:
+        return REGISTRY[name]
+    except KeyError:
+        raise XenError(f"unknown expert {name!r} (known: {', '.join(REGISTRY)})") from None
+
+
+def expert_of_column(column: str) -> ExpertSpec:
+    """The registry entry that produces score column ``column``."""
+    for s in REGISTRY.values():
+        if column in s.columns:
+            return s
+    raise XenError(f"no expert produces score column {column!r}")
+
+
+def parse_expert_names(text: str | None, fused_only: bool = True) -> list[ExpertSpec]:
+    """``"scene,interaction"`` (or empty for all fused experts) to registry entries."""
+    if not text:
+        return fused_experts()
+    out = [get(n.strip()) for n in text.split(",") if n.strip()]
+    if fused_only:
+        bad = [s.name for s in out if not s.fused]
+        if bad:
+            raise XenError(f"not an ensemble expert: {', '.join(bad)}")
+    return out
