@@ -509,3 +509,14 @@ def diagnostic_status(name: str, level: str, message: str, values: Mapping[str, 
                             values=[KeyValue(key=str(k), value=v if isinstance(v, str) else
                                              (f"{v:.6g}" if isinstance(v, float) else str(v)))
                                     for k, v in values.items()])
+
+
+def calibration_to_json(cal: "Calibration", columns: Sequence[str]) -> str:
+    """The part of ``cal`` for ``columns`` as the JSON an expert publishes on its latched calibration topic."""
+    import json
+
+    from xen_core.scores.calibration import Calibration
+
+    part = Calibration({c: cal.experts[c] for c in columns if c in cal.experts}, cal.alpha, cal.fs,
+                       cal.lowpass_order, cal.lowpass_cutoff)
+    return json.dumps(part.to_dict())

@@ -66,6 +66,17 @@ class ExpertSpec:
         except (ImportError, AttributeError) as e:
             raise XenError(f"expert {self.name}: cannot load scorer {self.scorer!r}: {e}") from None
 
+    def build(self, checkpoint: str | None = None, scorer_class: str = "", **options: Any) -> Any:
+        """The scorer from ``checkpoint`` (None: the shipped default); ``scorer_class`` (``module:Class``)
+        replaces the entry's class (tests); ``options`` that its ``from_checkpoint`` accepts are passed on
+        (``threads``, ``runtime``), the others ignored."""
+        import inspect
+
+        cls = ExpertSpec(self.name, self.columns, self.inputs, scorer_class, "").scorer_class() if scorer_class \
+            else self.scorer_class()
+        accepted = inspect.signature(cls.from_checkpoint).parameters
+        return cls.from_checkpoint(checkpoint or None, **{k: v for k, v in options.items() if k in accepted})
+
 
 REGISTRY: dict[str, ExpertSpec] = {
     s.name: s

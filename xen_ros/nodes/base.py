@@ -12,8 +12,9 @@
   with ``grid=True`` (anchored on ``k / rate``): every node (and the offline
   tools, whose clips start at t = 0) keeps the same stamps of a faster camera,
   even when a node missed the first frame.
-* :class:`ExpertNode` is the common part of the three expert nodes: the scorer
-  (loaded from its checkpoint), the order/rate gate, and the score message.
+* :class:`ExpertNode` is the common part of every expert node (the generic node of
+  :mod:`xen_ros.nodes.expert_node`): the scorer (built from its checkpoint), the order/rate gate, the
+  latched calibration, and the score message.
 """
 from __future__ import annotations
 
@@ -28,7 +29,7 @@ import rclpy.executors
 from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
-from rclpy.qos import QoSProfile, qos_profile_sensor_data
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 
 from xen_core import MODEL_RATE_HZ
 from xen_core.scores.calibration import Calibration
@@ -211,56 +212,74 @@ def _diag_type():
 
 
 class ExpertNode(XenNode):
-    """Common part of the expert nodes.
-
-    Subclasses set ``EXPERT`` (checkpoint kind), ``SCORES`` (score names) and
-    ``DEFAULT_CLASS`` (``module:Class`` of the real scorer), then call
-    :meth:`process` for every frame with its stamp.
+    """Common part of the expert nodes: the scorer, the order/rate gate, the calibration and the score message.
 
     Args:
-        name: Node name.
-        scorer: A ready scorer object (tests); default: load ``DEFAULT_CLASS``
-            (or the ``scorer_class`` parameter) from the ``checkpoint`` parameter.
+        spec: The expert's registry entry (``xen_core.experts``).
+        scorer: A ready scorer object (tests); default: built by
+            :func:`xen_ros.nodes.expert_node.build_scorer` from the ``checkpoint`` parameter.
     """
 
-    EXPERT = ""
-    SCORES: tuple[str, ...] = ()
-    DEFAULT_CLASS = ""
-    DEFAULT_THREADS = 1
-
-    def __init__(self, name: str, scorer: Any = None, **kwargs: Any) -> None:
-        super().__init__(name, **kwargs)
-        ckpt = self.declare("checkpoint", "", f"{self.EXPERT} expert checkpoint (.pt); empty: the shipped default "
-                                              f"xen_core/weights/{self.EXPERT}.pt", read_only=True)
+    def __init__(self, spec: Any, scorer: Any = None, **kwargs: Any) -> None:
+        super().__init__(spec.node, **kwargs)
+        self.spec = spec
+        ckpt = self.declare("checkpoint", "", f"{spec.name} expert checkpoint (.pt); empty: the shipped default "
+                                              f"xen_core/weights/{spec.checkpoint}", read_only=True)
         cls_path = self.declare("scorer_class", "", "advanced/testing: module:Class of a scorer with the "
-                                                     "from_checkpoint/reset/update API; empty: the real expert",
+                                                     "from_checkpoint/reset/update(frame) API; empty: the real expert",
                                 read_only=True)
-        self.model_rate = float(self.declare("model_rate", MODEL_RATE_HZ,
-                                             "rate (Hz) the model was trained at; a faster input is subsampled "
-                                             "by stamp; 0 keeps every frame", read_only=True))
-        self.scores_topic = self.declare("scores_topic", f"xen/{self.EXPERT}/scores",
+        self.model_rate_hz = float(self.declare("model_rate_hz", MODEL_RATE_HZ,
+                                                "rate (Hz) the model was trained at; a faster input is subsampled "
+                                                "by stamp; 0 keeps every frame", read_only=True))
+        self.scores_topic = self.declare("scores_topic", spec.scores_topic,
                                          "per-expert scores (diagnostic_msgs/DiagnosticArray)", read_only=True)
-        threads = int(self.declare("threads", self.DEFAULT_THREADS,
-                                   "torch intra-op threads of this node (0: torch's default). Several nodes share "
-                                   "the CPU: small recurrent models are fastest on one thread", read_only=True))
+        self.calibration_topic = self.declare("calibration_topic", spec.calibration_topic,
+                                              "the checkpoint's calibration, published once, latched "
+                                              "(std_msgs/String, JSON)", read_only=True)
+        threads = int(self.declare("threads", 1, "intra-op threads of this node's model (0: the runtime's "
+                                   "default). The nodes share the CPU: give each a budget that sums to the cores",
+                                   read_only=True))
+        runtime = self.declare("runtime", "auto", "inference runtime for experts that offer one "
+                                                  "(auto | torch | onnxruntime | openvino)", read_only=True)
+        self.qos_names = {k: self.declare(f"{k}_qos", "sensor_data", f"QoS of the {k} subscription: sensor_data "
+                                          "(best effort, REP 2003: connects to reliable and best-effort publishers) "
+                                          "| reliable", read_only=True) for k in ("image", "boxes", "camera_info")}
         if threads > 0:
             import torch
 
             torch.set_num_threads(threads)
         if scorer is None:
-            scorer = load_class(cls_path or self.DEFAULT_CLASS).from_checkpoint(ckpt or None)
+            scorer = spec.build(ckpt or None, cls_path, threads=threads, runtime=runtime)
         self.scorer = scorer
         cal = getattr(scorer, "calibration", None) or Calibration()
-        self.cal = {e: cal.experts[e] for e in self.SCORES if e in cal.experts}
-        self.normalizers = {e: ScoreNormalizer(e, cal) for e in self.SCORES}
+        self.cal = {e: cal.experts[e] for e in spec.columns if e in cal.experts}
+        self.normalizers = {e: ScoreNormalizer(e, cal) for e in spec.columns}
         self.order = StampOrder(self.jump_threshold)
-        self.subsampler = RateSubsampler(self.model_rate or None, grid=True)
+        self.subsampler = RateSubsampler(self.model_rate_hz or None, grid=True)
         self.pub = self.create_publisher(_diag_type(), self.scores_topic, self.qos_depth)
         self.skipped = 0
         self.not_ready = 0
+        self._publish_calibration(cal)
         if not self.cal:
-            self.get_logger().warning(f"the {self.EXPERT} checkpoint has no calibration: scores are published "
+            self.get_logger().warning(f"the {spec.name} checkpoint has no calibration: scores are published "
                                       "without normalised value or WARN level")
+
+    def input_qos(self, kind: str) -> QoSProfile:
+        """QoS of the ``kind`` subscription from its ``<kind>_qos`` parameter (REP 2003 names)."""
+        name = self.qos_names.get(kind, "sensor_data")
+        if name == "sensor_data":
+            return self.sensor_qos()
+        if name == "reliable":
+            return QoSProfile(depth=self.qos_depth, reliability=ReliabilityPolicy.RELIABLE)
+        raise XenError(f"{kind}_qos must be sensor_data or reliable, got {name!r}")
+
+    def _publish_calibration(self, cal: Calibration) -> None:
+        from std_msgs.msg import String
+
+        latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                             durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        self.cal_pub = self.create_publisher(String, self.calibration_topic, latched)
+        self.cal_pub.publish(String(data=cv.calibration_to_json(cal, self.spec.columns)))
 
     def reset_stream(self) -> None:
         """A time jump: restart the scorer and the rate grid."""
@@ -288,7 +307,7 @@ class ExpertNode(XenNode):
                        message: str = "") -> None:
         """Publish one frame's raw scores (None = no score) with normalised value and WARN level."""
         values = {}
-        for e in self.SCORES:
+        for e in self.spec.columns:
             v = raw.get(e)
             v = None if v is None or not math.isfinite(v) else float(v)
             norm = self.normalizers[e]

@@ -1,0 +1,99 @@
+"""Offline scoring: a clip's model-rate frames through the same streaming scorers the nodes run.
+
+:func:`clip_frames` turns a clip (a video or frame folder, and/or its tracks) into the model-rate
+:class:`~xen_core.inputs.frame.Frame` stream that the generic expert node builds from messages;
+:func:`score_frames` steps scorers over it with ``update(frame)`` and collects their columns into one
+:class:`~xen_core.scores.io.ClipScores`. ``xen score``, ``xen evaluate``, ``xen calibrate`` and the
+trainers' calibration all go through these two functions, which is why online equals offline.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Iterable, Iterator, Mapping, Sequence
+
+import numpy as np
+
+from xen_core import MODEL_RATE_HZ
+from xen_core.experts import ExpertSpec, get
+from xen_core.inputs.frame import Frame
+from xen_core.scores.io import ClipScores
+
+Boxes = Mapping[int, Sequence[float]]
+
+
+def clip_frames(source: Any = None, tracks: Mapping[int, Boxes] | None = None, *, fps: float | None = None,
+                model_rate_hz: float | None = MODEL_RATE_HZ, tracks_start: int = 1) -> Iterator[Frame]:
+    """The model-rate frames of one clip.
+
+    Args:
+        source: A frames folder / video / ``PATH[@FPS][:FIRST-LAST]`` spec / ``video.Source``, or None
+            for a tracks-only clip.
+        tracks: ``{frame_number: {track_id: [cx, cy, w, h]}}`` (normalised, ``TrackClip.boxes``), or None
+            when the clip has no box input (frames then carry ``boxes=None``).
+        fps: Input frame rate when the source has none of its own (and for tracks-only clips).
+        model_rate_hz: Model rate; frames are resampled by stamp (None or 0 keeps every frame).
+        tracks_start: First frame number of a tracks-only clip (its stamp origin).
+
+    Yields:
+        Frames with ``index`` = the input frame number, ``stamp`` = seconds from the clip's first frame.
+    """
+    if source is not None:
+        from xen_core.inputs.video import iter_frames
+
+        for fr in iter_frames(source, fps, model_rate_hz):
+            boxes = None if tracks is None else tracks.get(fr.number, {})
+            yield Frame(fr.t, fr.rgb, boxes, fr.number)
+        return
+    if tracks is None:
+        raise ValueError("clip_frames needs a frames source or tracks")
+    if not fps:
+        raise ValueError("a tracks-only clip needs its fps")
+    from xen_core.inputs.timing import RateSubsampler
+
+    sub = RateSubsampler(model_rate_hz or None)
+    last = max(tracks) if tracks else tracks_start - 1
+    for f in range(tracks_start, last + 1):
+        t = (f - tracks_start) / fps
+        if sub.update(t):
+            yield Frame(t, None, tracks.get(f, {}), f)
+
+
+def score_frames(scorers: Mapping[str, Any], frames: Iterable[Frame], progress: bool = False,
+                 desc: str = "score") -> ClipScores:
+    """Step every scorer over the same frames (each reset first) and collect their columns.
+
+    Args:
+        scorers: ``{registry name: scorer}`` (``scene``, ``interaction``, ``behavior``, a baseline).
+        frames: One clip's model-rate frames (:func:`clip_frames`).
+        progress: A tqdm bar over the frames.
+        desc: Its label.
+
+    Returns:
+        ``ClipScores(frame numbers, {column: values})``, NaN where a scorer returned None.
+    """
+    from tqdm import tqdm
+
+    specs: dict[str, ExpertSpec] = {name: get(name) for name in scorers}
+    for s in scorers.values():
+        s.reset()
+    numbers: list[int] = []
+    cols: dict[str, list[float]] = {c: [] for sp in specs.values() for c in sp.columns}
+    for i, fr in enumerate(tqdm(frames, desc=desc, unit="frame", disable=not progress, leave=False)):
+        numbers.append(fr.index if fr.index is not None else i)
+        for name, s in scorers.items():
+            out = s.update(fr)
+            for c in specs[name].columns:
+                v = out.get(c)
+                cols[c].append(np.nan if v is None else float(v))
+    return ClipScores(np.array(numbers, dtype=np.int64), {c: np.array(v, dtype=float) for c, v in cols.items()})
+
+
+def load_scorers(names: Sequence[str], checkpoints: str | Path | None = None, **options: Any) -> dict[str, Any]:
+    """``{name: scorer}`` from the registry, each from ``<checkpoints>/<its checkpoint file>`` when that
+    file exists, else from the shipped default; ``options`` as :meth:`ExpertSpec.build`."""
+    out = {}
+    for name in names:
+        spec = get(name)
+        path = Path(checkpoints) / spec.checkpoint if checkpoints is not None else None
+        out[name] = spec.build(str(path) if path is not None and path.is_file() else None, **options)
+    return out
