@@ -7,9 +7,6 @@ from pathlib import Path
 
 from xen_core.errors import XenError
 
-EXPERT_FILES = {"scene": "scene.pt", "interaction": "interaction.pt", "behavior": "behavior.pt"}
-
-
 def add_parser(sub: argparse._SubParsersAction) -> None:
     from xen_core.cli import HelpFormatter
 
@@ -33,37 +30,14 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--split", default="val", help="DoTA split to evaluate")
     p.add_argument("--fps", type=float, default=None, help="frame rate of 'clips' frame folders (default 20, DAD)")
     p.add_argument("--checkpoints", default=None,
-                   help="folder with scene.pt / interaction.pt / behavior.pt (missing ones: the shipped defaults)")
+                   help="folder with the checkpoints named as in the expert registry (scene.pt, interaction.pt, ...; "
+                        "missing ones: the shipped defaults)")
     p.add_argument("--variants", default="S,SI,SIB",
                    help="rows to report: Xen variants S, SI, SIB and any baselines conv_ae, anopred, fol, fol_ensemble")
     p.add_argument("--start", default="all,immediate", help="start modes to report (all, immediate)")
     p.add_argument("--limit", type=int, default=None, help="evaluate only the first N clips")
     p.add_argument("-o", "--output", required=True, help="report folder")
     p.set_defaults(func=run)
-
-
-def _ckpt(folder: str | None, filename: str) -> Path | None:
-    if folder is None:
-        return None
-    cand = Path(folder) / filename
-    return cand if cand.is_file() else None
-
-
-def load_baselines(columns: list[str], folder: str | None) -> dict:
-    """The baselines' streaming scorers, from ``folder/<column>.pt`` or the shipped defaults."""
-    from xen_core.baselines import SCORERS
-
-    return {c: SCORERS[c].from_checkpoint(_ckpt(folder, f"{c}.pt")) for c in columns}
-
-
-def load_scorers(folder: str | None) -> dict:
-    """The three experts' streaming scorers, from ``folder`` or the shipped defaults."""
-    from xen_core.experts.behavior import BehaviorScorer
-    from xen_core.experts.interaction import InteractionScorer
-    from xen_core.experts.scene import SceneScorer
-
-    classes = {"scene": SceneScorer, "interaction": InteractionScorer, "behavior": BehaviorScorer}
-    return {name: cls.from_checkpoint(_ckpt(folder, EXPERT_FILES[name])) for name, cls in classes.items()}
 
 
 def run(args: argparse.Namespace) -> int:
@@ -74,16 +48,18 @@ def run(args: argparse.Namespace) -> int:
     from xen_core.eval.evaluate import score_clip, write_report
     from xen_core.fusion.kalman import START_MODES
 
-    from xen_core import BASELINES
+    from xen_core.experts import REGISTRY, fused_experts
+    from xen_core.experts.offline import load_scorers
     from xen_core.fusion.kalman import VARIANTS
 
     rows = [v.strip() for v in args.variants.split(",") if v.strip()]
     variants = [v.upper() for v in rows if v.upper() in VARIANTS]
     base = [v.lower().replace("-", "_") for v in rows if v.upper() not in VARIANTS]
-    bad = [b for b in base if b not in BASELINES]
+    baselines = [n for n, s in REGISTRY.items() if not s.fused]
+    bad = [b for b in base if b not in baselines]
     if bad or not variants:
         raise XenError(f"--variants: unknown {','.join(bad) or '(no Xen variant)'}; give at least one of "
-                       f"{','.join(VARIANTS)} and any of {','.join(BASELINES)}")
+                       f"{','.join(VARIANTS)} and any of {','.join(baselines)}")
     starts = [s.strip() for s in args.start.split(",") if s.strip()]
     bad = [s for s in starts if s not in START_MODES]
     if bad or not starts:
@@ -93,15 +69,14 @@ def run(args: argparse.Namespace) -> int:
     clips = load_dota(args.dataset, args.split) if args.format == "dota" else load_clips(args.dataset, args.fps)
     if args.limit:
         clips = clips[: args.limit]
-    scorers = load_scorers(args.checkpoints)
-    baselines = load_baselines(base, args.checkpoints)
+    scorers = load_scorers([s.name for s in fused_experts()] + base, args.checkpoints)
     cal = Calibration()
-    for s in [*scorers.values(), *baselines.values()]:
+    for s in scorers.values():
         cal = cal.merged(s.calibration)
     raw, labels, n_frames = {}, {}, 0
     t0 = time.perf_counter()
     for clip in tqdm(clips, desc="evaluate", unit="clip"):
-        raw[clip.name] = score_clip(clip, scorers, baselines=baselines)
+        raw[clip.name] = score_clip(clip, scorers)
         labels[clip.name] = clip.labels
         n_frames += len(raw[clip.name])
     dt = time.perf_counter() - t0

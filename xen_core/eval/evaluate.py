@@ -190,62 +190,25 @@ def write_report(out_dir: Path, raw: Mapping[str, ClipScores], labels: Mapping[s
     return report
 
 
-def score_clip(clip: EvalClip, scorers: Mapping[str, object], rate: float = MODEL_RATE_HZ,
-               baselines: Mapping[str, object] | None = None) -> ClipScores:
-    """Score one clip with every scorer, frame by frame at the model rate.
+def score_clip(clip: EvalClip, scorers: Mapping[str, object], model_rate_hz: float = MODEL_RATE_HZ) -> ClipScores:
+    """Score one clip with every scorer, frame by frame at the model rate (the frames drive the clock).
 
     Args:
         clip: Where the frames and tracks are.
-        scorers: Any of ``{"scene": SceneScorer, "interaction": InteractionScorer,
-            "behavior": BehaviorScorer}``.
-        rate: Model rate in Hz.
-        baselines: ``{column: baseline scorer}`` (``xen_core.baselines.SCORERS``), each
-            stepped as ``update(rgb, boxes)`` on the same frames.
+        scorers: ``{registry name: scorer}`` (experts and baselines, :func:`xen_core.experts.offline.load_scorers`).
+        model_rate_hz: Model rate in Hz.
     """
-    from xen_core.inputs.video import iter_frames
+    from xen_core.experts import get
+    from xen_core.experts.offline import clip_frames, score_frames
 
-    baselines = dict(baselines or {})
     tracks = None
-    wants_boxes = any("box" in getattr(b, "inputs", ()) for b in baselines.values())
-    if clip.tracks is not None and ("interaction" in scorers or "behavior" in scorers or wants_boxes):
-        from xen_core.inputs.tracks import read_tracks
+    if any("boxes" in get(n).inputs for n in scorers):
+        tracks = {}  # a clip without tracks gives the box experts frames with no object
+        if clip.tracks is not None:
+            from xen_core.inputs.tracks import read_tracks
+            from xen_core.inputs.video import iter_frames
 
-        first = next(iter_frames(clip.frames, clip.fps, rate))
-        h, w = first.rgb.shape[:2]
-        tracks = next(iter(read_tracks(clip.tracks, "csv", (w, h), clip.fps).values())).boxes
-    for s in [*scorers.values(), *baselines.values()]:
-        s.reset()
-    beh = scorers.get("behavior")
-    need_flow = beh is not None and "flow" in getattr(beh, "inputs", ())
-    need_image = beh is not None and "image" in getattr(beh, "inputs", ())
-    flow_provider = None
-    if need_flow:
-        from xen_core.inputs.flow import DISFlow
-
-        flow_provider = DISFlow()
-    frames, cols = [], {e: [] for e in EXPERTS + tuple(baselines)}
-    prev = None
-    for fr in iter_frames(clip.frames, clip.fps, rate):
-        frames.append(fr.number)
-        row: dict[str, float | None] = {}
-        if "scene" in scorers:
-            row.update(scorers["scene"].update(fr.rgb))
-        boxes = tracks.get(fr.number, {}) if tracks is not None else {}
-        if "interaction" in scorers:
-            row["int"] = scorers["interaction"].update(boxes)
-        if beh is not None:
-            kw = {}
-            if need_flow:
-                kw["flow"] = None if prev is None else flow_provider.compute(prev, fr.rgb)
-            if need_image:
-                kw["image"] = fr.rgb
-            row["beh"] = beh.update(boxes, **kw)
-        for c, b in baselines.items():
-            row[c] = b.update(fr.rgb, boxes)
-        prev = fr.rgb
-        for e in cols:
-            v = row.get(e)
-            cols[e].append(np.nan if v is None else float(v))
-    present = {"scene": ("ffp", "str"), "interaction": ("int",), "behavior": ("beh",)}
-    keep = [e for k in scorers for e in present[k]] + list(baselines)
-    return ClipScores(np.array(frames, dtype=np.int64), {e: np.array(cols[e]) for e in cols if e in keep})
+            h, w = next(iter_frames(clip.frames, clip.fps, model_rate_hz)).rgb.shape[:2]
+            tracks = next(iter(read_tracks(clip.tracks, "csv", (w, h), clip.fps).values())).boxes
+    return score_frames(scorers, clip_frames(clip.frames, tracks, fps=clip.fps, model_rate_hz=model_rate_hz),
+                        desc=clip.name)
