@@ -75,7 +75,8 @@ def _score(args: argparse.Namespace) -> int:
 
 
 def add_train(sub: argparse._SubParsersAction) -> None:
-    from xen_core.experts.behavior.train import BATCH_SIZE, LEARNING_RATE
+    from xen_core.cli.defaults import BEHAVIOR_BATCH_SIZE as BATCH_SIZE
+    from xen_core.cli.defaults import BEHAVIOR_LEARNING_RATE as LEARNING_RATE
 
     p = sub.add_parser("behavior", help="train the behavior expert (FOL-style, Sec. 4.3) on normal tracks",
                        formatter_class=HelpFormatter,

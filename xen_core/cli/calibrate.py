@@ -5,9 +5,9 @@ import argparse
 import json
 
 from xen_core import MODEL_RATE_HZ
-from xen_core.scores.calibration import DEFAULT_ALPHA, DEFAULT_SUPPORT, calibrate_clips
+from xen_core.cli.defaults import CALIBRATION_ALPHA as DEFAULT_ALPHA
+from xen_core.cli.defaults import CALIBRATION_SUPPORT as DEFAULT_SUPPORT
 from xen_core.errors import XenError
-from xen_core.scores.io import read_scores_csv
 
 
 def parse_support(text: str | None) -> dict[str, str]:
@@ -48,6 +48,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from xen_core.scores.calibration import calibrate_clips
+    from xen_core.scores.io import read_scores_csv
+
     clips = read_scores_csv(args.scores)
     cal = calibrate_clips(clips, alpha=args.alpha, fs=args.fps, support=parse_support(args.support))
     cal.save(args.output)

@@ -4,9 +4,12 @@ from __future__ import annotations
 import argparse
 import json
 
-from xen_core.scores.calibration import Calibration
-from xen_core.checkpoint import default_checkpoint_path, load_checkpoint
+from typing import TYPE_CHECKING
+
 from xen_core.errors import XenError
+
+if TYPE_CHECKING:
+    from xen_core.scores.calibration import Calibration
 
 DEFAULT_EXPERTS = ("scene", "interaction", "behavior")
 
@@ -31,6 +34,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 def merged_calibration(paths: list[str] | None = None) -> Calibration:
     """Merge the calibrations of checkpoints (default: every shipped default checkpoint)."""
+    from xen_core.checkpoint import default_checkpoint_path, load_checkpoint
+    from xen_core.scores.calibration import Calibration
+
     if not paths:
         paths = [str(default_checkpoint_path(e)) for e in DEFAULT_EXPERTS if default_checkpoint_path(e).is_file()]
         if not paths:

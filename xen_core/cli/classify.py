@@ -4,8 +4,6 @@ from __future__ import annotations
 import argparse
 import json
 
-from xen_core.eval.classify import STATE_COLUMNS, classify_clip
-from xen_core.scores.io import read_labels_csv, read_scores_csv
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -25,7 +23,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from xen_core.eval.classify import STATE_COLUMNS, classify_clip
     from xen_core.eval.metrics import is_ego
+    from xen_core.scores.io import read_labels_csv, read_scores_csv
 
     clips = read_scores_csv(args.fused, list(STATE_COLUMNS))
     result = {name: classify_clip(c.columns) for name, c in clips.items()}

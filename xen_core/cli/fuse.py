@@ -4,9 +4,7 @@ from __future__ import annotations
 import argparse
 
 from xen_core import EXPERTS
-from xen_core.scores.calibration import Calibration
-from xen_core.fusion.kalman import START_MODES, XenFusion, fuse_clip, parse_experts
-from xen_core.scores.io import read_scores_csv, write_scores_csv
+from xen_core.cli.defaults import FUSION_START_MODES as START_MODES
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -33,6 +31,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    from xen_core.fusion.kalman import XenFusion, fuse_clip, parse_experts
+    from xen_core.scores.calibration import Calibration
+    from xen_core.scores.io import read_scores_csv, write_scores_csv
+
     cal = Calibration.load(args.calibration)
     experts = parse_experts(args.experts) if args.experts else None
     clips = read_scores_csv(args.scores, experts)

@@ -140,8 +140,9 @@ def _score(args: argparse.Namespace) -> int:
 
 
 def add_train(sub: argparse._SubParsersAction) -> None:
-    from xen_core.experts.interaction.model import TAU_STD
-    from xen_core.experts.interaction.train import BATCH_SIZE, LEARNING_RATE
+    from xen_core.cli.defaults import INTERACTION_BATCH_SIZE as BATCH_SIZE
+    from xen_core.cli.defaults import INTERACTION_LEARNING_RATE as LEARNING_RATE
+    from xen_core.cli.defaults import INTERACTION_TAU_STD as TAU_STD
 
     p = sub.add_parser("interaction", help="train the interaction expert (GRU-AE, Sec. 4.2) on normal tracks",
                        formatter_class=HelpFormatter,

@@ -4,11 +4,8 @@ from __future__ import annotations
 import argparse
 import json
 
-import numpy as np
-
+from xen_core.cli.defaults import METRIC_PROTOCOLS as PROTOCOLS
 from xen_core.errors import XenError
-from xen_core.eval.metrics import PROTOCOLS, evaluate
-from xen_core.scores.io import read_labels_csv, read_scores_csv
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -34,6 +31,11 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from xen_core.eval.metrics import evaluate
+    from xen_core.scores.io import read_labels_csv, read_scores_csv
+
     scores = read_scores_csv(args.scores, [args.column])
     threshold = args.threshold
     if threshold is None and args.protocol == "realistic":

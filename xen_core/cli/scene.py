@@ -6,8 +6,6 @@ import shlex
 import sys
 from pathlib import Path
 
-import numpy as np
-
 from xen_core import MODEL_RATE_HZ
 from xen_core.cli import HelpFormatter, set_threads
 from xen_core.errors import XenError
@@ -123,6 +121,7 @@ def add_score(sub: argparse._SubParsersAction) -> None:
 
 def score_clips(scorer, sources, progress: bool = True) -> dict:
     """``{clip: ClipScores}`` of ``sources``, streamed frame by frame through ``scorer``."""
+    import numpy as np
     from tqdm import tqdm
 
     from xen_core.scores.io import ClipScores

@@ -7,7 +7,7 @@ import sys
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     from xen_core.cli import HelpFormatter
-    from xen_ros.tools.bag import DEFAULT_TOPICS, STORAGES
+    from xen_ros.tools.bag_common import BOX_TYPES, DEFAULT_TOPICS, STORAGES
 
     p = sub.add_parser("bag", help="make, play, record and convert ROS 2 bags", formatter_class=HelpFormatter,
                        description="ROS 2 bags without rosbag2: the pure-Python rosbags library (sqlite3, mcap).")
@@ -30,7 +30,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     v.add_argument("--compressed", action="store_true", help="write JPEG CompressedImage on <image-topic>/compressed")
     v.add_argument("--encoding", default="rgb8", choices=["rgb8", "bgr8", "mono8"], help="raw image encoding")
     v.add_argument("--storage", default="mcap", choices=STORAGES, help="bag storage format")
-    v.add_argument("-o", "--output", required=True, help="bag folder to create")
+    v.add_argument("-o", "--output", required=True, help="bag folder to create (any name, e.g. run or run.bag)")
     v.set_defaults(func=run_from_video)
 
     pl = bsub.add_parser("play", formatter_class=HelpFormatter, help="publish a bag at its timing",
@@ -48,12 +48,16 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     pl.add_argument("--wait-for-subscribers", type=float, default=0.0, metavar="SEC",
                     help="wait up to SEC seconds until every topic has a subscriber")
     pl.add_argument("--qos-depth", type=int, default=100, help="history depth of the reliable publishers")
+    pl.add_argument("--boxes-type", choices=BOX_TYPES, default="pointcloud2",
+                    help="publish box topics as the box cloud (vision_msgs detections are converted) or keep "
+                         "vision_msgs detections as they are")
     pl.add_argument("--no-progress", action="store_true", help="no progress bar")
     pl.set_defaults(func=run_play)
 
     r = bsub.add_parser("record", formatter_class=HelpFormatter, help="record topics until Ctrl-C",
-                        description="Record raw messages of the topics until Ctrl-C (or --duration); the bag is\n"
-                                    "closed cleanly.\n\nexample:\n"
+                        description="Record raw messages of the topics until Ctrl-C or SIGTERM (or --duration);\n"
+                                    "the bag is closed cleanly, the message count printed, and the exit status is 0.\n"
+                                    "\nexample:\n"
                                     "  xen bag record -o out_bag /anomaly_score /anomaly_alarm /xen/fusion/state \\\n"
                                     "      /xen/scene/scores /xen/interaction/scores /xen/behavior/scores")
     r.add_argument("topics", nargs="+", metavar="TOPIC", help="topics to record")
@@ -66,7 +70,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     c = bsub.add_parser("to-csv", formatter_class=HelpFormatter, help="recorded scores -> scores / fused CSV",
                         description="Write the expert scores recorded in a bag as the scores CSV\n"
                                     "(clip,frame,ffp,str,int,beh) and the fusion states as the fused CSV of\n"
-                                    "'xen fuse' (clip,frame,score,threshold,alarm,x_<expert>...).\n"
+                                    "'xen fuse' (clip,frame,score,threshold,alarm,x_<expert>...). Each CSV is\n"
+                                    "written when the bag holds its topics; a note names what was missing.\n"
                                     "frame = first_frame + round((stamp - start) * fps), from the options, else the\n"
                                     "metadata of --like (the from-video bag), else 10 Hz, 1, 0 s.\n\n"
                                     "example:\n  xen bag to-csv out_bag --like clip_bag -o scores.csv --fused fused.csv")
@@ -96,7 +101,7 @@ def run_play(args: argparse.Namespace) -> int:
     from xen_ros.tools.bag import play
 
     n = play(args.bag, args.rate, args.clock, args.loop, args.topics, args.delay, args.wait_for_subscribers,
-             qos_depth=args.qos_depth, progress=not args.no_progress, loops=args.loops)
+             qos_depth=args.qos_depth, progress=not args.no_progress, loops=args.loops, boxes_type=args.boxes_type)
     print(f"published {n} messages", file=sys.stderr)
     return 0
 
@@ -115,6 +120,12 @@ def run_to_csv(args: argparse.Namespace) -> int:
     if args.output is None and args.fused is None:
         raise XenError("give -o scores.csv and/or --fused fused.csv")
     r = to_csv(args.bag, args.output, args.fused, args.fps, args.first_frame, args.start, args.clip, args.like)
-    print(f"wrote {r['score_frames']} score rows" + (f" to {args.output}" if args.output else "")
-          + (f", {r['fused_frames']} fused rows to {args.fused}" if args.fused else ""))
+    wrote = []
+    if args.output and r["score_frames"]:
+        wrote.append(f"{r['score_frames']} score rows to {args.output}")
+    if args.fused and r["fused_frames"]:
+        wrote.append(f"{r['fused_frames']} fused rows to {args.fused}")
+    print("wrote " + ", ".join(wrote))
+    for note in r["missing"]:
+        print(f"xen bag to-csv: note: {note}", file=sys.stderr)
     return 0

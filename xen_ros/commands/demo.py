@@ -67,7 +67,7 @@ def ros_env() -> dict[str, str]:
     env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
     env.setdefault("ROS_DOMAIN_ID", str(50 + os.getpid() % 50))
     env.setdefault("ROS_LOG_DIR", tempfile.mkdtemp(prefix="xen-demo-roslog-"))
-    from xen_ros.tools.bag import ensure_fastdds_profile
+    from xen_ros.tools.install import ensure_fastdds_profile
 
     ensure_fastdds_profile(env)
     return env

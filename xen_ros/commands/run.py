@@ -32,7 +32,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from xen_ros.tools.bag import config_file
+    from xen_ros.tools.install import config_file
     from xen_ros.tools.launcher import Launcher, parse_expert_nodes
 
     ros_args = list(args.ros_args)

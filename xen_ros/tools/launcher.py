@@ -89,7 +89,7 @@ class Launcher:
         self.shutdown_timeout = shutdown_timeout
         self.out = out
         self.env = dict(os.environ if env is None else env)
-        from xen_ros.tools.bag import ensure_fastdds_profile
+        from xen_ros.tools.install import ensure_fastdds_profile
 
         self.profile = ensure_fastdds_profile(self.env)
         # Four processes share the CPU: torch's OpenMP workers must sleep, not spin, when idle, or a

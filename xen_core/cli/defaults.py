@@ -1,0 +1,38 @@
+"""Defaults that ``--help`` shows, mirrored here so that building the parser imports no heavy module.
+
+Building the ``xen`` parser must not import torch, scipy or numpy (``xen --help`` would take seconds):
+the modules that own these values import them at module level. Each value is a copy of the
+owner's constant; ``test/tools/test_cli_lazy.py`` checks every copy against its owner.
+"""
+from __future__ import annotations
+
+#: = ``xen_core.scores.calibration.DEFAULT_ALPHA`` (confidence level of the thresholds, Sec. 5.1).
+CALIBRATION_ALPHA = 0.95
+#: = ``xen_core.scores.calibration.DEFAULT_SUPPORT`` (KDE support per expert score).
+CALIBRATION_SUPPORT = {"ffp": "real", "str": "positive", "int": "positive", "beh": "positive",
+                       "conv_ae": "positive", "anopred": "real", "fol": "positive", "fol_ensemble": "positive"}
+#: = ``xen_core.fusion.kalman.START_MODES``.
+FUSION_START_MODES = ("all", "immediate")
+#: = ``xen_core.eval.metrics.PROTOCOLS``.
+METRIC_PROTOCOLS = ("realistic", "minmax")
+#: = ``xen_core.experts.interaction.model.TAU_STD`` (lower bound of lambda_std, eq. (im-loss)).
+INTERACTION_TAU_STD = 1e-3
+#: = ``xen_core.experts.interaction.train.BATCH_SIZE`` / ``LEARNING_RATE`` (Table 8).
+INTERACTION_BATCH_SIZE = 64
+INTERACTION_LEARNING_RATE = 2e-4
+#: = ``xen_core.experts.behavior.train.BATCH_SIZE`` / ``LEARNING_RATE`` (Table 8).
+BEHAVIOR_BATCH_SIZE = 16
+BEHAVIOR_LEARNING_RATE = 5e-4
+
+#: (owner module, owner name, mirror name) for the consistency test.
+MIRRORS = (
+    ("xen_core.scores.calibration", "DEFAULT_ALPHA", "CALIBRATION_ALPHA"),
+    ("xen_core.scores.calibration", "DEFAULT_SUPPORT", "CALIBRATION_SUPPORT"),
+    ("xen_core.fusion.kalman", "START_MODES", "FUSION_START_MODES"),
+    ("xen_core.eval.metrics", "PROTOCOLS", "METRIC_PROTOCOLS"),
+    ("xen_core.experts.interaction.model", "TAU_STD", "INTERACTION_TAU_STD"),
+    ("xen_core.experts.interaction.train", "BATCH_SIZE", "INTERACTION_BATCH_SIZE"),
+    ("xen_core.experts.interaction.train", "LEARNING_RATE", "INTERACTION_LEARNING_RATE"),
+    ("xen_core.experts.behavior.train", "BATCH_SIZE", "BEHAVIOR_BATCH_SIZE"),
+    ("xen_core.experts.behavior.train", "LEARNING_RATE", "BEHAVIOR_LEARNING_RATE"),
+)

@@ -1,0 +1,152 @@
+"""``xen bag to-csv``: a recorded bag -> the scores CSV (``clip,frame,ffp,str,int,beh``) and the fused
+CSV of ``xen fuse`` (``clip,frame,score,threshold,alarm,x_<expert>...``).
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any, Iterable
+
+from xen_core import EXPERTS
+from xen_core.errors import XenError
+from xen_ros.tools.bag_common import SCORE_TOPICS, STATE_TOPIC, open_reader, read_custom_data
+
+
+def read_outputs(bag: str | Path) -> tuple[dict[str, list], list[tuple[int, dict[str, Any]]], list[float]]:
+    """Scores and fusion states of a recorded bag, by stamp (ns); also the ``/anomaly_score`` values.
+
+    Returns:
+        ``(scores, states, anomaly_scores)``: ``{topic: [(stamp, {expert: raw or None})]}`` of
+        the score messages (each topic in arrival order), ``[(stamp, fusion state)]`` from
+        ``xen/fusion/state``, and the ``/anomaly_score`` values, in bag order.
+    """
+    from xen_ros import conversions as cv
+
+    reader = open_reader(bag)
+    scores: dict[str, list[tuple[int, dict]]] = {}
+    states: list[tuple[int, dict]] = []
+    anomaly: list[float] = []
+    try:
+        for c, _, raw in reader.messages():
+            if c.msgtype == "diagnostic_msgs/msg/DiagnosticArray" and c.topic not in ("/diagnostics",):
+                msg = reader.deserialize(raw, c.msgtype)
+                names = {s.name for s in msg.status}
+                if cv.FUSION_STATUS in names:
+                    states.append(cv.msg_to_fusion_state(msg))
+                elif any(n.startswith(cv.SCORE_PREFIX) for n in names):
+                    try:
+                        scores.setdefault(c.topic, []).append(cv.diagnostic_to_scores(msg))
+                    except cv.ConversionError:
+                        continue
+            elif c.msgtype == "std_msgs/msg/Float32" and c.topic.endswith("anomaly_score"):
+                anomaly.append(float(reader.deserialize(raw, c.msgtype).data))
+    finally:
+        reader.close()
+    return scores, states, anomaly
+
+
+def _merge(items: list[tuple[int, dict]]) -> list[dict[int, dict]]:
+    """Group ``(stamp, values)`` by stamp, in segments split where stamps jump back by more than 1 s (a loop)."""
+    segments: list[dict[int, dict]] = []
+    seg: dict[int, dict] | None = None
+    top = 0
+    for stamp, vals in items:
+        if seg is None or stamp < top - 1_000_000_000:
+            seg, top = {}, stamp
+            segments.append(seg)
+        top = max(top, stamp)
+        d = seg.setdefault(stamp, {})
+        for k, v in vals.items():
+            if v is not None or k not in d:
+                d[k] = v
+    return segments
+
+
+def to_csv(bag: str | Path, output: str | Path | None, fused: str | Path | None = None,
+           fps: float | None = None, first_frame: int | None = None, start: float | None = None,
+           clip: str | None = None, like: str | Path | None = None) -> dict[str, Any]:
+    """Write the expert scores (and the fused output) recorded in ``bag`` as CSV.
+
+    Frame numbers: ``first_frame + round((stamp - start) * fps)``; each of the
+    three comes from the argument, else the ``custom_data`` of ``like`` (the
+    bag made by ``xen bag from-video``), else of ``bag``, else 10 Hz / 1 / 0 s.
+    A bag loop (stamps jumping back) gives clips ``<clip>``, ``<clip>_2``, ...
+
+    Each CSV is written when the bag holds its messages: a bag of the fusion topics only still
+    gives the fused CSV. What could not be written is named in ``result["missing"]``.
+
+    Returns:
+        ``{"score_frames": n, "fused_frames": n, "missing": [one line per CSV not written]}``.
+
+    Raises:
+        XenError: Neither asked-for CSV could be written (the line says what the bag lacks).
+    """
+    import numpy as np
+
+    from xen_core.scores.io import ClipScores, write_scores_csv
+
+    meta = {**read_custom_data(bag), **(read_custom_data(like) if like else {})}
+    fps = float(fps if fps is not None else meta.get("xen.fps", 10.0))
+    first_frame = int(first_frame if first_frame is not None else meta.get("xen.first_frame", 1))
+    start = float(start if start is not None else meta.get("xen.start", 0.0))
+    clip = clip or meta.get("xen.clip") or Path(bag).name
+    if not fps > 0:
+        raise XenError(f"fps must be > 0, got {fps}")
+
+    def frame_of(stamp: int) -> int:
+        return first_frame + int(round((stamp * 1e-9 - start) * fps))
+
+    def clips_of(segments: list[dict[int, dict]], columns: Iterable[str], bool_cols=()) -> dict[str, ClipScores]:
+        out = {}
+        for i, seg in enumerate(segments):
+            stamps = sorted(seg)
+            frames = np.array([frame_of(s) for s in stamps], np.int64)
+            if len(set(frames.tolist())) != len(frames):
+                raise XenError(f"{bag}: two stamps map to the same frame at {fps:g} fps; pass the right --fps")
+            cols = {}
+            for c in columns:
+                vals = [seg[s].get(c) for s in stamps]
+                if c in bool_cols:
+                    cols[c] = np.array([int(bool(v)) for v in vals])
+                else:
+                    cols[c] = np.array([np.nan if v is None or (isinstance(v, float) and math.isnan(v)) else float(v)
+                                        for v in vals])
+            out[clip if i == 0 else f"{clip}_{i + 1}"] = ClipScores(frames, cols)
+        return out
+
+    scores, states, _ = read_outputs(bag)
+    result: dict[str, Any] = {"score_frames": 0, "fused_frames": 0, "missing": []}
+    if output is not None and not scores:
+        result["missing"].append(f"no scores CSV: the bag has no expert score messages "
+                                 f"({', '.join(SCORE_TOPICS)})")
+    if fused is not None and not states:
+        result["missing"].append(f"no fused CSV: the bag has no fusion state messages ({STATE_TOPIC})")
+    wrote_any = (output is not None and scores) or (fused is not None and states)
+    if not wrote_any:
+        raise XenError(f"{bag}: nothing to write; " + "; ".join(result["missing"]))
+    if output is not None and scores:
+        # Segment each topic on its own (experts lag differently), then join segment k of every topic.
+        per_topic = [_merge(items) for items in scores.values()]
+        segs = []
+        for k in range(max(len(p) for p in per_topic)):
+            seg: dict[int, dict] = {}
+            for p in per_topic:
+                for stamp, vals in (p[k] if k < len(p) else {}).items():
+                    seg.setdefault(stamp, {}).update(vals)
+            segs.append(seg)
+        columns = [e for e in EXPERTS if any(e in v for seg in segs for v in seg.values())]
+        clips = clips_of(segs, columns)
+        write_scores_csv(output, clips, columns)
+        result["score_frames"] = sum(len(c) for c in clips.values())
+    if fused is not None and states:
+        segs = _merge(states)
+        experts = [e for e in EXPERTS if any(f"x_{e}" in v for seg in segs for v in seg.values())]
+        columns = ["score", "threshold", "alarm"] + [f"x_{e}" for e in experts]
+        # the alarm column of `xen fuse` is the paper's rule: alarm_raw
+        for seg in segs:
+            for v in seg.values():
+                v["alarm"] = v.get("alarm_raw", v.get("alarm"))
+        clips = clips_of(segs, columns, bool_cols=("alarm",))
+        write_scores_csv(fused, clips, columns)
+        result["fused_frames"] = sum(len(c) for c in clips.values())
+    return result

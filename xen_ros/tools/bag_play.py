@@ -1,0 +1,181 @@
+"""``xen bag play``: publish a bag at its recorded timing, optionally with ``/clock``.
+
+Types come from the bag's own message definitions. Box topics are published as the box cloud
+(``sensor_msgs/PointCloud2``) by default: ``vision_msgs/Detection2DArray`` detections of the bag are
+converted (``--boxes-type vision_msgs`` keeps them as they are).
+"""
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+from typing import Any, Sequence
+
+from xen_core.errors import XenError
+from xen_ros.tools.bag_common import BOX_TYPES, POINTCLOUD2, VISION_DETECTIONS, abs_topic, msg_class, open_reader
+from xen_ros.tools.install import ensure_fastdds_profile
+
+
+class _Converter:
+    """A bag connection whose type is not installed: vision_msgs detections -> box cloud."""
+
+    def __init__(self, reader: Any) -> None:
+        self.reader = reader
+
+    def __call__(self, raw: bytes, msgtype: str):
+        from rclpy.serialization import serialize_message
+
+        from xen_ros import conversions as cv
+
+        msg = self.reader.deserialize(raw, msgtype)
+        boxes = cv.detections_to_boxes(msg)
+        return serialize_message(cv.boxes_to_cloud(boxes, cv.stamp_to_ns(msg.header.stamp), msg.header.frame_id))
+
+
+def play(bag: str | Path, rate: float = 1.0, clock: bool = False, loop: bool = False,
+         topics: Sequence[str] | None = None, delay: float = 0.5, wait_subscribers: float = 0.0,
+         clock_hz: float = 50.0, qos_depth: int = 100, progress: bool = True, loops: int | None = None,
+         boxes_type: str = "pointcloud2") -> int:
+    """Publish a bag at its timing. Returns the number of messages published.
+
+    Args:
+        rate: Speed factor (2 = twice as fast).
+        clock: Also publish ``/clock`` (rosgraph_msgs/Clock) from the bag time.
+        loop: Start again at the end (until interrupted or ``loops`` passes).
+        topics: Only these topics (default: all).
+        delay: Seconds to wait after creating the publishers (discovery).
+        wait_subscribers: Up to this many seconds, wait until every data topic has a subscriber.
+        clock_hz: ``/clock`` rate between messages.
+        qos_depth: History depth of the (reliable) publishers.
+        boxes_type: ``pointcloud2`` (default): ``vision_msgs/Detection2DArray`` topics of the bag are
+            published as the box cloud (``sensor_msgs/PointCloud2``), whether vision_msgs is installed
+            or not; ``vision_msgs``: detections are published as they are (needs vision_msgs).
+    """
+    import rclpy
+    from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+    from tqdm import tqdm
+
+    if not rate > 0:
+        raise XenError(f"--rate must be > 0, got {rate}")
+    if boxes_type not in BOX_TYPES:
+        raise XenError(f"boxes type must be one of {'|'.join(BOX_TYPES)}, got {boxes_type!r}")
+    if boxes_type == "vision_msgs" and msg_class(VISION_DETECTIONS) is None:
+        raise XenError("--boxes-type vision_msgs: vision_msgs is not installed (ros-jazzy-vision-msgs); "
+                       "use --boxes-type pointcloud2")
+    ensure_fastdds_profile()
+    reader = open_reader(bag)
+    want = {abs_topic(t) for t in topics} if topics else None
+    conns, converters, skipped = [], {}, []
+    for c in reader.connections:
+        if want is not None and c.topic not in want:
+            continue
+        if c.msgtype == VISION_DETECTIONS and boxes_type == "pointcloud2":
+            converters[c.id] = _Converter(reader)
+        elif msg_class(c.msgtype) is None:
+            skipped.append(f"{c.topic} ({c.msgtype})")
+            continue
+        conns.append(c)
+    if want is not None:
+        missing = want - {c.topic for c in reader.connections}
+        if missing:
+            raise XenError(f"{bag}: no topic(s) {','.join(sorted(missing))} in the bag")
+    if skipped:
+        print(f"xen bag play: skipping topics of types not installed: {', '.join(skipped)}", file=sys.stderr)
+    if not conns:
+        raise XenError(f"{bag}: nothing to play")
+    rclpy.init()
+    node = rclpy.create_node("xen_bag_player")
+    published = 0
+    try:
+        pubs: dict[int, Any] = {}
+        by_topic: dict[str, Any] = {}
+        for c in conns:
+            if c.topic in by_topic:
+                pubs[c.id] = by_topic[c.topic]
+                continue
+            cls = msg_class(POINTCLOUD2) if c.id in converters else msg_class(c.msgtype)
+            qos = QoSProfile(depth=qos_depth, reliability=ReliabilityPolicy.RELIABLE)
+            if _latched(c):
+                qos.durability = DurabilityPolicy.TRANSIENT_LOCAL
+            pubs[c.id] = by_topic[c.topic] = node.create_publisher(cls, c.topic, qos)
+            if c.id in converters:
+                print(f"xen bag play: {c.topic}: publishing the vision_msgs detections as the box cloud "
+                      "(sensor_msgs/PointCloud2; --boxes-type vision_msgs keeps them)", file=sys.stderr)
+        clock_pub = None
+        if clock:
+            from rosgraph_msgs.msg import Clock
+            from rclpy.qos import QoSProfile as Q
+
+            clock_pub = node.create_publisher(Clock, "/clock", Q(depth=10, reliability=ReliabilityPolicy.RELIABLE))
+        _wait(node, list(by_topic.values()), delay, wait_subscribers)
+        total = sum(1 for _ in reader.messages(connections=conns))
+        n_pass = 0
+        while True:
+            n_pass += 1
+            bar = tqdm(total=total, desc=f"playing {Path(bag).name}" + (f" (loop {n_pass})" if loop else ""),
+                       unit="msg", disable=not progress)
+            t0_bag = None
+            t0_wall = time.monotonic()
+            for c, ts_ns, raw in reader.messages(connections=conns):
+                if t0_bag is None:
+                    t0_bag = ts_ns
+                target = t0_wall + (ts_ns - t0_bag) * 1e-9 / rate
+                _sleep_until(target, clock_pub, t0_bag, t0_wall, rate, clock_hz)
+                if clock_pub is not None:
+                    clock_pub.publish(_clock_msg(ts_ns))
+                data = converters[c.id](raw, c.msgtype) if c.id in converters else raw
+                pubs[c.id].publish(bytes(data))
+                published += 1
+                bar.update()
+            bar.close()
+            if not loop or (loops is not None and n_pass >= loops):
+                break
+        for p in by_topic.values():
+            p.wait_for_all_acked(rclpy.duration.Duration(seconds=5.0))
+    except KeyboardInterrupt:
+        pass
+    finally:
+        reader.close()
+        node.destroy_node()
+        if rclpy.ok():
+            rclpy.shutdown()
+    return published
+
+
+def _latched(conn: Any) -> bool:
+    try:
+        qos = conn.ext.offered_qos_profiles
+        return bool(qos) and all(str(getattr(q, "durability", "")).lower().endswith("transient_local") for q in qos)
+    except AttributeError:
+        return False
+
+
+def _clock_msg(ns: int):
+    from rosgraph_msgs.msg import Clock
+
+    from xen_ros import conversions as cv
+
+    return Clock(clock=cv.ns_to_stamp(ns))
+
+
+def _wait(node: Any, pubs: list, delay: float, wait_subscribers: float) -> None:
+    t_end = time.monotonic() + max(wait_subscribers, 0.0)
+    while wait_subscribers > 0 and time.monotonic() < t_end:
+        if all(p.get_subscription_count() > 0 for p in pubs):
+            break
+        time.sleep(0.05)
+    if delay > 0:
+        time.sleep(delay)
+
+
+def _sleep_until(target: float, clock_pub: Any, t0_bag: int, t0_wall: float, rate: float, clock_hz: float) -> None:
+    while True:
+        now = time.monotonic()
+        if now >= target:
+            return
+        if clock_pub is None:
+            time.sleep(target - now)
+            return
+        time.sleep(min(target - now, 1.0 / clock_hz))
+        now = min(time.monotonic(), target)
+        clock_pub.publish(_clock_msg(t0_bag + int((now - t0_wall) * rate * 1e9)))
