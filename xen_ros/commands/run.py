@@ -10,7 +10,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "run", help="run the xen ROS 2 graph (one process per node)", formatter_class=HelpFormatter,
         description="Start the expert nodes and the fusion node as separate processes with one params file.\n"
-                    "Ctrl-C stops every node cleanly; a node that dies is reported and restarted.\n"
+                    "Ctrl-C stops every node cleanly. A node that crashes is restarted after 1, 2, 4, ... s\n"
+                    "(--restart-delay doubled each time) and given up after --max-restarts restarts in a row;\n"
+                    "a node that ran --healthy-after seconds starts afresh. Exit status 2 (a configuration\n"
+                    "error: bad checkpoint, bad parameter) is reported once and never restarted.\n"
                     "Sets FASTRTPS_DEFAULT_PROFILES_FILE to config/fastdds_shm.xml (32 MB shared memory for\n"
                     "camera images) unless you set it.\n\n"
                     "examples:\n  xen run\n  xen run --params my.yaml --experts scene,interaction --use-sim-time\n"
@@ -22,8 +25,13 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="scores the fusion fuses (default: those of the started experts, e.g. ffp,str,int)")
     p.add_argument("--use-sim-time", action="store_true", help="every node follows /clock (bag replay)")
     p.add_argument("--no-restart", action="store_true", help="do not restart a node that dies")
-    p.add_argument("--restart-delay", type=float, default=1.0, help="seconds before restarting a dead node")
-    p.add_argument("--max-restarts", type=int, default=None, help="give up on a node after this many restarts")
+    p.add_argument("--restart-delay", type=float, default=1.0,
+                   help="seconds before the first restart of a crashed node (doubled for each further one)")
+    p.add_argument("--max-restarts", type=int, default=5,
+                   help="give up on a node after this many restarts in a row")
+    p.add_argument("--max-backoff", type=float, default=60.0, help="longest wait before a restart (s)")
+    p.add_argument("--healthy-after", type=float, default=30.0,
+                   help="a node that ran this many seconds before crashing starts its back-off afresh")
     p.add_argument("--shutdown-timeout", type=float, default=5.0,
                    help="seconds to wait after Ctrl-C before forcing a node down")
     p.add_argument("--ros-args", dest="ros_args", nargs=argparse.REMAINDER, default=[],
@@ -41,5 +49,6 @@ def run(args: argparse.Namespace) -> int:
     launcher = Launcher(args.params or config_file("xen.yaml"), parse_expert_nodes(args.experts), ros_args,
                         restart=not args.no_restart, restart_delay=args.restart_delay,
                         max_restarts=args.max_restarts, shutdown_timeout=args.shutdown_timeout,
-                        fusion_experts=args.fusion_experts)
+                        fusion_experts=args.fusion_experts, max_backoff=args.max_backoff,
+                        healthy_after=args.healthy_after)
     return launcher.run()

@@ -1,15 +1,29 @@
 """``xen run``: start the xen graph without ``ros2 launch``, one process per node.
 
-* Every node runs as ``python -m xen_ros.<node>_node --ros-args --params-file
-  PARAMS`` in its own session, so a terminal Ctrl-C reaches only the launcher,
-  which forwards SIGINT to every node, waits ``shutdown_timeout`` seconds, then
-  escalates to SIGTERM and SIGKILL.
-* A node that dies is reported (``[xen run] interaction_expert (pid N) exited
-  with status S; restarting``) and restarted after ``restart_delay`` seconds.
-* The fusion node is told which experts run (``-p experts:=...``) unless the
-  params file or ``--fusion-experts`` says otherwise.
-* ``FASTRTPS_DEFAULT_PROFILES_FILE`` is set to ``config/fastdds_shm.xml`` (the
-  32 MB shared-memory segment) when the user has not set it.
+* Every node runs as ``python -m xen_ros.nodes.<node>_node --ros-args --params-file PARAMS`` in
+  its own session, so a terminal Ctrl-C reaches only the launcher, which forwards SIGINT to every
+  node, waits ``shutdown_timeout`` seconds, then escalates to SIGTERM and SIGKILL.
+* Restart policy (issue 11: a bad config crash-looped forever, once a second):
+
+  - exit status 2 is a **configuration error** (a node's ``XenError``: bad checkpoint, bad
+    parameter): it is reported once, with the node's last error line, and **never restarted**
+    (restarting cannot fix a config file);
+  - any other non-zero status (a crash, a signal) is restarted with exponential back-off,
+    ``restart_delay * 2**(k-1)`` seconds before the k-th restart in a row (1, 2, 4, 8, ... s),
+    capped at ``max_backoff``; after ``max_restarts`` restarts in a row the launcher gives up on
+    that node with one line naming it and its last error line;
+  - a node that ran ``healthy_after`` seconds or longer before it died is a fresh failure: its
+    back-off and restart count start again from the first step;
+  - exit status 0 (the node stopped by itself) is reported and not restarted.
+
+  When no node is left running or waiting for a restart, the launcher exits: 2 if a node had a
+  configuration error, else 1.
+* Each node's stderr passes through the launcher (line by line, unchanged), which keeps the last
+  non-empty line for its reports.
+* The fusion node is told which experts run (``-p experts:=...``) unless the params file or
+  ``--fusion-experts`` says otherwise.
+* ``FASTRTPS_DEFAULT_PROFILES_FILE`` is set to ``config/fastdds_shm.xml`` (the 32 MB
+  shared-memory segment) when the user has not set it.
 """
 from __future__ import annotations
 
@@ -17,6 +31,7 @@ import os
 import signal
 import subprocess
 import sys
+import threading
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -53,41 +68,64 @@ def parse_expert_nodes(text: str) -> list[str]:
     return [n for n in EXPERT_NODES if n in names]
 
 
+#: Exit status of a node's configuration error (``XenError`` in ``spin_node``): never restarted.
+CONFIG_ERROR = 2
+
+
 @dataclass
 class Child:
+    """One node process and its restart state."""
+
     name: str
     cmd: list[str]
     proc: subprocess.Popen | None = None
-    restarts: int = 0
-    due: float = 0.0  # restart time (monotonic) after a death
+    restarts: int = 0  # restarts in a row since the last healthy run
+    due: float = 0.0  # restart time (monotonic) after a death; 0: none pending
+    started: float = 0.0  # monotonic start time of the running process
     exits: list[int] = field(default_factory=list)
+    delays: list[float] = field(default_factory=list)  # scheduled back-off of every restart
+    given_up: bool = False
+    last_error: str = ""  # last non-empty stderr line
+    reader: threading.Thread | None = None
 
 
 class Launcher:
-    """Start, watch, restart and stop the xen nodes.
+    """Start, watch, restart (with back-off) and stop the xen nodes.
 
     Args:
         params: The params YAML (``config/xen.yaml`` by default).
         experts: Expert nodes to run (fusion always runs).
         ros_args: Extra ``--ros-args`` arguments for every node (e.g. ``-p use_sim_time:=true``).
-        restart: Restart nodes that die.
-        restart_delay: Seconds before a restart.
-        max_restarts: Give up on a node after this many restarts (None: never).
+        restart: Restart nodes that crash.
+        restart_delay: Seconds before the first restart; doubled for each further restart in a row.
+        max_restarts: Give up on a node after this many restarts in a row (None: never).
         shutdown_timeout: Seconds to wait after SIGINT before SIGTERM (and again before SIGKILL).
         fusion_experts: Override of the fusion's ``experts`` (default: the scores of ``experts``).
         out: Where the launcher reports.
+        env: Environment of the nodes (default: ``os.environ``).
+        max_backoff: Upper bound of a restart delay (s).
+        healthy_after: A node that ran this long (s) before dying starts its back-off afresh.
+        nodes: ``[(name, command)]`` to run instead of the xen nodes (tests, custom graphs).
+        err: Where the nodes' stderr lines go (default: ``sys.stderr``).
     """
 
     def __init__(self, params: str | Path, experts: Sequence[str] = tuple(EXPERT_NODES), ros_args: Sequence[str] = (),
-                 restart: bool = True, restart_delay: float = 1.0, max_restarts: int | None = None,
+                 restart: bool = True, restart_delay: float = 1.0, max_restarts: int | None = 5,
                  shutdown_timeout: float = 5.0, fusion_experts: str | None = None, out: TextIO = sys.stdout,
-                 env: dict | None = None) -> None:
+                 env: dict | None = None, max_backoff: float = 60.0, healthy_after: float = 30.0,
+                 nodes: Sequence[tuple[str, Sequence[str]]] | None = None, err: TextIO | None = None) -> None:
         self.params = Path(params)
         if not self.params.is_file():
             raise XenError(f"{self.params}: no such params file")
+        if max_restarts is not None and max_restarts < 0:
+            raise XenError(f"--max-restarts must be >= 0, got {max_restarts}")
+        if not restart_delay >= 0:
+            raise XenError(f"--restart-delay must be >= 0, got {restart_delay}")
         self.restart, self.restart_delay, self.max_restarts = restart, restart_delay, max_restarts
+        self.max_backoff, self.healthy_after = max_backoff, healthy_after
         self.shutdown_timeout = shutdown_timeout
         self.out = out
+        self.err = err
         self.env = dict(os.environ if env is None else env)
         from xen_ros.tools.install import ensure_fastdds_profile
 
@@ -95,26 +133,62 @@ class Launcher:
         # Four processes share the CPU: torch's OpenMP workers must sleep, not spin, when idle, or a
         # waiting node steals the cores of a computing one. The user's own setting wins.
         self.env.setdefault("OMP_WAIT_POLICY", "PASSIVE")
-        base = ["--ros-args", "--params-file", str(self.params), *ros_args]
-        scores = fusion_experts or ",".join(s for e in experts for s in EXPERT_NODES[e][2])
-        self.children = [Child(EXPERT_NODES[e][0], [sys.executable, "-m", EXPERT_NODES[e][1], *base])
-                         for e in experts]
-        self.children.append(Child(FUSION[0], [sys.executable, "-m", FUSION[1], *base, "-p", f"experts:={scores}"]))
+        if nodes is not None:
+            self.children = [Child(name, list(cmd)) for name, cmd in nodes]
+        else:
+            base = ["--ros-args", "--params-file", str(self.params), *ros_args]
+            scores = fusion_experts or ",".join(s for e in experts for s in EXPERT_NODES[e][2])
+            self.children = [Child(EXPERT_NODES[e][0], [sys.executable, "-m", EXPERT_NODES[e][1], *base])
+                             for e in experts]
+            self.children.append(Child(FUSION[0], [sys.executable, "-m", FUSION[1], *base,
+                                                   "-p", f"experts:={scores}"]))
         self.stopping = False
+        self._lock = threading.Lock()
 
     def say(self, text: str) -> None:
-        print(f"[xen run] {text}", file=self.out, flush=True)
+        with self._lock:
+            print(f"[xen run] {text}", file=self.out, flush=True)
 
     def start(self, c: Child) -> None:
-        c.proc = subprocess.Popen(c.cmd, env=self.env, start_new_session=True)
+        c.last_error = ""
+        c.proc = subprocess.Popen(c.cmd, env=self.env, start_new_session=True, stderr=subprocess.PIPE)
+        c.started = time.monotonic()
+        c.reader = threading.Thread(target=self._pump, args=(c, c.proc), daemon=True, name=f"stderr-{c.name}")
+        c.reader.start()
         self.say(f"started {c.name} (pid {c.proc.pid})")
+
+    def _pump(self, c: Child, proc: subprocess.Popen) -> None:
+        """Copy a node's stderr to ours line by line, remembering its last non-empty line."""
+        err = self.err if self.err is not None else sys.stderr
+        for raw in iter(proc.stderr.readline, b""):
+            line = raw.decode(errors="replace")
+            if line.strip():
+                c.last_error = line.strip()
+            with self._lock:
+                err.write(line)
+                err.flush()
+        proc.stderr.close()
 
     def _on_signal(self, signum: int, _frame) -> None:
         self.stopping = True
 
+    def stop(self) -> None:
+        """Ask :meth:`run` to shut the graph down (what SIGINT / SIGTERM do)."""
+        self.stopping = True
+
+    def backoff(self, k: int) -> float:
+        """Seconds before the k-th restart in a row (k >= 1): ``restart_delay * 2**(k-1)``, capped."""
+        return min(self.restart_delay * 2.0 ** (k - 1), self.max_backoff)
+
     def run(self) -> int:
-        """Run until SIGINT/SIGTERM; returns 0 on a clean shutdown, 1 if a node had to be killed."""
-        old = {s: signal.signal(s, self._on_signal) for s in (signal.SIGINT, signal.SIGTERM)}
+        """Run until SIGINT/SIGTERM (or :meth:`stop`), or until no node is left to run.
+
+        Returns:
+            0 after a clean shutdown; 1 if a node had to be killed, or if every node is down for good
+            after crashes; 2 if every node is down and one of them had a configuration error.
+        """
+        in_main = threading.current_thread() is threading.main_thread()
+        old = {s: signal.signal(s, self._on_signal) for s in (signal.SIGINT, signal.SIGTERM)} if in_main else {}
         try:
             if self.profile:
                 self.say(f"Fast DDS profile {self.profile}")
@@ -122,32 +196,59 @@ class Launcher:
                 self.start(c)
             while not self.stopping:
                 self.poll()
-                time.sleep(0.1)
+                if not any(c.proc is not None or c.due for c in self.children):
+                    config = any(c.exits and c.exits[-1] == CONFIG_ERROR for c in self.children)
+                    self.say("no node left running; exiting")
+                    return CONFIG_ERROR if config else 1
+                time.sleep(0.05)
             return self.shutdown()
         finally:
+            for c in self.children:
+                if c.reader is not None:
+                    c.reader.join(timeout=self.shutdown_timeout)
             for s, h in old.items():
                 signal.signal(s, h)
 
     def poll(self) -> None:
+        """Reap dead nodes, schedule their restarts (back-off) or give up, and start those due."""
         now = time.monotonic()
         for c in self.children:
             if c.proc is None:
                 if c.due and now >= c.due and not self.stopping:
                     c.due = 0.0
-                    c.restarts += 1
                     self.start(c)
                 continue
             rc = c.proc.poll()
             if rc is None:
                 continue
+            if c.reader is not None:
+                c.reader.join(timeout=1.0)  # the last lines of stderr, for the report
             c.exits.append(rc)
             pid = c.proc.pid
             c.proc = None
-            if self.restart and (self.max_restarts is None or c.restarts < self.max_restarts):
-                self.say(f"{c.name} (pid {pid}) exited with status {rc}; restarting in {self.restart_delay:g} s")
-                c.due = now + self.restart_delay
+            what = f"{c.name} (pid {pid}) exited with status {rc}"
+            last = f"; last error: {c.last_error}" if c.last_error else ""
+            if now - c.started >= self.healthy_after:
+                c.restarts = 0  # it ran healthy for a while: a fresh failure
+            if self.stopping:
+                continue
+            if rc == 0:
+                self.say(f"{what} (stopped by itself); not restarting")
+            elif rc == CONFIG_ERROR:
+                self.say(f"{what}: configuration error, not restarting (fix the config and start again){last}")
+            elif not self.restart:
+                self.say(f"{what}; not restarting (--no-restart){last}")
+            elif self.max_restarts is not None and c.restarts >= self.max_restarts:
+                c.given_up = True
+                self.say(f"giving up on {c.name}: {what} after {c.restarts} restart(s) in a row{last}")
             else:
-                self.say(f"{c.name} (pid {pid}) exited with status {rc}; not restarting")
+                c.restarts += 1
+                delay = self.backoff(c.restarts)
+                c.delays.append(delay)
+                c.due = now + delay
+                self.say(f"{what}; restart {c.restarts}"
+                         + (f"/{self.max_restarts}" if self.max_restarts is not None else "")
+                         + f" in {delay:g} s{last}")
 
     def shutdown(self) -> int:
         self.say("shutting down")
