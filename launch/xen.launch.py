@@ -3,22 +3,31 @@
 Same params file as ``xen run``. Arguments: ``params:=/path/to/xen.yaml``,
 ``experts:=scene,interaction,behavior``, ``use_sim_time:=true|false``.
 On a pip-only install use ``xen run`` instead.
+
+Like ``xen run``, it sets ``FASTRTPS_DEFAULT_PROFILES_FILE`` to the shipped shared-memory profile
+(``config/fastdds_shm.xml``: a 32 MB segment, so that camera images go through shared memory)
+unless the environment already names a profile.
 """
 import os
 
 from ament_index_python.packages import get_package_share_directory
 from launch import LaunchDescription
-from launch.actions import DeclareLaunchArgument, OpaqueFunction
+from launch.actions import DeclareLaunchArgument, OpaqueFunction, SetEnvironmentVariable
 from launch.substitutions import LaunchConfiguration
 from launch_ros.actions import Node
 
 NODES = {"scene": ("scene_expert", ("ffp", "str")), "interaction": ("interaction_expert", ("int",)),
          "behavior": ("behavior_expert", ("beh",))}
+FASTDDS_ENV = "FASTRTPS_DEFAULT_PROFILES_FILE"
 
 
 def _nodes(context):
     params = LaunchConfiguration("params").perform(context)
     experts = [e.strip() for e in LaunchConfiguration("experts").perform(context).split(",") if e.strip()]
+    bad = [e for e in experts if e not in NODES]
+    if bad or not experts:
+        raise RuntimeError(f"experts:= unknown expert node(s) {','.join(bad) or '(none)'}; "
+                           f"choose from {','.join(NODES)}")
     sim = LaunchConfiguration("use_sim_time").perform(context).lower() in ("1", "true", "yes")
     common = [params, {"use_sim_time": sim}]
     out = [Node(package="xen", executable=NODES[e][0], name=NODES[e][0], parameters=common, output="screen",
@@ -29,9 +38,19 @@ def _nodes(context):
     return out
 
 
+def fastdds_profile_actions(share: str, environ=os.environ) -> list:
+    """``SetEnvironmentVariable`` of the shared-memory profile, or nothing when the user set a profile."""
+    if environ.get(FASTDDS_ENV):
+        return []
+    profile = os.path.join(share, "config", "fastdds_shm.xml")
+    return [SetEnvironmentVariable(FASTDDS_ENV, profile)] if os.path.isfile(profile) else []
+
+
 def generate_launch_description():
-    default = os.path.join(get_package_share_directory("xen"), "config", "xen.yaml")
+    share = get_package_share_directory("xen")
+    default = os.path.join(share, "config", "xen.yaml")
     return LaunchDescription([
+        *fastdds_profile_actions(share),
         DeclareLaunchArgument("params", default_value=default, description="xen params YAML"),
         DeclareLaunchArgument("experts", default_value="scene,interaction,behavior",
                               description="expert nodes to start"),
