@@ -40,6 +40,8 @@ PARSER_PROBE = ("import sys, xen_ros.cli as c; c.core_cli.build_parser([c.regist
 
 
 def env_for(tree: Path, tmp: Path) -> dict[str, str]:
+    """The child environment; children run in ``tmp`` so that the working directory (first on
+    ``sys.path``) cannot shadow ``tree``."""
     env = dict(os.environ)
     env.update(PYTHONPATH=str(tree), OMP_NUM_THREADS="1", PYTHONUNBUFFERED="1",
                ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST", ROS_DOMAIN_ID=env.get("ROS_DOMAIN_ID", "28"),
@@ -47,9 +49,9 @@ def env_for(tree: Path, tmp: Path) -> dict[str, str]:
     return env
 
 
-def wall(cmd: list[str], env: dict[str, str]) -> float:
+def wall(cmd: list[str], env: dict[str, str], cwd: Path) -> float:
     t = time.perf_counter()
-    subprocess.run(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
+    subprocess.run(cmd, env=env, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
     return time.perf_counter() - t
 
 
@@ -58,7 +60,7 @@ def record_ready(env: dict[str, str], tmp: Path, k: int) -> float:
     out = tmp / f"rec{k}"
     t = time.perf_counter()
     p = subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "bag", "record", "-o", str(out), "/bench_none"],
-                         env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+                         env=env, cwd=tmp, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     for line in p.stderr:
         if "recording" in line:
             break
@@ -94,15 +96,15 @@ def main() -> int:
     base: list[float] = []
     heavy = {}
     for t, tree in trees.items():
-        r = subprocess.run([sys.executable, "-c", PARSER_PROBE], env=env_for(tree, tmp), capture_output=True,
-                           text=True)
+        r = subprocess.run([sys.executable, "-c", PARSER_PROBE], env=env_for(tree, tmp), cwd=tmp,
+                           capture_output=True, text=True)
         heavy[t] = r.stdout.strip() if r.returncode == 0 else f"(probe failed: {r.stderr.strip()[-200:]})"
     for k in range(a.repeat):  # interleaved, so that load changes hit every row alike
-        base.append(wall([sys.executable, "-c", "pass"], env_for(REPO, tmp)))
+        base.append(wall([sys.executable, "-c", "pass"], env_for(REPO, tmp), tmp))
         for t, tree in trees.items():
             env = env_for(tree, tmp)
             for name, args in COMMANDS.items():
-                times[t][name].append(wall([sys.executable, "-m", "xen_ros.cli", *args], env))
+                times[t][name].append(wall([sys.executable, "-m", "xen_ros.cli", *args], env, tmp))
             if not a.no_record:
                 times[t]["xen bag record: ready"].append(record_ready(env, tmp, len(base) * 10 + hash(t) % 10))
         print(f"round {k + 1}/{a.repeat} done", file=sys.stderr, flush=True)

@@ -197,3 +197,24 @@ def test_to_csv_cli_notes_what_was_missing(tmp_path):
     assert p.returncode == 0, p.stderr
     assert "wrote 3 fused rows" in p.stdout
     assert "note: no scores CSV" in p.stderr
+
+
+@pytest.mark.parametrize("sig", [signal.SIGTERM, signal.SIGINT])
+def test_play_stops_cleanly_on_signal(tmp_path, sig):
+    out = tmp_path / "slow.bag"
+    bag.from_video(str(_frames(tmp_path)), out, fps=10.0, progress=False)
+    p = subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "bag", "play", str(out), "--delay", "0",
+                          "--no-progress", "--rate", "0.001"], env=ros_env(tmp_path), stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, text=True)  # 0.2 s of bag = 200 s of replay
+    try:
+        err = Lines(p.stderr)
+        err.wait_for("playing", p)
+        p.send_signal(sig)
+        rc = p.wait(120)
+        err.t.join(10)
+    finally:
+        if p.poll() is None:
+            p.kill()
+            p.wait()
+    assert rc == 0, err.text
+    assert "Traceback" not in err.text and f"stopped ({signal.Signals(sig).name})" in err.text

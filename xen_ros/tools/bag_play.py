@@ -6,6 +6,7 @@ converted (``--boxes-type vision_msgs`` keeps them as they are).
 """
 from __future__ import annotations
 
+import signal
 import sys
 import time
 from pathlib import Path
@@ -53,6 +54,7 @@ def play(bag: str | Path, rate: float = 1.0, clock: bool = False, loop: bool = F
     """
     import rclpy
     from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+    from rclpy.signals import SignalHandlerOptions
     from tqdm import tqdm
 
     if not rate > 0:
@@ -83,7 +85,10 @@ def play(bag: str | Path, rate: float = 1.0, clock: bool = False, loop: bool = F
         print(f"xen bag play: skipping topics of types not installed: {', '.join(skipped)}", file=sys.stderr)
     if not conns:
         raise XenError(f"{bag}: nothing to play")
-    rclpy.init()
+    # Our SIGINT/SIGTERM handlers, not rclpy's: a stop ends the replay cleanly (exit 0), whereas
+    # rclpy's handler shuts the context down under a publish call.
+    rclpy.init(signal_handler_options=SignalHandlerOptions.NO)
+    old = {sg: signal.signal(sg, _raise_stop) for sg in (signal.SIGINT, signal.SIGTERM)}
     node = rclpy.create_node("xen_bag_player")
     published = 0
     try:
@@ -109,6 +114,8 @@ def play(bag: str | Path, rate: float = 1.0, clock: bool = False, loop: bool = F
             clock_pub = node.create_publisher(Clock, "/clock", Q(depth=10, reliability=ReliabilityPolicy.RELIABLE))
         _wait(node, list(by_topic.values()), delay, wait_subscribers)
         total = sum(1 for _ in reader.messages(connections=conns))
+        print(f"xen bag play: playing {bag}: {total} messages on {len(by_topic)} topic(s) at {rate:g}x"
+              + (" with /clock" if clock else ""), file=sys.stderr, flush=True)
         n_pass = 0
         while True:
             n_pass += 1
@@ -132,14 +139,28 @@ def play(bag: str | Path, rate: float = 1.0, clock: bool = False, loop: bool = F
                 break
         for p in by_topic.values():
             p.wait_for_all_acked(rclpy.duration.Duration(seconds=5.0))
-    except KeyboardInterrupt:
-        pass
+    except (KeyboardInterrupt, _Stop) as e:
+        name = signal.Signals(e.signum).name if isinstance(e, _Stop) else "SIGINT"
+        print(f"xen bag play: stopped ({name})", file=sys.stderr, flush=True)
     finally:
+        for sg, h in old.items():
+            signal.signal(sg, h)
         reader.close()
         node.destroy_node()
-        if rclpy.ok():
-            rclpy.shutdown()
+        rclpy.try_shutdown()
     return published
+
+
+class _Stop(Exception):
+    """Raised by the player's SIGINT/SIGTERM handler."""
+
+    def __init__(self, signum: int) -> None:
+        super().__init__(signum)
+        self.signum = signum
+
+
+def _raise_stop(signum: int, _frame: Any) -> None:
+    raise _Stop(signum)
 
 
 def _latched(conn: Any) -> bool:
