@@ -57,7 +57,8 @@ def test_backoff_doubles_and_gives_up_with_last_error(tmp_path):
     give_up = [ln for ln in lines if "giving up" in ln]
     assert len(give_up) == 1
     assert "crashy" in give_up[0] and "last error: RuntimeError: the camera driver vanished" in give_up[0]
-    assert "restart 1/4 in 0.02 s" in out.getvalue() and "restart 4/4 in 0.16 s" in out.getvalue()
+    assert "exited with status 1; restarting in 0.02 s (restart 1/4)" in out.getvalue()
+    assert "restarting in 0.16 s (restart 4/4)" in out.getvalue()
     assert err.getvalue().count("starting") == 5  # the node's stderr passes through
 
 

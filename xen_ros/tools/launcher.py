@@ -246,9 +246,8 @@ class Launcher:
                 delay = self.backoff(c.restarts)
                 c.delays.append(delay)
                 c.due = now + delay
-                self.say(f"{what}; restart {c.restarts}"
-                         + (f"/{self.max_restarts}" if self.max_restarts is not None else "")
-                         + f" in {delay:g} s{last}")
+                self.say(f"{what}; restarting in {delay:g} s (restart {c.restarts}"
+                         + (f"/{self.max_restarts}" if self.max_restarts is not None else "") + f"){last}")
 
     def shutdown(self) -> int:
         self.say("shutting down")
