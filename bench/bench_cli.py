@@ -6,7 +6,9 @@ Each command is run as a fresh process (``python -m xen_ros.cli ...``, as the ``
 machine; the table gives the median and p90 wall times and the ratio to the bare interpreter.
 With ``--compare TREE`` (e.g. ``/work/main``) the same commands also run from another source
 tree in the same session, so that before/after is a ratio measured under the same load.
-Also lists which heavy modules building the parser imports (should be none).
+Also lists which heavy modules building the parser imports (should be none). "bag record: ready"
+(spawn to the "recording" line) is timed for this tree only: an older recorder prints nothing
+until a publisher appears.
 
     python bench/bench_cli.py                         # this tree, 7 repeats
     python bench/bench_cli.py --compare /work/main --repeat 5
@@ -90,9 +92,8 @@ def main() -> int:
     trees = {"this": REPO} | ({"compare": a.compare.resolve()} if a.compare else {})
     tmp = Path(tempfile.mkdtemp(prefix="xen-bench-cli-"))
     times: dict[str, dict[str, list[float]]] = {t: {n: [] for n in COMMANDS} for t in trees}
-    for t in trees:
-        if not a.no_record:
-            times[t]["xen bag record: ready"] = []
+    if not a.no_record:  # this tree only: an older recorder says nothing until a publisher appears
+        times["this"]["xen bag record: ready"] = []
     base: list[float] = []
     heavy = {}
     for t, tree in trees.items():
@@ -105,17 +106,19 @@ def main() -> int:
             env = env_for(tree, tmp)
             for name, args in COMMANDS.items():
                 times[t][name].append(wall([sys.executable, "-m", "xen_ros.cli", *args], env, tmp))
-            if not a.no_record:
-                times[t]["xen bag record: ready"].append(record_ready(env, tmp, len(base) * 10 + hash(t) % 10))
+            if not a.no_record and t == "this":
+                times[t]["xen bag record: ready"].append(record_ready(env, tmp, len(base)))
         print(f"round {k + 1}/{a.repeat} done", file=sys.stderr, flush=True)
     b = stats(base)
     rows = []
     for name in times["this"]:
         row = {"command": name}
         for t in trees:
+            if name not in times[t]:
+                continue
             s = stats(times[t][name])
             row[t] = {**s, "vs_bare_python": s["median_s"] / b["median_s"]}
-        if "compare" in trees:
+        if "compare" in row:
             row["speedup_vs_compare"] = row["compare"]["median_s"] / row["this"]["median_s"]
         rows.append(row)
     stamp = time.strftime("%Y%m%d-%H%M%S")
@@ -138,9 +141,11 @@ def main() -> int:
     for row in rows:
         s = row["this"]
         line = f"| `{row['command']}` | {s['median_s']:.3f} ({s['p90_s']:.3f}) | {s['vs_bare_python']:.2f} |"
-        if "compare" in trees:
+        if "compare" in row:
             c = row["compare"]
             line += f" {c['median_s']:.3f} ({c['p90_s']:.3f}) | {c['vs_bare_python']:.2f} | {row['speedup_vs_compare']:.1f}x |"
+        elif "compare" in trees:
+            line += " - | - | - |"
         lines.append(line)
     md = "\n".join(lines) + "\n"
     (a.output / f"cli-{stamp}.md").write_text(md)

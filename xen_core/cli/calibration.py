@@ -3,7 +3,6 @@ from __future__ import annotations
 
 import argparse
 import json
-
 from typing import TYPE_CHECKING
 
 from xen_core.errors import XenError
