@@ -51,10 +51,16 @@ def env_for(tree: Path, tmp: Path) -> dict[str, str]:
     return env
 
 
-def wall(cmd: list[str], env: dict[str, str], cwd: Path) -> float:
+def wall(cmd: list[str], env: dict[str, str], cwd: Path) -> tuple[float, float]:
+    """(wall seconds, CPU seconds user + system) of one run; CPU time hardly depends on the machine's load."""
     t = time.perf_counter()
-    subprocess.run(cmd, env=env, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=True)
-    return time.perf_counter() - t
+    p = subprocess.Popen(cmd, env=env, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    _, status, ru = os.wait4(p.pid, 0)
+    dt = time.perf_counter() - t
+    p.returncode = os.waitstatus_to_exitcode(status)
+    if p.returncode:
+        raise RuntimeError(f"{' '.join(cmd)} exited with {p.returncode}")
+    return dt, ru.ru_utime + ru.ru_stime
 
 
 def record_ready(env: dict[str, str], tmp: Path, k: int) -> float:
@@ -92,20 +98,26 @@ def main() -> int:
     trees = {"this": REPO} | ({"compare": a.compare.resolve()} if a.compare else {})
     tmp = Path(tempfile.mkdtemp(prefix="xen-bench-cli-"))
     times: dict[str, dict[str, list[float]]] = {t: {n: [] for n in COMMANDS} for t in trees}
+    cpu: dict[str, dict[str, list[float]]] = {t: {n: [] for n in COMMANDS} for t in trees}
     if not a.no_record:  # this tree only: an older recorder says nothing until a publisher appears
         times["this"]["xen bag record: ready"] = []
     base: list[float] = []
+    base_cpu: list[float] = []
     heavy = {}
     for t, tree in trees.items():
         r = subprocess.run([sys.executable, "-c", PARSER_PROBE], env=env_for(tree, tmp), cwd=tmp,
                            capture_output=True, text=True)
         heavy[t] = r.stdout.strip() if r.returncode == 0 else f"(probe failed: {r.stderr.strip()[-200:]})"
     for k in range(a.repeat):  # interleaved, so that load changes hit every row alike
-        base.append(wall([sys.executable, "-c", "pass"], env_for(REPO, tmp), tmp))
+        w, c = wall([sys.executable, "-c", "pass"], env_for(REPO, tmp), tmp)
+        base.append(w)
+        base_cpu.append(c)
         for t, tree in trees.items():
             env = env_for(tree, tmp)
             for name, args in COMMANDS.items():
-                times[t][name].append(wall([sys.executable, "-m", "xen_ros.cli", *args], env, tmp))
+                w, c = wall([sys.executable, "-m", "xen_ros.cli", *args], env, tmp)
+                times[t][name].append(w)
+                cpu[t][name].append(c)
             if not a.no_record and t == "this":
                 times[t]["xen bag record: ready"].append(record_ready(env, tmp, len(base)))
         print(f"round {k + 1}/{a.repeat} done", file=sys.stderr, flush=True)
@@ -118,34 +130,39 @@ def main() -> int:
                 continue
             s = stats(times[t][name])
             row[t] = {**s, "vs_bare_python": s["median_s"] / b["median_s"]}
+            if cpu[t].get(name):
+                row[t]["cpu_median_s"] = statistics.median(cpu[t][name])
         if "compare" in row:
             row["speedup_vs_compare"] = row["compare"]["median_s"] / row["this"]["median_s"]
         rows.append(row)
     stamp = time.strftime("%Y%m%d-%H%M%S")
     a.output.mkdir(parents=True, exist_ok=True)
     res = {"bench": "cli", "time": stamp, "python": sys.version.split()[0], "executable": sys.executable,
-           "trees": {t: str(p) for t, p in trees.items()}, "bare_python": b, "heavy_modules_at_parse": heavy,
+           "trees": {t: str(p) for t, p in trees.items()},
+           "bare_python": {**b, "cpu_median_s": statistics.median(base_cpu)}, "heavy_modules_at_parse": heavy,
            "rows": rows, "cpu_count": os.cpu_count(), "loadavg": os.getloadavg()}
     (a.output / f"cli-{stamp}.json").write_text(json.dumps(res, indent=1))
-    head = "| command | this tree median (p90) s | x bare python |"
-    sep = "|---|---|---|"
+    head = "| command | this tree wall median (p90) s | x bare python | CPU s |"
+    sep = "|---|---|---|---|"
     if "compare" in trees:
-        head += " compare tree median (p90) s | x bare python | speed-up |"
-        sep += "---|---|---|"
+        head += " compare tree wall median (p90) s | x bare python | CPU s | wall speed-up |"
+        sep += "---|---|---|---|"
     lines = [f"# xen CLI start-up ({stamp})", "",
              f"Bare `python -c pass` (with the ROS wheels' re-exec): median {b['median_s']:.3f} s, "
-             f"p90 {b['p90_s']:.3f} s, {a.repeat} runs; load average {os.getloadavg()[0]:.1f} "
+             f"p90 {b['p90_s']:.3f} s, CPU {statistics.median(base_cpu):.3f} s, {a.repeat} runs; load average {os.getloadavg()[0]:.1f} "
              f"on {os.cpu_count()} cores.", "",
              "Heavy modules imported by building the parser: "
              + "; ".join(f"{t}: {heavy[t] or 'none'}" for t in trees), "", head, sep]
     for row in rows:
         s = row["this"]
-        line = f"| `{row['command']}` | {s['median_s']:.3f} ({s['p90_s']:.3f}) | {s['vs_bare_python']:.2f} |"
+        cs = f"{s['cpu_median_s']:.3f}" if "cpu_median_s" in s else "-"
+        line = f"| `{row['command']}` | {s['median_s']:.3f} ({s['p90_s']:.3f}) | {s['vs_bare_python']:.2f} | {cs} |"
         if "compare" in row:
             c = row["compare"]
-            line += f" {c['median_s']:.3f} ({c['p90_s']:.3f}) | {c['vs_bare_python']:.2f} | {row['speedup_vs_compare']:.1f}x |"
+            line += (f" {c['median_s']:.3f} ({c['p90_s']:.3f}) | {c['vs_bare_python']:.2f} | {c['cpu_median_s']:.3f} |"
+                     f" {row['speedup_vs_compare']:.1f}x |")
         elif "compare" in trees:
-            line += " - | - | - |"
+            line += " - | - | - | - |"
         lines.append(line)
     md = "\n".join(lines) + "\n"
     (a.output / f"cli-{stamp}.md").write_text(md)
