@@ -38,6 +38,8 @@ W, H, FPS = 320, 180, 10.0
 
 def _env(tmp: Path, domain: int) -> dict:
     env = {k: v for k, v in os.environ.items()}
+    # XEN_TEST_DOMAIN_ID pins the domain (a shared machine hands each engineer one).
+    domain = int(os.environ.get("XEN_TEST_DOMAIN_ID", domain))
     env.update(ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST", ROS_DOMAIN_ID=str(domain), ROS_LOG_DIR=str(tmp / "roslog"),
                PYTHONPATH=os.pathsep.join([str(REPO / "test"), str(REPO), env.get("PYTHONPATH", "")]),
                PYTHONUNBUFFERED="1")

@@ -1,0 +1,364 @@
+"""Stamp alignment of the expert score streams before the fusion (ROS-free, stepped by explicit times).
+
+The experts publish one score message per model-rate frame, stamped with the *source image stamp*. They run
+as separate processes, at different speeds, over lossy links, and may restart; the Kalman fusion (Sec. 5.2)
+needs one observation vector per frame, in frame order. :class:`StampAligner` turns the interleaved streams
+into that sequence of frames ("cells"). The fusion node is glue around it; its tests step it with hand-made
+times, and with no loss its output is exactly the frame sequence that ``xen fuse`` steps offline.
+
+Alignment rule:
+
+1. **Grid cells.** A stamp ``t`` belongs to the cell ``round(t * model_rate_hz)`` of the model-rate grid
+   (:data:`xen_core.MODEL_RATE_HZ`): every expert subsamples its input on the same grid, so without loss all
+   of them report the same stamps. An expert that lost the on-grid image scores the next one instead; its
+   score still lands in the same cell. The cell is stamped with the first stamp seen in it.
+   ``model_rate_hz = 0`` matches exact stamps only.
+2. **Order.** Cells are emitted in increasing order. The oldest pending cell is emitted as soon as every
+   source has reported for it or can no longer report for it (it is *stale*, or it already reported a later
+   cell: each source's stream is in stamp order), or when ``max_wait`` seconds have passed since its first
+   score arrived.
+3. **Drops** (each counted in :attr:`StampAligner.dropped`): a score for a cell already emitted (``late``),
+   a second score of one source for one cell (``duplicate``), a stamp of a source that is not after its
+   previous one (``duplicate`` for the same stamp, ``out_of_order`` up to ``jump_threshold`` back), a score
+   of a source that has not yet followed a time jump (``old_epoch``), an isolated stamp far from its
+   source's stream (``stray``).
+4. **Discontinuities and epochs.** A stamp more than ``jump_threshold`` away from its source's previous one
+   (back: a bag loop or clock reset; forward: a gap) is *held*, not acted upon, until it is confirmed,
+   either by another source (its last or held stamp is within ``jump_threshold`` of it), or by the same
+   source's next stamp continuing from it. If the source's next stamp continues its old stream instead,
+   the held stamp was stray and is dropped: **one stray stamp on one source never affects the others.**
+   A confirmed jump back is a new *epoch*: the cells of the old epoch are all emitted first (sources that
+   did not jump yet may still complete them, as in rule 2), the first cell of the new epoch has
+   ``reset = True`` (the fusion restarts its filters there), and each other source joins the new epoch with
+   its own first jump back (its old-epoch scores arriving after the old epoch was emitted are
+   ``old_epoch``). A confirmed forward gap just continues the stream.
+5. **Staleness.** A source is stale when nothing arrived from it for ``stale_after`` seconds (``now``),
+   or when its last stamp is more than ``stale_after`` seconds behind the newest stamp of the epoch. Before
+   its first message a source counts as stale once ``stale_after`` passed since the aligner started. A
+   stale source recovers with its next message.
+
+Times: ``stamp`` is integer nanoseconds (the message stamp); ``now`` is seconds on any clock that the caller
+uses consistently (the fusion node passes its ROS clock, so ``use_sim_time`` is honoured). A clock that
+jumps back clamps the arrival times to the new ``now``.
+"""
+from __future__ import annotations
+
+from collections import Counter
+from dataclasses import dataclass, field
+from typing import Mapping, Sequence
+
+from xen_core import MODEL_RATE_HZ
+from xen_core.errors import XenError
+
+#: Drop reasons counted in :attr:`StampAligner.dropped`.
+DROP_REASONS = ("late", "duplicate", "out_of_order", "old_epoch", "stray", "unknown_source")
+
+
+@dataclass
+class FusedCell:
+    """One aligned frame, ready for :meth:`xen_core.fusion.kalman.XenFusion.update`.
+
+    Attributes:
+        stamp: The stamp (ns) that stands for the cell: the first one seen in it.
+        cell: Grid index ``round(stamp * model_rate_hz)`` (the stamp itself for ``model_rate_hz = 0``).
+        epoch: Time epoch (incremented by each confirmed jump back).
+        scores: ``{column: raw score or None}`` of every source that reported (absent = not reported).
+        contributed: Sources that reported for this cell.
+        missing: Sources that did not (stale ones included).
+        reset: True on the first cell after :meth:`StampAligner.reset` or a time jump.
+        t_first: ``now`` when its first score arrived.
+    """
+
+    stamp: int
+    cell: int
+    epoch: int
+    scores: dict[str, float | None]
+    contributed: tuple[str, ...]
+    missing: tuple[str, ...]
+    reset: bool
+    t_first: float
+
+
+@dataclass
+class _Pending:
+    stamp: int
+    t_first: float
+    got: dict[str, dict[str, float | None]] = field(default_factory=dict)
+
+
+@dataclass
+class _Held:
+    stamp: int
+    scores: dict[str, float | None]
+    t: float
+
+
+@dataclass
+class SourceStatus:
+    """Liveness of one source (read-only view for diagnostics).
+
+    Attributes:
+        last_stamp: Its last accepted stamp in its epoch (ns), None before its first one.
+        last_rx: ``now`` of its last message, None before its first one.
+        epoch: The epoch its stamps belong to.
+        messages: Messages received (all, dropped ones included).
+        stale: Stale at the last :meth:`StampAligner.poll`.
+        stale_events: Times it became stale.
+    """
+
+    last_stamp: int | None = None
+    last_rx: float | None = None
+    epoch: int = 0
+    messages: int = 0
+    stale: bool = False
+    stale_events: int = 0
+    held: _Held | None = None
+
+
+class StampAligner:
+    """Aligns per-source score messages on the model-rate grid (module docstring: the rule).
+
+    Args:
+        sources: ``{source: score columns}``, e.g. ``{"scene": ("ffp", "str"), "interaction": ("int",)}``.
+        model_rate_hz: Grid rate (Hz); 0 = exact stamps.
+        max_wait: Seconds a cell waits for every expected source after its first score arrived.
+        stale_after: Seconds without a message (or stamp lag) after which a source is stale.
+        jump_threshold: Seconds; a stamp this far from its source's previous one is a discontinuity.
+    """
+
+    def __init__(self, sources: Mapping[str, Sequence[str]], model_rate_hz: float = MODEL_RATE_HZ,
+                 max_wait: float = 0.5, stale_after: float = 1.0, jump_threshold: float = 1.0) -> None:
+        if not sources:
+            raise XenError("the stamp aligner needs at least one source")
+        if model_rate_hz < 0 or max_wait < 0 or stale_after <= 0 or jump_threshold <= 0:
+            raise XenError(f"bad aligner settings: model_rate_hz={model_rate_hz} (>= 0), max_wait={max_wait} "
+                           f"(>= 0), stale_after={stale_after} (> 0), jump_threshold={jump_threshold} (> 0)")
+        self.columns = {s: tuple(c) for s, c in sources.items()}
+        self.sources = tuple(self.columns)
+        self.model_rate_hz = float(model_rate_hz)
+        self.max_wait = float(max_wait)
+        self.stale_after = float(stale_after)
+        self.jump_threshold = float(jump_threshold)
+        self.reset()
+
+    # -- state
+    def reset(self) -> None:
+        """Forget everything: no source seen, epoch 0, the next emitted cell has ``reset = True``."""
+        self.status = {s: SourceStatus() for s in self.sources}
+        self.dropped: Counter = Counter()
+        self.epoch = 0
+        self.time_jumps = 0
+        self.emitted = 0
+        self._pending: dict[tuple[int, int], _Pending] = {}  # (epoch, cell) ->
+        self._cells: dict[tuple[int, int], int] = {}  # (epoch, cell) -> the stamp standing for it
+        self._last_key: tuple[int, int] | None = None  # last emitted (epoch, cell)
+        self._newest: int | None = None  # newest stamp of the current epoch
+        self._epoch_first: int | None = None
+        self._t0: float | None = None
+        self._now: float | None = None
+
+    @property
+    def pending(self) -> int:
+        """Cells waiting for scores."""
+        return len(self._pending)
+
+    def _clock(self, now: float) -> None:
+        if self._t0 is None:
+            self._t0 = now
+        if self._now is not None and now < self._now:  # the clock went back (sim time loop)
+            self._t0 = min(self._t0, now)
+            for st in self.status.values():
+                if st.last_rx is not None:
+                    st.last_rx = min(st.last_rx, now)
+            for p in self._pending.values():
+                p.t_first = min(p.t_first, now)
+        self._now = now
+
+    @property
+    def _jump_ns(self) -> int:
+        return int(round(self.jump_threshold * 1e9))
+
+    def cell_of(self, stamp: int) -> int:
+        """Grid cell of ``stamp`` (ns)."""
+        return int(round(stamp * 1e-9 * self.model_rate_hz)) if self.model_rate_hz > 0 else int(stamp)
+
+    # -- input
+    def add(self, source: str, stamp: int, scores: Mapping[str, float | None], now: float) -> str:
+        """One score message of ``source`` stamped ``stamp`` (ns), arrived at ``now`` (s).
+
+        Args:
+            source: A source name given to the constructor.
+            stamp: Source image stamp in integer nanoseconds.
+            scores: ``{column: raw or None}``; columns not of this source are ignored.
+            now: Arrival time (s).
+
+        Returns:
+            ``"ok"``, ``"held"`` (a discontinuity waiting for confirmation) or a drop reason of
+            :data:`DROP_REASONS`.
+        """
+        self._clock(now)
+        if source not in self.status:
+            return self._drop("unknown_source")
+        stamp = int(stamp)
+        st = self.status[source]
+        st.messages += 1
+        st.last_rx = now
+        st.stale = False
+        vals = {c: scores.get(c) for c in self.columns[source] if c in scores}
+        j = self._jump_ns
+        if st.epoch < self.epoch:  # this source has not followed the last time jump yet
+            near = self._newest is not None and abs(stamp - self._newest) <= j
+            if st.last_stamp is None or stamp < st.last_stamp - j or near:
+                st.epoch, st.last_stamp, st.held = self.epoch, None, None
+        last = st.last_stamp
+        if last is None:
+            return self._accept(source, stamp, vals, now)
+        if stamp == last:
+            return self._drop("duplicate")
+        if last - j <= stamp < last:
+            return self._drop("out_of_order")
+        if last < stamp <= last + j:  # the stream continues; a held discontinuity was stray
+            if st.held is not None:
+                st.held = None
+                self._drop("stray")
+            return self._accept(source, stamp, vals, now)
+        # a discontinuity: act on it only once confirmed
+        held, st.held = st.held, None
+        if held is not None and abs(held.stamp - stamp) > j:  # the held one led nowhere: it was stray
+            self._drop("stray")
+            held = None
+        if held is not None or self._corroborated(source, stamp, back=stamp < last):
+            msgs = [_Held(stamp, vals, now)] + ([held] if held is not None else [])
+            msgs.sort(key=lambda m: m.stamp)
+            if len(msgs) == 2 and msgs[0].stamp == msgs[1].stamp:
+                self._drop("duplicate")
+                msgs = msgs[:1]
+            return self._discontinuity(source, msgs)
+        st.held = _Held(stamp, vals, now)
+        return "held"
+
+    def _corroborated(self, source: str, stamp: int, back: bool) -> bool:
+        """Another source confirms a discontinuity of ``source`` to ``stamp``.
+
+        A jump back needs another source that jumped back to the same time (its held stamp); a forward gap
+        is also confirmed by another source whose stream is already there (e.g. a restarted expert catching up).
+        A source lagging behind never confirms a jump back: its stamps are not a jump.
+        """
+        j = self._jump_ns
+        for o, st in self.status.items():
+            if o == source:
+                continue
+            if st.held is not None and abs(st.held.stamp - stamp) <= j:
+                return True
+            if (not back and st.epoch == self.epoch and st.last_stamp is not None
+                    and abs(st.last_stamp - stamp) <= j):
+                return True
+        return False
+
+    def _discontinuity(self, source: str, msgs: list[_Held]) -> str:
+        st = self.status[source]
+        if msgs[0].stamp < st.last_stamp:  # a confirmed jump back: a new epoch for everybody
+            self._time_jump()
+            st.epoch, st.last_stamp = self.epoch, None
+            j = self._jump_ns
+            for o, ost in self.status.items():  # sources that jumped with it join now
+                if o != source and ost.held is not None and abs(ost.held.stamp - msgs[0].stamp) <= j:
+                    h, ost.held = ost.held, None
+                    ost.epoch, ost.last_stamp = self.epoch, None
+                    self._accept(o, h.stamp, h.scores, h.t)
+        r = "ok"
+        for m in msgs:
+            r = self._accept(source, m.stamp, m.scores, m.t)
+        return r
+
+    def _time_jump(self) -> None:
+        # The pending cells of the old epoch stay: sources that did not jump yet may still complete them.
+        self.epoch += 1
+        self.time_jumps += 1
+        self._newest = self._epoch_first = None
+
+    def _accept(self, source: str, stamp: int, vals: dict[str, float | None], t: float) -> str:
+        st = self.status[source]
+        st.last_stamp = stamp
+        key = (st.epoch, self.cell_of(stamp))
+        if st.epoch == self.epoch:
+            self._newest = stamp if self._newest is None else max(self._newest, stamp)
+            if self._epoch_first is None:
+                self._epoch_first = stamp
+        if self._last_key is not None and key <= self._last_key:
+            return self._drop("late" if st.epoch == self.epoch else "old_epoch")
+        p = self._pending.get(key)
+        if p is None:
+            p = self._pending[key] = _Pending(self._cells.setdefault(key, stamp), t)
+            if len(self._cells) > 4096:  # forget cells long emitted
+                for c in sorted(self._cells)[:2048]:
+                    if c not in self._pending:
+                        del self._cells[c]
+        if source in p.got:
+            return self._drop("duplicate")
+        p.got[source] = vals
+        return "ok"
+
+    def _drop(self, reason: str) -> str:
+        self.dropped[reason] += 1
+        return reason
+
+    # -- output
+    def is_stale(self, source: str, now: float) -> bool:
+        """True when ``source`` is stale at ``now`` (rule 5 of the module docstring)."""
+        st = self.status[source]
+        s = self.stale_after
+        if st.last_rx is None:
+            stale = self._t0 is not None and now - self._t0 > s
+        else:
+            stale = now - st.last_rx > s
+        if not stale and self._newest is not None:
+            ref = st.last_stamp if (st.last_stamp is not None and st.epoch == self.epoch) else self._epoch_first
+            stale = ref is not None and (self._newest - ref) * 1e-9 > s
+        return stale
+
+    def poll(self, now: float) -> list[FusedCell]:
+        """The cells that are complete or waited ``max_wait``, in order (also updates staleness)."""
+        self._clock(now)
+        for src, st in self.status.items():
+            stale = self.is_stale(src, now)
+            if stale and not st.stale:
+                st.stale_events += 1
+            st.stale = stale
+        out = []
+        while self._pending:
+            key = min(self._pending)
+            p = self._pending[key]
+            waiting = [s for s in self.sources if s not in p.got and self._may_report(s, key)]
+            if waiting and now - p.t_first < self.max_wait:
+                break
+            out.append(self._emit(key))
+        return out
+
+    def _may_report(self, source: str, key: tuple[int, int]) -> bool:
+        """``source`` is live and has not passed the cell ``key = (epoch, cell)`` yet (its stream is in
+        order, so a source that reported a later cell, or followed a later time jump, never reports it)."""
+        st = self.status[source]
+        if st.stale or st.epoch > key[0]:
+            return False
+        return st.epoch < key[0] or st.last_stamp is None or self.cell_of(st.last_stamp) < key[1]
+
+    def _emit(self, key: tuple[int, int]) -> FusedCell:
+        p = self._pending.pop(key)
+        scores: dict[str, float | None] = {}
+        for src in self.sources:
+            scores.update(p.got.get(src, {}))
+        reset = self._last_key is None or self._last_key[0] != key[0]
+        cell = FusedCell(p.stamp, key[1], key[0], scores, tuple(s for s in self.sources if s in p.got),
+                         tuple(s for s in self.sources if s not in p.got), reset, p.t_first)
+        self._last_key = key
+        self.emitted += 1
+        return cell
+
+    def flush(self, now: float) -> list[FusedCell]:
+        """Every pending cell now, in order (end of a stream)."""
+        self._clock(now)
+        out = []
+        while self._pending:
+            out.append(self._emit(min(self._pending)))
+        return out
