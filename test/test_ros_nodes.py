@@ -299,14 +299,14 @@ def test_stale_expert_is_named_and_recovers():
             g.spin_until(lambda: False, 0.1)
         st = [cv.msg_to_fusion_state(m)[1] for m in g.states]
         assert all("int" not in s["contributed"] for s in st)
-        assert g.fusion.state["interaction"].stale
+        assert g.fusion.aligner.status["interaction"].stale
         assert "interaction" in g.fusion.diagnostics_values()[1]
         g.ex.add_node(g.inter)
         for k in range(15, 30):
             g.publish(k, frames[k], boxes[k])
             assert g.spin_until(lambda: len(g.states) > k, 5.0)
         st = [cv.msg_to_fusion_state(m)[1] for m in g.states]
-        assert not g.fusion.state["interaction"].stale
+        assert not g.fusion.aligner.status["interaction"].stale
         assert "int" in st[-1]["contributed"]
     finally:
         g.close()

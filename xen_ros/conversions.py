@@ -42,13 +42,22 @@ it can be imported):
   per expert (the normalised observation fed to the filter, ``nan`` when
   missing), ``contributed`` (comma-separated experts whose score arrived),
   ``missing`` (experts waited for that did not arrive), ``reset`` (``true``
-  on the first frame after a reset).
+  on the first frame after a reset), then ``health`` (``ok``, ``degraded``:
+  an expert missing or stale, ``blind``: no usable input for ``stale_after``),
+  ``fused`` (``false`` for a watchdog heartbeat: no frame was fused, the
+  stamp is the node clock, score and states are ``nan``) and ``stale``
+  (comma-separated stale score sources). ``level``: ERROR when blind, WARN
+  while the alarm is on, else OK.
+* **Calibration** (``xen/<expert>/calibration``, latched): ``std_msgs/String``
+  holding ``json.dumps(Calibration.to_dict())`` restricted to that expert's
+  score columns (:func:`calibration_to_msg`, :func:`msg_to_calibration`).
 
 Conversion errors raise :class:`ConversionError`, whose ``reason`` is the
 short key under which the nodes count bad messages in ``/diagnostics``.
 """
 from __future__ import annotations
 
+import json
 import math
 import zlib
 from dataclasses import dataclass, field
@@ -460,20 +469,42 @@ def diagnostic_to_scores(msg: Any) -> tuple[int, dict[str, float | None]]:
     return stamp_to_ns(msg.header.stamp), out
 
 
+#: Health values of the fusion state.
+HEALTH = ("ok", "degraded", "blind")
+
+
 def fusion_state_to_msg(stamp_ns: int, frame_id: str, step: Any, alarm: bool, missing: Sequence[str] = (),
-                        reset: bool = False, hardware_id: str = "fusion"):
-    """A :class:`xen_core.fusion.kalman.FusionStep` -> the fusion-state ``DiagnosticArray`` (layout in the module doc)."""
+                        reset: bool = False, hardware_id: str = "fusion", health: str = "ok",
+                        stale: Sequence[str] = (), experts: Sequence[str] = (), threshold: float | None = None):
+    """A :class:`xen_core.fusion.kalman.FusionStep` -> the fusion-state ``DiagnosticArray`` (layout in the module doc).
+
+    ``step = None`` is a watchdog heartbeat (``fused = false``): ``experts`` names the ``x_``/``norm_``
+    keys (all ``nan``) and ``threshold`` the ensemble threshold.
+    """
     from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 
-    kv = [("score", fmt_float(step.score)), ("threshold", fmt_float(step.threshold)),
-          ("alarm", "true" if alarm else "false"), ("alarm_raw", "true" if step.alarm else "false")]
-    kv += [(f"x_{e}", fmt_float(v)) for e, v in step.states.items()]
-    kv += [("x_s", fmt_float(step.score))]
-    kv += [(f"norm_{e}", fmt_float(v)) for e, v in step.normalized.items()]
-    kv += [("contributed", ",".join(step.contributed)), ("missing", ",".join(missing)),
-           ("reset", "true" if reset else "false")]
-    st = DiagnosticStatus(level=DiagnosticStatus.WARN if alarm else DiagnosticStatus.OK, name=FUSION_STATUS,
-                          message="alarm" if alarm else "", hardware_id=hardware_id,
+    if health not in HEALTH:
+        raise XenError(f"health must be one of {','.join(HEALTH)}, got {health!r}")
+    if step is None:
+        nan = float("nan")
+        kv = [("score", "nan"), ("threshold", fmt_float(threshold)), ("alarm", "true" if alarm else "false"),
+              ("alarm_raw", "false")]
+        kv += [(f"x_{e}", "nan") for e in experts] + [("x_s", "nan")] + [(f"norm_{e}", fmt_float(nan))
+                                                                         for e in experts]
+        kv += [("contributed", ""), ("missing", ",".join(missing)), ("reset", "false")]
+    else:
+        kv = [("score", fmt_float(step.score)), ("threshold", fmt_float(step.threshold)),
+              ("alarm", "true" if alarm else "false"), ("alarm_raw", "true" if step.alarm else "false")]
+        kv += [(f"x_{e}", fmt_float(v)) for e, v in step.states.items()]
+        kv += [("x_s", fmt_float(step.score))]
+        kv += [(f"norm_{e}", fmt_float(v)) for e, v in step.normalized.items()]
+        kv += [("contributed", ",".join(step.contributed)), ("missing", ",".join(missing)),
+               ("reset", "true" if reset else "false")]
+    kv += [("health", health), ("fused", "false" if step is None else "true"), ("stale", ",".join(stale))]
+    level = (DiagnosticStatus.ERROR if health == "blind" else DiagnosticStatus.WARN if alarm
+             else DiagnosticStatus.OK)
+    message = "; ".join(m for m in ("alarm" if alarm else "", "" if health == "ok" else health) if m)
+    st = DiagnosticStatus(level=level, name=FUSION_STATUS, message=message, hardware_id=hardware_id,
                           values=[KeyValue(key=k, value=v) for k, v in kv])
     return DiagnosticArray(header=_header(stamp_ns, frame_id), status=[st])
 
@@ -490,8 +521,10 @@ def msg_to_fusion_state(msg: Any) -> tuple[int, dict[str, Any]]:
             for kv in st.values:
                 if kv.value in ("true", "false"):
                     out[kv.key] = kv.value == "true"
-                elif kv.key in ("contributed", "missing"):
+                elif kv.key in ("contributed", "missing", "stale"):
                     out[kv.key] = tuple(x for x in kv.value.split(",") if x)
+                elif kv.key == "health":
+                    out[kv.key] = kv.value
                 else:
                     v = parse_float(kv.value)
                     out[kv.key] = math.nan if v is None else v
@@ -509,3 +542,47 @@ def diagnostic_status(name: str, level: str, message: str, values: Mapping[str, 
                             values=[KeyValue(key=str(k), value=v if isinstance(v, str) else
                                              (f"{v:.6g}" if isinstance(v, float) else str(v)))
                                     for k, v in values.items()])
+
+
+# ----------------------------------------------------------------------------------------------- calibration
+def calibration_to_msg(calibration: Any, columns: Sequence[str] | None = None):
+    """A :class:`xen_core.scores.calibration.Calibration` -> ``std_msgs/String`` (JSON of ``to_dict()``).
+
+    Args:
+        calibration: The expert's calibration.
+        columns: Keep only these score columns (an expert publishes its own: ``spec.columns``).
+
+    Raises:
+        XenError: A column in ``columns`` has no calibration.
+    """
+    from std_msgs.msg import String
+
+    from xen_core.scores.calibration import Calibration
+
+    if columns is not None:
+        missing = [c for c in columns if c not in calibration.experts]
+        if missing:
+            raise XenError(f"calibration has no {','.join(missing)} (has {','.join(calibration.experts) or 'none'})")
+        calibration = Calibration({c: calibration.experts[c] for c in columns}, calibration.alpha, calibration.fs,
+                                  calibration.lowpass_order, calibration.lowpass_cutoff)
+    return String(data=json.dumps(calibration.to_dict()))
+
+
+def msg_to_calibration(msg: Any):
+    """``std_msgs/String`` of :func:`calibration_to_msg` -> :class:`xen_core.scores.calibration.Calibration`.
+
+    Raises:
+        ConversionError: ``calibration`` when the text is not JSON or not a xen calibration.
+    """
+    from xen_core.scores.calibration import Calibration
+
+    try:
+        d = json.loads(str(msg.data))
+    except (json.JSONDecodeError, TypeError) as e:
+        raise ConversionError("calibration", f"calibration message is not JSON ({e})") from None
+    try:
+        return Calibration.from_dict(d, "calibration message")
+    except ConversionError:
+        raise
+    except (XenError, KeyError, TypeError, ValueError) as e:
+        raise ConversionError("calibration", str(e)) from None

@@ -25,7 +25,9 @@ from typing import Any, Callable, Mapping
 
 import rclpy
 import rclpy.executors
-from rcl_interfaces.msg import ParameterDescriptor
+from dataclasses import dataclass
+
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, SetParametersResult
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.qos import QoSProfile, qos_profile_sensor_data
@@ -121,18 +123,73 @@ def steady_clock() -> Clock:
     return Clock(clock_type=ClockType.STEADY_TIME)
 
 
+@dataclass
+class ParamSpec:
+    """Checks of one declared parameter (see :meth:`XenNode.declare_param`)."""
+
+    kind: type
+    min_value: float | None = None
+    max_value: float | None = None
+    choices: tuple[str, ...] | None = None
+    on_set: Callable[[Any], None] | None = None
+
+    def check(self, name: str, value: Any) -> tuple[Any, str]:
+        """``(coerced value, "")`` or ``(None, reason)``."""
+        if self.kind is float:
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                return None, f"{name} must be a number, got {type(value).__name__} {value!r}"
+            value = float(value)
+            if not math.isfinite(value):
+                return None, f"{name} must be finite, got {value}"
+        elif self.kind is int:
+            if isinstance(value, bool) or not isinstance(value, int):
+                return None, f"{name} must be an integer, got {type(value).__name__} {value!r}"
+        elif not isinstance(value, self.kind):
+            return None, f"{name} must be a {self.kind.__name__}, got {type(value).__name__} {value!r}"
+        if self.min_value is not None and value < self.min_value:
+            return None, f"{name} = {value} is below its minimum {self.min_value:g}"
+        if self.max_value is not None and value > self.max_value:
+            return None, f"{name} = {value} is above its maximum {self.max_value:g}"
+        if self.choices is not None and value not in self.choices:
+            return None, f"{name} = {value!r} is not one of {', '.join(self.choices)}"
+        return value, ""
+
+
 class XenNode(Node):
-    """Base node: parameters with descriptions, counters and the /diagnostics status."""
+    """Base node: parameters with descriptions, counters and the /diagnostics status.
+
+    Parameters are declared with :meth:`declare_param`: a type check (a float parameter also takes an int:
+    ``max_wait: 1`` in a YAML file), optional range (published in the ``ParameterDescriptor``) or choices,
+    and either ``read_only`` or an ``on_set`` callback that applies a new value at run time. One on-set
+    callback dispatches every ``set_parameters`` call: a value that fails its check, or whose ``on_set``
+    raises :class:`XenError`, is rejected with that reason; a parameter without ``on_set`` that is not
+    read-only is stored only (the subclass reads it when it needs it).
+
+    Diagnostics levels come from a recent window (``diagnostics_window`` s): one bad message makes the node
+    WARN for that long, not forever; the lifetime counters stay in the values.
+    """
 
     def __init__(self, name: str, **kwargs: Any) -> None:
         super().__init__(name, **kwargs)
-        self.qos_depth = int(self.declare("qos_depth", 10, "history depth of every subscription and publisher"))
-        self.jump_threshold = float(self.declare(
+        self._specs: dict[str, ParamSpec] = {}
+        self._declaring: str | None = None
+        self.add_on_set_parameters_callback(self._on_set_parameters)
+        self.qos_depth = int(self.declare_param("qos_depth", 10, "history depth of every subscription and "
+                                                "publisher", read_only=True, min_value=1, max_value=100000))
+        self.jump_threshold = float(self.declare_param(
             "jump_threshold", 1.0, "a stamp earlier than the last one by more than this (s) is a time jump "
-                                   "(bag loop): the streams reset; smaller steps back are dropped as out of order"))
-        period = float(self.declare("diagnostics_period", 1.0, "seconds between /diagnostics messages"))
-        self.diag_topic = self.declare("diagnostics_topic", "diagnostics", "diagnostics topic (relative)")
+                                   "(bag loop): the streams reset; smaller steps back are dropped as out of order",
+            min_value=0.001, max_value=3600.0, on_set=self.set_jump_threshold))
+        period = float(self.declare_param("diagnostics_period", 1.0, "seconds between /diagnostics messages",
+                                          min_value=0.01, max_value=3600.0, on_set=self._set_diag_period))
+        self.diag_window = float(self.declare_param(
+            "diagnostics_window", 10.0, "seconds of recent history that set the diagnostics level (a bad "
+                                        "message makes the node WARN for this long)", min_value=0.1,
+            max_value=86400.0, on_set=lambda v: setattr(self, "diag_window", v)))
+        self.diag_topic = self.declare_param("diagnostics_topic", "diagnostics", "diagnostics topic (relative)",
+                                             read_only=True)
         self.bad_counts: Counter = Counter()
+        self.recent_bad: deque[tuple[float, str]] = deque(maxlen=10000)  # (steady time, reason)
         self.meters: dict[str, RateMeter] = {}
         self.latency = Latency()
         self.resets = 0
@@ -141,9 +198,81 @@ class XenNode(Node):
 
     # -- parameters
     def declare(self, name: str, default: Any, description: str, read_only: bool = False) -> Any:
-        """Declare a parameter with a description and return its value."""
-        return self.declare_parameter(name, default, ParameterDescriptor(
-            description=description, read_only=read_only)).value
+        """Declare a parameter with a description and return its value (kept API; see :meth:`declare_param`)."""
+        return self.declare_param(name, default, description, read_only=read_only)
+
+    def declare_param(self, name: str, default: Any, description: str, *, read_only: bool = False,
+                      min_value: float | None = None, max_value: float | None = None,
+                      choices: tuple[str, ...] | list[str] | None = None,
+                      on_set: Callable[[Any], None] | None = None) -> Any:
+        """Declare a checked parameter and return its (coerced) value.
+
+        Args:
+            name: Parameter name.
+            default: Default value; its type is the parameter's type (a float one also takes ints).
+            description: Shown by ``ros2 param describe``.
+            read_only: Setting it at run time is refused.
+            min_value, max_value: Inclusive range (``floating_point_range`` / ``integer_range``).
+            choices: Allowed string values (listed in ``additional_constraints``).
+            on_set: Called with the new (coerced) value when it is set at run time; may raise
+                :class:`XenError` to reject it. Not called for the initial value.
+
+        Raises:
+            XenError: The initial value (default or override) fails its check.
+        """
+        kind = float if isinstance(default, float) else type(default)
+        spec = ParamSpec(kind, min_value, max_value, tuple(choices) if choices is not None else None, on_set)
+        desc = ParameterDescriptor(description=description, read_only=read_only, dynamic_typing=kind is float)
+        if min_value is not None or max_value is not None:
+            lo = min_value if min_value is not None else (-1e300 if kind is float else -2**62)
+            hi = max_value if max_value is not None else (1e300 if kind is float else 2**62)
+            if kind is float:
+                desc.floating_point_range = [FloatingPointRange(from_value=float(lo), to_value=float(hi), step=0.0)]
+            elif kind is int:
+                desc.integer_range = [IntegerRange(from_value=int(lo), to_value=int(hi), step=0)]
+        if choices is not None:
+            desc.additional_constraints = "one of: " + ", ".join(choices)
+        self._specs[name] = spec
+        self._declaring = name
+        try:
+            value = self.declare_parameter(name, default, desc).value
+        except Exception as e:  # rclpy's InvalidParameterValueException / type errors: one clear line
+            reason = getattr(e, "reason", None) or str(e).strip().splitlines()[-1]
+            raise XenError(f"{self.get_name()}: parameter {name}: {reason}") from None
+        finally:
+            self._declaring = None
+        coerced, reason = spec.check(name, value)
+        if reason:
+            raise XenError(f"{self.get_name()}: parameter {reason}")
+        return coerced
+
+    def _on_set_parameters(self, params: list) -> SetParametersResult:
+        checked = []
+        for p in params:
+            spec = self._specs.get(p.name)
+            if spec is None:
+                continue
+            value, reason = spec.check(p.name, p.value)
+            if reason:
+                return SetParametersResult(successful=False, reason=reason)
+            checked.append((spec, value))
+        if self._declaring is not None:
+            return SetParametersResult(successful=True)
+        for spec, value in checked:
+            if spec.on_set is not None:
+                try:
+                    spec.on_set(value)
+                except XenError as e:
+                    return SetParametersResult(successful=False, reason=str(e))
+        return SetParametersResult(successful=True)
+
+    def set_jump_threshold(self, value: float) -> None:
+        """Live ``jump_threshold``; subclasses extend it to update their stamp checks."""
+        self.jump_threshold = float(value)
+
+    def _set_diag_period(self, value: float) -> None:
+        self.destroy_timer(self._diag_timer)
+        self._diag_timer = self.create_timer(float(value), self._publish_diagnostics, clock=steady_clock())
 
     def sensor_qos(self) -> QoSProfile:
         """SensorDataQoS (best effort, volatile) with the configured depth."""
@@ -160,6 +289,7 @@ class XenNode(Node):
     def bad(self, reason: str, detail: str = "") -> None:
         """Count a bad message under ``reason`` and log it (throttled)."""
         self.bad_counts[reason] += 1
+        self.recent_bad.append((time.monotonic(), reason))
         self.get_logger().warning(f"bad input ({reason}): {detail}" if detail else f"bad input ({reason})",
                                   throttle_duration_sec=5.0)
 
@@ -183,10 +313,19 @@ class XenNode(Node):
         values["bad_total"] = sum(self.bad_counts.values())
         values.update({f"bad_{k}": v for k, v in sorted(self.bad_counts.items())})
         values["resets"] = self.resets
-        level = "warn" if self.bad_counts else "ok"
-        msg = ("bad input: " + ", ".join(f"{k}={v}" for k, v in sorted(self.bad_counts.items()))
-               if self.bad_counts else "ok")
+        recent = self.recent_bad_counts()
+        values["bad_recent"] = sum(recent.values())
+        level = "warn" if recent else "ok"
+        msg = (f"bad input in the last {self.diag_window:g} s: " + ", ".join(f"{k}={v}" for k, v in sorted(recent.items()))
+               if recent else "ok")
         return level, msg, values
+
+    def recent_bad_counts(self) -> Counter:
+        """Bad messages per reason within the last ``diagnostics_window`` seconds (steady time)."""
+        t = time.monotonic() - self.diag_window
+        while self.recent_bad and self.recent_bad[0][0] < t:
+            self.recent_bad.popleft()
+        return Counter(r for _, r in self.recent_bad)
 
     def _publish_diagnostics(self) -> None:
         try:
@@ -261,6 +400,11 @@ class ExpertNode(XenNode):
         if not self.cal:
             self.get_logger().warning(f"the {self.EXPERT} checkpoint has no calibration: scores are published "
                                       "without normalised value or WARN level")
+
+    def set_jump_threshold(self, value: float) -> None:
+        super().set_jump_threshold(value)
+        if hasattr(self, "order"):
+            self.order.jump = int(float(value) * 1e9)
 
     def reset_stream(self) -> None:
         """A time jump: restart the scorer and the rate grid."""

@@ -1,296 +1,352 @@
-"""``fusion``: per-expert scores in, the final anomaly score and the alarm out (Sec. 5).
+"""``fusion``: per-expert scores in, the final anomaly score, the alarm and a stamped health out (Sec. 5).
 
-Inputs: the score messages of the expert nodes (``scene_scores_topic``,
-``interaction_scores_topic``, ``behavior_scores_topic``; only the sources of
-the fused ``experts`` are subscribed).
+Glue only: the alignment of the score streams is :class:`xen_core.fusion.align.StampAligner`, the fusion
+:class:`xen_core.fusion.kalman.XenFusion` (the class ``xen fuse`` steps offline), the alarm rule
+:class:`xen_core.fusion.alarm.AlarmGate`. ``docs/fusion.md`` describes the rule, the health, the watchdog,
+the alarm policy and every parameter.
 
-Alignment rule (deterministic given the scores of each stamp):
+Inputs, from the expert registry :mod:`xen_core.experts` (the fused experts whose columns are in
+``experts``): ``spec.scores_topic`` (``DiagnosticArray`` score messages) and ``spec.calibration_topic``
+(latched ``std_msgs/String``, the expert's calibration JSON). A ``calibration_file`` (``xen calibrate``
+output) overrides the received calibrations. Until every fused column has a calibration, scores wait
+(counted as ``waiting_calibration``) and the node is blind.
 
-1. Scores are grouped by their **source image stamp**.
-2. Stamps are fused in increasing order. The oldest pending stamp is fused as
-   soon as every expected source has reported for it, or when ``max_wait``
-   seconds (steady time) have passed since its first score arrived. A source
-   that is *stale* is not waited for.
-3. The raw scores of that stamp go to :class:`xen_core.fusion.kalman.XenFusion` (the
-   same class ``xen fuse`` steps offline): it low-passes ``int``/``beh``,
-   normalises with the calibration merged from the experts' checkpoints and
-   steps the Kalman filter. A missing score (a source that did not report, or
-   reported ``valid = false``) is ``None``: "not ready" before the expert's
-   first score, a skipped component after it - exactly as an empty cell in the
-   scores CSV.
-4. A score arriving for a stamp that is already fused is dropped and counted
-   (``late``); a stamp of a source older than its previous one is dropped and
-   counted (``out_of_order``); a jump back by more than ``jump_threshold``
-   seconds (a bag loop) finishes the pending stamps and resets the fusion.
-
-Staleness: a source is stale when it sent nothing for ``stale_after`` seconds
-of ROS time (``use_sim_time`` honoured) or when the newest stamp seen is more
-than ``stale_after`` seconds past its last stamp. Stale sources are named in
-``/diagnostics`` and recover as soon as they publish again.
-
-Outputs: ``score_topic`` (``std_msgs/Float32``, reliable), ``alarm_topic``
-(``std_msgs/Bool``, reliable, transient-local depth 1 by default so a planner
-that starts late gets the latest state), ``state_topic`` (the fusion-state
-``DiagnosticArray``, see :mod:`xen_ros.conversions`), ``diagnostics``.
+Outputs: ``score_topic`` (``std_msgs/Float32``, one per fused frame), ``alarm_topic`` (``std_msgs/Bool``,
+per fused frame and, while blind, per watchdog tick with the ``alarm_when_blind`` policy; transient-local
+depth 1 by default), ``state_topic`` (the fusion-state ``DiagnosticArray`` of :mod:`xen_ros.conversions`,
+per fused frame and per watchdog tick while blind, always with ``health``), ``/diagnostics``.
 """
 from __future__ import annotations
 
 import sys
-import time
-from dataclasses import dataclass, field
+from collections import deque
 from typing import Any
 
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
 from xen_core import MODEL_RATE_HZ
-from xen_core.scores.calibration import Calibration
-from xen_core.checkpoint import resolve_checkpoint
-from xen_core.fusion.kalman import START_MODES, XenFusion, parse_experts
-from xen_ros import conversions as cv
+from xen_core.errors import XenError
+from xen_core.experts import fused_experts
 from xen_core.fusion.alarm import ALARM_MODES, AlarmGate
-from xen_ros.nodes.base import StampOrder, XenNode, spin_node, steady_clock
+from xen_core.fusion.align import DROP_REASONS, FusedCell, StampAligner
+from xen_core.fusion.kalman import START_MODES, XenFusion, parse_experts
+from xen_core.scores.calibration import Calibration
+from xen_ros import conversions as cv
+from xen_ros.nodes.base import XenNode, spin_node, steady_clock
 
-#: Expert node -> the scores it publishes.
-SOURCES = {"scene": ("ffp", "str"), "interaction": ("int",), "behavior": ("beh",)}
-
-
-@dataclass
-class Pending:
-    """The scores received so far for one stamp."""
-
-    t_first: float
-    frame_id: str
-    got: dict[str, dict[str, float | None]] = field(default_factory=dict)
-
-
-@dataclass
-class SourceState:
-    """Liveness of one expert source."""
-
-    order: StampOrder
-    epoch: int = 0
-    seen: bool = False
-    last_rx: int = 0  # ROS time (ns) of the last message
-    last_stamp: int | None = None
-    messages: int = 0
-    stale: bool = False
-    stale_events: int = 0
+#: What the alarm topic carries while the fusion is blind.
+BLIND_POLICIES = ("raise", "hold", "clear")
+#: Score messages kept while a calibration is missing (per source).
+CALIBRATION_WAIT_BUFFER = 200
 
 
 class FusionNode(XenNode):
     """The fusion node.
 
     Args:
-        calibration: A ready :class:`Calibration` (tests); default: from the
-            ``calibration`` parameter, else merged from the experts' checkpoints.
+        calibration: A ready :class:`Calibration` (tests); it overrides the received calibrations like
+            ``calibration_file``.
     """
 
     def __init__(self, calibration: Calibration | None = None, **kwargs: Any) -> None:
         super().__init__("fusion", **kwargs)
-        d = self.declare
-        self.experts = parse_experts(d("experts", "ffp,str,int,beh", "experts to fuse: a list like ffp,str,int or "
+        P = self.declare_param
+        self.experts = parse_experts(P("experts", "ffp,str,int,beh", "experts to fuse: a list like ffp,str,int or "
                                        "a variant S, SI, SIB", read_only=True))
-        start = d("start", "all", f"Kalman start mode: {', '.join(START_MODES)}", read_only=True)
-        cal_path = d("calibration", "", "calibration JSON (xen calibration show); empty: merged from the "
-                                        "experts' checkpoints", read_only=True)
-        ckpts = {src: d(f"{src}_checkpoint", "", f"{src} checkpoint whose calibration is used; empty: the "
-                                                 "shipped default", read_only=True) for src in SOURCES}
-        topics = {src: d(f"{src}_scores_topic", f"xen/{src}/scores", f"scores of the {src} expert",
-                         read_only=True) for src in SOURCES}
-        self.max_wait = float(d("max_wait", 0.5, "seconds (steady time) a stamp waits for every running expert "
-                                                 "after its first score arrived"))
-        self.model_rate = float(d("model_rate", MODEL_RATE_HZ, "Hz of the experts' frame grid: scores whose stamps "
-                                  "fall in the same 1/rate cell are one frame (an expert that lost the on-grid "
-                                  "image keeps the next one); 0 matches exact stamps only", read_only=True))
-        self.cells: dict[int, int] = {}  # grid cell -> the stamp that stands for that frame
-        self.stale_ns = int(float(d("stale_after", 1.0, "an expert that sent nothing for this long (s, ROS time "
-                                                        "or stamp time) is stale and not waited for")) * 1e9)
-        alarm_mode = d("alarm_mode", "threshold", f"alarm rule: {', '.join(ALARM_MODES)}; threshold = the "
-                                                  "paper's score > tau")
-        self.gate = AlarmGate(alarm_mode, float(d("alarm_on_margin", 0.0, "hysteresis: on above tau + margin")),
-                              float(d("alarm_off_margin", 0.0, "hysteresis: off below tau - margin")),
-                              int(d("alarm_k", 3, "k-of-n: frames above tau needed")),
-                              int(d("alarm_n", 5, "k-of-n: window in frames")))
-        latched = bool(d("alarm_transient_local", True, "alarm publisher is transient-local (late joiners get "
-                                                         "the latest alarm)", read_only=True))
-        score_topic = d("score_topic", "anomaly_score", "final anomaly score (std_msgs/Float32)", read_only=True)
-        alarm_topic = d("alarm_topic", "anomaly_alarm", "alarm flag (std_msgs/Bool)", read_only=True)
-        state_topic = d("state_topic", "xen/fusion/state", "stamped fusion state (DiagnosticArray)",
-                        read_only=True)
+        self.start = P("start", "all", f"Kalman start mode: {', '.join(START_MODES)}", read_only=True,
+                       choices=START_MODES)
+        cal_file = P("calibration_file", "", "calibration JSON (xen calibrate / xen calibration show) that "
+                                             "overrides the calibrations the experts publish; empty: use theirs",
+                     read_only=True)
+        self.model_rate_hz = P("model_rate_hz", MODEL_RATE_HZ, "Hz of the experts' frame grid: scores in the "
+                               "same 1/rate cell are one frame; 0 matches exact stamps only; also the "
+                               "watchdog rate", read_only=True, min_value=0.0, max_value=1000.0)
+        max_wait = P("max_wait", 0.5, "seconds (node clock) a frame waits for every live expert after its first "
+                                      "score arrived", min_value=0.0, max_value=600.0, on_set=self._set_max_wait)
+        self.stale_after = P("stale_after", 1.0, "an expert that sent nothing for this long (s, node clock, or "
+                                                 "stamp lag) is stale and not waited for; no fused frame for this "
+                                                 "long = blind", min_value=0.01, max_value=3600.0,
+                             on_set=self._set_stale_after)
+        self.alarm_cfg = {
+            "mode": P("alarm_mode", "threshold", f"alarm rule: {', '.join(ALARM_MODES)}; threshold = the paper's "
+                                                 "score > tau", choices=ALARM_MODES,
+                      on_set=lambda v: self._set_alarm("mode", v)),
+            "on_margin": P("alarm_on_margin", 0.0, "hysteresis: on above tau + margin", min_value=-1e6,
+                           max_value=1e6, on_set=lambda v: self._set_alarm("on_margin", v)),
+            "off_margin": P("alarm_off_margin", 0.0, "hysteresis: off below tau - margin", min_value=-1e6,
+                            max_value=1e6, on_set=lambda v: self._set_alarm("off_margin", v)),
+            "k": P("alarm_k", 3, "k-of-n: frames above tau needed", min_value=1, max_value=10000,
+                   on_set=lambda v: self._set_alarm("k", v)),
+            "n": P("alarm_n", 5, "k-of-n: window in frames", min_value=1, max_value=10000,
+                   on_set=lambda v: self._set_alarm("n", v)),
+        }
+        self.alarm_when_blind = P("alarm_when_blind", "raise", "alarm while blind (no fused frame for "
+                                  "stale_after): raise (fail-safe: a planner that gates on the alarm falls back), "
+                                  "hold (keep the last fused alarm), clear (false; the planner must watch health)",
+                                  choices=BLIND_POLICIES, on_set=lambda v: setattr(self, "alarm_when_blind", v))
+        latched = P("alarm_transient_local", True, "alarm publisher is transient-local (late joiners get the "
+                                                   "latest alarm)", read_only=True)
+        score_topic = P("score_topic", "anomaly_score", "final anomaly score (std_msgs/Float32)", read_only=True)
+        alarm_topic = P("alarm_topic", "anomaly_alarm", "alarm flag (std_msgs/Bool)", read_only=True)
+        state_topic = P("state_topic", "xen/fusion/state", "stamped fusion state (DiagnosticArray)", read_only=True)
+        self.gate = AlarmGate(**self.alarm_cfg)
 
-        if calibration is None:
-            if cal_path:
-                calibration = Calibration.load(cal_path)
-            else:
-                calibration = Calibration()
-                for src, names in SOURCES.items():
-                    if set(names) & set(self.experts):
-                        calibration = calibration.merged(resolve_checkpoint(ckpts[src] or None, src).calibration)
-        self.fusion = XenFusion(calibration, self.experts, start)
-        self.sources = [s for s, names in SOURCES.items() if set(names) & set(self.experts)]
-        self.state = {s: SourceState(StampOrder(self.jump_threshold)) for s in self.sources}
-        self.pending: dict[int, Pending] = {}
-        self.epoch = 0
-        self.last_fused: int | None = None
-        self.newest: int | None = None
-        self.epoch_first: int | None = None
-        self.just_reset = True
-        self.fused = self.incomplete = self.alarms = 0
+        self.specs = {s.name: s for s in fused_experts() if set(s.columns) & set(self.experts)}
+        self.sources = tuple(self.specs)
+        self.aligner = StampAligner({n: [c for c in s.columns if c in self.experts] for n, s in self.specs.items()},
+                                    self.model_rate_hz, max_wait, self.stale_after, self.jump_threshold)
+        self.override = calibration if calibration is not None else (Calibration.load(cal_file) if cal_file
+                                                                     else None)
+        self.received: dict[str, Calibration] = {}
+        self.fusion: XenFusion | None = None
+        self.waiting: deque[tuple[str, int, dict, float, str]] = deque(maxlen=CALIBRATION_WAIT_BUFFER
+                                                                       * len(self.sources))
+        self.waiting_calibration = 0
+        self.fused = self.incomplete = self.alarms = self.heartbeats = 0
+        self.frame_id = ""
+        self.last_alarm = False
+        self.last_missing: tuple[str, ...] = ()
+        self.last_fused_at: float | None = None
+        self.last_stamp: int | None = None
+        self.t_start: float | None = None
+        self.health = "ok"
+        self._stale: set[str] = set()
 
         from diagnostic_msgs.msg import DiagnosticArray
-        from std_msgs.msg import Bool, Float32
+        from std_msgs.msg import Bool, Float32, String
 
         self.Float32, self.Bool = Float32, Bool
-        self.subs = [self.create_subscription(DiagnosticArray, topics[s], self.guarded(self._cb(s)),
-                                              QoSProfile(depth=max(self.qos_depth, 10),
-                                                         reliability=ReliabilityPolicy.RELIABLE))
-                     for s in self.sources]
+        score_qos = QoSProfile(depth=max(self.qos_depth, 10), reliability=ReliabilityPolicy.RELIABLE)
+        cal_qos = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                             durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        self.subs = []
+        for name, spec in self.specs.items():
+            self.subs.append(self.create_subscription(DiagnosticArray, spec.scores_topic,
+                                                      self.guarded(self._cb(name, self.on_scores)), score_qos))
+            self.subs.append(self.create_subscription(String, spec.calibration_topic,
+                                                      self.guarded(self._cb(name, self.on_calibration)), cal_qos))
         rel = QoSProfile(depth=self.qos_depth, reliability=ReliabilityPolicy.RELIABLE)
         self.score_pub = self.create_publisher(Float32, score_topic, rel)
         self.alarm_pub = self.create_publisher(Bool, alarm_topic, QoSProfile(
             depth=1 if latched else self.qos_depth, reliability=ReliabilityPolicy.RELIABLE,
             durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE))
         self.state_pub = self.create_publisher(DiagnosticArray, state_topic, rel)
-        self.timer = self.create_timer(0.01, self.guarded(self.try_fuse), clock=steady_clock())
-        self.get_logger().info(f"fusing {','.join(self.experts)} ({start}), tau={self.fusion.threshold:.4f}, "
-                               f"sources {','.join(self.sources)}, alarm {alarm_mode}")
+        self.now()  # the watchdog's reference before the first frame
+        self._build_fusion()
+        # max_wait needs polling between messages; steady so that it also runs while the clock is paused
+        self.poll_timer = self.create_timer(0.01, self.guarded(self.step), clock=steady_clock())
+        # the watchdog runs on the node clock (use_sim_time honoured)
+        rate = self.model_rate_hz if self.model_rate_hz > 0 else MODEL_RATE_HZ
+        self.watchdog = self.create_timer(1.0 / rate, self.guarded(self.on_watchdog))
+        self.get_logger().info(f"fusing {','.join(self.experts)} ({self.start}) from {','.join(self.sources)}; "
+                               f"calibration: {'override' if self.override else 'from the experts'}; "
+                               f"alarm {self.alarm_cfg['mode']}, when blind: {self.alarm_when_blind}")
 
-    def _cb(self, src: str):
-        return lambda msg: self.on_scores(src, msg)
+    def _cb(self, src: str, fn):
+        return lambda msg: fn(src, msg)
+
+    def now(self) -> float:
+        """Node clock (s): ROS time, simulated with ``use_sim_time``."""
+        t = self.now_ns() * 1e-9
+        if self.t_start is None or t < self.t_start:
+            self.t_start = t
+        return t
+
+    # -- live parameters
+    def _set_max_wait(self, v: float) -> None:
+        self.aligner.max_wait = v
+
+    def _set_stale_after(self, v: float) -> None:
+        self.stale_after = self.aligner.stale_after = v
+
+    def set_jump_threshold(self, value: float) -> None:
+        super().set_jump_threshold(value)
+        if hasattr(self, "aligner"):
+            self.aligner.jump_threshold = float(value)
+
+    def _set_alarm(self, key: str, value: Any) -> None:
+        cfg = {**self.alarm_cfg, key: value}
+        self.gate = AlarmGate(**cfg)  # XenError (k > n, ...) rejects the value
+        self.alarm_cfg = cfg
+        self.get_logger().info(f"alarm {key} = {value}: alarm gate restarted")
+
+    # -- calibration
+    def on_calibration(self, src: str, msg: Any) -> None:
+        cal = cv.msg_to_calibration(msg)
+        cols = [c for c in self.specs[src].columns if c in self.experts]
+        missing = [c for c in cols if c not in cal.experts]
+        if missing:
+            raise cv.ConversionError("calibration", f"{src} calibration lacks {','.join(missing)}")
+        old = self.received.get(src)
+        if old is not None and old.to_dict() == cal.to_dict():
+            return  # the same one again (an expert restarted)
+        self.received[src] = cal
+        self.get_logger().info(f"calibration of {src} received ({','.join(cols)})")
+        if self.fusion is None or self.override is None or not all(c in self.override.experts for c in cols):
+            self._build_fusion(rebuild=self.fusion is not None)
+
+    def calibration(self) -> Calibration:
+        """The merged calibration: the experts' (registry order), then the override on top."""
+        cal = Calibration()
+        for name in self.sources:
+            if name in self.received:
+                cal = cal.merged(self.received[name])
+        if self.override is not None:
+            cal = cal.merged(self.override)
+        return cal
+
+    def calibration_missing(self) -> list[str]:
+        """Fused columns without a calibration yet."""
+        cal = self.calibration() if (self.received or self.override) else Calibration()
+        return [e for e in self.experts if e not in cal.experts]
+
+    def _build_fusion(self, rebuild: bool = False) -> None:
+        try:
+            cal = self.calibration()
+        except XenError as e:
+            self.bad("calibration", str(e))
+            return
+        if any(e not in cal.experts for e in self.experts):
+            return
+        self.fusion = XenFusion(cal, self.experts, self.start)
+        if rebuild:
+            self.gate.reset()
+            self.get_logger().warning("calibration changed: fusion restarted")
+        self.get_logger().info(f"fusion ready, tau={self.fusion.threshold:.4f}")
+        backlog, self.waiting = list(self.waiting), deque(maxlen=self.waiting.maxlen)
+        for src, stamp, values, t, frame_id in backlog:
+            self._add(src, stamp, values, t, frame_id)
+        self.step()
 
     # -- input
     def on_scores(self, src: str, msg: Any) -> None:
         self.meter(f"{src}_in").tick()
         stamp, values = cv.diagnostic_to_scores(msg)
-        st = self.state[src]
-        kind = st.order.classify(stamp)
-        if kind == StampOrder.RESET:
-            st.epoch += 1
-        elif kind != StampOrder.NEW:
-            self.bad(kind, f"{src} stamp {stamp * 1e-9:.9f} s is not after its last one")
+        now = self.now()
+        if self.fusion is None:
+            self.waiting_calibration += 1
+            if len(self.waiting) == self.waiting.maxlen:
+                self.bad("calibration_wait_overflow", "scores waited too long for a calibration")
+            self.waiting.append((src, stamp, values, now, msg.header.frame_id))
             return
-        if st.epoch < self.epoch:
-            self.bad("old_epoch", f"{src} score from before the last time jump")
-            return
-        if st.epoch > self.epoch:
-            self.time_jump(st.epoch)
-        stamp = self.frame_stamp(stamp)
-        if self.last_fused is not None and stamp <= self.last_fused:
-            self.bad("late", f"{src} score for {stamp * 1e-9:.9f} s arrived after that frame was fused")
-            self._alive(src, st, stamp)
-            return
-        p = self.pending.setdefault(stamp, Pending(time.monotonic(), msg.header.frame_id))
-        p.got[src] = {e: v for e, v in values.items() if e in self.experts}
-        self._alive(src, st, stamp)
-        if self.epoch_first is None:
-            self.epoch_first = stamp
-        self.newest = stamp if self.newest is None else max(self.newest, stamp)
-        self.try_fuse()
+        self._add(src, stamp, values, now, msg.header.frame_id)
+        self.step()
 
-    def frame_stamp(self, stamp: int) -> int:
-        """The stamp that stands for the model-rate frame of ``stamp`` (the first one seen in its grid cell).
-
-        Every expert subsamples its input on the same grid, so without losses all of them report the same
-        stamps and this is the identity. When one expert lost the on-grid image (best-effort camera QoS) it
-        scores the next image instead; matching by grid cell keeps that score in the same fused frame.
-        """
-        if self.model_rate <= 0:
-            return stamp
-        cell = round(stamp * 1e-9 * self.model_rate)
-        key = self.cells.setdefault(cell, stamp)
-        if len(self.cells) > 1000:  # forget cells long fused
-            for c in sorted(self.cells)[:500]:
-                del self.cells[c]
-        return key
-
-    def _alive(self, src: str, st: SourceState, stamp: int) -> None:
-        st.seen, st.last_rx, st.messages = True, self.now_ns(), st.messages + 1
-        st.last_stamp = stamp if st.last_stamp is None else max(st.last_stamp, stamp)
-        if st.stale:
-            st.stale = False
-            self.get_logger().info(f"{src} expert recovered")
-
-    def time_jump(self, epoch: int) -> None:
-        """A bag loop / clock reset: fuse what is pending, then restart the filter."""
-        for s in sorted(self.pending):
-            self.fuse(s, self.pending.pop(s))
-        self.fusion.reset()
-        self.gate.reset()
-        self.epoch = epoch
-        self.last_fused = self.newest = self.epoch_first = None
-        self.cells.clear()
-        for st in self.state.values():
-            st.last_stamp = None
-            st.last_rx = self.now_ns()
-        self.just_reset = True
-        self.resets += 1
-        self.get_logger().info("time jump back: fusion reset")
-
-    # -- staleness
-    def is_stale(self, src: str) -> bool:
-        st = self.state[src]
-        stale = False
-        if st.seen:
-            age = self.now_ns() - st.last_rx
-            stale = age > self.stale_ns
-        if self.newest is not None:
-            ref = st.last_stamp if st.last_stamp is not None else self.epoch_first
-            if ref is not None and self.newest - ref > self.stale_ns:
-                stale = True
-        if stale and not st.stale:
-            st.stale_events += 1
-            self.get_logger().warning(f"{src} expert is stale (nothing for {self.stale_ns * 1e-9:g} s)")
-        st.stale = stale
-        return stale
+    def _add(self, src: str, stamp: int, values: dict, now: float, frame_id: str) -> None:
+        r = self.aligner.add(src, stamp, values, now)
+        if r in DROP_REASONS:
+            self.bad(r, f"{src} score stamped {stamp * 1e-9:.9f} s")
+        elif frame_id:
+            self.frame_id = frame_id
 
     # -- fusion
-    def try_fuse(self) -> None:
-        now = time.monotonic()
-        for src in self.sources:
-            self.is_stale(src)
-        while self.pending:
-            s = min(self.pending)
-            p = self.pending[s]
-            waiting = [src for src in self.sources if src not in p.got and not self.state[src].stale]
-            if waiting and now - p.t_first < self.max_wait:
-                return
-            del self.pending[s]
-            self.fuse(s, p)
+    def step(self) -> None:
+        """Fuse every aligned frame that is ready."""
+        if self.fusion is None:
+            return
+        now = self.now()
+        for cell in self.aligner.poll(now):
+            self.fuse(cell, now)
+        stale = set(self.stale_sources())
+        for s in sorted(stale - self._stale):
+            self.get_logger().warning(f"{s} expert is stale (nothing for {self.stale_after:g} s)")
+        for s in sorted(self._stale - stale):
+            self.get_logger().info(f"{s} expert recovered")
+        self._stale = stale
 
-    def fuse(self, stamp: int, p: Pending) -> None:
-        raw: dict[str, float | None] = {}
-        for vals in p.got.values():
-            raw.update(vals)
-        missing = [src for src in self.sources if src not in p.got]
-        step = self.fusion.update(raw)
+    def fuse(self, cell: FusedCell, now: float) -> None:
+        if cell.reset and self.fused:
+            self.fusion.reset()
+            self.gate.reset()
+            self.resets += 1
+            self.get_logger().info("time jump back: fusion reset")
+        step = self.fusion.update(cell.scores)
         alarm = self.gate.update(step.score, step.threshold)
+        stale = self.stale_sources()
+        health = "ok" if not cell.missing and not stale else "degraded"
         self.score_pub.publish(self.Float32(data=float(step.score)))
         self.alarm_pub.publish(self.Bool(data=bool(alarm)))
-        self.state_pub.publish(cv.fusion_state_to_msg(stamp, p.frame_id, step, alarm, missing, self.just_reset,
-                                                      self.get_name()))
-        self.just_reset = False
-        self.last_fused = stamp
+        self.state_pub.publish(cv.fusion_state_to_msg(cell.stamp, self.frame_id, step, alarm, cell.missing,
+                                                      cell.reset, self.get_name(), health, stale))
+        self.last_alarm, self.last_missing, self.last_fused_at, self.last_stamp = alarm, cell.missing, now, cell.stamp
         self.fused += 1
-        self.incomplete += bool(missing)
+        self.incomplete += bool(cell.missing)
         self.alarms += bool(alarm)
         self.meter("out").tick()
-        self.latency.add((time.monotonic() - p.t_first) * 1e3)
-        self.age_ms = (self.now_ns() - stamp) * 1e-6
+        self.latency.add((now - cell.t_first) * 1e3)
+        self._set_health(health)
 
+    def stale_sources(self) -> list[str]:
+        return [s for s in self.sources if self.aligner.status[s].stale]
+
+    # -- watchdog
+    def is_blind(self, now: float) -> bool:
+        """No frame fused for ``stale_after`` seconds of node clock (or none since the start)."""
+        ref = self.last_fused_at if self.last_fused_at is not None else self.t_start
+        if ref is None or now < ref:  # clock went back
+            self.last_fused_at = now if self.last_fused_at is not None else None
+            return False
+        return now - ref > self.stale_after
+
+    def on_watchdog(self) -> None:
+        """Model-rate tick on the node clock: while blind, publish the alarm policy and a heartbeat state."""
+        self.step()
+        now = self.now()
+        if not self.is_blind(now):
+            if self.health == "blind" and self.fused:
+                self._set_health("degraded" if self.stale_sources() or self.last_missing else "ok")
+            return
+        alarm = {"raise": True, "clear": False, "hold": self.last_alarm}[self.alarm_when_blind]
+        self.alarm_pub.publish(self.Bool(data=bool(alarm)))
+        stale = list(self.sources) if self.fusion is None else self.stale_sources()
+        self.state_pub.publish(cv.fusion_state_to_msg(
+            self.now_ns(), self.frame_id, None, alarm, self.sources, False, self.get_name(), "blind", stale,
+            self.experts, self.fusion.threshold if self.fusion is not None else None))
+        self.heartbeats += 1
+        self._set_health("blind")
+
+    def _set_health(self, health: str) -> None:
+        if health != self.health:
+            self.health = health
+            log = self.get_logger().warning if health != "ok" else self.get_logger().info
+            log(f"health: {health}")
+            self._publish_diagnostics()  # a planner-facing change is not held back to the next period
+
+    # -- diagnostics
     def diagnostics_values(self):
         level, msg, values = super().diagnostics_values()
-        stale = [s for s in self.sources if self.is_stale(s)]
-        values.update({"frames_fused": self.fused, "frames_incomplete": self.incomplete, "alarm_frames": self.alarms,
-                       "pending": len(self.pending), "threshold": self.fusion.threshold,
+        now = self.now()
+        stale = self.stale_sources()
+        blind = self.is_blind(now)
+        cal_missing = self.calibration_missing()
+        values.update({"health": "blind" if blind else self.health, "frames_fused": self.fused,
+                       "frames_incomplete": self.incomplete, "alarm_frames": self.alarms,
+                       "heartbeats": self.heartbeats, "pending": self.aligner.pending,
+                       "threshold": self.fusion.threshold if self.fusion is not None else float("nan"),
                        "experts": ",".join(self.experts), "stale": ",".join(stale),
-                       "stamp_age_ms": getattr(self, "age_ms", float("nan"))})
+                       "waiting_calibration": self.waiting_calibration,
+                       "calibration_missing": ",".join(cal_missing),
+                       "calibration_source": "override" if self.override is not None else "experts",
+                       "time_jumps": self.aligner.time_jumps, "alarm_when_blind": self.alarm_when_blind,
+                       "last_fused_age_s": (now - self.last_fused_at) if self.last_fused_at is not None
+                       else float("nan"),
+                       "stamp_age_ms": (self.now_ns() - self.last_stamp) * 1e-6 if self.last_stamp is not None
+                       else float("nan")})
         for s in self.sources:
-            st = self.state[s]
+            st = self.aligner.status[s]
             values[f"{s}_stale"] = "true" if st.stale else "false"
             values[f"{s}_messages"] = st.messages
             values[f"{s}_stale_events"] = st.stale_events
-        if stale:
-            level, msg = "warn", "stale: " + ", ".join(stale) + ("; " + msg if msg != "ok" else "")
+            values[f"{s}_calibration"] = "true" if s in self.received else "false"
+        tail = "" if msg == "ok" else "; " + msg
+        if blind:
+            why = (f"waiting for calibration of {','.join(cal_missing)}" if cal_missing
+                   else f"no fused frame for {self.stale_after:g} s")
+            level, msg = "error", f"blind: {why}" + (f"; stale: {', '.join(stale)}" if stale else "") + tail
+        elif stale:
+            level, msg = "stale", "stale: " + ", ".join(stale) + tail
+        elif self.health == "degraded":
+            level, msg = "warn", "degraded: missing " + ", ".join(self.last_missing) + tail
         return level, msg, values
 
 
