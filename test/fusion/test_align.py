@@ -90,10 +90,10 @@ def test_stale_source_is_not_waited_for_and_recovers():
 def test_never_seen_source_becomes_stale_after_stale_after():
     al = aligner(max_wait=100.0, stale_after=1.0)
     al.poll(0.0)
-    al.add("scene", 0, part("scene", 0), 0.5)
-    al.add("interaction", 0, part("interaction", 0), 0.5)
-    assert al.poll(0.9) == []
-    (c,) = al.poll(1.01)
+    al.add("scene", 0, part("scene", 0), 50.5)  # a sim clock jumped from 0 to 50: not stale yet
+    al.add("interaction", 0, part("interaction", 0), 50.5)
+    assert al.poll(51.4) == []
+    (c,) = al.poll(51.51)
     assert c.missing == ("behavior",)
 
 
@@ -338,3 +338,22 @@ def test_a_stray_stamp_on_one_source_never_removes_others(seed):
     assert all(c.missing == () for c in cells) and al.dropped == {"stray": 1} and al.epoch == 0
     for a, b in zip(online(cells), offline(range(n))):
         assert a.score == b.score
+
+
+def test_after_a_global_silence_the_first_source_back_does_not_make_the_others_stale():
+    al = aligner(max_wait=0.5, stale_after=1.0)
+    ev = [(k * 0.1, s, k * FRAME, part(s, k)) for k in range(10) for s in SOURCES]
+    ev += [(5.0 + (k - 10) * 0.1 + 0.02 * i, s, k * FRAME, part(s, k)) for k in range(10, 20)
+           for i, s in enumerate(SOURCES)]  # every source silent for 4 s (the camera stopped), then back
+    out = feed(al, ev) + al.flush(100.0)
+    assert [c.cell for c in out] == list(range(20)) and all(c.missing == () for c in out)
+
+
+def test_source_dead_through_a_silence_becomes_stale_after_stale_after_of_activity():
+    al = aligner(max_wait=0.3, stale_after=1.0)
+    ev = [(k * 0.1, s, k * FRAME, part(s, k)) for k in range(10) for s in SOURCES]
+    ev += [(5.0 + (k - 10) * 0.1, s, k * FRAME, part(s, k)) for k in range(10, 40) for s in ("scene", "interaction")]
+    out = feed(al, ev)
+    assert al.status["behavior"].stale
+    late = [c for c in out if c.cell >= 25]
+    assert late and all(c.missing == ("behavior",) for c in late)

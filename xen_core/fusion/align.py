@@ -34,8 +34,11 @@ Alignment rule:
    ``old_epoch``). A confirmed forward gap just continues the stream.
 5. **Staleness.** A source is stale when nothing arrived from it for ``stale_after`` seconds (``now``),
    or when its last stamp is more than ``stale_after`` seconds behind the newest stamp of the epoch. Before
-   its first message a source counts as stale once ``stale_after`` passed since the aligner started. A
-   stale source recovers with its next message.
+   its first message a source counts as stale once ``stale_after`` passed since the first message of any
+   source (not since the start: a simulated clock may jump from 0 to the bag's time). A
+   stale source recovers with its next message. When *every* source was silent for ``stale_after`` (the
+   camera stopped), the first message after the silence restarts these clocks: the sources that come back
+   a little later are waited for, not taken as stale.
 
 Times: ``stamp`` is integer nanoseconds (the message stamp); ``now`` is seconds on any clock that the caller
 uses consistently (the fusion node passes its ROS clock, so ``use_sim_time`` is honoured). A clock that
@@ -156,6 +159,8 @@ class StampAligner:
         self._epoch_first: int | None = None
         self._t0: float | None = None
         self._now: float | None = None
+        self._last_rx_any: float | None = None
+        self._lag_floor: int | None = None  # first stamp after a global silence (stamp lag counts from it)
 
     @property
     def pending(self) -> int:
@@ -200,6 +205,17 @@ class StampAligner:
         if source not in self.status:
             return self._drop("unknown_source")
         stamp = int(stamp)
+        if self._last_rx_any is None:  # the first message of any source starts the never-seen clocks
+            self._t0 = now
+        elif now - self._last_rx_any > self.stale_after:
+            # every source was silent (the camera stopped, a pause): a fresh start for the staleness clocks,
+            # so that the first source back does not find the others stale
+            self._t0 = now
+            for o in self.status.values():
+                if o.last_rx is not None:
+                    o.last_rx = now
+            self._lag_floor = stamp
+        self._last_rx_any = now
         st = self.status[source]
         st.messages += 1
         st.last_rx = now
@@ -275,7 +291,7 @@ class StampAligner:
         # The pending cells of the old epoch stay: sources that did not jump yet may still complete them.
         self.epoch += 1
         self.time_jumps += 1
-        self._newest = self._epoch_first = None
+        self._newest = self._epoch_first = self._lag_floor = None
 
     def _accept(self, source: str, stamp: int, vals: dict[str, float | None], t: float) -> str:
         st = self.status[source]
@@ -314,6 +330,8 @@ class StampAligner:
             stale = now - st.last_rx > s
         if not stale and self._newest is not None:
             ref = st.last_stamp if (st.last_stamp is not None and st.epoch == self.epoch) else self._epoch_first
+            if ref is not None and self._lag_floor is not None:
+                ref = max(ref, self._lag_floor)
             stale = ref is not None and (self._newest - ref) * 1e-9 > s
         return stale
 

@@ -1,0 +1,320 @@
+"""The fusion node alone, fed by a test publisher of score and calibration messages (one executor).
+
+Blind detection runs on the node clock: those tests drive a simulated ``/clock`` so that "within
+``stale_after`` + 1 frame" is checked in clock steps, never with a timed assertion.
+"""
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import pytest
+
+rclpy = pytest.importorskip("rclpy", reason="rclpy (ros-jazzy-rclpy) not importable")
+
+from xen_core.errors import XenError  # noqa: E402
+from xen_core.fusion.kalman import XenFusion  # noqa: E402
+from xen_core.scores.calibration import Calibration, ExpertCalibration  # noqa: E402
+
+pytestmark = pytest.mark.ros
+
+SOURCES = {"scene": ("ffp", "str"), "interaction": ("int",), "behavior": ("beh",)}
+FRAME = 100_000_000
+
+
+def cal(shift: float = 0.0) -> Calibration:
+    t = {"ffp": (-0.5, 0.2, -0.2, "real"), "str": (0.3, 0.1, 0.5, "positive"),
+         "int": (0.5, 0.2, 0.8, "positive"), "beh": (0.2, 0.1, 0.35, "positive")}
+    return Calibration({n: ExpertCalibration(m, s, th + shift, sup) for n, (m, s, th, sup) in t.items()})
+
+
+def row(k: int) -> dict[str, float]:
+    return {"ffp": -0.5 + 0.1 * np.sin(k), "str": 0.3 + 0.05 * np.cos(0.7 * k), "int": 0.5 + 0.02 * k,
+            "beh": 0.2 + 0.01 * (k % 3)}
+
+
+class Harness:
+    """A FusionNode and a test node (score, calibration and /clock publishers; output subscribers)."""
+
+    def __init__(self, overrides: dict | None = None, calibration: Calibration | None = None,
+                 sim_time: bool = False) -> None:
+        from diagnostic_msgs.msg import DiagnosticArray
+        from rclpy.executors import SingleThreadedExecutor
+        from rclpy.parameter import Parameter
+        from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+        from rosgraph_msgs.msg import Clock
+        from std_msgs.msg import Bool, Float32, String
+
+        from xen_ros.nodes.fusion_node import FusionNode
+
+        self.ctx = rclpy.Context()
+        rclpy.init(context=self.ctx)
+        ov = {"max_wait": 2.0, "stale_after": 100.0, **(overrides or {})}
+        if sim_time:
+            ov["use_sim_time"] = True
+        self.io = rclpy.create_node("xen_fusion_test_io", context=self.ctx)
+        self.clock_pub = self.io.create_publisher(Clock, "/clock", 10)
+        self.fusion = FusionNode(calibration=calibration, context=self.ctx,
+                                 parameter_overrides=[Parameter(k, value=v) for k, v in ov.items()])
+        q = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
+        latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                             durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        self.score_pubs = {s: self.io.create_publisher(DiagnosticArray, f"xen/{s}/scores", q) for s in SOURCES}
+        self.cal_pubs = {s: self.io.create_publisher(String, f"xen/{s}/calibration", latched) for s in SOURCES}
+        self.states, self.alarms, self.scores, self.diags = [], [], [], []
+        self.io.create_subscription(DiagnosticArray, "xen/fusion/state", self.states.append, q)
+        self.io.create_subscription(Bool, "anomaly_alarm", lambda m: self.alarms.append(m.data), latched)
+        self.io.create_subscription(Float32, "anomaly_score", lambda m: self.scores.append(m.data), q)
+        self.io.create_subscription(DiagnosticArray, "diagnostics", self.diags.append, q)
+        self.ex = SingleThreadedExecutor(context=self.ctx)
+        self.ex.add_node(self.fusion)
+        self.ex.add_node(self.io)
+        assert self.spin_until(lambda: all(p.get_subscription_count() for p in self.score_pubs.values()), 10.0)
+
+    def spin_until(self, cond, timeout: float = 20.0) -> bool:
+        t_end = time.monotonic() + timeout
+        while time.monotonic() < t_end:
+            if cond():
+                return True
+            self.ex.spin_once(timeout_sec=0.02)
+        return bool(cond())
+
+    def set_clock(self, t: float) -> None:
+        from builtin_interfaces.msg import Time
+        from rosgraph_msgs.msg import Clock
+
+        ns = int(round(t * 1e9))
+        self.clock_pub.publish(Clock(clock=Time(sec=ns // 10**9, nanosec=ns % 10**9)))
+        assert self.spin_until(lambda: self.fusion.now_ns() == ns), f"clock {t} not received"
+
+    def publish_calibrations(self, c: Calibration, sources=SOURCES) -> None:
+        from xen_ros import conversions as cv
+
+        for s in sources:
+            self.cal_pubs[s].publish(cv.calibration_to_msg(c, SOURCES[s]))
+
+    def publish(self, src: str, stamp: int, values: dict[str, float]) -> None:
+        from xen_ros import conversions as cv
+
+        self.score_pubs[src].publish(cv.scores_to_diagnostic(
+            stamp, "camera", {c: cv.ScoreValue(values[c]) for c in SOURCES[src]}))
+
+    def frame(self, k: int, stamp: int | None = None) -> None:
+        for s in SOURCES:
+            self.publish(s, k * FRAME if stamp is None else stamp, row(k))
+
+    def state(self, i: int):
+        from xen_ros import conversions as cv
+
+        return cv.msg_to_fusion_state(self.states[i])
+
+    def fused(self):
+        return [self.state(i) for i in range(len(self.states)) if self.state(i)[1]["fused"]]
+
+    def fusion_diag(self):
+        out = []
+        for m in self.diags:
+            for s in m.status:
+                if s.name == "xen: fusion":
+                    out.append((s.level, s.message, {kv.key: kv.value for kv in s.values}))
+        return out
+
+    def close(self) -> None:
+        self.ex.shutdown()
+        self.fusion.destroy_node()
+        self.io.destroy_node()
+        rclpy.shutdown(context=self.ctx)
+
+
+@pytest.fixture()
+def harness(request):
+    hs = []
+
+    def make(**kw):
+        h = Harness(**kw)
+        hs.append(h)
+        return h
+
+    yield make
+    for h in hs:
+        h.close()
+
+
+def offline(n: int, c: Calibration):
+    f = XenFusion(c)
+    return [f.update(row(k)) for k in range(n)]
+
+
+# ----------------------------------------------------------------------------------------------- conversions
+def test_calibration_message_round_trip():
+    from std_msgs.msg import String
+
+    from xen_ros import conversions as cv
+
+    m = cv.calibration_to_msg(cal(), ("ffp", "str"))
+    back = cv.msg_to_calibration(m)
+    assert set(back.experts) == {"ffp", "str"} and back.experts["ffp"] == cal().experts["ffp"]
+    with pytest.raises(cv.ConversionError) as e:
+        cv.msg_to_calibration(String(data="{not json"))
+    assert e.value.reason == "calibration"
+    with pytest.raises(cv.ConversionError):
+        cv.msg_to_calibration(String(data='{"experts": {"zzz": {}}}'))
+    with pytest.raises(XenError):
+        cv.calibration_to_msg(Calibration({"ffp": cal().experts["ffp"]}), ("ffp", "str"))
+
+
+# ----------------------------------------------------------------------------------------------- calibration
+def test_scores_wait_for_the_calibration_topics_then_fuse_as_offline(harness):
+    h = harness()
+    for k in range(4):
+        h.frame(k)
+    assert h.spin_until(lambda: h.fusion.waiting_calibration == 12)
+    assert h.fused() == [] and h.fusion.calibration_missing() == ["ffp", "str", "int", "beh"]
+    h.publish_calibrations(cal(), ("scene", "interaction"))
+    assert h.spin_until(lambda: h.fusion.calibration_missing() == ["beh"])
+    assert h.fused() == []
+    h.publish_calibrations(cal(), ("behavior",))
+    assert h.spin_until(lambda: len(h.fused()) == 4)
+    for k in range(4, 8):
+        h.frame(k)
+    assert h.spin_until(lambda: len(h.fused()) == 8)
+    exp = offline(8, cal())
+    for k, ((stamp, st), e) in enumerate(zip(h.fused(), exp)):
+        assert stamp == k * FRAME and st["score"] == e.score and st["health"] == "ok"
+        assert st["threshold"] == pytest.approx(e.threshold)
+
+
+def test_calibration_file_overrides_the_experts(harness, tmp_path):
+    cal(shift=0.3).save(tmp_path / "cal.json")
+    h = harness(overrides={"calibration_file": str(tmp_path / "cal.json")})
+    h.publish_calibrations(cal())
+    h.frame(0)
+    assert h.spin_until(lambda: len(h.fused()) == 1)
+    assert h.fused()[0][1]["threshold"] == pytest.approx(cal(shift=0.3).ensemble_threshold(("ffp", "str", "int",
+                                                                                                 "beh")))
+    assert h.fusion.fusion.threshold != pytest.approx(cal().ensemble_threshold(("ffp", "str", "int", "beh")))
+
+
+# ----------------------------------------------------------------------------------------------- alignment
+def test_stray_old_stamp_on_one_expert_loses_nothing(harness):
+    """Issue 11: one scene score stamped 5 s in the past; int and beh keep contributing."""
+    h = harness(calibration=cal())
+    base = 1000 * FRAME
+    for k in range(30):
+        h.frame(k, base + k * FRAME)
+        if k == 10:
+            h.publish("scene", base + (k - 50) * FRAME, row(0))
+        assert h.spin_until(lambda: len(h.fused()) == k + 1), f"frame {k} not fused"
+    got = h.fused()
+    assert [s for s, _ in got] == [base + k * FRAME for k in range(30)]
+    assert all(set(st["contributed"]) == {"ffp", "str", "int", "beh"} for _, st in got)
+    assert [st["score"] for _, st in got] == [e.score for e in offline(30, cal())]
+    assert h.fusion.aligner.dropped["stray"] == 1 and h.fusion.aligner.epoch == 0
+
+
+# ----------------------------------------------------------------------------------------------- watchdog
+def test_blind_raises_alarm_and_error_within_stale_after_plus_one_frame(harness):
+    h = harness(calibration=cal(), sim_time=True, overrides={"stale_after": 0.5, "max_wait": 0.3})
+    t0 = 100.0
+    for k in range(5):
+        h.set_clock(t0 + 0.1 * k)
+        h.frame(k, int(round((t0 + 0.1 * k) * 1e9)))
+        assert h.spin_until(lambda: len(h.fused()) == k + 1)
+    assert not any(h.alarms), "the fake scores are below tau: no alarm while fused"
+    last = t0 + 0.4
+    n_states = len(h.states)
+    # inputs stop; the node clock goes on in model-rate steps
+    h.set_clock(last + 0.4)
+    h.spin_until(lambda: False, 0.3)
+    assert len(h.states) == n_states, "not blind before stale_after"
+    h.set_clock(last + 0.5 + 0.1)  # stale_after + 1 frame
+    assert h.spin_until(lambda: len(h.states) > n_states), "no heartbeat once blind"
+    stamp, st = h.state(-1)
+    assert st["health"] == "blind" and not st["fused"] and st["alarm"] is True
+    assert stamp == int(round((last + 0.6) * 1e9)) and np.isnan(st["score"])
+    assert h.spin_until(lambda: h.alarms and h.alarms[-1] is True), "alarm_when_blind=raise"
+    assert h.spin_until(lambda: any(lv == b"\x02" or lv == 2 for lv, _, _ in h.fusion_diag())), "ERROR when blind"
+    lv, msg, vals = [d for d in h.fusion_diag() if d[0] in (2, b"\x02")][-1]
+    assert msg.startswith("blind") and vals["health"] == "blind"
+    # policy clear, live
+    assert h.fusion.set_parameters([_p("alarm_when_blind", "clear")])[0].successful
+    h.set_clock(last + 0.7)
+    assert h.spin_until(lambda: h.alarms and h.alarms[-1] is False)
+    # hold: the last fused alarm (false)
+    assert h.fusion.set_parameters([_p("alarm_when_blind", "hold")])[0].successful
+    h.set_clock(last + 0.8)
+    assert h.spin_until(lambda: h.state(-1)[0] == int(round((last + 0.8) * 1e9)))
+    assert h.state(-1)[1]["alarm"] is False
+    # inputs come back: fused frames, health ok again
+    h.set_clock(last + 0.9)
+    h.frame(5, int(round((last + 0.9) * 1e9)))
+    assert h.spin_until(lambda: len(h.fused()) == 6)
+    assert h.fused()[-1][1]["health"] == "ok"
+    assert h.spin_until(lambda: h.fusion_diag() and h.fusion_diag()[-1][2]["health"] == "ok")
+
+
+def test_stale_expert_is_degraded_and_diagnostics_stale(harness):
+    h = harness(calibration=cal(), sim_time=True, overrides={"stale_after": 0.5, "max_wait": 0.3})
+    for k in range(12):
+        t = 50.0 + 0.1 * k
+        h.set_clock(t)
+        for s in ("scene", "interaction") if k >= 2 else SOURCES:  # behavior dies after frame 1
+            n = h.fusion.aligner.status[s].messages
+            h.publish(s, int(round(t * 1e9)), row(k))
+            assert h.spin_until(lambda: h.fusion.aligner.status[s].messages > n)
+    h.set_clock(50.0 + 1.2)
+    assert h.spin_until(lambda: len(h.fused()) == 12)
+    last = h.fused()[-1][1]
+    assert last["health"] == "degraded" and last["stale"] == ("behavior",) and "int" in last["contributed"]
+    assert h.spin_until(lambda: any(lv in (3, b"\x03") for lv, _, _ in h.fusion_diag())), h.fusion_diag()[-3:]
+    assert [m for lv, m, _ in h.fusion_diag() if lv in (3, b"\x03")][-1].startswith("stale: behavior")
+
+
+# ----------------------------------------------------------------------------------------------- parameters
+def _p(name, value):
+    from rclpy.parameter import Parameter
+
+    return Parameter(name, value=value)
+
+
+def test_set_parameters_take_effect_or_are_rejected_with_reason(harness):
+    h = harness(calibration=cal())
+    f = h.fusion
+    ok = f.set_parameters([_p("max_wait", 2.5), _p("alarm_mode", "k_of_n"), _p("stale_after", 3),
+                           _p("jump_threshold", 2.0), _p("alarm_k", 2)])
+    assert all(r.successful for r in ok), [r.reason for r in ok]
+    assert f.aligner.max_wait == 2.5 and f.gate.mode == "k_of_n" and f.gate.k == 2
+    assert f.aligner.stale_after == 3.0 and isinstance(f.aligner.stale_after, float)
+    assert f.aligner.jump_threshold == 2.0
+    for p, words in [(_p("max_wait", -1.0), "range"), (_p("max_wait", -1), "minimum"),
+                     (_p("alarm_mode", "sometimes"), "not one of"), (_p("alarm_k", 9), "k <= n"),
+                     (_p("max_wait", "soon"), "number"), (_p("experts", "S"), "read-only"),
+                     (_p("alarm_when_blind", "panic"), "not one of"), (_p("calibration_file", "x.json"),
+                                                                       "read-only")]:
+        (r,) = f.set_parameters([p])
+        assert not r.successful and words in r.reason, (p.name, r.reason)
+    assert f.aligner.max_wait == 2.5 and f.gate.k == 2 and f.experts == ("ffp", "str", "int", "beh")
+    # the alarm rule in effect: k_of_n with k = 2 of n = 5 over the fused frames
+    h.fusion.set_parameters([_p("alarm_n", 3)])
+    assert f.gate.n == 3
+
+
+def test_int_for_float_parameter_and_bad_start_value(harness):
+    h = harness(calibration=cal(), overrides={"max_wait": 1, "stale_after": 2})
+    assert h.fusion.aligner.max_wait == 1.0 and h.fusion.stale_after == 2.0
+    with pytest.raises(XenError, match="max_wait"):
+        harness(calibration=cal(), overrides={"max_wait": -3})
+    with pytest.raises(XenError, match="alarm"):
+        harness(calibration=cal(), overrides={"alarm_mode": "k_of_n", "alarm_k": 7, "alarm_n": 5})
+
+
+def test_diagnostics_level_reflects_a_recent_window(harness):
+    h = harness(calibration=cal(), overrides={"diagnostics_window": 0.5, "diagnostics_period": 0.1})
+    h.frame(0)
+    assert h.spin_until(lambda: len(h.fused()) == 1)
+    h.frame(0)  # duplicates: bad messages
+    assert h.spin_until(lambda: any(lv in (1, b"\x01") and "duplicate" in m for lv, m, _ in h.fusion_diag()))
+    n = len(h.fusion_diag())
+    assert h.spin_until(lambda: any(lv in (0, b"\x00") for lv, _, _ in h.fusion_diag()[n:])), \
+        "back to OK once the bad messages left the window"
+    assert h.fusion_diag()[-1][2]["bad_duplicate"] == "3"
