@@ -50,24 +50,23 @@ behavior_expert:
 
 fusion:
   ros__parameters:
+    # Score sources and their calibration topics come from the expert registry (xen_core.experts);
+    # docs/fusion.md: alignment rule, health, watchdog, alarm policy. (live) = takes effect when set
+    # at run time (ros2 param set /fusion ...); every other fusion parameter is read-only.
     experts: ffp,str,int,beh   # or a variant S, SI, SIB (xen run sets it from --experts)
     start: all                 # all (paper Table 2) | immediate
-    calibration: ""            # calibration JSON; "" = merged from the checkpoints below
-    scene_checkpoint: ""
-    interaction_checkpoint: ""
-    behavior_checkpoint: ""
-    scene_scores_topic: xen/scene/scores
-    interaction_scores_topic: xen/interaction/scores
-    behavior_scores_topic: xen/behavior/scores
-    max_wait: 0.5              # s a stamp waits for every running expert (steady time)
-    model_rate: 10.0           # Hz grid: scores in the same 1/rate cell are one frame
-    stale_after: 1.0           # s without a message (ROS time or stamp time) -> expert stale
-    alarm_mode: threshold      # threshold (paper: score > tau) | hysteresis | k_of_n
-    alarm_on_margin: 0.0       # hysteresis: on above tau + margin
-    alarm_off_margin: 0.0      # hysteresis: off below tau - margin
-    alarm_k: 3                 # k_of_n
-    alarm_n: 5
+    calibration_file: ""       # calibration JSON (xen calibrate) overriding the experts' published ones
+    model_rate_hz: 10.0        # Hz grid: scores in the same 1/rate cell are one frame; watchdog rate
+    max_wait: 0.5              # (live) s (node clock) a frame waits for every live expert; int or float
+    stale_after: 1.0           # (live) s without a message -> expert stale; no fused frame -> blind
+    alarm_when_blind: raise    # (live) raise (fail-safe) | hold (last fused alarm) | clear (false)
+    alarm_mode: threshold      # (live) threshold (paper: score > tau) | hysteresis | k_of_n
+    alarm_on_margin: 0.0       # (live) hysteresis: on above tau + margin
+    alarm_off_margin: 0.0      # (live) hysteresis: off below tau - margin
+    alarm_k: 3                 # (live) k_of_n: frames above tau needed (1 <= k <= n)
+    alarm_n: 5                 # (live) k_of_n: window in frames
     alarm_transient_local: true
+    diagnostics_window: 10.0   # (live) s of recent history that set the /diagnostics level
     score_topic: anomaly_score
     alarm_topic: anomaly_alarm
     state_topic: xen/fusion/state

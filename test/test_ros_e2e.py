@@ -252,7 +252,7 @@ def test_e2e_fake_scorers_match_offline(tmp_path):
         "scene_expert": {"scorer_class": "test_ros_nodes:FakeScene"},
         "interaction_expert": {"scorer_class": "test_ros_nodes:FakeInteraction", **box},
         "behavior_expert": {"scorer_class": "test_ros_nodes:FakeBehavior", **box},
-        "fusion": {"calibration": str(tmp_path / "cal.json"), "max_wait": 3.0, "stale_after": 5.0}})
+        "fusion": {"calibration_file": str(tmp_path / "cal.json"), "max_wait": 3.0, "stale_after": 5.0}})
     run_graph_on_bag(tmp_path, env, params, bag)
     # offline: the same fakes over the same frames and tracks
     from xen_core.inputs.tracks import read_tracks
@@ -322,8 +322,7 @@ def test_e2e_real_experts_match_offline(tmp_path):
         "scene_expert": {"checkpoint": str(ck["scene"])},
         "interaction_expert": {"checkpoint": str(ck["interaction"]), **box},
         "behavior_expert": {"checkpoint": str(ck["behavior"]), **box},
-        "fusion": {"scene_checkpoint": str(ck["scene"]), "interaction_checkpoint": str(ck["interaction"]),
-                   "behavior_checkpoint": str(ck["behavior"]), "max_wait": 120.0, "stale_after": 120.0}})
+        "fusion": {"calibration_file": str(tmp_path / "cal.json"), "max_wait": 120.0, "stale_after": 120.0}})
     # The CPU-bound scene model may lag far behind the 10 Hz replay on a loaded machine: the fusion's
     # bounded wait is set long enough that every frame still gets every expert's score.
     run_graph_on_bag(tmp_path, env, params, bag, settle=3.0, rate=0.5, n=len(off))
@@ -338,7 +337,9 @@ def test_e2e_real_experts_match_offline(tmp_path):
 def test_fault_kill_interaction_expert(tmp_path):
     from xen_ros.tools.bag import _any_reader, read_outputs
 
-    n = 100
+    # The restarted expert process needs ~10 s to import torch and load on a loaded 2-core machine (issue 11:
+    # with a 10 s clip, killed at 3 s, it came back after the replay ended, so int "never contributed").
+    n = 300
     env = _env(tmp_path, 90 + os.getpid() % 9)
     frames, tracks = make_clip(tmp_path, n)
     bag = tmp_path / "bag"
@@ -352,7 +353,7 @@ def test_fault_kill_interaction_expert(tmp_path):
         "scene_expert": {"scorer_class": "test_ros_nodes:FakeScene"},
         "interaction_expert": {"scorer_class": "test_ros_nodes:FakeInteraction", **box},
         "behavior_expert": {"scorer_class": "test_ros_nodes:FakeBehavior", **box},
-        "fusion": {"calibration": str(tmp_path / "cal.json"), "max_wait": 0.3, "stale_after": 0.6}})
+        "fusion": {"calibration_file": str(tmp_path / "cal.json"), "max_wait": 0.3, "stale_after": 0.6}})
 
     def during(g: Graph) -> None:
         import rclpy

@@ -475,7 +475,8 @@ def read_outputs(bag: str | Path) -> tuple[dict[str, list], list[tuple[int, dict
     Returns:
         ``(scores, states, anomaly_scores)``: ``{topic: [(stamp, {expert: raw or None})]}`` of
         the score messages (each topic in arrival order), ``[(stamp, fusion state)]`` from
-        ``xen/fusion/state``, and the ``/anomaly_score`` values, in bag order.
+        ``xen/fusion/state`` (fused frames only, without the watchdog heartbeats), and the
+        ``/anomaly_score`` values, in bag order.
     """
     from xen_ros import conversions as cv
 
@@ -489,7 +490,9 @@ def read_outputs(bag: str | Path) -> tuple[dict[str, list], list[tuple[int, dict
                 msg = reader.deserialize(raw, c.msgtype)
                 names = {s.name for s in msg.status}
                 if cv.FUSION_STATUS in names:
-                    states.append(cv.msg_to_fusion_state(msg))
+                    state = cv.msg_to_fusion_state(msg)
+                    if state[1].get("fused", True):  # not the watchdog's heartbeats (no frame fused)
+                        states.append(state)
                 elif any(n.startswith(cv.SCORE_PREFIX) for n in names):
                     try:
                         scores.setdefault(c.topic, []).append(cv.diagnostic_to_scores(msg))
