@@ -10,7 +10,8 @@
   even when an expert package cannot train here.
 * ``test_fault_kill_interaction_expert``: the interaction expert is killed
   during the replay; fusion keeps publishing every frame, /diagnostics names
-  the stale expert, the launcher restarts it and ``int`` contributes again.
+  the stale expert, the launcher restarts it and ``int`` contributes again
+  in a second replay of the bag (a loop).
 
 Every child gets ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST, its own
 ROS_DOMAIN_ID and a temporary ROS_LOG_DIR.
@@ -335,11 +336,15 @@ def test_e2e_real_experts_match_offline(tmp_path):
 
 # ----------------------------------------------------------------------------------------------- fault
 def test_fault_kill_interaction_expert(tmp_path):
+    """Kill the interaction expert mid-replay; the launcher restarts it; the bag is replayed again (a loop).
+
+    The first replay is fused completely without ``int`` after the kill; the second one, after the restarted
+    expert is up (its /diagnostics is the signal: the restart takes 10-30 s on a loaded machine, longer than
+    the rest of a replay), has ``int`` again. Issue 11: the fusion used to drop every later ``int`` score.
+    """
     from xen_ros.tools.bag import _any_reader, read_outputs
 
-    # The restarted expert process needs ~10 s to import torch and load on a loaded 2-core machine (issue 11:
-    # with a 10 s clip, killed at 3 s, it came back after the replay ended, so int "never contributed").
-    n = 300
+    n = 100
     env = _env(tmp_path, 90 + os.getpid() % 9)
     frames, tracks = make_clip(tmp_path, n)
     bag = tmp_path / "bag"
@@ -355,27 +360,39 @@ def test_fault_kill_interaction_expert(tmp_path):
         "behavior_expert": {"scorer_class": "test_ros_nodes:FakeBehavior", **box},
         "fusion": {"calibration_file": str(tmp_path / "cal.json"), "max_wait": 0.3, "stale_after": 0.6}})
 
+    def player():
+        return subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "bag", "play", str(bag), "--clock",
+                                 "--wait-for-subscribers", "10", "--delay", "1", "--no-progress"], env=env,
+                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+
     def during(g: Graph) -> None:
         import rclpy
         from diagnostic_msgs.msg import DiagnosticArray
         from rclpy.qos import QoSProfile, ReliabilityPolicy
 
-        player = subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "bag", "play", str(bag), "--clock",
-                                   "--wait-for-subscribers", "10", "--delay", "1", "--no-progress"], env=env,
-                                  stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         ctx = rclpy.Context()
         rclpy.init(context=ctx)
         node = rclpy.create_node("xen_fault_probe", context=ctx)
-        seen = []
+        seen, alive = [], []
         node.create_subscription(DiagnosticArray, "/xen/fusion/state", seen.append,
                                  QoSProfile(depth=200, reliability=ReliabilityPolicy.RELIABLE))
+        node.create_subscription(DiagnosticArray, "/diagnostics", lambda m: alive.extend(
+            time.monotonic() for s in m.status if s.name == "xen: interaction_expert"), 50)
         try:
+            first = player()
             t_end = time.monotonic() + 120
             while len(seen) < 30 and time.monotonic() < t_end:  # about a third of the replay
                 _spin(node, ctx)
             assert len(seen) >= 30, "replay did not start"
             os.kill(g.pid_of("interaction_expert"), signal.SIGKILL)
-            assert player.wait(timeout=120) == 0
+            t_kill = time.monotonic()
+            assert first.wait(timeout=120) == 0
+            t_end = time.monotonic() + 240
+            while not (len(re.findall(r"started interaction_expert", g.text())) >= 2
+                       and any(t > t_kill + 2.0 for t in alive)):
+                assert time.monotonic() < t_end, f"interaction expert not back:\n{g.text()}"
+                _spin(node, ctx)
+            assert player().wait(timeout=120) == 0
         finally:
             node.destroy_node()
             rclpy.shutdown(context=ctx)
@@ -386,12 +403,14 @@ def test_fault_kill_interaction_expert(tmp_path):
     assert len(re.findall(r"started interaction_expert", log)) >= 2
     _, states, anomaly = read_outputs(tmp_path / "out_bag")
     stamps = [s for s, _ in states]
-    assert stamps == [round(k * 1e8) for k in range(n)], "fusion must publish every frame"
-    assert len(anomaly) == n
+    assert stamps == [round(k * 1e8) for k in range(n)] * 2, "fusion must publish every frame of both replays"
+    assert len(anomaly) == 2 * n
+    assert states[n][1]["reset"] and not any(st["reset"] for _, st in states[1:n] + states[n + 1:])
     contrib = ["int" in st["contributed"] for _, st in states]
     first_gap = contrib.index(False, 5)
-    assert not any(contrib[first_gap:first_gap + 5]), "int missing after the kill"
-    assert all(contrib[-3:]), f"int contributes again after the restart: {contrib}"
+    assert first_gap < n and not any(contrib[first_gap:n]), "int missing after the kill, for the whole replay"
+    assert all(contrib[n + 5:]), f"int contributes again after the restart: {contrib[n:]}"
+    assert all(set(st["contributed"]) >= {"ffp", "str", "beh"} for _, st in states[5:]), "nothing lost for others"
     # /diagnostics names the stale expert, then clears it
     r = _any_reader(tmp_path / "out_bag")
     msgs = []

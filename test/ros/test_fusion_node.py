@@ -163,6 +163,22 @@ def test_calibration_message_round_trip():
         cv.calibration_to_msg(Calibration({"ffp": cal().experts["ffp"]}), ("ffp", "str"))
 
 
+def test_heartbeat_state_round_trip():
+    from diagnostic_msgs.msg import DiagnosticStatus
+
+    from xen_ros import conversions as cv
+
+    m = cv.fusion_state_to_msg(7, "cam", None, True, ("scene",), health="blind", stale=("scene",),
+                               experts=("ffp", "str"), threshold=1.25)
+    assert m.status[0].level == DiagnosticStatus.ERROR
+    stamp, st = cv.msg_to_fusion_state(m)
+    assert stamp == 7 and st["fused"] is False and st["health"] == "blind" and st["alarm"] is True
+    assert np.isnan(st["score"]) and np.isnan(st["x_ffp"]) and st["threshold"] == 1.25
+    assert st["contributed"] == () and st["missing"] == ("scene",) and st["stale"] == ("scene",)
+    with pytest.raises(XenError):
+        cv.fusion_state_to_msg(7, "cam", None, False, health="fine")
+
+
 # ----------------------------------------------------------------------------------------------- calibration
 def test_scores_wait_for_the_calibration_topics_then_fuse_as_offline(harness):
     h = harness()
@@ -318,3 +334,22 @@ def test_diagnostics_level_reflects_a_recent_window(harness):
     assert h.spin_until(lambda: any(lv in (0, b"\x00") for lv, _, _ in h.fusion_diag()[n:])), \
         "back to OK once the bad messages left the window"
     assert h.fusion_diag()[-1][2]["bad_duplicate"] == "3"
+
+
+def test_int_for_float_in_a_yaml_params_file(tmp_path):
+    """Issue 11: ``max_wait: 1`` in the YAML crashed start-up with InvalidParameterTypeException."""
+    from xen_ros.nodes.fusion_node import FusionNode
+
+    p = tmp_path / "params.yaml"
+    p.write_text("fusion:\n  ros__parameters:\n    max_wait: 1\n    stale_after: 2\n    alarm_when_blind: hold\n")
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx, args=["--ros-args", "--params-file", str(p)])
+    try:
+        node = FusionNode(calibration=cal(), context=ctx)
+        try:
+            assert node.aligner.max_wait == 1.0 and node.aligner.stale_after == 2.0
+            assert node.alarm_when_blind == "hold"
+        finally:
+            node.destroy_node()
+    finally:
+        rclpy.shutdown(context=ctx)
