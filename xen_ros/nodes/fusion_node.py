@@ -19,6 +19,7 @@ per fused frame and per watchdog tick while blind, always with ``health``), ``/d
 from __future__ import annotations
 
 import sys
+import time
 from collections import deque
 from typing import Any
 
@@ -111,6 +112,7 @@ class FusionNode(XenNode):
         self.t_start: float | None = None
         self.health = "ok"
         self._stale: set[str] = set()
+        self._t_steady: dict[int, float] = {}  # cell -> steady time of its first score (latency)
 
         from diagnostic_msgs.msg import DiagnosticArray
         from std_msgs.msg import Bool, Float32, String
@@ -197,7 +199,10 @@ class FusionNode(XenNode):
 
     def calibration_missing(self) -> list[str]:
         """Fused columns without a calibration yet."""
-        cal = self.calibration() if (self.received or self.override) else Calibration()
+        try:
+            cal = self.calibration()
+        except XenError:
+            cal = Calibration()
         return [e for e in self.experts if e not in cal.experts]
 
     def _build_fusion(self, rebuild: bool = False) -> None:
@@ -234,6 +239,11 @@ class FusionNode(XenNode):
 
     def _add(self, src: str, stamp: int, values: dict, now: float, frame_id: str) -> None:
         r = self.aligner.add(src, stamp, values, now)
+        if r == "ok":
+            self._t_steady.setdefault(self.aligner.cell_of(stamp), time.monotonic())
+            if len(self._t_steady) > 4096:
+                for c in sorted(self._t_steady)[:2048]:
+                    del self._t_steady[c]
         if r in DROP_REASONS:
             self.bad(r, f"{src} score stamped {stamp * 1e-9:.9f} s")
         elif frame_id:
@@ -273,7 +283,9 @@ class FusionNode(XenNode):
         self.incomplete += bool(cell.missing)
         self.alarms += bool(alarm)
         self.meter("out").tick()
-        self.latency.add((now - cell.t_first) * 1e3)
+        t0 = self._t_steady.pop(cell.cell, None)
+        if t0 is not None:  # steady time: a simulated clock would quantise the latency
+            self.latency.add((time.monotonic() - t0) * 1e3)
         self._set_health(health)
 
     def stale_sources(self) -> list[str]:
@@ -308,8 +320,10 @@ class FusionNode(XenNode):
     def _set_health(self, health: str) -> None:
         if health != self.health:
             self.health = health
-            log = self.get_logger().warning if health != "ok" else self.get_logger().info
-            log(f"health: {health}")
+            if health == "ok":  # (rclpy: one severity per logging call site)
+                self.get_logger().info("health: ok")
+            else:
+                self.get_logger().warning(f"health: {health}")
             self._publish_diagnostics()  # a planner-facing change is not held back to the next period
 
     # -- diagnostics
