@@ -162,7 +162,8 @@ class Graph:
         self.beh = BehaviorExpertNode(scorer=FakeBehavior(), context=self.ctx, parameter_overrides=params(*box))
         if cal is None:
             cal = FakeScene.calibration.merged(FakeInteraction.calibration).merged(FakeBehavior.calibration)
-        self.fusion = FusionNode(calibration=cal, context=self.ctx, parameter_overrides=params(
+        # cal=False: the fusion gets the calibrations the expert nodes publish (xen/<expert>/calibration)
+        self.fusion = FusionNode(calibration=cal or None, context=self.ctx, parameter_overrides=params(
             *common, "max_wait", "stale_after", "alarm_mode", "experts"))
         self.io = rclpy.create_node("xen_test_io", context=self.ctx)
         from diagnostic_msgs.msg import DiagnosticArray
@@ -231,6 +232,25 @@ def test_online_equals_offline_frame_by_frame(graph):
         for e in ("ffp", "str", "int", "beh"):
             assert st[f"x_{e}"] == pytest.approx(exp.states[e], rel=1e-12, abs=1e-12)
         assert set(st["contributed"]) == set(exp.contributed)
+
+
+def test_fusion_uses_the_calibrations_the_experts_publish():
+    """No calibration given to the fusion: it merges the experts' latched calibration messages."""
+    from xen_ros import conversions as cv
+
+    g = Graph(cal=False)
+    try:
+        assert g.spin_until(lambda: g.fusion.fusion is not None, 10.0), g.fusion.calibration_missing()
+        frames, boxes = make_clip(6)
+        expect, cal = offline_fused(frames, boxes, 32, 18)
+        assert g.fusion.fusion.threshold == pytest.approx(cal.ensemble_threshold(("ffp", "str", "int", "beh")))
+        for k, (rgb, fb) in enumerate(zip(frames, boxes)):
+            g.publish(k, rgb, fb)
+            assert g.spin_until(lambda: len(g.states) > k, 10.0), f"frame {k} not fused"
+        for m, exp in zip(g.states, expect):
+            assert cv.msg_to_fusion_state(m)[1]["score"] == pytest.approx(exp.score, rel=1e-12, abs=1e-12)
+    finally:
+        g.close()
 
 
 def test_bad_inputs_counted_no_frame_lost(graph):

@@ -400,6 +400,27 @@ class ExpertNode(XenNode):
         if not self.cal:
             self.get_logger().warning(f"the {self.EXPERT} checkpoint has no calibration: scores are published "
                                       "without normalised value or WARN level")
+        self.calibration_pub = self.publish_calibration(cal)
+
+    def publish_calibration(self, cal: Calibration):
+        """Publish this expert's calibration once on its latched topic (``spec.calibration_topic``).
+
+        The fusion node merges these instead of loading the checkpoints (weights) itself. Returns the
+        publisher (kept alive so that late subscribers still get the message), None without a calibration.
+        """
+        from rclpy.qos import DurabilityPolicy, ReliabilityPolicy
+        from std_msgs.msg import String
+
+        from xen_core.experts import REGISTRY
+
+        spec = REGISTRY.get(self.EXPERT)
+        cols = [e for e in self.SCORES if e in cal.experts]
+        if spec is None or not cols:
+            return None
+        pub = self.create_publisher(String, spec.calibration_topic, QoSProfile(
+            depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL))
+        pub.publish(cv.calibration_to_msg(cal, cols))
+        return pub
 
     def set_jump_threshold(self, value: float) -> None:
         super().set_jump_threshold(value)
