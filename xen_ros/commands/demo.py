@@ -145,6 +145,8 @@ def _watch_and_play(bag: Path, env: dict[str, str], graph: subprocess.Popen, sta
 
     def on_state(msg):
         stamp, st = msg_to_fusion_state(msg)
+        if not st.get("fused", True):  # a watchdog heartbeat (fusion blind), not a frame
+            return
         st["stamp_ns"] = stamp
         rows.append(st)
         flag = "ALARM" if st.get("alarm") else "ok   "

@@ -192,6 +192,8 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
     node.create_subscription(Float32, "anomaly_score", lambda m: arrivals.append(time.time()), 1000)
     def on_state(msg):
         stamp, st = cv.msg_to_fusion_state(msg)
+        if not st.get("fused", True):  # a watchdog heartbeat (fusion blind), not a frame
+            return
         states.append(stamp)
         complete.append(len(st.get("contributed", ())) == 4)
 
