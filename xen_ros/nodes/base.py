@@ -367,22 +367,25 @@ class ExpertNode(XenNode):
         cls_path = self.declare("scorer_class", "", "advanced/testing: module:Class of a scorer with the "
                                                      "from_checkpoint/reset/update(frame) API; empty: the real expert",
                                 read_only=True)
-        self.model_rate_hz = float(self.declare("model_rate_hz", MODEL_RATE_HZ,
-                                                "rate (Hz) the model was trained at; a faster input is subsampled "
-                                                "by stamp; 0 keeps every frame", read_only=True))
+        self.model_rate_hz = float(self.declare_param("model_rate_hz", MODEL_RATE_HZ,
+                                                      "rate (Hz) the model was trained at; a faster input is "
+                                                      "subsampled by stamp; 0 keeps every frame", read_only=True,
+                                                      min_value=0.0, max_value=1000.0))
         self.scores_topic = self.declare("scores_topic", spec.scores_topic,
                                          "per-expert scores (diagnostic_msgs/DiagnosticArray)", read_only=True)
         self.calibration_topic = self.declare("calibration_topic", spec.calibration_topic,
                                               "the checkpoint's calibration, published once, latched "
                                               "(std_msgs/String, JSON)", read_only=True)
-        threads = int(self.declare("threads", 1, "intra-op threads of this node's model (0: the runtime's "
-                                   "default). The nodes share the CPU: give each a budget that sums to the cores",
-                                   read_only=True))
-        runtime = self.declare("runtime", "auto", "inference runtime for experts that offer one "
-                                                  "(auto | torch | onnxruntime | openvino)", read_only=True)
-        self.qos_names = {k: self.declare(f"{k}_qos", "sensor_data", f"QoS of the {k} subscription: sensor_data "
-                                          "(best effort, REP 2003: connects to reliable and best-effort publishers) "
-                                          "| reliable", read_only=True) for k in ("image", "boxes", "camera_info")}
+        threads = int(self.declare_param("threads", 1, "intra-op threads of this node's model (0: the runtime's "
+                                         "default). The nodes share the CPU: give each a budget that sums to the "
+                                         "cores", read_only=True, min_value=0, max_value=256))
+        runtime = self.declare_param("runtime", "auto", "inference runtime for experts that offer one",
+                                     read_only=True, choices=("auto", "torch", "onnxruntime", "openvino"))
+        self.qos_names = {k: self.declare_param(f"{k}_qos", "sensor_data", f"QoS of the {k} subscription: "
+                                                "sensor_data (best effort, REP 2003: connects to reliable and "
+                                                "best-effort publishers) | reliable | default", read_only=True,
+                                                choices=cv.QOS_KINDS)
+                          for k in ("image", "boxes", "camera_info")}
         if threads > 0:
             import torch
 
@@ -430,13 +433,8 @@ class ExpertNode(XenNode):
             self.order.jump = int(float(value) * 1e9)
 
     def input_qos(self, kind: str) -> QoSProfile:
-        """QoS of the ``kind`` subscription from its ``<kind>_qos`` parameter (REP 2003 names)."""
-        name = self.qos_names.get(kind, "sensor_data")
-        if name == "sensor_data":
-            return self.sensor_qos()
-        if name == "reliable":
-            return QoSProfile(depth=self.qos_depth, reliability=ReliabilityPolicy.RELIABLE)
-        raise XenError(f"{kind}_qos must be sensor_data or reliable, got {name!r}")
+        """QoS of the ``kind`` subscription from its ``<kind>_qos`` parameter (:func:`cv.subscription_qos`)."""
+        return cv.subscription_qos(self.qos_names.get(kind, "sensor_data"), self.qos_depth)
 
     def _publish_calibration(self, cal: Calibration) -> None:
         from std_msgs.msg import String

@@ -35,18 +35,23 @@ class BoxesInput:
     def __init__(self, node: ExpertNode, callback) -> None:
         self.node = node
         self.topic = node.declare("boxes_topic", "tracks", "tracked boxes topic (relative)", read_only=True)
-        kind = node.declare("boxes_type", "pointcloud2", "pointcloud2: sensor_msgs/PointCloud2 box cloud (what "
-                            "every xen tool publishes); vision_msgs: vision_msgs/Detection2DArray", read_only=True)
-        self.width = int(node.declare("image_width", 0, "image width (px) the boxes refer to; 0: from the image "
-                                      "or camera_info"))
-        self.height = int(node.declare("image_height", 0, "image height (px) the boxes refer to; 0: from the "
-                                       "image or camera_info"))
+        kind = node.declare_param("boxes_type", "pointcloud2", "pointcloud2: sensor_msgs/PointCloud2 box cloud "
+                                  "(what every xen tool publishes); vision_msgs: vision_msgs/Detection2DArray",
+                                  read_only=True, choices=("pointcloud2", "vision_msgs"))
+        self.width = int(node.declare_param("image_width", 0, "image width (px) the boxes refer to; 0: from the "
+                                            "image or camera_info", min_value=0, max_value=65535,
+                                            on_set=lambda v: setattr(self, "width", v)))
+        self.height = int(node.declare_param("image_height", 0, "image height (px) the boxes refer to; 0: from "
+                                             "the image or camera_info", min_value=0, max_value=65535,
+                                             on_set=lambda v: setattr(self, "height", v)))
         self.info_topic = node.declare("camera_info_topic", "camera/camera_info",
                                        "sensor_msgs/CameraInfo giving the image size when image_width/height are 0",
                                        read_only=True)
-        self.max_boxes = int(node.declare("max_boxes", 256, "more boxes than this in one frame are cut to the most "
-                                          "confident ones (counted as too_many_boxes); 0: no limit"))
-        if kind in ("pointcloud2", "cloud"):
+        self.max_boxes = int(node.declare_param("max_boxes", 256, "more boxes than this in one frame are cut to the "
+                                                "most confident ones (counted as too_many_boxes); 0: no limit",
+                                                min_value=0, max_value=100000,
+                                                on_set=lambda v: setattr(self, "max_boxes", v)))
+        if kind == "pointcloud2":
             from sensor_msgs.msg import PointCloud2
 
             msg_type, self.convert = PointCloud2, cv.cloud_to_boxes
@@ -56,8 +61,6 @@ class BoxesInput:
             except ImportError:
                 raise XenError("boxes_type vision_msgs: the vision_msgs package is not installed") from None
             msg_type, self.convert = Detection2DArray, cv.detections_to_boxes
-        else:
-            raise XenError(f"boxes_type must be pointcloud2 or vision_msgs, got {kind!r}")
         self.kind = kind
         self.sub = node.create_subscription(msg_type, self.topic, node.guarded(callback), node.input_qos("boxes"))
         self.info_size: tuple[int, int] | None = None
@@ -99,8 +102,9 @@ class ImageInput:
 
     def __init__(self, node: ExpertNode, callback) -> None:
         self.topic = node.declare("image_topic", "camera/image_raw", "camera topic (relative)", read_only=True)
-        transport = node.declare("image_transport", "raw", "raw: sensor_msgs/Image on image_topic; compressed: "
-                                 "sensor_msgs/CompressedImage on <image_topic>/compressed", read_only=True)
+        transport = node.declare_param("image_transport", "raw", "raw: sensor_msgs/Image on image_topic; "
+                                       "compressed: sensor_msgs/CompressedImage on <image_topic>/compressed",
+                                       read_only=True, choices=("raw", "compressed"))
         if transport == "compressed":
             from sensor_msgs.msg import CompressedImage
 
@@ -109,8 +113,6 @@ class ImageInput:
             from sensor_msgs.msg import Image
 
             msg_type, topic, self.decode = Image, self.topic, cv.image_to_rgb
-        else:
-            raise XenError(f"image_transport must be raw or compressed, got {transport!r}")
         self.sub = node.create_subscription(msg_type, topic, node.guarded(callback), node.input_qos("image"))
 
 
@@ -135,8 +137,9 @@ class GenericExpertNode(ExpertNode):
         self.pending: dict[int, dict[str, Any]] = {}
         self.images_without_boxes = 0
         if self.paired:
-            self.pair_timeout = float(self.declare("pair_timeout", 0.5, "seconds a box message waits for the "
-                                                   "image of its stamp"))
+            self.pair_timeout = float(self.declare_param("pair_timeout", 0.5, "seconds a box message waits for "
+                                                         "the image of its stamp", min_value=0.0, max_value=60.0,
+                                                         on_set=lambda v: setattr(self, "pair_timeout", v)))
             self.pair_timer = self.create_timer(0.02, self.guarded(self.expire), clock=steady_clock())
         self.get_logger().info(f"{spec.name} expert: inputs {','.join(needs)}; scores {','.join(spec.columns)}")
 
