@@ -39,9 +39,7 @@ setup(
     entry_points={
         "console_scripts": [
             "xen = xen_ros.cli:main",
-            "scene_expert = xen_ros.nodes.scene_node:main",
-            "interaction_expert = xen_ros.nodes.interaction_node:main",
-            "behavior_expert = xen_ros.nodes.behavior_node:main",
+            "expert_node = xen_ros.nodes.expert_node:main",
             "fusion = xen_ros.nodes.fusion_node:main",
         ],
     },

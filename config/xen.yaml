@@ -10,43 +10,50 @@
     diagnostics_period: 1.0    # s between /diagnostics messages
     diagnostics_topic: diagnostics
 
+# Expert nodes: one generic node per entry of the expert registry (xen_core.experts); every expert takes
+# the parameters below (box ones only when it reads boxes, image ones only when it reads images).
+# (live) = takes effect when set at run time; every other parameter is read-only.
 scene_expert:
   ros__parameters:
-    checkpoint: ""
-    threads: 2                 # torch threads; the experts share the CPU
-    model_rate: 10.0           # Hz the model was trained at; faster cameras are subsampled by stamp
+    checkpoint: ""             # .pt; "" = the shipped xen_core/weights/scene.pt (its calibration is published latched)
+    threads: 1                 # intra-op threads of the model; the nodes' budgets sum to the 2 cores
+    runtime: auto              # auto (fastest available) | torch | onnxruntime | openvino
+    model_rate_hz: 10.0        # Hz the model was trained at; faster cameras are subsampled by stamp
     image_topic: camera/image_raw
     image_transport: raw       # raw (sensor_msgs/Image) | compressed (<image_topic>/compressed)
-    scores_topic: xen/scene/scores
+    image_qos: sensor_data     # sensor_data (best effort: matches reliable and best-effort publishers) | reliable | default
 
 interaction_expert:
   ros__parameters:
     checkpoint: ""
     threads: 1
-    model_rate: 10.0
+    model_rate_hz: 10.0
     boxes_topic: tracks
-    boxes_type: auto           # auto | cloud (sensor_msgs/PointCloud2 box cloud) | vision_msgs
-    image_width: 0             # px the boxes refer to; 0 = from camera_info_topic
-    image_height: 0
+    boxes_type: pointcloud2    # pointcloud2 (the xen box cloud) | vision_msgs (Detection2DArray, when installed)
+    boxes_qos: sensor_data
+    image_width: 0             # (live) px the boxes refer to; 0 = from camera_info_topic
+    image_height: 0            # (live)
     camera_info_topic: camera/camera_info
-    max_boxes: 256             # more boxes in one frame are cut (counted as too_many_boxes); 0 = no limit
-    scores_topic: xen/interaction/scores
+    camera_info_qos: sensor_data
+    max_boxes: 256             # (live) more boxes in one frame are cut (counted as too_many_boxes); 0 = no limit
 
 behavior_expert:
   ros__parameters:
     checkpoint: ""
     threads: 1
-    model_rate: 10.0
+    model_rate_hz: 10.0
     boxes_topic: tracks
-    boxes_type: auto
-    image_width: 0             # 0 = from the camera image, else camera_info_topic
-    image_height: 0
+    boxes_type: pointcloud2
+    boxes_qos: sensor_data
+    image_width: 0             # (live) 0 = from the camera image, else camera_info_topic
+    image_height: 0            # (live)
     camera_info_topic: camera/camera_info
-    max_boxes: 256
-    image_topic: camera/image_raw   # used only when the model needs flow/image; "" = no camera
+    camera_info_qos: sensor_data
+    max_boxes: 256             # (live)
+    image_topic: camera/image_raw   # subscribed only when the model reads the image (flow or appearance)
     image_transport: raw
-    pair_timeout: 0.5          # s a box message waits for the image of its stamp
-    scores_topic: xen/behavior/scores
+    image_qos: sensor_data
+    pair_timeout: 0.5          # (live) s a box message waits for the image of its stamp
 
 fusion:
   ros__parameters:

@@ -16,23 +16,23 @@ from launch.actions import DeclareLaunchArgument, OpaqueFunction, SetEnvironment
 from launch.substitutions import LaunchConfiguration
 from launch_ros.actions import Node
 
-NODES = {"scene": ("scene_expert", ("ffp", "str")), "interaction": ("interaction_expert", ("int",)),
-         "behavior": ("behavior_expert", ("beh",))}
 FASTDDS_ENV = "FASTRTPS_DEFAULT_PROFILES_FILE"
 
 
 def _nodes(context):
     params = LaunchConfiguration("params").perform(context)
-    experts = [e.strip() for e in LaunchConfiguration("experts").perform(context).split(",") if e.strip()]
-    bad = [e for e in experts if e not in NODES]
-    if bad or not experts:
-        raise RuntimeError(f"experts:= unknown expert node(s) {','.join(bad) or '(none)'}; "
-                           f"choose from {','.join(NODES)}")
+    from xen_core.errors import XenError
+    from xen_core.experts import parse_expert_names  # the one registry of experts
+
+    try:
+        specs = parse_expert_names(LaunchConfiguration("experts").perform(context))
+    except XenError as e:
+        raise RuntimeError(f"experts:= {e}") from None
     sim = LaunchConfiguration("use_sim_time").perform(context).lower() in ("1", "true", "yes")
     common = [params, {"use_sim_time": sim}]
-    out = [Node(package="xen", executable=NODES[e][0], name=NODES[e][0], parameters=common, output="screen",
-                respawn=True, respawn_delay=1.0) for e in experts]
-    scores = ",".join(s for e in experts for s in NODES[e][1])
+    out = [Node(package="xen", executable="expert_node", name=s.node, arguments=["--expert", s.name],
+                parameters=common, output="screen", respawn=True, respawn_delay=1.0) for s in specs]
+    scores = ",".join(c for s in specs for c in s.columns)
     out.append(Node(package="xen", executable="fusion", name="fusion", parameters=common + [{"experts": scores}],
                     output="screen", respawn=True, respawn_delay=1.0))
     return out

@@ -19,6 +19,7 @@ rclpy = pytest.importorskip("rclpy", reason="rclpy (ros-jazzy-rclpy) not importa
 from xen_core.scores.calibration import Calibration, ExpertCalibration  # noqa: E402
 from xen_core.errors import XenError  # noqa: E402
 from xen_core.fusion.kalman import XenFusion  # noqa: E402
+from xen_core.inputs.frame import Frame  # noqa: E402
 from xen_core.inputs.tracks import sanitize_boxes  # noqa: E402
 
 pytestmark = pytest.mark.ros
@@ -45,7 +46,8 @@ class FakeScene:
     def reset(self):
         self.n = 0
 
-    def update(self, rgb):
+    def update(self, frame):
+        rgb = frame.image
         if not (isinstance(rgb, np.ndarray) and rgb.dtype == np.uint8 and rgb.ndim == 3 and rgb.shape[2] == 3):
             raise XenError("expected RGB uint8")
         self.n += 1
@@ -78,7 +80,12 @@ class FakeInteraction(_BoxFake):
     def from_checkpoint(cls, path=None):
         return cls()
 
-    def update(self, boxes):
+    frame_inputs = ("boxes",)
+
+    def update(self, frame):
+        return {"int": self._int(frame.boxes)}
+
+    def _int(self, boxes):
         b = self._clean(boxes)
         self.n += 1
         d = [float(np.abs(b[t][:2] - self.prev[t][:2]).sum()) for t in b if t in self.prev]
@@ -92,13 +99,16 @@ class FakeBehavior(_BoxFake):
     """Box-only: beh = mean box area * 10 + frame parity; None on the first frame."""
 
     calibration = fake_calibration(("beh",))
-    inputs = ("box",)
+    frame_inputs = ("boxes",)
 
     @classmethod
     def from_checkpoint(cls, path=None):
         return cls()
 
-    def update(self, boxes, flow=None, image=None):
+    def update(self, frame):
+        return {"beh": self._beh(frame.boxes)}
+
+    def _beh(self, boxes):
         b = self._clean(boxes)
         self.n += 1
         if self.n < 2:
@@ -130,7 +140,7 @@ def offline_fused(frames, boxes, w, h, experts=("ffp", "str", "int", "beh")):
     out = []
     for rgb, fb in zip(frames, boxes):
         nb = {t: [b[0] / w, b[1] / h, b[2] / w, b[3] / h] for t, b in fb.items()}
-        raw = {**sc.update(rgb), "int": it.update(nb), "beh": bh.update(nb)}
+        raw = {**sc.update(Frame(0.0, rgb)), "int": it._int(nb), "beh": bh._beh(nb)}
         out.append(fusion.update(raw))
     return out, cal
 
@@ -142,10 +152,8 @@ class Graph:
         from rclpy.executors import SingleThreadedExecutor
         from rclpy.parameter import Parameter
 
-        from xen_ros.nodes.behavior_node import BehaviorExpertNode
+        from xen_ros.nodes.expert_node import GenericExpertNode
         from xen_ros.nodes.fusion_node import FusionNode
-        from xen_ros.nodes.interaction_node import InteractionExpertNode
-        from xen_ros.nodes.scene_node import SceneExpertNode
 
         self.ctx = rclpy.Context()
         rclpy.init(context=self.ctx)
@@ -157,9 +165,12 @@ class Graph:
 
         common = ("qos_depth", "jump_threshold", "diagnostics_period")
         box = common + ("image_width", "image_height", "max_boxes", "boxes_type")
-        self.scene = SceneExpertNode(scorer=FakeScene(), context=self.ctx, parameter_overrides=params(*common))
-        self.inter = InteractionExpertNode(scorer=FakeInteraction(), context=self.ctx, parameter_overrides=params(*box))
-        self.beh = BehaviorExpertNode(scorer=FakeBehavior(), context=self.ctx, parameter_overrides=params(*box))
+        self.scene = GenericExpertNode("scene", scorer=FakeScene(), context=self.ctx,
+                                       parameter_overrides=params(*common))
+        self.inter = GenericExpertNode("interaction", scorer=FakeInteraction(), context=self.ctx,
+                                       parameter_overrides=params(*box))
+        self.beh = GenericExpertNode("behavior", scorer=FakeBehavior(), context=self.ctx,
+                                     parameter_overrides=params(*box))
         if cal is None:
             cal = FakeScene.calibration.merged(FakeInteraction.calibration).merged(FakeBehavior.calibration)
         # cal=False: the fusion gets the calibrations the expert nodes publish (xen/<expert>/calibration)

@@ -401,31 +401,10 @@ class ExpertNode(XenNode):
         self.pub = self.create_publisher(_diag_type(), self.scores_topic, self.qos_depth)
         self.skipped = 0
         self.not_ready = 0
-        self._publish_calibration(cal)
         if not self.cal:
             self.get_logger().warning(f"the {spec.name} checkpoint has no calibration: scores are published "
                                       "without normalised value or WARN level")
         self.calibration_pub = self.publish_calibration(cal)
-
-    def publish_calibration(self, cal: Calibration):
-        """Publish this expert's calibration once on its latched topic (``spec.calibration_topic``).
-
-        The fusion node merges these instead of loading the checkpoints (weights) itself. Returns the
-        publisher (kept alive so that late subscribers still get the message), None without a calibration.
-        """
-        from rclpy.qos import DurabilityPolicy, ReliabilityPolicy
-        from std_msgs.msg import String
-
-        from xen_core.experts import REGISTRY
-
-        spec = REGISTRY.get(self.EXPERT)
-        cols = [e for e in self.SCORES if e in cal.experts]
-        if spec is None or not cols:
-            return None
-        pub = self.create_publisher(String, spec.calibration_topic, QoSProfile(
-            depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL))
-        pub.publish(cv.calibration_to_msg(cal, cols))
-        return pub
 
     def set_jump_threshold(self, value: float) -> None:
         super().set_jump_threshold(value)
@@ -436,13 +415,21 @@ class ExpertNode(XenNode):
         """QoS of the ``kind`` subscription from its ``<kind>_qos`` parameter (:func:`cv.subscription_qos`)."""
         return cv.subscription_qos(self.qos_names.get(kind, "sensor_data"), self.qos_depth)
 
-    def _publish_calibration(self, cal: Calibration) -> None:
+    def publish_calibration(self, cal: Calibration):
+        """Publish this expert's calibration once on its latched topic (``calibration_topic``).
+
+        The fusion node merges these instead of loading the checkpoints (weights) itself. Returns the
+        publisher (kept alive so that late subscribers still get the message), None without a calibration.
+        """
         from std_msgs.msg import String
 
-        latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
-                             durability=DurabilityPolicy.TRANSIENT_LOCAL)
-        self.cal_pub = self.create_publisher(String, self.calibration_topic, latched)
-        self.cal_pub.publish(cv.calibration_to_msg(cal, [c for c in self.spec.columns if c in cal.experts]))
+        cols = [e for e in self.spec.columns if e in cal.experts]
+        if not cols:
+            return None
+        pub = self.create_publisher(String, self.calibration_topic, QoSProfile(
+            depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL))
+        pub.publish(cv.calibration_to_msg(cal, cols))
+        return pub
 
     def reset_stream(self) -> None:
         """A time jump: restart the scorer and the rate grid."""

@@ -32,7 +32,7 @@ from typing import Any
 import numpy as np
 
 from xen_core.errors import XenError
-from xen_ros.tools.launcher import EXPERT_NODES, FUSION, stop_group
+from xen_ros.tools.launcher import FUSION, stop_group
 
 FRAME_SIZE = (480, 640)  # H, W
 TICKS = os.sysconf("SC_CLK_TCK")
@@ -162,11 +162,11 @@ def _children(pid: int) -> dict[str, int]:
             cmd = (d / "cmdline").read_bytes().split(b"\0")
         except (OSError, ValueError, IndexError):
             continue
-        for part in cmd:
-            if part.startswith(b"xen_ros.") and part.endswith(b"_node"):
-                module = part.decode()
-                names = {m: n for n, m, *_ in (*EXPERT_NODES.values(), FUSION)}
-                out[names.get(module, module)] = int(d.name)
+        args = [c.decode(errors="replace") for c in cmd]
+        if FUSION[1] in args:
+            out[FUSION[0]] = int(d.name)
+        elif "--expert" in args and args.index("--expert") + 1 < len(args):
+            out[f"{args[args.index('--expert') + 1]}_expert"] = int(d.name)
     return out
 
 

@@ -1,6 +1,8 @@
 """``xen run``: start the xen graph without ``ros2 launch``, one process per node.
 
-* Every node runs as ``python -m xen_ros.nodes.<node>_node --ros-args --params-file PARAMS`` in
+* Every expert runs as ``python -m xen_ros.nodes.expert_node --expert NAME --ros-args --params-file
+  PARAMS`` (the registry entry ``NAME`` of ``xen_core.experts``), the fusion as
+  ``python -m xen_ros.nodes.fusion_node ...``, each in
   its own session, so a terminal Ctrl-C reaches only the launcher, which forwards SIGINT to every
   node, waits ``shutdown_timeout`` seconds, then escalates to SIGTERM and SIGKILL.
 * Restart policy (issue 11: a bad config crash-looped forever, once a second):
@@ -39,13 +41,14 @@ from typing import Sequence, TextIO
 
 from xen_core.errors import XenError
 
-#: Expert name on the command line -> (node name, module, scores fused).
-EXPERT_NODES = {
-    "scene": ("scene_expert", "xen_ros.nodes.scene_node", ("ffp", "str")),
-    "interaction": ("interaction_expert", "xen_ros.nodes.interaction_node", ("int",)),
-    "behavior": ("behavior_expert", "xen_ros.nodes.behavior_node", ("beh",)),
-}
+#: The module of the one generic expert node (``--expert NAME`` picks the registry entry).
+EXPERT_MODULE = "xen_ros.nodes.expert_node"
 FUSION = ("fusion", "xen_ros.nodes.fusion_node")
+
+
+def expert_command(name: str) -> list[str]:
+    """The command line of the expert node ``name`` (a name of ``xen_core.experts.REGISTRY``)."""
+    return [sys.executable, "-m", EXPERT_MODULE, "--expert", name]
 
 
 def stop_group(proc: subprocess.Popen, timeout: float = 20.0) -> None:
@@ -61,11 +64,13 @@ def stop_group(proc: subprocess.Popen, timeout: float = 20.0) -> None:
 
 
 def parse_expert_nodes(text: str) -> list[str]:
-    names = [t.strip() for t in text.split(",") if t.strip()]
-    bad = [n for n in names if n not in EXPERT_NODES]
-    if bad or not names:
-        raise XenError(f"unknown expert node(s) {','.join(bad) or '(none)'}; choose from {','.join(EXPERT_NODES)}")
-    return [n for n in EXPERT_NODES if n in names]
+    """``scene,interaction`` -> the registry names of those ensemble experts, in registry order."""
+    from xen_core.experts import fused_experts, parse_expert_names
+
+    if not [n for n in text.split(",") if n.strip()]:
+        raise XenError(f"no expert given; choose from {','.join(s.name for s in fused_experts())}")
+    names = {s.name for s in parse_expert_names(text)}
+    return [s.name for s in fused_experts() if s.name in names]
 
 
 #: Exit status of a node's configuration error (``XenError`` in ``spin_node``): never restarted.
@@ -109,7 +114,8 @@ class Launcher:
         err: Where the nodes' stderr lines go (default: ``sys.stderr``).
     """
 
-    def __init__(self, params: str | Path, experts: Sequence[str] = tuple(EXPERT_NODES), ros_args: Sequence[str] = (),
+    def __init__(self, params: str | Path, experts: Sequence[str] = ("scene", "interaction", "behavior"),
+                 ros_args: Sequence[str] = (),
                  restart: bool = True, restart_delay: float = 1.0, max_restarts: int | None = 5,
                  shutdown_timeout: float = 5.0, fusion_experts: str | None = None, out: TextIO = sys.stdout,
                  env: dict | None = None, max_backoff: float = 60.0, healthy_after: float = 30.0,
@@ -137,9 +143,11 @@ class Launcher:
             self.children = [Child(name, list(cmd)) for name, cmd in nodes]
         else:
             base = ["--ros-args", "--params-file", str(self.params), *ros_args]
-            scores = fusion_experts or ",".join(s for e in experts for s in EXPERT_NODES[e][2])
-            self.children = [Child(EXPERT_NODES[e][0], [sys.executable, "-m", EXPERT_NODES[e][1], *base])
-                             for e in experts]
+            from xen_core.experts import get
+
+            specs = [get(e) for e in experts]
+            scores = fusion_experts or ",".join(c for s in specs for c in s.columns)
+            self.children = [Child(s.node, [*expert_command(s.name), *base]) for s in specs]
             self.children.append(Child(FUSION[0], [sys.executable, "-m", FUSION[1], *base,
                                                    "-p", f"experts:={scores}"]))
         self.stopping = False
