@@ -9,7 +9,7 @@ from xen_core.experts.behavior import BehaviorConfig, BehaviorModel, BehaviorSco
 from xen_core.experts.behavior.roi_align import roi_align
 from xen_core.experts.behavior.scorer import flow_features, object_score
 from xen_core.errors import XenError
-from xen_core.inputs.tracks import synthetic_clip
+from xen_core.examples import synthetic_clip
 
 
 def test_roi_align_linear_field_is_exact_at_bin_centres():

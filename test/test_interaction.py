@@ -9,7 +9,7 @@ from xen_core.checkpoint import Checkpoint
 from xen_core.experts.interaction import GRUAE, InteractionConfig, InteractionScorer, describe
 from xen_core.experts.interaction.model import anchor_transform, interaction_loss, inverse_anchor_transform, loss_scales
 from xen_core.experts.interaction.scorer import distance_score, select_pairs
-from xen_core.inputs.tracks import synthetic_clip
+from xen_core.examples import synthetic_clip
 
 
 def test_anchor_transform_hand_values():

@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from xen_core.errors import XenError
-from xen_core.inputs.tracks import (TrackBuffer, clip_name, parse_image_size, read_tracks, sanitize_boxes, split_clips,
-                             synthetic_clip)
+from xen_core.examples import synthetic_clip
+from xen_core.inputs.tracks import TrackBuffer, clip_name, parse_image_size, read_tracks, sanitize_boxes, split_clips
 
 
 def test_kitti_reader_skips_dontcare_and_normalises(tmp_path):

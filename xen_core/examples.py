@@ -19,9 +19,36 @@ from pathlib import Path
 
 import numpy as np
 
+from xen_core.inputs.tracks import TrackClip
 from xen_core.scores.io import ClipLabels, ClipScores, write_labels_csv, write_scores_csv
 
 T_READY = {"ffp": 5, "str": 4, "int": 3, "beh": 2}
+
+
+
+def synthetic_clip(name: str = "synthetic", n_frames: int = 60, n_tracks: int = 6, seed: int = 0,
+                   noise: float = 0.001, fps: float = 10.0) -> TrackClip:
+    """Generated normal-looking traffic for tests and demos: boxes with smooth constant-velocity motion.
+
+    Each track appears at a random frame, lives 20-60 frames, moves with a small constant velocity in
+    normalised units per frame, slowly grows (approaching) and has Gaussian jitter ``noise``.
+    """
+    rng = np.random.default_rng(seed)
+    boxes: dict[int, dict[int, np.ndarray]] = {f: {} for f in range(n_frames)}
+    for tid in range(n_tracks):
+        start = int(rng.integers(0, max(1, n_frames // 3)))
+        life = int(rng.integers(20, 61))
+        c = np.array([rng.uniform(0.2, 0.8), rng.uniform(0.45, 0.65)])
+        v = np.array([rng.normal(0, 0.004), rng.normal(0, 0.001)])
+        size = np.array([rng.uniform(0.04, 0.12), 0.0])
+        size[1] = size[0] * rng.uniform(0.6, 1.0) * 1242 / 375 / 2
+        grow = rng.uniform(0.995, 1.01)
+        for f in range(start, min(n_frames, start + life)):
+            k = f - start
+            box = np.array([*(c + v * k), *(size * grow**k)]) + rng.normal(0, noise, 4) * np.array([1, 1, 0.5, 0.5])
+            if 0 < box[0] < 1 and 0 < box[1] < 1:
+                boxes[f][tid] = box
+    return TrackClip(name, boxes, (1242, 375), fps)
 
 
 def _clip(rng: np.random.Generator, T: int, window: tuple[int, int] | None, ego: bool | None) -> ClipScores:
