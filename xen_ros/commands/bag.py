@@ -51,6 +51,13 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     pl.add_argument("--boxes-type", choices=BOX_TYPES, default="pointcloud2",
                     help="publish box topics as the box cloud (vision_msgs detections are converted) or keep "
                          "vision_msgs detections as they are")
+    pl.add_argument("--lockstep", action="store_true",
+                    help="publish the next frame (and advance /clock) only when the fusion has fused the previous "
+                         "model-rate frame: a deterministic replay on any machine speed (--rate is unused)")
+    pl.add_argument("--lockstep-timeout", type=float, default=10.0, metavar="SEC",
+                    help="with --lockstep: seconds to wait for one fused frame before going on (counted)")
+    pl.add_argument("--lockstep-experts", default=None, metavar="NAMES",
+                    help="with --lockstep: experts to wait for before the first frame (default: all of the ensemble)")
     pl.add_argument("--no-progress", action="store_true", help="no progress bar")
     pl.set_defaults(func=run_play)
 
@@ -101,7 +108,8 @@ def run_play(args: argparse.Namespace) -> int:
     from xen_ros.tools.bag import play
 
     n = play(args.bag, args.rate, args.clock, args.loop, args.topics, args.delay, args.wait_for_subscribers,
-             qos_depth=args.qos_depth, progress=not args.no_progress, loops=args.loops, boxes_type=args.boxes_type)
+             qos_depth=args.qos_depth, progress=not args.no_progress, loops=args.loops, boxes_type=args.boxes_type,
+             lockstep=args.lockstep, lockstep_timeout=args.lockstep_timeout, lockstep_experts=args.lockstep_experts)
     print(f"published {n} messages", file=sys.stderr)
     return 0
 

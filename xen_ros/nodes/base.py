@@ -404,7 +404,7 @@ class ExpertNode(XenNode):
         if not self.cal:
             self.get_logger().warning(f"the {spec.name} checkpoint has no calibration: scores are published "
                                       "without normalised value or WARN level")
-        self.calibration_pub = self.publish_calibration(cal)
+        self._cal_to_publish = cal  # published by the subclass once its subscriptions exist
 
     def set_jump_threshold(self, value: float) -> None:
         super().set_jump_threshold(value)

@@ -141,6 +141,8 @@ class GenericExpertNode(ExpertNode):
                                                          "the image of its stamp", min_value=0.0, max_value=60.0,
                                                          on_set=lambda v: setattr(self, "pair_timeout", v)))
             self.pair_timer = self.create_timer(0.02, self.guarded(self.expire), clock=steady_clock())
+        # Latched, and only now that the subscriptions exist: a lockstep player takes it as "ready".
+        self.calibration_pub = self.publish_calibration(self._cal_to_publish)
         self.get_logger().info(f"{spec.name} expert: inputs {','.join(needs)}; scores {','.join(spec.columns)}")
 
     # -- one input

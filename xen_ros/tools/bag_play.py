@@ -15,6 +15,7 @@ from typing import Any, Sequence
 from xen_core.errors import XenError
 from xen_ros.tools.bag_common import BOX_TYPES, POINTCLOUD2, VISION_DETECTIONS, abs_topic, msg_class, open_reader
 from xen_ros.tools.install import ensure_fastdds_profile
+from xen_ros.tools.lockstep import LockstepGate, header_stamp_ns
 
 
 class _Converter:
@@ -36,7 +37,8 @@ class _Converter:
 def play(bag: str | Path, rate: float = 1.0, clock: bool = False, loop: bool = False,
          topics: Sequence[str] | None = None, delay: float = 0.5, wait_subscribers: float = 0.0,
          clock_hz: float = 50.0, qos_depth: int = 100, progress: bool = True, loops: int | None = None,
-         boxes_type: str = "pointcloud2") -> int:
+         boxes_type: str = "pointcloud2", lockstep: bool = False, lockstep_timeout: float = 10.0,
+         lockstep_experts: str | None = None, state_topic: str = "/xen/fusion/state") -> int:
     """Publish a bag at its timing. Returns the number of messages published.
 
     Args:
@@ -51,6 +53,12 @@ def play(bag: str | Path, rate: float = 1.0, clock: bool = False, loop: bool = F
         boxes_type: ``pointcloud2`` (default): ``vision_msgs/Detection2DArray`` topics of the bag are
             published as the box cloud (``sensor_msgs/PointCloud2``), whether vision_msgs is installed
             or not; ``vision_msgs``: detections are published as they are (needs vision_msgs).
+        lockstep: Publish the next frame only when the fusion has fused the previous model-rate frame
+            (:mod:`xen_ros.tools.lockstep`); ``rate`` is then unused and the replay is deterministic.
+        lockstep_timeout: Seconds to wait for one fused frame before going on (counted and reported).
+        lockstep_experts: Registry names of the experts to wait for before the first frame (default: the
+            ensemble's experts).
+        state_topic: The fusion-state topic the lockstep waits on.
     """
     import rclpy
     from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
@@ -113,9 +121,13 @@ def play(bag: str | Path, rate: float = 1.0, clock: bool = False, loop: bool = F
 
             clock_pub = node.create_publisher(Clock, "/clock", Q(depth=10, reliability=ReliabilityPolicy.RELIABLE))
         _wait(node, list(by_topic.values()), delay, wait_subscribers)
+        gate = None
+        if lockstep:
+            gate = _lockstep_gate(node, state_topic, lockstep_timeout, lockstep_experts)
         total = sum(1 for _ in reader.messages(connections=conns))
         print(f"xen bag play: playing {bag}: {total} messages on {len(by_topic)} topic(s) at {rate:g}x"
-              + (" with /clock" if clock else ""), file=sys.stderr, flush=True)
+              + (" with /clock" if clock else "") + (" in lockstep" if lockstep else ""), file=sys.stderr,
+              flush=True)
         n_pass = 0
         while True:
             n_pass += 1
@@ -123,17 +135,32 @@ def play(bag: str | Path, rate: float = 1.0, clock: bool = False, loop: bool = F
                        unit="msg", disable=not progress)
             t0_bag = None
             t0_wall = time.monotonic()
+            frame = None  # lockstep: the header stamp of the frame being published
+            if gate is not None:
+                gate.reset()
             for c, ts_ns, raw in reader.messages(connections=conns):
                 if t0_bag is None:
                     t0_bag = ts_ns
-                target = t0_wall + (ts_ns - t0_bag) * 1e-9 / rate
-                _sleep_until(target, clock_pub, t0_bag, t0_wall, rate, clock_hz)
-                if clock_pub is not None:
-                    clock_pub.publish(_clock_msg(ts_ns))
+                if gate is None:
+                    target = t0_wall + (ts_ns - t0_bag) * 1e-9 / rate
+                    _sleep_until(target, clock_pub, t0_bag, t0_wall, rate, clock_hz)
+                    if clock_pub is not None:
+                        clock_pub.publish(_clock_msg(ts_ns))
+                else:
+                    stamp = header_stamp_ns(bytes(raw), c.msgtype)
+                    if stamp is not None and stamp != frame:
+                        gate.wait(lambda s: rclpy.spin_once(node, timeout_sec=s))  # the previous frame
+                        frame = stamp
+                        if clock_pub is not None:
+                            clock_pub.publish(_clock_msg(stamp))
+                        gate.published(stamp)
                 data = converters[c.id](raw, c.msgtype) if c.id in converters else raw
                 pubs[c.id].publish(bytes(data))
                 published += 1
                 bar.update()
+            if gate is not None:
+                gate.wait(lambda s: rclpy.spin_once(node, timeout_sec=s))
+                print(f"xen bag play: {gate.stats.summary()}", file=sys.stderr, flush=True)
             bar.close()
             if not loop or (loops is not None and n_pass >= loops):
                 break
@@ -149,6 +176,28 @@ def play(bag: str | Path, rate: float = 1.0, clock: bool = False, loop: bool = F
         node.destroy_node()
         rclpy.try_shutdown()
     return published
+
+
+def _lockstep_gate(node: Any, state_topic: str, timeout: float, experts: str | None) -> LockstepGate:
+    """The lockstep gate, after every expected expert is up (its calibration published)."""
+    import rclpy
+
+    from xen_core.experts import parse_expert_names
+    from xen_ros import conversions as cv
+
+    def fused_stamp(msg: Any) -> int | None:
+        try:
+            stamp, state = cv.msg_to_fusion_state(msg)
+        except cv.ConversionError:
+            return None
+        return stamp if state.get("fused", True) else None
+
+    gate = LockstepGate(node, state_topic, fused_stamp, timeout=timeout)
+    late = gate.wait_ready(parse_expert_names(experts), lambda s: rclpy.spin_once(node, timeout_sec=s))
+    if late:
+        print(f"xen bag play: lockstep: no calibration from {', '.join(late)} yet; playing anyway",
+              file=sys.stderr, flush=True)
+    return gate
 
 
 class _Stop(Exception):

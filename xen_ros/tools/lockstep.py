@@ -7,17 +7,37 @@ on-grid frame, or after ``timeout`` seconds, which is counted and reported. Ever
 model-rate frame before the next one arrives, so a replay is deterministic on any machine and equals the
 offline ``xen score`` + ``xen fuse`` of the same clip.
 
-Frames are grouped by message stamp; a stamp is waited for when it is on the model-rate grid, as
-:class:`xen_core.inputs.timing.RateSubsampler` (``grid=True``) keeps it in every node.
+Frames are grouped by message stamp (the header stamp, read from the raw CDR without deserialising);
+a stamp is waited for when it is on the model-rate grid, as :class:`xen_core.inputs.timing.RateSubsampler`
+(``grid=True``) keeps it in every node. Before the first frame the player waits until every expected
+expert has published its calibration (latched, after its subscriptions exist), so that no expert misses the
+first frames while it is still loading its model.
 """
 from __future__ import annotations
 
+import struct
 import time
 from dataclasses import dataclass
 from typing import Any, Callable
 
 from xen_core import MODEL_RATE_HZ
 from xen_core.inputs.timing import RateSubsampler
+
+
+#: Message types whose CDR starts with a ``std_msgs/Header`` (stamp at bytes 4-11).
+HEADER_TYPES = frozenset({
+    "sensor_msgs/msg/Image", "sensor_msgs/msg/CompressedImage", "sensor_msgs/msg/CameraInfo",
+    "sensor_msgs/msg/PointCloud2", "vision_msgs/msg/Detection2DArray", "diagnostic_msgs/msg/DiagnosticArray",
+})
+
+
+def header_stamp_ns(raw: bytes, msgtype: str) -> int | None:
+    """The header stamp (ns) of a serialised message whose type starts with a header, else None."""
+    if msgtype not in HEADER_TYPES or len(raw) < 12:
+        return None
+    endian = "<" if raw[1] == 1 else ">"  # CDR encapsulation: 0x0001 little endian, 0x0000 big endian
+    sec, nsec = struct.unpack_from(endian + "iI", raw, 4)
+    return sec * 1_000_000_000 + nsec
 
 
 @dataclass
@@ -88,6 +108,26 @@ class LockstepGate:
         if self.grid.update(stamp_ns * 1e-9):
             self.pending = stamp_ns
             self.stats.frames += 1
+
+    def wait_ready(self, experts: list[Any], spin_once: Callable[[float], None], timeout: float = 120.0) -> list[str]:
+        """Wait until each expert of ``experts`` (registry entries) published its calibration.
+
+        Returns:
+            The names of the experts that did not within ``timeout`` (the replay goes on without waiting).
+        """
+        from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+        from std_msgs.msg import String
+
+        seen: set[str] = set()
+        qos = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        subs = [self.node.create_subscription(String, "/" + s.calibration_topic,
+                                              lambda _m, n=s.name: seen.add(n), qos) for s in experts]
+        t_end = time.monotonic() + timeout
+        while len(seen) < len(experts) and time.monotonic() < t_end:
+            spin_once(0.05)
+        for s in subs:
+            self.node.destroy_subscription(s)
+        return [s.name for s in experts if s.name not in seen]
 
     def reset(self) -> None:
         """A new pass of a looped bag: a new grid, and earlier fused stamps no longer count."""
