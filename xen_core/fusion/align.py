@@ -219,7 +219,6 @@ class StampAligner:
         st = self.status[source]
         st.messages += 1
         st.last_rx = now
-        st.stale = False
         vals = {c: scores.get(c) for c in self.columns[source] if c in scores}
         j = self._jump_ns
         if st.epoch < self.epoch:  # this source has not followed the last time jump yet

@@ -258,10 +258,11 @@ class FusionNode(XenNode):
         for cell in self.aligner.poll(now):
             self.fuse(cell, now)
         stale = set(self.stale_sources())
-        for s in sorted(stale - self._stale):
-            self.get_logger().warning(f"{s} expert is stale (nothing for {self.stale_after:g} s)")
+        for s in sorted(stale - self._stale):  # throttled: a lagging expert may flap around stale_after
+            self.get_logger().warning(f"{s} expert is stale (nothing, or lagging, for {self.stale_after:g} s)",
+                                      throttle_duration_sec=5.0)
         for s in sorted(self._stale - stale):
-            self.get_logger().info(f"{s} expert recovered")
+            self.get_logger().info(f"{s} expert recovered", throttle_duration_sec=5.0)
         self._stale = stale
 
     def fuse(self, cell: FusedCell, now: float) -> None:
