@@ -101,7 +101,9 @@ class Graph:
         self.tmp, self.env = tmp, env
         self.log = open(tmp / "run.log", "w+")
         self.run = subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "run", "--params", str(params),
-                                     "--use-sim-time", "--restart-delay", "0.5"], env=env, stdout=self.log,
+                                     "--use-sim-time", "--restart-delay", "0.5",
+                                     # a node takes ~5.5 s to stop on SIGINT at load 20 (2 cores, 8 users)
+                                     "--shutdown-timeout", "30"], env=env, stdout=self.log,
                                     stderr=subprocess.STDOUT, text=True)
         self.out = tmp / "out_bag"
         self.rec_log = open(tmp / "record.log", "w+")
