@@ -149,7 +149,7 @@ class Graph:
                 p.send_signal(signal.SIGINT)
         for p in (self.rec, self.run):
             try:
-                p.wait(timeout=30)
+                p.wait(timeout=60)  # > xen run's --shutdown-timeout
             except subprocess.TimeoutExpired:
                 p.kill()
                 p.wait()
