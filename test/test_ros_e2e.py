@@ -412,7 +412,9 @@ def test_fault_kill_interaction_expert(tmp_path):
     first_gap = contrib.index(False, 5)
     assert first_gap < n and not any(contrib[first_gap:n]), "int missing after the kill, for the whole replay"
     assert all(contrib[n + 5:]), f"int contributes again after the restart: {contrib[n:]}"
-    assert all(set(st["contributed"]) >= {"ffp", "str", "beh"} for _, st in states[5:]), "nothing lost for others"
+    # (the fakes are not ready on the first frames after a reset)
+    assert all(set(st["contributed"]) >= {"ffp", "str", "beh"} for _, st in states[5:n] + states[n + 5:]), \
+        "nothing lost for the other experts"
     # /diagnostics names the stale expert, then clears it
     r = _any_reader(tmp_path / "out_bag")
     msgs = []
