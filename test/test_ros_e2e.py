@@ -101,7 +101,9 @@ class Graph:
         self.tmp, self.env = tmp, env
         self.log = open(tmp / "run.log", "w+")
         self.run = subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "run", "--params", str(params),
-                                     "--use-sim-time", "--restart-delay", "0.5"], env=env, stdout=self.log,
+                                     "--use-sim-time", "--restart-delay", "0.5",
+                                     # a node takes ~5.5 s to stop on SIGINT at load 20 (2 cores, 8 users)
+                                     "--shutdown-timeout", "30"], env=env, stdout=self.log,
                                     stderr=subprocess.STDOUT, text=True)
         self.out = tmp / "out_bag"
         self.rec_log = open(tmp / "record.log", "w+")
@@ -147,7 +149,7 @@ class Graph:
                 p.send_signal(signal.SIGINT)
         for p in (self.rec, self.run):
             try:
-                p.wait(timeout=30)
+                p.wait(timeout=60)  # > xen run's --shutdown-timeout
             except subprocess.TimeoutExpired:
                 p.kill()
                 p.wait()
@@ -410,7 +412,9 @@ def test_fault_kill_interaction_expert(tmp_path):
     first_gap = contrib.index(False, 5)
     assert first_gap < n and not any(contrib[first_gap:n]), "int missing after the kill, for the whole replay"
     assert all(contrib[n + 5:]), f"int contributes again after the restart: {contrib[n:]}"
-    assert all(set(st["contributed"]) >= {"ffp", "str", "beh"} for _, st in states[5:]), "nothing lost for others"
+    # (the fakes are not ready on the first frames after a reset)
+    assert all(set(st["contributed"]) >= {"ffp", "str", "beh"} for _, st in states[5:n] + states[n + 5:]), \
+        "nothing lost for the other experts"
     # /diagnostics names the stale expert, then clears it
     r = _any_reader(tmp_path / "out_bag")
     msgs = []
