@@ -1,4 +1,4 @@
-"""``xen run``: start the whole graph (scene, interaction, behavior experts and fusion), one process each."""
+"""``xen run``: start the whole graph (the experts of the registry and the fusion), one process each or one in all."""
 from __future__ import annotations
 
 import argparse
@@ -24,6 +24,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--fusion-experts", default=None,
                    help="scores the fusion fuses (default: those of the started experts, e.g. ffp,str,int)")
     p.add_argument("--use-sim-time", action="store_true", help="every node follows /clock (bag replay)")
+    p.add_argument("--single-process", action="store_true",
+                   help="every node in this one process on one executor (same node names and topics; torch and "
+                        "the runtime are loaded once; no restarts)")
     p.add_argument("--no-restart", action="store_true", help="do not restart a node that dies")
     p.add_argument("--restart-delay", type=float, default=1.0,
                    help="seconds before the first restart of a crashed node (doubled for each further one)")
@@ -46,6 +49,13 @@ def run(args: argparse.Namespace) -> int:
     ros_args = list(args.ros_args)
     if args.use_sim_time:
         ros_args += ["-p", "use_sim_time:=true"]
+    if args.single_process:
+        from xen_ros.tools.install import ensure_fastdds_profile
+        from xen_ros.tools.single_process import run_single_process
+
+        ensure_fastdds_profile()
+        return run_single_process(args.params or config_file("xen.yaml"), parse_expert_nodes(args.experts),
+                                  ros_args, args.fusion_experts or "")
     launcher = Launcher(args.params or config_file("xen.yaml"), parse_expert_nodes(args.experts), ros_args,
                         restart=not args.no_restart, restart_delay=args.restart_delay,
                         max_restarts=args.max_restarts, shutdown_timeout=args.shutdown_timeout,
