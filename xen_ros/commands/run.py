@@ -35,7 +35,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--max-backoff", type=float, default=60.0, help="longest wait before a restart (s)")
     p.add_argument("--healthy-after", type=float, default=30.0,
                    help="a node that ran this many seconds before crashing starts its back-off afresh")
-    p.add_argument("--shutdown-timeout", type=float, default=5.0,
+    p.add_argument("--shutdown-timeout", type=float, default=20.0,
                    help="seconds to wait after Ctrl-C before forcing a node down")
     p.add_argument("--ros-args", dest="ros_args", nargs=argparse.REMAINDER, default=[],
                    help="extra --ros-args for every node (must come last), e.g. --ros-args -p qos_depth:=20")

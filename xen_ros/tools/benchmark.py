@@ -294,7 +294,6 @@ def params_for(profile_ckpt: Path | None, workdir: Path) -> Path:
     cfg = yaml.safe_load(config_file("xen.yaml").read_text())
     if profile_ckpt is not None:
         cfg["scene_expert"]["ros__parameters"]["checkpoint"] = str(profile_ckpt)
-        cfg["fusion"]["ros__parameters"]["scene_checkpoint"] = str(profile_ckpt)
     for node in ("interaction_expert", "behavior_expert"):
         cfg[node]["ros__parameters"].update(image_width=FRAME_SIZE[1], image_height=FRAME_SIZE[0])
     # Live bench: wall-clock stamps, a generous bounded wait so slow experts show as latency, not loss.

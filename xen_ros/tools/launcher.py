@@ -117,7 +117,7 @@ class Launcher:
     def __init__(self, params: str | Path, experts: Sequence[str] = ("scene", "interaction", "behavior"),
                  ros_args: Sequence[str] = (),
                  restart: bool = True, restart_delay: float = 1.0, max_restarts: int | None = 5,
-                 shutdown_timeout: float = 5.0, fusion_experts: str | None = None, out: TextIO = sys.stdout,
+                 shutdown_timeout: float = 20.0, fusion_experts: str | None = None, out: TextIO = sys.stdout,
                  env: dict | None = None, max_backoff: float = 60.0, healthy_after: float = 30.0,
                  nodes: Sequence[tuple[str, Sequence[str]]] | None = None, err: TextIO | None = None) -> None:
         self.params = Path(params)
