@@ -21,7 +21,7 @@ from typing import Callable, Sequence
 from xen_core.errors import XenError
 
 #: Top-level commands of xen_core, in ``--help`` order.
-CORE_COMMANDS = ["calibrate", "calibration", "fuse", "metrics", "classify", "evaluate", "info"]
+CORE_COMMANDS = ["calibrate", "calibration", "fuse", "metrics", "classify", "evaluate", "track", "info"]
 #: Modules that add ``train <expert>`` / ``score <expert>`` sub-commands.
 EXPERT_MODULES = ["scene", "interaction", "behavior", "baselines"]
 

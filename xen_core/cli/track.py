@@ -1,0 +1,71 @@
+"""``xen track``: tracked boxes from a video or frame folder (detector + tracker front-end)."""
+from __future__ import annotations
+
+import argparse
+import time
+
+from xen_core import MODEL_RATE_HZ
+from xen_core.errors import XenError
+
+
+def add_tracker_args(p: argparse.ArgumentParser) -> None:
+    """The detector/tracker options shared by ``xen track`` and the commands that run the front-end."""
+    from xen_core.inputs.track import DEFAULT_METHOD, METHODS
+
+    g = p.add_argument_group("track front-end (detector + tracker)")
+    g.add_argument("--tracker", default=DEFAULT_METHOD, choices=METHODS, help="tracker of the 'trackers' library")
+    g.add_argument("--detector", default=None, help="detector ONNX (default: the shipped xen_core/weights/detector.onnx)")
+    g.add_argument("--tiles", type=int, default=0, choices=(0, 2),
+                   help="0: detect on the whole frame; 2: also on two strips (3x the time, more small objects)")
+    g.add_argument("--score-threshold", type=float, default=0.3, help="detections below this score are dropped")
+    g.add_argument("--detector-threads", type=int, default=1, help="onnxruntime intra-op threads")
+
+
+def build_tracker(args: argparse.Namespace, rate: float | None):
+    """A :class:`xen_core.inputs.track.Tracker` from the options of :func:`add_tracker_args`."""
+    from xen_core.inputs.detect import Detector
+    from xen_core.inputs.track import Tracker
+
+    det = Detector(args.detector, threads=args.detector_threads, score_threshold=args.score_threshold,
+                   tiles=args.tiles)
+    return Tracker(det, method=args.tracker, rate_hz=rate or MODEL_RATE_HZ)
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    from xen_core.cli import HelpFormatter
+
+    p = sub.add_parser(
+        "track", help="detect and track road users in a video, writing tracks.csv", formatter_class=HelpFormatter,
+        description="Run the shipped COCO detector (CenterNet-MobileNetV3, onnxruntime, CPU) and a tracker of the\n"
+                    "'trackers' library (BoT-SORT with camera-motion compensation by default) on a video or a\n"
+                    "frame folder, at the model rate, and write the tracks CSV\n"
+                    "frame,track_id,label,x1,y1,x2,y2,score (1-based input frame numbers, pixels) that\n"
+                    "'xen score', 'xen evaluate', 'xen bag from-video' and 'xen demo' read.\n\n"
+                    "examples:\n"
+                    "  xen track dashcam.mp4 -o dashcam.tracks.csv\n"
+                    "  xen track ../shared/data/dad/000478 --fps 20 -o 000478.tracks.csv --tiles 2")
+    p.add_argument("source", help="video file or frame folder: PATH[@FPS][:FIRST-LAST]")
+    p.add_argument("--fps", type=float, default=None, help="frame rate of a frame folder (a video's own rate wins)")
+    p.add_argument("--rate", type=float, default=MODEL_RATE_HZ,
+                   help="frames per second tracked (by stamp, as the nodes do); 0: every input frame")
+    p.add_argument("-o", "--output", required=True, help="tracks CSV to write")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    add_tracker_args(p)
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from xen_core.inputs.track import track_source
+
+    if args.rate < 0:
+        raise XenError(f"--rate must be >= 0, got {args.rate}")
+    rate = args.rate or None
+    tracker = build_tracker(args, rate or None)
+    t0 = time.monotonic()
+    rows, (w, h), n = track_source(args.source, args.output, args.fps, rate, tracker,
+                                   progress=not args.no_progress)
+    dt = time.monotonic() - t0
+    ids = len({r[1] for r in rows})
+    print(f"xen track: {n} frames ({w}x{h}) -> {len(rows)} boxes, {ids} tracks ({args.tracker}) in {dt:.1f} s "
+          f"({1e3 * dt / max(n, 1):.0f} ms/frame); wrote {args.output}")
+    return 0
