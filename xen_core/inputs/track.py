@@ -82,12 +82,12 @@ def make_backend(method: str, rate_hz: float, lost_s: float = 0.5, min_hits: int
     if method == "sort":
         return trackers.SORTTracker(track_activation_threshold=0.3, minimum_iou_threshold=0.3, **common)
     if method == "bytetrack":
-        return trackers.ByteTrackTracker(track_activation_threshold=0.5, high_conf_det_threshold=0.5,
+        return trackers.ByteTrackTracker(track_activation_threshold=0.35, high_conf_det_threshold=0.4,
                                          minimum_iou_threshold=0.1, **common)
     if method == "ocsort":
-        return trackers.OCSORTTracker(high_conf_det_threshold=0.5, minimum_iou_threshold=0.3, **common)
-    return trackers.BoTSORTTracker(track_activation_threshold=0.5, high_conf_det_threshold=0.5,
-                                   enable_cmc=True, cmc_method="sparseOptFlow", cmc_downscale=2, **common)
+        return trackers.OCSORTTracker(high_conf_det_threshold=0.35, minimum_iou_threshold=0.3, **common)
+    return trackers.BoTSORTTracker(track_activation_threshold=0.35, high_conf_det_threshold=0.4,
+                                   enable_cmc=True, cmc_method="sparseOptFlow", cmc_downscale=4, **common)
 
 
 class Tracker:
