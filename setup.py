@@ -10,7 +10,7 @@ setup(
     version="0.1.0",
     description="Xen expert ensemble: online anomaly detection for self-driving cars as ROS 2 nodes",
     packages=find_packages(include=["xen_core", "xen_core.*", "xen_ros", "xen_ros.*"]),
-    package_data={"xen_core": ["weights/*.pt", "weights/*.md", "weights/*.json", "data/demo/*"]},
+    package_data={"xen_core": ["weights/*.pt", "weights/*.onnx", "weights/*.md", "weights/*.json", "data/demo/*"]},
     include_package_data=True,
     data_files=[
         ("share/ament_index/resource_index/packages", ["resource/" + PACKAGE]),
@@ -29,6 +29,17 @@ setup(
         "rosbags>=0.10",
         "tqdm>=4.60",
         "matplotlib>=3.7",
+        # track front-end (xen track, tracker node): the detector runs in onnxruntime; the tracker is the
+        # 'trackers' library (Apache-2.0) on 'supervision' (MIT). Those two are installed with --no-deps by
+        # scripts/setup.sh because they require opencv-python, which clashes with opencv-python-headless;
+        # these are the dependencies of theirs that the tracker code imports.
+        "onnxruntime>=1.17",
+        "pydeprecate>=0.14,<0.17",
+        "rich>=13",
+        "requests>=2.26",
+        "defusedxml>=0.7",
+        "pyyaml>=5.3",
+        "pillow>=10",
     ],
     extras_require={
         "ros": ["ros-jazzy-rclpy[fastrtps]", "ros-jazzy-common-interfaces"],
@@ -42,6 +53,7 @@ setup(
             "interaction_expert = xen_ros.nodes.interaction_node:main",
             "behavior_expert = xen_ros.nodes.behavior_node:main",
             "fusion = xen_ros.nodes.fusion_node:main",
+            "tracker = xen_ros.nodes.tracker_node:main",
         ],
     },
 )

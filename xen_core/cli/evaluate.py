@@ -38,6 +38,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="rows to report: Xen variants S, SI, SIB and any baselines conv_ae, anopred, fol, fol_ensemble")
     p.add_argument("--start", default="all,immediate", help="start modes to report (all, immediate)")
     p.add_argument("--limit", type=int, default=None, help="evaluate only the first N clips")
+    p.add_argument("--tracks", choices=("auto", "given"), default="auto",
+                   help="auto: a clip without tracks gets them from the track front-end (xen track), cached in "
+                        "OUTPUT/tracks/; given: only the tracks found with the clips")
     p.add_argument("-o", "--output", required=True, help="report folder")
     p.set_defaults(func=run)
 
@@ -93,6 +96,10 @@ def run(args: argparse.Namespace) -> int:
     clips = load_dota(args.dataset, args.split) if args.format == "dota" else load_clips(args.dataset, args.fps)
     if args.limit:
         clips = clips[: args.limit]
+    if args.tracks == "auto":
+        from xen_core.eval.datasets import add_auto_tracks
+
+        add_auto_tracks(clips, Path(args.output) / "tracks", say=lambda m: print(f"xen evaluate: {m}"))
     scorers = load_scorers(args.checkpoints)
     baselines = load_baselines(base, args.checkpoints)
     cal = Calibration()

@@ -186,3 +186,30 @@ def load_clips(root: str | Path, fps: float | None = None) -> list[EvalClip]:
     if not clips:
         raise XenError(f"{root}: no clip folders")
     return clips
+
+
+def add_auto_tracks(clips: list[EvalClip], folder: str | Path, rate: float = 10.0, tracker=None,
+                    say=print) -> list[str]:
+    """Give every clip without tracks the tracks of the front-end (``xen track``), cached in ``folder``.
+
+    ``folder/<clip>.tracks.csv`` is made once (detector + tracker over the clip at ``rate``) and reused.
+    Returns the names of the clips that got front-end tracks; ``say`` reports each one.
+    """
+    from xen_core.inputs.track import Tracker, track_source
+
+    folder = Path(folder)
+    done = []
+    for clip in clips:
+        if clip.tracks is not None:
+            continue
+        path = folder / f"{clip.name}.tracks.csv"
+        if path.is_file():
+            say(f"{clip.name}: no tracks given; using the front-end tracks {path}")
+        else:
+            tracker = tracker or Tracker(rate_hz=rate)
+            say(f"{clip.name}: no tracks given; running the track front-end (detector + {tracker.method}) -> {path}")
+            track_source(clip.frames, path, clip.fps, rate, tracker, progress=True)
+        clip.tracks = path
+        done.append(clip.name)
+    return done
+

@@ -40,7 +40,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--clip", default=None, help="video file or frame folder (default: the bundled clip)")
     p.add_argument("--tracks", default=None,
                    help="tracks CSV (frame,track_id,label,x1,y1,x2,y2,score; default: tracks.csv in the folder, "
-                        "or <video stem>.tracks.csv beside the video)")
+                        "or <video stem>.tracks.csv beside the video; when there is none, or with 'auto', the "
+                        "track front-end (xen track) makes them)")
     p.add_argument("--fps", type=float, default=None, help="frame rate of a frame folder (a video's own rate wins)")
     p.add_argument("--experts", default="scene,interaction,behavior", help="expert nodes to run")
     p.add_argument("--rate", type=float, default=1.0,
@@ -53,6 +54,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def _tracks_for(clip: Path, tracks: str | None) -> Path | None:
+    if tracks == "auto":
+        return None
     if tracks:
         if not Path(tracks).is_file():
             raise XenError(f"{tracks}: no such tracks file")
@@ -98,6 +101,14 @@ def run(args: argparse.Namespace) -> int:
 
         shutil.rmtree(bag)
     source = f"{clip}@{args.fps}" if args.fps else str(clip)
+    if tracks is None and ({"interaction", "behavior"} & {e.strip() for e in args.experts.split(",")}):
+        from xen_core.inputs.track import track_source
+
+        tracks = out / f"{name}.tracks.csv"
+        print(f"[xen demo] no tracks for {clip}: running the track front-end (detector + tracker, xen track) "
+              f"-> {tracks}")
+        rows, _, n = track_source(source, tracks, args.fps, 10.0)
+        print(f"[xen demo] {len(rows)} boxes, {len({r[1] for r in rows})} tracks on {n} frames")
     print(f"[xen demo] 1/4 building a bag from {clip}" + (f" with tracks {tracks}" if tracks else " (no tracks)"))
     # The bag holds the model-rate frames only: the nodes would drop the others anyway, and on a small CPU
     # the extra image traffic costs the scene expert its real-time budget.

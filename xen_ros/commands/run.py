@@ -20,6 +20,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="expert nodes to start (comma-separated: scene, interaction, behavior)")
     p.add_argument("--fusion-experts", default=None,
                    help="scores the fusion fuses (default: those of the started experts, e.g. ffp,str,int)")
+    p.add_argument("--tracker", action="store_true",
+                   help="also run the tracker node (detector + tracker: camera in, boxes on 'tracks' out), so a "
+                        "camera topic alone drives the box experts")
     p.add_argument("--use-sim-time", action="store_true", help="every node follows /clock (bag replay)")
     p.add_argument("--no-restart", action="store_true", help="do not restart a node that dies")
     p.add_argument("--restart-delay", type=float, default=1.0, help="seconds before restarting a dead node")
@@ -41,5 +44,5 @@ def run(args: argparse.Namespace) -> int:
     launcher = Launcher(args.params or config_file("xen.yaml"), parse_expert_nodes(args.experts), ros_args,
                         restart=not args.no_restart, restart_delay=args.restart_delay,
                         max_restarts=args.max_restarts, shutdown_timeout=args.shutdown_timeout,
-                        fusion_experts=args.fusion_experts)
+                        fusion_experts=args.fusion_experts, tracker=args.tracker)
     return launcher.run()

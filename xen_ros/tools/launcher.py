@@ -31,6 +31,8 @@ EXPERT_NODES = {
     "behavior": ("behavior_expert", "xen_ros.nodes.behavior_node", ("beh",)),
 }
 FUSION = ("fusion", "xen_ros.nodes.fusion_node")
+#: The track front-end node (``xen run --tracker``): camera in, the box cloud on ``tracks`` out.
+TRACKER = ("tracker", "xen_ros.nodes.tracker_node")
 
 
 def stop_group(proc: subprocess.Popen, timeout: float = 20.0) -> None:
@@ -76,12 +78,14 @@ class Launcher:
         shutdown_timeout: Seconds to wait after SIGINT before SIGTERM (and again before SIGKILL).
         fusion_experts: Override of the fusion's ``experts`` (default: the scores of ``experts``).
         out: Where the launcher reports.
+        tracker: Also run the ``tracker`` node (detector + tracker), so that a camera topic alone feeds the
+            box experts.
     """
 
     def __init__(self, params: str | Path, experts: Sequence[str] = tuple(EXPERT_NODES), ros_args: Sequence[str] = (),
                  restart: bool = True, restart_delay: float = 1.0, max_restarts: int | None = None,
                  shutdown_timeout: float = 5.0, fusion_experts: str | None = None, out: TextIO = sys.stdout,
-                 env: dict | None = None) -> None:
+                 env: dict | None = None, tracker: bool = False) -> None:
         self.params = Path(params)
         if not self.params.is_file():
             raise XenError(f"{self.params}: no such params file")
@@ -99,6 +103,8 @@ class Launcher:
         scores = fusion_experts or ",".join(s for e in experts for s in EXPERT_NODES[e][2])
         self.children = [Child(EXPERT_NODES[e][0], [sys.executable, "-m", EXPERT_NODES[e][1], *base])
                          for e in experts]
+        if tracker:
+            self.children.insert(0, Child(TRACKER[0], [sys.executable, "-m", TRACKER[1], *base]))
         self.children.append(Child(FUSION[0], [sys.executable, "-m", FUSION[1], *base, "-p", f"experts:={scores}"]))
         self.stopping = False
 
