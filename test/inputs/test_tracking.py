@@ -220,3 +220,28 @@ def test_xen_track_cli_missing_source_is_one_line_error(tmp_path, capsys):
     assert run(["track", str(tmp_path / "nope.mp4"), "-o", str(tmp_path / "t.csv"), "--no-progress"]) == 2
     err = capsys.readouterr().err.strip()
     assert err.startswith("xen track: error:") and "no such file" in err and "\n" not in err
+
+
+def test_evaluate_clips_without_tracks_get_front_end_tracks(tmp_path):
+    from xen_core.eval.datasets import add_auto_tracks, load_clips
+
+    frames = textured_frames(8)
+    d = tmp_path / "clips" / "c1"
+    d.mkdir(parents=True)
+    for k, f in enumerate(frames):
+        cv2.imwrite(str(d / f"{k + 1:03d}.png"), cv2.cvtColor(f, cv2.COLOR_RGB2BGR))
+    (d / "meta.json").write_text('{"anomaly_start": 5, "anomaly_end": 7, "fps": 10}')
+    clips = load_clips(tmp_path / "clips")
+    assert clips[0].tracks is None
+    said = []
+    # PNG is lossless, so the scripted detector recognises each frame.
+    got = add_auto_tracks(clips, tmp_path / "cache", tracker=Tracker(StatelessScript(frames), method="sort"),
+                          say=said.append)
+    assert got == ["c1"] and clips[0].tracks == tmp_path / "cache" / "c1.tracks.csv"
+    assert "running the track front-end" in said[0]
+    rows = list(csv.DictReader(open(clips[0].tracks)))
+    assert {int(r["frame"]) for r in rows} == set(range(2, 9))  # min_hits 2: from the 2nd frame on
+    # a second call reuses the cached file
+    clips = load_clips(tmp_path / "clips")
+    add_auto_tracks(clips, tmp_path / "cache", say=said.append)
+    assert "using the front-end tracks" in said[-1]
