@@ -91,6 +91,8 @@ def main() -> int:
     ap.add_argument("--model", default=None, help="detector ONNX (default: the shipped one)")
     ap.add_argument("--rate", type=float, default=MODEL_RATE_HZ)
     ap.add_argument("--limit", type=int, default=None, help="frames per clip (quick runs)")
+    ap.add_argument("--cache", default=None, help="folder caching the detections per clip and configuration "
+                                                  "(re-runs of the trackers skip the detector; timings are kept)")
     args = ap.parse_args()
     import torch
 
@@ -111,19 +113,34 @@ def main() -> int:
         for name, src, fps, ref_path in clips:
             ref = reference(ref_path)
             frames, dets, rgbs = [], [], []
+            cached = None
+            if args.cache:
+                import pickle
+
+                cpath = Path(args.cache) / f"{name}_tiles{tiles}_{Path(det.path).stem}_{args.limit}.pkl"
+                cached = pickle.loads(cpath.read_bytes()) if cpath.is_file() else None
+                fresh: list = []
             for k, fr in enumerate(tqdm(iter_frames(src, fps, args.rate), desc=f"detect tiles={tiles} {name}",
                                         leave=False)):
                 if args.limit and k >= args.limit:
                     break
-                t0 = time.perf_counter()
-                d = det.detect(fr.rgb)
-                dt = (time.perf_counter() - t0) * 1e3
+                if cached is not None:
+                    d, dt = cached[k]
+                else:
+                    t0 = time.perf_counter()
+                    d = det.detect(fr.rgb)
+                    dt = (time.perf_counter() - t0) * 1e3
+                    if args.cache:
+                        fresh.append((d, dt))
                 frames.append(fr.number)
                 dets.append(d)
                 rgbs.append(fr.rgb)
                 cfg["detector_ms"].setdefault(name, []).append(dt)
                 if name != "solidWhiteRight":
                     det_ms_dad.append(dt)
+            if args.cache and cached is None:
+                cpath.parent.mkdir(parents=True, exist_ok=True)
+                cpath.write_bytes(pickle.dumps(fresh))
             for m in METHODS:
                 tr = Tracker(det, method=m, rate_hz=args.rate)
                 ours: dict[int, list] = {}

@@ -24,13 +24,15 @@ def test_box_iou_hand_computed():
     np.testing.assert_allclose(box_iou(a, b), [[25 / 175, 1.0, 0.0, 0.5]])
 
 
-def test_nms_is_per_class_and_keeps_best_first():
+def test_nms_keeps_best_first_per_class_or_across_classes():
     xyxy = np.array([[0, 0, 10, 10], [1, 0, 11, 10], [0, 0, 10, 10], [50, 50, 60, 60]], float)
     score = np.array([0.6, 0.9, 0.8, 0.5])
     cls = np.array([2, 2, 0, 2])
     # box 1 (0.9) suppresses box 0 (IoU 90/110 = 0.82, same class); box 2 is another class; box 3 is apart.
     assert nms(xyxy, score, cls, 0.5).tolist() == [1, 2, 3]
     assert nms(xyxy, score, cls, 0.9).tolist() == [1, 2, 0, 3]
+    # class-agnostic (the detector's choice): box 1 also suppresses box 2 (IoU 0.82)
+    assert nms(xyxy, score, None, 0.5).tolist() == [1, 3]
 
 
 def test_view_windows_hand_computed():

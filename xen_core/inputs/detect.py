@@ -10,7 +10,8 @@ returns ``[1, 100, 6]``: ``x1, y1, x2, y2`` in input pixels, the score and the C
 
 :class:`Detector` runs the model on *views* of the frame: the whole frame and, with ``tiles=2``, its left and
 right parts (each a little more than half the width, full height), which see small, far objects at about
-twice the resolution. The views' boxes are mapped back to frame pixels and merged by per-class NMS.
+twice the resolution. The views' boxes are mapped back to frame pixels and merged by class-agnostic NMS (the
+network scores every class at each peak: one object, one box, the best class).
 """
 from __future__ import annotations
 
@@ -81,8 +82,12 @@ def box_iou(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.where(union > 0, inter / np.maximum(union, 1e-12), 0.0)
 
 
-def nms(xyxy: np.ndarray, score: np.ndarray, class_id: np.ndarray, iou_threshold: float) -> np.ndarray:
-    """Indices kept by greedy per-class non-maximum suppression, best score first."""
+def nms(xyxy: np.ndarray, score: np.ndarray, class_id: np.ndarray | None, iou_threshold: float) -> np.ndarray:
+    """Indices kept by greedy non-maximum suppression, best score first.
+
+    With ``class_id`` None the suppression is class-agnostic: CenterNet puts a peak per class at the same
+    centre (a car that also scores as truck), and one object must give one box (one track).
+    """
     order = np.argsort(-score, kind="stable")
     keep: list[int] = []
     suppressed = np.zeros(len(score), bool)
@@ -91,7 +96,8 @@ def nms(xyxy: np.ndarray, score: np.ndarray, class_id: np.ndarray, iou_threshold
         if suppressed[i]:
             continue
         keep.append(int(i))
-        suppressed |= (iou[i] > iou_threshold) & (class_id == class_id[i])
+        same = (class_id == class_id[i]) if class_id is not None else True
+        suppressed |= (iou[i] > iou_threshold) & same
     return np.asarray(keep, np.int64)
 
 
@@ -120,7 +126,7 @@ class Detector:
         threads: onnxruntime intra-op threads (spinning off, so an idle session does not steal the
             shared cores).
         score_threshold: Detections below this score are dropped.
-        iou_threshold: Per-class NMS overlap when merging the views.
+        iou_threshold: NMS overlap (class-agnostic) within and across the views.
         classes: Class names kept; None keeps all 80.
         tiles: 0 or 1: the whole frame only (one inference); 2: the whole frame plus two strips
             (three inferences).
@@ -207,7 +213,7 @@ class Detector:
         if self.keep_classes is not None:
             ok &= np.isin(cls, self.keep_classes)
         d, cls = d[ok], cls[ok]
-        keep = nms(d[:, :4], d[:, 4], cls, self.iou_threshold)
+        keep = nms(d[:, :4], d[:, 4], None, self.iou_threshold)
         return Detections(d[keep, :4], d[keep, 4], cls[keep])
 
 
