@@ -60,7 +60,12 @@ def run(args: argparse.Namespace) -> int:
     if args.rate < 0:
         raise XenError(f"--rate must be >= 0, got {args.rate}")
     rate = args.rate or None
-    tracker = build_tracker(args, rate or None)
+    if rate is None:  # every input frame: the tracker's clock is the input's frame rate
+        from xen_core.inputs.video import parse_source, source_fps
+
+        tracker = build_tracker(args, source_fps(parse_source(args.source, args.fps)))
+    else:
+        tracker = build_tracker(args, rate)
     t0 = time.monotonic()
     rows, (w, h), n = track_source(args.source, args.output, args.fps, rate, tracker,
                                    progress=not args.no_progress)
