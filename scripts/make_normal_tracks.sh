@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerate the tracks of every normal-driving video of shared/data with the shipped front-end
-# (xen track: CenterNet-MobileNetV3 detector + BoT-SORT, at the 10 Hz model rate) into a cache folder outside
+# (xen track: CenterNet-MobileNetV3 detector + ByteTrack, at the 10 Hz model rate) into a cache folder outside
 # the repository (derived data): <out>/<clip>.tracks.csv, plus <out>/counts.csv (clip, frames, boxes, tracks).
 # Never run on shared/data/dad (the real-crash evaluation): it is not in the list below.
 #

@@ -37,7 +37,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "track", help="detect and track road users in a video, writing tracks.csv", formatter_class=HelpFormatter,
         description="Run the shipped COCO detector (CenterNet-MobileNetV3, onnxruntime, CPU) and a tracker of the\n"
-                    "'trackers' library (BoT-SORT with camera-motion compensation by default) on a video or a\n"
+                    "'trackers' library (ByteTrack by default) on a video or a\n"
                     "frame folder, at the model rate, and write the tracks CSV\n"
                     "frame,track_id,label,x1,y1,x2,y2,score (1-based input frame numbers, pixels) that\n"
                     "'xen score', 'xen evaluate', 'xen bag from-video' and 'xen demo' read.\n\n"

@@ -3,8 +3,8 @@
 The interaction and behavior experts (Sec. 4.2, 4.3) need per-frame boxes with one ID per object. With only a
 dashcam video or a camera topic, :class:`Tracker` makes them: per frame it detects road users and associates
 them with the tracks of the previous frames by one of the trackers of the ``trackers`` library (Apache-2.0,
-Roboflow): ``sort``, ``bytetrack``, ``ocsort`` or ``botsort`` (BoT-SORT with camera-motion compensation by
-sparse optical flow, the default; see ``docs/tracking.md`` for the measurements behind the choice).
+Roboflow): ``sort``, ``bytetrack`` (the default), ``ocsort`` or ``botsort`` (BoT-SORT with camera-motion
+compensation by sparse optical flow); see ``docs/tracking.md`` for the measurements behind the choice.
 
 It is causal and streaming (``reset()`` / ``update(rgb)``): frame *k*'s boxes depend on frames 1..k only, so
 offline (``xen track``) and online (the ``tracker`` node) give the same tracks for the same frames. A frame's
@@ -33,7 +33,7 @@ log = logging.getLogger("xen.track")
 
 #: Trackers of the ``trackers`` library by name.
 METHODS = ("sort", "bytetrack", "ocsort", "botsort")
-DEFAULT_METHOD = "botsort"
+DEFAULT_METHOD = "bytetrack"
 #: Header of the track format (``shared/data/README.md``).
 CSV_HEADER = ("frame", "track_id", "label", "x1", "y1", "x2", "y2", "score")
 
@@ -82,11 +82,11 @@ def make_backend(method: str, rate_hz: float, lost_s: float = 0.5, min_hits: int
     if method == "sort":
         return trackers.SORTTracker(track_activation_threshold=0.3, minimum_iou_threshold=0.3, **common)
     if method == "bytetrack":
-        return trackers.ByteTrackTracker(track_activation_threshold=0.35, high_conf_det_threshold=0.4,
+        return trackers.ByteTrackTracker(track_activation_threshold=0.3, high_conf_det_threshold=0.35,
                                          minimum_iou_threshold=0.1, **common)
     if method == "ocsort":
         return trackers.OCSORTTracker(high_conf_det_threshold=0.35, minimum_iou_threshold=0.3, **common)
-    return trackers.BoTSORTTracker(track_activation_threshold=0.35, high_conf_det_threshold=0.4,
+    return trackers.BoTSORTTracker(track_activation_threshold=0.3, high_conf_det_threshold=0.35,
                                    enable_cmc=True, cmc_method="sparseOptFlow", cmc_downscale=4, **common)
 
 

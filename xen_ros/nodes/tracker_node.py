@@ -44,8 +44,8 @@ class TrackerNode(XenNode):
         self.model_rate = float(self.declare("model_rate", MODEL_RATE_HZ, "frames per second tracked (by stamp, "
                                              "on the k/rate grid of the experts); 0 tracks every frame",
                                              read_only=True))
-        method = self.declare("tracker", "botsort", "tracker of the 'trackers' library: sort, bytetrack, ocsort, "
-                                                    "botsort (camera-motion compensated)", read_only=True)
+        method = self.declare("tracker", "bytetrack", "tracker of the 'trackers' library: sort, bytetrack, "
+                                                      "ocsort, botsort (camera-motion compensated)", read_only=True)
         model = self.declare("detector_model", "", "detector ONNX; empty: the shipped xen_core/weights/detector.onnx",
                              read_only=True)
         tiles = int(self.declare("tiles", 0, "0: detect on the whole frame; 2: also on two strips (3x the time)",
