@@ -82,6 +82,34 @@ def pct(v: list[float], q: float) -> float:
     return float(np.percentile(v, q)) if v else float("nan")
 
 
+def speed_only(args: argparse.Namespace) -> int:
+    """Front-end latency per DAD frame (640x360): wall and process CPU time of detect + track (default tracker).
+
+    On a machine shared with other jobs the wall time includes the waits for a core; the process CPU time
+    of this single-threaded loop is what the same work costs on a free core (to within cache effects).
+    """
+    data = Path(args.data)
+    det = Detector(args.model, threads=args.threads, tiles=0)
+    wall, cpu = [], []
+    for d in sorted((data / "dad").iterdir()):
+        tr = Tracker(det, rate_hz=args.rate)
+        for k, fr in enumerate(iter_frames(d, 20.0, args.rate)):
+            if k >= args.speed_only:
+                break
+            t0, c0 = time.perf_counter(), time.process_time()
+            tr.update(fr.rgb)
+            wall.append((time.perf_counter() - t0) * 1e3)
+            cpu.append((time.process_time() - c0) * 1e3)
+    res = {"frames": len(wall), "tracker": tr.method, "threads": args.threads, "load_avg": os.getloadavg(),
+           "wall_ms_p50": pct(wall, 50), "wall_ms_p99": pct(wall, 99),
+           "cpu_ms_p50": pct(cpu, 50), "cpu_ms_p99": pct(cpu, 99)}
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "tracker_speed.json").write_text(json.dumps(res, indent=1))
+    print(json.dumps(res))
+    return 0
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--data", default=str(ROOT.parent / "shared" / "data"))
@@ -93,7 +121,12 @@ def main() -> int:
     ap.add_argument("--limit", type=int, default=None, help="frames per clip (quick runs)")
     ap.add_argument("--cache", default=None, help="folder caching the detections per clip and configuration "
                                                   "(re-runs of the trackers skip the detector; timings are kept)")
+    ap.add_argument("--speed-only", type=int, default=0, metavar="N",
+                    help="only time detect + track on the first N model-rate frames of each DAD clip "
+                         "(wall and CPU ms; writes tracker_speed.json)")
     args = ap.parse_args()
+    if args.speed_only:
+        return speed_only(args)
     import torch
 
     torch.set_num_threads(1)
