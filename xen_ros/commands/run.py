@@ -23,6 +23,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="expert nodes to start (comma-separated: scene, interaction, behavior)")
     p.add_argument("--fusion-experts", default=None,
                    help="scores the fusion fuses (default: those of the started experts, e.g. ffp,str,int)")
+    p.add_argument("--tracker", action="store_true",
+                   help="also run the tracker node (detector + tracker: camera in, boxes on 'tracks' out), so a "
+                        "camera topic alone drives the box experts")
     p.add_argument("--use-sim-time", action="store_true", help="every node follows /clock (bag replay)")
     p.add_argument("--single-process", action="store_true",
                    help="every node in this one process on one executor (same node names and topics; torch and "
@@ -55,10 +58,10 @@ def run(args: argparse.Namespace) -> int:
 
         ensure_fastdds_profile()
         return run_single_process(args.params or config_file("xen.yaml"), parse_expert_nodes(args.experts),
-                                  ros_args, args.fusion_experts or "")
+                                  ros_args, args.fusion_experts or "", tracker=args.tracker)
     launcher = Launcher(args.params or config_file("xen.yaml"), parse_expert_nodes(args.experts), ros_args,
                         restart=not args.no_restart, restart_delay=args.restart_delay,
                         max_restarts=args.max_restarts, shutdown_timeout=args.shutdown_timeout,
                         fusion_experts=args.fusion_experts, max_backoff=args.max_backoff,
-                        healthy_after=args.healthy_after)
+                        healthy_after=args.healthy_after, tracker=args.tracker)
     return launcher.run()

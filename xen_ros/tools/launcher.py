@@ -44,6 +44,8 @@ from xen_core.errors import XenError
 #: The module of the one generic expert node (``--expert NAME`` picks the registry entry).
 EXPERT_MODULE = "xen_ros.nodes.expert_node"
 FUSION = ("fusion", "xen_ros.nodes.fusion_node")
+#: The track front-end node (``xen run --tracker``): camera in, the box cloud on ``tracks`` out.
+TRACKER = ("tracker", "xen_ros.nodes.tracker_node")
 
 
 def expert_command(name: str) -> list[str]:
@@ -112,6 +114,8 @@ class Launcher:
         healthy_after: A node that ran this long (s) before dying starts its back-off afresh.
         nodes: ``[(name, command)]`` to run instead of the xen nodes (tests, custom graphs).
         err: Where the nodes' stderr lines go (default: ``sys.stderr``).
+        tracker: Also run the ``tracker`` node (detector + tracker), so that a camera topic alone feeds the
+            box experts.
     """
 
     def __init__(self, params: str | Path, experts: Sequence[str] = ("scene", "interaction", "behavior"),
@@ -119,7 +123,8 @@ class Launcher:
                  restart: bool = True, restart_delay: float = 1.0, max_restarts: int | None = 5,
                  shutdown_timeout: float = 20.0, fusion_experts: str | None = None, out: TextIO = sys.stdout,
                  env: dict | None = None, max_backoff: float = 60.0, healthy_after: float = 30.0,
-                 nodes: Sequence[tuple[str, Sequence[str]]] | None = None, err: TextIO | None = None) -> None:
+                 nodes: Sequence[tuple[str, Sequence[str]]] | None = None, err: TextIO | None = None,
+                 tracker: bool = False) -> None:
         self.params = Path(params)
         if not self.params.is_file():
             raise XenError(f"{self.params}: no such params file")
@@ -148,6 +153,8 @@ class Launcher:
             specs = [get(e) for e in experts]
             scores = fusion_experts or ",".join(c for s in specs for c in s.columns)
             self.children = [Child(s.node, [*expert_command(s.name), *base]) for s in specs]
+            if tracker:
+                self.children.insert(0, Child(TRACKER[0], [sys.executable, "-m", TRACKER[1], *base]))
             self.children.append(Child(FUSION[0], [sys.executable, "-m", FUSION[1], *base,
                                                    "-p", f"experts:={scores}"]))
         self.stopping = False
