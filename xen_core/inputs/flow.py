@@ -10,6 +10,9 @@ Every provider has ``name``, ``size`` (its working resolution), ``config()``
 (a JSON-able dict that :func:`make_flow_provider` turns back into the
 provider) and ``compute(prev_rgb, rgb)``: the flow from ``prev_rgb`` to
 ``rgb`` as float32 (H, W, 2) in pixels of the working resolution, u (x) first.
+The built-in providers also split ``compute`` into ``prepare(rgb)`` (resize
+and convert one frame) and ``between(prev, cur)``, so that a stream prepares
+each frame once instead of twice (same flow, bit for bit).
 """
 from __future__ import annotations
 
@@ -81,13 +84,20 @@ class DISFlow:
         self.preset, self.size = preset, (int(size[0]), int(size[1]))
         self._dis = cv2.DISOpticalFlow_create(_DIS_PRESETS[preset])
 
-    def _gray(self, rgb: np.ndarray) -> np.ndarray:
+    def prepare(self, rgb: np.ndarray) -> np.ndarray:
+        """The estimator's input for one frame (grey at the working resolution); a stream prepares
+        each frame once and passes it to :meth:`between` twice (as ``cur``, then as ``prev``)."""
         img = cv2.resize(rgb, (self.size[1], self.size[0]), interpolation=cv2.INTER_AREA)
         return cv2.cvtColor(img, cv2.COLOR_RGB2GRAY) if img.ndim == 3 else img
 
+    def between(self, prev: np.ndarray, cur: np.ndarray) -> np.ndarray:
+        """Flow between two :meth:`prepare` outputs: float32 (H, W, 2) pixels of the working resolution."""
+        flow = self._dis.calc(prev, cur, None)
+        return flow if flow.dtype == np.float32 else flow.astype(np.float32)
+
     def compute(self, prev_rgb: np.ndarray, rgb: np.ndarray) -> np.ndarray:
         """Flow from ``prev_rgb`` to ``rgb``: float32 (H, W, 2) in pixels of the working resolution."""
-        return self._dis.calc(self._gray(prev_rgb), self._gray(rgb), None).astype(np.float32)
+        return self.between(self.prepare(prev_rgb), self.prepare(rgb))
 
     def config(self) -> dict[str, Any]:
         return {"name": "dis", "preset": self.preset, "size": list(self.size)}
@@ -137,15 +147,20 @@ class RAFTFlow:
                            f"({type(e).__name__}: {str(e).splitlines()[0][:160]})") from None
         self.model = model.eval()
 
-    def _tensor(self, rgb: np.ndarray):
+    def prepare(self, rgb: np.ndarray):
+        """The network input of one frame: (1, 3, H, W) in [-1, 1] at the working resolution."""
         img = cv2.resize(rgb, (self.size[1], self.size[0]), interpolation=cv2.INTER_AREA)
         t = self.torch.from_numpy(img).permute(2, 0, 1).float().unsqueeze(0)
         return t / 127.5 - 1.0  # torchvision's RAFT expects [-1, 1]
 
-    def compute(self, prev_rgb: np.ndarray, rgb: np.ndarray) -> np.ndarray:
+    def between(self, prev, cur) -> np.ndarray:
+        """Flow between two :meth:`prepare` outputs: float32 (H, W, 2) pixels of the working resolution."""
         with self.torch.inference_mode():
-            flows = self.model(self._tensor(prev_rgb), self._tensor(rgb), num_flow_updates=self.iters)
+            flows = self.model(prev, cur, num_flow_updates=self.iters)
         return flows[-1][0].permute(1, 2, 0).numpy().astype(np.float32)
+
+    def compute(self, prev_rgb: np.ndarray, rgb: np.ndarray) -> np.ndarray:
+        return self.between(self.prepare(prev_rgb), self.prepare(rgb))
 
     def config(self) -> dict[str, Any]:
         return {"name": "raft", "weights": self.weights, "small": self.small, "iters": self.iters,

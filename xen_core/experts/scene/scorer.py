@@ -14,6 +14,13 @@ Frame by frame at the model rate (:math:`I_1, I_2, \dots`):
 
 ``xen score scene`` and the ROS node both call :meth:`SceneScorer.update`, so
 online and offline scores are the same.
+
+Inference runs OFP -> (STR, FFP) as one fixed-shape graph (:class:`SceneStep`)
+on a :mod:`xen_core.runtime` backend: ``runtime="auto"`` (the default of
+:meth:`SceneScorer.from_checkpoint`) picks the fastest installed one
+(OpenVINO, then ONNX Runtime, then eager torch), ``threads`` is its intra-op
+thread budget (``docs/runtime.md``). Scores equal eager torch within float32
+rounding (checked at load and by ``test/test_scene_runtime.py``).
 """
 from __future__ import annotations
 
@@ -24,6 +31,7 @@ from typing import Any
 import cv2
 import numpy as np
 import torch
+from torch import nn
 
 from xen_core import MODEL_RATE_HZ
 from xen_core.scores.calibration import Calibration
@@ -33,6 +41,7 @@ from xen_core.errors import XenError
 from xen_core.inputs.flow import FlowProvider, _check_rgb, make_flow_provider, resize_flow
 from xen_core.experts.scene.losses import LAMBDA_D, LAMBDA_TV, neg_psnr, str_loss
 from xen_core.experts.scene.model import SCENE_SIZE, T_FFP, SceneNets, profile_from_config
+from xen_core.runtime import Runtime, compile_module
 
 
 def scene_image(rgb: np.ndarray, size: tuple[int, int]) -> np.ndarray:
@@ -73,16 +82,57 @@ class SceneFeatures:
         self.reset()
 
     def reset(self) -> None:
-        self._prev: np.ndarray | None = None
+        self._prev: Any = None
 
     def update(self, rgb: np.ndarray) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]:
         """``rgb`` -> (image uint8 at size, flow f_{t-1} at size in px or None on the first frame, d_t)."""
         _check_rgb(rgb)
         flow = None
-        if self._prev is not None:
-            flow = resize_flow(self.flow.compute(self._prev, rgb), self.size)  # endnote 1
-        self._prev = rgb
+        prepare = getattr(self.flow, "prepare", None)
+        if prepare is not None:  # each frame is resized/converted for the flow estimator once, not twice
+            cur = prepare(rgb)
+            if self._prev is not None:
+                flow = resize_flow(self.flow.between(self._prev, cur), self.size)  # endnote 1
+        else:
+            cur = rgb
+            if self._prev is not None:
+                flow = resize_flow(self.flow.compute(self._prev, rgb), self.size)  # endnote 1
+        self._prev = cur
         return scene_image(rgb, self.size), flow, self.depth.compute(rgb, flow, self.size)
+
+
+class SceneStep(nn.Module):
+    """One inference step of the scene networks as one graph (what the runtimes run).
+
+    ``(f_{t-3:t-1} (1, 2(T-1), H, W) px, I_t (1, 3, H, W) in [-1, 1], d_t (1, 1, H, W))``
+    -> ``(s = [\hat f_t, d_t], STR(s), FFP(I_t, \hat f_t) = \hat I_{t+1})``.
+    """
+
+    def __init__(self, nets: SceneNets) -> None:
+        super().__init__()
+        self.nets = nets
+
+    def forward(self, flows: torch.Tensor, image: torch.Tensor,
+                disp: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        fhat = self.nets.ofp(flows)
+        s = torch.cat([fhat, disp], dim=1)
+        return s, self.nets.str(s), self.nets.ffp(image, fhat)
+
+
+def step_inputs(nets: SceneNets, size: tuple[int, int]) -> list[np.ndarray]:
+    """Zero arrays of :class:`SceneStep`'s input shapes (batch 1 at ``size``)."""
+    h, w = size
+    return [np.zeros((1, 2 * (nets.t_ffp - 1), h, w), np.float32), np.zeros((1, 3, h, w), np.float32),
+            np.zeros((1, 1, h, w), np.float32)]
+
+
+def step_check_inputs(nets: SceneNets, size: tuple[int, int], seed: int = 0) -> list[np.ndarray]:
+    """Random inputs in the ranges :class:`SceneStep` sees (flows ~3 px, images and disparities in range),
+    for the load-time check of a compiled runtime against eager torch."""
+    rng = np.random.default_rng(seed)
+    flows, image, disp = step_inputs(nets, size)
+    return [(3.0 * rng.standard_normal(flows.shape)).astype(np.float32),
+            rng.uniform(-1, 1, image.shape).astype(np.float32), rng.uniform(0, 1, disp.shape).astype(np.float32)]
 
 
 class SceneScorer:
@@ -94,13 +144,25 @@ class SceneScorer:
         calibration: The checkpoint's calibration of ``ffp`` and ``str``.
         flow: Flow provider (default: from ``config``).
         depth: Disparity provider (default: from ``config``).
+        runtime: Inference backend of the networks: ``torch`` (eager, the default here and in training),
+            ``auto`` (fastest installed), ``onnxruntime`` or ``openvino`` (:mod:`xen_core.runtime`).
+            The backend is compiled from ``nets`` as they are now: build the scorer after training.
+        threads: Thread budget of this scorer: intra-op threads of the backend, and
+            ``torch.set_num_threads`` / ``cv2.setNumThreads`` (process-wide). None keeps the process settings.
+        cache: Cache directory of the ONNX export (default ``$XEN_CACHE_DIR`` or ``~/.cache/xen/runtime``).
     """
 
     def __init__(self, nets: SceneNets, config: dict[str, Any], calibration: Calibration | None = None,
-                 flow: FlowProvider | None = None, depth: DepthProvider | None = None) -> None:
+                 flow: FlowProvider | None = None, depth: DepthProvider | None = None, runtime: str = "torch",
+                 threads: int | None = None, cache: str | Path | None = None) -> None:
         # Subnormal floats (activations/weights below 1e-38) make CPU convolutions 5-10x slower;
         # flushing them to zero changes no score measurably. Process-wide torch setting.
         torch.set_flush_denormal(True)
+        if threads is not None:
+            if int(threads) < 1:
+                raise XenError(f"threads must be >= 1, got {threads}")
+            torch.set_num_threads(int(threads))
+            cv2.setNumThreads(int(threads))
         self.nets = nets.eval()
         self.config = config
         self.calibration = calibration if calibration is not None else Calibration()
@@ -111,25 +173,33 @@ class SceneScorer:
         self.lambda_tv = float(config.get("lambda_tv", LAMBDA_TV))
         self.features = SceneFeatures(flow or make_flow_provider(config.get("flow")),
                                       depth or make_depth_provider(config.get("depth")), self.size)
+        self.runtime: Runtime = compile_module(SceneStep(self.nets), step_inputs(self.nets, self.size), runtime,
+                                               threads, cache, extra_key=f"scene|{self.nets.profile.name}",
+                                               check=step_check_inputs(self.nets, self.size))
         self.reset()
 
     @classmethod
     def from_checkpoint(cls, path: str | Path | None = None, raft_weights: str | Path | None = None,
-                        midas_weights: str | Path | None = None) -> "SceneScorer":
+                        midas_weights: str | Path | None = None, runtime: str = "auto",
+                        threads: int | None = None, cache: str | Path | None = None) -> "SceneScorer":
         """Load a scene checkpoint (``None``: the shipped default ``xen_core/weights/scene.pt``).
 
         Args:
             path: Checkpoint file or None.
             raft_weights: Local RAFT weights, for a checkpoint trained with RAFT flow.
             midas_weights: Local MiDaS TorchScript, for a checkpoint trained with MiDaS.
+            runtime: ``auto`` (default: the fastest installed backend), ``torch``, ``onnxruntime``, ``openvino``.
+            threads: Thread budget (see the class); None keeps the process settings.
+            cache: Cache directory of the ONNX export.
         """
         ckpt = resolve_checkpoint(path, "scene")
-        return cls.from_loaded(ckpt, raft_weights, midas_weights)
+        return cls.from_loaded(ckpt, raft_weights, midas_weights, runtime, threads, cache)
 
     @classmethod
     def from_loaded(cls, ckpt: Checkpoint, raft_weights: str | Path | None = None,
-                    midas_weights: str | Path | None = None) -> "SceneScorer":
-        """Build from an already loaded :class:`Checkpoint`."""
+                    midas_weights: str | Path | None = None, runtime: str = "auto",
+                    threads: int | None = None, cache: str | Path | None = None) -> "SceneScorer":
+        """Build from an already loaded :class:`Checkpoint` (arguments as :meth:`from_checkpoint`)."""
         cfg = ckpt.config
         nets = build_nets(cfg)
         try:
@@ -139,7 +209,7 @@ class SceneScorer:
                            f"({str(e).splitlines()[0][:160]})") from None
         flow = make_flow_provider(cfg.get("flow"), raft_weights)
         depth = make_depth_provider(cfg.get("depth"), midas_weights)
-        return cls(nets, cfg, ckpt.calibration, flow, depth)
+        return cls(nets, cfg, ckpt.calibration, flow, depth, runtime, threads, cache)
 
     def reset(self) -> None:
         """Start a new clip."""
@@ -174,11 +244,13 @@ class SceneScorer:
             self._flows.append(flow)
         self._pending = None
         if len(self._flows) == self.t_ffp - 1:
-            fhat = self.nets.ofp(flow_tensor(np.stack(self._flows)))
-            s = torch.cat([fhat, torch.from_numpy(np.ascontiguousarray(disp))[None, None]], dim=1)
-            rec = self.nets.str(s)
+            flows = np.stack(self._flows)  # (T-1, H, W, 2) -> (1, 2(T-1), H, W), as flow_tensor
+            k, h, w, _ = flows.shape
+            flows = np.ascontiguousarray(flows.transpose(0, 3, 1, 2), np.float32).reshape(1, 2 * k, h, w)
+            s, rec, pred = self.runtime.run([flows, image.numpy(), np.asarray(disp, np.float32)[None, None]])
+            s, rec = torch.from_numpy(s), torch.from_numpy(rec)
             out["str"] = float(str_loss(rec, s, self.lambda_d, self.lambda_tv, reduction="none")[0])
-            self._pending = self.nets.ffp(image, fhat)
+            self._pending = torch.from_numpy(pred)
         return out
 
 
