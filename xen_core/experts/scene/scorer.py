@@ -102,7 +102,7 @@ class SceneFeatures:
 
 
 class SceneStep(nn.Module):
-    """One inference step of the scene networks as one graph (what the runtimes run).
+    r"""One inference step of the scene networks as one graph (what the runtimes run).
 
     ``(f_{t-3:t-1} (1, 2(T-1), H, W) px, I_t (1, 3, H, W) in [-1, 1], d_t (1, 1, H, W))``
     -> ``(s = [\hat f_t, d_t], STR(s), FFP(I_t, \hat f_t) = \hat I_{t+1})``.
