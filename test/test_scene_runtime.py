@@ -85,9 +85,12 @@ def assert_scores_close(a: list[dict], b: list[dict], rtol: float) -> None:
 
 @pytest.fixture()
 def keep_threads():
-    n = torch.get_num_threads()
+    import cv2
+
+    n, m = torch.get_num_threads(), cv2.getNumThreads()
     yield
     torch.set_num_threads(n)
+    cv2.setNumThreads(m)
 
 
 # --- runtime selection ------------------------------------------------------------------------------------
