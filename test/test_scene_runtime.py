@@ -248,6 +248,7 @@ def test_thread_budget_reaches_every_backend(threads, tmp_path, keep_threads):
         opts = rt.session.get_session_options()
         assert opts.intra_op_num_threads == threads and opts.inter_op_num_threads == 1
         assert opts.get_session_config_entry("session.intra_op.allow_spinning") == "0"
+        assert torch.get_num_threads() == 1  # torch keeps only the losses: no second pool
     if "openvino" in COMPILED:
         rt = SceneScorer(tiny_nets(), tiny_config(), runtime="openvino", threads=threads, cache=tmp_path).runtime
         assert int(rt.compiled.get_property("INFERENCE_NUM_THREADS")) == threads

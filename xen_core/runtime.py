@@ -16,7 +16,8 @@ eager torch for these small convolutions (``docs/runtime.md``,
   several expert processes share few cores without oversubscribing them
   (ONNX Runtime: ``intra_op_num_threads``, inter-op 1, sequential, spinning
   off; OpenVINO: ``INFERENCE_NUM_THREADS``, one stream, latency hint, no
-  pinning; torch: ``torch.set_num_threads``, process-wide).
+  pinning; torch: ``torch.set_num_threads``, process-wide). With a compiled
+  backend, torch (left with pre/post-processing only) is set to 1 thread.
 * The ONNX export is cached in the user cache dir (``$XEN_CACHE_DIR``, else
   ``$XDG_CACHE_HOME/xen/runtime``, else ``~/.cache/xen/runtime``) under a key
   that is the SHA-256 of the module's weights, its input shapes and the
@@ -276,8 +277,11 @@ def compile_module(module: nn.Module, example_inputs: Sequence[np.ndarray], runt
     module = module.eval()
     if name == "torch":
         return TorchRuntime(module, threads)
-    if threads is not None:  # torch still runs the small pre/post-processing: same budget
-        torch.set_num_threads(_threads(threads))
+    if threads is not None:
+        _threads(threads)
+        # torch now only runs small pre/post-processing (losses on 256x256 maps: ~1 ms): one thread, so
+        # that no OpenMP pool spins next to the backend's (measured: docs/runtime.md)
+        torch.set_num_threads(1)
     check = list(check) if check is not None else check_inputs(example_inputs)
     with torch.inference_mode():
         ref = [o.copy() for o in TorchRuntime(module).run(check)]

@@ -147,8 +147,9 @@ class SceneScorer:
         runtime: Inference backend of the networks: ``torch`` (eager, the default here and in training),
             ``auto`` (fastest installed), ``onnxruntime`` or ``openvino`` (:mod:`xen_core.runtime`).
             The backend is compiled from ``nets`` as they are now: build the scorer after training.
-        threads: Thread budget of this scorer: intra-op threads of the backend, and
-            ``torch.set_num_threads`` / ``cv2.setNumThreads`` (process-wide). None keeps the process settings.
+        threads: Thread budget of this scorer: intra-op threads of the backend (torch: ``torch.set_num_threads``;
+            with a compiled backend torch, left with the losses, gets 1) and ``cv2.setNumThreads``
+            (process-wide settings). None keeps the process settings.
         cache: Cache directory of the ONNX export (default ``$XEN_CACHE_DIR`` or ``~/.cache/xen/runtime``).
     """
 
@@ -161,8 +162,7 @@ class SceneScorer:
         if threads is not None:
             if int(threads) < 1:
                 raise XenError(f"threads must be >= 1, got {threads}")
-            torch.set_num_threads(int(threads))
-            cv2.setNumThreads(int(threads))
+            cv2.setNumThreads(int(threads))  # DIS and the resizes
         self.nets = nets.eval()
         self.config = config
         self.calibration = calibration if calibration is not None else Calibration()
