@@ -12,9 +12,10 @@ from xen_core import BASELINES
 from xen_core.baselines import SCORERS, AnoPredScorer, ConvAEScorer, FOLEnsembleScorer, FOLScorer, describe
 from xen_core.baselines.anopred import AnoPredConfig, UNet
 from xen_core.baselines.conv_ae import ConvAE, ConvAEConfig
+from xen_core.baselines.common import ClipFrames, sample_indices
 from xen_core.baselines.fol import model_from_config, train_fol
 from xen_core.baselines.fol_ensemble import build_fol_ensemble, fuse_maps, object_map
-from xen_core.baselines.train import ClipFrames, sample_indices, train_image_baseline, train_steps
+from xen_core.baselines.train import train_image_baseline, train_steps
 from xen_core.checkpoint import Checkpoint
 from xen_core.errors import XenError
 

@@ -1,16 +1,24 @@
 """The paper's baselines (Sec. 6.1, Table 2) in the toolkit: Conv-AE, AnoPred, FOL and FOL-Ensemble.
 
-Each is a streaming scorer (``reset()`` / ``update(rgb, boxes=None, flow=None)``) with a checkpoint of
-its own and a calibration of its column (:data:`xen_core.BASELINES`), so that ``xen evaluate`` can
-score them beside Xen with the same data pipeline and the realistic protocol. See
-``docs/baselines.md`` for what each is and where it departs from the original.
+One sub-package each (``conv_ae/``, ``anopred/``, ``fol/``, ``fol_ensemble/``: ``model.py``,
+``scorer.py``, ``train.py``), shared pieces in :mod:`xen_core.baselines.common`. Imports flow one way:
+``fol_ensemble`` -> ``anopred``, ``fol``; ``fol`` -> ``experts.behavior``; all -> ``common``. Each is a
+streaming scorer (``reset()`` / ``update(rgb, boxes=None, flow=None)``) with a checkpoint of its own
+and a calibration of its column (:data:`xen_core.BASELINES`), so that ``xen evaluate`` can score them
+beside Xen with the same data pipeline and the realistic protocol. See ``docs/baselines.md`` for what
+each is and where it departs from the original.
 """
 from __future__ import annotations
 
-from xen_core.baselines.anopred import AnoPredConfig, UNet
-from xen_core.baselines.conv_ae import ConvAE, ConvAEConfig
-from xen_core.baselines.scorers import (SCORERS, AnoPredScorer, ConvAEScorer, FOLEnsembleScorer, FOLScorer,
-                                        score_source)
+from xen_core.baselines import anopred, conv_ae, fol, fol_ensemble
+from xen_core.baselines.anopred import AnoPredConfig, AnoPredScorer, UNet
+from xen_core.baselines.common import score_source
+from xen_core.baselines.conv_ae import ConvAE, ConvAEConfig, ConvAEScorer
+from xen_core.baselines.fol import FOLScorer
+from xen_core.baselines.fol_ensemble import FOLEnsembleScorer
+
+#: Column -> scorer class, for ``xen evaluate --variants ...,conv_ae,anopred,fol,fol_ensemble``.
+SCORERS = {"conv_ae": ConvAEScorer, "anopred": AnoPredScorer, "fol": FOLScorer, "fol_ensemble": FOLEnsembleScorer}
 
 __all__ = ["SCORERS", "ConvAEScorer", "AnoPredScorer", "FOLScorer", "FOLEnsembleScorer", "score_source",
            "ConvAE", "ConvAEConfig", "UNet", "AnoPredConfig", "describe"]
@@ -22,12 +30,8 @@ def describe() -> list[dict]:
     The paper's "FLOPs" are multiply-accumulates; for the image models with ConvTranspose2d counted
     per output position (see :mod:`xen_core.baselines.complexity`), which reproduces Table 7.
     """
-    from xen_core.baselines import anopred, conv_ae, fol, fol_ensemble
-
     rows = []
     for profile in ("paper", "edge"):
-        rows.append(conv_ae.describe_profile(profile))
-        rows.append(anopred.describe_profile(profile))
-        rows.append(fol.describe_profile(profile))
-        rows.append(fol_ensemble.describe_profile(profile))
+        for mod in (conv_ae, anopred, fol, fol_ensemble):
+            rows.append(mod.describe_profile(profile))
     return rows

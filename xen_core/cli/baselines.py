@@ -1,4 +1,8 @@
-"""``xen train`` / ``xen score`` for the paper's baselines: conv-ae, anopred, fol, fol-ensemble (Table 2)."""
+"""``xen train`` / ``xen score`` for the paper's baselines: conv-ae, anopred, fol, fol-ensemble (Table 2).
+
+The project modules that pull in torch are imported inside the ``run_*`` functions: the CLI imports every
+command module to build its parser, and ``xen --help`` must not pay for torch.
+"""
 from __future__ import annotations
 
 import argparse
@@ -11,13 +15,14 @@ from xen_core.cli import HelpFormatter, set_threads
 from xen_core.errors import XenError
 
 SOURCE_HELP = ("frame folders or videos; PATH[@FPS][:FIRST-LAST] gives a folder's frame rate and keeps input "
-               "frames FIRST..LAST (e.g. dad/000478@20:1-60)")
+               "frames FIRST..LAST (e.g. normal_driving/camvid_0016E5_15fps@15:1-60)")
 TRACKS_HELP = ("tracks files, one per --frames source and in the same order ('none' for a clip without tracks); "
                "csv boxes are in pixels of that source's frames unless --image-size is given")
 #: CLI name -> score column / checkpoint expert.
 NAMES = {"conv-ae": "conv_ae", "anopred": "anopred", "fol": "fol", "fol-ensemble": "fol_ensemble"}
-DATA_NOTE = ("Train on normal driving only, e.g. ../shared/data/normal_driving/*, udacity/solidWhiteRight.mp4 and "
-             "the first 60 frames of the DAD clips (dad/<clip>@20:1-60).")
+DATA_NOTE = ("Train on normal driving only, e.g. ../shared/data/normal_driving/* (udacity_extra/* without the night "
+             "clip) and udacity/solidWhiteRight.mp4. Never train on any frame of ../shared/data/dad/: it is the "
+             "only real-crash evaluation.")
 
 
 def _sources(specs: list[str], fps: float | None):
@@ -41,7 +46,7 @@ def _command() -> str | None:
 
 def _paired_tracks(sources, tracks: list[str] | None, fmt: str, image_size: str | None) -> dict:
     """``{clip: TrackClip restricted to the source's frame range, or None}`` for each source."""
-    from xen_core.baselines.fol import restrict_tracks
+    from xen_core.baselines.common import restrict_tracks
     from xen_core.inputs.tracks import parse_image_size, read_tracks
     from xen_core.inputs.video import iter_frames, source_fps
 
@@ -134,19 +139,25 @@ def run_train_image(args: argparse.Namespace) -> int:
 def _add_fol_train(sub) -> None:
     p = sub.add_parser(
         "fol", help="train the FOL baseline on normal tracks (+ DIS flow)", formatter_class=HelpFormatter,
-        description="Train FOL (Yao et al. 2019; paper Sec. 6.1) with the behavior expert's network and trainer: "
+        description="Train FOL (Yao et al. 2019; paper Sec. 6.1) with the behavior expert's network and samples, through the one training loop: "
                     "box and flow GRU encoders, delta=10 decoder, MSE on future boxes, Adam, batch 16, lr 5e-4; no "
                     "ego motion. Its score is the unscaled prediction-consistency STD (eq. fol-anomaly-score). "
                     "With --inputs box,flow (default) every --tracks file needs its --frames source (same order) "
                     "for the DIS flow; --inputs box trains from tracks alone (e.g. KITTI labels). The checkpoint "
                     "is calibrated on its raw fol scores on the training clips.\n\n"
-                    "example:\n  xen train fol --frames ../shared/data/udacity/solidWhiteRight.mp4 "
-                    "../shared/data/dad/000478@20:1-60 --tracks ../shared/data/udacity/solidWhiteRight.tracks.csv "
-                    "../shared/data/dad/000478/tracks.csv -o fol.pt\n"
-                    "  xen train fol --inputs box --tracks-format kitti --tracks "
-                    "../shared/data/kitti_tracking/label_02/*.txt -o fol_box.pt")
-    p.add_argument("--tracks", nargs="+", required=True, metavar="FILE", help=TRACKS_HELP)
+                    "Tracks without frames (e.g. KITTI labels) go to --box-tracks and need --inputs box: the "
+                    "shipped fol.pt is such a box-only FOL, trained on KITTI label_02 and the Udacity tracks.\n\n"
+                    + DATA_NOTE + "\n\nexample:\n  xen train fol --frames ../shared/data/udacity/solidWhiteRight.mp4 "
+                    "--tracks ../shared/data/udacity/solidWhiteRight.tracks.csv -o fol.pt --val-fraction 0\n"
+                    "  xen train fol --inputs box --frames ../shared/data/udacity/solidWhiteRight.mp4 --tracks "
+                    "../shared/data/udacity/solidWhiteRight.tracks.csv --box-tracks "
+                    "../shared/data/kitti_tracking/label_02/*.txt --box-tracks-format kitti -o fol_box.pt")
+    p.add_argument("--tracks", nargs="*", default=[], metavar="FILE", help=TRACKS_HELP)
     p.add_argument("--frames", nargs="*", default=None, metavar="SRC", help=SOURCE_HELP + "; needed for flow")
+    p.add_argument("--box-tracks", nargs="*", default=[], metavar="FILE",
+                   help="more tracks files without frames (box-only FOL, --inputs box), e.g. KITTI label_02")
+    p.add_argument("--box-tracks-format", choices=["csv", "kitti", "dota"], default="kitti",
+                   help="format of the --box-tracks files (csv needs --image-size)")
     p.add_argument("--tracks-format", choices=["csv", "kitti", "dota"], default="csv", help="tracks file format")
     p.add_argument("--image-size", default=None, metavar="WxH",
                    help="image size of the track boxes (default: the frames' size for csv, the format's otherwise)")
@@ -179,25 +190,40 @@ def run_train_fol(args: argparse.Namespace) -> int:
         raise XenError("--epochs and --batch must be >= 1 and --lr > 0")
     if not 0 <= args.val_fraction < 1:
         raise XenError(f"--val-fraction must be in [0, 1), got {args.val_fraction}")
+    if not args.tracks and not args.box_tracks:
+        raise XenError("give --tracks (with --frames) and/or --box-tracks")
     sources = None
     frames = None
+    tracks: dict = {}
     if args.frames:
         srcs = _sources(args.frames, args.fps)
         paired = _paired_tracks(srcs, args.tracks, args.tracks_format, args.image_size)
         tracks = {c: t for c, t in paired.items() if t is not None}
         sources = {s.clip: s for s in srcs if s.clip in tracks}
         frames = {c: s.path for c, s in sources.items()}
-    else:
+    elif args.tracks:
         if "flow" in config.inputs:
             raise XenError("--inputs box,flow needs --frames (one source per tracks file) for the DIS flow; "
                            "use --inputs box for tracks without frames")
         if args.tracks_format == "csv" and not args.image_size:
             raise XenError("csv tracks without --frames need --image-size WxH")
         tracks = read_tracks(args.tracks, args.tracks_format, args.image_size, args.fps)
+    if args.box_tracks:
+        if "flow" in config.inputs:
+            raise XenError("--box-tracks have no frames, so no flow: use --inputs box")
+        if args.box_tracks_format == "csv" and not args.image_size:
+            raise XenError("csv --box-tracks need --image-size WxH")
+        extra = read_tracks(args.box_tracks, args.box_tracks_format,
+                            args.image_size if args.box_tracks_format == "csv" else None,
+                            args.fps if args.box_tracks_format == "csv" else None)
+        dup = sorted(set(extra) & set(tracks))
+        if dup:
+            raise XenError(f"two tracks clips are named {dup[0]!r}")
+        tracks.update(extra)
     if not tracks:
         raise XenError("no tracks to train on")
-    meta = {"command": _command(), "data": [str(t) for t in args.tracks] + [str(f) for f in (args.frames or [])],
-            "licence": args.licence}
+    meta = {"command": _command(), "data": [str(t) for t in [*args.tracks, *args.box_tracks]]
+            + [str(f) for f in (args.frames or [])], "licence": args.licence}
     ckpt, hist = train_fol(tracks, frames, args.profile, config.inputs, epochs=args.epochs, max_steps=args.max_steps,
                            batch_size=args.batch, lr=args.lr, val_fraction=args.val_fraction, seed=args.seed,
                            rate_hz=args.rate, sources=sources, progress=not args.quiet, meta=meta)
@@ -218,8 +244,8 @@ def _add_ensemble_train(sub) -> None:
                     "checkpoint, measures the two maps' scales on the normal clips given (kappa_E, kappa_M) and "
                     "calibrates the score there.\n\n" + DATA_NOTE +
                     "\n\nexample:\n  xen train fol-ensemble --frames ../shared/data/udacity/solidWhiteRight.mp4 "
-                    "../shared/data/dad/000478@20:1-60 --tracks ../shared/data/udacity/solidWhiteRight.tracks.csv "
-                    "../shared/data/dad/000478/tracks.csv -o fol_ensemble.pt")
+                    "../shared/data/normal_driving/camvid_0016E5_15fps@15 --tracks "
+                    "../shared/data/udacity/solidWhiteRight.tracks.csv none -o fol_ensemble.pt")
     p.add_argument("--frames", nargs="+", required=True, metavar="SRC", help=SOURCE_HELP)
     p.add_argument("--tracks", nargs="*", default=None, metavar="FILE", help=TRACKS_HELP)
     p.add_argument("--tracks-format", choices=["csv", "kitti", "dota"], default="csv", help="tracks file format")

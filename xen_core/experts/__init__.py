@@ -75,14 +75,14 @@ REGISTRY: dict[str, ExpertSpec] = {
                    "interaction.pt", lowpass=("int",)),
         ExpertSpec("behavior", ("beh",), ("image", "boxes"), "xen_core.experts.behavior.scorer:BehaviorScorer",
                    "behavior.pt", lowpass=("beh",)),
-        ExpertSpec("conv_ae", ("conv_ae",), ("image",), "xen_core.baselines.scorers:ConvAEScorer", "conv_ae.pt",
+        ExpertSpec("conv_ae", ("conv_ae",), ("image",), "xen_core.baselines.conv_ae.scorer:ConvAEScorer", "conv_ae.pt",
                    fused=False),
-        ExpertSpec("anopred", ("anopred",), ("image",), "xen_core.baselines.scorers:AnoPredScorer", "anopred.pt",
+        ExpertSpec("anopred", ("anopred",), ("image",), "xen_core.baselines.anopred.scorer:AnoPredScorer", "anopred.pt",
                    fused=False),
-        ExpertSpec("fol", ("fol",), ("image", "boxes"), "xen_core.baselines.scorers:FOLScorer", "fol.pt",
+        ExpertSpec("fol", ("fol",), ("image", "boxes"), "xen_core.baselines.fol.scorer:FOLScorer", "fol.pt",
                    fused=False),
         ExpertSpec("fol_ensemble", ("fol_ensemble",), ("image", "boxes"),
-                   "xen_core.baselines.scorers:FOLEnsembleScorer", "fol_ensemble.pt", fused=False),
+                   "xen_core.baselines.fol_ensemble.scorer:FOLEnsembleScorer", "fol_ensemble.pt", fused=False),
     )
 }
 

@@ -25,12 +25,14 @@ Profiles: ``paper`` (227x227, widths 512/256/128: 11.0M parameters; Table 7: 11.
 """
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 
 import torch
 from torch import nn
 from torch.nn import functional as F
 
+from xen_core.baselines.complexity import count_macs, count_params
+from xen_core.config import ModelConfig
 from xen_core.errors import XenError
 
 #: Table 7.
@@ -39,7 +41,7 @@ PAPER_FLOPS = 114.9e9
 
 
 @dataclass
-class ConvAEConfig:
+class ConvAEConfig(ModelConfig):
     """Conv-AE hyperparameters.
 
     Attributes:
@@ -53,14 +55,6 @@ class ConvAEConfig:
     size: tuple[int, int] = (227, 227)
     widths: tuple[int, int, int] = (512, 256, 128)
     profile: str = "paper"
-
-    def to_dict(self) -> dict:
-        return {k: list(v) if isinstance(v, tuple) else v for k, v in asdict(self).items()}
-
-    @classmethod
-    def from_dict(cls, d: dict) -> "ConvAEConfig":
-        return cls(**{k: (tuple(v) if isinstance(v, list) else v) for k, v in d.items()
-                      if k in cls.__dataclass_fields__})
 
 
 PROFILES = {
@@ -119,8 +113,6 @@ def frame_scores(recon: torch.Tensor, stack: torch.Tensor) -> torch.Tensor:
 
 def describe_profile(name: str) -> dict:
     """Params and MACs (Table 7 convention, see :mod:`xen_core.baselines.complexity`) of a profile."""
-    from xen_core.baselines.complexity import count_macs, count_params
-
     cfg = get_profile(name)
     macs = count_macs(lambda: ConvAE(cfg), lambda: (torch.zeros(1, 3 * cfg.frames, *cfg.size),))
     return {"model": "conv_ae", "profile": name, "params": count_params(ConvAE(cfg)), "flops": float(macs["macs"]),

@@ -22,12 +22,14 @@ that the CPU budget here does not allow). Score: :math:`-\mathrm{PSNR} = 10 \log
 """
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 
 import torch
 from torch import nn
 from torch.nn import functional as F
 
+from xen_core.baselines.complexity import count_macs, count_params
+from xen_core.config import ModelConfig
 from xen_core.errors import XenError
 from xen_core.experts.scene.losses import gradient_loss, l2_loss
 
@@ -40,7 +42,7 @@ LAMBDA_GD = 1.0
 
 
 @dataclass
-class AnoPredConfig:
+class AnoPredConfig(ModelConfig):
     """AnoPred hyperparameters: ``past`` input frames, resolution (H, W), u-net width and depth."""
 
     past: int = 4
@@ -48,14 +50,6 @@ class AnoPredConfig:
     features_root: int = 64
     levels: int = 4
     profile: str = "paper"
-
-    def to_dict(self) -> dict:
-        return {k: list(v) if isinstance(v, tuple) else v for k, v in asdict(self).items()}
-
-    @classmethod
-    def from_dict(cls, d: dict) -> "AnoPredConfig":
-        return cls(**{k: (tuple(v) if isinstance(v, list) else v) for k, v in d.items()
-                      if k in cls.__dataclass_fields__})
 
 
 PROFILES = {
@@ -129,8 +123,6 @@ def neg_psnr_from_map(err: torch.Tensor) -> torch.Tensor:
 
 def describe_profile(name: str) -> dict:
     """Params and MACs (Table 7 convention, see :mod:`xen_core.baselines.complexity`) of a profile."""
-    from xen_core.baselines.complexity import count_macs, count_params
-
     cfg = get_profile(name)
     macs = count_macs(lambda: UNet(cfg), lambda: (torch.zeros(1, 3 * cfg.past, *cfg.size),))
     return {"model": "anopred", "profile": name, "params": count_params(UNet(cfg)), "flops": float(macs["macs"]),
