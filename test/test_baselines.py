@@ -352,6 +352,32 @@ def test_cli_train_and_score(tmp_path, capsys):
     assert "no such file" in capsys.readouterr().err
 
 
+
+def test_cli_train_fol_on_box_tracks_without_frames(tmp_path, capsys):
+    """Box-only FOL from tracks files without frames (KITTI labels) beside a csv clip with its frames."""
+    from xen_core.checkpoint import load_checkpoint
+    from xen_core.cli import run
+
+    frames, boxes = scene(24)
+    write_folder(tmp_path / "a", frames)
+    write_tracks_csv(tmp_path / "a.csv", boxes)
+    lines = []
+    for f, objs in boxes.items():  # KITTI: 0-based frames, pixels of 1242x375
+        for tid, (cx, cy, w, h) in objs.items():
+            x1, y1, x2, y2 = (cx - w / 2) * 1242, (cy - h / 2) * 375, (cx + w / 2) * 1242, (cy + h / 2) * 375
+            lines.append(f"{f - 1} {tid} Car 0 0 0 {x1:.2f} {y1:.2f} {x2:.2f} {y2:.2f} 1 1 1 0 0 0 0")
+    (tmp_path / "0000.txt").write_text("\n".join(lines) + "\n")
+    ck = tmp_path / "fol.pt"
+    base = ["train", "fol", "--frames", str(tmp_path / "a"), "--fps", "10", "--tracks", str(tmp_path / "a.csv"),
+            "--box-tracks", str(tmp_path / "0000.txt"), "--max-steps", "2", "--epochs", "1", "--threads", "1",
+            "--quiet", "-o", str(ck)]
+    assert run(base) == 2  # box+flow cannot use tracks without frames
+    assert "--inputs box" in capsys.readouterr().err
+    assert run(base + ["--inputs", "box"]) == 0
+    c = load_checkpoint(ck, "fol")
+    assert c.config["inputs"] == ["box"] and sorted(c.meta["calibration_clips"]) == ["0000", "a"]
+    assert "fol" in c.calibration.experts
+
 # ------------------------------------------------------------------------------------------ shipped weights
 @pytest.mark.parametrize("kind", list(BASELINES))
 def test_shipped_checkpoint_scores_a_dad_clip(kind, shared_data):
@@ -368,3 +394,53 @@ def test_shipped_checkpoint_scores_a_dad_clip(kind, shared_data):
     sc = score_source(scorer, f"{clip}@20:1-40", tracks)
     v = sc.columns[kind]
     assert len(v) == 20 and np.isfinite(v[10:]).all()
+
+
+# ------------------------------------------------------------------------------------------ layout
+def _project_imports(path):
+    """(module-level, function-local) names of the ``xen_core`` modules that ``path`` imports."""
+    import ast
+
+    tree = ast.parse(path.read_text())
+    top, local = [], []
+
+    def names(node):
+        if isinstance(node, ast.ImportFrom) and node.module and node.module.startswith("xen_core"):
+            return [node.module] + [f"{node.module}.{a.name}" for a in node.names]
+        if isinstance(node, ast.Import):
+            return [a.name for a in node.names if a.name.startswith("xen_core")]
+        return []
+
+    for node in tree.body:
+        top += names(node)
+    for fn in ast.walk(tree):
+        if isinstance(fn, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            for node in ast.walk(fn):
+                local += names(node)
+    return top, local
+
+
+def test_baseline_imports_flow_one_way_without_local_imports():
+    from pathlib import Path
+
+    import xen_core
+
+    root = Path(xen_core.__file__).parent / "baselines"
+    parts = ("common", "complexity", "conv_ae", "anopred", "fol", "fol_ensemble")
+    allowed = {"common": set(), "complexity": set(), "conv_ae": {"common", "complexity"},
+               "anopred": {"common", "complexity"}, "fol": {"common"}, "fol_ensemble": {"common", "anopred", "fol"}}
+    seen = set()
+    for path in sorted(root.rglob("*.py")):
+        rel = path.relative_to(root).with_suffix("")
+        part = rel.parts[0]
+        top, local = _project_imports(path)
+        assert not local, f"{rel}: function-local imports of project modules {local}"
+        if part not in parts:  # the package __init__ and the train.py dispatcher sit above the sub-packages
+            continue
+        seen.add(part)
+        used = {n.split(".")[2] for n in top if n.startswith("xen_core.baselines.")} - {part}
+        assert used <= allowed[part], f"{rel} imports {sorted(used - allowed[part])}"
+    assert seen == set(parts)
+    for path in (root.parent / "experts").rglob("*.py"):  # no circle through the behavior expert
+        top, local = _project_imports(path)
+        assert not any(n.startswith("xen_core.baselines") for n in top + local), path
