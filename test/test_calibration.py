@@ -5,7 +5,8 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from xen_core.scores.calibration import Calibration, ExpertCalibration, calibrate_clips, fit_expert
+from xen_core.scores.calibration import (DEFAULT_SUPPORT, Calibration, ExpertCalibration, calibrate_clips,
+                                        fit_expert)
 from xen_core.errors import XenError
 from xen_core.scores.lowpass import smooth_clip
 from xen_core.scores.io import ClipScores
@@ -40,11 +41,66 @@ def test_positive_support_uses_log_transform(rng):
     assert cal.threshold > 0
 
 
-def test_positive_support_clips_zeros_at_floor():
-    s = np.array([0.0, 0.0, 1.0, 2.0, 3.0, -0.01])
-    cal = fit_expert(s, "positive")
-    assert cal.floor == pytest.approx(1e-3 * 2.0)
-    assert cal.n == 6 and cal.mean > 0
+def test_mixture_point_mass_and_log_kde_hand_computed(rng):
+    # Known mixture: exactly 30 % zeros (and a few low-pass undershoots below 0, also the point mass)
+    # plus a log-normal part.
+    pos = rng.lognormal(0.5, 0.4, size=7000)
+    s = np.concatenate([np.zeros(2900), -1e-4 * np.ones(100), pos])
+    cal = fit_expert(s, "positive", 0.95)
+    assert cal.p_zero == pytest.approx(3000 / 10000)  # hand-computed P(0)
+    assert cal.n == 10000 and cal.floor is None
+    u = np.log(pos)
+    kde = stats.gaussian_kde(u)
+    h2 = kde.covariance[0, 0]
+    # Mixture moments: (1 - p0) times the log-normal kernels' moments.
+    m1 = 0.7 * np.mean(np.exp(u)) * math.exp(h2 / 2)
+    m2 = 0.7 * np.mean(np.exp(2 * u)) * math.exp(2 * h2)
+    assert cal.mean == pytest.approx(m1, rel=1e-4)
+    assert cal.std == pytest.approx(math.sqrt(m2 - m1**2), rel=1e-3)
+    # The mixture's CDF at tau is alpha: P(0) + (1 - P(0)) F_+(tau).
+    assert 0.3 + 0.7 * kde.integrate_box_1d(-np.inf, math.log(cal.threshold)) == pytest.approx(0.95, abs=1e-4)
+    # ... which is close to the true mixture quantile (scipy) and to the empirical one (numpy).
+    true_q = stats.lognorm(s=0.4, scale=math.exp(0.5)).ppf((0.95 - 0.3) / 0.7)
+    assert cal.threshold == pytest.approx(true_q, rel=0.03)
+    assert cal.threshold == pytest.approx(np.quantile(s, 0.95), rel=0.03)
+    assert abs(np.mean(s > cal.threshold) - 0.05) < 0.01
+
+
+def test_mixture_reflected_kde_nonnegative(rng):
+    pos = np.abs(rng.normal(0.0, 2.0, size=4000))  # half-normal: density maximal at the boundary 0
+    s = np.concatenate([np.zeros(1000), pos])
+    cal = fit_expert(s, "nonnegative", 0.9)
+    assert cal.p_zero == pytest.approx(0.2)
+    kde = stats.gaussian_kde(pos)
+    # Reflected at 0: F_+(t) = int_0^t k(s) + k(-s) ds = K(t) - K(-t).
+    assert 0.2 + 0.8 * kde.integrate_box_1d(-cal.threshold, cal.threshold) == pytest.approx(0.9, abs=1e-3)
+    true_q = stats.halfnorm(scale=2.0).ppf((0.9 - 0.2) / 0.8)
+    assert cal.threshold == pytest.approx(true_q, rel=0.03)
+    assert abs(np.mean(s > cal.threshold) - 0.1) < 0.01
+    # Moments of the mixture against the sample ones (the kernel adds ~h^2 to the variance).
+    assert cal.mean == pytest.approx(s.mean(), rel=0.02)
+    assert cal.std == pytest.approx(math.sqrt(s.var() + 0.8 * kde.covariance[0, 0]), rel=0.02)
+
+
+def test_mixture_threshold_is_zero_when_alpha_below_p_zero(rng):
+    s = np.concatenate([np.zeros(96), rng.random(4) + 0.5])
+    cal = fit_expert(s, "nonnegative", 0.95)
+    assert cal.p_zero == pytest.approx(0.96) and cal.threshold == 0.0
+    assert cal.mean == pytest.approx(0.04 * np.mean(s[s > 0]), rel=0.05)
+
+
+def test_zero_spike_no_longer_inflates_the_threshold(rng):
+    # The issue-14 shape: 21 % exact zeros; the old floor + log gave a threshold far above the 95th percentile.
+    s = np.concatenate([np.zeros(2100), rng.gamma(4.0, 0.6, size=7900)])
+    for support in ("positive", "nonnegative"):
+        cal = fit_expert(s, support)
+        assert abs(np.mean(s > cal.threshold) - 0.05) < 0.01, support
+
+
+def test_legacy_floor_calibration_still_loads():
+    d = {"mean": 1.0, "std": 0.5, "threshold": 2.0, "support": "positive", "floor": 1e-3}
+    cal = ExpertCalibration.from_dict(d)
+    assert cal.floor == 1e-3 and cal.p_zero is None
 
 
 def test_normalisation_and_ensemble_threshold():
@@ -90,8 +146,24 @@ def test_calibrate_clips_lowpasses_int_per_clip(rng):
              for i in range(3)}
     cal = calibrate_clips(clips)
     pooled = np.concatenate([smooth_clip(c.columns["int"]) for c in clips.values()])
-    ref = fit_expert(pooled, "positive")
+    ref = fit_expert(pooled, DEFAULT_SUPPORT["int"])
     assert cal["int"].mean == pytest.approx(ref.mean)
     assert cal["int"].threshold == pytest.approx(ref.threshold)
     raw = fit_expert(np.concatenate([c.columns["ffp"] for c in clips.values()]), "real")
     assert cal["ffp"].mean == pytest.approx(raw.mean)
+
+
+def test_calibrate_clips_steady_start_is_stored_and_used(rng, tmp_path):
+    clips = {f"c{i}": ClipScores(np.arange(40), {"beh": rng.random(40) + 1.0}) for i in range(3)}
+    cal = calibrate_clips(clips, start="steady")
+    pooled = np.concatenate([smooth_clip(c.columns["beh"], start="steady") for c in clips.values()])
+    assert cal["beh"].mean == pytest.approx(fit_expert(pooled, DEFAULT_SUPPORT["beh"]).mean)
+    assert cal["beh"].mean != pytest.approx(calibrate_clips(clips)["beh"].mean)
+    cal.save(tmp_path / "c.json")
+    back = Calibration.load(tmp_path / "c.json")
+    assert back.lowpass_start == "steady"
+    assert json.loads((tmp_path / "c.json").read_text())["lowpass"]["start"] == "steady"
+    with pytest.raises(XenError):
+        back.merged(calibrate_clips(clips))  # zero vs steady low-pass: not one filter
+    with pytest.raises(XenError):
+        calibrate_clips(clips, start="warm")

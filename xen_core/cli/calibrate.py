@@ -5,7 +5,7 @@ import argparse
 import json
 
 from xen_core import MODEL_RATE_HZ
-from xen_core.scores.calibration import DEFAULT_ALPHA, DEFAULT_SUPPORT, calibrate_clips
+from xen_core.scores.calibration import DEFAULT_ALPHA, DEFAULT_SUPPORT, SUPPORTS, calibrate_clips
 from xen_core.errors import XenError
 from xen_core.scores.io import read_scores_csv
 
@@ -19,8 +19,8 @@ def parse_support(text: str | None) -> dict[str, str]:
         if "=" not in item:
             raise XenError(f"--support items look like ffp=real, got {item!r}")
         k, v = (s.strip() for s in item.split("=", 1))
-        if k not in DEFAULT_SUPPORT or v not in ("real", "positive"):
-            raise XenError(f"--support: expected EXPERT=real|positive with EXPERT in {','.join(DEFAULT_SUPPORT)}, "
+        if k not in DEFAULT_SUPPORT or v not in SUPPORTS:
+            raise XenError(f"--support: expected EXPERT={'|'.join(SUPPORTS)} with EXPERT in {','.join(DEFAULT_SUPPORT)}, "
                            f"got {item!r}")
         out[k] = v
     return out

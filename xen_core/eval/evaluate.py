@@ -82,7 +82,8 @@ def methods(raw: Mapping[str, ClipScores], fused: Mapping[str, Mapping[str, Clip
         for name, c in raw.items():
             v = c.columns[e]
             if e in LOWPASS_EXPERTS:
-                v = smooth_clip(v, calibration.fs, calibration.lowpass_cutoff, calibration.lowpass_order)
+                v = smooth_clip(v, calibration.fs, calibration.lowpass_cutoff, calibration.lowpass_order,
+                                calibration.lowpass_start)
             sc[name] = ClipScores(c.frames, {e: v})
         rows.append(Method(e, sc, e, cal.threshold))
     for name, clips in fused.items():

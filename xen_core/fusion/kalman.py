@@ -198,7 +198,9 @@ class ScoreNormalizer:
     def __init__(self, expert: str, calibration: Calibration) -> None:
         self.expert = expert
         self.cal = calibration.experts.get(expert)
-        self.lowpass = (ButterworthLowPass(calibration.fs, calibration.lowpass_cutoff, calibration.lowpass_order)
+        # The low-pass start (zero | steady) travels in the calibration, as used when it was fitted.
+        self.lowpass = (ButterworthLowPass(calibration.fs, calibration.lowpass_cutoff, calibration.lowpass_order,
+                                           calibration.lowpass_start)
                         if expert in LOWPASS_EXPERTS else None)
 
     def reset(self) -> None:

@@ -14,24 +14,46 @@ integration on a fine grid,
   :math:`s > \tau`.
 
 Support. A plain KDE puts mass below zero even when scores cannot be
-negative. For scores on :math:`[0, \infty)` we use the transformation trick:
-fit the KDE to :math:`u = \log s`, so that :math:`\hat p_s(s) = \hat p_u(\log s)/s`
-has support on :math:`(0, \infty)`. Then :math:`\mu = \int e^u \hat p_u(u)\,du`,
-:math:`E[s^2] = \int e^{2u} \hat p_u(u)\,du` and :math:`\tau = \exp(U_u(\alpha))`
-since :math:`\log` is monotone.
+negative, and scores that are exactly 0 (``int`` with no pair of tracks,
+``beh`` / FOL with no object) are a point mass, not a density. For scores on
+:math:`[0, \infty)` the fitted distribution is therefore the mixture
+
+.. math::
+    F(s) = p_0\,\mathbb 1[s \ge 0] + (1 - p_0)\,F_+(s),
+
+with :math:`p_0` the fraction of scores :math:`\le 0` (exact zeros, and the
+tiny undershoot of the low-pass below 0, which is the filtered image of zeros)
+and :math:`F_+` a KDE of the positive scores only. Mean and second moment are
+:math:`\mu = (1-p_0)\,\mu_+`, :math:`E[s^2] = (1-p_0)\,E_+[s^2]`, and the
+threshold is :math:`\tau = 0` when :math:`\alpha \le p_0`, else
+:math:`\tau = F_+^{-1}\big((\alpha - p_0)/(1 - p_0)\big)`, so that the
+fraction of normal frames above :math:`\tau` is :math:`1-\alpha` under the
+whole mixture. Two KDEs of the positive part:
+
+* ``positive``: the paper's transformation trick: the KDE of :math:`u = \log s`,
+  so that :math:`\hat p_+(s) = \hat p_u(\log s)/s`; then
+  :math:`\mu_+ = \int e^u \hat p_u(u)\,du`,
+  :math:`E_+[s^2] = \int e^{2u} \hat p_u(u)\,du`, :math:`\tau = \exp(U_u(\cdot))`.
+* ``nonnegative``: a KDE of :math:`s` reflected at 0,
+  :math:`\hat p_+(s) = \hat k(s) + \hat k(-s)` for :math:`s \ge 0`. Used for the
+  low-passed ``int`` and ``beh``: a low-passed score decays smoothly towards 0
+  after the last pair/object, so its positive part has a tail of values far
+  below the typical score (``1e-4`` .. ``1e-2``) which the log maps to a long
+  left tail; Scott's bandwidth in log units then widens the right tail and
+  :math:`\tau` (measured on KITTI: log KDE gives 1.0 % of the frames above
+  :math:`\tau_{int}`, the reflected KDE 4.3 %).
 
 The per-expert choice (``DEFAULT_SUPPORT``):
 
 * ``ffp`` is ``real``: :math:`s^{ffp} = -\mathrm{PSNR} = 10\log_{10}\mathrm{MSE}` is
   negative for any reasonable prediction (MSE < 1 on [0, 1] images), so the
   log trick does not apply; the paper's "all scores are positive" does not
-  hold for it.
-* ``str`` (an L1 + TV loss), ``int`` (a scaled RMSE) and ``beh`` (a scaled
-  STD) are ``positive``. ``int`` and ``beh`` are exactly 0 on frames without
-  objects, and their low-passed version can undershoot slightly below 0, so
-  before the log they are clipped at a ``floor`` of 1e-3 times the median
-  positive score (stored in the JSON). The clipped values stay in the fit:
-  they are part of the signal that the fusion normalises.
+  hold for it. Likewise AnoPred.
+* ``str`` (an L1 + TV loss), Conv-AE, FOL and FOL-Ensemble are ``positive``.
+* ``int`` (a scaled RMSE) and ``beh`` (a scaled STD), low-passed, are ``nonnegative``.
+
+Calibrations written before the mixture (with a ``floor``) still load; their
+``floor`` is kept for information only.
 """
 from __future__ import annotations
 
@@ -46,17 +68,17 @@ from scipy import integrate, stats
 
 from xen_core import BASELINES, EXPERTS, LOWPASS_EXPERTS, MODEL_RATE_HZ
 from xen_core.errors import XenError
-from xen_core.scores.lowpass import smooth_clip
+from xen_core.scores.lowpass import LOWPASS_STARTS, smooth_clip
 
 if TYPE_CHECKING:
     from xen_core.scores.io import ClipScores
 
-DEFAULT_SUPPORT = {"ffp": "real", "str": "positive", "int": "positive", "beh": "positive",
+SUPPORTS = ("real", "positive", "nonnegative")
+DEFAULT_SUPPORT = {"ffp": "real", "str": "positive", "int": "nonnegative", "beh": "nonnegative",
                    # Baselines: Conv-AE's MSE and FOL's STD are positive; AnoPred is -PSNR like ffp; the
                    # FOL-Ensemble map mean is positive.
                    "conv_ae": "positive", "anopred": "real", "fol": "positive", "fol_ensemble": "positive"}
 DEFAULT_ALPHA = 0.95
-FLOOR_FRACTION = 1e-3
 GRID_POINTS = 8192
 
 
@@ -68,11 +90,13 @@ class ExpertCalibration:
         mean: :math:`\\mu` of the KDE.
         std: :math:`\\sigma` of the KDE.
         threshold: :math:`\\tau^{exp}`, the upper alpha-quantile, in raw score units.
-        support: ``"real"`` or ``"positive"`` (log-transformed KDE).
+        support: ``"real"``, ``"positive"`` (point mass at 0 + log-transformed KDE) or
+            ``"nonnegative"`` (point mass at 0 + KDE reflected at 0).
         alpha: Confidence level of the threshold.
-        n: Number of scores fitted.
+        n: Number of scores fitted (zeros included).
         bandwidth: Kernel standard deviation (in log units for ``positive``).
-        floor: Scores are clipped at this value before the log (``positive`` only).
+        p_zero: :math:`p_0`, the fraction of scores <= 0 (point mass at 0; not for ``real``).
+        floor: Legacy (calibrations before the mixture clipped scores at this value); unused.
     """
 
     mean: float
@@ -82,6 +106,7 @@ class ExpertCalibration:
     alpha: float = DEFAULT_ALPHA
     n: int = 0
     bandwidth: float = 0.0
+    p_zero: float | None = None
     floor: float | None = None
 
     def normalize(self, s: float | np.ndarray) -> float | np.ndarray:
@@ -100,11 +125,11 @@ class ExpertCalibration:
     def from_dict(cls, d: Mapping, where: str = "calibration") -> "ExpertCalibration":
         try:
             cal = cls(**{k: d[k] for k in ("mean", "std", "threshold", "support") if k in d},
-                      **{k: d[k] for k in ("alpha", "n", "bandwidth", "floor") if k in d})
+                      **{k: d[k] for k in ("alpha", "n", "bandwidth", "p_zero", "floor") if k in d})
         except TypeError as e:
             raise XenError(f"{where}: needs mean, std, threshold and support ({e})") from None
-        if cal.support not in ("real", "positive"):
-            raise XenError(f"{where}: support must be 'real' or 'positive', got {cal.support!r}")
+        if cal.support not in SUPPORTS:
+            raise XenError(f"{where}: support must be one of {', '.join(SUPPORTS)}, got {cal.support!r}")
         for k in ("mean", "std", "threshold"):
             v = getattr(cal, k)
             if not isinstance(v, (int, float)) or not math.isfinite(v):
@@ -114,54 +139,75 @@ class ExpertCalibration:
         return cal
 
 
+def _kde_on_grid(x: np.ndarray, reflect: bool) -> tuple[np.ndarray, np.ndarray, float]:
+    """Scott's-rule Gaussian KDE of ``x`` on a fine grid, normalised to integrate to 1.
+
+    With ``reflect`` the density is folded at 0 (``k(s) + k(-s)`` on ``s >= 0``).
+
+    Returns:
+        ``(grid, pdf, bandwidth)``.
+    """
+    kde = stats.gaussian_kde(x, bw_method="scott")
+    h = float(np.sqrt(kde.covariance[0, 0]))
+    if reflect:
+        grid = np.linspace(0.0, x.max() + 8 * h, GRID_POINTS)
+        p = kde(grid) + kde(-grid)
+    else:
+        grid = np.linspace(x.min() - 8 * h, x.max() + 8 * h, GRID_POINTS)
+        p = kde(grid)
+    p /= integrate.trapezoid(p, grid)
+    return grid, p, h
+
+
 def fit_expert(scores: np.ndarray, support: str = "real", alpha: float = DEFAULT_ALPHA) -> ExpertCalibration:
-    """Fit the KDE to normal-data scores and integrate mean, std and threshold.
+    """Fit the KDE (mixture, for non-negative scores) to normal-data scores: mean, std and threshold.
 
     Args:
         scores: Scores on normal data (NaN entries are ignored).
-        support: ``"real"`` or ``"positive"`` (see the module docstring).
-        alpha: Confidence level; the threshold is the alpha-quantile of the KDE.
+        support: ``"real"``, ``"positive"`` or ``"nonnegative"`` (see the module docstring).
+        alpha: Confidence level; the threshold is the alpha-quantile of the fitted distribution.
 
     Raises:
-        XenError: With fewer than two distinct finite scores, or a bad argument.
+        XenError: With fewer than two distinct finite (positive) scores, or a bad argument.
     """
-    if support not in ("real", "positive"):
-        raise XenError(f"support must be 'real' or 'positive', got {support!r}")
+    if support not in SUPPORTS:
+        raise XenError(f"support must be one of {', '.join(SUPPORTS)}, got {support!r}")
     if not 0 < alpha < 1:
         raise XenError(f"alpha must be in (0, 1), got {alpha}")
     s = np.asarray(scores, dtype=float)
     s = s[np.isfinite(s)]
-    floor = None
-    if support == "positive":
+    if support == "real":
+        if len(np.unique(s)) < 2:
+            raise XenError(f"cannot fit a KDE to {len(s)} score(s) with fewer than 2 distinct values")
+        grid, p, h = _kde_on_grid(s, reflect=False)
+        cdf = integrate.cumulative_trapezoid(p, grid, initial=0.0)
+        m1 = float(integrate.trapezoid(grid * p, grid))
+        m2 = float(integrate.trapezoid(grid**2 * p, grid))
+        threshold, p0 = float(np.interp(alpha, cdf, grid)), None
+    else:
         pos = s[s > 0]
-        if len(pos) == 0:
-            raise XenError("cannot calibrate a positive score with no score above 0 (no objects ever seen?)")
-        floor = float(FLOOR_FRACTION * np.median(pos))
-        u = np.log(np.maximum(s, floor))
-    else:
-        u = s
-    if len(np.unique(u)) < 2:
-        raise XenError(f"cannot fit a KDE to {len(s)} score(s) with fewer than 2 distinct values")
-    kde = stats.gaussian_kde(u, bw_method="scott")
-    h = float(np.sqrt(kde.covariance[0, 0]))
-    grid = np.linspace(u.min() - 8 * h, u.max() + 8 * h, GRID_POINTS)
-    p = kde(grid)
-    p /= integrate.trapezoid(p, grid)
-    cdf = integrate.cumulative_trapezoid(p, grid, initial=0.0)
-    q = float(np.interp(alpha, cdf, grid))
-    if support == "positive":
-        m1 = integrate.trapezoid(np.exp(grid) * p, grid)
-        m2 = integrate.trapezoid(np.exp(2 * grid) * p, grid)
-        threshold = math.exp(q)
-    else:
-        m1 = integrate.trapezoid(grid * p, grid)
-        m2 = integrate.trapezoid(grid**2 * p, grid)
-        threshold = q
-    var = max(m2 - m1**2, 0.0)
-    std = math.sqrt(var)
+        if len(np.unique(pos)) < 2:
+            raise XenError(f"cannot calibrate a non-negative score with {len(np.unique(pos))} distinct value(s) "
+                           f"above 0 among {len(s)} (no objects ever seen?)")
+        p0 = float(1.0 - len(pos) / len(s))  # point mass at 0: scores <= 0
+        if support == "positive":  # transformation trick: KDE of log s
+            grid, p, h = _kde_on_grid(np.log(pos), reflect=False)
+            values = np.exp(grid)
+        else:  # KDE reflected at 0
+            grid, p, h = _kde_on_grid(pos, reflect=True)
+            values = grid
+        cdf = integrate.cumulative_trapezoid(p, grid, initial=0.0)
+        m1 = (1 - p0) * float(integrate.trapezoid(values * p, grid))
+        m2 = (1 - p0) * float(integrate.trapezoid(values**2 * p, grid))
+        if alpha <= p0:
+            threshold = 0.0
+        else:
+            q = float(np.interp((alpha - p0) / (1 - p0), cdf, grid))
+            threshold = math.exp(q) if support == "positive" else q
+    std = math.sqrt(max(m2 - m1**2, 0.0))
     if not std > 0:
         raise XenError("calibration gave a zero standard deviation")
-    return ExpertCalibration(float(m1), std, float(threshold), support, float(alpha), int(len(s)), h, floor)
+    return ExpertCalibration(float(m1), std, float(threshold), support, float(alpha), int(len(s)), h, p0)
 
 
 @dataclass
@@ -171,7 +217,7 @@ class Calibration:
     JSON form::
 
         {"alpha": 0.95, "fs": 10.0,
-         "lowpass": {"experts": ["int", "beh"], "order": 2, "cutoff_hz": 0.2},
+         "lowpass": {"experts": ["int", "beh"], "order": 2, "cutoff_hz": 0.2, "start": "zero"},
          "experts": {"ffp": {"mean": .., "std": .., "threshold": .., "support": "real"}, ...}}
     """
 
@@ -180,6 +226,11 @@ class Calibration:
     fs: float = MODEL_RATE_HZ
     lowpass_order: int = 2
     lowpass_cutoff: float = 0.2
+    lowpass_start: str = "zero"
+
+    def __post_init__(self) -> None:
+        if self.lowpass_start not in LOWPASS_STARTS:
+            raise XenError(f"lowpass start must be one of {','.join(LOWPASS_STARTS)}, got {self.lowpass_start!r}")
 
     def __getitem__(self, name: str) -> ExpertCalibration:
         try:
@@ -193,20 +244,22 @@ class Calibration:
 
     def merged(self, other: "Calibration") -> "Calibration":
         """A calibration holding both sets of experts (``other`` wins on a clash)."""
-        for attr in ("fs", "lowpass_order", "lowpass_cutoff"):
+        for attr in ("fs", "lowpass_order", "lowpass_cutoff", "lowpass_start"):
             if self.experts and other.experts and getattr(self, attr) != getattr(other, attr):
                 raise XenError(f"cannot merge calibrations with different {attr}: "
                                f"{getattr(self, attr)} vs {getattr(other, attr)}")
         return Calibration({**self.experts, **other.experts}, other.alpha if other.experts else self.alpha,
                            other.fs if other.experts else self.fs,
                            other.lowpass_order if other.experts else self.lowpass_order,
-                           other.lowpass_cutoff if other.experts else self.lowpass_cutoff)
+                           other.lowpass_cutoff if other.experts else self.lowpass_cutoff,
+                           other.lowpass_start if other.experts else self.lowpass_start)
 
     def to_dict(self) -> dict:
         return {
             "alpha": self.alpha,
             "fs": self.fs,
-            "lowpass": {"experts": list(LOWPASS_EXPERTS), "order": self.lowpass_order, "cutoff_hz": self.lowpass_cutoff},
+            "lowpass": {"experts": list(LOWPASS_EXPERTS), "order": self.lowpass_order, "cutoff_hz": self.lowpass_cutoff,
+                        "start": self.lowpass_start},
             "experts": {k: v.to_dict() for k, v in self.experts.items()},
         }
 
@@ -221,7 +274,7 @@ class Calibration:
         lp = d.get("lowpass", {})
         return cls({k: ExpertCalibration.from_dict(v, f"{where}: expert {k}") for k, v in d["experts"].items()},
                    float(d.get("alpha", DEFAULT_ALPHA)), float(d.get("fs", MODEL_RATE_HZ)),
-                   int(lp.get("order", 2)), float(lp.get("cutoff_hz", 0.2)))
+                   int(lp.get("order", 2)), float(lp.get("cutoff_hz", 0.2)), str(lp.get("start", "zero")))
 
     def save(self, path: str | Path) -> None:
         path = Path(path)
@@ -248,6 +301,7 @@ def calibrate_clips(
     experts: list[str] | None = None,
     cutoff: float = 0.2,
     order: int = 2,
+    start: str = "zero",
 ) -> Calibration:
     """Calibrate every expert column of normal-data clips.
 
@@ -260,17 +314,20 @@ def calibrate_clips(
         fs: Score rate in Hz, for the low-pass.
         support: Per-expert override of ``DEFAULT_SUPPORT``.
         experts: Columns to calibrate (default: all expert columns present).
+        cutoff, order: The low-pass of int/beh (0.2 Hz, order 2 in the paper).
+        start: Low-pass initial state, ``zero`` (paper) or ``steady``; stored in the calibration so that the
+            fusion runs the same filter.
     """
     support = {**DEFAULT_SUPPORT, **(support or {})}
     names = experts or [e for e in EXPERTS + BASELINES if any(e in c.columns for c in clips.values())]
-    cal = Calibration(alpha=alpha, fs=fs, lowpass_order=order, lowpass_cutoff=cutoff)
+    cal = Calibration(alpha=alpha, fs=fs, lowpass_order=order, lowpass_cutoff=cutoff, lowpass_start=start)
     for name in names:
         pooled = []
         for c in clips.values():
             if name not in c.columns:
                 continue
             v = c.columns[name]
-            pooled.append(smooth_clip(v, fs, cutoff, order) if name in LOWPASS_EXPERTS else v)
+            pooled.append(smooth_clip(v, fs, cutoff, order, start) if name in LOWPASS_EXPERTS else v)
         values = np.concatenate(pooled) if pooled else np.array([])
         values = values[np.isfinite(values)]
         if len(values) == 0:

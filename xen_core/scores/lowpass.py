@@ -9,9 +9,18 @@ IIR filter is the difference equation
 
 with coefficients :math:`(b, a)` from the bilinear transform of the analogue
 Butterworth prototype (``scipy.signal.butter``). We run it in transposed
-direct form II, one sample at a time, from a zero initial state at the start
-of every clip: exactly what ``scipy.signal.lfilter(b, a, x)`` computes for the
-whole sequence, but causal, so it can run online.
+direct form II, one sample at a time: exactly what ``scipy.signal.lfilter``
+computes for the whole sequence, but causal, so it can run online.
+
+Start of a clip (``start``, carried as ``lowpass.start`` in the calibration):
+
+* ``zero`` (the paper's filter, default): zero initial state,
+  ``lfilter(b, a, x)``. The output starts at 0 and needs about 2 s (at 0.2 Hz)
+  to reach the level of the scores, so the normalised int/beh sit well below 0
+  at the start of each clip.
+* ``steady``: the steady state of a constant input equal to the first sample,
+  ``lfilter(b, a, x, zi=lfilter_zi(b, a) * x[0])``: the output starts at the
+  first score. Still causal (it uses only the first sample).
 """
 from __future__ import annotations
 
@@ -22,6 +31,9 @@ from scipy import signal
 
 from xen_core.errors import XenError
 
+#: Initial-state modes of the low-pass (see the module docstring).
+LOWPASS_STARTS = ("zero", "steady")
+
 
 class ButterworthLowPass:
     """Order-``order`` Butterworth low-pass, stepped one sample at a time.
@@ -30,27 +42,36 @@ class ButterworthLowPass:
         fs: Sample rate of the score stream in Hz (the model rate, 10 Hz by default).
         cutoff: Cut-off frequency in Hz (0.2 Hz in the paper).
         order: Filter order (2 in the paper).
+        start: ``"zero"`` (paper) or ``"steady"`` initial state (see the module docstring).
     """
 
-    def __init__(self, fs: float = 10.0, cutoff: float = 0.2, order: int = 2) -> None:
+    def __init__(self, fs: float = 10.0, cutoff: float = 0.2, order: int = 2, start: str = "zero") -> None:
+        if start not in LOWPASS_STARTS:
+            raise XenError(f"low-pass start must be one of {','.join(LOWPASS_STARTS)}, got {start!r}")
         if not fs > 0:
             raise XenError(f"low-pass sample rate must be > 0 Hz, got {fs}")
         if not 0 < cutoff < fs / 2:
             raise XenError(f"low-pass cut-off must be in (0, fs/2) = (0, {fs / 2}) Hz, got {cutoff}")
-        self.fs, self.cutoff, self.order = float(fs), float(cutoff), int(order)
+        self.fs, self.cutoff, self.order, self.start = float(fs), float(cutoff), int(order), start
         b, a = signal.butter(self.order, self.cutoff, btype="low", fs=self.fs)
         self.b = b / a[0]
         self.a = a / a[0]
         self.z = np.zeros(max(len(self.a), len(self.b)) - 1)
+        self.zi = signal.lfilter_zi(self.b, self.a)  # steady state for a unit constant input
         self.reset()
 
     def reset(self) -> None:
-        """Zero the filter state (start of a clip)."""
+        """Forget the clip: the next sample is the first one (zero or steady start)."""
         self.z[:] = 0.0
+        self.started = False
 
     def update(self, x: float) -> float:
         """Filter one sample and return the output (transposed direct form II)."""
         x = float(x)
+        if not self.started:
+            self.started = True
+            if self.start == "steady":
+                self.z[:] = self.zi * x
         y = self.b[0] * x + self.z[0]
         n = len(self.z)
         for i in range(n - 1):
@@ -64,15 +85,16 @@ class ButterworthLowPass:
         return np.array([self.update(x) for x in xs], dtype=float)
 
 
-def smooth_clip(values: Iterable[float], fs: float = 10.0, cutoff: float = 0.2, order: int = 2) -> np.ndarray:
+def smooth_clip(values: Iterable[float], fs: float = 10.0, cutoff: float = 0.2, order: int = 2,
+                start: str = "zero") -> np.ndarray:
     """Low-pass one clip's raw scores as the fusion sees them.
 
     NaN ("no score") passes through as NaN and does not advance the filter:
-    the filter runs over the scores that arrived, from a zero state at the
-    clip's start. ``xen calibrate`` and the fusion both use this rule, so the
+    the filter runs over the scores that arrived, from the ``start`` state at
+    the clip's first score. ``xen calibrate`` and the fusion both use this rule, so the
     calibration is fitted on exactly the signal that the fusion normalises.
     """
-    lp = ButterworthLowPass(fs, cutoff, order)
+    lp = ButterworthLowPass(fs, cutoff, order, start)
     out = []
     for v in values:
         out.append(np.nan if v is None or np.isnan(v) else lp.update(v))
