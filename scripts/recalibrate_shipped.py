@@ -5,7 +5,9 @@ For each checkpoint: stream its own scorer over its calibration data (``meta["ca
 fallback list of :mod:`xen_core.scores.recalibrate`; never a ``dad/`` clip), fit the calibration with the current
 method of :mod:`xen_core.scores.calibration` (point mass at 0 + KDE, Sec. 5.1), print the fraction of calibration
 frames above each threshold, and write the checkpoint back with the new ``calibration`` and, in ``meta``,
-``calibration_data``, ``calibration_frames`` and ``calibration_fraction_above``. Weights and config are untouched.
+``calibration_data``, ``calibration_scores`` (the raw scores it was fitted on, per clip, so that the fit can be
+checked or redone without re-scoring: ``--from-stored``), ``calibration_frames`` and ``calibration_fraction_above``.
+Weights and config are untouched.
 
 Run from the repository root after new checkpoints land::
 
@@ -26,7 +28,8 @@ from xen_core.checkpoint import WEIGHTS_DIR, load_checkpoint
 from xen_core.errors import XenError
 from xen_core.experts import REGISTRY
 from xen_core.scores.io import write_scores_csv
-from xen_core.scores.recalibrate import calibration_data, fraction_above, recalibrate_checkpoint, score_calibration_data
+from xen_core.scores.recalibrate import (calibration_data, fraction_above, recalibrate_checkpoint,
+                                        score_calibration_data, scores_from_meta, scores_to_meta)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -36,6 +39,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--lowpass-start", choices=("zero", "steady"), default=None,
                    help="low-pass start for int/beh (default: keep the checkpoint's)")
     p.add_argument("--dry-run", action="store_true", help="print the new calibrations, write nothing")
+    p.add_argument("--from-stored", action="store_true",
+                   help="re-fit on meta['calibration_scores'] (written by an earlier run) instead of re-scoring")
     p.add_argument("--save-scores", default=None, help="also write each checkpoint's raw scores CSV into this folder")
     p.add_argument("--threads", type=int, default=1)
     args = p.parse_args(argv)
@@ -49,7 +54,12 @@ def main(argv: list[str] | None = None) -> int:
         ck = load_checkpoint(path, name)
         data = calibration_data(ck)
         t0 = time.time()
-        scores = score_calibration_data(ck, data)
+        if args.from_stored:
+            if "calibration_scores" not in ck.meta:
+                raise XenError(f"{path}: no calibration_scores in the meta; run without --from-stored first")
+            scores = scores_from_meta(ck.meta["calibration_scores"])
+        else:
+            scores = score_calibration_data(ck, data)
         cal = recalibrate_checkpoint(ck, scores, lowpass_start=args.lowpass_start)
         frac = fraction_above(scores, cal)
         old = fraction_above(scores, ck.calibration)
@@ -67,7 +77,7 @@ def main(argv: list[str] | None = None) -> int:
         if args.dry_run:
             continue
         ck.calibration = cal
-        ck.meta = {**ck.meta, "calibration_data": data,
+        ck.meta = {**ck.meta, "calibration_data": data, "calibration_scores": scores_to_meta(scores),
                    "calibration_frames": {c: e.n for c, e in cal.experts.items()},
                    "calibration_fraction_above": frac,
                    "calibration_method": "point mass at 0 + Scott KDE (xen_core.scores.calibration), "

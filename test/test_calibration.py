@@ -14,7 +14,7 @@ from xen_core.scores.io import ClipScores
 
 def test_real_support_moments_match_kde_closed_form(rng):
     s = rng.normal(-25.0, 2.0, size=400)  # like -PSNR scores
-    cal = fit_expert(s, "real", 0.95)
+    cal = fit_expert(s, "real", 0.95, "kde")
     kde = stats.gaussian_kde(s)
     h2 = kde.covariance[0, 0]
     # A Gaussian KDE's mean is the sample mean; its variance is the sample variance plus h^2.
@@ -28,7 +28,7 @@ def test_real_support_moments_match_kde_closed_form(rng):
 
 def test_positive_support_uses_log_transform(rng):
     s = rng.lognormal(0.5, 0.4, size=300)
-    cal = fit_expert(s, "positive", 0.9)
+    cal = fit_expert(s, "positive", 0.9, "kde")
     u = np.log(s)
     kde = stats.gaussian_kde(u)
     h2 = kde.covariance[0, 0]
@@ -46,7 +46,7 @@ def test_mixture_point_mass_and_log_kde_hand_computed(rng):
     # plus a log-normal part.
     pos = rng.lognormal(0.5, 0.4, size=7000)
     s = np.concatenate([np.zeros(2900), -1e-4 * np.ones(100), pos])
-    cal = fit_expert(s, "positive", 0.95)
+    cal = fit_expert(s, "positive", 0.95, "kde")
     assert cal.p_zero == pytest.approx(3000 / 10000)  # hand-computed P(0)
     assert cal.n == 10000 and cal.floor is None
     u = np.log(pos)
@@ -69,7 +69,7 @@ def test_mixture_point_mass_and_log_kde_hand_computed(rng):
 def test_mixture_reflected_kde_nonnegative(rng):
     pos = np.abs(rng.normal(0.0, 2.0, size=4000))  # half-normal: density maximal at the boundary 0
     s = np.concatenate([np.zeros(1000), pos])
-    cal = fit_expert(s, "nonnegative", 0.9)
+    cal = fit_expert(s, "nonnegative", 0.9, "kde")
     assert cal.p_zero == pytest.approx(0.2)
     kde = stats.gaussian_kde(pos)
     # Reflected at 0: F_+(t) = int_0^t k(s) + k(-s) ds = K(t) - K(-t).
@@ -93,8 +93,35 @@ def test_zero_spike_no_longer_inflates_the_threshold(rng):
     # The issue-14 shape: 21 % exact zeros; the old floor + log gave a threshold far above the 95th percentile.
     s = np.concatenate([np.zeros(2100), rng.gamma(4.0, 0.6, size=7900)])
     for support in ("positive", "nonnegative"):
-        cal = fit_expert(s, support)
-        assert abs(np.mean(s > cal.threshold) - 0.05) < 0.01, support
+        for method in ("kde", "empirical"):
+            cal = fit_expert(s, support, threshold_method=method)
+            assert abs(np.mean(s > cal.threshold) - 0.05) < 0.01, (support, method)
+
+
+def test_empirical_threshold_is_the_mixture_quantile(rng):
+    pos = rng.gamma(4.0, 0.6, size=790)
+    s = np.concatenate([np.zeros(210), pos])
+    cal = fit_expert(s, "nonnegative", 0.95)  # default: empirical
+    assert cal.threshold_method == "empirical"
+    # Hand-computed: P(0) = 0.21, then the (0.95 - 0.21) / 0.79 quantile of the positive scores (numpy).
+    assert cal.threshold == pytest.approx(np.quantile(pos, (0.95 - 0.21) / 0.79))
+    assert cal.threshold == pytest.approx(np.quantile(s, 0.95), rel=0.02)
+    # Mean and std still come from the KDE mixture.
+    assert cal.mean == pytest.approx(fit_expert(s, "nonnegative", 0.95, "kde").mean)
+    real = rng.normal(size=500)
+    assert fit_expert(real, "real").threshold == pytest.approx(np.quantile(real, 0.95))
+
+
+def test_short_tailed_small_sample_kde_threshold_overshoots(rng):
+    # 87 frames of a short-tailed score (like FOL on solidWhiteRight): the KDE tail passes the sample
+    # maximum, so its quantile leaves too few frames above; the empirical one keeps 5 % +- 1 pp.
+    s = rng.uniform(0.004, 0.0065, size=87)
+    kde = fit_expert(s, "positive", 0.95, "kde")
+    emp = fit_expert(s, "positive", 0.95, "empirical")
+    assert np.mean(s > kde.threshold) < 0.04
+    assert abs(np.mean(s > emp.threshold) - 0.05) <= 0.01
+    with pytest.raises(XenError):
+        fit_expert(s, "positive", 0.95, "median")
 
 
 def test_legacy_floor_calibration_still_loads():

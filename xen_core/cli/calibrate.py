@@ -1,13 +1,26 @@
-"""``xen calibrate``: fit the KDE normalisation and thresholds to normal-data scores."""
+"""``xen calibrate``: fit the normalisation and thresholds (Sec. 5.1) to normal driving, without retraining.
+
+Three inputs, one output (a calibration JSON, :meth:`xen_core.scores.calibration.Calibration.save`):
+
+* ``xen calibrate SCORES_CSV``: expert scores already computed (``xen score``, ``xen bag to-csv``);
+* ``xen calibrate --clips DIR``: a folder of normal clips (videos or frame folders, optional tracks), scored here
+  with the experts' streaming scorers;
+* ``xen calibrate --bag BAG``: a bag of normal driving, either recorded with ``xen bag record`` (it holds the
+  ``/xen/<expert>/scores`` topics: those scores are used) or made by ``xen bag from-video`` (camera and tracks
+  only: it is scored here first, as ``--clips``).
+"""
 from __future__ import annotations
 
 import argparse
 import json
+import tempfile
+from pathlib import Path
 
 from xen_core import MODEL_RATE_HZ
-from xen_core.scores.calibration import DEFAULT_ALPHA, DEFAULT_SUPPORT, SUPPORTS, calibrate_clips
 from xen_core.errors import XenError
+from xen_core.scores.calibration import DEFAULT_ALPHA, DEFAULT_SUPPORT, SUPPORTS, calibrate_clips
 from xen_core.scores.io import read_scores_csv
+from xen_core.scores.lowpass import LOWPASS_STARTS
 
 
 def parse_support(text: str | None) -> dict[str, str]:
@@ -30,28 +43,120 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     from xen_core.cli import HelpFormatter
 
     p = sub.add_parser(
-        "calibrate", help="fit score normalisation and thresholds to normal-data scores",
+        "calibrate", help="fit score normalisation and thresholds to normal driving (scores, clips or a bag)",
         formatter_class=HelpFormatter,
-        description="Fit a Gaussian KDE (Scott's rule) to each expert's scores on normal data and write its\n"
-                    "mean, std and threshold (the upper alpha-quantile) as calibration.json (paper Sec. 5.1).\n"
-                    "All rows are taken as normal data. int and beh are low-passed per clip first (0.2 Hz,\n"
-                    "order 2), exactly as the fusion sees them.\n\n"
-                    "example:\n  xen calibrate normal_scores.csv -o calibration.json")
-    p.add_argument("scores", help="scores CSV with columns clip,frame and any of ffp,str,int,beh")
+        description="Fit each expert's score distribution on normal driving (paper Sec. 5.1): a point mass at 0\n"
+                    "plus a Gaussian KDE (Scott's rule) of the positive scores; write its mean, std and threshold\n"
+                    "(the alpha-quantile) as a calibration JSON, the file the fusion takes. All input is taken as\n"
+                    "normal driving. int and beh are low-passed per clip first (0.2 Hz, order 2), exactly as the\n"
+                    "fusion sees them. Run it once per camera + tracker (docs/calibration.md).\n\n"
+                    "examples:\n"
+                    "  xen calibrate normal_scores.csv -o calibration.json\n"
+                    "  xen calibrate --clips my_normal_drives/ -o calibration.json\n"
+                    "  xen calibrate --bag normal_drive_bag -o calibration.json")
+    p.add_argument("scores", nargs="?", help="scores CSV with columns clip,frame and any of ffp,str,int,beh")
+    p.add_argument("--clips", help="folder of normal clips: NAME.mp4 (+ NAME.tracks.csv) or NAME/ with numbered "
+                                   "images or one video (+ tracks.csv, meta.json {\"fps\": ..})")
+    p.add_argument("--bag", action="append", help="bag of normal driving (repeatable): score topics, or camera + "
+                                                  "tracks from 'xen bag from-video'")
     p.add_argument("-o", "--output", required=True, help="calibration JSON to write")
+    p.add_argument("--experts", default="", help="experts to score for --clips / camera bags "
+                                                  "(default: scene,interaction,behavior)")
+    p.add_argument("--checkpoints", default=None, help="folder with scene.pt, interaction.pt, behavior.pt "
+                                                        "(default: the shipped ones)")
+    p.add_argument("--input-fps", type=float, default=None, help="frame rate of image folders without meta.json")
     p.add_argument("--alpha", type=float, default=DEFAULT_ALPHA, help="confidence level of the thresholds")
     p.add_argument("--fps", type=float, default=MODEL_RATE_HZ, help="score rate in Hz (for the low-pass)")
+    p.add_argument("--lowpass-start", choices=LOWPASS_STARTS, default="zero",
+                   help="initial state of the int/beh low-pass: zero (paper) or steady (first score held)")
     p.add_argument("--support", default="",
                    help="override the KDE support per expert, e.g. 'str=real' (defaults: "
                         + ",".join(f"{k}={v}" for k, v in DEFAULT_SUPPORT.items()) + ")")
+    p.add_argument("--threads", type=int, default=None, help="torch CPU threads")
+    p.add_argument("--save-scores", default=None, help="also write the raw scores used as a scores CSV")
+    p.add_argument("--no-progress", action="store_true", help="no progress bars")
     p.set_defaults(func=run)
 
 
+def _score_clips(clips, args: argparse.Namespace) -> dict:
+    from xen_core.experts import parse_expert_names
+    from xen_core.scores.recalibrate import load_expert_scorers, score_normal_clips
+
+    if args.threads:
+        import torch
+
+        torch.set_num_threads(args.threads)
+    names = [s.name for s in parse_expert_names(args.experts)]
+    scorers = load_expert_scorers(names, args.checkpoints)
+    return score_normal_clips(clips, scorers, args.fps, progress=not args.no_progress)
+
+
+def _bag_clip(bag: str, tmp: Path, progress: bool):
+    """A camera bag (``xen bag from-video``) as a clip folder of PNG frames + tracks.csv (an ``EvalClip``)."""
+    from xen_core.eval.datasets import EvalClip
+    from xen_ros.tools.bag import read_camera
+
+    out = tmp / Path(bag).name
+    frames_dir = out / "frames"
+    frames_dir.mkdir(parents=True)
+    info = read_camera(bag, frames_dir, out / "tracks.csv", progress=progress)
+    return EvalClip(info["clip"], frames_dir, info["fps"], None, out / "tracks.csv" if info["boxes_topic"] else None)
+
+
+def scores_from_bags(bags: list[str], args: argparse.Namespace, tmp: Path) -> dict:
+    """``{clip: ClipScores}`` of each bag: its recorded expert scores, or its camera scored here."""
+    from xen_ros.tools.bag import read_outputs, to_csv
+
+    out: dict = {}
+    camera = []
+    for i, bag in enumerate(bags):
+        scores, _, _ = read_outputs(bag)
+        if scores:
+            csv = tmp / f"bag{i}.csv"
+            to_csv(bag, csv)
+            got = read_scores_csv(csv)
+        else:
+            camera.append(_bag_clip(bag, tmp / f"bag{i}", not args.no_progress))
+            continue
+        for k, v in got.items():
+            if k in out:
+                raise XenError(f"{bag}: clip {k!r} also comes from another bag; give bags of different clips")
+            out[k] = v
+    if camera:
+        for k, v in _score_clips(camera, args).items():
+            if k in out:
+                raise XenError(f"clip {k!r} comes from two bags; give bags of different clips")
+            out[k] = v
+    return out
+
+
 def run(args: argparse.Namespace) -> int:
-    clips = read_scores_csv(args.scores)
-    cal = calibrate_clips(clips, alpha=args.alpha, fs=args.fps, support=parse_support(args.support))
+    given = [x for x in ("scores", "clips", "bag") if getattr(args, x)]
+    if len(given) != 1:
+        raise XenError("give exactly one input: a SCORES_CSV, --clips DIR or --bag BAG "
+                       f"(got {', '.join(given) or 'none'})")
+    support = parse_support(args.support)
+    with tempfile.TemporaryDirectory(prefix="xen-calibrate-") as tmp:
+        if args.scores:
+            clips = read_scores_csv(args.scores)
+        elif args.clips:
+            from xen_core.scores.recalibrate import normal_clips
+
+            clips = _score_clips(normal_clips(args.clips, args.input_fps), args)
+        else:
+            clips = scores_from_bags(args.bag, args, Path(tmp))
+    if args.save_scores:
+        from xen_core.scores.io import write_scores_csv
+
+        cols = [c for c in DEFAULT_SUPPORT if any(c in v.columns for v in clips.values())]
+        write_scores_csv(args.save_scores, clips, cols)
+    cal = calibrate_clips(clips, alpha=args.alpha, fs=args.fps, support=support, start=args.lowpass_start)
     cal.save(args.output)
+    from xen_core.scores.recalibrate import fraction_above
+
+    frac = fraction_above(clips, cal)
     print(json.dumps({k: {"mean": round(v.mean, 6), "std": round(v.std, 6), "threshold": round(v.threshold, 6),
-                          "support": v.support, "n": v.n} for k, v in cal.experts.items()}, indent=1))
-    print(f"wrote {args.output}")
+                          "support": v.support, "n": v.n, "p_zero": None if v.p_zero is None else round(v.p_zero, 4),
+                          "frames_above_threshold": round(frac[k], 4)} for k, v in cal.experts.items()}, indent=1))
+    print(f"wrote {args.output} ({len(clips)} clip(s), low-pass start {cal.lowpass_start})")
     return 0

@@ -52,6 +52,16 @@ The per-expert choice (``DEFAULT_SUPPORT``):
 * ``str`` (an L1 + TV loss), Conv-AE, FOL and FOL-Ensemble are ``positive``.
 * ``int`` (a scaled RMSE) and ``beh`` (a scaled STD), low-passed, are ``nonnegative``.
 
+Threshold (``threshold_method``). ``kde`` is the paper's :math:`\tau = U(\alpha)` of the fitted
+distribution above. ``empirical`` (default) is the same mixture formula with :math:`F_+` the
+empirical distribution of the positive calibration scores (``numpy.quantile``, linear
+interpolation): the KDE's tail reaches past the largest calibration score by a few bandwidths, so
+for short-tailed or small samples the KDE quantile lies above (almost) every normal frame
+(measured: FOL on solidWhiteRight, 87 frames: KDE :math:`\tau` 0.00662 above the maximum 0.00647,
+0 % of the frames above it; ``int`` on KITTI: 4.3 %). The empirical one puts
+:math:`1-\alpha` of the calibration frames above :math:`\tau`, which is what the threshold is for.
+Mean and standard deviation always come from the KDE mixture (eq. score-normalization).
+
 Calibrations written before the mixture (with a ``floor``) still load; their
 ``floor`` is kept for information only.
 """
@@ -79,6 +89,8 @@ DEFAULT_SUPPORT = {"ffp": "real", "str": "positive", "int": "nonnegative", "beh"
                    # FOL-Ensemble map mean is positive.
                    "conv_ae": "positive", "anopred": "real", "fol": "positive", "fol_ensemble": "positive"}
 DEFAULT_ALPHA = 0.95
+THRESHOLD_METHODS = ("empirical", "kde")
+DEFAULT_THRESHOLD_METHOD = "empirical"
 GRID_POINTS = 8192
 
 
@@ -96,6 +108,7 @@ class ExpertCalibration:
         n: Number of scores fitted (zeros included).
         bandwidth: Kernel standard deviation (in log units for ``positive``).
         p_zero: :math:`p_0`, the fraction of scores <= 0 (point mass at 0; not for ``real``).
+        threshold_method: ``empirical`` or ``kde`` (see the module docstring).
         floor: Legacy (calibrations before the mixture clipped scores at this value); unused.
     """
 
@@ -107,6 +120,7 @@ class ExpertCalibration:
     n: int = 0
     bandwidth: float = 0.0
     p_zero: float | None = None
+    threshold_method: str | None = None
     floor: float | None = None
 
     def normalize(self, s: float | np.ndarray) -> float | np.ndarray:
@@ -125,7 +139,7 @@ class ExpertCalibration:
     def from_dict(cls, d: Mapping, where: str = "calibration") -> "ExpertCalibration":
         try:
             cal = cls(**{k: d[k] for k in ("mean", "std", "threshold", "support") if k in d},
-                      **{k: d[k] for k in ("alpha", "n", "bandwidth", "p_zero", "floor") if k in d})
+                      **{k: d[k] for k in ("alpha", "n", "bandwidth", "p_zero", "threshold_method", "floor") if k in d})
         except TypeError as e:
             raise XenError(f"{where}: needs mean, std, threshold and support ({e})") from None
         if cal.support not in SUPPORTS:
@@ -159,13 +173,15 @@ def _kde_on_grid(x: np.ndarray, reflect: bool) -> tuple[np.ndarray, np.ndarray, 
     return grid, p, h
 
 
-def fit_expert(scores: np.ndarray, support: str = "real", alpha: float = DEFAULT_ALPHA) -> ExpertCalibration:
+def fit_expert(scores: np.ndarray, support: str = "real", alpha: float = DEFAULT_ALPHA,
+               threshold_method: str = DEFAULT_THRESHOLD_METHOD) -> ExpertCalibration:
     """Fit the KDE (mixture, for non-negative scores) to normal-data scores: mean, std and threshold.
 
     Args:
         scores: Scores on normal data (NaN entries are ignored).
         support: ``"real"``, ``"positive"`` or ``"nonnegative"`` (see the module docstring).
         alpha: Confidence level; the threshold is the alpha-quantile of the fitted distribution.
+        threshold_method: ``"empirical"`` (default) or ``"kde"`` (the paper's; see the module docstring).
 
     Raises:
         XenError: With fewer than two distinct finite (positive) scores, or a bad argument.
@@ -174,6 +190,9 @@ def fit_expert(scores: np.ndarray, support: str = "real", alpha: float = DEFAULT
         raise XenError(f"support must be one of {', '.join(SUPPORTS)}, got {support!r}")
     if not 0 < alpha < 1:
         raise XenError(f"alpha must be in (0, 1), got {alpha}")
+    if threshold_method not in THRESHOLD_METHODS:
+        raise XenError(f"threshold method must be one of {', '.join(THRESHOLD_METHODS)}, got {threshold_method!r}")
+    empirical = threshold_method == "empirical"
     s = np.asarray(scores, dtype=float)
     s = s[np.isfinite(s)]
     if support == "real":
@@ -183,7 +202,8 @@ def fit_expert(scores: np.ndarray, support: str = "real", alpha: float = DEFAULT
         cdf = integrate.cumulative_trapezoid(p, grid, initial=0.0)
         m1 = float(integrate.trapezoid(grid * p, grid))
         m2 = float(integrate.trapezoid(grid**2 * p, grid))
-        threshold, p0 = float(np.interp(alpha, cdf, grid)), None
+        threshold = float(np.quantile(s, alpha) if empirical else np.interp(alpha, cdf, grid))
+        p0 = None
     else:
         pos = s[s > 0]
         if len(np.unique(pos)) < 2:
@@ -201,13 +221,16 @@ def fit_expert(scores: np.ndarray, support: str = "real", alpha: float = DEFAULT
         m2 = (1 - p0) * float(integrate.trapezoid(values**2 * p, grid))
         if alpha <= p0:
             threshold = 0.0
+        elif empirical:  # the mixture with F_+ the empirical distribution of the positive scores
+            threshold = float(np.quantile(pos, (alpha - p0) / (1 - p0)))
         else:
             q = float(np.interp((alpha - p0) / (1 - p0), cdf, grid))
             threshold = math.exp(q) if support == "positive" else q
     std = math.sqrt(max(m2 - m1**2, 0.0))
     if not std > 0:
         raise XenError("calibration gave a zero standard deviation")
-    return ExpertCalibration(float(m1), std, float(threshold), support, float(alpha), int(len(s)), h, p0)
+    return ExpertCalibration(float(m1), std, float(threshold), support, float(alpha), int(len(s)), h, p0,
+                             threshold_method)
 
 
 @dataclass
@@ -302,6 +325,7 @@ def calibrate_clips(
     cutoff: float = 0.2,
     order: int = 2,
     start: str = "zero",
+    threshold_method: str = DEFAULT_THRESHOLD_METHOD,
 ) -> Calibration:
     """Calibrate every expert column of normal-data clips.
 
@@ -317,6 +341,7 @@ def calibrate_clips(
         cutoff, order: The low-pass of int/beh (0.2 Hz, order 2 in the paper).
         start: Low-pass initial state, ``zero`` (paper) or ``steady``; stored in the calibration so that the
             fusion runs the same filter.
+        threshold_method: ``empirical`` (default) or ``kde`` (see the module docstring).
     """
     support = {**DEFAULT_SUPPORT, **(support or {})}
     names = experts or [e for e in EXPERTS + BASELINES if any(e in c.columns for c in clips.values())]
@@ -333,7 +358,7 @@ def calibrate_clips(
         if len(values) == 0:
             raise XenError(f"expert {name!r} has no score to calibrate on")
         try:
-            cal.experts[name] = fit_expert(values, support[name], alpha)
+            cal.experts[name] = fit_expert(values, support[name], alpha, threshold_method)
         except XenError as e:
             raise XenError(f"expert {name!r}: {e}") from None
     return cal

@@ -95,7 +95,8 @@ def _scorer(ck):
 
 
 def score_calibration_data(ck, data: Sequence[Mapping[str, Any]] | None = None, root: Path | None = None,
-                           rate: float = MODEL_RATE_HZ, progress: bool = True) -> dict[str, ClipScores]:
+                           rate: float = MODEL_RATE_HZ, progress: bool = True,
+                           max_seconds: float | None = None) -> dict[str, ClipScores]:
     """Raw scores of a checkpoint's scorer on its calibration data, ``{clip: ClipScores}`` (NaN = no score).
 
     Args:
@@ -104,7 +105,13 @@ def score_calibration_data(ck, data: Sequence[Mapping[str, Any]] | None = None, 
         root: Folder relative paths are resolved against (default: :func:`shared_data_root`).
         rate: Model rate.
         progress: tqdm bars.
+        max_seconds: Score only the first ``max_seconds`` of each clip (a prefix: the streaming scorers are
+            causal, so these are the first scores of the whole clip; for quick checks).
     """
+    import dataclasses
+
+    from xen_core.inputs.video import Source, iter_frames, parse_source, source_fps
+
     from tqdm import tqdm
 
     from xen_core.eval.datasets import EvalClip
@@ -125,10 +132,20 @@ def score_calibration_data(ck, data: Sequence[Mapping[str, Any]] | None = None, 
                 raise XenError(f"{p}: calibration data of {ck.expert} not found (set XEN_SHARED_DATA?)")
         if frames is None:  # boxes only (KITTI labels): the box experts stream the tracks
             clips = read_tracks(tracks, e.get("tracks_format", "csv"), e.get("image_size"), e.get("fps"))
+            if max_seconds is not None:
+                clips = {k: dataclasses.replace(c, boxes={f: b for f, b in c.boxes.items()
+                                                          if f < c.start + max_seconds * (c.fps or rate)})
+                         for k, c in clips.items()}
             res = score_clips(scorer, clips, column[0], rate)
             out.update(res)
             continue
-        clip = EvalClip(clip_name(frames), frames, float(e.get("fps", 10.0)), None, tracks)
+        src: Path | Source = frames
+        if max_seconds is not None:
+            parsed = parse_source(frames, e.get("fps"))
+            in_fps = source_fps(parsed)
+            first = next(iter_frames(parsed, in_fps, None)).number
+            src = Source(parsed.path, parsed.fps, None, int(first + max_seconds * in_fps))
+        clip = EvalClip(clip_name(frames), src, float(e.get("fps", 10.0)), None, tracks)
         if spec.fused:
             res = score_clip(clip, {spec.name: scorer}, rate)
         else:
@@ -173,3 +190,109 @@ def recalibrate_checkpoint(ck, scores: Mapping[str, ClipScores] | None = None, a
     return calibrate_clips(scores, alpha=alpha or old.alpha or DEFAULT_ALPHA, fs=old.fs,
                            experts=list(get(ck.expert).columns), cutoff=old.lowpass_cutoff, order=old.lowpass_order,
                            start=lowpass_start or old.lowpass_start)
+
+
+def scores_to_meta(scores: Mapping[str, ClipScores]) -> dict[str, dict[str, list]]:
+    """``{clip: {"frames": [...], column: [...]}}`` (plain lists, for ``meta["calibration_scores"]``)."""
+    return {k: {"frames": [int(f) for f in c.frames], **{col: [float(v) for v in vals] for col, vals in c.columns.items()}}
+            for k, c in scores.items()}
+
+
+def scores_from_meta(d: Mapping[str, Mapping[str, Sequence]]) -> dict[str, ClipScores]:
+    """Inverse of :func:`scores_to_meta`."""
+    return {k: ClipScores(np.asarray(v["frames"], np.int64),
+                          {col: np.asarray(vals, float) for col, vals in v.items() if col != "frames"})
+            for k, v in d.items()}
+
+
+# ------------------------------------------------------------------ a user's own normal driving (xen calibrate)
+VIDEO_SUFFIXES = (".mp4", ".avi", ".mov", ".mkv", ".webm")
+IMAGE_SUFFIXES = (".jpg", ".jpeg", ".png", ".bmp")
+
+
+def normal_clips(folder: str | Path, input_fps: float | None = None):
+    """The normal clips of ``folder``: ``[EvalClip]`` (labels None).
+
+    A clip is a video ``NAME.mp4`` (tracks, optional: ``NAME.tracks.csv`` next to it), or a sub-folder holding
+    numbered images or exactly one video (tracks, optional: ``tracks.csv`` inside; rate of images:
+    ``meta.json`` ``{"fps": ..}``, else ``input_fps``). Tracks are ``frame,track_id,label,x1,y1,x2,y2,score`` in
+    pixels of the frames, frames numbered as the images (1-based for a video).
+
+    Raises:
+        XenError: No such folder, no clip in it, or an image folder without a known rate.
+    """
+    import json
+
+    from xen_core.eval.datasets import EvalClip
+
+    folder = Path(folder)
+    if not folder.is_dir():
+        raise XenError(f"{folder}: no such folder of normal clips")
+    out = []
+    for p in sorted(folder.iterdir()):
+        if p.is_file() and p.suffix.lower() in VIDEO_SUFFIXES:
+            tracks = p.with_name(p.stem + ".tracks.csv")
+            out.append(EvalClip(p.stem, p, float(input_fps or 0) or 10.0, None, tracks if tracks.is_file() else None))
+        elif p.is_dir():
+            images = [q for q in p.iterdir() if q.suffix.lower() in IMAGE_SUFFIXES]
+            videos = sorted(q for q in p.iterdir() if q.suffix.lower() in VIDEO_SUFFIXES)
+            meta = p / "meta.json"
+            fps = None
+            if meta.is_file():
+                try:
+                    fps = json.loads(meta.read_text()).get("fps")
+                except (json.JSONDecodeError, AttributeError) as e:
+                    raise XenError(f"{meta}: not a JSON object with 'fps' ({e})") from None
+            fps = fps or input_fps
+            if images:
+                src = p
+                if not fps:
+                    raise XenError(f"{p}: frame folder without a rate: add meta.json {{\"fps\": ..}} or pass --input-fps")
+            elif len(videos) == 1:
+                src = videos[0]
+            else:
+                continue  # not a clip (e.g. an output folder)
+            tracks = p / "tracks.csv"
+            out.append(EvalClip(p.name, src, float(fps or 10.0), None, tracks if tracks.is_file() else None))
+    if not out:
+        raise XenError(f"{folder}: no clip (videos, or folders of numbered images / one video)")
+    return out
+
+
+def load_expert_scorers(names: Sequence[str], checkpoints: str | Path | None = None) -> dict[str, Any]:
+    """``{expert: streaming scorer}`` of the fused experts ``names`` from ``checkpoints/<file>`` or the shipped ones."""
+    from xen_core.experts import get
+
+    out = {}
+    for n in names:
+        spec = get(n)
+        path = None
+        if checkpoints is not None:
+            cand = Path(checkpoints) / spec.checkpoint
+            path = cand if cand.is_file() else None
+        out[n] = spec.scorer_class().from_checkpoint(path)
+    return out
+
+
+def score_normal_clips(clips, scorers: Mapping[str, Any], rate: float = MODEL_RATE_HZ,
+                       progress: bool = True) -> dict[str, ClipScores]:
+    """Raw scores of the experts on normal clips, frame by frame (the box experts only on clips with tracks).
+
+    Raises:
+        XenError: When a box expert is asked for and no clip has tracks.
+    """
+    from tqdm import tqdm
+
+    from xen_core.eval.evaluate import score_clip
+    from xen_core.experts import get
+
+    box_experts = [n for n in scorers if "boxes" in get(n).inputs]
+    if box_experts and not any(c.tracks is not None for c in clips):
+        raise XenError(f"{', '.join(box_experts)} need tracked boxes and no clip has tracks "
+                       "(NAME.tracks.csv / tracks.csv, or a bag with a box topic); add them or choose --experts scene")
+    out = {}
+    for c in tqdm(clips, desc="score normal clips", unit="clip", disable=not progress):
+        use = {n: s for n, s in scorers.items() if c.tracks is not None or n not in box_experts}
+        if use:
+            out[c.name] = score_clip(c, use, rate)
+    return out

@@ -592,3 +592,70 @@ def to_csv(bag: str | Path, output: str | Path | None, fused: str | Path | None 
         write_scores_csv(fused, clips, columns)
         result["fused_frames"] = sum(len(c) for c in clips.values())
     return result
+
+
+# ----------------------------------------------------------------------------------------------- camera out
+def read_camera(bag: str | Path, frames_dir: str | Path, tracks_csv: str | Path | None = None,
+                image_topic: str | None = None, boxes_topic: str | None = None,
+                progress: bool = True) -> dict[str, Any]:
+    """Write a camera bag's images as numbered PNG files (and its box clouds as a ``tracks.csv``).
+
+    The inverse of :func:`from_video` for ``xen calibrate --bag``: frame numbers come from the stamps and the
+    bag's ``custom_data`` (``frame = first_frame + round((stamp - start) * fps)``, 10 Hz / 1 / 0 s when absent);
+    the tracks file is ``frame,track_id,label,x1,y1,x2,y2,score`` in pixels.
+
+    Returns:
+        ``{"clip", "fps", "frames", "boxes", "image_topic", "boxes_topic"}`` (``boxes_topic`` None: no boxes).
+
+    Raises:
+        XenError: When the bag has no image topic.
+    """
+    import cv2
+    from tqdm import tqdm
+
+    from xen_ros import conversions as cv
+
+    meta = read_custom_data(bag)
+    fps = float(meta.get("xen.fps", 10.0))
+    first = int(meta.get("xen.first_frame", 1))
+    start = float(meta.get("xen.start", 0.0))
+    frames_dir = Path(frames_dir)
+    frames_dir.mkdir(parents=True, exist_ok=True)
+    reader = _any_reader(bag)
+    try:
+        images = [c for c in reader.connections
+                  if c.msgtype in ("sensor_msgs/msg/Image", "sensor_msgs/msg/CompressedImage")
+                  and (image_topic is None or c.topic in (_abs(image_topic), _abs(image_topic) + "/compressed"))]
+        if not images:
+            raise XenError(f"{bag}: no camera image topic (sensor_msgs Image / CompressedImage)")
+        images = images[:1]
+        boxes = [c for c in reader.connections
+                 if c.msgtype in ("sensor_msgs/msg/PointCloud2", VISION_DETECTIONS)
+                 and (c.topic == _abs(boxes_topic or DEFAULT_TOPICS["boxes"]))]
+        clouds: dict[int, Any] = {}
+        for c, stamp, raw in reader.messages(connections=boxes):
+            msg = reader.deserialize(raw, c.msgtype)
+            b = cv.cloud_to_boxes(msg) if c.msgtype.endswith("PointCloud2") else cv.detections_to_boxes(msg)
+            clouds[cv.stamp_to_ns(msg.header.stamp)] = b
+        rows, n, seen = [], 0, set()
+        for c, stamp, raw in tqdm(reader.messages(connections=images), desc=f"reading {Path(bag).name}",
+                                  unit="frame", disable=not progress):
+            msg = reader.deserialize(raw, c.msgtype)
+            ns = cv.stamp_to_ns(msg.header.stamp)
+            rgb = cv.compressed_to_rgb(msg) if c.msgtype.endswith("CompressedImage") else cv.image_to_rgb(msg)
+            number = first + int(round((ns * 1e-9 - start) * fps))
+            if number in seen:
+                raise XenError(f"{bag}: two images map to frame {number} at {fps:g} fps")
+            seen.add(number)
+            cv2.imwrite(str(frames_dir / f"{number:06d}.png"), cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR))
+            for tid, (x, y, w, h), sc in zip(*(getattr(clouds.get(ns, cv.Boxes()), k)
+                                               for k in ("track_id", "xywh", "score"))):
+                rows.append(f"{number},{int(tid)},object,{x - w / 2:.3f},{y - h / 2:.3f},{x + w / 2:.3f},"
+                            f"{y + h / 2:.3f},{sc:.4f}")
+            n += 1
+    finally:
+        reader.close()
+    if tracks_csv is not None and boxes:
+        Path(tracks_csv).write_text("frame,track_id,label,x1,y1,x2,y2,score\n" + "".join(r + "\n" for r in rows))
+    return {"clip": meta.get("xen.clip") or Path(bag).name, "fps": fps, "frames": n, "boxes": len(rows),
+            "image_topic": images[0].topic, "boxes_topic": boxes[0].topic if boxes else None}
