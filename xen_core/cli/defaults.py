@@ -11,6 +11,10 @@ CALIBRATION_ALPHA = 0.95
 #: = ``xen_core.scores.calibration.DEFAULT_SUPPORT`` (KDE support per expert score).
 CALIBRATION_SUPPORT = {"ffp": "real", "str": "positive", "int": "positive", "beh": "positive",
                        "conv_ae": "positive", "anopred": "real", "fol": "positive", "fol_ensemble": "positive"}
+#: = ``xen_core.scores.calibration.SUPPORTS``.
+CALIBRATION_SUPPORTS = ("real", "positive", "nonnegative")
+#: = ``xen_core.scores.lowpass.LOWPASS_STARTS`` (zero state, the paper's, or steady state).
+LOWPASS_STARTS = ("zero", "steady")
 #: = ``xen_core.fusion.kalman.START_MODES``.
 FUSION_START_MODES = ("all", "immediate")
 #: = ``xen_core.eval.metrics.PROTOCOLS``.
@@ -28,6 +32,8 @@ BEHAVIOR_LEARNING_RATE = 5e-4
 MIRRORS = (
     ("xen_core.scores.calibration", "DEFAULT_ALPHA", "CALIBRATION_ALPHA"),
     ("xen_core.scores.calibration", "DEFAULT_SUPPORT", "CALIBRATION_SUPPORT"),
+    ("xen_core.scores.calibration", "SUPPORTS", "CALIBRATION_SUPPORTS"),
+    ("xen_core.scores.lowpass", "LOWPASS_STARTS", "LOWPASS_STARTS"),
     ("xen_core.fusion.kalman", "START_MODES", "FUSION_START_MODES"),
     ("xen_core.eval.metrics", "PROTOCOLS", "METRIC_PROTOCOLS"),
     ("xen_core.experts.interaction.model", "TAU_STD", "INTERACTION_TAU_STD"),

@@ -18,7 +18,7 @@ from xen_ros.tools.bag_common import (ANOMALY_TOPIC, BOX_TYPES, CUSTOM_KEYS, DEF
                                       msg_class, open_reader, open_writer, read_custom_data, typestore)
 from xen_ros.tools.install import config_file, ensure_fastdds_profile  # noqa: F401
 
-from xen_ros.tools.bag_csv import read_outputs, to_csv  # noqa: F401
+from xen_ros.tools.bag_csv import read_camera, read_outputs, to_csv  # noqa: F401
 from xen_ros.tools.bag_play import play  # noqa: F401
 from xen_ros.tools.bag_record import record  # noqa: F401
 from xen_ros.tools.bag_write import from_video  # noqa: F401

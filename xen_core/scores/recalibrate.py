@@ -1,0 +1,298 @@
+"""Re-fit a checkpoint's calibration on its calibration data, without retraining (Sec. 5.1).
+
+A checkpoint records the normal data its calibration was fitted on in ``meta["calibration_data"]``:
+a list of entries ::
+
+    {"frames": "normal_driving/road_highway_640x360_30fps.mp4"}           # video / frame folder
+    {"frames": "normal_driving/camvid_0016E5_15fps", "fps": 15.0}          # frame folder and its rate
+    {"frames": "udacity/solidWhiteRight.mp4", "tracks": "udacity/solidWhiteRight.tracks.csv"}
+    {"tracks": "kitti_tracking/label_02/0000.txt", "tracks_format": "kitti"}  # boxes only
+
+Relative paths are relative to the shared data folder (``../shared/data`` next to the repository, or
+``$XEN_SHARED_DATA``). Checkpoints shipped before this key existed get :data:`FALLBACK_CALIBRATION_DATA`.
+No entry may point into ``dad/``: those clips are the only real-crash evaluation and are never fitted on.
+
+:func:`score_calibration_data` streams the checkpoint's own scorer (its public ``reset()`` /
+``update(...)``) over that data frame by frame at the model rate, exactly as online;
+:func:`recalibrate_checkpoint` fits a new :class:`~xen_core.scores.calibration.Calibration` on the scores.
+"""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+
+from xen_core import LOWPASS_EXPERTS, MODEL_RATE_HZ
+from xen_core.errors import XenError
+from xen_core.scores.calibration import DEFAULT_ALPHA, Calibration, calibrate_clips
+from xen_core.scores.io import ClipScores
+from xen_core.scores.lowpass import smooth_clip
+
+REPO = Path(__file__).resolve().parents[2]
+
+_KITTI = [{"tracks": f"kitti_tracking/label_02/{i:04d}.txt", "tracks_format": "kitti"} for i in range(13)]
+_SCENE_NORMAL = [
+    {"frames": "normal_driving/road_highway_640x360_30fps.mp4"},
+    {"frames": "normal_driving/driving_highway_640x360_24fps.mp4"},
+    {"frames": "normal_driving/kitti_raw_2011_09_26_10fps", "fps": 10.0},
+    {"frames": "normal_driving/camvid_0016E5_15fps", "fps": 15.0},
+]
+_UDACITY = {"frames": "udacity/solidWhiteRight.mp4", "tracks": "udacity/solidWhiteRight.tracks.csv"}
+
+#: Calibration data of the checkpoints shipped before ``meta["calibration_data"]`` existed: their training
+#: clips, less every ``dad/`` clip (scene and the baselines were also calibrated on DAD frames 1-60; those are
+#: left out here, as the DAD clips are the evaluation set).
+FALLBACK_CALIBRATION_DATA: dict[str, list[dict[str, Any]]] = {
+    "scene": _SCENE_NORMAL,
+    "interaction": _KITTI,
+    "behavior": _KITTI,
+    "conv_ae": [*_SCENE_NORMAL, {"frames": _UDACITY["frames"]}],
+    "anopred": [*_SCENE_NORMAL, {"frames": _UDACITY["frames"]}],
+    "fol": [_UDACITY],
+    "fol_ensemble": [_UDACITY],
+}
+
+
+def shared_data_root() -> Path:
+    """``$XEN_SHARED_DATA`` or ``../shared/data`` next to the repository."""
+    return Path(os.environ.get("XEN_SHARED_DATA", REPO.parent / "shared" / "data"))
+
+
+def _resolve(path: str, root: Path) -> Path:
+    p = Path(path)
+    return p if p.is_absolute() else root / p
+
+
+def calibration_data(ck, root: Path | None = None) -> list[dict[str, Any]]:
+    """The calibration data entries of a checkpoint (its meta, else the fallback of its expert).
+
+    Raises:
+        XenError: When none is recorded or known, an entry is malformed or points into ``dad/``.
+    """
+    data = ck.meta.get("calibration_data") or FALLBACK_CALIBRATION_DATA.get(ck.expert)
+    if not data:
+        raise XenError(f"{ck.path or ck.expert}: no calibration_data in the checkpoint meta and no fallback "
+                       f"for expert {ck.expert!r}")
+    for e in data:
+        if not isinstance(e, Mapping) or not (e.get("frames") or e.get("tracks")):
+            raise XenError(f"{ck.path or ck.expert}: calibration_data entry {e!r} needs 'frames' or 'tracks'")
+        for k in ("frames", "tracks"):
+            if e.get(k) and "dad" in Path(str(e[k])).parts:
+                raise XenError(f"{ck.path or ck.expert}: calibration_data {e[k]!r} is a DAD clip (evaluation only)")
+    return [dict(e) for e in data]
+
+
+def _scorer(ck):
+    from xen_core.experts import get
+
+    spec = get(ck.expert)
+    cls = spec.scorer_class()
+    if ck.path is None:
+        raise XenError(f"{ck.expert}: checkpoint has no file to load the scorer from")
+    return spec, cls.from_checkpoint(ck.path)
+
+
+def score_calibration_data(ck, data: Sequence[Mapping[str, Any]] | None = None, root: Path | None = None,
+                           rate: float = MODEL_RATE_HZ, progress: bool = True,
+                           max_seconds: float | None = None) -> dict[str, ClipScores]:
+    """Raw scores of a checkpoint's scorer on its calibration data, ``{clip: ClipScores}`` (NaN = no score).
+
+    Args:
+        ck: A loaded :class:`xen_core.checkpoint.Checkpoint` (with its ``path``).
+        data: Entries as in ``meta["calibration_data"]`` (default: :func:`calibration_data`).
+        root: Folder relative paths are resolved against (default: :func:`shared_data_root`).
+        rate: Model rate.
+        progress: tqdm bars.
+        max_seconds: Score only the first ``max_seconds`` of each clip (a prefix: the streaming scorers are
+            causal, so these are the first scores of the whole clip; for quick checks).
+    """
+    import dataclasses
+
+    from xen_core.inputs.video import Source, iter_frames, parse_source, source_fps
+
+    from tqdm import tqdm
+
+    from xen_core.eval.datasets import EvalClip
+    from xen_core.eval.evaluate import score_clip
+    from xen_core.inputs.tracks import read_tracks, score_clips
+    from xen_core.inputs.video import clip_name
+
+    root = root or shared_data_root()
+    data = list(data) if data is not None else calibration_data(ck, root)
+    spec, scorer = _scorer(ck)
+    column = spec.columns
+    out: dict[str, ClipScores] = {}
+    for e in tqdm(data, desc=f"calibration data {ck.expert}", unit="clip", disable=not progress):
+        frames = _resolve(e["frames"], root) if e.get("frames") else None
+        tracks = _resolve(e["tracks"], root) if e.get("tracks") else None
+        for p in (frames, tracks):
+            if p is not None and not p.exists():
+                raise XenError(f"{p}: calibration data of {ck.expert} not found (set XEN_SHARED_DATA?)")
+        if frames is None:  # boxes only (KITTI labels): the box experts stream the tracks
+            clips = read_tracks(tracks, e.get("tracks_format", "csv"), e.get("image_size"), e.get("fps"))
+            if max_seconds is not None:
+                clips = {k: dataclasses.replace(c, boxes={f: b for f, b in c.boxes.items()
+                                                          if f < c.start + max_seconds * (c.fps or rate)})
+                         for k, c in clips.items()}
+            res = score_clips(scorer, clips, column[0], rate)
+            out.update(res)
+            continue
+        src: Path | Source = frames
+        if max_seconds is not None:
+            parsed = parse_source(frames, e.get("fps"))
+            in_fps = source_fps(parsed)
+            first = next(iter_frames(parsed, in_fps, None)).number
+            src = Source(parsed.path, parsed.fps, None, int(first + max_seconds * in_fps))
+        clip = EvalClip(clip_name(frames), src, float(e.get("fps", 10.0)), None, tracks)
+        if spec.fused:
+            res = score_clip(clip, {spec.name: scorer}, rate)
+        else:
+            res = score_clip(clip, {}, rate, baselines={column[0]: scorer})
+        out[clip.name] = ClipScores(res.frames, {c: res.columns[c] for c in column})
+    return out
+
+
+def fitted_signal(scores: Mapping[str, ClipScores], column: str, cal: Calibration) -> np.ndarray:
+    """The pooled signal a calibration of ``column`` is fitted on: low-passed per clip for int/beh, NaN dropped."""
+    pooled = []
+    for c in scores.values():
+        if column not in c.columns:
+            continue
+        v = c.columns[column]
+        if column in LOWPASS_EXPERTS:
+            v = smooth_clip(v, cal.fs, cal.lowpass_cutoff, cal.lowpass_order, cal.lowpass_start)
+        pooled.append(v)
+    v = np.concatenate(pooled) if pooled else np.array([])
+    return v[np.isfinite(v)]
+
+
+def fraction_above(scores: Mapping[str, ClipScores], cal: Calibration) -> dict[str, float]:
+    """``{column: fraction of the fitted signal above its threshold}`` for every column of ``cal``."""
+    out = {}
+    for col, ec in cal.experts.items():
+        v = fitted_signal(scores, col, cal)
+        out[col] = float(np.mean(v > ec.threshold)) if len(v) else float("nan")
+    return out
+
+
+def recalibrate_checkpoint(ck, scores: Mapping[str, ClipScores] | None = None, alpha: float | None = None,
+                           lowpass_start: str | None = None, progress: bool = True) -> Calibration:
+    """A new calibration of ``ck``'s columns fitted on its calibration data (scored when ``scores`` is None).
+
+    The low-pass settings and alpha of the checkpoint's calibration are kept unless overridden.
+    """
+    from xen_core.experts import get
+
+    old = ck.calibration
+    scores = scores if scores is not None else score_calibration_data(ck, progress=progress)
+    return calibrate_clips(scores, alpha=alpha or old.alpha or DEFAULT_ALPHA, fs=old.fs,
+                           experts=list(get(ck.expert).columns), cutoff=old.lowpass_cutoff, order=old.lowpass_order,
+                           start=lowpass_start or old.lowpass_start)
+
+
+def scores_to_meta(scores: Mapping[str, ClipScores]) -> dict[str, dict[str, list]]:
+    """``{clip: {"frames": [...], column: [...]}}`` (plain lists, for ``meta["calibration_scores"]``)."""
+    return {k: {"frames": [int(f) for f in c.frames], **{col: [float(v) for v in vals] for col, vals in c.columns.items()}}
+            for k, c in scores.items()}
+
+
+def scores_from_meta(d: Mapping[str, Mapping[str, Sequence]]) -> dict[str, ClipScores]:
+    """Inverse of :func:`scores_to_meta`."""
+    return {k: ClipScores(np.asarray(v["frames"], np.int64),
+                          {col: np.asarray(vals, float) for col, vals in v.items() if col != "frames"})
+            for k, v in d.items()}
+
+
+# ------------------------------------------------------------------ a user's own normal driving (xen calibrate)
+VIDEO_SUFFIXES = (".mp4", ".avi", ".mov", ".mkv", ".webm")
+IMAGE_SUFFIXES = (".jpg", ".jpeg", ".png", ".bmp")
+
+
+def normal_clips(folder: str | Path, input_fps: float | None = None):
+    """The normal clips of ``folder``: ``[EvalClip]`` (labels None).
+
+    A clip is a video ``NAME.mp4`` (tracks, optional: ``NAME.tracks.csv`` next to it), or a sub-folder holding
+    numbered images or exactly one video (tracks, optional: ``tracks.csv`` inside; rate of images:
+    ``meta.json`` ``{"fps": ..}``, else ``input_fps``). Tracks are ``frame,track_id,label,x1,y1,x2,y2,score`` in
+    pixels of the frames, frames numbered as the images (1-based for a video).
+
+    Raises:
+        XenError: No such folder, no clip in it, or an image folder without a known rate.
+    """
+    import json
+
+    from xen_core.eval.datasets import EvalClip
+
+    folder = Path(folder)
+    if not folder.is_dir():
+        raise XenError(f"{folder}: no such folder of normal clips")
+    out = []
+    for p in sorted(folder.iterdir()):
+        if p.is_file() and p.suffix.lower() in VIDEO_SUFFIXES:
+            tracks = p.with_name(p.stem + ".tracks.csv")
+            out.append(EvalClip(p.stem, p, float(input_fps or 0) or 10.0, None, tracks if tracks.is_file() else None))
+        elif p.is_dir():
+            images = [q for q in p.iterdir() if q.suffix.lower() in IMAGE_SUFFIXES]
+            videos = sorted(q for q in p.iterdir() if q.suffix.lower() in VIDEO_SUFFIXES)
+            meta = p / "meta.json"
+            fps = None
+            if meta.is_file():
+                try:
+                    fps = json.loads(meta.read_text()).get("fps")
+                except (json.JSONDecodeError, AttributeError) as e:
+                    raise XenError(f"{meta}: not a JSON object with 'fps' ({e})") from None
+            fps = fps or input_fps
+            if images:
+                src = p
+                if not fps:
+                    raise XenError(f"{p}: frame folder without a rate: add meta.json {{\"fps\": ..}} or pass --input-fps")
+            elif len(videos) == 1:
+                src = videos[0]
+            else:
+                continue  # not a clip (e.g. an output folder)
+            tracks = p / "tracks.csv"
+            out.append(EvalClip(p.name, src, float(fps or 10.0), None, tracks if tracks.is_file() else None))
+    if not out:
+        raise XenError(f"{folder}: no clip (videos, or folders of numbered images / one video)")
+    return out
+
+
+def load_expert_scorers(names: Sequence[str], checkpoints: str | Path | None = None) -> dict[str, Any]:
+    """``{expert: streaming scorer}`` of the fused experts ``names`` from ``checkpoints/<file>`` or the shipped ones."""
+    from xen_core.experts import get
+
+    out = {}
+    for n in names:
+        spec = get(n)
+        path = None
+        if checkpoints is not None:
+            cand = Path(checkpoints) / spec.checkpoint
+            path = cand if cand.is_file() else None
+        out[n] = spec.scorer_class().from_checkpoint(path)
+    return out
+
+
+def score_normal_clips(clips, scorers: Mapping[str, Any], rate: float = MODEL_RATE_HZ,
+                       progress: bool = True) -> dict[str, ClipScores]:
+    """Raw scores of the experts on normal clips, frame by frame (the box experts only on clips with tracks).
+
+    Raises:
+        XenError: When a box expert is asked for and no clip has tracks.
+    """
+    from tqdm import tqdm
+
+    from xen_core.eval.evaluate import score_clip
+    from xen_core.experts import get
+
+    box_experts = [n for n in scorers if "boxes" in get(n).inputs]
+    if box_experts and not any(c.tracks is not None for c in clips):
+        raise XenError(f"{', '.join(box_experts)} need tracked boxes and no clip has tracks "
+                       "(NAME.tracks.csv / tracks.csv, or a bag with a box topic); add them or choose --experts scene")
+    out = {}
+    for c in tqdm(clips, desc="score normal clips", unit="clip", disable=not progress):
+        use = {n: s for n, s in scorers.items() if c.tracks is not None or n not in box_experts}
+        if use:
+            out[c.name] = score_clip(c, use, rate)
+    return out
