@@ -30,6 +30,7 @@ import cv2
 import numpy as np
 import torch
 
+from xen_core.inputs.frame import Frame
 from xen_core import runtime as rtm
 from xen_core.checkpoint import default_checkpoint_path, load_checkpoint
 from xen_core.experts.scene.model import PROFILES, SceneNets
@@ -49,7 +50,7 @@ def load_frames(n: int) -> tuple[list[np.ndarray], str]:
     if path.is_file():
         from xen_core.inputs.video import iter_frames
 
-        frames = [f.rgb for f in iter_frames(path, fps=10)]
+        frames = [f.image for f in iter_frames(path, fps=10)]
         return (frames * (n // len(frames) + 2))[: n + 1], f"{CLIP} at 10 Hz (640x360)"
     rng = np.random.default_rng(0)
     base = (cv2.GaussianBlur(rng.random((720, 1280)).astype(np.float32), (0, 0), 3) * 255).astype(np.uint8)
@@ -121,7 +122,7 @@ def bench_profile(name: str, frames: list[np.ndarray], n: int, threads: list[int
                    for r in runtimes}
         for sc in scorers.values():
             for f in frames[:5]:
-                sc.update(f)
+                sc.update(Frame(0.0, f))
 
         def upd_fn(r):
             sc = scorers[r]
@@ -129,7 +130,7 @@ def bench_profile(name: str, frames: list[np.ndarray], n: int, threads: list[int
 
             def fn(i):
                 torch.set_num_threads(tt)
-                return sc.update(frames[5 + i % (len(frames) - 5)])
+                return sc.update(Frame(0.0, frames[5 + i % (len(frames) - 5)]))
             return fn
 
         t = round_robin({r: upd_fn(r) for r in runtimes}, n, warmup=0)

@@ -18,6 +18,7 @@ import cv2
 import numpy as np
 import torch
 
+from xen_core.inputs.frame import Frame
 from xen_core.inputs.depth import ExpansionDisparity
 from xen_core.inputs.flow import DISFlow, resize_flow
 from xen_core.experts.scene.model import PROFILES, SCENE_SIZE, SceneNets, complexity
@@ -73,8 +74,8 @@ def bench_profile(name: str, frames: list[np.ndarray], n: int) -> list[tuple[str
         rows.append(("STR", timed(lambda i: nets.str(s), n)))
     scorer = SceneScorer(nets, scene_config(prof, dis, depth), None, dis, depth)
     for f in frames[:5]:
-        scorer.update(f)
-    rows.append(("SceneScorer.update (all)", timed(lambda i: scorer.update(frames[i]), n, warmup=0)))
+        scorer.update(Frame(0.0, f))
+    rows.append(("SceneScorer.update (all)", timed(lambda i: scorer.update(Frame(0.0, frames[i])), n, warmup=0)))
     return rows
 
 

@@ -97,7 +97,7 @@ def speed_only(args: argparse.Namespace) -> int:
             if k >= args.speed_only:
                 break
             t0, c0 = time.perf_counter(), time.process_time()
-            tr.update(fr.rgb)
+            tr.update(fr.image)
             wall.append((time.perf_counter() - t0) * 1e3)
             cpu.append((time.process_time() - c0) * 1e3)
     res = {"frames": len(wall), "tracker": tr.method, "threads": args.threads, "load_avg": os.getloadavg(),
@@ -161,13 +161,13 @@ def main() -> int:
                     d, dt = cached[k]
                 else:
                     t0 = time.perf_counter()
-                    d = det.detect(fr.rgb)
+                    d = det.detect(fr.image)
                     dt = (time.perf_counter() - t0) * 1e3
                     if args.cache:
                         fresh.append((d, dt))
-                frames.append(fr.number)
+                frames.append(fr.index)
                 dets.append(d)
-                rgbs.append(fr.rgb)
+                rgbs.append(fr.image)
                 cfg["detector_ms"].setdefault(name, []).append(dt)
                 if name != "solidWhiteRight":
                     det_ms_dad.append(dt)

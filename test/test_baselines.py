@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 import torch
 
+from xen_core.inputs.frame import Frame
 from xen_core import BASELINES
 from xen_core.baselines import SCORERS, AnoPredScorer, ConvAEScorer, FOLEnsembleScorer, FOLScorer, describe
 from xen_core.baselines.anopred import AnoPredConfig, UNet
@@ -65,7 +66,8 @@ def write_tracks_csv(path, boxes) -> None:
 
 def run_scorer(scorer, frames, boxes=None) -> list:
     scorer.reset()
-    return [scorer.update(f, (boxes or {}).get(i + 1, {})) for i, f in enumerate(frames)]
+    return [scorer.update(Frame(i / 10, f, (boxes or {}).get(i + 1, {}), i + 1))[scorer.column]
+            for i, f in enumerate(frames)]
 
 
 def same(a: list, b: list) -> bool:
@@ -191,7 +193,7 @@ def test_fol_scorer_is_the_behavior_scorer_unscaled(fol_ck):
     # the per-object terms FOL-Ensemble maps are the ones the score averages
     fol.reset()
     for i, f in enumerate(frames):
-        s = fol.update(f, boxes[i + 1])
+        s = fol.score(f, boxes[i + 1])
         if s is not None and fol.last_objects:
             assert s == pytest.approx(np.mean([v for _, v in fol.last_objects]), rel=1e-9)
             for b, _ in fol.last_objects:  # present objects are placed at their observed box
@@ -227,9 +229,9 @@ def test_fol_ensemble_builds_and_scores_the_fused_map(fol_ck, anopred_ck):
     frames, bx = scene(16, seed=5)
     scorer.reset(), ap.reset(), fol.reset()
     for i, f in enumerate(frames):
-        s = scorer.update(f, bx[i + 1])
-        a = ap.update(f)
-        fol.update(f, bx[i + 1])
+        s = scorer.score(f, bx[i + 1])
+        a = ap.score(f)
+        fol.score(f, bx[i + 1])
         if a is None:
             assert s is None
             continue
@@ -280,9 +282,9 @@ def test_bad_frame_is_counted_and_the_stream_goes_on():
     s.reset()
     out = []
     for i, f in enumerate(frames):
-        out.append(s.update(f))
+        out.append(s.score(f))
         if i == 6:
-            assert s.update(np.zeros((4, 4), np.float32)) is None
+            assert s.score(np.zeros((4, 4), np.float32)) is None
     assert s.bad_frames == 1 and same(out, ref)
 
 

@@ -262,8 +262,8 @@ def test_e2e_fake_scorers_match_offline(tmp_path):
 
     clip = read_clip(frames, FPS, None)
     tb = next(iter(read_tracks(tracks, "csv", (W, H), FPS).values())).boxes
-    px = [{t: [b[0] * W, b[1] * H, b[2] * W, b[3] * H] for t, b in tb.get(f.number, {}).items()} for f in clip]
-    expect, _ = offline_fused([f.rgb for f in clip], px, W, H)
+    px = [{t: [b[0] * W, b[1] * H, b[2] * W, b[3] * H] for t, b in tb.get(f.index, {}).items()} for f in clip]
+    expect, _ = offline_fused([f.image for f in clip], px, W, H)
     compare(tmp_path, env, bag, np.arange(1, n + 1), [e.score for e in expect], n)
 
 

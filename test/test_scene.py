@@ -10,6 +10,7 @@ import pytest
 import torch
 from torch import nn
 
+from xen_core.inputs.frame import Frame
 from xen_core.checkpoint import default_checkpoint_path, load_checkpoint
 from xen_core.cli import run as xen_run
 from xen_core.inputs.depth import ExpansionDisparity
@@ -161,7 +162,7 @@ def _scorer(seed=0):
 
 def _run(scorer, frames):
     scorer.reset()
-    return [scorer.update(f) for f in frames]
+    return [scorer.update(Frame(0.0, f)) for f in frames]
 
 
 def test_frame_count_rules(rng):
@@ -186,8 +187,8 @@ def test_scorer_rejects_bad_frames(rng):
     good = _scene_frames(rng, 1)[0]
     for bad in (good.astype(np.float32), good[..., 0], good[..., :2], np.zeros((4, 4, 3), np.uint8), "x"):
         with pytest.raises(XenError, match="RGB uint8|too small"):
-            scorer.update(bad)
-    scorer.update(good)  # the stream still works after a rejected frame
+            scorer.update(Frame(0.0, bad))
+    scorer.update(Frame(0.0, good))  # the stream still works after a rejected frame
 
 
 # -------------------------------------------------------------------------------------- training
@@ -282,6 +283,6 @@ def test_shipped_checkpoint_scores_a_dad_clip(shared_data):
     scorer = SceneScorer.from_checkpoint(None)
     assert {"ffp", "str"} <= set(scorer.calibration.experts)
     clip = sorted((shared_data / "dad").iterdir())[0]
-    out = [scorer.update(f.rgb) for f in iter_frames(clip, fps=20)]
+    out = [scorer.update(f) for f in iter_frames(clip, fps=20)]
     assert len(out) == 50 and out[3]["str"] is not None and out[4]["ffp"] is not None
     assert all(np.isfinite(o["ffp"]) for o in out[4:])

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 import torch
 
+from xen_core.inputs.frame import Frame
 from xen_core import runtime as rtm
 from xen_core.checkpoint import default_checkpoint_path, load_checkpoint
 from xen_core.errors import XenError
@@ -114,7 +115,7 @@ def test_missing_package_scorer_runs_on_torch(monkeypatch, rng):
     monkeypatch.setattr(rtm.importlib.util, "find_spec", lambda name: None)
     sc = SceneScorer(tiny_nets(), tiny_config(), runtime="onnxruntime")
     assert sc.runtime.name == "torch"
-    assert sc.update(moving_frames(1, rng)[0]) == {"ffp": None, "str": None}
+    assert sc.update(Frame(0.0, moving_frames(1, rng)[0])) == {"ffp": None, "str": None}
 
 
 # --- equality with eager torch ----------------------------------------------------------------------------
@@ -141,7 +142,7 @@ def test_compiled_runtime_equals_eager_on_random_nets(name, tmp_path, rng):
     eager = SceneScorer(nets, cfg, runtime="torch")
     fast = SceneScorer(nets, cfg, runtime=name, threads=1, cache=tmp_path)
     assert fast.runtime.name == name
-    assert_scores_close([fast.update(f) for f in frames], [eager.update(f) for f in frames], 1e-4)
+    assert_scores_close([fast.update(Frame(0.0, f)) for f in frames], [eager.update(Frame(0.0, f)) for f in frames], 1e-4)
 
 
 @pytest.mark.parametrize("name", COMPILED)
@@ -152,14 +153,14 @@ def test_compiled_runtime_equals_eager_on_real_frames(name, shared_data, tmp_pat
         pytest.skip(f"no shipped scene checkpoint at {path}")
     from xen_core.inputs.video import iter_frames
 
-    frames = [f.rgb for _, f in zip(range(12), iter_frames(shared_data / "udacity" / "solidWhiteRight.mp4", fps=10))]
+    frames = [f.image for _, f in zip(range(12), iter_frames(shared_data / "udacity" / "solidWhiteRight.mp4", fps=10))]
     ckpt = load_checkpoint(path, "scene")
     eager = SceneScorer.from_loaded(ckpt, runtime="torch")
     fast = SceneScorer.from_loaded(ckpt, runtime=name, threads=1, cache=tmp_path)
     assert fast.runtime.name == name
-    want = [eager.update(f) for f in frames]
+    want = [eager.update(Frame(0.0, f)) for f in frames]
     assert sum(w["ffp"] is not None for w in want) == len(frames) - 4
-    assert_scores_close([fast.update(f) for f in frames], want, 1e-4)
+    assert_scores_close([fast.update(Frame(0.0, f)) for f in frames], want, 1e-4)
 
 
 @pytest.mark.parametrize("name", ["torch", *COMPILED])
@@ -167,9 +168,9 @@ def test_causality_and_reset(name, tmp_path, rng):
     """Scores on a prefix do not change when frames are appended; reset() starts the clip anew."""
     sc = SceneScorer(tiny_nets(), tiny_config(), runtime=name, threads=1, cache=tmp_path)
     frames = moving_frames(8, rng)
-    full = [sc.update(f) for f in frames]
+    full = [sc.update(Frame(0.0, f)) for f in frames]
     sc.reset()
-    prefix = [sc.update(f) for f in frames[:6]]
+    prefix = [sc.update(Frame(0.0, f)) for f in frames[:6]]
     assert prefix == full[:6]
 
 
@@ -200,7 +201,7 @@ def test_cache_is_reused_keyed_by_weights_and_rebuilt_when_corrupt(name, tmp_pat
     assert any("rebuilding" in r.getMessage() for r in caplog.records)
     assert files[0].read_bytes() != b"not an onnx file"
     frames = moving_frames(7, rng)
-    assert [step_a.update(f) for f in frames] == [step_b.update(f) for f in frames]
+    assert [step_a.update(Frame(0.0, f)) for f in frames] == [step_b.update(Frame(0.0, f)) for f in frames]
 
 
 @pytest.mark.parametrize("name", COMPILED)

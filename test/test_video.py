@@ -34,28 +34,28 @@ def _video(tmp_path: Path, n: int, fps: float, name: str = "drive.avi") -> Path:
 def test_folder_resampled_by_stamp_keeps_file_numbers(tmp_path):
     d = _folder(tmp_path, 30)
     frames = read_clip(d, fps=30, rate=10)
-    assert [f.number for f in frames] == list(range(1, 31, 3))
-    assert np.allclose([f.t for f in frames], [(n - 1) / 30 for n in range(1, 31, 3)])
-    assert frames[0].rgb.dtype == np.uint8 and frames[0].rgb.shape == (24, 32, 3)
-    assert tuple(frames[0].rgb[0, 0]) == (255, 0, 0)
+    assert [f.index for f in frames] == list(range(1, 31, 3))
+    assert np.allclose([f.stamp for f in frames], [(n - 1) / 30 for n in range(1, 31, 3)])
+    assert frames[0].image.dtype == np.uint8 and frames[0].image.shape == (24, 32, 3)
+    assert tuple(frames[0].image[0, 0]) == (255, 0, 0)
 
 
 def test_folder_15fps_to_10hz_alternates(tmp_path):
     d = _folder(tmp_path, 13)
     # stamps k/15; the 10 Hz grid 0, .1, .2, ... keeps 0, 2/15, 3/15, 5/15, 6/15, ...
-    assert [f.number for f in iter_frames(d, fps=15)] == [1, 3, 4, 6, 7, 9, 10, 12, 13]
+    assert [f.index for f in iter_frames(d, fps=15)] == [1, 3, 4, 6, 7, 9, 10, 12, 13]
 
 
 def test_rate_none_keeps_every_frame(tmp_path):
     d = _folder(tmp_path, 5, start=7)
-    assert [f.number for f in iter_frames(d, fps=20, rate=None)] == [7, 8, 9, 10, 11]
+    assert [f.index for f in iter_frames(d, fps=20, rate=None)] == [7, 8, 9, 10, 11]
 
 
 def test_spec_fps_and_range(tmp_path):
     d = _folder(tmp_path, 40)
     src = parse_source(f"{d}@20:11-30")
     assert (src.fps, src.first, src.last, src.clip) == (20.0, 11, 30, "clipA")
-    nums = [f.number for f in iter_frames(src)]
+    nums = [f.index for f in iter_frames(src)]
     assert nums == list(range(11, 31, 2))
     assert parse_source(str(d), 5.0).fps == 5.0
 
@@ -66,11 +66,11 @@ def test_video_numbers_are_one_based_and_own_fps_wins(tmp_path):
     frames = read_clip(v, fps=99, rate=10)
     # 25 -> 10 Hz: stamps (n-1)/25 against the 0.1 s grid with a quarter-period (0.025 s)
     # tolerance: frame 3 (0.08 s) is due for 0.1, frame 6 (0.2), frame 8 (0.28 s) for 0.3, ...
-    nums = [f.number for f in frames]
+    nums = [f.index for f in frames]
     assert nums[:5] == [1, 3, 6, 8, 11]
     assert len(nums) == 20
     assert parse_source(v).clip == "drive"
-    assert [f.number for f in iter_frames(f"{v}:10-20", rate=None)] == list(range(10, 21))
+    assert [f.index for f in iter_frames(f"{v}:10-20", rate=None)] == list(range(10, 21))
 
 
 def test_errors(tmp_path):

@@ -27,9 +27,9 @@ def normal_dir(shared_data, tmp_path_factory):
     d.mkdir()
     n_last = int(SECONDS * 25)
     for fr in iter_frames(src, None, None):
-        if fr.number > n_last:
+        if fr.index > n_last:
             break
-        cv2.imwrite(str(d / f"{fr.number:04d}.png"), cv2.cvtColor(fr.rgb, cv2.COLOR_RGB2BGR))
+        cv2.imwrite(str(d / f"{fr.index:04d}.png"), cv2.cvtColor(fr.image, cv2.COLOR_RGB2BGR))
     rows = (shared_data / "udacity" / "solidWhiteRight.tracks.csv").read_text().splitlines()
     keep = [rows[0]] + [r for r in rows[1:] if int(r.split(",")[0]) <= n_last]
     (d / "tracks.csv").write_text("\n".join(keep) + "\n")

@@ -41,6 +41,8 @@ from tqdm import tqdm
 from xen_core import MODEL_RATE_HZ
 from xen_core.checkpoint import Checkpoint, resolve_checkpoint
 from xen_core.errors import XenError
+from xen_core.experts.offline import clip_frames, score_frames
+from xen_core.inputs.frame import Frame
 from xen_core.inputs.tracks import TrackClip
 from xen_core.inputs.video import iter_frames
 from xen_core.scores.calibration import Calibration, calibrate_clips
@@ -121,6 +123,14 @@ class BaselineScorer:
         """The scorer of a loaded checkpoint."""
         raise NotImplementedError
 
+    def update(self, frame: Frame) -> dict[str, float | None]:
+        """Score one model-rate frame (its image, and its boxes for the box baselines): ``{column: score}``."""
+        return {self.column: self.score(frame.image, frame.boxes)}
+
+    def score(self, rgb, boxes=None, flow=None) -> float | None:  # pragma: no cover - overridden
+        """The baseline's score of frame t from its image (and boxes, flow); None while not ready."""
+        raise NotImplementedError
+
     def _check(self, rgb) -> bool:
         if valid_rgb(rgb):
             return True
@@ -154,7 +164,7 @@ def score_source(scorer, source, tracks: Mapping[int, Mapping[int, Sequence[floa
                  rate: float | None = None, progress: bool = False) -> ClipScores:
     """Score one clip frame by frame: ``ClipScores(frames, {scorer.column: values})`` (NaN = not ready).
 
-    The frames drive the clock (:func:`xen_core.inputs.video.iter_frames` at the model rate) and each kept
+    The frames drive the clock (:func:`xen_core.experts.offline.clip_frames` at the model rate) and each kept
     frame's boxes (by input frame number) go to the scorer, exactly as ``xen evaluate`` does.
 
     Args:
@@ -164,14 +174,8 @@ def score_source(scorer, source, tracks: Mapping[int, Mapping[int, Sequence[floa
         rate: Model rate (default: the scorer's).
         progress: A tqdm bar over the frames.
     """
-    scorer.reset()
-    frames, values = [], []
-    for fr in tqdm(iter_frames(source, rate=rate or scorer.rate), desc=f"score {scorer.column}", unit="frame",
-                   disable=not progress, leave=False):
-        s = scorer.update(fr.rgb, (tracks or {}).get(fr.number, {}))
-        frames.append(fr.number)
-        values.append(np.nan if s is None else float(s))
-    return ClipScores(np.array(frames, np.int64), {scorer.column: np.array(values, float)})
+    frames = clip_frames(source, tracks or {}, model_rate_hz=rate or scorer.rate)
+    return score_frames({scorer.column: scorer}, frames, progress=progress, desc=f"score {scorer.column}")
 
 
 # ------------------------------------------------------------------------------------------ image training
@@ -219,8 +223,8 @@ def load_clip(name: str, frames, size: tuple[int, int]) -> ClipFrames:
     """Keep ``frames`` (an iterable of :class:`~xen_core.inputs.video.Frame`) at ``size``."""
     numbers, images = [], []
     for fr in frames:
-        numbers.append(fr.number)
-        images.append(resize_rgb(fr.rgb, size))
+        numbers.append(fr.index)
+        images.append(resize_rgb(fr.image, size))
     if not images:
         raise XenError(f"clip {name}: no frames")
     return ClipFrames(name, np.array(numbers, np.int64), np.stack(images))
@@ -278,7 +282,7 @@ def stream_scores(scorer, clips: Sequence[ClipFrames]) -> dict[str, ClipScores]:
     out = {}
     for c in clips:
         scorer.reset()
-        vals = [scorer.update(img) for img in c.images]
+        vals = [scorer.score(img) for img in c.images]
         out[c.name] = ClipScores(c.numbers.copy(), {scorer.column: np.array([np.nan if v is None else v for v in vals])})
     return out
 

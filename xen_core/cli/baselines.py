@@ -64,7 +64,7 @@ def _paired_tracks(sources, tracks: list[str] | None, fmt: str, image_size: str 
         sz = size
         if sz is None and fmt == "csv":
             first = next(iter(iter_frames(src, rate=None)))
-            sz = (first.rgb.shape[1], first.rgb.shape[0])
+            sz = (first.image.shape[1], first.image.shape[0])
         clip = next(iter(read_tracks(t, fmt, sz, source_fps(src)).values()))
         out[src.clip] = restrict_tracks(clip, src.first, src.last, src.clip)
     return out

@@ -121,25 +121,15 @@ def add_score(sub: argparse._SubParsersAction) -> None:
 
 def score_clips(scorer, sources, progress: bool = True) -> dict:
     """``{clip: ClipScores}`` of ``sources``, streamed frame by frame through ``scorer``."""
-    import numpy as np
-    from tqdm import tqdm
-
-    from xen_core.scores.io import ClipScores
+    from xen_core.experts.offline import score_frames
     from xen_core.inputs.video import iter_frames
 
     out = {}
     for src in sources:
         if src.clip in out:
             raise XenError(f"two sources have the clip name {src.clip!r}")
-        scorer.reset()
-        frames, ffp, strs = [], [], []
-        for fr in tqdm(iter_frames(src, rate=scorer.rate), desc=f"score {src.clip}", unit="frame",
-                       disable=not progress, leave=False):
-            s = scorer.update(fr.rgb)
-            frames.append(fr.number)
-            ffp.append(np.nan if s["ffp"] is None else s["ffp"])
-            strs.append(np.nan if s["str"] is None else s["str"])
-        out[src.clip] = ClipScores(np.array(frames, np.int64), {"ffp": np.array(ffp), "str": np.array(strs)})
+        out[src.clip] = score_frames({"scene": scorer}, iter_frames(src, rate=scorer.rate), progress=progress,
+                                     desc=f"score {src.clip}")
     return out
 
 

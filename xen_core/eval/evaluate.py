@@ -209,7 +209,7 @@ def score_clip(clip: EvalClip, scorers: Mapping[str, object], model_rate_hz: flo
             from xen_core.inputs.tracks import read_tracks
             from xen_core.inputs.video import iter_frames
 
-            h, w = next(iter_frames(clip.frames, clip.fps, model_rate_hz)).rgb.shape[:2]
+            h, w = next(iter_frames(clip.frames, clip.fps, model_rate_hz)).image.shape[:2]
             tracks = next(iter(read_tracks(clip.tracks, "csv", (w, h), clip.fps).values())).boxes
     return score_frames(scorers, clip_frames(clip.frames, tracks, fps=clip.fps, model_rate_hz=model_rate_hz),
                         desc=clip.name)

@@ -41,8 +41,7 @@ def clip_frames(source: Any = None, tracks: Mapping[int, Boxes] | None = None, *
         from xen_core.inputs.video import iter_frames
 
         for fr in iter_frames(source, fps, model_rate_hz):
-            boxes = None if tracks is None else tracks.get(fr.number, {})
-            yield Frame(fr.t, fr.rgb, boxes, fr.number)
+            yield fr if tracks is None else Frame(fr.stamp, fr.image, tracks.get(fr.index, {}), fr.index)
         return
     if tracks is None:
         raise ValueError("clip_frames needs a frames source or tracks")
@@ -86,6 +85,24 @@ def score_frames(scorers: Mapping[str, Any], frames: Iterable[Frame], progress: 
                 v = out.get(c)
                 cols[c].append(np.nan if v is None else float(v))
     return ClipScores(np.array(numbers, dtype=np.int64), {c: np.array(v, dtype=float) for c, v in cols.items()})
+
+
+def score_track_clips(name: str, scorer: Any, clips: Mapping[str, Any], model_rate_hz: float | None = MODEL_RATE_HZ,
+                      fps: float | None = None, progress: bool = False) -> dict[str, ClipScores]:
+    """``{clip: ClipScores}`` of a box scorer run over tracks-only clips (``TrackClip``; frames without images).
+
+    Args:
+        name: The scorer's registry name (its columns).
+        scorer: A box scorer (``frame_inputs`` has ``boxes``).
+        clips: ``{clip name: TrackClip}``.
+        model_rate_hz: Model rate (None keeps every frame).
+        fps: Input rate override (else each clip's own).
+        progress: A tqdm bar over the clips.
+    """
+    from tqdm import tqdm
+
+    return {c: score_frames({name: scorer}, clip.frames(fps or clip.fps, model_rate_hz))
+            for c, clip in tqdm(clips.items(), desc=f"score {name}", unit="clip", disable=not progress)}
 
 
 def load_scorers(names: Sequence[str], checkpoints: str | Path | None = None, **options: Any) -> dict[str, Any]:

@@ -196,7 +196,7 @@ def track_frames(frames: Iterable[Any], tracker: Tracker, progress: bool = False
 
         it = tqdm(frames, total=total, desc=desc, unit="frame", leave=False)
     for fr in it:
-        yield fr, tracker.update(fr.rgb)
+        yield fr, tracker.update(fr.image)
 
 
 def count_model_frames(source: Any, fps: float | None, rate: float | None) -> int | None:
@@ -247,8 +247,8 @@ def track_source(source: Any, out: str | Path | None = None, fps: float | None =
     n = 0
     total = count_model_frames(source, fps, rate) if progress else None
     for fr, boxes in track_frames(iter_frames(source, fps, rate), tracker, progress, total):
-        size = (fr.rgb.shape[1], fr.rgb.shape[0])
-        rows.extend(rows_for_frame(fr.number, boxes))
+        size = (fr.image.shape[1], fr.image.shape[0])
+        rows.extend(rows_for_frame(fr.index, boxes))
         n += 1
     if out is not None:
         write_tracks_csv(rows, out)

@@ -30,19 +30,11 @@ import numpy as np
 
 from xen_core import MODEL_RATE_HZ
 from xen_core.errors import XenError
+from xen_core.inputs.frame import Frame
 from xen_core.inputs.timing import RateSubsampler
 
 IMAGE_EXTS = (".jpg", ".jpeg", ".png", ".bmp", ".tif", ".tiff", ".ppm", ".webp")
 VIDEO_EXTS = (".mp4", ".avi", ".mov", ".mkv", ".webm", ".m4v", ".mpg", ".mpeg")
-
-
-@dataclass
-class Frame:
-    """One frame: input frame ``number``, stamp ``t`` (s) and ``rgb`` (uint8 HxWx3)."""
-
-    number: int
-    t: float
-    rgb: np.ndarray
 
 
 @dataclass
@@ -180,7 +172,7 @@ def iter_frames(source: str | Path | Source, fps: float | None = None,
             if bgr is None:
                 raise XenError(f"{p}: unreadable image")
             count += 1
-            yield Frame(n, t, cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB))
+            yield Frame(t, cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB), index=n)
     else:
         cap = cv2.VideoCapture(str(src.path))
         if not cap.isOpened():
@@ -201,7 +193,7 @@ def iter_frames(source: str | Path | Source, fps: float | None = None,
                 if not sub.update(t):
                     continue
                 count += 1
-                yield Frame(n, t, cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB))
+                yield Frame(t, cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB), index=n)
         finally:
             cap.release()
         if n == 0:

@@ -143,7 +143,7 @@ def score_calibration_data(ck, data: Sequence[Mapping[str, Any]] | None = None, 
         if max_seconds is not None:
             parsed = parse_source(frames, e.get("fps"))
             in_fps = source_fps(parsed)
-            first = next(iter_frames(parsed, in_fps, None)).number
+            first = next(iter_frames(parsed, in_fps, None)).index
             src = Source(parsed.path, parsed.fps, None, int(first + max_seconds * in_fps))
         clip = EvalClip(clip_name(frames), src, float(e.get("fps", 10.0)), None, tracks)
         if spec.fused:

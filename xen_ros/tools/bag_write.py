@@ -52,7 +52,7 @@ def from_video(source: str, output: str | Path, tracks: str | None = None, track
         first = next(frames)
     except StopIteration:
         raise XenError(f"{source}: no frames") from None
-    h, w = first.rgb.shape[:2]
+    h, w = first.image.shape[:2]
     track_boxes = None
     if tracks:
         from xen_core.inputs.tracks import read_tracks
@@ -81,28 +81,28 @@ def from_video(source: str, output: str | Path, tracks: str | None = None, track
             yield from frames
 
         for fr in frames_all():
-            stamp = cv.sec_to_ns(start + fr.t)
+            stamp = cv.sec_to_ns(start + fr.stamp)
             if transport == "compressed":
-                img = cv.rgb_to_compressed(fr.rgb, stamp, frame_id)
+                img = cv.rgb_to_compressed(fr.image, stamp, frame_id)
             else:
-                img = cv.rgb_to_image(fr.rgb, stamp, frame_id, encoding)
+                img = cv.rgb_to_image(fr.image, stamp, frame_id, encoding)
             writer.write(img_conn, stamp, serialize_message(img))
-            writer.write(info_conn, stamp, serialize_message(cv.camera_info(fr.rgb.shape[1], fr.rgb.shape[0],
+            writer.write(info_conn, stamp, serialize_message(cv.camera_info(fr.image.shape[1], fr.image.shape[0],
                                                                             stamp, frame_id)))
             if box_conn is not None:
-                b = cv.Boxes.from_normalized(track_boxes.get(fr.number, {}), w, h)
+                b = cv.Boxes.from_normalized(track_boxes.get(fr.index, {}), w, h)
                 nboxes += len(b)
                 writer.write(box_conn, stamp, serialize_message(cv.boxes_to_cloud(b, stamp, frame_id)))
             n += 1
             bar.update()
         bar.close()
         # Frame numbers follow the input's rate, also when the bag is subsampled (--rate).
-        for k, v in zip(CUSTOM_KEYS, (repr(float(in_fps)), str(first.number), repr(float(start)), src.clip)):
+        for k, v in zip(CUSTOM_KEYS, (repr(float(in_fps)), str(first.index), repr(float(start)), src.clip)):
             writer.set_custom_data(k, v)
     except BaseException:
         writer.close()
         raise
     writer.close()
-    return {"frames": n, "boxes": nboxes, "fps": in_fps, "first_frame": first.number, "size": (w, h),
+    return {"frames": n, "boxes": nboxes, "fps": in_fps, "first_frame": first.index, "size": (w, h),
             "topics": [c.topic for c in (img_conn, info_conn, box_conn) if c is not None]}
 

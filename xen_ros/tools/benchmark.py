@@ -54,8 +54,8 @@ def demo_frames(n: int = 60) -> tuple[list[np.ndarray], list[dict[int, np.ndarra
     tracks = next(iter(read_tracks(DEMO_TRACKS, "csv", (640, 360), 25.0).values())).boxes
     frames, boxes = [], []
     for fr in iter_frames(DEMO_CLIP, None, 10.0):
-        frames.append(cv2.resize(fr.rgb, (FRAME_SIZE[1], FRAME_SIZE[0]), interpolation=cv2.INTER_AREA))
-        boxes.append(tracks.get(fr.number, {}))
+        frames.append(cv2.resize(fr.image, (FRAME_SIZE[1], FRAME_SIZE[0]), interpolation=cv2.INTER_AREA))
+        boxes.append(tracks.get(fr.index, {}))
         if len(frames) == n:
             break
     return frames, boxes
@@ -82,51 +82,25 @@ def paper_scene_checkpoint(path: Path) -> Path:
 
 
 def offline_throughput(scene_ckpt: Path | None, frames, boxes) -> dict[str, dict[str, float]]:
-    """Time each expert's streaming ``update`` on the same frames."""
-    from xen_core.experts.behavior import BehaviorScorer
-    from xen_core.inputs.flow import DISFlow
-    from xen_core.experts.interaction import InteractionScorer
-    from xen_core.experts.scene import SceneScorer
+    """Time each registry entry's streaming ``update(frame)`` (experts and baselines) on the same frames."""
+    from xen_core.experts import REGISTRY
+    from xen_core.inputs.frame import Frame
 
     out = {}
-    scorers = {"scene": SceneScorer.from_checkpoint(scene_ckpt), "interaction": InteractionScorer.from_checkpoint(None),
-               "behavior": BehaviorScorer.from_checkpoint(None)}
-    flow = DISFlow()
-    for name, s in scorers.items():
+    for name, spec in REGISTRY.items():
+        s = spec.build(str(scene_ckpt) if (name == "scene" and scene_ckpt) else None, threads=1)
         s.reset()
         ms = []
-        prev = None
-        for rgb, b in zip(frames, boxes):
+        for k, (rgb, b) in enumerate(zip(frames, boxes)):
             t0 = time.perf_counter()
-            if name == "scene":
-                s.update(rgb)
-            elif name == "interaction":
-                s.update(b)
-            else:
-                kw = {}
-                if "flow" in s.inputs:
-                    kw["flow"] = None if prev is None else flow.compute(prev, rgb)
-                if "image" in s.inputs:
-                    kw["image"] = rgb
-                s.update(b, **kw)
+            s.update(Frame(k / 10.0, rgb, b, k))
             ms.append(1e3 * (time.perf_counter() - t0))
-            prev = rgb
         ms = ms[2:]  # first calls include lazy initialisation
-        out[name] = {"p50_ms": pct(ms, 50), "p99_ms": pct(ms, 99), "fps": 1e3 / max(np.mean(ms), 1e-9), "frames": len(ms)}
-    from xen_core.baselines import SCORERS
-
-    for name, cls in SCORERS.items():  # the paper's baselines, timed the same way
-        s = cls.from_checkpoint(None)
-        s.reset()
-        ms = []
-        for rgb, b in zip(frames, boxes):
-            t0 = time.perf_counter()
-            s.update(rgb, b)
-            ms.append(1e3 * (time.perf_counter() - t0))
-        ms = ms[2:]
         out[name] = {"p50_ms": pct(ms, 50), "p99_ms": pct(ms, 99), "fps": 1e3 / max(np.mean(ms), 1e-9),
                      "frames": len(ms)}
-    t = []
+    from xen_core.inputs.flow import DISFlow
+
+    flow, t = DISFlow(), []
     for a, b in zip(frames[:-1], frames[1:]):
         t0 = time.perf_counter()
         flow.compute(a, b)

@@ -29,7 +29,7 @@ class AnoPredScorer(ImageScorer):
         self.last_error_map: np.ndarray | None = None
 
     @torch.no_grad()
-    def update(self, rgb: np.ndarray, boxes=None, flow=None) -> float | None:
+    def score(self, rgb: np.ndarray, boxes=None, flow=None) -> float | None:
         """Score frame t against the prediction made at t-1, then predict frame t+1."""
         if not self._check(rgb):
             return None

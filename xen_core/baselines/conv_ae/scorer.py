@@ -26,7 +26,7 @@ class ConvAEScorer(ImageScorer):
         self.last_recon_error: float | None = None
 
     @torch.no_grad()
-    def update(self, rgb: np.ndarray, boxes=None, flow=None) -> float | None:
+    def score(self, rgb: np.ndarray, boxes=None, flow=None) -> float | None:
         """Push frame t; once T frames are stacked, reconstruct and return the MSE of frame t."""
         if not self._check(rgb):
             return None

@@ -54,7 +54,7 @@ class FOLScorer(BaselineScorer):
         self._prev: np.ndarray | None = None
         self.last_objects: list[tuple[np.ndarray, float]] = []
 
-    def update(self, rgb: np.ndarray | None, boxes: Mapping[int, Sequence[float]] | None = None,
+    def score(self, rgb: np.ndarray | None, boxes: Mapping[int, Sequence[float]] | None = None,
                flow: np.ndarray | None = None) -> float | None:
         """Score frame t (eq. fol-anomaly-score, unscaled), then predict t+1 .. t+10 of every object.
 
@@ -80,18 +80,3 @@ class FOLScorer(BaselineScorer):
         clean, _ = sanitize_boxes(boxes)
         self.last_objects = [(np.asarray(clean.get(tid, mean), np.float64), sc) for tid, sc, mean in objs]
         return s
-
-
-class BoxOnly:
-    """Adapter for track-driven scoring: ``update(boxes)`` -> ``FOLScorer.update(None, boxes)``."""
-
-    def __init__(self, scorer: FOLScorer) -> None:
-        self.scorer = scorer
-
-    def reset(self) -> None:
-        """Reset the wrapped scorer."""
-        self.scorer.reset()
-
-    def update(self, boxes, **kw) -> float | None:
-        """One frame's boxes, no image."""
-        return self.scorer.update(None, boxes, **kw)

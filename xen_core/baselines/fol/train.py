@@ -20,13 +20,14 @@ import torch
 from xen_core import MODEL_RATE_HZ
 from xen_core.baselines.common import score_source
 from xen_core.baselines.fol.model import fol_config, model_from_config
-from xen_core.baselines.fol.scorer import BoxOnly, FOLScorer
+from xen_core.baselines.fol.scorer import FOLScorer
 from xen_core.checkpoint import Checkpoint
 from xen_core.errors import XenError
 from xen_core.experts.behavior.model import BehaviorModel
 from xen_core.experts.behavior.train import BATCH_SIZE, LEARNING_RATE, POSITIONS, batch_loss, prepare_runs, windows
 from xen_core.inputs.frames import FrameSource
-from xen_core.inputs.tracks import TrackClip, score_clips, split_clips
+from xen_core.experts.offline import score_track_clips
+from xen_core.inputs.tracks import TrackClip, split_clips
 from xen_core.scores.calibration import calibrate_clips
 from xen_core.scores.io import ClipScores
 from xen_core.training import fit
@@ -149,8 +150,7 @@ def train_fol(
     if sources is not None and "flow" in config.inputs:
         clips = {c: score_source(scorer, sources[c], tracks[c].boxes, rate_hz, progress=progress) for c in tracks}
     else:
-        raw = score_clips(BoxOnly(scorer), dict(tracks), "fol", rate_hz, progress=progress)
-        clips = {c: ClipScores(s.frames, s.columns) for c, s in raw.items()}
+        clips = score_track_clips("fol", scorer, dict(tracks), rate_hz, progress=progress)
     cal = calibrate_clips(clips, fs=rate_hz, experts=["fol"])
     m = {"validation_loss": res.best_val,
          "validation_loss_kind": ("MSE of normalised boxes over the delta=10 horizon" if w_val

@@ -60,12 +60,12 @@ class FOLEnsembleScorer(BaselineScorer):
         self.fol.reset()
         self.last_map: np.ndarray | None = None
 
-    def update(self, rgb: np.ndarray, boxes: Mapping[int, Sequence[float]] | None = None,
+    def score(self, rgb: np.ndarray, boxes: Mapping[int, Sequence[float]] | None = None,
                flow: np.ndarray | None = None) -> float | None:
         """Update AnoPred and FOL with frame t and return the fused map's mean (None until AnoPred scores)."""
         ok = self._check(rgb)
-        a = self.anopred.update(rgb) if ok else None
-        self.fol.update(rgb if ok else None, boxes, flow)
+        a = self.anopred.score(rgb) if ok else None
+        self.fol.score(rgb if ok else None, boxes, flow)
         if a is None:
             return None
         err = self.anopred.last_error_map

@@ -40,8 +40,8 @@ def measure_scales(anopred_scorer: AnoPredScorer, fol_scorer: FOLScorer, sources
         fol_scorer.reset()
         boxes = tracks.get(name) or {}
         for fr in iter_frames(src, rate=rate_hz):
-            a = anopred_scorer.update(fr.rgb)
-            fol_scorer.update(fr.rgb, boxes.get(fr.number, {}))
+            a = anopred_scorer.score(fr.image)
+            fol_scorer.score(fr.image, boxes.get(fr.index, {}))
             if a is not None:
                 errs.append(float(anopred_scorer.last_error_map.mean()))
             objs += [s for _, s in fol_scorer.last_objects]

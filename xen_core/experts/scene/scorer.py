@@ -38,6 +38,7 @@ from xen_core.scores.calibration import Calibration
 from xen_core.checkpoint import Checkpoint, resolve_checkpoint
 from xen_core.inputs.depth import DepthProvider, make_depth_provider
 from xen_core.errors import XenError
+from xen_core.inputs.frame import Frame
 from xen_core.inputs.flow import FlowProvider, _check_rgb, make_flow_provider, resize_flow
 from xen_core.experts.scene.losses import LAMBDA_D, LAMBDA_TV, neg_psnr, str_loss
 from xen_core.experts.scene.model import SCENE_SIZE, T_FFP, SceneNets, profile_from_config
@@ -153,6 +154,8 @@ class SceneScorer:
         cache: Cache directory of the ONNX export (default ``$XEN_CACHE_DIR`` or ``~/.cache/xen/runtime``).
     """
 
+    frame_inputs = ("image",)
+
     def __init__(self, nets: SceneNets, config: dict[str, Any], calibration: Calibration | None = None,
                  flow: FlowProvider | None = None, depth: DepthProvider | None = None, runtime: str = "torch",
                  threads: int | None = None, cache: str | Path | None = None) -> None:
@@ -218,17 +221,19 @@ class SceneScorer:
         self._pending: torch.Tensor | None = None  # \hat I_t predicted at t-1, in [-1, 1]
         self.frames = 0
 
-    def update(self, rgb: np.ndarray) -> dict[str, float | None]:
-        """Score one RGB uint8 HxWx3 frame at the model rate.
+    def update(self, frame: Frame) -> dict[str, float | None]:
+        """Score one model-rate frame from its RGB uint8 HxWx3 image (flow and disparity computed here).
 
         Returns:
             ``{"ffp": s_ffp or None, "str": s_str or None}``; ``str`` from the
             T_ffp-th frame of the clip, ``ffp`` from the (T_ffp+1)-th.
 
         Raises:
-            XenError: On a frame that is not RGB uint8 HxWx3.
+            XenError: On a frame without an image, or one that is not RGB uint8 HxWx3.
         """
-        img, flow, disp = self.features.update(rgb)
+        if frame.image is None:
+            raise XenError("the scene expert needs the frame's image")
+        img, flow, disp = self.features.update(frame.image)
         return self.step(img, flow, disp)
 
     @torch.inference_mode()

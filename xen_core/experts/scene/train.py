@@ -41,7 +41,7 @@ from xen_core.experts.scene.losses import LAMBDA_D, LAMBDA_TV, ffp_loss, neg_psn
 from xen_core.experts.scene.model import SCENE_SIZE, T_FFP, SceneNets, SceneProfile
 from xen_core.experts.scene.scorer import SceneFeatures, SceneScorer, flow_tensor, image_tensor
 from xen_core.scores.io import ClipScores
-from xen_core.inputs.video import Frame
+from xen_core.inputs.frame import Frame
 
 #: Table 8.
 BATCH_SIZE = 4
@@ -71,8 +71,8 @@ def extract_clip(name: str, frames: Iterable[Frame], features: SceneFeatures, pr
     features.reset()
     numbers, images, flows, disps = [], [], [], []
     for fr in tqdm(frames, desc=f"flow {name}", unit="frame", disable=not progress, leave=False):
-        img, flow, disp = features.update(fr.rgb)
-        numbers.append(fr.number)
+        img, flow, disp = features.update(fr.image)
+        numbers.append(fr.index)
         images.append(img)
         disps.append(disp)
         if flow is not None:

@@ -15,6 +15,7 @@ from typing import Iterator, Mapping, Sequence
 import numpy as np
 
 from xen_core.errors import XenError
+from xen_core.inputs.frame import Frame
 
 log = logging.getLogger("xen.tracks")
 
@@ -86,6 +87,16 @@ class TrackClip:
             if fps and rate_hz and not sub.update((f - self.start) / fps):
                 continue
             yield f, self.boxes.get(f, {})
+
+    def frames(self, fps: float | None = None, model_rate_hz: float | None = None) -> Iterator[Frame]:
+        """The clip's model-rate frames as a scorer takes them: ``Frame(stamp, None, boxes, frame)``.
+
+        Stamps are ``(frame - start) / fps``, as ``xen_core.inputs.video.iter_frames`` and ``xen bag
+        from-video`` give the clip's images, so the box experts keep the same frames offline and online.
+        """
+        fps = fps or self.fps
+        for f, boxes in self.iter_frames(fps, model_rate_hz):
+            yield Frame((f - self.start) / fps if fps else float(f), None, boxes, f)
 
     def track_ids(self) -> list[int]:
         return sorted({t for fr in self.boxes.values() for t in fr})
