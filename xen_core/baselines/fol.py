@@ -132,7 +132,7 @@ def train_fol(
     t0 = time.time()
     ck_beh, hist = train_behavior(dict(tracks), config, frame_sources, epochs=epochs, max_steps=max_steps,
                                   batch_size=batch_size, lr=lr, val_fraction=val_fraction, seed=seed,
-                                  rate_hz=rate_hz, progress=progress)
+                                  model_rate_hz=rate_hz, progress=progress, check=False)
     model = model_from_config(ck_beh.config, ck_beh.state_dict)
     scorer = FOLScorer(model)
     if sources is not None and "flow" in config.inputs:

@@ -21,6 +21,8 @@ def _frames(args: argparse.Namespace, clips) -> dict:
 
     if not args.frames:
         return {}
+    if args.format == "mixed":
+        raise XenError("--frames needs tracks of one format (give --format)")
     if len(args.frames) != len(clips):
         raise XenError(f"--frames needs one folder or video per tracks file: {len(args.frames)} for {len(clips)}")
     base = 1 if args.format == "csv" else 0
@@ -33,18 +35,20 @@ def _train(args: argparse.Namespace) -> int:
 
     set_threads(args.threads)
     inputs = parse_inputs(args.inputs)
-    clips = load_clips(args)
+    clips = load_clips(args, allow_mixed=True)
     frames = _frames(args, clips)
     if len(inputs) > 1 and not frames:
         raise XenError(f"--inputs {','.join(inputs)} needs --frames (KITTI labels have no frames: use --inputs box)")
-    cfg = BehaviorConfig(inputs=inputs, score=args.score)
+    cfg = BehaviorConfig(inputs=inputs, score=args.score, velocity_prior=args.velocity_prior)
     ck, hist = train_behavior(clips, cfg, frames, epochs=args.epochs, max_steps=args.max_steps,
                               batch_size=args.batch_size, lr=args.lr, val_fraction=args.val_fraction,
                               seed=args.seed, progress=not args.no_progress, meta=train_meta(args, clips))
     ck.save(args.output)
     cal = ck.calibration["beh"]
+    best = hist["best"]
     print(f"wrote {args.output}: inputs {'+'.join(inputs)}, {hist['n_train']} train / {hist['n_val']} val windows, "
-          f"{hist['steps']} steps, best validation MSE {hist['best_val_loss']:.3g}, "
+          f"{hist['steps']} steps, best validation MSE {hist['best_val_loss']:.3g} (constant velocity "
+          f"{best['cv']:.3g}, copy last box {best['copy']:.3g}), "
           f"calibrated tau_beh = {cal.threshold:.4g} ({args.score})")
     return 0
 
@@ -87,6 +91,9 @@ def add_train(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--frames", nargs="+", default=None, metavar="PATH", help="frames per tracks file (flow/image)")
     p.add_argument("--score", choices=["scaled", "unscaled"], default="scaled",
                    help="score the checkpoint defaults to: scaled by the predicted height (Xen) or FOL's unscaled")
+    p.add_argument("--velocity-prior", action=argparse.BooleanOptionalAction, default=True,
+                   help="decode a residual over constant velocity (docs/behavior.md; --no-velocity-prior: the paper's "
+                        "decoder from P_t|t = 0 alone)")
     p.set_defaults(func=_train)
 
 

@@ -21,6 +21,8 @@ Tracks formats (--format, guessed from the file suffix when not given):
   csv    MOT-style frame,track_id,label,x1,y1,x2,y2,score in pixels; needs --image-size
   dota   DoTA per-clip annotation .json (labels[].objects[].obj_track_id / bbox x1y1x2y2);
          1280x720, 10 fps
+Training may mix formats (no --format): each file is read in the format of its suffix, and
+--image-size / --fps then apply to the csv files only.
 A folder given to --tracks means every file of the format in it. The clip name is the
 file stem (its folder's name for a file called tracks.csv, as in the DAD layout)."""
 
@@ -41,8 +43,8 @@ def add_tracks_args(p: argparse.ArgumentParser, required_format: bool = False) -
     p.add_argument("--no-progress", action="store_true", help="no progress bars")
 
 
-def expand_tracks(paths: list[str], fmt: str | None) -> tuple[list[Path], str]:
-    """Expand folders and settle the format."""
+def expand_tracks(paths: list[str], fmt: str | None, allow_mixed: bool = False) -> tuple[list[Path], str]:
+    """Expand folders and settle the format (``"mixed"`` when ``allow_mixed`` and the suffixes differ)."""
     out: list[Path] = []
     for s in paths:
         p = Path(s)
@@ -59,21 +61,37 @@ def expand_tracks(paths: list[str], fmt: str | None) -> tuple[list[Path], str]:
             out.append(p)
     if fmt is None:
         fmts = {FORMAT_BY_SUFFIX.get(p.suffix.lower()) for p in out}
-        if len(fmts) != 1 or None in fmts:
+        if None in fmts or (len(fmts) != 1 and not allow_mixed):
             raise XenError("cannot tell the tracks format from the file suffixes; give --format kitti|csv|dota")
-        fmt = fmts.pop()
+        fmt = fmts.pop() if len(fmts) == 1 else "mixed"
     return out, fmt
 
 
-def load_clips(args: argparse.Namespace):
-    """``{clip: TrackClip}`` from the tracks options."""
+def load_clips(args: argparse.Namespace, allow_mixed: bool = False):
+    """``{clip: TrackClip}`` from the tracks options.
+
+    With ``allow_mixed`` (training) and no ``--format``, files of different suffixes are read each in the
+    format of its suffix; then ``--image-size`` and ``--fps`` apply to the csv files, and kitti / dota files
+    keep their native 10 fps.
+    """
     from xen_core.inputs.tracks import read_tracks
 
-    files, fmt = expand_tracks(args.tracks, args.format)
+    files, fmt = expand_tracks(args.tracks, args.format, allow_mixed)
     args.format = fmt
     if args.fps is not None and not args.fps > 0:
         raise XenError(f"--fps must be > 0, got {args.fps}")
-    return read_tracks(files, fmt, args.image_size, args.fps or MODEL_RATE_HZ)
+    if fmt != "mixed":
+        return read_tracks(files, fmt, args.image_size, args.fps or MODEL_RATE_HZ)
+    clips: dict = {}
+    for f in sorted({FORMAT_BY_SUFFIX[p.suffix.lower()] for p in files}):
+        group = [p for p in files if FORMAT_BY_SUFFIX[p.suffix.lower()] == f]
+        csv = f == "csv"
+        part = read_tracks(group, f, args.image_size if csv else None, (args.fps if csv else None) or MODEL_RATE_HZ)
+        for name in part:
+            if name in clips:
+                raise XenError(f"{part[name].source}: clip name {name!r} is also the name of {clips[name].source}")
+        clips.update(part)
+    return clips
 
 
 
@@ -109,15 +127,19 @@ def _train(args: argparse.Namespace) -> int:
     from xen_core.experts.interaction.train import train_interaction
 
     set_threads(args.threads)
-    clips = load_clips(args)
-    cfg = InteractionConfig(tau_std=args.tau_std)
+    clips = load_clips(args, allow_mixed=True)
+    cfg = InteractionConfig(tau_std=args.tau_std, latent_relu=args.latent_relu, input_norm=args.input_norm,
+                            input_gain=args.input_gain)
     ck, hist = train_interaction(clips, cfg, epochs=args.epochs, max_steps=args.max_steps,
                                  batch_size=args.batch_size, lr=args.lr, val_fraction=args.val_fraction,
                                  seed=args.seed, progress=not args.no_progress, meta=train_meta(args, clips))
     ck.save(args.output)
     cal = ck.calibration["int"]
+    refs = hist["references"]
     print(f"wrote {args.output}: {hist['n_train']} train / {hist['n_val']} val pair windows, "
-          f"{hist['steps']} steps, best validation loss {hist['best_val_loss']:.4f} (eq. im-loss), "
+          f"{hist['steps']} steps, best validation loss {hist['best_val_loss']:.4f} (eq. im-loss; copy anchor "
+          f"{refs['copy_anchor']:.4f}, linear extrapolation {refs['linear_extrapolation']:.4f}), latent variance "
+          f"{hist['best']['latent_var']:.3g}, "
           f"calibrated tau_int = {cal.threshold:.4g} (mean {cal.mean:.4g}, std {cal.std:.4g})")
     return 0
 
@@ -151,6 +173,13 @@ def add_train(sub: argparse._SubParsersAction) -> None:
     add_tracks_args(p)
     add_train_common(p, epochs=10, batch=BATCH_SIZE, lr=LEARNING_RATE)
     p.add_argument("--tau-std", type=float, default=TAU_STD, help="lower bound of lambda_std in eq. (im-loss)")
+    p.add_argument("--latent-relu", action="store_true",
+                   help="ReLU after phi_z as Sec. 6 reads (it collapses on KITTI: training then stops with an error)")
+    p.add_argument("--input-norm", choices=["anchor", "none"], default="anchor",
+                   help="anchor: anchor-relative, scaled encoder inputs and decoder outputs (docs/interaction.md); "
+                        "none: the paper's raw boxes")
+    p.add_argument("--input-gain", type=float, default=10.0,
+                   help="gain of the anchor-relative units (positions in lambda_h / gain)")
     p.set_defaults(func=_train)
 
 

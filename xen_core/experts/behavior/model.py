@@ -20,16 +20,18 @@ The frozen backbone is not part of this module (nor of the checkpoint): see
 """
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 
 import torch
 from torch import nn
 
+from xen_core import MODEL_RATE_HZ
+from xen_core.config import ModelConfig
 from xen_core.nn import mlp
 
 from xen_core.experts.behavior.backbone import OUT_CHANNELS, STRIDE
 from xen_core.errors import XenError
-from xen_core.experts.interaction.model import anchor_transform
+from xen_core.experts.interaction.model import anchor_transform, inverse_anchor_transform
 
 MODALITIES = (("box",), ("box", "flow"), ("box", "flow", "image"))
 
@@ -46,8 +48,8 @@ def parse_inputs(text: str | tuple | list) -> tuple[str, ...]:
 
 
 @dataclass
-class BehaviorConfig:
-    """Hyperparameters of the behavior expert (Sec. 6)."""
+class BehaviorConfig(ModelConfig):
+    """Hyperparameters of the behavior expert (Sec. 6); ``model_rate_hz`` is the rate of the delta steps."""
 
     inputs: tuple[str, ...] = ("box",)
     delta: int = 10
@@ -61,13 +63,8 @@ class BehaviorConfig:
     fusion_fc: tuple[int, int] = (512, 512)
     psi_fc: tuple[int, int] = (32, 4)
     score: str = "scaled"  # "scaled" (eq. s^beh) or "unscaled" (FOL, eq. fol-anomaly-score)
-
-    def to_dict(self) -> dict:
-        return {k: list(v) if isinstance(v, tuple) else v for k, v in asdict(self).items()}
-
-    @classmethod
-    def from_dict(cls, d: dict) -> "BehaviorConfig":
-        return cls(**{k: (tuple(v) if isinstance(v, list) else v) for k, v in d.items() if k in cls.__dataclass_fields__})
+    velocity_prior: bool = False  # deviation: decode a residual over constant velocity (see BehaviorModel.decode)
+    model_rate_hz: float = MODEL_RATE_HZ
 
     @property
     def flow_dim(self) -> int:
@@ -108,6 +105,9 @@ class BehaviorModel(nn.Module):
         self.phi_fusion = mlp([fusion_in, *c.fusion_fc], last_relu=False)
         self.decoder = nn.GRUCell(4, c.fusion_fc[-1])
         self.psi_box = mlp([c.fusion_fc[-1], *c.psi_fc], last_relu=False)
+        if c.velocity_prior:  # start exactly at constant velocity: the residual of the untrained model is 0
+            nn.init.zeros_(self.psi_box[-1].weight)
+            nn.init.zeros_(self.psi_box[-1].bias)
 
     def init_state(self, n: int) -> tuple[torch.Tensor, torch.Tensor | None]:
         """Zero hidden states of the encoder GRUs for n new tracks (Fig. bm: initialised to zeros)."""
@@ -127,8 +127,15 @@ class BehaviorModel(nn.Module):
         return self.phi_image(trunk_features)
 
     def decode(self, anchor: torch.Tensor, h_box: torch.Tensor, h_flow: torch.Tensor | None,
-               e_image: torch.Tensor | None = None) -> torch.Tensor:
-        """Predict :math:`\\hat X_{t+1|t} .. \\hat X_{t+\\delta|t}` from the anchor :math:`X_t`. Returns (N, delta, 4)."""
+               e_image: torch.Tensor | None = None, previous: torch.Tensor | None = None) -> torch.Tensor:
+        """Predict :math:`\\hat X_{t+1|t} .. \\hat X_{t+\\delta|t}` from the anchor :math:`X_t`. Returns (N, delta, 4).
+
+        With ``config.velocity_prior`` (a deviation from the paper, off for the paper's and FOL's model) the
+        decoder's outputs are a residual over constant velocity: the anchor parameters of step k are
+        :math:`P_{t+k|t} + k\\,V_t`, :math:`V_t` the parameters that map :math:`X_{t-1}` onto :math:`X_t`
+        (inverse of eq. new-box-from-anchor-box; 0 when ``previous`` is None, a track's first step). The
+        autoregressive input stays the network's own :math:`P_{t+k-1|t}`, from :math:`P_{t|t} = 0`.
+        """
         h = (h_box + h_flow) / 2 if self.use_flow else h_box  # AvgPool(h_box, h_flow)
         if self.use_image:
             if e_image is None:
@@ -141,7 +148,12 @@ class BehaviorModel(nn.Module):
             hd = self.decoder(p, hd)
             p = self.psi_box(hd)
             out.append(p)
-        return anchor_transform(anchor[:, None], torch.stack(out, dim=1))
+        params = torch.stack(out, dim=1)
+        if self.config.velocity_prior and previous is not None:
+            v = inverse_anchor_transform(previous, anchor)  # (N, 4)
+            k = torch.arange(1, self.config.delta + 1, dtype=anchor.dtype)[None, :, None]
+            params = params + k * v[:, None]
+        return anchor_transform(anchor[:, None], params)
 
 
 def count_macs(config: BehaviorConfig) -> dict[str, int]:

@@ -147,13 +147,14 @@ class BehaviorScorer:
         self.h_box: dict[int, torch.Tensor] = {}
         self.h_flow: dict[int, torch.Tensor] = {}
         self.preds: dict[int, dict[int, np.ndarray]] = {}  # tid -> {step made: (delta, 4)}
+        self.last_box: dict[int, tuple[int, np.ndarray]] = {}  # tid -> (step, box) for the velocity prior
         self.last_scores = {"scaled": None, "unscaled": None}
         self.last_objects = 0
         self.last_counts: dict[int, int] = {}
         self.last_object_scores: dict[int, float] = {}
 
     def _forget(self, tid: int) -> None:
-        for d in (self.h_box, self.h_flow, self.preds):
+        for d in (self.h_box, self.h_flow, self.preds, self.last_box):
             d.pop(tid, None)
 
     def predictions_for(self, tid: int, step: int) -> np.ndarray:
@@ -222,7 +223,14 @@ class BehaviorScorer:
                 else:
                     e = self._embed_image(image)
             hb, hf = self.model.encode(x, f, hb, hf)
-            pred = self.model.decode(x, hb, hf, e).numpy().astype(np.float64)
+            prev = None
+            if getattr(self.config, "velocity_prior", False):  # X_{t-1} when the track was seen at t-1, else X_t (V_t = 0)
+                prev = torch.tensor(np.stack([self.last_box[i][1] if self.last_box.get(i, (None,))[0] == t - 1
+                                              else up.boxes[i] for i in ids]), dtype=torch.float32)
+                for i in ids:
+                    self.last_box[i] = (t, np.asarray(up.boxes[i], np.float32))
+            pred = (self.model.decode(x, hb, hf, e) if prev is None else
+                    self.model.decode(x, hb, hf, e, prev)).numpy().astype(np.float64)
             for n, i in enumerate(ids):
                 self.h_box[i] = hb[n:n + 1]
                 if hf is not None:

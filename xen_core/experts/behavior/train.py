@@ -16,9 +16,8 @@ scorer does online (DIS flow from the previous kept frame; zeros on a clip's fir
 from __future__ import annotations
 
 import math
-import time
 from dataclasses import dataclass
-from typing import Mapping
+from typing import Any, Mapping
 
 import numpy as np
 import torch
@@ -32,6 +31,7 @@ from xen_core.scores.calibration import calibrate_clips
 from xen_core.checkpoint import Checkpoint
 from xen_core.errors import XenError
 from xen_core.inputs.tracks import TrackClip, sanitize_boxes, split_clips
+from xen_core.training import fit
 
 BATCH_SIZE = 16  # Table 8
 LEARNING_RATE = 5e-4  # Table 8
@@ -50,7 +50,7 @@ class Run:
     image_idx: np.ndarray | None
 
 
-def prepare_runs(clips: Mapping[str, TrackClip], config: BehaviorConfig, rate_hz: float = MODEL_RATE_HZ,
+def prepare_runs(clips: Mapping[str, TrackClip], config: BehaviorConfig, model_rate_hz: float = MODEL_RATE_HZ,
                  fps: float | None = None, frames: Mapping[str, FrameSource] | None = None,
                  backbone: torch.nn.Module | None = None, progress: bool = False
                  ) -> tuple[list[Run], torch.Tensor | None]:
@@ -75,7 +75,7 @@ def prepare_runs(clips: Mapping[str, TrackClip], config: BehaviorConfig, rate_hz
         stream = StreamInputs({name: frames[name]}, config.inputs) if need else None
         open_runs: dict[int, dict] = {}
         step = -1
-        for f, boxes in clip.iter_frames(fps or clip.fps, rate_hz):
+        for f, boxes in clip.iter_frames(fps or clip.fps, model_rate_hz):
             step += 1
             clean, _ = sanitize_boxes(boxes)
             extra = stream(clip, f) if stream else {}
@@ -135,13 +135,15 @@ def windows(runs: list[Run], window: int = WINDOW, burn_in: int = BURN_IN) -> li
     return out
 
 
-def batch_loss(model: BehaviorModel, runs: list[Run], wins: list[tuple[int, int, int, int]],
-               trunk: torch.Tensor | None, positions: int | None = None,
-               rng: np.random.Generator | None = None) -> tuple[torch.Tensor, int]:
-    """Summed squared error and number of (step, k, coordinate) terms of a batch of windows.
+def _gather(model: BehaviorModel, runs: list[Run], wins: list[tuple[int, int, int, int]],
+            trunk: torch.Tensor | None, positions: int | None = None, rng: np.random.Generator | None = None
+            ) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, torch.Tensor, torch.Tensor]:
+    """Run the encoders over a batch of windows and decode at the loss steps.
 
-    ``positions``: decode at most this many random loss steps per window (training only: the decoder's
-    delta steps dominate the cost, and neighbouring steps carry nearly the same gradient).
+    Returns:
+        ``(pred, target, mask, anchor, previous)``: (S, delta, 4) predictions, future boxes and their
+        (S, delta, 1) existence mask, and the (S, 4) boxes X_t and X_{t-1} of each loss step (X_t when the
+        run starts at t), for the references.
     """
     c = model.config
     B = len(wins)
@@ -162,7 +164,7 @@ def batch_loss(model: BehaviorModel, runs: list[Run], wins: list[tuple[int, int,
         hb, hf = model.encode(box[:, k], flow[:, k] if flow is not None else None, hb, hf)
         hs_b.append(hb)
         hs_f.append(hf)
-    sel_b, sel_k, targets, masks = [], [], [], []
+    sel_b, sel_k, targets, masks, prev = [], [], [], [], []
     for b, (n, a, stop, first) in enumerate(wins):
         r = runs[n]
         L = len(r.boxes)
@@ -181,6 +183,7 @@ def batch_loss(model: BehaviorModel, runs: list[Run], wins: list[tuple[int, int,
             sel_k.append(t - a)
             targets.append(fut)
             masks.append(m)
+            prev.append(r.boxes[max(t - 1, 0)])
     sb, sk = torch.tensor(sel_b), torch.tensor(sel_k)
     Hb = torch.stack(hs_b, 1)[sb, sk]
     Hf = torch.stack(hs_f, 1)[sb, sk] if model.use_flow else None
@@ -188,20 +191,68 @@ def batch_loss(model: BehaviorModel, runs: list[Run], wins: list[tuple[int, int,
     if model.use_image:
         rows = img[sb, sk]
         E = model.embed_image(trunk[rows])  # row -1 is the zero-trunk row
-    pred = model.decode(box[sb, sk], Hb, Hf, E)
+    anchor = box[sb, sk]
+    previous = torch.from_numpy(np.stack(prev))
+    pred = model.decode(anchor, Hb, Hf, E, previous)
     tgt, msk = torch.from_numpy(np.stack(targets)), torch.from_numpy(np.stack(masks))
+    return pred, tgt, msk, anchor, previous
+
+
+def batch_loss(model: BehaviorModel, runs: list[Run], wins: list[tuple[int, int, int, int]],
+               trunk: torch.Tensor | None, positions: int | None = None,
+               rng: np.random.Generator | None = None) -> tuple[torch.Tensor, int]:
+    """Summed squared error and number of (step, k, coordinate) terms of a batch of windows.
+
+    ``positions``: decode at most this many random loss steps per window (training only: the decoder's
+    delta steps dominate the cost, and neighbouring steps carry nearly the same gradient).
+    """
+    pred, tgt, msk, _, _ = _gather(model, runs, wins, trunk, positions, rng)
     sq = ((pred - tgt) ** 2 * msk).sum()
     return sq, int(msk.sum().item() * 4)
 
 
+def constant_velocity(anchor: torch.Tensor, previous: torch.Tensor, delta: int) -> torch.Tensor:
+    r"""The constant-velocity reference: :math:`\hat X_{t+k} = X_t + k (X_t - X_{t-1})`, k = 1..delta, per
+    coordinate ``[cx, cy, w, h]`` (a copy of X_t when the run starts at t). (S, 4) x2 -> (S, delta, 4)."""
+    k = torch.arange(1, delta + 1, dtype=anchor.dtype)[None, :, None]
+    return anchor[:, None] + k * (anchor - previous)[:, None]
+
+
+@torch.no_grad()
+def horizon_errors(model: BehaviorModel, runs: list[Run], wins: list, trunk, batch: int = 64) -> dict[str, Any]:
+    """Held-out prediction error of the model next to two references, overall and per horizon k.
+
+    Returns:
+        ``{"loss": model MSE, "cv": constant-velocity MSE, "copy": copy-the-last-box MSE,
+        "per_horizon": {"model": [...], "cv": [...], "copy": [...]}}``: MSE of the normalised boxes over
+        the existing future boxes (all loss steps of ``wins``, as the training loss), per k = 1..delta.
+    """
+    model.eval()
+    d = model.config.delta
+    sse = {name: torch.zeros(d, dtype=torch.float64) for name in ("model", "cv", "copy")}
+    cnt = torch.zeros(d, dtype=torch.float64)
+    for s in range(0, len(wins), batch):
+        pred, tgt, msk, anchor, prev = _gather(model, runs, wins[s:s + batch], trunk)
+        refs = {"model": pred, "cv": constant_velocity(anchor, prev, d), "copy": anchor[:, None].expand_as(tgt)}
+        for name, p in refs.items():
+            sse[name] += (((p - tgt) ** 2) * msk).sum(dim=(0, 2)).double()
+        cnt += msk.sum(dim=(0, 2)).double() * 4
+    mse = {name: float(v.sum() / max(1.0, float(cnt.sum()))) for name, v in sse.items()}
+    per = {name: (v / cnt.clamp(min=1)).tolist() for name, v in sse.items()}
+    return {"loss": mse["model"], "cv": mse["cv"], "copy": mse["copy"], "per_horizon": per}
+
+
 @torch.no_grad()
 def evaluate(model: BehaviorModel, runs: list[Run], wins: list, trunk, batch: int = 64) -> float:
-    model.eval()
-    tot, n = 0.0, 0
-    for s in range(0, len(wins), batch):
-        sq, k = batch_loss(model, runs, wins[s:s + batch], trunk)
-        tot, n = tot + float(sq), n + k
-    return tot / max(1, n)
+    """Held-out MSE (the training loss) over all loss steps of ``wins``."""
+    return horizon_errors(model, runs, wins, trunk, batch)["loss"]
+
+
+def check_beats_constant_velocity(errors: Mapping[str, Any]) -> None:
+    """XenError unless the model's held-out MSE is below constant velocity's (the trivial reference)."""
+    if not errors["loss"] < errors["cv"]:
+        raise XenError(f"the behavior model does not beat constant-velocity extrapolation on the validation "
+                       f"windows (MSE {errors['loss']:.3g} vs {errors['cv']:.3g}): train longer or check the data")
 
 
 def train_behavior(
@@ -214,12 +265,13 @@ def train_behavior(
     lr: float = LEARNING_RATE,
     val_fraction: float = 0.15,
     seed: int = 0,
-    rate_hz: float = MODEL_RATE_HZ,
+    model_rate_hz: float | None = None,
     fps: float | None = None,
     progress: bool = True,
     meta: dict | None = None,
     backbone: torch.nn.Module | None = None,
     positions: int | None = POSITIONS,
+    check: bool = True,
 ) -> tuple[Checkpoint, dict]:
     """Train the behavior model, calibrate its scores on the training clips, return the checkpoint.
 
@@ -227,22 +279,29 @@ def train_behavior(
         clips: Normal-traffic clips.
         config: Model config; ``config.inputs`` picks the modalities.
         frames: ``{clip: FrameSource}`` for flow / image.
-        epochs, max_steps, batch_size, lr, val_fraction, seed, rate_hz, fps, progress, meta:
+        epochs, max_steps, batch_size, lr, val_fraction, seed, fps, progress, meta:
             as for :func:`xen_core.experts.interaction.train.train_interaction`.
         backbone: Frozen MobileNetV2 trunk (loaded from the local weights file when needed).
+        model_rate_hz: Model rate (default ``config.model_rate_hz``).
         positions: Loss steps decoded per training window (None: all); validation uses all.
+        check: Raise :class:`XenError` when the kept model does not beat constant-velocity extrapolation
+            on the validation windows (off only for smoke runs of a few steps).
 
     Returns:
-        ``(checkpoint, history)``.
+        ``(checkpoint, history)``; ``history["epochs"]`` holds, per epoch, the validation MSE next to
+        constant velocity and copy-the-last-box, overall and per horizon.
     """
     config = config or BehaviorConfig()
+    if model_rate_hz is not None:
+        config.model_rate_hz = float(model_rate_hz)
+    model_rate_hz = config.model_rate_hz
     torch.manual_seed(seed)
     rng = np.random.default_rng(seed)
     if "image" in config.inputs and backbone is None:
         from xen_core.experts.behavior.backbone import load_backbone
 
         backbone = load_backbone()
-    runs, trunk = prepare_runs(clips, config, rate_hz, fps, frames, backbone, progress)
+    runs, trunk = prepare_runs(clips, config, model_rate_hz, fps, frames, backbone, progress)
     if not runs:
         raise XenError("no track of the training clips is seen on two consecutive model-rate frames")
     train_names, val_names = split_clips(sorted({r.clip for r in runs}), val_fraction, seed)
@@ -257,52 +316,54 @@ def train_behavior(
         w_train = [all_w[i] for i in sorted(perm[n_val:])]
     else:
         w_train, w_val = all_w, []
+    w_check = w_val or w_train  # without a validation split the check uses the training windows
     model = BehaviorModel(config)
-    opt = torch.optim.Adam(model.parameters(), lr=lr, weight_decay=0.0)
-    hist: dict = {"train_loss": [], "val_loss": [], "train_clips": train_names, "val_clips": val_names,
-                  "n_train": len(w_train), "n_val": len(w_val)}
-    best, best_state, step, t0 = math.inf, None, 0, time.time()
-    steps_per_epoch = math.ceil(len(w_train) / batch_size)
-    total = min(epochs * steps_per_epoch, max_steps or 10**12)
-    bar = tqdm(total=total, desc="train behavior", unit="step", disable=not progress)
-    for epoch in range(epochs):
-        model.train()
+    train_loss: list[float] = []
+
+    def batches(epoch: int):
         order = rng.permutation(len(w_train))
         for s in range(0, len(order), batch_size):
-            sq, n = batch_loss(model, runs, [w_train[i] for i in order[s:s + batch_size]], trunk, positions, rng)
-            loss = sq / max(1, n)  # MSE
-            opt.zero_grad()
-            loss.backward()
-            opt.step()
-            hist["train_loss"].append(float(loss.detach()))
-            step += 1
-            bar.update(1)
-            bar.set_postfix(mse=f"{float(loss.detach()):.3g}", best_val=f"{best:.3g}")
-            if max_steps and step >= max_steps:
-                break
-        v = evaluate(model, runs, w_val, trunk) if w_val else float(np.mean(hist["train_loss"][-steps_per_epoch:]))
-        hist["val_loss"].append(v)
-        if v < best:
-            best, best_state = v, {k: t.detach().clone() for k, t in model.state_dict().items()}
-        if max_steps and step >= max_steps:
-            break
-    bar.close()
-    model.load_state_dict(best_state)
-    model.eval()
-    hist.update(best_val_loss=best, steps=step, train_seconds=time.time() - t0)
+            yield [w_train[i] for i in order[s:s + batch_size]]
+
+    def loss_fn(wins) -> torch.Tensor:
+        sq, n = batch_loss(model, runs, wins, trunk, positions, rng)
+        loss = sq / max(1, n)  # MSE
+        train_loss.append(float(loss.detach()))
+        return loss
+
+    def validate() -> dict[str, Any]:
+        return horizon_errors(model, runs, w_check, trunk)
+
+    def on_epoch(epoch: int, rec: dict[str, Any]) -> None:
+        if progress:
+            tqdm.write(f"epoch {epoch + 1}: validation MSE {rec['loss']:.3g} | constant velocity {rec['cv']:.3g} "
+                       f"| copy last box {rec['copy']:.3g}")
+
+    res = fit(model, loss_fn, batches, validate, epochs=epochs, lr=lr,
+              steps_per_epoch=math.ceil(len(w_train) / batch_size), max_steps=max_steps,
+              desc="train behavior", progress=progress, on_epoch=on_epoch)
+    best = res.history[res.best_epoch]
+    if check:
+        check_beats_constant_velocity(best)
+    hist: dict = {"train_loss": train_loss, "val_loss": [r["loss"] for r in res.history], "epochs": res.history,
+                  "train_clips": train_names, "val_clips": val_names, "n_train": len(w_train), "n_val": len(w_val),
+                  "best_val_loss": res.best_val, "best": best, "steps": res.steps, "train_seconds": res.seconds}
 
     # Calibrate on the model's own raw scores on its training clips, streamed exactly as online.
     scorer = BehaviorScorer(model, backbone=backbone)
     extra = StreamInputs(dict(frames or {}), config.inputs) if len(config.inputs) > 1 else None
-    modes = score_modes(scorer, clips, rate_hz, fps, extra, progress)
+    modes = score_modes(scorer, clips, model_rate_hz, fps, extra, progress)
     other = "unscaled" if config.score == "scaled" else "scaled"
-    cal = calibrate_clips(modes[config.score], fs=rate_hz, experts=["beh"])
-    cal_other = calibrate_clips(modes[other], fs=rate_hz, experts=["beh"])
-    m = {"validation_loss": best, "validation_loss_kind": "MSE of normalised boxes over the delta horizon",
-         "validation_split": "clips" if val_names else "windows", "train_clips": train_names,
-         "val_clips": val_names, "n_train_windows": len(w_train), "n_val_windows": len(w_val),
-         "epochs": len(hist["val_loss"]), "val_loss_per_epoch": hist["val_loss"], "steps": step, "seed": seed, "batch_size": batch_size, "lr": lr,
-         "optimizer": "Adam (no weight decay)", "rate_hz": rate_hz, "inputs": list(config.inputs),
+    cal = calibrate_clips(modes[config.score], fs=model_rate_hz, experts=["beh"])
+    cal_other = calibrate_clips(modes[other], fs=model_rate_hz, experts=["beh"])
+    m = {"validation_loss": res.best_val, "validation_loss_kind": "MSE of normalised boxes over the delta horizon",
+         "validation_constant_velocity": best["cv"], "validation_copy_last_box": best["copy"],
+         "validation_per_horizon": best["per_horizon"], "beats_constant_velocity": best["loss"] < best["cv"],
+         "validation_split": "clips" if val_names else ("windows" if w_val else "none (training windows)"),
+         "train_clips": train_names, "val_clips": val_names, "n_train_windows": len(w_train),
+         "n_val_windows": len(w_val), "epochs": len(res.history), "best_epoch": res.best_epoch + 1,
+         "val_loss_per_epoch": hist["val_loss"], "steps": res.steps, "seed": seed, "batch_size": batch_size, "lr": lr,
+         "optimizer": "Adam (no weight decay)", "model_rate_hz": model_rate_hz, "inputs": list(config.inputs),
          "window": WINDOW, "burn_in": BURN_IN, "positions_per_window": positions,
          f"calibration_{other}": cal_other.to_dict(), "bad_boxes_in_calibration": scorer.bad_boxes,
          **(meta or {})}
@@ -310,7 +371,7 @@ def train_behavior(
     return ck, hist
 
 
-def score_modes(scorer: BehaviorScorer, clips: Mapping[str, TrackClip], rate_hz: float, fps: float | None,
+def score_modes(scorer: BehaviorScorer, clips: Mapping[str, TrackClip], model_rate_hz: float, fps: float | None,
                 extra=None, progress: bool = False) -> dict[str, dict]:
     """Stream clips through the scorer and keep both score modes: ``{"scaled": {clip: ClipScores}, "unscaled": ...}``."""
     from xen_core.scores.io import ClipScores
@@ -321,7 +382,7 @@ def score_modes(scorer: BehaviorScorer, clips: Mapping[str, TrackClip], rate_hz:
         if extra is not None:
             extra.reset()
         frames, vals = [], {"scaled": [], "unscaled": []}
-        for f, boxes in clip.iter_frames(fps or clip.fps, rate_hz):
+        for f, boxes in clip.iter_frames(fps or clip.fps, model_rate_hz):
             s = scorer.update(boxes, **(extra(clip, f) if extra is not None else {}))
             frames.append(f)
             for mode in vals:

@@ -5,8 +5,12 @@ Pure PyTorch, no I/O. Sizes are those of Sec. 6 ("Interaction expert"):
 * :math:`T_{int} = 3`;
 * :math:`\phi_{encoder}`: FC(32) - ReLU - FC(64) - ReLU on the flattened pair ``[X_k^i, X_k^j]`` (8 values);
 * encoder GRU, hidden 128, eq. (im-encoder);
-* :math:`\phi_z`: FC(4) - ReLU, the bottleneck (Sec. 6: ReLU after every FC layer but the last of
-  :math:`\psi_{decoder}`, so the bottleneck has one too);
+* :math:`\phi_z`: FC(4), the bottleneck. Sec. 6 puts a ReLU after it too (ReLU after every FC layer but the
+  last of :math:`\psi_{decoder}`); with it the latent died on KITTI (all 4 units negative before the ReLU on
+  every window, z = 0, one fixed template decoded). Deviation 1 (``latent_relu=False``): a linear bottleneck;
+* encoder input and decoder output in anchor-relative, scaled units (deviation 2, ``input_norm="anchor"``):
+  see :func:`relative_units`. The paper feeds the raw normalised boxes, whose motion over a 0.3 s window is
+  ~1e-3 on top of absolute positions ~0.5;
 * decoder input ``[P_{k-1}^i, P_{k-1}^j, z]`` (12 values), :math:`\phi_{decoder}` = FC(32) - ReLU - FC(64) - ReLU,
   decoder GRU 128 started from zeros (z is concatenated to the input, not used as the initial state),
   :math:`\psi_{decoder}` = FC(64) - ReLU - FC(8), eq. (im-decoder);
@@ -14,11 +18,15 @@ Pure PyTorch, no I/O. Sizes are those of Sec. 6 ("Interaction expert"):
 """
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
+from typing import Any, Mapping
 
 import torch
 from torch import nn
 
+from xen_core import MODEL_RATE_HZ
+from xen_core.config import ModelConfig
+from xen_core.errors import XenError
 from xen_core.nn import mlp
 
 #: Lower bound tau_std of lambda_std in eq. (im-loss), in normalised image units: one pixel on a ~1000-px
@@ -30,9 +38,26 @@ from xen_core.nn import mlp
 TAU_STD = 1e-3
 
 
+#: ``input_norm`` values: ``"none"`` the paper's raw boxes; ``"anchor"`` see :func:`relative_units`.
+INPUT_NORMS = ("none", "anchor")
+
+#: What a checkpoint written before deviations 1 and 2 meant (its config has neither key).
+LEGACY_CONFIG = {"latent_relu": True, "input_norm": "none"}
+
+
 @dataclass
-class InteractionConfig:
-    """Hyperparameters of the GRU-AE (Sec. 6)."""
+class InteractionConfig(ModelConfig):
+    """Hyperparameters of the GRU-AE (Sec. 6) and the named deviations from the paper.
+
+    Attributes:
+        latent_relu: ReLU after phi_z, as Sec. 6 reads (True; it collapsed on KITTI) or a linear
+            bottleneck (False, deviation 1).
+        input_norm: ``"none"`` (paper: raw normalised boxes in, raw anchor parameters P out) or
+            ``"anchor"`` (deviation 2: :func:`relative_units`).
+        input_gain: Multiplies the anchor-relative units (``"anchor"`` only): positions in units of
+            ``lambda_h / input_gain``.
+        model_rate_hz: The model rate the windows were cut at (T_int steps at this rate).
+    """
 
     t_int: int = 3
     encoder_fc: tuple[int, int] = (32, 64)
@@ -42,15 +67,20 @@ class InteractionConfig:
     psi_fc: tuple[int, int] = (64, 8)
     n_max: int = 20
     tau_std: float = TAU_STD
+    latent_relu: bool = False
+    input_norm: str = "anchor"
+    input_gain: float = 10.0
+    model_rate_hz: float = MODEL_RATE_HZ
 
-    def to_dict(self) -> dict:
-        d = asdict(self)
-        return {k: list(v) if isinstance(v, tuple) else v for k, v in d.items()}
+    def __post_init__(self) -> None:
+        if self.input_norm not in INPUT_NORMS:
+            raise XenError(f"interaction input_norm must be one of {', '.join(INPUT_NORMS)}, got {self.input_norm!r}")
 
     @classmethod
-    def from_dict(cls, d: dict) -> "InteractionConfig":
-        known = {k: (tuple(v) if isinstance(v, list) else v) for k, v in d.items() if k in cls.__dataclass_fields__}
-        return cls(**known)
+    def from_dict(cls, d: Mapping[str, Any]) -> "InteractionConfig":
+        """As :meth:`ModelConfig.from_dict`; a config without the deviation keys (an older checkpoint) gets
+        the behaviour it was trained with (:data:`LEGACY_CONFIG`)."""
+        return super().from_dict({**LEGACY_CONFIG, **d})
 
 
 def anchor_transform(anchor: torch.Tensor, p: torch.Tensor) -> torch.Tensor:
@@ -105,6 +135,33 @@ def interaction_loss(x_tilde: torch.Tensor, x: torch.Tensor, tau_std: float = TA
 
 
 
+def relative_units(x: torch.Tensor, gain: float) -> tuple[torch.Tensor, torch.Tensor]:
+    r"""Deviation 2: pair windows in anchor-relative, scaled units.
+
+    Each box is expressed relative to its own anchor box :math:`A` (its box at :math:`k = 1`) by the
+    inverse of eq. (new-box-from-anchor-box), :math:`(c - c_A, \log(w / w_A), \log(h / h_A))`, and the
+    centre offsets are divided by :math:`\lambda_h / g` (eq. im-loss's mean height of the pair, gain
+    :math:`g`), the log size ratios multiplied by :math:`g`. The window then starts at 0 and its motion
+    is O(1), whatever the position of the pair in the image or its distance.
+
+    Args:
+        x: (B, T, 8) pair windows ``[X^i_k, X^j_k]``.
+        gain: :math:`g`.
+
+    Returns:
+        ``(u, scale)``: u (B, T, 8) the encoder inputs; scale (B, 1, 8) with ``P = scale * u`` for
+        anchor parameters P (so the decoder's outputs in these units map back by the same scale).
+    """
+    b = x.reshape(*x.shape[:-1], 2, 4)
+    anchor = b[:, :1]
+    lam_h = b[..., 3].mean(dim=(-1, -2))  # eq. (im-loss) lambda_h
+    s_xy = (lam_h / gain)[:, None, None, None].expand(-1, 1, 2, 2)
+    s_wh = torch.full_like(s_xy, 1.0 / gain)
+    scale = torch.cat([s_xy, s_wh], dim=-1).reshape(x.shape[0], 1, 8)
+    p = inverse_anchor_transform(anchor, b).reshape(x.shape)
+    return p / scale, scale
+
+
 class GRUAE(nn.Module):
     """The trajectory-pair GRU autoencoder of Fig. (im)."""
 
@@ -113,7 +170,7 @@ class GRUAE(nn.Module):
         c = self.config = config or InteractionConfig()
         self.phi_encoder = mlp([8, *c.encoder_fc], last_relu=True)
         self.encoder = nn.GRUCell(c.encoder_fc[-1], c.hidden)
-        self.phi_z = mlp([c.hidden, c.z_dim], last_relu=True)
+        self.phi_z = mlp([c.hidden, c.z_dim], last_relu=c.latent_relu)  # deviation 1 when False
         self.phi_decoder = mlp([8 + c.z_dim, *c.decoder_fc], last_relu=True)
         self.decoder = nn.GRUCell(c.decoder_fc[-1], c.hidden)
         self.psi_decoder = mlp([c.hidden, *c.psi_fc], last_relu=False)
@@ -137,9 +194,19 @@ class GRUAE(nn.Module):
             out.append(p)
         return torch.stack(out, dim=1)
 
+    def latent(self, x: torch.Tensor) -> torch.Tensor:
+        """z of pair windows x (B, T, 8), after the configured input transform."""
+        if self.config.input_norm == "anchor":
+            x = relative_units(x, self.config.input_gain)[0]
+        return self.encode(x)
+
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         """Reconstruct pair windows: x (B, T, 8) -> X~ (B, T, 8), anchors at k = 1 (eq. new-box-from-anchor-box)."""
-        p = self.decode(self.encode(x), x.shape[1])
+        if self.config.input_norm == "anchor":
+            u, scale = relative_units(x, self.config.input_gain)
+            p = self.decode(self.encode(u), x.shape[1]) * scale  # decoder speaks the same units
+        else:
+            p = self.decode(self.encode(x), x.shape[1])
         anchor = x[:, :1].reshape(-1, 1, 2, 4)
         return anchor_transform(anchor, p.reshape(*p.shape[:-1], 2, 4)).reshape(p.shape)
 

@@ -4,12 +4,14 @@ Samples are exactly the pair windows the streaming scorer would queue: the same
 :class:`~xen_core.experts.interaction.scorer.PairWindows` runs over every training clip at
 the model rate, so the model is trained on the distribution it scores. The loss is
 the mean of eq. (im-loss) over a batch; Adam without weight decay, batch 64, learning
-rate 2e-4 (Table 8), constant. The weights with the lowest validation loss are kept.
+rate 2e-4 (Table 8), constant, through :func:`xen_core.training.fit` (the weights with the
+lowest validation loss are kept). Every epoch reports the held-out loss next to two trivial
+references (copy the anchor box, linear extrapolation) and the variance of the latent z across
+the validation windows; a collapsed latent stops the training with a :class:`XenError`.
 """
 from __future__ import annotations
 
 import math
-import time
 from typing import Mapping
 
 import numpy as np
@@ -20,34 +22,77 @@ from xen_core import MODEL_RATE_HZ
 from xen_core.scores.calibration import calibrate_clips
 from xen_core.checkpoint import Checkpoint
 from xen_core.errors import XenError
-from xen_core.experts.interaction.model import GRUAE, InteractionConfig
+from xen_core.experts.interaction.model import GRUAE, InteractionConfig, interaction_loss
 from xen_core.experts.interaction.scorer import InteractionScorer, iter_pair_windows
 from xen_core.inputs.tracks import TrackClip, score_clips, split_clips
+from xen_core.training import fit
 
 BATCH_SIZE = 64  # Table 8
 LEARNING_RATE = 2e-4  # Table 8
+#: Below this total variance of z across validation windows the latent counts as collapsed. A dead ReLU
+#: bottleneck gives exactly 0; the linear bottleneck of a working model is O(0.1-1) (docs/interaction.md).
+MIN_LATENT_VAR = 1e-6
 
 
-def pair_samples(clips: Mapping[str, TrackClip], config: InteractionConfig, rate_hz: float = MODEL_RATE_HZ,
+def pair_samples(clips: Mapping[str, TrackClip], config: InteractionConfig, model_rate_hz: float = MODEL_RATE_HZ,
                  fps: float | None = None) -> dict[str, np.ndarray]:
     """``{clip: (N, T, 8)}`` queued pair windows of each clip (clips without any pair are left out)."""
     out = {}
     for name, clip in clips.items():
-        frames = (b for _, b in clip.iter_frames(fps or clip.fps, rate_hz))
+        frames = (b for _, b in clip.iter_frames(fps or clip.fps, model_rate_hz))
         xs = list(iter_pair_windows(frames, config.t_int, config.n_max))
         if xs:
             out[name] = np.concatenate(xs)
     return out
 
 
+def reference_losses(x: torch.Tensor, tau_std: float) -> dict[str, float]:
+    """Mean eq. (im-loss) of two trivial reconstructions of pair windows x (N, T, 8).
+
+    * ``copy_anchor``: every step reconstructed as the anchor box (k = 1), what a decoder that ignores z
+      and outputs P = 0 gives;
+    * ``linear_extrapolation``: :math:`X_1 + (k - 1)(X_2 - X_1)`, constant velocity from the first two steps.
+    """
+    if not len(x):
+        return {"copy_anchor": math.nan, "linear_extrapolation": math.nan}
+    k = torch.arange(x.shape[1], dtype=x.dtype)[None, :, None]
+    copy = x[:, :1].expand_as(x)
+    lin = x[:, :1] + k * (x[:, 1:2] - x[:, :1])
+    return {"copy_anchor": float(interaction_loss(copy, x, tau_std).mean()),
+            "linear_extrapolation": float(interaction_loss(lin, x, tau_std).mean())}
+
+
 @torch.no_grad()
-def evaluate(model: GRUAE, x: torch.Tensor, batch: int = 1024) -> float:
-    """Mean eq. (im-loss) over samples."""
+def evaluate(model: GRUAE, x: torch.Tensor, batch: int = 1024) -> dict[str, float]:
+    """Mean eq. (im-loss) over samples and the variance of the latent z across them.
+
+    Returns:
+        ``{"loss": mean loss, "latent_var": sum over the z_dim units of the variance of z across windows,
+        "latent_var_min": the smallest unit's variance}``.
+    """
     model.eval()
-    tot = 0.0
+    tot, zs = 0.0, []
     for s in range(0, len(x), batch):
         tot += float(model.pair_loss(x[s:s + batch]).sum())
-    return tot / max(1, len(x))
+        zs.append(model.latent(x[s:s + batch]))
+    z = torch.cat(zs) if zs else torch.zeros(0, model.config.z_dim)
+    var = z.var(dim=0, unbiased=False) if len(z) > 1 else torch.zeros(model.config.z_dim)
+    return {"loss": tot / max(1, len(x)), "latent_var": float(var.sum()), "latent_var_min": float(var.min())}
+
+
+def check_latent(latent_var: float, min_var: float = MIN_LATENT_VAR) -> None:
+    """XenError when the latent z has (near) zero variance across windows: the bottleneck collapsed, every
+    window decodes to one template and the score is displacement, not abnormality."""
+    if not latent_var > min_var:
+        raise XenError(f"the interaction latent collapsed: variance of z across validation windows {latent_var:.3g} "
+                       f"<= {min_var:g} (a dead bottleneck, e.g. a ReLU on phi_z); use latent_relu=False")
+
+
+def check_beats_copy_anchor(loss: float, refs: Mapping[str, float]) -> None:
+    """XenError unless the held-out loss is below that of copying the anchor box."""
+    if not loss < refs["copy_anchor"]:
+        raise XenError(f"the interaction model does not beat copying the anchor box on held-out windows "
+                       f"(eq. im-loss {loss:.4g} vs {refs['copy_anchor']:.4g}): train longer or check the data")
 
 
 def train_interaction(
@@ -59,33 +104,42 @@ def train_interaction(
     lr: float = LEARNING_RATE,
     val_fraction: float = 0.15,
     seed: int = 0,
-    rate_hz: float = MODEL_RATE_HZ,
+    model_rate_hz: float | None = None,
     fps: float | None = None,
     progress: bool = True,
     meta: dict | None = None,
+    check: bool = True,
+    min_latent_var: float = MIN_LATENT_VAR,
 ) -> tuple[Checkpoint, dict]:
     """Train the GRU-AE, calibrate its scores on the training clips and return the checkpoint.
 
     Args:
         clips: Normal-traffic clips.
-        config: Model config (Sec. 6 defaults).
+        config: Model config (Sec. 6 sizes, deviations of :class:`InteractionConfig`).
         epochs: Passes over the training samples.
         max_steps: Stop after this many optimiser steps (for tests), whatever ``epochs``.
         batch_size, lr: Table 8.
         val_fraction: Fraction of clips held out for validation (sample-level when < 3 clips).
         seed: Seeds the split, the init and the shuffling.
-        rate_hz: Model rate; input fps from the clips or ``fps``.
-        progress: tqdm bars.
+        model_rate_hz: Model rate (default ``config.model_rate_hz``); input fps from the clips or ``fps``.
+        progress: tqdm bars and one line per epoch.
         meta: Extra checkpoint meta (command, data, licence).
+        check: Also raise :class:`XenError` when the kept model does not beat copy-the-anchor on the
+            validation windows (off only for smoke runs of a few steps). The latent-collapse check
+            (every epoch) is always on.
+        min_latent_var: The collapse threshold of :func:`check_latent`.
 
     Returns:
-        ``(checkpoint, history)``; ``history`` has ``train_loss`` (per step), ``val_loss`` (per epoch),
-        ``best_val_loss``, split clip names, sample counts and wall time.
+        ``(checkpoint, history)``; ``history["epochs"]`` has per epoch the validation loss, the latent
+        variance and the two references of :func:`reference_losses`.
     """
     config = config or InteractionConfig()
+    if model_rate_hz is not None:
+        config.model_rate_hz = float(model_rate_hz)
+    rate = config.model_rate_hz
     torch.manual_seed(seed)
     rng = np.random.default_rng(seed)
-    samples = pair_samples(clips, config, rate_hz, fps)
+    samples = pair_samples(clips, config, rate, fps)
     if not samples:
         raise XenError("no pair of tracks is present for a whole window in the training clips")
     train_names, val_names = split_clips(list(samples), val_fraction, seed)
@@ -99,50 +153,54 @@ def train_interaction(
     else:
         x_val = x_train[:0]
     xt, xv = torch.from_numpy(x_train), torch.from_numpy(x_val)
+    x_check = xv if len(xv) else xt  # without validation windows the checks use the training windows
+    refs = reference_losses(x_check, config.tau_std)
 
     model = GRUAE(config)
-    opt = torch.optim.Adam(model.parameters(), lr=lr, weight_decay=0.0)
-    hist: dict = {"train_loss": [], "val_loss": [], "train_clips": train_names, "val_clips": val_names,
-                  "n_train": int(len(xt)), "n_val": int(len(xv))}
-    best, best_state, step, t0 = math.inf, None, 0, time.time()
-    steps_per_epoch = math.ceil(len(xt) / batch_size)
-    total = min(epochs * steps_per_epoch, max_steps or 10**12)
-    bar = tqdm(total=total, desc="train interaction", unit="step", disable=not progress)
-    for epoch in range(epochs):
-        model.train()
+    train_loss: list[float] = []
+
+    def batches(epoch: int):
         perm = torch.from_numpy(rng.permutation(len(xt)))
         for s in range(0, len(xt), batch_size):
-            loss = model.pair_loss(xt[perm[s:s + batch_size]]).mean()  # mean eq. (im-loss) of the batch
-            opt.zero_grad()
-            loss.backward()
-            opt.step()
-            hist["train_loss"].append(float(loss.detach()))
-            step += 1
-            bar.update(1)
-            bar.set_postfix(loss=f"{float(loss.detach()):.4g}", best_val=f"{best:.4g}")
-            if max_steps and step >= max_steps:
-                break
-        v = evaluate(model, xv) if len(xv) else float(np.mean(hist["train_loss"][-steps_per_epoch:]))
-        hist["val_loss"].append(v)
-        if v < best:
-            best, best_state = v, {k: t.detach().clone() for k, t in model.state_dict().items()}
-        if max_steps and step >= max_steps:
-            break
-    bar.close()
-    model.load_state_dict(best_state)
-    model.eval()
-    hist["best_val_loss"] = best
-    hist["steps"] = step
-    hist["train_seconds"] = time.time() - t0
+            yield xt[perm[s:s + batch_size]]
+
+    def loss_fn(x: torch.Tensor) -> torch.Tensor:
+        loss = model.pair_loss(x).mean()  # mean eq. (im-loss) of the batch
+        train_loss.append(float(loss.detach()))
+        return loss
+
+    def validate() -> dict[str, float]:
+        return {**evaluate(model, x_check), **refs}
+
+    def on_epoch(epoch: int, rec: dict) -> None:
+        if progress:
+            tqdm.write(f"epoch {epoch + 1}: validation loss {rec['loss']:.4g} | copy anchor {refs['copy_anchor']:.4g} "
+                       f"| linear extrapolation {refs['linear_extrapolation']:.4g} | latent variance "
+                       f"{rec['latent_var']:.3g} (min unit {rec['latent_var_min']:.3g})")
+        check_latent(rec["latent_var"], min_latent_var)
+
+    res = fit(model, loss_fn, batches, validate, epochs=epochs, lr=lr,
+              steps_per_epoch=math.ceil(len(xt) / batch_size), max_steps=max_steps, desc="train interaction",
+              progress=progress, on_epoch=on_epoch)
+    best = res.history[res.best_epoch]
+    if check:
+        check_beats_copy_anchor(best["loss"], refs)
+    hist: dict = {"train_loss": train_loss, "val_loss": [r["loss"] for r in res.history], "epochs": res.history,
+                  "train_clips": train_names, "val_clips": val_names, "n_train": int(len(xt)), "n_val": int(len(xv)),
+                  "best_val_loss": res.best_val, "best": best, "references": refs, "steps": res.steps,
+                  "train_seconds": res.seconds}
 
     # Calibrate on the model's own raw scores on all its training clips, streamed as online.
     scorer = InteractionScorer(model)
-    scores = score_clips(scorer, clips, "int", rate_hz, fps, progress=progress)
-    calibration = calibrate_clips(scores, fs=rate_hz, experts=["int"])
-    m = {"validation_loss": best, "validation_split": "clips" if val_names else "samples",
+    scores = score_clips(scorer, clips, "int", rate, fps, progress=progress)
+    calibration = calibrate_clips(scores, fs=rate, experts=["int"])
+    m = {"validation_loss": res.best_val, "validation_copy_anchor": refs["copy_anchor"],
+         "validation_linear_extrapolation": refs["linear_extrapolation"], "validation_latent_var": best["latent_var"],
+         "validation_split": "clips" if val_names else ("samples" if len(xv) else "none (training windows)"),
          "train_clips": train_names, "val_clips": val_names, "n_train_windows": hist["n_train"],
-         "n_val_windows": hist["n_val"], "epochs": len(hist["val_loss"]), "val_loss_per_epoch": hist["val_loss"], "steps": step, "seed": seed,
-         "batch_size": batch_size, "lr": lr, "optimizer": "Adam (no weight decay)", "rate_hz": rate_hz,
-         "bad_boxes_in_calibration": scorer.bad_boxes, **(meta or {})}
+         "n_val_windows": hist["n_val"], "epochs": len(res.history), "best_epoch": res.best_epoch + 1,
+         "val_loss_per_epoch": hist["val_loss"], "latent_var_per_epoch": [r["latent_var"] for r in res.history],
+         "steps": res.steps, "seed": seed, "batch_size": batch_size, "lr": lr, "optimizer": "Adam (no weight decay)",
+         "model_rate_hz": rate, "bad_boxes_in_calibration": scorer.bad_boxes, **(meta or {})}
     ck = Checkpoint("interaction", config.to_dict(), model.state_dict(), calibration, m)
     return ck, hist
