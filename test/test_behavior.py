@@ -159,7 +159,8 @@ def test_training_loss_falls_box_only(tmp_path):
 
     torch.set_num_threads(1)
     clips = {f"c{k}": synthetic_clip(f"c{k}", n_frames=60, n_tracks=6, seed=k, noise=0.0005) for k in range(4)}
-    ck, hist = train_behavior(clips, BehaviorConfig(), epochs=50, max_steps=25, lr=5e-4, seed=0, progress=False)
+    ck, hist = train_behavior(clips, BehaviorConfig(), epochs=50, max_steps=25, lr=5e-4, seed=0, progress=False,
+                              check=False)
     tl = hist["train_loss"]
     assert np.mean(tl[-5:]) < 0.5 * np.mean(tl[:3])
     assert "beh" in ck.calibration.experts and "calibration_unscaled" in ck.meta
@@ -171,6 +172,74 @@ def test_training_loss_falls_box_only(tmp_path):
     a, b = [s.update(f) for f in frames], [su.update(f) for f in frames]
     assert s.score_mode == "scaled" and su.score_mode == "unscaled" and a != b
     assert su.calibration["beh"].threshold != s.calibration["beh"].threshold
+
+
+def test_constant_velocity_reference_hand_values():
+    from xen_core.experts.behavior.train import constant_velocity
+
+    x_t = torch.tensor([[0.50, 0.40, 0.10, 0.20]])
+    x_prev = torch.tensor([[0.48, 0.41, 0.10, 0.19]])
+    cv = constant_velocity(x_t, x_prev, 3)
+    np.testing.assert_allclose(cv[0, 2].numpy(), [0.56, 0.37, 0.10, 0.23], rtol=1e-6)  # X_t + 3 (X_t - X_t-1)
+    np.testing.assert_allclose(constant_velocity(x_t, x_t, 2)[0].numpy(), np.tile(x_t.numpy(), (2, 1)))
+    # a shrinking box keeps >= 1/4 of its size: h = max(0.20 - 10 * 0.05, 0.05)
+    assert float(constant_velocity(x_t, torch.tensor([[0.5, 0.4, 0.1, 0.25]]), 10)[0, 9, 3]) == pytest.approx(0.05)
+
+
+def test_velocity_prior_starts_at_constant_velocity_and_is_causal():
+    """Deviation: with the prior the untrained decoder (zero last layer) predicts constant velocity exactly,
+    X_t + k (X_t - X_{t-1}) in all four coordinates; older configs have no prior."""
+    torch.manual_seed(0)
+    m = BehaviorModel(BehaviorConfig(velocity_prior=True))
+    x_t = torch.tensor([[0.50, 0.40, 0.10, 0.20]])
+    x_prev = torch.tensor([[0.48, 0.41, 0.10, 0.16]])
+    hb, _ = m.init_state(1)
+    with torch.no_grad():
+        pred = m.decode(x_t, hb, None, None, x_prev)[0]
+    k = np.arange(1, 11)[:, None]
+    expect = np.c_[0.50 + 0.02 * k, 0.40 - 0.01 * k, 0.10 * np.ones_like(k), 0.20 + 0.04 * k]
+    np.testing.assert_allclose(pred.numpy(), expect, rtol=1e-5)
+    assert BehaviorConfig.from_dict({"inputs": ["box"]}).velocity_prior is False  # older checkpoints: no prior
+    # streaming: the scorer feeds X_{t-1} of tracks seen at t-1; prefix invariance
+    frames = [b for _, b in synthetic_clip(n_frames=40, n_tracks=5, seed=4).iter_frames()]
+    s = BehaviorScorer(m)
+    full = [s.update(b) for b in frames]
+    s.reset()
+    assert [s.update(b) for b in frames[:25]] == full[:25]
+    # a constant-velocity track is predicted exactly, so its predictions for one step agree: score 0
+    s.reset()
+    for t in range(14):  # from t = 11 on, the first-step (V = 0) prediction is older than delta
+        v = s.update({1: [0.3 + 0.01 * t, 0.5, 0.1, 0.2]})
+    assert v == pytest.approx(0.0, abs=1e-6)
+
+
+def test_training_fails_loudly_when_constant_velocity_wins():
+    from xen_core.experts.behavior.train import train_behavior
+
+    torch.set_num_threads(1)
+    # synthetic tracks move at constant velocity: CV is exact and a few steps of the paper's decoder lose to it
+    clips = {f"c{k}": synthetic_clip(f"c{k}", n_frames=40, n_tracks=4, seed=k, noise=0.0) for k in range(3)}
+    with pytest.raises(XenError, match="constant-velocity"):
+        train_behavior(clips, BehaviorConfig(), epochs=1, max_steps=2, seed=0, progress=False)
+
+
+def test_trains_on_real_kitti_and_beats_constant_velocity(shared_data):
+    """A short run on a few real KITTI sequences beats constant velocity on held-out sequences."""
+    from xen_core.experts.behavior.train import horizon_errors, prepare_runs, train_behavior, windows
+    from xen_core.inputs.tracks import read_tracks
+
+    torch.set_num_threads(1)
+    kitti = shared_data / "kitti_tracking" / "label_02"
+    train = read_tracks([kitti / f"{n}.txt" for n in ("0000", "0004", "0006", "0008")], "kitti")
+    held = read_tracks([kitti / f"{n}.txt" for n in ("0013", "0014")], "kitti")
+    cfg = BehaviorConfig(velocity_prior=True)
+    ck, hist = train_behavior(train, cfg, epochs=2, max_steps=40, seed=0, progress=False)
+    model = BehaviorModel(BehaviorConfig.from_dict(ck.config))
+    model.load_state_dict(ck.state_dict)
+    runs, _ = prepare_runs(held, model.config)
+    e = horizon_errors(model, runs, windows(runs), None)
+    assert e["loss"] < e["cv"] < e["copy"], e
+    assert ck.meta["beats_constant_velocity"] and len(ck.meta["validation_per_horizon"]["cv"]) == 10
 
 
 def test_describe_rows():

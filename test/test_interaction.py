@@ -6,6 +6,7 @@ import pytest
 import torch
 
 from xen_core.checkpoint import Checkpoint
+from xen_core.errors import XenError
 from xen_core.experts.interaction import GRUAE, InteractionConfig, InteractionScorer, describe
 from xen_core.experts.interaction.model import anchor_transform, interaction_loss, inverse_anchor_transform, loss_scales
 from xen_core.experts.interaction.scorer import distance_score, select_pairs
@@ -136,7 +137,8 @@ def test_training_loss_falls_and_checkpoint_roundtrip(tmp_path):
 
     torch.set_num_threads(1)
     clips = {f"c{k}": synthetic_clip(f"c{k}", n_frames=60, n_tracks=8, seed=k) for k in range(4)}
-    ck, hist = train_interaction(clips, epochs=50, max_steps=60, batch_size=64, lr=2e-3, seed=0, progress=False)
+    ck, hist = train_interaction(clips, epochs=50, max_steps=60, batch_size=64, lr=2e-3, seed=0, progress=False,
+                                 check=False)
     tl = hist["train_loss"]
     assert np.mean(tl[-10:]) < 0.7 * np.mean(tl[:5])
     assert "int" in ck.calibration.experts and ck.meta["validation_loss"] == hist["best_val_loss"]
@@ -148,6 +150,91 @@ def test_training_loss_falls_and_checkpoint_roundtrip(tmp_path):
     s2.model.load_state_dict(ck.state_dict)
     frames = _frames(clips["c0"])
     assert [s1.update(b) for b in frames] == [s2.update(b) for b in frames]
+
+
+def test_relative_units_hand_values_and_roundtrip():
+    from xen_core.experts.interaction.model import relative_units
+
+    i, j = _pair()
+    x = torch.tensor(np.concatenate([i, j], 1)[None], dtype=torch.float64)
+    u, scale = relative_units(x, gain=10.0)
+    lam_h = (0.08 * 3 + 0.20 + 0.20 + 0.26) / 6
+    # box i moves cx by 0.02 per step: u = 0.02 k / (lam_h / 10); box j grows h by a factor 1.3 at k = 3
+    np.testing.assert_allclose(u[0, :, 0].numpy(), [0.0, 0.02 / (lam_h / 10), 0.04 / (lam_h / 10)], rtol=1e-9)
+    np.testing.assert_allclose(u[0, :, 7].numpy(), [0.0, 0.0, 10 * np.log(1.3)], rtol=1e-9)
+    assert float(u[0, 0].abs().max()) == 0.0  # the window starts at its anchors
+    # P = scale * u are the anchor parameters that give the boxes back (eq. new-box-from-anchor-box)
+    anchor = x[:, :1].reshape(1, 1, 2, 4)
+    back = anchor_transform(anchor, (u * scale).reshape(1, 3, 2, 4)).reshape(1, 3, 8)
+    torch.testing.assert_close(back, x)
+
+
+def test_config_deviations_and_legacy_checkpoints():
+    cfg = InteractionConfig()
+    assert cfg.latent_relu is False and cfg.input_norm == "anchor"
+    assert [type(m).__name__ for m in GRUAE(cfg).phi_z] == ["Linear"]  # deviation 1: linear bottleneck
+    assert InteractionConfig.from_dict(cfg.to_dict()) == cfg
+    # a checkpoint from before the deviations has neither key: it loads with the behaviour it was trained with
+    old = {k: v for k, v in cfg.to_dict().items() if k not in ("latent_relu", "input_norm", "input_gain")}
+    legacy = InteractionConfig.from_dict(old)
+    assert legacy.latent_relu is True and legacy.input_norm == "none"
+    assert [type(m).__name__ for m in GRUAE(legacy).phi_z] == ["Linear", "ReLU"]
+    with pytest.raises(XenError, match="input_norm"):
+        InteractionConfig(input_norm="bogus")
+
+
+def test_reference_losses_hand_values():
+    from xen_core.experts.interaction.train import reference_losses
+
+    i, j = _pair()
+    x = torch.tensor(np.concatenate([i, j], 1)[None])
+    refs = reference_losses(x, tau_std=1e-6)
+    # box i moves linearly (extrapolation exact); box j: h 0.20 -> 0.26 at k = 3 (extrapolation misses 0.06)
+    lam_h, lam_std = (float(v) for v in loss_scales(x, 1e-6))
+    d = np.sqrt(lam_h * lam_std)
+    assert refs["linear_extrapolation"] == pytest.approx(0.06 / d, rel=1e-4)
+    assert refs["copy_anchor"] == pytest.approx((0.02 + 0.04 + 0.06) / d, rel=1e-4)
+
+
+def test_collapsed_latent_stops_training(monkeypatch):
+    """A dead ReLU bottleneck (the shipped model of issue 14) must fail loudly, not ship."""
+    from xen_core.experts.interaction import train as tr
+
+    class DeadLatent(GRUAE):
+        def __init__(self, config=None):
+            super().__init__(config)
+            torch.nn.init.constant_(self.phi_z[0].bias, -1e3)  # every unit negative before the ReLU
+
+    clips = {f"c{k}": synthetic_clip(f"c{k}", n_frames=40, n_tracks=6, seed=k) for k in range(3)}
+    monkeypatch.setattr(tr, "GRUAE", DeadLatent)
+    with pytest.raises(XenError, match="latent collapsed"):
+        tr.train_interaction(clips, InteractionConfig(latent_relu=True), epochs=3, max_steps=3, progress=False,
+                             check=False)
+    # the same run with the linear bottleneck passes the check, and its latent varies across windows
+    monkeypatch.setattr(tr, "GRUAE", GRUAE)
+    _, hist = tr.train_interaction(clips, InteractionConfig(), epochs=1, max_steps=3, progress=False, check=False)
+    assert hist["best"]["latent_var"] > 1e-3
+    with pytest.raises(XenError, match="latent collapsed"):
+        tr.check_latent(0.0)
+
+
+def test_trains_on_real_kitti_and_beats_copy_anchor(shared_data):
+    """A short run on a few real KITTI sequences beats copying the anchor box on held-out sequences."""
+    from xen_core.experts.interaction.train import evaluate, pair_samples, reference_losses, train_interaction
+    from xen_core.inputs.tracks import read_tracks
+
+    torch.set_num_threads(1)
+    kitti = shared_data / "kitti_tracking" / "label_02"
+    train = read_tracks([kitti / f"{n}.txt" for n in ("0000", "0004", "0006", "0008")], "kitti")
+    held = read_tracks([kitti / f"{n}.txt" for n in ("0013", "0014")], "kitti")
+    ck, hist = train_interaction(train, epochs=2, max_steps=200, lr=1e-3, seed=0, progress=False)
+    model = GRUAE(InteractionConfig.from_dict(ck.config))
+    model.load_state_dict(ck.state_dict)
+    xh = torch.from_numpy(np.concatenate(list(pair_samples(held, model.config).values())))
+    refs = reference_losses(xh, model.config.tau_std)
+    got = evaluate(model, xh)
+    assert got["loss"] < 0.85 * refs["copy_anchor"], (got, refs)
+    assert got["latent_var"] > 1e-3
 
 
 def test_describe_near_table7():

@@ -31,7 +31,7 @@ from xen_core.nn import mlp
 
 from xen_core.experts.behavior.backbone import OUT_CHANNELS, STRIDE
 from xen_core.errors import XenError
-from xen_core.experts.interaction.model import anchor_transform, inverse_anchor_transform
+from xen_core.experts.interaction.model import anchor_transform
 
 MODALITIES = (("box",), ("box", "flow"), ("box", "flow", "image"))
 
@@ -131,10 +131,12 @@ class BehaviorModel(nn.Module):
         """Predict :math:`\\hat X_{t+1|t} .. \\hat X_{t+\\delta|t}` from the anchor :math:`X_t`. Returns (N, delta, 4).
 
         With ``config.velocity_prior`` (a deviation from the paper, off for the paper's and FOL's model) the
-        decoder's outputs are a residual over constant velocity: the anchor parameters of step k are
-        :math:`P_{t+k|t} + k\\,V_t`, :math:`V_t` the parameters that map :math:`X_{t-1}` onto :math:`X_t`
-        (inverse of eq. new-box-from-anchor-box; 0 when ``previous`` is None, a track's first step). The
-        autoregressive input stays the network's own :math:`P_{t+k-1|t}`, from :math:`P_{t|t} = 0`.
+        decoder's outputs are a residual over constant velocity: eq. (new-box-from-anchor-box) is applied
+        with the constant-velocity box :math:`X_t + k (X_t - X_{t-1})` of step k as its anchor instead of
+        :math:`X_t` (:func:`constant_velocity_boxes`; ``previous`` is :math:`X_{t-1}`, X_t itself at a
+        track's first step), so an untrained decoder (zero last layer) predicts constant velocity exactly.
+        Linear, not log-space, in the size: :math:`(h_t/h_{t-1})^k` explodes on jittery boxes at the image
+        border. The autoregressive input stays the network's own :math:`P_{t+k-1|t}`, from :math:`P_{t|t} = 0`.
         """
         h = (h_box + h_flow) / 2 if self.use_flow else h_box  # AvgPool(h_box, h_flow)
         if self.use_image:
@@ -150,10 +152,20 @@ class BehaviorModel(nn.Module):
             out.append(p)
         params = torch.stack(out, dim=1)
         if self.config.velocity_prior and previous is not None:
-            v = inverse_anchor_transform(previous, anchor)  # (N, 4)
-            k = torch.arange(1, self.config.delta + 1, dtype=anchor.dtype)[None, :, None]
-            params = params + k * v[:, None]
+            return anchor_transform(constant_velocity_boxes(anchor, previous, self.config.delta), params)
         return anchor_transform(anchor[:, None], params)
+
+
+def constant_velocity_boxes(anchor: torch.Tensor, previous: torch.Tensor, delta: int) -> torch.Tensor:
+    r"""Constant velocity of all four coordinates, :math:`X_t + k (X_t - X_{t-1})`, k = 1..delta, with the
+    sizes kept >= ``MIN_SIZE_RATIO`` of :math:`X_t`'s (a shrinking box must not reach 0). (N, 4) -> (N, delta, 4)."""
+    k = torch.arange(1, delta + 1, dtype=anchor.dtype)[None, :, None]
+    cv = anchor[:, None] + k * (anchor - previous)[:, None]
+    return torch.cat([cv[..., :2], torch.maximum(cv[..., 2:], MIN_SIZE_RATIO * anchor[:, None, 2:])], dim=-1)
+
+
+#: Lower bound of the constant-velocity sizes, as a fraction of the anchor's.
+MIN_SIZE_RATIO = 0.25
 
 
 def count_macs(config: BehaviorConfig) -> dict[str, int]:

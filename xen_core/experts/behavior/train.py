@@ -25,7 +25,7 @@ from tqdm import tqdm
 
 from xen_core import MODEL_RATE_HZ
 from xen_core.inputs.frames import FrameSource, StreamInputs
-from xen_core.experts.behavior.model import BehaviorConfig, BehaviorModel
+from xen_core.experts.behavior.model import BehaviorConfig, BehaviorModel, constant_velocity_boxes
 from xen_core.experts.behavior.scorer import BehaviorScorer, flow_features
 from xen_core.scores.calibration import calibrate_clips
 from xen_core.checkpoint import Checkpoint
@@ -213,9 +213,9 @@ def batch_loss(model: BehaviorModel, runs: list[Run], wins: list[tuple[int, int,
 
 def constant_velocity(anchor: torch.Tensor, previous: torch.Tensor, delta: int) -> torch.Tensor:
     r"""The constant-velocity reference: :math:`\hat X_{t+k} = X_t + k (X_t - X_{t-1})`, k = 1..delta, per
-    coordinate ``[cx, cy, w, h]`` (a copy of X_t when the run starts at t). (S, 4) x2 -> (S, delta, 4)."""
-    k = torch.arange(1, delta + 1, dtype=anchor.dtype)[None, :, None]
-    return anchor[:, None] + k * (anchor - previous)[:, None]
+    coordinate ``[cx, cy, w, h]`` (a copy of X_t when the run starts at t), sizes kept >= 1/4 of X_t's
+    (:func:`~xen_core.experts.behavior.model.constant_velocity_boxes`). (S, 4) x2 -> (S, delta, 4)."""
+    return constant_velocity_boxes(anchor, previous, delta)
 
 
 @torch.no_grad()
