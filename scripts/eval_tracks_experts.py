@@ -133,6 +133,8 @@ def _units(scorer, clip: TrackClip, frames=None):
 def unit_level(int_s, beh_s, clips, injected) -> dict:
     res = {}
     for ex, scorer in (("int", int_s), ("beh", beh_s)):
+        if scorer is None:
+            continue
         neg = np.array([v for c in clips.values() for fr in _units(scorer, c).values() for v in fr.values()])
         for kind, lst in injected.items():
             pos = []
@@ -163,6 +165,7 @@ def main(argv=None) -> int:
     ap.add_argument("--variants", type=int, default=10, help="injected copies per clip and anomaly type")
     ap.add_argument("--swerve-amplitude", type=float, default=1.0, help="swerve peak, in box widths")
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--only", choices=["int", "beh"], default=None, help="evaluate one expert only")
     ap.add_argument("-o", "--output", type=Path, default=None, help="write the results as JSON")
     args = ap.parse_args(argv)
     torch.set_num_threads(1)
@@ -182,13 +185,10 @@ def main(argv=None) -> int:
                     injected[kind].append(r)
 
     experts = {}
-    int_s = InteractionScorer.from_checkpoint(args.interaction)
-    beh_s = BehaviorScorer.from_checkpoint(args.behavior)
-    torch.manual_seed(0)
-    int_rand = InteractionScorer(GRUAE(int_s.config), int_s.calibration)
-    torch.manual_seed(0)
-    beh_rand = BehaviorScorer(BehaviorModel(copy.deepcopy(beh_s.config)), beh_s.calibration)
-    cal_unscaled = beh_s.meta.get("calibration_unscaled")
+    do_int, do_beh = args.only in (None, "int"), args.only in (None, "beh")
+    int_s = InteractionScorer.from_checkpoint(args.interaction) if do_int else None
+    beh_s = BehaviorScorer.from_checkpoint(args.behavior) if do_beh else None
+    cal_unscaled = beh_s.meta.get("calibration_unscaled") if do_beh else None
 
     def run_int(scorer, cs):
         return {k: v.columns["int"] for k, v in score_clips(scorer, cs, "int", 10.0).items()}
@@ -198,15 +198,22 @@ def main(argv=None) -> int:
         return {mode: {k: v.columns["beh"] for k, v in d.items()} for mode, d in m.items()}
 
     variants = {kind: {c.name: c for c, _, _ in lst} for kind, lst in injected.items()}
-    res_int = {"normal": run_int(int_s, clips), **{k: run_int(int_s, v) for k, v in variants.items()}}
-    res_int_r = {"normal": run_int(int_rand, clips), **{k: run_int(int_rand, v) for k, v in variants.items()}}
-    res_beh = {"normal": run_beh(beh_s, clips), **{k: run_beh(beh_s, v) for k, v in variants.items()}}
-    res_beh_r = {"normal": run_beh(beh_rand, clips), **{k: run_beh(beh_rand, v) for k, v in variants.items()}}
-    experts["int"] = (int_s.calibration["int"], {"trained": res_int, "untrained": res_int_r}, None)
-    experts["beh"] = (beh_s.calibration["beh"], {"trained": {k: v["scaled"] for k, v in res_beh.items()},
-                                                 "untrained": {k: v["scaled"] for k, v in res_beh_r.items()},
-                                                 "trained_unscaled": {k: v["unscaled"] for k, v in res_beh.items()}},
-                      cal_unscaled)
+    if do_int:
+        torch.manual_seed(0)
+        int_rand = InteractionScorer(GRUAE(int_s.config), int_s.calibration)
+        res_int = {"normal": run_int(int_s, clips), **{k: run_int(int_s, v) for k, v in variants.items()}}
+        res_int_r = {"normal": run_int(int_rand, clips), **{k: run_int(int_rand, v) for k, v in variants.items()}}
+        experts["int"] = (int_s.calibration["int"], {"trained": res_int, "untrained": res_int_r}, None)
+    if do_beh:
+        # an untrained model with the velocity prior is constant-velocity extrapolation (zero last layer)
+        torch.manual_seed(0)
+        beh_rand = BehaviorScorer(BehaviorModel(copy.deepcopy(beh_s.config)), beh_s.calibration)
+        res_beh = {"normal": run_beh(beh_s, clips), **{k: run_beh(beh_s, v) for k, v in variants.items()}}
+        res_beh_r = {"normal": run_beh(beh_rand, clips), **{k: run_beh(beh_rand, v) for k, v in variants.items()}}
+        experts["beh"] = (beh_s.calibration["beh"], {"trained": {k: v["scaled"] for k, v in res_beh.items()},
+                                                     "untrained": {k: v["scaled"] for k, v in res_beh_r.items()},
+                                                     "trained_unscaled": {k: v["unscaled"] for k, v in res_beh.items()}},
+                          cal_unscaled)
 
     def lp(x):
         return smooth_clip(x, 10.0, 0.2, 2)

@@ -233,7 +233,7 @@ def test_trains_on_real_kitti_and_beats_constant_velocity(shared_data):
     train = read_tracks([kitti / f"{n}.txt" for n in ("0000", "0004", "0006", "0008")], "kitti")
     held = read_tracks([kitti / f"{n}.txt" for n in ("0013", "0014")], "kitti")
     cfg = BehaviorConfig(velocity_prior=True)
-    ck, hist = train_behavior(train, cfg, epochs=2, max_steps=40, seed=0, progress=False)
+    ck, hist = train_behavior(train, cfg, epochs=4, max_steps=100, lr=1e-4, seed=0, progress=False)
     model = BehaviorModel(BehaviorConfig.from_dict(ck.config))
     model.load_state_dict(ck.state_dict)
     runs, _ = prepare_runs(held, model.config)
