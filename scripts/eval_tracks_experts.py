@@ -40,7 +40,8 @@ from xen_core.experts.behavior.train import score_modes
 from xen_core.experts.interaction.model import GRUAE
 from xen_core.experts.interaction.scorer import InteractionScorer
 from xen_core.scores.lowpass import smooth_clip
-from xen_core.inputs.tracks import TrackClip, read_tracks, score_clips
+from xen_core.experts.offline import score_track_clips
+from xen_core.inputs.tracks import TrackClip, read_tracks
 
 SWERVE_LEN = 10  # steps (1 s at 10 Hz)
 COLLIDE_LEN = 10
@@ -120,8 +121,9 @@ def _units(scorer, clip: TrackClip, frames=None):
     """Per-frame unit scores: {frame: {unit: score}} (pairs for interaction, objects for behavior)."""
     scorer.reset()
     out = {}
-    for f, boxes in clip.iter_frames(10.0, 10.0):
-        scorer.update(boxes)
+    for fr in clip.frames(10.0, 10.0):
+        f = fr.index
+        scorer.update(fr)
         if frames is None or f in frames:
             if hasattr(scorer, "last_pairs"):
                 out[f] = {(min(i, j), max(i, j)): l for i, j, _, l in scorer.last_pairs}
@@ -191,7 +193,7 @@ def main(argv=None) -> int:
     cal_unscaled = beh_s.meta.get("calibration_unscaled") if do_beh else None
 
     def run_int(scorer, cs):
-        return {k: v.columns["int"] for k, v in score_clips(scorer, cs, "int", 10.0).items()}
+        return {k: v.columns["int"] for k, v in score_track_clips("interaction", scorer, cs, 10.0).items()}
 
     def run_beh(scorer, cs):
         m = score_modes(scorer, cs, 10.0, None)

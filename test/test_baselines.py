@@ -188,7 +188,7 @@ def test_fol_scorer_is_the_behavior_scorer_unscaled(fol_ck):
     ref = BehaviorScorer(model_from_config(ck.config, ck.state_dict), score="unscaled")
     dis, want = DISFlow(), []
     for i, f in enumerate(frames):
-        want.append(ref.update(boxes[i + 1], flow=None if i == 0 else dis.compute(frames[i - 1], f)))
+        want.append(ref.score(boxes[i + 1], flow=None if i == 0 else dis.compute(frames[i - 1], f)))
     assert out[:2] == [None, None] and same(out, want)
     # the per-object terms FOL-Ensemble maps are the ones the score averages
     fol.reset()

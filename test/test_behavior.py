@@ -63,7 +63,7 @@ def test_lost_track_bookkeeping_follows_the_footnote():
     box = [0.5, 0.5, 0.1, h]  # a static object; prediction for t made at s is 0.5 + 0.01 (t - s)
     seen = 15  # present at steps 0 .. 14
     for t in range(seen):
-        v = s.update({1: box})
+        v = s.score({1: box})
         if t < 2:
             assert v is None  # no object can have two predictions yet
             continue
@@ -73,7 +73,7 @@ def test_lost_track_bookkeeping_follows_the_footnote():
         assert s.last_objects == 1
     for m in range(1, 13):  # lost: m steps after the last sighting, Delta t_lost = m - 1
         t = seen - 1 + m
-        v = s.update({})
+        v = s.score({})
         n = delta - (m - 1)
         if m <= delta:
             assert s.last_counts == {1: n}  # footnote: delta - Delta t_lost predictions
@@ -91,11 +91,11 @@ def test_hidden_state_carried_since_first_appearance_and_through_gaps():
     model = BehaviorModel(BehaviorConfig())
     s = BehaviorScorer(model)
     boxes = [np.array([0.3 + 0.01 * k, 0.5, 0.1, 0.2]) for k in range(6)]
-    s.update({7: boxes[0]})
-    s.update({7: boxes[1], 8: boxes[0]})
-    s.update({8: boxes[1]})  # 7 missing for one step: state kept
+    s.score({7: boxes[0]})
+    s.score({7: boxes[1], 8: boxes[0]})
+    s.score({8: boxes[1]})  # 7 missing for one step: state kept
     for b in boxes[2:]:
-        s.update({7: b})
+        s.score({7: b})
     h = torch.zeros(1, 512)
     with torch.no_grad():
         for b in boxes:
@@ -105,9 +105,9 @@ def test_hidden_state_carried_since_first_appearance_and_through_gaps():
 
 def test_no_objects_scores_zero_and_bad_boxes_are_counted():
     s = BehaviorScorer(BehaviorModel(BehaviorConfig()))
-    assert s.update({}) is None and s.update({}) is None
-    assert s.update({}) == 0.0
-    assert s.update({1: [np.nan, 0.5, 0.1, 0.1], 2: [2.0, 0.5, 0.1, 0.1]}) == 0.0
+    assert s.score({}) is None and s.score({}) is None
+    assert s.score({}) == 0.0
+    assert s.score({1: [np.nan, 0.5, 0.1, 0.1], 2: [2.0, 0.5, 0.1, 0.1]}) == 0.0
     assert s.bad_boxes == 2 and s.bad_box_reasons == {"nonfinite": 1, "out_of_image": 1}
 
 
@@ -115,9 +115,9 @@ def test_causality_prefix_scores_do_not_change():
     torch.manual_seed(0)
     frames = [b for _, b in synthetic_clip(n_frames=40, n_tracks=5, seed=4).iter_frames()]
     s = BehaviorScorer(BehaviorModel(BehaviorConfig()))
-    full = [s.update(b) for b in frames]
+    full = [s.score(b) for b in frames]
     s.reset()
-    prefix = [s.update(b) for b in frames[:25]]
+    prefix = [s.score(b) for b in frames[:25]]
     assert prefix == full[:25] and any(v for v in full if v)
 
 
@@ -133,11 +133,11 @@ def test_modalities_run_and_image_needs_weights(monkeypatch, tmp_path):
     image = rng.integers(0, 255, (360, 640, 3), dtype=np.uint8)
     boxes = {1: [0.5, 0.5, 0.1, 0.2], 2: [0.2, 0.6, 0.05, 0.1]}
     s = BehaviorScorer(BehaviorModel(BehaviorConfig(inputs=("box", "flow"))))
-    vals = [s.update(boxes, flow=flow if k else None) for k in range(4)]
+    vals = [s.score(boxes, flow=flow if k else None) for k in range(4)]
     assert vals[3] > 0 and s.missing_inputs == {"flow": 1} and s.inputs == ("box", "flow")
     cfg = BehaviorConfig(inputs=("box", "flow", "image"))
     s = BehaviorScorer(BehaviorModel(cfg), backbone=bb.MobileNetV2Trunk().eval())  # random trunk: shapes only
-    vals = [s.update(boxes, flow=flow, image=image) for _ in range(3)]
+    vals = [s.score(boxes, flow=flow, image=image) for _ in range(3)]
     assert vals[2] > 0
     monkeypatch.setattr(bb, "WEIGHTS_FILE", tmp_path / "none.pt")
     with pytest.raises(XenError, match="fetch_backbone_weights"):
@@ -169,7 +169,7 @@ def test_training_loss_falls_box_only(tmp_path):
     s = BehaviorScorer.from_checkpoint(path)
     su = BehaviorScorer.from_checkpoint(path, score="unscaled")
     frames = [b for _, b in clips["c1"].iter_frames()]
-    a, b = [s.update(f) for f in frames], [su.update(f) for f in frames]
+    a, b = [s.score(f) for f in frames], [su.score(f) for f in frames]
     assert s.score_mode == "scaled" and su.score_mode == "unscaled" and a != b
     assert su.calibration["beh"].threshold != s.calibration["beh"].threshold
 
@@ -203,13 +203,13 @@ def test_velocity_prior_starts_at_constant_velocity_and_is_causal():
     # streaming: the scorer feeds X_{t-1} of tracks seen at t-1; prefix invariance
     frames = [b for _, b in synthetic_clip(n_frames=40, n_tracks=5, seed=4).iter_frames()]
     s = BehaviorScorer(m)
-    full = [s.update(b) for b in frames]
+    full = [s.score(b) for b in frames]
     s.reset()
-    assert [s.update(b) for b in frames[:25]] == full[:25]
+    assert [s.score(b) for b in frames[:25]] == full[:25]
     # a constant-velocity track is predicted exactly, so its predictions for one step agree: score 0
     s.reset()
     for t in range(14):  # from t = 11 on, the first-step (V = 0) prediction is older than delta
-        v = s.update({1: [0.3 + 0.01 * t, 0.5, 0.1, 0.2]})
+        v = s.score({1: [0.3 + 0.01 * t, 0.5, 0.1, 0.2]})
     assert v == pytest.approx(0.0, abs=1e-6)
 
 

@@ -88,16 +88,16 @@ def test_scorer_window_readiness_and_zero():
     torch.manual_seed(0)
     s = InteractionScorer(GRUAE())
     b = [0.5, 0.5, 0.1, 0.1]
-    assert s.update({1: b, 2: [0.7, 0.5, 0.1, 0.1]}) is None
-    assert s.update({1: b, 2: [0.7, 0.5, 0.1, 0.1]}) is None
-    assert s.update({1: b, 2: [0.7, 0.5, 0.1, 0.1]}) > 0  # T_int = 3 frames seen
-    assert s.update({1: b}) == 0.0  # no pair present over the whole window
-    assert s.update({1: b, 2: [0.7, 0.5, 0.1, 0.1]}) == 0.0  # 2 missing at t-1
-    assert s.update({}) == 0.0
-    assert s.update({1: [np.nan, 0, 0, 0], 2: [0.5, 0.5, -1, 0.1]}) == 0.0  # bad boxes counted, no exception
+    assert s.score({1: b, 2: [0.7, 0.5, 0.1, 0.1]}) is None
+    assert s.score({1: b, 2: [0.7, 0.5, 0.1, 0.1]}) is None
+    assert s.score({1: b, 2: [0.7, 0.5, 0.1, 0.1]}) > 0  # T_int = 3 frames seen
+    assert s.score({1: b}) == 0.0  # no pair present over the whole window
+    assert s.score({1: b, 2: [0.7, 0.5, 0.1, 0.1]}) == 0.0  # 2 missing at t-1
+    assert s.score({}) == 0.0
+    assert s.score({1: [np.nan, 0, 0, 0], 2: [0.5, 0.5, -1, 0.1]}) == 0.0  # bad boxes counted, no exception
     assert s.bad_boxes == 2
     s.reset()
-    assert s.update({1: b, 2: b}) is None
+    assert s.score({1: b, 2: b}) is None
 
 
 def test_scorer_is_mean_over_queued_pairs_in_one_batch(monkeypatch):
@@ -114,7 +114,7 @@ def test_scorer_is_mean_over_queued_pairs_in_one_batch(monkeypatch):
     monkeypatch.setattr(GRUAE, "forward", spy)
     boxes = {1: [0.2, 0.5, 0.1, 0.1], 2: [0.3, 0.5, 0.1, 0.1], 3: [0.9, 0.5, 0.1, 0.1]}
     for _ in range(3):
-        v = s.update(boxes)
+        v = s.score(boxes)
     assert calls == [2]  # 3 pairs, queue capacity 2, one forward pass
     assert [(i, j) for i, j, _, _ in s.last_pairs] == [(1, 2), (2, 3)]  # the two closest pairs
     assert v == pytest.approx(np.mean([l for *_, l in s.last_pairs]))
@@ -125,9 +125,9 @@ def test_causality_prefix_scores_do_not_change():
     model = GRUAE()
     frames = _frames(synthetic_clip(n_frames=50, n_tracks=8, seed=2))
     s = InteractionScorer(model)
-    full = [s.update(b) for b in frames]
+    full = [s.score(b) for b in frames]
     s.reset()
-    prefix = [s.update(b) for b in frames[:30]]
+    prefix = [s.score(b) for b in frames[:30]]
     assert prefix == full[:30]
     assert any(v and v > 0 for v in full)
 
@@ -149,7 +149,7 @@ def test_training_loss_falls_and_checkpoint_roundtrip(tmp_path):
     s2 = InteractionScorer(GRUAE(InteractionConfig.from_dict(ck.config)))
     s2.model.load_state_dict(ck.state_dict)
     frames = _frames(clips["c0"])
-    assert [s1.update(b) for b in frames] == [s2.update(b) for b in frames]
+    assert [s1.score(b) for b in frames] == [s2.score(b) for b in frames]
 
 
 def test_relative_units_hand_values_and_roundtrip():

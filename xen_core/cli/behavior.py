@@ -54,9 +54,8 @@ def _train(args: argparse.Namespace) -> int:
 
 
 def _score(args: argparse.Namespace) -> int:
-    from xen_core.inputs.frames import StreamInputs
     from xen_core.experts.behavior.scorer import BehaviorScorer
-    from xen_core.inputs.tracks import score_clips
+    from xen_core.experts.behavior.train import score_modes
 
     set_threads(args.threads)
     clips = load_clips(args)
@@ -64,8 +63,8 @@ def _score(args: argparse.Namespace) -> int:
     frames = _frames(args, clips)
     if len(scorer.inputs) > 1 and not frames:
         raise XenError(f"this checkpoint needs {'+'.join(scorer.inputs)}: give --frames")
-    extra = StreamInputs(frames, scorer.inputs) if len(scorer.inputs) > 1 else None
-    scores = score_clips(scorer, clips, "beh", MODEL_RATE_HZ, progress=not args.no_progress, extra=extra)
+    scores = score_modes(scorer, clips, MODEL_RATE_HZ, None, frames if len(scorer.inputs) > 1 else None,
+                         progress=not args.no_progress)[scorer.score_mode]
     write_scores(scores, args.output, "beh")
     n = sum(len(s) for s in scores.values())
     msg = (f"wrote {args.output}: {len(scores)} clip(s), {n} frames at {MODEL_RATE_HZ:g} Hz "

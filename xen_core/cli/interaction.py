@@ -146,12 +146,12 @@ def _train(args: argparse.Namespace) -> int:
 
 def _score(args: argparse.Namespace) -> int:
     from xen_core.experts.interaction.scorer import InteractionScorer
-    from xen_core.inputs.tracks import score_clips
+    from xen_core.experts.offline import score_track_clips
 
     set_threads(args.threads)
     clips = load_clips(args)
     scorer = InteractionScorer.from_checkpoint(args.checkpoint)
-    scores = score_clips(scorer, clips, "int", MODEL_RATE_HZ, progress=not args.no_progress)
+    scores = score_track_clips("interaction", scorer, clips, MODEL_RATE_HZ, progress=not args.no_progress)
     write_scores(scores, args.output, "int")
     n = sum(len(s) for s in scores.values())
     msg = f"wrote {args.output}: {len(scores)} clip(s), {n} frames at {MODEL_RATE_HZ:g} Hz (raw s_int)"

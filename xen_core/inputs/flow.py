@@ -167,6 +167,36 @@ class RAFTFlow:
                 "size": list(self.size)}
 
 
+class FlowStream:
+    """The one "flow from the previous frame" of xen: ``update(rgb)`` -> the flow from the last frame that had
+    an image to this one (None on the first), in pixels of the provider's working resolution.
+
+    Each frame is prepared for the provider once (``prepare`` / ``between`` when it has them). A frame
+    without an image (None) gives None and leaves the previous image in place.
+    """
+
+    def __init__(self, provider: FlowProvider) -> None:
+        self.provider = provider
+        self._prepare = getattr(provider, "prepare", None)
+        self.reset()
+
+    def reset(self) -> None:
+        """Start a new clip: forget the previous frame."""
+        self._prev: Any = None
+
+    def update(self, rgb: np.ndarray | None) -> np.ndarray | None:
+        """The flow from the previous image to ``rgb``, or None (first frame, or no image)."""
+        if rgb is None:
+            return None
+        cur = self._prepare(rgb) if self._prepare is not None else rgb
+        flow = None
+        if self._prev is not None:
+            flow = self.provider.between(self._prev, cur) if self._prepare is not None \
+                else self.provider.compute(self._prev, rgb)
+        self._prev = cur
+        return flow
+
+
 def make_flow_provider(cfg: dict[str, Any] | None = None, weights: str | Path | None = None) -> FlowProvider:
     """Build a provider from its ``config()`` dict (default: DIS ``fast``).
 

@@ -8,10 +8,12 @@ for in increasing order, as a stream.
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Iterable, Iterator
 
 import numpy as np
 
 from xen_core.errors import XenError
+from xen_core.inputs.frame import Frame
 
 IMAGE_SUFFIXES = {".jpg", ".jpeg", ".png", ".bmp"}
 
@@ -71,37 +73,10 @@ class FrameSource:
         return img[..., ::-1].copy()
 
 
-class StreamInputs:
-    """``callable(clip, frame) -> {"flow": ..., "image": ...}`` for :func:`xen_core.inputs.tracks.score_clips`.
+def with_images(frames: Iterable[Frame], source: FrameSource | None) -> Iterator[Frame]:
+    """The frames (e.g. ``TrackClip.frames()``) with their images from ``source`` by frame number.
 
-    Flow is DIS (``xen_core.inputs.flow.DISFlow``) from the previous *kept* (model-rate) frame to this one; the
-    first frame of a clip has none (the scorer then uses zeros, as the online node does).
+    ``source`` None passes the frames through unchanged (tracks only).
     """
-
-    def __init__(self, sources: dict[str, FrameSource], inputs: tuple[str, ...]) -> None:
-        self.sources, self.inputs = sources, inputs
-        self.flow = None
-        if "flow" in inputs:
-            from xen_core.inputs.flow import DISFlow
-
-            self.flow = DISFlow()
-        self.reset()
-
-    def reset(self) -> None:
-        self.prev = None
-        self.clip = None
-
-    def __call__(self, clip, frame: int) -> dict:
-        if clip.name != self.clip:
-            self.reset()
-            self.clip = clip.name
-        src = self.sources.get(clip.name)
-        rgb = src.get(frame) if src is not None else None
-        out: dict = {}
-        if "image" in self.inputs:
-            out["image"] = rgb
-        if self.flow is not None:
-            out["flow"] = self.flow.compute(self.prev, rgb) if (rgb is not None and self.prev is not None) else None
-        if rgb is not None:
-            self.prev = rgb
-        return out
+    for fr in frames:
+        yield fr if source is None or fr.index is None else Frame(fr.stamp, source.get(fr.index), fr.boxes, fr.index)

@@ -116,7 +116,8 @@ def score_calibration_data(ck, data: Sequence[Mapping[str, Any]] | None = None, 
 
     from xen_core.eval.datasets import EvalClip
     from xen_core.eval.evaluate import score_clip
-    from xen_core.inputs.tracks import read_tracks, score_clips
+    from xen_core.experts.offline import score_track_clips
+    from xen_core.inputs.tracks import read_tracks
     from xen_core.inputs.video import clip_name
 
     root = root or shared_data_root()
@@ -136,7 +137,7 @@ def score_calibration_data(ck, data: Sequence[Mapping[str, Any]] | None = None, 
                 clips = {k: dataclasses.replace(c, boxes={f: b for f, b in c.boxes.items()
                                                           if f < c.start + max_seconds * (c.fps or rate)})
                          for k, c in clips.items()}
-            res = score_clips(scorer, clips, column[0], rate)
+            res = score_track_clips(spec.name, scorer, clips, rate)
             out.update(res)
             continue
         src: Path | Source = frames
@@ -146,10 +147,7 @@ def score_calibration_data(ck, data: Sequence[Mapping[str, Any]] | None = None, 
             first = next(iter_frames(parsed, in_fps, None)).index
             src = Source(parsed.path, parsed.fps, None, int(first + max_seconds * in_fps))
         clip = EvalClip(clip_name(frames), src, float(e.get("fps", 10.0)), None, tracks)
-        if spec.fused:
-            res = score_clip(clip, {spec.name: scorer}, rate)
-        else:
-            res = score_clip(clip, {}, rate, baselines={column[0]: scorer})
+        res = score_clip(clip, {spec.name: scorer}, rate)
         out[clip.name] = ClipScores(res.frames, {c: res.columns[c] for c in column})
     return out
 

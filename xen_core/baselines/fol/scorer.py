@@ -9,7 +9,7 @@ from xen_core.baselines.common import BaselineScorer
 from xen_core.baselines.fol.model import model_from_config
 from xen_core.checkpoint import Checkpoint
 from xen_core.experts.behavior.scorer import BehaviorScorer, object_score
-from xen_core.inputs.flow import DISFlow
+from xen_core.inputs.flow import DISFlow, FlowStream
 from xen_core.inputs.tracks import sanitize_boxes
 from xen_core.scores.calibration import Calibration
 
@@ -34,9 +34,14 @@ class FOLScorer(BaselineScorer):
         self.config = model.config
         self.use_flow = "flow" in self.config.inputs
         self.inputs = ("image", "box", "flow") if self.use_flow else ("box",)
-        self._flow = DISFlow() if self.use_flow else None
+        self._flows = FlowStream(DISFlow()) if self.use_flow else None
         self._init_common(calibration, meta)
         self.reset()
+
+    @property
+    def frame_inputs(self) -> tuple[str, ...]:
+        """The boxes, and the image of a box+flow model (its DIS flow is computed here)."""
+        return ("boxes", "image") if self.use_flow else ("boxes",)
 
     @classmethod
     def from_checkpoint_obj(cls, ck: Checkpoint) -> "FOLScorer":
@@ -51,7 +56,8 @@ class FOLScorer(BaselineScorer):
     def reset(self) -> None:
         """Start a new clip: forget tracks, hidden states, predictions and the previous frame."""
         self.behavior.reset()
-        self._prev: np.ndarray | None = None
+        if self._flows is not None:
+            self._flows.reset()
         self.last_objects: list[tuple[np.ndarray, float]] = []
 
     def score(self, rgb: np.ndarray | None, boxes: Mapping[int, Sequence[float]] | None = None,
@@ -64,10 +70,8 @@ class FOLScorer(BaselineScorer):
             flow: Flow from the previous model-rate frame, (H, W, 2) pixels; computed when None.
         """
         ok = rgb is not None and self._check(rgb)
-        if self.use_flow and flow is None and ok and self._prev is not None:
-            flow = self._flow.compute(self._prev, rgb)
-        if ok:
-            self._prev = rgb
+        own = self._flows.update(rgb if ok else None) if self._flows is not None else None
+        flow = own if flow is None else flow
         beh = self.behavior
         t = beh.buffer.step + 1  # the step this update will be
         objs = []
@@ -76,7 +80,7 @@ class FOLScorer(BaselineScorer):
             if len(p) >= 2:
                 objs.append((tid, object_score(p, scaled=False), p.mean(0)))
         boxes = boxes or {}
-        s = beh.update(boxes, flow=flow if self.use_flow else None)
+        s = beh.score(boxes, flow=flow if self.use_flow else None)
         clean, _ = sanitize_boxes(boxes)
         self.last_objects = [(np.asarray(clean.get(tid, mean), np.float64), sc) for tid, sc, mean in objs]
         return s

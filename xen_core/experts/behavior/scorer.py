@@ -43,6 +43,8 @@ from xen_core.experts.behavior.roi_align import roi_align_auto
 from xen_core.scores.calibration import Calibration
 from xen_core.checkpoint import Checkpoint, resolve_checkpoint
 from xen_core.errors import XenError
+from xen_core.inputs.flow import DISFlow, FlowStream
+from xen_core.inputs.frame import Frame
 from xen_core.inputs.tracks import TrackBuffer
 
 SCORE_MODES = ("scaled", "unscaled")
@@ -121,6 +123,7 @@ class BehaviorScorer:
         self.delta = self.config.delta
         self.buffer = TrackBuffer(history=1, max_lost=self.delta)
         self.missing_inputs: Counter = Counter()
+        self.flows = FlowStream(DISFlow())  # the flow input, as in training
         self.reset()
 
     @classmethod
@@ -141,8 +144,14 @@ class BehaviorScorer:
     def bad_box_reasons(self) -> dict[str, int]:
         return dict(self.buffer.bad.counts)
 
+    @property
+    def frame_inputs(self) -> tuple[str, ...]:
+        """What :meth:`update` reads from a frame: the boxes, and the image when the model uses flow or image."""
+        return ("boxes", "image") if (self.model.use_flow or self.model.use_image) else ("boxes",)
+
     def reset(self) -> None:
-        """Start a new clip: forget all tracks, hidden states and predictions."""
+        """Start a new clip: forget all tracks, hidden states, predictions and the previous image."""
+        self.flows.reset()
         self.buffer.reset()
         self.h_box: dict[int, torch.Tensor] = {}
         self.h_flow: dict[int, torch.Tensor] = {}
@@ -168,9 +177,20 @@ class BehaviorScorer:
 
         return self.model.embed_image(self.backbone(preprocess(image, self.config.image_size)))
 
+    def update(self, frame: Frame) -> dict[str, float | None]:
+        """Score one model-rate frame: ``{"beh": s_beh or None}``.
+
+        The frame's boxes are the objects; with a flow model the DIS flow (``xen_core.inputs.flow.DISFlow``, as
+        in training) is computed here from the previous frame's image to this one, and an image model embeds
+        the frame's image. A missing image is counted in ``missing_inputs`` and zeros are used (:meth:`score`).
+        """
+        flow = self.flows.update(frame.image) if self.model.use_flow else None
+        image = frame.image if self.model.use_image else None
+        return {"beh": self.score(frame.boxes or {}, flow=flow, image=image)}
+
     @torch.no_grad()
-    def update(self, boxes: Mapping[int, Sequence[float]], flow: np.ndarray | None = None,
-               image: np.ndarray | None = None) -> float | None:
+    def score(self, boxes: Mapping[int, Sequence[float]], flow: np.ndarray | None = None,
+              image: np.ndarray | None = None) -> float | None:
         """Score one frame, then predict the next delta steps of every present object.
 
         Args:

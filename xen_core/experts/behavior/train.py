@@ -24,7 +24,8 @@ import torch
 from tqdm import tqdm
 
 from xen_core import MODEL_RATE_HZ
-from xen_core.inputs.frames import FrameSource, StreamInputs
+from xen_core.inputs.flow import DISFlow, FlowStream
+from xen_core.inputs.frames import FrameSource, with_images
 from xen_core.experts.behavior.model import BehaviorConfig, BehaviorModel, constant_velocity_boxes
 from xen_core.experts.behavior.scorer import BehaviorScorer, flow_features
 from xen_core.scores.calibration import calibrate_clips
@@ -72,13 +73,14 @@ def prepare_runs(clips: Mapping[str, TrackClip], config: BehaviorConfig, model_r
     runs: list[Run] = []
     trunk_rows: list[torch.Tensor] = []
     for name, clip in tqdm(clips.items(), desc="prepare tracks", unit="clip", disable=not progress):
-        stream = StreamInputs({name: frames[name]}, config.inputs) if need else None
+        flows = FlowStream(DISFlow()) if "flow" in config.inputs else None
         open_runs: dict[int, dict] = {}
         step = -1
-        for f, boxes in clip.iter_frames(fps or clip.fps, model_rate_hz):
+        for fr in with_images(clip.frames(fps or clip.fps, model_rate_hz), frames[name] if need else None):
+            f, boxes = fr.index, fr.boxes
             step += 1
             clean, _ = sanitize_boxes(boxes)
-            extra = stream(clip, f) if stream else {}
+            extra = {"flow": flows.update(fr.image) if flows is not None else None, "image": fr.image}
             ids = sorted(clean)
             feats = None
             if "flow" in config.inputs and ids:
@@ -351,8 +353,8 @@ def train_behavior(
 
     # Calibrate on the model's own raw scores on its training clips, streamed exactly as online.
     scorer = BehaviorScorer(model, backbone=backbone)
-    extra = StreamInputs(dict(frames or {}), config.inputs) if len(config.inputs) > 1 else None
-    modes = score_modes(scorer, clips, model_rate_hz, fps, extra, progress)
+    modes = score_modes(scorer, clips, model_rate_hz, fps, dict(frames or {}) if len(config.inputs) > 1 else None,
+                        progress)
     other = "unscaled" if config.score == "scaled" else "scaled"
     cal = calibrate_clips(modes[config.score], fs=model_rate_hz, experts=["beh"])
     cal_other = calibrate_clips(modes[other], fs=model_rate_hz, experts=["beh"])
@@ -372,21 +374,20 @@ def train_behavior(
 
 
 def score_modes(scorer: BehaviorScorer, clips: Mapping[str, TrackClip], model_rate_hz: float, fps: float | None,
-                extra=None, progress: bool = False) -> dict[str, dict]:
-    """Stream clips through the scorer and keep both score modes: ``{"scaled": {clip: ClipScores}, "unscaled": ...}``."""
+                frames: Mapping[str, FrameSource] | None = None, progress: bool = False) -> dict[str, dict]:
+    """Stream clips through the scorer (``update(frame)``, images from ``frames`` when the model needs them) and
+    keep both score modes: ``{"scaled": {clip: ClipScores}, "unscaled": ...}``."""
     from xen_core.scores.io import ClipScores
 
     out: dict[str, dict] = {"scaled": {}, "unscaled": {}}
     for name, clip in tqdm(clips.items(), desc="score beh", unit="clip", disable=not progress):
         scorer.reset()
-        if extra is not None:
-            extra.reset()
-        frames, vals = [], {"scaled": [], "unscaled": []}
-        for f, boxes in clip.iter_frames(fps or clip.fps, model_rate_hz):
-            s = scorer.update(boxes, **(extra(clip, f) if extra is not None else {}))
-            frames.append(f)
+        numbers, vals = [], {"scaled": [], "unscaled": []}
+        for fr in with_images(clip.frames(fps or clip.fps, model_rate_hz), (frames or {}).get(name)):
+            s = scorer.update(fr)["beh"]
+            numbers.append(fr.index)
             for mode in vals:
                 vals[mode].append(np.nan if s is None else scorer.last_scores[mode])
         for mode in vals:
-            out[mode][name] = ClipScores(np.array(frames, np.int64), {"beh": np.array(vals[mode], float)})
+            out[mode][name] = ClipScores(np.array(numbers, np.int64), {"beh": np.array(vals[mode], float)})
     return out

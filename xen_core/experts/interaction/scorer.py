@@ -25,6 +25,7 @@ import torch
 from xen_core.scores.calibration import Calibration
 from xen_core.checkpoint import Checkpoint, resolve_checkpoint
 from xen_core.experts.interaction.model import GRUAE, InteractionConfig
+from xen_core.inputs.frame import Frame
 from xen_core.inputs.tracks import TrackBuffer
 
 
@@ -106,7 +107,7 @@ def iter_pair_windows(frames: Iterator[Mapping[int, Sequence[float]]], t_int: in
 
 
 class InteractionScorer:
-    """Online interaction expert: one :meth:`update` per frame at the model rate.
+    """Online interaction expert: one :meth:`update` per model-rate frame.
 
     Args:
         model: A GRU-AE (put in eval mode).
@@ -119,6 +120,7 @@ class InteractionScorer:
     """
 
     expert = "interaction"
+    frame_inputs = ("boxes",)
 
     def __init__(self, model: GRUAE, calibration: Calibration | None = None, meta: dict | None = None) -> None:
         self.model = model.eval()
@@ -148,7 +150,11 @@ class InteractionScorer:
         self.last_pairs = []
 
     @torch.no_grad()
-    def update(self, boxes: Mapping[int, Sequence[float]]) -> float | None:
+    def update(self, frame: Frame) -> dict[str, float | None]:
+        """Score one model-rate frame from its boxes: ``{"int": s_int or None}`` (see :meth:`score`)."""
+        return {"int": self.score(frame.boxes or {})}
+
+    def score(self, boxes: Mapping[int, Sequence[float]]) -> float | None:
         """Score one frame. ``boxes``: ``{track_id: [cx, cy, w, h]}`` normalised.
 
         Returns:

@@ -24,7 +24,8 @@ from xen_core.checkpoint import Checkpoint
 from xen_core.errors import XenError
 from xen_core.experts.interaction.model import GRUAE, InteractionConfig, interaction_loss
 from xen_core.experts.interaction.scorer import InteractionScorer, iter_pair_windows
-from xen_core.inputs.tracks import TrackClip, score_clips, split_clips
+from xen_core.experts.offline import score_track_clips
+from xen_core.inputs.tracks import TrackClip, split_clips
 from xen_core.training import fit
 
 BATCH_SIZE = 64  # Table 8
@@ -192,7 +193,7 @@ def train_interaction(
 
     # Calibrate on the model's own raw scores on all its training clips, streamed as online.
     scorer = InteractionScorer(model)
-    scores = score_clips(scorer, clips, "int", rate, fps, progress=progress)
+    scores = score_track_clips("interaction", scorer, clips, rate, fps, progress=progress)
     calibration = calibrate_clips(scores, fs=rate, experts=["int"])
     m = {"validation_loss": res.best_val, "validation_copy_anchor": refs["copy_anchor"],
          "validation_linear_extrapolation": refs["linear_extrapolation"], "validation_latent_var": best["latent_var"],

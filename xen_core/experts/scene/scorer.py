@@ -39,7 +39,7 @@ from xen_core.checkpoint import Checkpoint, resolve_checkpoint
 from xen_core.inputs.depth import DepthProvider, make_depth_provider
 from xen_core.errors import XenError
 from xen_core.inputs.frame import Frame
-from xen_core.inputs.flow import FlowProvider, _check_rgb, make_flow_provider, resize_flow
+from xen_core.inputs.flow import FlowProvider, FlowStream, _check_rgb, make_flow_provider, resize_flow
 from xen_core.experts.scene.losses import LAMBDA_D, LAMBDA_TV, neg_psnr, str_loss
 from xen_core.experts.scene.model import SCENE_SIZE, T_FFP, SceneNets, profile_from_config
 from xen_core.runtime import Runtime, compile_module
@@ -80,25 +80,17 @@ class SceneFeatures:
 
     def __init__(self, flow: FlowProvider, depth: DepthProvider, size: tuple[int, int] = SCENE_SIZE) -> None:
         self.flow, self.depth, self.size = flow, depth, (int(size[0]), int(size[1]))
-        self.reset()
+        self.flows = FlowStream(flow)
 
     def reset(self) -> None:
-        self._prev: Any = None
+        self.flows.reset()
 
     def update(self, rgb: np.ndarray) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]:
         """``rgb`` -> (image uint8 at size, flow f_{t-1} at size in px or None on the first frame, d_t)."""
         _check_rgb(rgb)
-        flow = None
-        prepare = getattr(self.flow, "prepare", None)
-        if prepare is not None:  # each frame is resized/converted for the flow estimator once, not twice
-            cur = prepare(rgb)
-            if self._prev is not None:
-                flow = resize_flow(self.flow.between(self._prev, cur), self.size)  # endnote 1
-        else:
-            cur = rgb
-            if self._prev is not None:
-                flow = resize_flow(self.flow.compute(self._prev, rgb), self.size)  # endnote 1
-        self._prev = cur
+        flow = self.flows.update(rgb)
+        if flow is not None:
+            flow = resize_flow(flow, self.size)  # endnote 1
         return scene_image(rgb, self.size), flow, self.depth.compute(rgb, flow, self.size)
 
 

@@ -28,39 +28,3 @@ from xen_core.inputs.tracks.readers import (clip_name, parse_image_size, read_cs
                                              read_dota_tracks, read_kitti_tracks, read_tracks, split_clips)
 from xen_core.inputs.tracks.types import (BAD_REASONS, DEFAULT_FPS, DEFAULT_IMAGE_SIZE, FORMATS,  # noqa: F401
                                           BadBoxCounter, Box, TrackClip, sanitize_boxes)
-
-import numpy as np  # noqa: E402
-from typing import Mapping  # noqa: E402
-
-
-# transitional: replaced by xen_core.experts.offline.score_frames once every scorer takes update(frame)
-def score_clips(scorer, clips: Mapping[str, TrackClip], column: str, rate_hz: float | None,
-                fps: float | None = None, progress: bool = False, extra=None):
-    """Run a streaming scorer frame by frame over clips: ``{clip: ClipScores}`` with NaN where it returned None.
-
-    Args:
-        scorer: An object with ``reset()`` and ``update(boxes, **kw) -> float | None``.
-        clips: The clips.
-        column: Scores column name (``int`` / ``beh``).
-        rate_hz: Model rate; frames are resampled by stamp ``frame / fps`` (None keeps all).
-        fps: Input rate override (else each clip's own).
-        progress: Show a tqdm bar over the clips.
-        extra: Optional ``callable(clip, frame) -> dict`` of extra ``update`` arguments (flow, image).
-    """
-    from tqdm import tqdm
-
-    from xen_core.scores.io import ClipScores
-
-    out = {}
-    for name, clip in tqdm(clips.items(), desc=f"score {column}", unit="clip", disable=not progress):
-        scorer.reset()
-        if extra is not None and hasattr(extra, "reset"):
-            extra.reset()
-        frames, values = [], []
-        for f, boxes in clip.iter_frames(fps or clip.fps, rate_hz):
-            kw = extra(clip, f) if extra is not None else {}
-            s = scorer.update(boxes, **kw)
-            frames.append(f)
-            values.append(np.nan if s is None else float(s))
-        out[name] = ClipScores(np.array(frames, dtype=np.int64), {column: np.array(values, dtype=float)})
-    return out
