@@ -44,9 +44,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                         "track front-end (xen track) makes them)")
     p.add_argument("--fps", type=float, default=None, help="frame rate of a frame folder (a video's own rate wins)")
     p.add_argument("--experts", default="scene,interaction,behavior", help="expert nodes to run")
-    p.add_argument("--rate", type=float, default=1.0,
-                   help="replay speed factor; below 1 on a machine too slow to run the four nodes at 10 Hz "
-                        "(the fusion then reports a stale expert)")
+    p.add_argument("--rate", type=float, default=None,
+                   help="replay at the bag's timing with this speed factor instead of in lockstep (on a machine "
+                        "too slow for the graph the fusion then fuses without the late experts)")
     p.add_argument("--mark", type=int, default=None, help="frame to mark on the plot (e.g. 90 for DAD crashes)")
     p.add_argument("-o", "--output", default=None, help="output folder (default: ./xen-demo/<clip>)")
     p.add_argument("--startup", type=float, default=60.0, help="seconds to wait for the nodes to come up")
@@ -122,7 +122,7 @@ def run(args: argparse.Namespace) -> int:
     graph = subprocess.Popen(_xen("run", "--use-sim-time", "--experts", args.experts, *size_args), env=env, stdout=log,
                              stderr=subprocess.STDOUT, start_new_session=True)
     try:
-        rows = _watch_and_play(bag, env, graph, args.startup, args.rate)
+        rows = _watch_and_play(bag, env, graph, args.startup, args.rate, args.experts)
     finally:
         stop_group(graph)
         log.close()
@@ -130,7 +130,7 @@ def run(args: argparse.Namespace) -> int:
         raise XenError(f"no fused score arrived; see {out / 'graph.log'}")
     fps = float(info.get("fps") or args.fps or 10.0) if isinstance(info, dict) else float(args.fps or 10.0)
     png = out / "demo.png"
-    summary = summarise(rows, name, fps, png, args.mark)
+    summary = summarise(rows, name, fps, png, args.mark, args.experts)
     (out / "summary.txt").write_text(summary + "\n")
     print()
     print(summary)
@@ -139,8 +139,12 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _watch_and_play(bag: Path, env: dict[str, str], graph: subprocess.Popen, startup: float,
-                    rate: float = 1.0) -> list[dict]:
-    """Subscribe to the fusion outputs, replay the bag with /clock, and collect one row per fused frame."""
+                    rate: float | None = None, experts: str = "scene,interaction,behavior") -> list[dict]:
+    """Subscribe to the fusion outputs, replay the bag with /clock, and collect one row per fused frame.
+
+    ``rate`` None replays in lockstep (``xen bag play --lockstep``): every expert scores every frame before the
+    next is published, so the run is deterministic and equals the offline scores on any machine.
+    """
     import rclpy
     from rclpy.parameter import Parameter
     from rclpy.qos import QoSDurabilityPolicy, QoSProfile, QoSReliabilityPolicy
@@ -181,9 +185,13 @@ def _watch_and_play(bag: Path, env: dict[str, str], graph: subprocess.Popen, sta
             rclpy.spin_once(node, timeout_sec=0.5)
         else:
             raise XenError(f"the nodes did not come up within {startup:.0f} s; see graph.log")
-        print(f"[xen demo] 3/4 replaying the bag with /clock at {rate:g}x speed")
-        player = subprocess.Popen(_xen("bag", "play", str(bag), "--clock", "--rate", str(rate), "--no-progress",
-                                       "--delay", "2.0",
+        if rate is None:
+            print("[xen demo] 3/4 replaying the bag with /clock in lockstep (each frame once the previous is fused)")
+            mode = ["--lockstep", "--lockstep-experts", experts, "--delay", "0.5"]
+        else:
+            print(f"[xen demo] 3/4 replaying the bag with /clock at {rate:g}x speed")
+            mode = ["--rate", str(rate), "--delay", "2.0"]
+        player = subprocess.Popen(_xen("bag", "play", str(bag), "--clock", "--no-progress", *mode,
                                        "--wait-for-subscribers", "20"), env=env)
         while player.poll() is None:
             rclpy.spin_once(node, timeout_sec=0.1)
@@ -201,7 +209,8 @@ def _watch_and_play(bag: Path, env: dict[str, str], graph: subprocess.Popen, sta
     return rows
 
 
-def summarise(rows: list[dict], name: str, fps: float, png: Path, mark: int | None) -> str:
+def summarise(rows: list[dict], name: str, fps: float, png: Path, mark: int | None,
+              experts: str = "scene,interaction,behavior") -> str:
     """Plot the run and return a one-paragraph summary."""
     import matplotlib
 
@@ -237,7 +246,13 @@ def summarise(rows: list[dict], name: str, fps: float, png: Path, mark: int | No
     plt.close(fig)
     i = int(np.nanargmax(score))
     first = frames[np.argmax(alarm)] if alarm.any() else None
-    return (f"xen fused {len(rows)} frames of '{name}' at the 10 Hz model rate through the ROS graph. The score "
+    from xen_core.experts import parse_expert_names
+
+    columns = {c for s in parse_expert_names(experts) for c in s.columns}
+    expected = len(columns)
+    full = sum(1 for r in rows if columns <= set(r.get("contributed", ())))
+    return (f"xen fused {len(rows)} frames of '{name}' at the 10 Hz model rate through the ROS graph; all "
+            f"{expected} expert scores contributed to {full} of {len(rows)} fused frames. The score "
             f"peaked at {score[i]:+.2f} at frame {frames[i]} (threshold τ = {tau:+.2f}); the alarm was on for "
             f"{int(alarm.sum())} frame(s) ({100 * alarm.mean():.0f}%)"
             + (f", first at frame {first}" if first is not None else "")
