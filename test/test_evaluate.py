@@ -52,7 +52,8 @@ class FakeScene:
     def reset(self):
         self.n = 0
 
-    def update(self, rgb):
+    def update(self, frame):
+        rgb = frame.image
         self.n += 1
         return {"ffp": float(rgb.mean()) if self.n >= 5 else None, "str": 1.0 if self.n >= 4 else None}
 
@@ -61,13 +62,14 @@ class FakeBoxes:
     inputs = ("box",)
 
     def __init__(self, name):
+        self.name = name
         self.calibration = Calibration({name: ExpertCalibration(0.1, 0.05, 0.2, "positive")})
 
     def reset(self):
         pass
 
-    def update(self, boxes, **kw):
-        return float(sum(b[2] for b in boxes.values()))
+    def update(self, frame):
+        return {self.name: float(sum(b[2] for b in frame.boxes.values()))}
 
 
 def test_dota_codes():
@@ -150,9 +152,9 @@ class FakeBaseline:
     def reset(self):
         self.n = 0
 
-    def update(self, rgb, boxes=None, flow=None):
+    def update(self, frame):
         self.n += 1
-        return float(rgb.std() / 255) if self.n >= 3 else None
+        return {"conv_ae": float(frame.image.std() / 255) if self.n >= 3 else None}
 
 
 def test_baselines_are_rows_beside_xen(tmp_path):
@@ -160,7 +162,7 @@ def test_baselines_are_rows_beside_xen(tmp_path):
     clips = load_dota(tmp_path / "dota")
     scorers = {"scene": FakeScene()}
     base = {"conv_ae": FakeBaseline()}
-    raw = {c.name: score_clip(c, scorers, baselines=base) for c in clips}
+    raw = {c.name: score_clip(c, {**scorers, **base}) for c in clips}
     assert set(raw[clips[0].name].columns) == {"ffp", "str", "conv_ae"}
     assert np.isnan(raw[clips[0].name].columns["conv_ae"][:2]).all()
     cal = scorers["scene"].calibration.merged(base["conv_ae"].calibration)

@@ -9,7 +9,7 @@ from __future__ import annotations
 #: = ``xen_core.scores.calibration.DEFAULT_ALPHA`` (confidence level of the thresholds, Sec. 5.1).
 CALIBRATION_ALPHA = 0.95
 #: = ``xen_core.scores.calibration.DEFAULT_SUPPORT`` (KDE support per expert score).
-CALIBRATION_SUPPORT = {"ffp": "real", "str": "positive", "int": "positive", "beh": "positive",
+CALIBRATION_SUPPORT = {"ffp": "real", "str": "positive", "int": "nonnegative", "beh": "nonnegative",
                        "conv_ae": "positive", "anopred": "real", "fol": "positive", "fol_ensemble": "positive"}
 #: = ``xen_core.scores.calibration.SUPPORTS``.
 CALIBRATION_SUPPORTS = ("real", "positive", "nonnegative")
@@ -28,6 +28,10 @@ INTERACTION_LEARNING_RATE = 2e-4
 BEHAVIOR_BATCH_SIZE = 16
 BEHAVIOR_LEARNING_RATE = 5e-4
 
+#: = ``xen_core.inputs.track.METHODS`` / ``DEFAULT_METHOD`` (the trackers of the 'trackers' library).
+TRACKER_METHODS = ("sort", "bytetrack", "ocsort", "botsort")
+TRACKER_DEFAULT = "bytetrack"
+
 #: (owner module, owner name, mirror name) for the consistency test.
 MIRRORS = (
     ("xen_core.scores.calibration", "DEFAULT_ALPHA", "CALIBRATION_ALPHA"),
@@ -35,6 +39,8 @@ MIRRORS = (
     ("xen_core.scores.calibration", "SUPPORTS", "CALIBRATION_SUPPORTS"),
     ("xen_core.scores.lowpass", "LOWPASS_STARTS", "LOWPASS_STARTS"),
     ("xen_core.fusion.kalman", "START_MODES", "FUSION_START_MODES"),
+    ("xen_core.inputs.track", "METHODS", "TRACKER_METHODS"),
+    ("xen_core.inputs.track", "DEFAULT_METHOD", "TRACKER_DEFAULT"),
     ("xen_core.eval.metrics", "PROTOCOLS", "METRIC_PROTOCOLS"),
     ("xen_core.experts.interaction.model", "TAU_STD", "INTERACTION_TAU_STD"),
     ("xen_core.experts.interaction.train", "BATCH_SIZE", "INTERACTION_BATCH_SIZE"),

@@ -10,7 +10,8 @@ from xen_core.errors import XenError
 
 def add_tracker_args(p: argparse.ArgumentParser) -> None:
     """The detector/tracker options shared by ``xen track`` and the commands that run the front-end."""
-    from xen_core.inputs.track import DEFAULT_METHOD, METHODS
+    from xen_core.cli.defaults import TRACKER_DEFAULT as DEFAULT_METHOD
+    from xen_core.cli.defaults import TRACKER_METHODS as METHODS
 
     g = p.add_argument_group("track front-end (detector + tracker)")
     g.add_argument("--tracker", default=DEFAULT_METHOD, choices=METHODS, help="tracker of the 'trackers' library")

@@ -33,24 +33,29 @@ from xen_core.scores.lowpass import smooth_clip
 REPO = Path(__file__).resolve().parents[2]
 
 _KITTI = [{"tracks": f"kitti_tracking/label_02/{i:04d}.txt", "tracks_format": "kitti"} for i in range(13)]
+_KITTI_ALL = [{"tracks": f"kitti_tracking/label_02/{i:04d}.txt", "tracks_format": "kitti"} for i in range(16)]
 _SCENE_NORMAL = [
     {"frames": "normal_driving/road_highway_640x360_30fps.mp4"},
     {"frames": "normal_driving/driving_highway_640x360_24fps.mp4"},
     {"frames": "normal_driving/kitti_raw_2011_09_26_10fps", "fps": 10.0},
     {"frames": "normal_driving/camvid_0016E5_15fps", "fps": 15.0},
 ]
+_UDACITY_EXTRA = [{"frames": f"normal_driving/udacity_extra/{n}_1280x720_25fps.mp4"}
+                  for n in ("project_video_cut", "test_small1", "test_small2")]
 _UDACITY = {"frames": "udacity/solidWhiteRight.mp4", "tracks": "udacity/solidWhiteRight.tracks.csv"}
+#: Udacity's tracker boxes alone (pixels of the 960x540 video at 25 fps): tracker boxes, not ground truth.
+_UDACITY_TRACKS = {"tracks": "udacity/solidWhiteRight.tracks.csv", "tracks_format": "csv", "image_size": [960, 540],
+                   "fps": 25.0}
 
-#: Calibration data of the checkpoints shipped before ``meta["calibration_data"]`` existed: their training
-#: clips, less every ``dad/`` clip (scene and the baselines were also calibrated on DAD frames 1-60; those are
-#: left out here, as the DAD clips are the evaluation set).
+#: Calibration data of shipped checkpoints without ``meta["calibration_data"]``: their training clips (never a
+#: ``dad/`` clip: the DAD clips are the evaluation set).
 FALLBACK_CALIBRATION_DATA: dict[str, list[dict[str, Any]]] = {
     "scene": _SCENE_NORMAL,
-    "interaction": _KITTI,
-    "behavior": _KITTI,
-    "conv_ae": [*_SCENE_NORMAL, {"frames": _UDACITY["frames"]}],
-    "anopred": [*_SCENE_NORMAL, {"frames": _UDACITY["frames"]}],
-    "fol": [_UDACITY],
+    "interaction": [*_KITTI, _UDACITY_TRACKS],
+    "behavior": [*_KITTI, _UDACITY_TRACKS],
+    "conv_ae": [*_SCENE_NORMAL, *_UDACITY_EXTRA],
+    "anopred": [*_SCENE_NORMAL, *_UDACITY_EXTRA],
+    "fol": [*_KITTI_ALL, _UDACITY_TRACKS],
     "fol_ensemble": [_UDACITY],
 }
 

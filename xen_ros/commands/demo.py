@@ -250,9 +250,12 @@ def summarise(rows: list[dict], name: str, fps: float, png: Path, mark: int | No
 
     columns = {c for s in parse_expert_names(experts) for c in s.columns}
     expected = len(columns)
-    full = sum(1 for r in rows if columns <= set(r.get("contributed", ())))
+    has_all = [columns <= set(r.get("contributed", ())) for r in rows]
+    full = sum(has_all)
+    warm = has_all.index(True) if any(has_all) else len(rows)  # frames before every expert is ready
     return (f"xen fused {len(rows)} frames of '{name}' at the 10 Hz model rate through the ROS graph; all "
-            f"{expected} expert scores contributed to {full} of {len(rows)} fused frames. The score "
+            f"{expected} expert scores contributed to {full} of {len(rows)} fused frames ({full - sum(has_all[:warm])}"
+            f" of {len(rows) - warm} once every expert was ready, after {warm} warm-up frame(s)). The score "
             f"peaked at {score[i]:+.2f} at frame {frames[i]} (threshold τ = {tau:+.2f}); the alarm was on for "
             f"{int(alarm.sum())} frame(s) ({100 * alarm.mean():.0f}%)"
             + (f", first at frame {first}" if first is not None else "")
