@@ -4,7 +4,7 @@ One run per profile, batch 1 at 256x256, after a warm-up; prints p50/p99 in ms
 per frame. The frames are real dashcam frames from ``../shared/data`` when
 present (DIS time depends on the content), else a generated moving texture.
 
-    python bench/bench_scene.py                     # both profiles, 2 threads
+    python bench/bench_scene.py                     # all profiles, 2 threads
     python bench/bench_scene.py --profiles edge --frames 200 --threads 1
 """
 from __future__ import annotations
@@ -80,8 +80,8 @@ def bench_profile(name: str, frames: list[np.ndarray], n: int) -> list[tuple[str
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--profiles", nargs="+", default=["edge", "paper"], choices=list(PROFILES))
-    ap.add_argument("--frames", type=int, default=100, help="timed frames per stage (edge)")
+    ap.add_argument("--profiles", nargs="+", default=["edge", "mid", "paper"], choices=list(PROFILES))
+    ap.add_argument("--frames", type=int, default=100, help="timed frames per stage (edge, mid)")
     ap.add_argument("--paper-frames", type=int, default=20, help="timed frames per stage (paper: ~1 s each)")
     ap.add_argument("--threads", type=int, default=2)
     args = ap.parse_args()
@@ -93,11 +93,11 @@ def main() -> None:
           f"{args.threads} thread(s), {os.cpu_count()} CPU(s), frames: {what}")
     print(f"{'profile':8} {'stage':40} {'n':>4} {'p50 ms':>8} {'p99 ms':>8}")
     for name in args.profiles:
-        n = args.frames if name == "edge" else args.paper_frames
+        n = args.paper_frames if name == "paper" else args.frames
         c = complexity(PROFILES[name])["scene"]
         for stage, t in bench_profile(name, frames, n):
             print(f"{name:8} {stage:40} {len(t):4d} {np.percentile(t, 50):8.1f} {np.percentile(t, 99):8.1f}")
-        print(f"{name:8} {'(params %.3fM, thop MACs %.2fG)' % (c['params'] / 1e6, c['macs_thop'] / 1e9):40}")
+        print(f"{name:8} {'(params %.3fM, MACs %.2fG, Table 7 conv.)' % (c['params'] / 1e6, c['macs'] / 1e9):40}")
 
 
 if __name__ == "__main__":

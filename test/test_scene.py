@@ -26,7 +26,8 @@ from xen_core.experts.scene.losses import (
     str_loss,
     tv_loss,
 )
-from xen_core.experts.scene.model import OFP, SceneNets, SceneProfile, count_macs, count_params
+from xen_core.complexity import count_macs, count_params
+from xen_core.experts.scene.model import OFP, SceneNets, SceneProfile
 from xen_core.experts.scene.train import (
     calibration_scores,
     extract_clip,
@@ -51,6 +52,7 @@ def test_gradient_loss_hand_computed():
     # i (rows): ||4-1|-|0-0|| = 3, ||8-2|-|1-0|| = 5; j (cols): ||2-1|-0| = 1, ||8-4|-|1-0|| = 3
     assert gradient_loss(pred, target, "sum").item() == pytest.approx(3 + 5 + 1 + 3)
     assert gradient_loss(pred, target, "mean").item() == pytest.approx((3 + 5) / 2 + (1 + 3) / 2)
+    assert gradient_loss(pred, target).item() == pytest.approx((3 + 5 + 1 + 3) / 4)  # "pixel": sum / (H W)
     assert gradient_loss(target, target, "sum").item() == 0.0
 
 
@@ -59,6 +61,7 @@ def test_tv_loss_hand_computed():
     # (4-1)^2 + (8-2)^2 + (2-1)^2 + (8-4)^2 = 9 + 36 + 1 + 16
     assert tv_loss(x, "sum").item() == pytest.approx(62.0)
     assert tv_loss(x, "mean").item() == pytest.approx((9 + 36) / 2 + (1 + 16) / 2)
+    assert tv_loss(x).item() == pytest.approx(62.0 / 4)
     assert tv_loss(torch.ones(1, 3, 5, 5), "sum").item() == 0.0
 
 
@@ -83,11 +86,42 @@ def test_str_loss_matches_the_objective_by_hand():
     recon[0, 2] = torch.tensor([[0.0, 0.0], [0.5, 0.0]])  # disparity: L1 = 0.5, TV = 0.25 + 0.25
     expected = (LAMBDA_D * 0.5 + 1.0) + LAMBDA_TV * (LAMBDA_D * 0.5 + 2.0)
     assert str_loss(recon, target, reduction="sum").item() == pytest.approx(expected)
-    # per-sample score ("none") = the mean-reduced loss of that sample
+    assert str_loss(recon, target).item() == pytest.approx(expected / 4)  # "pixel": the sum / (H W)
+    # per-sample score ("none") = the sum of that sample / (H W)
     two = torch.cat([recon, torch.zeros_like(recon)])
     per = str_loss(two, torch.zeros_like(two), reduction="none")
     assert per.shape == (2,) and per[1].item() == 0.0
-    assert per[0].item() == pytest.approx(str_loss(recon, target, reduction="mean").item())
+    assert per[0].item() == pytest.approx(expected / 4)
+    assert str_loss(two, torch.zeros_like(two)).item() == pytest.approx(expected / 8)  # batch of 2
+
+
+def test_reductions_keep_the_papers_relative_weights():
+    """Issue 14: the training reduction divides the paper's sums by one constant, so its weights stay."""
+    h, w = 2, 3
+    # STR: flow error a on both channels of every pixel, disparity error b: the paper's sum is
+    # HW (lambda_d b + 2 a) (+ no TV: constant maps); flow weighs 2a against lambda_d b
+    a, b = 0.3, 0.002
+    target = torch.zeros(1, 3, h, w)
+    recon = torch.cat([torch.full((1, 2, h, w), a), torch.full((1, 1, h, w), b)], dim=1)
+    assert str_loss(recon, target, reduction="sum").item() == pytest.approx(h * w * (LAMBDA_D * b + 2 * a))
+    assert str_loss(recon, target).item() == pytest.approx(LAMBDA_D * b + 2 * a)
+    assert str_loss(recon, target, reduction="mean").item() == pytest.approx(LAMBDA_D * b + a)  # flow halved
+    # FFP: image error 1 on one colour channel of the top-middle pixel: L2 = 1; L_grad = 3 (its two
+    # j-differences in the row and its one i-difference down the column each change by 1)
+    img = torch.zeros(1, 3, h, w)
+    pimg = img.clone()
+    pimg[0, 0, 0, 1] = 1.0
+    # flow error 2 px on one channel of one pixel: smooth L1 = 2 - 0.5 = 1.5
+    flow, pflow = torch.zeros(1, 2, h, w), torch.zeros(1, 2, h, w)
+    pflow[0, 1, 1, 2] = 2.0
+    _, s = ffp_loss(pimg, img, pflow, flow, "sum")
+    assert s == pytest.approx({"l2": 1.0, "grad": 3.0, "of": 1.5})
+    _, p = ffp_loss(pimg, img, pflow, flow)
+    assert p == pytest.approx({k: v / (h * w) for k, v in s.items()})  # one divisor: same relative weights
+    _, m = ffp_loss(pimg, img, pflow, flow, "mean")
+    assert m["of"] / m["l2"] == pytest.approx(1.5 * s["of"] / s["l2"])  # element means: L_of gains x1.5
+    with pytest.raises(XenError, match="unknown reduction"):
+        str_loss(recon, target, reduction="avg")
 
 
 def test_neg_psnr_against_opencv(rng):
@@ -105,20 +139,37 @@ def test_neg_psnr_against_opencv(rng):
 def test_mac_counter_hand_computed():
     conv = nn.Conv2d(3, 5, 3, padding=1)
     assert count_macs(conv, torch.zeros(1, 3, 8, 8)) == 5 * 8 * 8 * 3 * 9
+    assert count_macs(conv, torch.zeros(1, 3, 8, 8), "input") == 5 * 8 * 8 * 3 * 9  # same for convolutions
     up = nn.ConvTranspose2d(6, 4, 2, stride=2)
     x = torch.zeros(1, 6, 4, 4)
-    assert count_macs(up, x) == 6 * 4 * 4 * 4 * 4  # each input element feeds cout * k * k outputs
-    assert count_macs(up, x, convention="thop") == 4 * 8 * 8 * 6 * 4  # thop: conv formula on the output
+    assert count_macs(up, x, convention="input") == 6 * 4 * 4 * 4 * 4  # each input element feeds cout * k * k
+    assert count_macs(up, x) == 4 * 8 * 8 * 6 * 4  # "output" (default, Table 7 / thop): conv formula on the output
+    lin, cell = nn.Linear(7, 3), nn.GRUCell(5, 4)
+    assert count_macs(lin, torch.zeros(2, 7)) == 2 * 3 * 7
+    assert count_macs(cell, torch.zeros(2, 5)) == 2 * 3 * (5 * 4 + 4 * 4)  # three gates, input and hidden products
+    # builders are called on the meta device: no memory, and the same count
+    assert count_macs(lambda: nn.Conv2d(3, 5, 3, padding=1), lambda: (torch.zeros(1, 3, 8, 8),)) == 5 * 8 * 8 * 3 * 9
+    with pytest.raises(XenError, match="convention"):
+        count_macs(conv, torch.zeros(1, 3, 8, 8), "thop")
     # the AnoPred / Liu et al. u-net (12 in, 3 out) is AnoPred's row of Table 7: 7.7M, 42.2G
     anopred = OFP((64, 128, 256, 512), t_ffp=7)
     anopred.out = nn.Conv2d(64, 3, 3, padding=1)
     assert count_params(anopred) / 1e6 == pytest.approx(7.7, abs=0.05)
-    assert count_macs(anopred, torch.zeros(1, 12, 256, 256), convention="thop") / 1e9 == pytest.approx(42.2, abs=0.3)
+    with torch.device("meta"):
+        x12 = torch.zeros(1, 12, 256, 256)
+    assert count_macs(anopred.to("meta"), x12) / 1e9 == pytest.approx(42.2, abs=0.3)
+
+
+def test_baselines_alias_counts_the_same():
+    from xen_core.baselines.complexity import count_macs as old_count_macs
+
+    got = old_count_macs(lambda: nn.ConvTranspose2d(6, 4, 2, stride=2), lambda: (torch.zeros(1, 6, 4, 4),))
+    assert got == {"macs": 4 * 8 * 8 * 6 * 4, "macs_input": 6 * 4 * 4 * 4 * 4}
 
 
 def test_describe_profiles_against_table7():
     rows = {d["profile"]: d for d in describe()}
-    assert set(rows) == {"paper", "edge"}
+    assert set(rows) == {"paper", "mid", "edge"}
     for d in rows.values():
         assert set(d) == {"model", "profile", "params", "flops", "paper_params", "paper_flops", "note"}
         assert d["paper_params"] == 8_100_000 and d["paper_flops"] == 57_900_000_000
@@ -126,6 +177,22 @@ def test_describe_profiles_against_table7():
     assert rows["paper"]["flops"] == pytest.approx(57.9e9, rel=0.03)
     assert 0.02e6 < rows["edge"]["params"] < 0.5e6
     assert rows["edge"]["flops"] < rows["paper"]["flops"] / 20
+    assert rows["edge"]["flops"] < rows["mid"]["flops"] < rows["paper"]["flops"] / 20
+
+
+def test_profile_config_roundtrip_and_errors():
+    from xen_core.experts.scene.model import profile_from_config
+
+    for prof in PROFILES.values():
+        d = prof.to_dict()
+        assert isinstance(d["ofp_widths"], list)
+        assert SceneProfile.from_dict(d) == prof == profile_from_config({"profile": d})
+    with pytest.raises(XenError, match="lacks"):
+        profile_from_config({})
+    with pytest.raises(XenError, match="malformed"):
+        profile_from_config({"profile": {"name": "x", "ofp_widths": [4], "str_widths": [2]}})
+    with pytest.raises(XenError, match="malformed"):
+        profile_from_config({"profile": {"name": "x", "ofp_widths": [4, "a"], "ffp_width": 4, "str_widths": [2]}})
 
 
 def test_networks_keep_the_resolution():
@@ -211,11 +278,11 @@ def test_training_steps_lower_the_losses(rng):
     nets = SceneNets(TINY)
     samples = [(c, t) for c in range(len(clips)) for t in ffp_indices(clips[c])]
     r = train_ffp(nets, clips, samples, [], epochs=8, lr=2e-3, rng=np.random.default_rng(0), progress=False)
-    assert r.train_loss[-1] < 0.8 * r.train_loss[0]
+    assert r.history[-1]["train_loss"] < 0.8 * r.history[0]["train_loss"]
     samples = [(c, t) for c in range(len(clips)) for t in str_indices(clips[c])]
     before = [p.clone() for p in nets.ofp.parameters()]
     r = train_str(nets, clips, samples, [], epochs=8, lr=2e-3, rng=np.random.default_rng(0), progress=False)
-    assert r.train_loss[-1] < 0.8 * r.train_loss[0]
+    assert r.history[-1]["train_loss"] < 0.8 * r.history[0]["train_loss"]
     assert all(torch.equal(a, b) for a, b in zip(before, nets.ofp.parameters()))  # OFP frozen in the STR stage
 
 

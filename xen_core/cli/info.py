@@ -48,6 +48,8 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(rows, indent=2))
         return 0
+    print("FLOPs = multiply-accumulates per forward pass (batch 1), xen_core.complexity convention 'output' "
+          "(Table 7's: transposed convolutions per output position, as thop; not x2)")
     print(f"{'model':<22} {'profile':<8} {'params':>9} {'paper':>9} {'FLOPs':>9} {'paper':>9}  note")
     for r in rows:
         print(f"{r['model']:<22} {r.get('profile') or '-':<8} {_fmt(r['params']):>9} {_fmt(r.get('paper_params')):>9} "

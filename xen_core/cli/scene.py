@@ -40,7 +40,8 @@ def add_train(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--frames", nargs="+", required=True, metavar="SRC", help=SOURCE_HELP)
     p.add_argument("--fps", type=float, default=None,
                    help="frame rate of frame folders without @FPS (a video's own rate wins)")
-    p.add_argument("--profile", choices=["edge", "paper"], default="edge", help="channel widths")
+    p.add_argument("--profile", choices=["edge", "mid", "paper"], default="edge",
+                   help="channel widths (xen_core/experts/scene/model.py PROFILES)")
     p.add_argument("-o", "--output", required=True, type=Path, metavar="CHECKPOINT", help="checkpoint to write")
     p.add_argument("--val", nargs="*", default=None, metavar="CLIP",
                    help="clip names (folder name / video stem) held out for validation; default: the last "
@@ -63,6 +64,12 @@ def add_train(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--midas-weights", type=Path, default=None, help="local TorchScript MiDaS file")
     p.add_argument("--no-hflip", action="store_true", help="no horizontal-flip augmentation")
     p.add_argument("--max-steps", type=int, default=None, help="cap optimiser steps per stage (smoke runs)")
+    p.add_argument("--crop", type=int, default=None, metavar="PX",
+                   help="train on random PXxPX windows (a multiple of 8; cheaper steps on a CPU); validation, "
+                        "calibration and scoring use whole frames")
+    p.add_argument("--cache", type=Path, default=None, metavar="DIR",
+                   help="cache each clip's flow/disparity here (keyed by source, providers, size, rate) and "
+                        "reuse it in later runs")
     p.add_argument("--threads", type=int, default=2, help="torch CPU threads")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
     p.set_defaults(func=run_train)
@@ -89,7 +96,8 @@ def run_train(args: argparse.Namespace) -> int:
     ckpt = train_scene(sources, profile, val=args.val, epochs_ffp=args.epochs_ffp, epochs_str=args.epochs_str,
                        batch=args.batch, lr=args.lr, seed=args.seed, flow=flow, depth=depth,
                        size=tuple(args.size), rate=args.rate, hflip=not args.no_hflip, max_steps=args.max_steps,
-                       progress=not args.quiet, log=lambda s: print(s, flush=True), meta={"command": command})
+                       progress=not args.quiet, log=lambda s: print(s, flush=True), meta={"command": command},
+                       cache_dir=args.cache, crop=args.crop)
     ckpt.save(args.output)
     m = ckpt.meta
     print(f"wrote {args.output}: profile {args.profile}, {m['frames_train']} train / {m['frames_val']} val frames, "

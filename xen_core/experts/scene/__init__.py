@@ -19,11 +19,11 @@ __all__ = ["PROFILES", "SCENE_SIZE", "T_FFP", "SceneNets", "SceneProfile", "Scen
 def describe() -> list[dict]:
     """One dict per profile: ``model, profile, params, flops, paper_params, paper_flops, note``.
 
-    ``flops`` is the MAC count in the convention of ``thop`` (what Table 7
-    reports as FLOPs: it reproduces AnoPred's 7.7M / 42.2G row), at 256x256,
-    batch 1, excluding the flow and disparity providers as Table 7 does. It is
-    *not* MACs x 2; the note gives the true MAC count too (thop over-counts
-    the OFP's transposed convolutions 4x).
+    ``flops`` is the MAC count of :func:`xen_core.complexity.count_macs` in its default ``"output"``
+    convention (Table 7's and thop's: it reproduces AnoPred's 7.7M / 42.2G row), at 256x256,
+    batch 1, excluding the flow and disparity providers as Table 7 does. It is *not* MACs x 2;
+    the note gives the ``"input"`` count too (the true arithmetic: ``"output"`` counts the
+    OFP's transposed convolutions 4x).
     """
     out = []
     for name, prof in PROFILES.items():
@@ -32,12 +32,12 @@ def describe() -> list[dict]:
             "model": "scene",
             "profile": name,
             "params": int(c["params"]),
-            "flops": int(c["macs_thop"]),
+            "flops": int(c["macs"]),
             "paper_params": int(PAPER_PARAMS),
             "paper_flops": int(PAPER_FLOPS),
             "note": (f"OFP+FFP+STR at {SCENE_SIZE[0]}x{SCENE_SIZE[1]}, widths OFP {list(prof.ofp_widths)}, "
-                     f"FFP {prof.ffp_width}, STR {list(prof.str_widths)}; flops = MACs per frame, ConvTranspose2d "
-                     f"per output position (Table 7's convention, as thop; not x2); per input position "
-                     f"{c['macs'] / 1e9:.2f}G; flow and disparity providers excluded, as in Table 7"),
+                     f"FFP {prof.ffp_width}, STR {list(prof.str_widths)}; flops = MACs per frame, convention "
+                     f"'output' (ConvTranspose2d per output position: Table 7's, as thop; not x2); convention "
+                     f"'input' {c['macs_input'] / 1e9:.2f}G; flow and disparity providers excluded, as in Table 7"),
         })
     return out

@@ -25,13 +25,15 @@ touching the units of the losses or scores.
 """
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 from typing import Any
 
 import torch
 from torch import nn
 from torch.nn import functional as F
 
+from xen_core.complexity import count_macs_both, count_params
+from xen_core.config import ModelConfig
 from xen_core.errors import XenError
 
 #: T_ffp of the paper: the number of past images used for prediction (Sec. 4.1).
@@ -155,8 +157,8 @@ class STR(nn.Module):
 
 
 @dataclass(frozen=True)
-class SceneProfile:
-    """Channel widths of the three scene networks.
+class SceneProfile(ModelConfig):
+    """Channel widths of the three scene networks (``to_dict``/``from_dict`` from :class:`ModelConfig`).
 
     Attributes:
         name: Profile name.
@@ -174,11 +176,6 @@ class SceneProfile:
     flow_preset: str = "fast"
     note: str = ""
 
-    def to_dict(self) -> dict[str, Any]:
-        d = asdict(self)
-        d["ofp_widths"], d["str_widths"] = list(self.ofp_widths), list(self.str_widths)
-        return d
-
 
 PROFILES: dict[str, SceneProfile] = {
     # OFP = the AnoPred / Liu et al. (2018) u-net (64-128-256-512), the u-net the paper builds on;
@@ -189,6 +186,10 @@ PROFILES: dict[str, SceneProfile] = {
     # encoder on a width grid (see docs/scene.md).
     "paper": SceneProfile("paper", (64, 128, 256, 512), 64, (64, 32, 16, 8), "medium",
                           "widths sized to Table 7 (Figs. 3-5 unavailable)"),
+    # Between edge and paper, sized to the ~100 ms/frame budget of the whole scene expert (flow, disparity,
+    # OFP, FFP, STR) on this 2-core CPU: 1.05 GMACs, 2.1x edge (bench/bench_scene.py measures it).
+    "mid": SceneProfile("mid", (6, 12, 24, 48), 12, (12, 6, 3), "fast",
+                        "1.5x edge widths, for a ~100 ms/frame budget on a 2-core CPU"),
     # Narrow enough to run at 10 Hz on a 2-core CPU next to the other experts: 0.47 GMACs (3.6x less
     # than the first edge widths 8-16-32-64 / 16 / 16-8-4, which took ~120 ms a frame here).
     "edge": SceneProfile("edge", (4, 8, 16, 32), 8, (8, 4, 2), "fast",
@@ -222,52 +223,22 @@ def profile_from_config(cfg: dict[str, Any]) -> SceneProfile:
     if not isinstance(p, dict):
         raise XenError("scene checkpoint config lacks its 'profile'")
     try:
-        return SceneProfile(p["name"], tuple(p["ofp_widths"]), int(p["ffp_width"]), tuple(p["str_widths"]),
-                            p.get("flow_preset", "fast"), p.get("note", ""))
-    except (KeyError, TypeError) as e:
+        prof = SceneProfile.from_dict(p)
+        widths = (*prof.ofp_widths, prof.ffp_width, *prof.str_widths)
+    except TypeError as e:  # a missing field, or widths that are not lists
         raise XenError(f"scene checkpoint profile is malformed ({e})") from None
-
-
-def count_params(module: nn.Module) -> int:
-    """Number of parameters."""
-    return sum(p.numel() for p in module.parameters())
-
-
-def count_macs(module: nn.Module, *inputs: torch.Tensor, convention: str = "true") -> int:
-    """Multiply-accumulates of one forward pass, counted on Conv2d / ConvTranspose2d layers.
-
-    A conv costs ``out_elements * cin/groups * kh * kw`` MACs. A transposed conv
-    really costs ``in_elements * cout/groups * kh * kw`` (``convention="true"``);
-    ``thop``, which papers of this period used for "FLOPs", applies the conv
-    formula to it, ``out_elements * cin/groups * kh * kw``, 4x more for a 2x2
-    stride-2 up-convolution (``convention="thop"``). Bias adds, ReLU, pooling
-    and upsampling are not counted (< 1% here).
-    """
-    if convention not in ("true", "thop"):
-        raise XenError(f"unknown MAC convention {convention!r}; expected true or thop")
-    total = 0
-
-    def hook(m: nn.Module, inp: tuple[torch.Tensor, ...], out: torch.Tensor) -> None:
-        nonlocal total
-        kh, kw = m.kernel_size
-        if isinstance(m, nn.ConvTranspose2d) and convention == "true":
-            total += inp[0].numel() * (m.out_channels // m.groups) * kh * kw
-        else:
-            total += out.numel() * (m.in_channels // m.groups) * kh * kw
-
-    handles = [m.register_forward_hook(hook) for m in module.modules()
-               if isinstance(m, (nn.Conv2d, nn.ConvTranspose2d))]
-    try:
-        with torch.no_grad():
-            module(*inputs)
-    finally:
-        for h in handles:
-            h.remove()
-    return total
+    if not all(isinstance(w, int) and w > 0 for w in widths):
+        raise XenError(f"scene checkpoint profile is malformed (widths {p.get('ofp_widths')}, {p.get('ffp_width')}, "
+                       f"{p.get('str_widths')})")
+    return prof
 
 
 def complexity(profile: SceneProfile, size: tuple[int, int] = SCENE_SIZE) -> dict[str, dict[str, int]]:
-    """Params, true MACs and thop-convention MACs (batch 1 at ``size``) of OFP, FFP, STR and their sum."""
+    """Params and MACs (batch 1 at ``size``) of OFP, FFP, STR and their sum (``"scene"``).
+
+    ``macs`` is :func:`xen_core.complexity.count_macs`'s default ``"output"`` convention (Table 7's,
+    thop's); ``macs_input`` the ``"input"`` convention (true arithmetic of the OFP's up-convolutions).
+    """
     with torch.device("meta"):  # shapes only: no memory, no arithmetic
         nets = SceneNets(profile)
         h, w = size
@@ -276,7 +247,9 @@ def complexity(profile: SceneProfile, size: tuple[int, int] = SCENE_SIZE) -> dic
             "ffp": (nets.ffp, (torch.zeros(1, 3, h, w), torch.zeros(1, 2, h, w))),
             "str": (nets.str, (torch.zeros(1, 3, h, w),)),
         }
-    out = {k: {"params": count_params(m), "macs": count_macs(m, *x), "macs_thop": count_macs(m, *x, convention="thop")}
-           for k, (m, x) in parts.items()}
-    out["scene"] = {k: sum(v[k] for v in out.values()) for k in ("params", "macs", "macs_thop")}
+    out = {}
+    for k, (m, x) in parts.items():
+        macs = count_macs_both(m, x)
+        out[k] = {"params": count_params(m), "macs": macs["output"], "macs_input": macs["input"]}
+    out["scene"] = {k: sum(v[k] for v in out.values()) for k in ("params", "macs", "macs_input")}
     return out

@@ -131,6 +131,9 @@ class SceneScorer:
                     midas_weights: str | Path | None = None) -> "SceneScorer":
         """Build from an already loaded :class:`Checkpoint`."""
         cfg = ckpt.config
+        if cfg.get("loss_reduction", "mean") != "pixel":  # s_str's scale must match the calibration
+            raise XenError(f"{ckpt.path}: scene checkpoint from before the paper-weighted losses "
+                           f"(loss_reduction {cfg.get('loss_reduction', 'mean')!r}); retrain it with xen train scene")
         nets = build_nets(cfg)
         try:
             nets.load_state_dict(ckpt.state_dict)

@@ -2,12 +2,15 @@ r"""Training the scene expert (Sec. 4.1, Sec. 6, Table 8) on normal driving clip
 
 1. Every clip is read at the model rate and its inputs are computed once
    (:class:`~xen_core.experts.scene.scorer.SceneFeatures`: scene image, DIS flow
-   :math:`f_{t-1}` resized with scaling, disparity :math:`d_t`).
+   :math:`f_{t-1}` resized with scaling, disparity :math:`d_t`), optionally cached on disk
+   (:func:`load_clip`).
 2. **FFP stage**: OFP and FFP jointly, Adam (no weight decay), batch 4, lr 2e-4
-   (Table 8), loss :math:`L_2 + L_{grad} + L_{of}` with equal weights
-   (eq. L_ffp). A sample at time ``t`` is ``(f_{t-3:t-1}, I_t) -> (f_t, I_{t+1})``.
+   (Table 8), loss :math:`L_2 + L_{grad} + L_{of}` with equal weights on the paper's sums
+   (eq. L_ffp; ``losses.py`` divides the whole sum by :math:`H W`, one constant).
+   A sample at time ``t`` is ``(f_{t-3:t-1}, I_t) -> (f_t, I_{t+1})``.
 3. **STR stage**: OFP frozen; :math:`\hat f_t` is computed once for every
    sample; STR is trained with eq. (str-objective), batch 4, lr 2e-4.
+   Both stages train through :func:`xen_core.training.fit`, the one training loop.
 4. The validation clip(s) are never trained on; each stage keeps the weights
    of its epoch with the lowest validation loss.
 5. Calibration: the trained :class:`~xen_core.experts.scene.scorer.SceneScorer` is run
@@ -21,10 +24,12 @@ data here are ~600 frames.
 """
 from __future__ import annotations
 
-import copy
+import hashlib
+import json
 import math
 import time
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any, Callable, Iterable, Sequence
 
 import numpy as np
@@ -41,6 +46,7 @@ from xen_core.experts.scene.losses import LAMBDA_D, LAMBDA_TV, ffp_loss, neg_psn
 from xen_core.experts.scene.model import SCENE_SIZE, T_FFP, SceneNets, SceneProfile
 from xen_core.experts.scene.scorer import SceneFeatures, SceneScorer, flow_tensor, image_tensor
 from xen_core.scores.io import ClipScores
+from xen_core.training import FitResult, fit
 from xen_core.inputs.video import Frame
 
 #: Table 8.
@@ -84,6 +90,45 @@ def extract_clip(name: str, frames: Iterable[Frame], features: SceneFeatures, pr
                     np.stack(flows) if flows else np.zeros((0, h, w, 2), np.float32), np.stack(disps))
 
 
+def _cache_key(source: Any, features: SceneFeatures, rate: float) -> str:
+    """A key that changes with the source (path, size, mtime, fps, range), the providers, size and rate."""
+    path = Path(source.path)
+    stat = path.stat()
+    files = sorted(path.iterdir()) if path.is_dir() else [path]
+    desc = {"source": str(source), "path": str(path.resolve()), "n": len(files),
+            "size": sum(f.stat().st_size for f in files), "mtime": stat.st_mtime_ns,
+            "flow": features.flow.config(), "depth": features.depth.config(), "scene_size": list(features.size),
+            "rate": float(rate), "version": 1}
+    return hashlib.sha1(json.dumps(desc, sort_keys=True, default=str).encode()).hexdigest()[:16]
+
+
+def load_clip(source: Any, features: SceneFeatures, rate: float, cache_dir: str | Path | None = None,
+              progress: bool = False) -> ClipData:
+    """:func:`extract_clip` of ``source`` at ``rate``, read from / written to ``cache_dir`` when given.
+
+    The cache file ``<clip>-<key>.npz`` is keyed by the source (path, file sizes, mtime, frame rate and
+    range), the flow and disparity providers' configs, the scene size and the rate, so a changed input
+    or provider never reuses a stale cache.
+    """
+    from xen_core.inputs.video import iter_frames
+
+    if cache_dir is None:
+        return extract_clip(source.clip, iter_frames(source, rate=rate), features, progress)
+    cache = Path(cache_dir) / f"{source.clip}-{_cache_key(source, features, rate)}.npz"
+    if cache.is_file():
+        try:
+            with np.load(cache) as z:
+                return ClipData(source.clip, z["numbers"], z["images"], z["flows"], z["disps"])
+        except (OSError, ValueError, KeyError) as e:
+            raise XenError(f"{cache}: unreadable feature cache ({e}); delete it") from None
+    clip = extract_clip(source.clip, iter_frames(source, rate=rate), features, progress)
+    cache.parent.mkdir(parents=True, exist_ok=True)
+    tmp = cache.with_suffix(".tmp.npz")
+    np.savez(tmp, numbers=clip.numbers, images=clip.images, flows=clip.flows, disps=clip.disps)
+    tmp.replace(cache)
+    return clip
+
+
 def ffp_indices(clip: ClipData, t_ffp: int = T_FFP) -> list[int]:
     """Times ``t`` (0-based) with ``f_{t-T+1:t-1}``, ``f_t`` and ``I_{t+1}``: ``T-1 <= t <= N-2``."""
     return list(range(t_ffp - 1, len(clip) - 1))
@@ -122,14 +167,19 @@ def _hflip_flow(f: np.ndarray) -> np.ndarray:
     return out
 
 
-@dataclass
-class TrainResult:
-    """What a stage reports."""
+def random_crop(tensors: Sequence[torch.Tensor], crop: int | None, rng: np.random.Generator) -> list[torch.Tensor]:
+    """The same random ``crop`` x ``crop`` window of every (B, C, H, W) tensor (all of one size); None: as is.
 
-    train_loss: list[float] = field(default_factory=list)
-    val_loss: list[float] = field(default_factory=list)
-    best_epoch: int = -1
-    extra: dict[str, Any] = field(default_factory=dict)
+    The scene networks are fully convolutional, so a crop is a cheaper sample of the same
+    function; ``crop`` must be a multiple of 8 (three 2x2 poolings in OFP and STR).
+    """
+    if crop is None:
+        return list(tensors)
+    h, w = tensors[0].shape[-2:]
+    if crop > min(h, w) or crop % 8:
+        raise XenError(f"crop {crop} must be a multiple of 8 and at most the scene size {h}x{w}")
+    y, x = int(rng.integers(0, h - crop + 1)), int(rng.integers(0, w - crop + 1))
+    return [t[..., y:y + crop, x:x + crop] for t in tensors]
 
 
 def _batches(n: int, batch: int, rng: np.random.Generator) -> list[np.ndarray]:
@@ -137,69 +187,70 @@ def _batches(n: int, batch: int, rng: np.random.Generator) -> list[np.ndarray]:
     return [order[i:i + batch] for i in range(0, n, batch)]
 
 
+def _history(res: FitResult) -> dict[str, Any]:
+    """A stage's record for the checkpoint's ``meta``: per-epoch losses, best epoch (1-based), steps."""
+    return {"train_loss": [h["train_loss"] for h in res.history], "val_loss": [h["loss"] for h in res.history],
+            "best_epoch": res.best_epoch + 1, "steps": res.steps, "seconds": round(res.seconds, 1),
+            "val_terms": {k: v for k, v in res.history[res.best_epoch].items() if k not in ("epoch", "train_loss")}
+            if res.history and res.best_epoch >= 0 else {}}
+
+
 def train_ffp(nets: SceneNets, clips: Sequence[ClipData], train: Sequence[tuple[int, int]],
               val: Sequence[tuple[int, int]], epochs: int, batch: int = BATCH_SIZE, lr: float = LEARNING_RATE,
               rng: np.random.Generator | None = None, hflip: bool = True, max_steps: int | None = None,
-              progress: bool = True, log: Callable[[str], None] | None = None) -> TrainResult:
-    """Train OFP + FFP jointly with eq. (L_ffp); keep the best-validation weights.
+              progress: bool = True, log: Callable[[str], None] | None = None, crop: int | None = None) -> FitResult:
+    """Train OFP + FFP jointly with eq. (L_ffp) through :func:`xen_core.training.fit`; keep the best-validation weights.
 
     Args:
         nets: Networks (OFP and FFP are trained).
         clips: Precomputed clips.
         train: Training samples [(clip index, t)].
-        val: Validation samples (may be empty: then the last epoch is kept).
+        val: Validation samples (may be empty: then the training loss of the epoch selects).
         epochs: Number of passes over ``train``.
         batch: Batch size (4, Table 8).
         lr: Learning rate (2e-4, Table 8).
         rng: Shuffling / flipping generator.
         hflip: Random horizontal flips.
-        max_steps: Stop after this many optimiser steps in total (tests).
+        max_steps: Stop after this many optimiser steps in total (tests, bounded CPU runs).
         progress: Show a tqdm bar.
         log: Called with one line per epoch.
+        crop: Train on random ``crop`` x ``crop`` windows of each batch (None: whole frames);
+            validation always uses whole frames.
+
+    Returns:
+        :class:`~xen_core.training.FitResult`; its history holds ``train_loss``, ``loss`` (validation
+        L_ffp), ``l2``, ``grad``, ``of`` and ``neg_psnr`` per epoch.
     """
     rng = rng or np.random.default_rng(0)
     t_ffp = nets.t_ffp
-    params = list(nets.ofp.parameters()) + list(nets.ffp.parameters())
-    opt = torch.optim.Adam(params, lr=lr, weight_decay=0.0)  # Sec. 6: Adam without weight decay
-    res = TrainResult()
-    best, best_state = math.inf, None
-    steps = 0
-    for ep in range(epochs):
-        nets.ofp.train()
-        nets.ffp.train()
-        losses = []
-        bar = tqdm(_batches(len(train), batch, rng), desc=f"ffp epoch {ep + 1}/{epochs}", unit="batch",
-                   disable=not progress, leave=False)
-        for idx in bar:
-            items = [train[i] for i in idx]
-            flip = rng.random(len(items)) < 0.5 if hflip else None
-            past, img, flow, nxt = ffp_batch(clips, items, t_ffp, flip)
-            fhat = nets.ofp(past)
-            pred = nets.ffp(img, fhat)
-            loss, _ = ffp_loss(pred, nxt, fhat, flow)  # eq. (L_ffp)
-            opt.zero_grad()
-            loss.backward()
-            opt.step()
-            losses.append(loss.item())
-            bar.set_postfix(loss=f"{np.mean(losses[-20:]):.4f}")
-            steps += 1
-            if max_steps is not None and steps >= max_steps:
-                break
-        res.train_loss.append(float(np.mean(losses)))
-        v = evaluate_ffp(nets, clips, val) if val else {"loss": res.train_loss[-1]}
-        res.val_loss.append(v["loss"])
+    last_train: list[float] = []
+
+    def batches(ep: int) -> Iterable[list[tuple[int, int]]]:
+        for idx in _batches(len(train), batch, rng):
+            yield [train[i] for i in idx]
+
+    def loss_fn(items: list[tuple[int, int]]) -> torch.Tensor:
+        flip = rng.random(len(items)) < 0.5 if hflip else None
+        past, img, flow, nxt = random_crop(ffp_batch(clips, items, t_ffp, flip), crop, rng)
+        fhat = nets.ofp(past)
+        loss, _ = ffp_loss(nets.ffp(img, fhat), nxt, fhat, flow)  # eq. (L_ffp)
+        last_train.append(float(loss.detach()))
+        return loss
+
+    def validate() -> dict[str, float]:
+        if val:
+            return evaluate_ffp(nets, clips, val)
+        return {"loss": float(np.mean(last_train)) if last_train else math.inf}
+
+    def on_epoch(ep: int, rec: dict[str, Any]) -> None:
+        last_train.clear()
         if log:
-            log(f"ffp epoch {ep + 1}/{epochs}: train {res.train_loss[-1]:.4f} val {v['loss']:.4f}"
-                + (f" (psnr {-v['neg_psnr']:.2f} dB)" if "neg_psnr" in v else ""))
-        if v["loss"] < best:
-            best, best_state, res.best_epoch = v["loss"], copy.deepcopy((nets.ofp.state_dict(), nets.ffp.state_dict())), ep
-            res.extra = v
-        if max_steps is not None and steps >= max_steps:
-            break
-    if best_state is not None:
-        nets.ofp.load_state_dict(best_state[0])
-        nets.ffp.load_state_dict(best_state[1])
-    return res
+            log(f"ffp epoch {ep + 1}/{epochs}: train {rec['train_loss']:.4f} val {rec['loss']:.4f}"
+                + (f" (psnr {-rec['neg_psnr']:.2f} dB)" if "neg_psnr" in rec else ""))
+
+    return fit([nets.ofp, nets.ffp], loss_fn, batches, validate, epochs=epochs, lr=lr,
+               steps_per_epoch=math.ceil(len(train) / batch), max_steps=max_steps, desc="ffp (OFP+FFP)",
+               progress=progress, on_epoch=on_epoch)
 
 
 @torch.inference_mode()
@@ -248,57 +299,52 @@ def train_str(nets: SceneNets, clips: Sequence[ClipData], train: Sequence[tuple[
               val: Sequence[tuple[int, int]], epochs: int, batch: int = BATCH_SIZE, lr: float = LEARNING_RATE,
               lambda_d: float = LAMBDA_D, lambda_tv: float = LAMBDA_TV, rng: np.random.Generator | None = None,
               hflip: bool = True, max_steps: int | None = None, progress: bool = True,
-              log: Callable[[str], None] | None = None) -> TrainResult:
-    """Train STR with eq. (str-objective), OFP frozen; keep the best-validation weights."""
+              log: Callable[[str], None] | None = None, crop: int | None = None) -> FitResult:
+    """Train STR with eq. (str-objective) through :func:`xen_core.training.fit`, OFP frozen.
+
+    :math:`[\\hat f_t, d_t]` is computed once per sample with the frozen OFP (and once more
+    h-flipped when ``hflip``); the best-validation STR weights are kept. Arguments as
+    :func:`train_ffp`, plus the loss weights ``lambda_d`` and ``lambda_tv`` (Sec. 6).
+    """
     rng = rng or np.random.default_rng(0)
     for p in nets.ofp.parameters():
         p.requires_grad_(False)  # Sec. 4.1: OFP is frozen while STR trains
-    x_train = predict_flows(nets, clips, train, progress=progress)
-    x_flip = predict_flows(nets, clips, train, flip=True, progress=progress) if hflip else None
-    x_val = predict_flows(nets, clips, val) if val else None
-    opt = torch.optim.Adam(nets.str.parameters(), lr=lr, weight_decay=0.0)
-    res = TrainResult()
-    best, best_state = math.inf, None
-    steps = 0
-    for ep in range(epochs):
-        nets.str.train()
-        losses = []
-        bar = tqdm(_batches(len(train), batch, rng), desc=f"str epoch {ep + 1}/{epochs}", unit="batch",
-                   disable=not progress, leave=False)
-        for idx in bar:
+    try:
+        x_train = predict_flows(nets, clips, train, progress=progress)
+        x_flip = predict_flows(nets, clips, train, flip=True, progress=progress) if hflip else None
+        x_val = predict_flows(nets, clips, val) if val else None
+        last_train: list[float] = []
+
+        def batches(ep: int) -> Iterable[np.ndarray]:
+            return _batches(len(train), batch, rng)
+
+        def loss_fn(idx: np.ndarray) -> torch.Tensor:
             x = x_train[idx]
             if x_flip is not None:
                 flip = torch.from_numpy(rng.random(len(idx)) < 0.5)
                 x = torch.where(flip.view(-1, 1, 1, 1), x_flip[idx], x)
+            (x,) = random_crop([x], crop, rng)
             loss = str_loss(nets.str(x), x, lambda_d, lambda_tv)  # eq. (str-objective)
-            opt.zero_grad()
-            loss.backward()
-            opt.step()
-            losses.append(loss.item())
-            bar.set_postfix(loss=f"{np.mean(losses[-20:]):.4f}")
-            steps += 1
-            if max_steps is not None and steps >= max_steps:
-                break
-        res.train_loss.append(float(np.mean(losses)))
-        if x_val is not None:
-            nets.str.eval()
-            with torch.inference_mode():
-                v = float(torch.cat([str_loss(nets.str(x_val[i:i + 8]), x_val[i:i + 8], lambda_d, lambda_tv,
-                                              reduction="none") for i in range(0, len(x_val), 8)]).mean())
-        else:
-            v = res.train_loss[-1]
-        res.val_loss.append(v)
-        if log:
-            log(f"str epoch {ep + 1}/{epochs}: train {res.train_loss[-1]:.4f} val {v:.4f}")
-        if v < best:
-            best, best_state, res.best_epoch = v, copy.deepcopy(nets.str.state_dict()), ep
-        if max_steps is not None and steps >= max_steps:
-            break
-    if best_state is not None:
-        nets.str.load_state_dict(best_state)
-    for p in nets.ofp.parameters():
-        p.requires_grad_(True)
-    return res
+            last_train.append(float(loss.detach()))
+            return loss
+
+        def validate() -> float:
+            if x_val is None:
+                return float(np.mean(last_train)) if last_train else math.inf
+            return float(torch.cat([str_loss(nets.str(x_val[i:i + 8]), x_val[i:i + 8], lambda_d, lambda_tv,
+                                             reduction="none") for i in range(0, len(x_val), 8)]).mean())
+
+        def on_epoch(ep: int, rec: dict[str, Any]) -> None:
+            last_train.clear()
+            if log:
+                log(f"str epoch {ep + 1}/{epochs}: train {rec['train_loss']:.4f} val {rec['loss']:.4f}")
+
+        return fit(nets.str, loss_fn, batches, validate, epochs=epochs, lr=lr,
+                   steps_per_epoch=math.ceil(len(train) / batch), max_steps=max_steps, desc="str",
+                   progress=progress, on_epoch=on_epoch)
+    finally:
+        for p in nets.ofp.parameters():
+            p.requires_grad_(True)
 
 
 def scene_config(profile: SceneProfile, flow: FlowProvider, depth: DepthProvider,
@@ -315,7 +361,7 @@ def scene_config(profile: SceneProfile, flow: FlowProvider, depth: DepthProvider
         "depth": depth.config(),
         "lambda_d": LAMBDA_D,
         "lambda_tv": LAMBDA_TV,
-        "loss_reduction": "mean",
+        "loss_reduction": "pixel",  # losses.py: the paper's sums / (H W), s_str included
         "deviations": [
             "flow: OpenCV DIS instead of RAFT" if flow.name == "dis" else None,
             "disparity: inverse time-to-contact from flow divergence instead of MiDaS" if depth.name == "expansion"
@@ -364,7 +410,8 @@ def train_scene(sources: Sequence[Any], profile: SceneProfile, *, val: Sequence[
                 seed: int = 0, flow: FlowProvider | None = None, depth: DepthProvider | None = None,
                 size: tuple[int, int] = SCENE_SIZE, rate: float = MODEL_RATE_HZ, hflip: bool = True,
                 max_steps: int | None = None, progress: bool = True, log: Callable[[str], None] | None = print,
-                meta: dict[str, Any] | None = None) -> Checkpoint:
+                meta: dict[str, Any] | None = None, cache_dir: str | Path | None = None,
+                crop: int | None = None) -> Checkpoint:
     """Train FFP+OFP, then STR, calibrate, and return the checkpoint (not yet saved).
 
     Args:
@@ -386,8 +433,11 @@ def train_scene(sources: Sequence[Any], profile: SceneProfile, *, val: Sequence[
         progress: tqdm bars.
         log: Line logger.
         meta: Extra metadata for the checkpoint.
+        cache_dir: Folder for the per-clip flow/disparity cache (:func:`load_clip`); None: no cache.
+        crop: Train both stages on random ``crop`` x ``crop`` windows (a multiple of 8), ~(size/crop)^2
+            times cheaper per step; validation, calibration and scoring use whole frames. None: whole frames.
     """
-    from xen_core.inputs.video import Source, iter_frames, parse_source
+    from xen_core.inputs.video import Source, parse_source
 
     t0 = time.time()
     torch.set_flush_denormal(True)  # subnormals slow CPU convs 5-10x (see SceneScorer)
@@ -405,7 +455,7 @@ def train_scene(sources: Sequence[Any], profile: SceneProfile, *, val: Sequence[
     features = SceneFeatures(flow, depth, size)
     clips = []
     for s in tqdm(srcs, desc="clips", unit="clip", disable=not progress):
-        clip = extract_clip(s.clip, iter_frames(s, rate=rate), features, progress)
+        clip = load_clip(s, features, rate, cache_dir, progress)
         if len(clip) < T_FFP + 1:
             raise XenError(f"{s}: {len(clip)} frame(s) at {rate:g} Hz; FFP needs at least {T_FFP + 1}")
         clips.append(clip)
@@ -424,9 +474,9 @@ def train_scene(sources: Sequence[Any], profile: SceneProfile, *, val: Sequence[
         log(f"{len(clips)} clip(s), {sum(len(c) for c in clips)} frames at {rate:g} Hz; "
             f"FFP samples {len(tr_f)} train / {len(va_f)} val; validation: {','.join(val) or 'last 15% of the clip'}")
     nets = SceneNets(profile)
-    r_ffp = train_ffp(nets, clips, tr_f, va_f, epochs_ffp, batch, lr, rng, hflip, max_steps, progress, log)
+    r_ffp = train_ffp(nets, clips, tr_f, va_f, epochs_ffp, batch, lr, rng, hflip, max_steps, progress, log, crop)
     r_str = train_str(nets, clips, tr_s, va_s, epochs_str, batch, lr, rng=rng, hflip=hflip, max_steps=max_steps,
-                      progress=progress, log=log)
+                      progress=progress, log=log, crop=crop)
     config = scene_config(profile, flow, depth, size, rate)
     config["deviations"] = [d for d in config["deviations"] if d]
     nets.eval()
@@ -440,10 +490,10 @@ def train_scene(sources: Sequence[Any], profile: SceneProfile, *, val: Sequence[
         "frames_train": int(sum(len(c) for c in clips if c.name not in val)),
         "frames_val": int(sum(len(c) for c in clips if c.name in val)),
         "samples": {"ffp_train": len(tr_f), "ffp_val": len(va_f), "str_train": len(tr_s), "str_val": len(va_s)},
-        "epochs": {"ffp": epochs_ffp, "str": epochs_str}, "batch": batch, "lr": lr, "seed": seed, "hflip": hflip,
-        "ffp": {"train_loss": r_ffp.train_loss, "val_loss": r_ffp.val_loss, "best_epoch": r_ffp.best_epoch + 1,
-                "val_terms": r_ffp.extra},
-        "str": {"train_loss": r_str.train_loss, "val_loss": r_str.val_loss, "best_epoch": r_str.best_epoch + 1},
+        "epochs": {"ffp": epochs_ffp, "str": epochs_str}, "batch": batch, "lr": lr, "seed": seed, "hflip": hflip, "crop": crop,
+        "ffp": _history(r_ffp),
+        "str": _history(r_str),
+        "max_steps": max_steps,
         "train_seconds": round(time.time() - t0, 1),
         **(meta or {}),
     }
