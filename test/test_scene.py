@@ -38,7 +38,7 @@ from xen_core.experts.scene.train import (
     train_scene,
     train_str,
 )
-from xen_core.experts.scene.scorer import SceneFeatures
+from xen_core.experts.scene.scorer import SceneFeatures, flow_tensor
 
 torch.set_num_threads(2)
 TINY = SceneProfile("tiny", (4, 8), 4, (4, 2), "ultrafast")
@@ -352,3 +352,90 @@ def test_shipped_checkpoint_scores_a_dad_clip(shared_data):
     out = [scorer.update(f.rgb) for f in iter_frames(clip, fps=20)]
     assert len(out) == 50 and out[3]["str"] is not None and out[4]["ffp"] is not None
     assert all(np.isfinite(o["ffp"]) for o in out[4:])
+
+
+def test_random_crop_takes_one_window_of_every_tensor(rng):
+    from xen_core.experts.scene.train import random_crop
+
+    a = torch.arange(2 * 3 * 16 * 16, dtype=torch.float32).view(2, 3, 16, 16)
+    b = a * 2
+    ca, cb = random_crop([a, b], 8, np.random.default_rng(1))
+    assert ca.shape == (2, 3, 8, 8) and torch.equal(cb, ca * 2)  # the same window in both
+    y, x = divmod(int(ca[0, 0, 0, 0]), 16)
+    assert torch.equal(ca, a[..., y:y + 8, x:x + 8])
+    assert random_crop([a], None, rng)[0] is a
+    with pytest.raises(XenError, match="multiple of 8"):
+        random_crop([a], 12, rng)
+
+
+def test_feature_cache_is_reused_and_keyed(tmp_path, rng):
+    from xen_core.experts.scene.train import load_clip
+    from xen_core.inputs.video import parse_source
+
+    folder = _write_folder(tmp_path / "clipC", _scene_frames(rng, 6))
+    feats = SceneFeatures(DISFlow("ultrafast"), ExpansionDisparity(), SIZE)
+    cache = tmp_path / "cache"
+    first = load_clip(parse_source(f"{folder}@10"), feats, 10.0, cache)
+    files = list(cache.glob("clipC-*.npz"))
+    assert len(files) == 1
+    again = load_clip(parse_source(f"{folder}@10"), feats, 10.0, cache)
+    for k in ("numbers", "images", "flows", "disps"):
+        np.testing.assert_array_equal(getattr(again, k), getattr(first, k))
+    # another rate or another provider is another cache file
+    load_clip(parse_source(f"{folder}@20"), feats, 10.0, cache)
+    load_clip(parse_source(f"{folder}@10"), SceneFeatures(DISFlow("fast"), ExpansionDisparity(), SIZE), 10.0, cache)
+    assert len(list(cache.glob("clipC-*.npz"))) == 3
+    files[0].write_bytes(b"not an npz")
+    with pytest.raises(XenError, match="unreadable feature cache"):
+        load_clip(parse_source(f"{folder}@10"), feats, 10.0, cache)
+
+
+def test_checkpoint_with_the_old_loss_reduction_keeps_its_scale(rng):
+    """A checkpoint calibrated before issue 14 (element means) is scored on its own scale; new ones on sum / HW."""
+    frames = _scene_frames(rng, 5)
+    cfg = scene_config(TINY, DISFlow("ultrafast"), ExpansionDisparity(), SIZE)
+    assert cfg["loss_reduction"] == "pixel"
+    torch.manual_seed(0)
+    nets = SceneNets(TINY)
+    new = _run(SceneScorer(nets, cfg), frames)[3]["str"]
+    old = _run(SceneScorer(nets, {**cfg, "loss_reduction": "mean"}), frames)[3]["str"]
+    # the same reconstruction: recompute both from the scorer's inputs
+    sc = SceneScorer(nets, cfg)
+    feats = [sc.features.update(f) for f in frames[:4]]
+    with torch.no_grad():
+        x = torch.cat([nets.ofp(flow_tensor(np.stack([f[1] for f in feats[1:]]))),
+                       torch.from_numpy(feats[3][2])[None, None]], 1)
+        rec = nets.str(x)
+    assert new == pytest.approx(str_loss(rec, x, reduction="sum").item() / (SIZE[0] * SIZE[1]), rel=1e-5)
+    assert old == pytest.approx(str_loss(rec, x, reduction="mean").item(), rel=1e-5)
+
+
+def test_shipped_checkpoint_beats_trivial_references_on_its_held_out_clip(shared_data):
+    """The shipped model against trivial predictors on its validation clip (never trained on)."""
+    path = default_checkpoint_path("scene")
+    if not path.is_file():
+        pytest.skip(f"no shipped scene checkpoint at {path}")
+    from xen_core.experts.scene.scorer import image_tensor
+    from xen_core.inputs.video import iter_frames
+
+    scorer = SceneScorer.from_checkpoint(None)
+    ckpt = load_checkpoint(path, "scene")
+    val = [c for c, v in ckpt.meta["clips"].items() if v["role"] == "validation"]
+    assert val == ["solidWhiteRight"]
+    clip = extract_clip("solidWhiteRight", iter_frames(shared_data / "udacity" / "solidWhiteRight.mp4"),
+                        scorer.features)
+    s = calibration_scores(scorer, clip)
+    ffp, strs = s.columns["ffp"], s.columns["str"]
+    # FFP against "the next frame is this frame": -PSNR of I_{t-1} as the prediction of I_t
+    imgs = (image_tensor(clip.images) + 1) / 2
+    copy = neg_psnr(imgs[:-1], imgs[1:]).numpy()
+    scored = np.where(~np.isnan(ffp))[0]
+    assert np.mean(ffp[scored]) < np.mean(copy[scored - 1]) - 0.5  # at least 0.5 dB better
+    # STR against reconstructing [f_hat_t, d_t] by its per-channel mean (no TV): a constant map
+    triv = []
+    with torch.inference_mode():
+        for t in np.where(~np.isnan(strs))[0]:
+            x = torch.cat([scorer.nets.ofp(flow_tensor(clip.flows[t - 3:t])),
+                           torch.from_numpy(np.ascontiguousarray(clip.disps[t]))[None, None]], 1)
+            triv.append(float(str_loss(x.mean((2, 3), keepdim=True).expand_as(x), x, reduction="none")[0]))
+    assert np.nanmean(strs) < np.mean(triv)

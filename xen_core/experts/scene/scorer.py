@@ -109,6 +109,9 @@ class SceneScorer:
         self.rate = float(config.get("rate_hz", MODEL_RATE_HZ))
         self.lambda_d = float(config.get("lambda_d", LAMBDA_D))
         self.lambda_tv = float(config.get("lambda_tv", LAMBDA_TV))
+        # s_str on the scale the checkpoint was calibrated with: "pixel" (the paper's sum / HW, losses.py);
+        # checkpoints from before issue 14 used the per-term element mean (batch 1 here: "mean")
+        self.str_reduction = "none" if config.get("loss_reduction", "mean") == "pixel" else "mean"
         self.features = SceneFeatures(flow or make_flow_provider(config.get("flow")),
                                       depth or make_depth_provider(config.get("depth")), self.size)
         self.reset()
@@ -131,9 +134,6 @@ class SceneScorer:
                     midas_weights: str | Path | None = None) -> "SceneScorer":
         """Build from an already loaded :class:`Checkpoint`."""
         cfg = ckpt.config
-        if cfg.get("loss_reduction", "mean") != "pixel":  # s_str's scale must match the calibration
-            raise XenError(f"{ckpt.path}: scene checkpoint from before the paper-weighted losses "
-                           f"(loss_reduction {cfg.get('loss_reduction', 'mean')!r}); retrain it with xen train scene")
         nets = build_nets(cfg)
         try:
             nets.load_state_dict(ckpt.state_dict)
@@ -180,7 +180,7 @@ class SceneScorer:
             fhat = self.nets.ofp(flow_tensor(np.stack(self._flows)))
             s = torch.cat([fhat, torch.from_numpy(np.ascontiguousarray(disp))[None, None]], dim=1)
             rec = self.nets.str(s)
-            out["str"] = float(str_loss(rec, s, self.lambda_d, self.lambda_tv, reduction="none")[0])
+            out["str"] = float(str_loss(rec, s, self.lambda_d, self.lambda_tv, reduction=self.str_reduction).reshape(-1)[0])
             self._pending = self.nets.ffp(image, fhat)
         return out
 
