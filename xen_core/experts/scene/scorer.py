@@ -166,6 +166,9 @@ class SceneScorer:
         self.rate = float(config.get("rate_hz", MODEL_RATE_HZ))
         self.lambda_d = float(config.get("lambda_d", LAMBDA_D))
         self.lambda_tv = float(config.get("lambda_tv", LAMBDA_TV))
+        # s_str on the scale the checkpoint was calibrated with: "pixel" (the paper's sum / HW, losses.py);
+        # checkpoints from before issue 14 used the per-term element mean (batch 1 here: "mean")
+        self.str_reduction = "none" if config.get("loss_reduction", "mean") == "pixel" else "mean"
         self.features = SceneFeatures(flow or make_flow_provider(config.get("flow")),
                                       depth or make_depth_provider(config.get("depth")), self.size)
         self.runtime: Runtime = compile_module(SceneStep(self.nets), step_inputs(self.nets, self.size), runtime,
@@ -246,7 +249,7 @@ class SceneScorer:
             flows = np.ascontiguousarray(flows.transpose(0, 3, 1, 2), np.float32).reshape(1, 2 * k, h, w)
             s, rec, pred = self.runtime.run([flows, image.numpy(), np.asarray(disp, np.float32)[None, None]])
             s, rec = torch.from_numpy(s), torch.from_numpy(rec)
-            out["str"] = float(str_loss(rec, s, self.lambda_d, self.lambda_tv, reduction="none")[0])
+            out["str"] = float(str_loss(rec, s, self.lambda_d, self.lambda_tv, reduction=self.str_reduction).reshape(-1)[0])
             self._pending = torch.from_numpy(pred)
         return out
 
