@@ -203,11 +203,14 @@ def _wait_fused(env: dict, n: int, start, timeout: float) -> int:
 
 
 def run_graph_on_bag(tmp: Path, env: dict, params: Path, bag: Path, settle: float = 3.0, during=None,
-                     rate: float = 1.0, n: int | None = None):
+                     rate: float = 1.0, n: int | None = None, lockstep: bool = False):
     g = Graph(tmp, env, params)
     try:
         g.wait_ready()
-        if during is None and n is not None:  # slow experts: wait for every fused frame, then settle
+        if lockstep:  # full speed: each frame once the previous one is fused (xen bag play --lockstep)
+            _xen("bag", "play", bag, "--clock", "--lockstep", "--wait-for-subscribers", 10, "--delay", 0.5,
+                 "--no-progress", env=env, timeout=900)
+        elif during is None and n is not None:  # slow experts: wait for every fused frame, then settle
             _wait_fused(env, n, lambda: subprocess.Popen(
                 [sys.executable, "-m", "xen_ros.cli", "bag", "play", str(bag), "--clock", "--rate", str(rate),
                  "--wait-for-subscribers", "10", "--delay", "1", "--no-progress"], env=env,
@@ -326,11 +329,60 @@ def test_e2e_real_experts_match_offline(tmp_path):
         "interaction_expert": {"checkpoint": str(ck["interaction"]), **box},
         "behavior_expert": {"checkpoint": str(ck["behavior"]), **box},
         "fusion": {"calibration_file": str(tmp_path / "cal.json"), "max_wait": 120.0, "stale_after": 120.0}})
-    # The CPU-bound scene model may lag far behind the 10 Hz replay on a loaded machine: the fusion's
-    # bounded wait is set long enough that every frame still gets every expert's score.
-    run_graph_on_bag(tmp_path, env, params, bag, settle=3.0, rate=0.5, n=len(off))
+    # Lockstep replay at full speed: every expert scores every frame before the next is published.
+    run_graph_on_bag(tmp_path, env, params, bag, settle=3.0, lockstep=True)
     compare(tmp_path, env, bag, off.frames, off.columns["score"], len(off))
     # the per-expert raw scores are the offline ones too
+    on_s = next(iter(read_scores_csv(tmp_path / "online_scores.csv").values()))
+    for c in ("ffp", "str", "int", "beh"):
+        np.testing.assert_allclose(on_s.columns[c], cols[c], rtol=1e-6, atol=1e-7, equal_nan=True)
+
+
+def test_e2e_lockstep_real_dad_clip_equals_offline(tmp_path, shared_data):
+    """A real crash clip with its tracker boxes, through the four real nodes (shipped checkpoints, default
+    runtime), replayed in lockstep at full speed: every fused frame equals ``xen score`` + ``xen fuse``, and
+    every expert contributes to every frame on which it has a score offline (all four once warmed up)."""
+    from xen_core.checkpoint import WEIGHTS_DIR
+    from xen_core.scores.io import ClipScores, read_scores_csv, write_scores_csv
+
+    clip = shared_data / "dad" / "000493"
+    env = _env(tmp_path, 10 + os.getpid() % 20)
+    tracks = clip / "tracks.csv"
+    src = f"{clip}@20"
+    _xen("score", "scene", "--frames", src, "--threads", 1, "--quiet", "-o", tmp_path / "s_scene.csv", env=env,
+         timeout=900)
+    for e in ("interaction", "behavior"):
+        extra = ["--frames", src] if e == "behavior" else []
+        _xen("score", e, "--tracks", tracks, "--format", "csv", "--image-size", "640x360", "--fps", 20, *extra,
+             "--no-progress", "-o", tmp_path / f"s_{e}.csv", env=env, timeout=900)
+    parts = [next(iter(read_scores_csv(tmp_path / f"s_{e}.csv").values())) for e in ("scene", "interaction", "behavior")]
+    frames_idx = parts[0].frames
+    cols = {}
+    for p in parts:
+        idx = {int(f): i for i, f in enumerate(p.frames)}
+        for c, v in p.columns.items():
+            cols[c] = np.array([v[idx[int(f)]] if int(f) in idx else np.nan for f in frames_idx])
+    write_scores_csv(tmp_path / "offline_scores.csv", {"clip": ClipScores(frames_idx, cols)})
+    _xen("calibration", "show", *(WEIGHTS_DIR / f"{e}.pt" for e in ("scene", "interaction", "behavior")),
+         "-o", tmp_path / "cal.json", env=env)
+    _xen("fuse", tmp_path / "offline_scores.csv", "--calibration", tmp_path / "cal.json", "--experts", "SIB",
+         "-o", tmp_path / "offline_fused.csv", env=env)
+    off = read_fused_csv(tmp_path / "offline_fused.csv")
+    bag = tmp_path / "bag"
+    _xen("bag", "from-video", clip, "--fps", 20, "--tracks", tracks, "-o", bag, env=env)
+    box = {"image_width": 640, "image_height": 360}
+    # The fusion takes the calibrations the experts publish (no calibration_file); max_wait is the default:
+    # in lockstep no frame waits for it.
+    params = write_params(tmp_path / "params.yaml", {"interaction_expert": box, "behavior_expert": box})
+    run_graph_on_bag(tmp_path, env, params, bag, settle=3.0, lockstep=True)
+    compare(tmp_path, env, bag, off.frames, off.columns["score"], len(off))
+    from xen_ros.tools.bag import read_outputs
+
+    _, states, _ = read_outputs(tmp_path / "out_bag")
+    for k, (_, st) in enumerate(states):
+        have = {c for c in ("ffp", "str", "int", "beh") if np.isfinite(cols[c][k])}
+        assert set(st["contributed"]) == have, f"frame {frames_idx[k]}: online {st['contributed']} offline {have}"
+    assert all(len(st["contributed"]) == 4 for _, st in states[4:])  # the scene expert warms up on 4 frames
     on_s = next(iter(read_scores_csv(tmp_path / "online_scores.csv").values()))
     for c in ("ffp", "str", "int", "beh"):
         np.testing.assert_allclose(on_s.columns[c], cols[c], rtol=1e-6, atol=1e-7, equal_nan=True)
