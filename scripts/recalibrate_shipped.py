@@ -17,7 +17,6 @@ Run from the repository root after new checkpoints land::
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import time
 from pathlib import Path

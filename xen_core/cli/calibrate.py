@@ -106,6 +106,7 @@ def _bag_clip(bag: str, tmp: Path, progress: bool):
 
 def scores_from_bags(bags: list[str], args: argparse.Namespace, tmp: Path) -> dict:
     """``{clip: ClipScores}`` of each bag: its recorded expert scores, or its camera scored here."""
+    from xen_core.scores.io import read_scores_csv
     from xen_ros.tools.bag import read_outputs, to_csv
 
     out: dict = {}

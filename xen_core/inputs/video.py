@@ -26,7 +26,6 @@ from pathlib import Path
 from typing import Iterator
 
 import cv2
-import numpy as np
 
 from xen_core import MODEL_RATE_HZ
 from xen_core.errors import XenError

@@ -50,7 +50,7 @@ _UDACITY_TRACKS = {"tracks": "udacity/solidWhiteRight.tracks.csv", "tracks_forma
 #: Calibration data of shipped checkpoints without ``meta["calibration_data"]``: their training clips (never a
 #: ``dad/`` clip: the DAD clips are the evaluation set).
 FALLBACK_CALIBRATION_DATA: dict[str, list[dict[str, Any]]] = {
-    "scene": _SCENE_NORMAL,
+    "scene": [*_SCENE_NORMAL, *_UDACITY_EXTRA],
     "interaction": [*_KITTI, _UDACITY_TRACKS],
     "behavior": [*_KITTI, _UDACITY_TRACKS],
     "conv_ae": [*_SCENE_NORMAL, *_UDACITY_EXTRA],

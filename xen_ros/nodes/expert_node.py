@@ -20,10 +20,9 @@ import sys
 import time
 from typing import Any
 
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
 from xen_core.errors import XenError
-from xen_core.experts import ExpertSpec, get
+from xen_core.experts import get
 from xen_core.inputs.frame import Frame
 from xen_ros import conversions as cv
 from xen_ros.nodes.base import ExpertNode, spin_node, steady_clock

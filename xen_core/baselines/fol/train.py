@@ -24,12 +24,12 @@ from xen_core.baselines.fol.scorer import FOLScorer
 from xen_core.checkpoint import Checkpoint
 from xen_core.errors import XenError
 from xen_core.experts.behavior.model import BehaviorModel
-from xen_core.experts.behavior.train import BATCH_SIZE, LEARNING_RATE, POSITIONS, batch_loss, prepare_runs, windows
+from xen_core.experts.behavior.train import (BATCH_SIZE, LEARNING_RATE, POSITIONS, batch_loss, prepare_runs,
+                                             split_windows)
 from xen_core.inputs.frames import FrameSource
 from xen_core.experts.offline import score_track_clips
-from xen_core.inputs.tracks import TrackClip, split_clips
+from xen_core.inputs.tracks import TrackClip
 from xen_core.scores.calibration import calibrate_clips
-from xen_core.scores.io import ClipScores
 from xen_core.training import fit
 
 
@@ -101,18 +101,7 @@ def train_fol(
     runs, trunk = prepare_runs(dict(tracks), config, rate_hz, None, frame_sources, None, progress)
     if not runs:
         raise XenError("no track of the training clips is seen on two consecutive model-rate frames")
-    train_names, val_names = split_clips(sorted({r.clip for r in runs}), val_fraction, seed)
-    all_w = windows(runs)
-    if val_names:
-        w_train = [w for w in all_w if runs[w[0]].clip in train_names]
-        w_val = [w for w in all_w if runs[w[0]].clip in val_names]
-    elif val_fraction > 0 and len(all_w) >= 10:
-        perm = rng.permutation(len(all_w))
-        n_val = max(1, int(round(val_fraction * len(all_w))))
-        w_val = [all_w[i] for i in sorted(perm[:n_val])]
-        w_train = [all_w[i] for i in sorted(perm[n_val:])]
-    else:
-        w_train, w_val = all_w, []
+    train_names, val_names, w_train, w_val = split_windows(runs, val_fraction, seed, rng)
     if not w_train:
         raise XenError("no training window left after the validation split")
     model = BehaviorModel(config)

@@ -77,7 +77,7 @@ def prepare_runs(clips: Mapping[str, TrackClip], config: BehaviorConfig, model_r
         open_runs: dict[int, dict] = {}
         step = -1
         for fr in with_images(clip.frames(fps or clip.fps, model_rate_hz), frames[name] if need else None):
-            f, boxes = fr.index, fr.boxes
+            boxes = fr.boxes
             step += 1
             clean, _ = sanitize_boxes(boxes)
             extra = {"flow": flows.update(fr.image) if flows is not None else None, "image": fr.image}
@@ -200,6 +200,25 @@ def _gather(model: BehaviorModel, runs: list[Run], wins: list[tuple[int, int, in
     return pred, tgt, msk, anchor, previous
 
 
+def split_windows(runs: list[Run], val_fraction: float, seed: int, rng: np.random.Generator
+                  ) -> tuple[list[str], list[str], list, list]:
+    """``(train clips, validation clips, train windows, validation windows)``: a clip split when there are
+    enough clips (:func:`split_clips`), else a random window split, else no validation."""
+    train_names, val_names = split_clips(sorted({r.clip for r in runs}), val_fraction, seed)
+    all_w = windows(runs)
+    if val_names:
+        w_train = [w for w in all_w if runs[w[0]].clip in train_names]
+        w_val = [w for w in all_w if runs[w[0]].clip in val_names]
+    elif val_fraction > 0 and len(all_w) >= 10:
+        perm = rng.permutation(len(all_w))
+        n_val = max(1, int(round(val_fraction * len(all_w))))
+        w_val = [all_w[i] for i in sorted(perm[:n_val])]
+        w_train = [all_w[i] for i in sorted(perm[n_val:])]
+    else:
+        w_train, w_val = all_w, []
+    return train_names, val_names, w_train, w_val
+
+
 def batch_loss(model: BehaviorModel, runs: list[Run], wins: list[tuple[int, int, int, int]],
                trunk: torch.Tensor | None, positions: int | None = None,
                rng: np.random.Generator | None = None) -> tuple[torch.Tensor, int]:
@@ -306,18 +325,7 @@ def train_behavior(
     runs, trunk = prepare_runs(clips, config, model_rate_hz, fps, frames, backbone, progress)
     if not runs:
         raise XenError("no track of the training clips is seen on two consecutive model-rate frames")
-    train_names, val_names = split_clips(sorted({r.clip for r in runs}), val_fraction, seed)
-    all_w = windows(runs)
-    if val_names:
-        w_train = [w for w in all_w if runs[w[0]].clip in train_names]
-        w_val = [w for w in all_w if runs[w[0]].clip in val_names]
-    elif val_fraction > 0 and len(all_w) >= 10:
-        perm = rng.permutation(len(all_w))
-        n_val = max(1, int(round(val_fraction * len(all_w))))
-        w_val = [all_w[i] for i in sorted(perm[:n_val])]
-        w_train = [all_w[i] for i in sorted(perm[n_val:])]
-    else:
-        w_train, w_val = all_w, []
+    train_names, val_names, w_train, w_val = split_windows(runs, val_fraction, seed, rng)
     w_check = w_val or w_train  # without a validation split the check uses the training windows
     model = BehaviorModel(config)
     train_loss: list[float] = []

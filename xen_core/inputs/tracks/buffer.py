@@ -1,11 +1,12 @@
 """The streaming per-track buffer both box experts step at the model rate (lost-track notices)."""
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Mapping, Sequence
 
 import numpy as np
 
+from xen_core.errors import XenError
 from xen_core.inputs.tracks.types import BadBoxCounter, sanitize_boxes
 
 # --------------------------------------------------------------------------------------------- buffer

@@ -3,12 +3,9 @@ from __future__ import annotations
 
 import csv
 import json
-import logging
 import math
-from collections import Counter
-from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Iterator, Mapping, Sequence
+from typing import Sequence
 
 import numpy as np
 

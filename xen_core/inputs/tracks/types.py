@@ -3,10 +3,7 @@ image size). Geometrically bad boxes are kept by the readers and dropped, counte
 inside the stream, so that offline scoring sees exactly what the online node sees."""
 from __future__ import annotations
 
-import csv
-import json
 import logging
-import math
 from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -14,7 +11,6 @@ from typing import Iterator, Mapping, Sequence
 
 import numpy as np
 
-from xen_core.errors import XenError
 from xen_core.inputs.frame import Frame
 
 log = logging.getLogger("xen.tracks")
