@@ -67,8 +67,12 @@ import numpy as np
 
 from xen_core.errors import XenError
 
-#: Raw image encodings the nodes understand.
+#: Raw image encodings the nodes write (and read).
 IMAGE_ENCODINGS = ("rgb8", "bgr8", "mono8")
+#: Raw image encodings the nodes read: the written ones, and 4-channel ones whose alpha is dropped.
+#: Any other (``yuv422``, ``16UC1``, Bayer, ...) is a counted ``encoding`` error, never a guess.
+READ_ENCODINGS = IMAGE_ENCODINGS + ("rgba8", "bgra8")
+_CHANNELS = {"rgb8": 3, "bgr8": 3, "mono8": 1, "rgba8": 4, "bgra8": 4}
 
 # sensor_msgs/PointField datatypes -> numpy
 _PF = {1: "i1", 2: "u1", 3: "i2", 4: "u2", 5: "i4", 6: "u4", 7: "f4", 8: "f8"}
@@ -179,11 +183,11 @@ def image_to_rgb(msg: Any) -> np.ndarray:
             the dimensions, step or data length do not agree.
     """
     enc = str(msg.encoding).lower()
-    if enc not in IMAGE_ENCODINGS:
+    if enc not in READ_ENCODINGS:
         raise ConversionError("encoding", f"unsupported image encoding {msg.encoding!r}; "
-                                          f"expected one of {','.join(IMAGE_ENCODINGS)}")
+                                          f"expected one of {','.join(READ_ENCODINGS)}")
     h, w, step = int(msg.height), int(msg.width), int(msg.step)
-    ch = 1 if enc == "mono8" else 3
+    ch = _CHANNELS[enc]
     if h <= 0 or w <= 0:
         raise ConversionError("size", f"empty image {w}x{h}")
     if step < w * ch:
@@ -198,10 +202,10 @@ def image_to_rgb(msg: Any) -> np.ndarray:
         rows = np.zeros((h, step), np.uint8)
         rows.reshape(-1)[: data.size] = data
     img = rows[:, : w * ch].reshape(h, w, ch)
-    if enc == "rgb8":
-        return img.copy()
-    if enc == "bgr8":
-        return np.ascontiguousarray(img[:, :, ::-1])
+    if enc in ("rgb8", "rgba8"):
+        return np.ascontiguousarray(img[:, :, :3])
+    if enc in ("bgr8", "bgra8"):
+        return np.ascontiguousarray(img[:, :, 2::-1])
     return np.repeat(img, 3, axis=2)
 
 

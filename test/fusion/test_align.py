@@ -357,3 +357,16 @@ def test_source_dead_through_a_silence_becomes_stale_after_stale_after_of_activi
     assert al.status["behavior"].stale
     late = [c for c in out if c.cell >= 25]
     assert late and all(c.missing == ("behavior",) for c in late)
+
+
+def test_forward_gap_held_by_several_sources_loses_none():
+    """Every source jumps 30 s forward (a clock step): the first source's held stamp is confirmed by the
+    second one, and joins at once -- it is not lost as ``late`` after a ``max_wait`` stall (issue 11 point 8)."""
+    al = aligner(max_wait=5.0)
+    gap = 300 * FRAME
+    events = [(0.1 * k + 0.01 * i, s, k * FRAME + (gap if k >= 4 else 0), part(s, k))
+              for k in range(8) for i, s in enumerate(SOURCES)]
+    out = feed(al, events)
+    assert [c.stamp for c in out] == [k * FRAME + (gap if k >= 4 else 0) for k in range(8)]
+    assert all(c.missing == () for c in out) and not al.dropped and al.time_jumps == 0
+    assert [c.scores for c in out] == [row(k) for k in range(8)]

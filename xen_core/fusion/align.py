@@ -31,7 +31,9 @@ Alignment rule:
    did not jump yet may still complete them, as in rule 2), the first cell of the new epoch has
    ``reset = True`` (the fusion restarts its filters there), and each other source joins the new epoch with
    its own first jump back (its old-epoch scores arriving after the old epoch was emitted are
-   ``old_epoch``). A confirmed forward gap just continues the stream.
+   ``old_epoch``). A confirmed forward gap just continues the stream: the other sources holding the same
+   gap join at once, and their stamp lag (rule 5) counts from the gap, so that the first frame after a
+   clock step forward is not emitted without them.
 5. **Staleness.** A source is stale when nothing arrived from it for ``stale_after`` seconds (``now``),
    or when its last stamp is more than ``stale_after`` seconds behind the newest stamp of the epoch. Before
    its first message a source counts as stale once ``stale_after`` passed since the first message of any
@@ -272,14 +274,25 @@ class StampAligner:
 
     def _discontinuity(self, source: str, msgs: list[_Held]) -> str:
         st = self.status[source]
+        j = self._jump_ns
         if msgs[0].stamp < st.last_stamp:  # a confirmed jump back: a new epoch for everybody
             self._time_jump()
             st.epoch, st.last_stamp = self.epoch, None
-            j = self._jump_ns
             for o, ost in self.status.items():  # sources that jumped with it join now
                 if o != source and ost.held is not None and abs(ost.held.stamp - msgs[0].stamp) <= j:
                     h, ost.held = ost.held, None
                     ost.epoch, ost.last_stamp = self.epoch, None
+                    self._accept(o, h.stamp, h.scores, h.t)
+        else:  # a confirmed forward gap: the stamp lag of the others counts from it (they are not stale
+            # because the stream jumped), and the sources holding the same gap are confirmed by it too
+            # (else their first score after the gap would be lost as late)
+            if self._lag_floor is None or msgs[0].stamp > self._lag_floor:
+                self._lag_floor = msgs[0].stamp
+            for o, ost in self.status.items():
+                h = ost.held
+                if (o != source and h is not None and ost.epoch == self.epoch and abs(h.stamp - msgs[0].stamp) <= j
+                        and (ost.last_stamp is None or h.stamp > ost.last_stamp)):
+                    ost.held = None
                     self._accept(o, h.stamp, h.scores, h.t)
         r = "ok"
         for m in msgs:

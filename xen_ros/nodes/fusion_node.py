@@ -107,11 +107,13 @@ class FusionNode(XenNode):
         self.frame_id = ""
         self.last_alarm = False
         self.last_missing: tuple[str, ...] = ()
+        self.last_no_score: tuple[str, ...] = ()  # fused columns without a score in the last fused frame
         self.last_fused_at: float | None = None
         self.last_stamp: int | None = None
         self.t_start: float | None = None
         self.health = "ok"
         self._stale: set[str] = set()
+        self._drops_counted: dict[str, int] = {}  # aligner drops already counted by bad()
         self._t_steady: dict[int, float] = {}  # cell -> steady time of its first score (latency)
 
         from diagnostic_msgs.msg import DiagnosticArray
@@ -238,16 +240,26 @@ class FusionNode(XenNode):
         self.step()
 
     def _add(self, src: str, stamp: int, values: dict, now: float, frame_id: str) -> None:
+        before = sum(self.aligner.dropped.values())
         r = self.aligner.add(src, stamp, values, now)
+        if sum(self.aligner.dropped.values()) != before:
+            self._count_drops(src, stamp)
         if r == "ok":
             self._t_steady.setdefault(self.aligner.cell_of(stamp), time.monotonic())
             if len(self._t_steady) > 4096:
                 for c in sorted(self._t_steady)[:2048]:
                     del self._t_steady[c]
-        if r in DROP_REASONS:
-            self.bad(r, f"{src} score stamped {stamp * 1e-9:.9f} s")
-        elif frame_id:
+        if r not in DROP_REASONS and frame_id:
             self.frame_id = frame_id
+
+    def _count_drops(self, src: str, stamp: int) -> None:
+        """Count every aligner drop as a bad message, also those decided later than their own message (a held
+        stamp found stray when the next one continues the stream: issue 11 point 8, it was not counted)."""
+        for reason, n in self.aligner.dropped.items():
+            for _ in range(n - self._drops_counted.get(reason, 0)):
+                self.bad(reason, f"{src} score stamped {stamp * 1e-9:.9f} s" if reason != "stray"
+                         else f"an isolated {src} score stamp (seen at {stamp * 1e-9:.9f} s)")
+            self._drops_counted[reason] = n
 
     # -- fusion
     def step(self) -> None:
@@ -274,12 +286,16 @@ class FusionNode(XenNode):
         step = self.fusion.update(cell.scores)
         alarm = self.gate.update(step.score, step.threshold)
         stale = self.stale_sources()
-        health = "ok" if not cell.missing and not stale else "degraded"
+        # a source that reported without a score (not ready, bad input) leaves its columns out of the
+        # score just as a missing source does: the planner sees degraded, not ok
+        no_score = tuple(e for e in self.experts if e not in step.contributed)
+        health = "ok" if not cell.missing and not no_score and not stale else "degraded"
         self.score_pub.publish(self.Float32(data=float(step.score)))
         self.alarm_pub.publish(self.Bool(data=bool(alarm)))
         self.state_pub.publish(cv.fusion_state_to_msg(cell.stamp, self.frame_id, step, alarm, cell.missing,
                                                       cell.reset, self.get_name(), health, stale))
         self.last_alarm, self.last_missing, self.last_fused_at, self.last_stamp = alarm, cell.missing, now, cell.stamp
+        self.last_no_score = no_score
         self.fused += 1
         self.incomplete += bool(cell.missing)
         self.alarms += bool(alarm)
@@ -307,7 +323,8 @@ class FusionNode(XenNode):
         now = self.now()
         if not self.is_blind(now):
             if self.health == "blind" and self.fused:
-                self._set_health("degraded" if self.stale_sources() or self.last_missing else "ok")
+                self._set_health("degraded" if self.stale_sources() or self.last_missing or self.last_no_score
+                                 else "ok")
             return
         alarm = {"raise": True, "clear": False, "hold": self.last_alarm}[self.alarm_when_blind]
         self.alarm_pub.publish(self.Bool(data=bool(alarm)))
@@ -361,7 +378,9 @@ class FusionNode(XenNode):
         elif stale:
             level, msg = "stale", "stale: " + ", ".join(stale) + tail
         elif self.health == "degraded":
-            level, msg = "warn", "degraded: missing " + ", ".join(self.last_missing) + tail
+            why = (["missing " + ", ".join(self.last_missing)] if self.last_missing else []) + \
+                (["no score for " + ", ".join(self.last_no_score)] if self.last_no_score else [])
+            level, msg = "warn", "degraded: " + "; ".join(why) + tail
         return level, msg, values
 
 

@@ -92,11 +92,16 @@ class TrackClip:
 
 
 # --------------------------------------------------------------------------------------------- sanitising
+#: Largest box side kept, in image sizes: a larger box (``oversize``) is no detection (a tracker's overflow).
+MAX_BOX_SIZE = 4.0
+
+
 def sanitize_boxes(boxes: Mapping[int, Sequence[float]]) -> tuple[dict[int, np.ndarray], dict[str, int]]:
     """Drop bad boxes of one frame and count them per reason.
 
     A box is bad when it is not 4 numbers (``malformed``), has a NaN or inf
-    (``nonfinite``), has ``w <= 0`` or ``h <= 0`` (``nonpositive_size``), or
+    (``nonfinite``), has ``w <= 0`` or ``h <= 0`` (``nonpositive_size``), has
+    ``w`` or ``h`` above :data:`MAX_BOX_SIZE` image sizes (``oversize``), or
     does not overlap the image ``[0, 1] x [0, 1]`` at all (``out_of_image``).
     Boxes that are only partly outside (truncated objects) are kept.
 
@@ -125,6 +130,9 @@ def sanitize_boxes(boxes: Mapping[int, Sequence[float]]) -> tuple[dict[int, np.n
         cx, cy, w, h = a
         if w <= 0 or h <= 0:
             counts["nonpositive_size"] += 1
+            continue
+        if w > MAX_BOX_SIZE or h > MAX_BOX_SIZE:
+            counts["oversize"] += 1
             continue
         if cx + w / 2 <= 0 or cx - w / 2 >= 1 or cy + h / 2 <= 0 or cy - h / 2 >= 1:
             counts["out_of_image"] += 1
