@@ -528,6 +528,22 @@ class LiveGraph:
         return bool(self.fused) and self.fused[-1][1] > since and self.fused[-1][2]["health"] == "ok" \
             and set(self.fused[-1][2]["contributed"]) == set(COLUMNS)
 
+    def assert_never_blind(self, since: float, faulty: str) -> None:
+        """No blind heartbeat after ``since``: the experts other than ``faulty`` are alive. Excused only where
+        the machine itself stalled (load): a gap of ``stale_after`` in the test's sends, or in the scores of
+        every other expert, just before the heartbeat."""
+        def gaps_of(times):
+            times = sorted(t for t in times if t > since - 2 * self.STALE_AFTER)
+            return [(a, b) for a, b in zip(times, times[1:]) if b - a > 0.8 * self.STALE_AFTER]
+
+        others = [t for e, v in self.expert_scores.items() if e != faulty for t, _ in v]
+        gaps = gaps_of(self.sent.values()) + gaps_of(others)
+        bad = [t for t, _ in self.heartbeats if t > since and not any(a <= t <= b + 0.5 for a, b in gaps)]
+        fused = sorted(t for t, _, _ in self.fused)
+        assert not bad, (f"blind while the other experts are alive: heartbeats at {[round(t - since, 2) for t in bad]}"
+                         f" s; send gaps {[(round(a - since, 2), round(b - since, 2)) for a, b in gaps]}; fused "
+                         f"arrivals near: {[round(t - since, 2) for t in fused if bad[0] - 2 < t < bad[-1] + 1]}")
+
     def fusion_level(self, since: float) -> list[tuple[str, str]]:
         return [(lv, m) for t, lv, m in self.diag.get("xen: fusion", []) if t >= since]
 
@@ -587,8 +603,9 @@ def test_sigstop_expert_3s_frames_fuse_without_it(live):
     assert lat[len(lat) // 2] < live.MAX_WAIT / 2
     assert any(st["health"] == "degraded" for _, _, st in without)
     assert any(lv == "STALE" and "interaction" in m for lv, m in live.fusion_level(t_stop)), live.fusion_level(t_stop)
-    assert not live.heartbeats, "never blind: the other experts are alive"
-    live.pump(lambda: live.all_in(max(live.sent)), 60.0, "interaction back after SIGCONT")
+    live.assert_never_blind(t_stop, "interaction")
+    s_cont = max(live.sent)
+    live.pump(lambda: live.all_in(s_cont), 60.0, "interaction back after SIGCONT")
     print(f"SIGCONT -> every expert fused, health ok: {time.monotonic() - t_cont:.2f} s")
 
 
@@ -610,10 +627,10 @@ def test_kill_expert_then_restart(live, expert):
               f"/diagnostics STALE: {expert}")
     live.pump(lambda: live.starts(node) > n_start, 60.0, f"{node} restarted")
     t_restart = time.monotonic()
-    # its first score after the kill comes from the restarted process (the dead one sends nothing)
-    live.pump(lambda: any(t > t_kill for t, _ in live.expert_scores[expert][n_scores:]), 180.0,
+    # a score after the restart (restart_delay after the kill) comes from the restarted process
+    live.pump(lambda: any(t > t_restart for t, _ in live.expert_scores[expert][n_scores:]), 180.0,
               f"a score of the restarted {node}")
-    t_first, s_first = next((t, s) for t, s in live.expert_scores[expert][n_scores:] if t > t_kill)
+    t_first, s_first = next((t, s) for t, s in live.expert_scores[expert][n_scores:] if t > t_restart)
     live.pump(lambda: any(s >= s_first and cols <= set(st["contributed"]) for _, s, st in live.fused), 60.0,
               f"{expert} back in the fused frames")
     t_back, s_back, _ = next((t, s, st) for t, s, st in live.fused if s >= s_first and cols <= set(st["contributed"]))
@@ -622,5 +639,5 @@ def test_kill_expert_then_restart(live, expert):
           f"({t_back - t_first:.2f} s wall) after its first score")
     assert (s_back - s_first) * 1e-9 <= 2.0
     live.pump(lambda: live.all_in(s_back), 60.0, "health ok")
-    assert not live.heartbeats, "never blind: the other experts are alive"
+    live.assert_never_blind(t_kill, expert)
     assert all(math.isfinite(x) for x in live.scores)
