@@ -82,6 +82,10 @@ class PlannerGraph(Graph):
             {kv.key: kv.value for kv in s.values}
 
 
+def _health(fused: list[dict]) -> str:
+    return str([(st["health"], st["stale"], st["contributed"]) for st in fused])
+
+
 def planner_ok(g: PlannerGraph, n: int, warm: int = 3) -> list[dict]:
     """The planner's view is sound: ``n`` fused frames, one score and one alarm each, finite scores, health
     ok after the fakes' warm-up (``warm`` frames), every expert in the fused frames after it."""
@@ -89,7 +93,7 @@ def planner_ok(g: PlannerGraph, n: int, warm: int = 3) -> list[dict]:
     assert len(fused) == n and len(g.scores) == n
     assert len(g.alarms) >= 1 and all(isinstance(a, bool) for a in g.alarms)
     assert all(math.isfinite(s) for s in g.scores), g.scores
-    assert all(st["health"] == "ok" for st in fused[warm:]), str([(st["health"], st["stale"], st["contributed"]) for st in fused])
+    assert all(st["health"] == "ok" for st in fused[warm:]), _health(fused)
     assert all(set(st["contributed"]) == set(COLUMNS) for st in fused[warm:]), [st["contributed"] for st in fused]
     return fused
 
@@ -205,7 +209,7 @@ def test_image_encodings(pgraph, encoding):
         assert pgraph.scene.bad_counts["encoding"] == n
         assert LEVEL[level] == "WARN" and values["bad_encoding"] == str(n), msg
         assert all(set(st["contributed"]) == {"int", "beh"} for st in fused[3:])
-        assert all(st["health"] == "degraded" for st in fused[3:]), str([(st["health"], st["stale"], st["contributed"]) for st in fused])
+        assert all(st["health"] == "degraded" for st in fused[3:]), _health(fused)
         level, msg, _ = pgraph.diag("fusion")
         assert LEVEL[level] == "WARN" and "no score for ffp, str" in msg, msg
     else:

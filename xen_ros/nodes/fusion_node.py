@@ -258,7 +258,7 @@ class FusionNode(XenNode):
         for reason, n in self.aligner.dropped.items():
             for _ in range(n - self._drops_counted.get(reason, 0)):
                 self.bad(reason, f"{src} score stamped {stamp * 1e-9:.9f} s" if reason != "stray"
-                         else f"an isolated {src} score stamp (seen at {stamp * 1e-9:.9f} s)")
+                         else f"an isolated {src} score stamp dropped (the stream continued at {stamp * 1e-9:.9f} s)")
             self._drops_counted[reason] = n
 
     # -- fusion
