@@ -287,10 +287,10 @@ def test_all_inputs_stop(harness, policy):
         h.frame(k, int(round((t0 + 0.1 * k) * 1e9)))
         assert h.spin_until(lambda: len(h.fused()) == k + 1)
     assert h.spin_until(lambda: len(h.alarms) >= 1 and len(h.scores) == 5) and h.alarms[-1] is True
-    last, n_states, n_scores = t0 + 0.4, len(h.states), len(h.scores)
+    last, n_states, n_scores, n_beats = t0 + 0.4, len(h.states), len(h.scores), h.fusion.heartbeats
     h.set_clock(last + stale - 0.1)
-    h.spin_until(lambda: False, 0.3)
-    assert len(h.states) == n_states, "blind before stale_after"
+    h.fusion.on_watchdog()  # the tick at this clock, run now (deterministic, no wait)
+    assert h.fusion.heartbeats == n_beats and h.fusion.health != "blind", "blind before stale_after"
     h.set_clock(last + stale + 0.1)  # stale_after + 1 frame
     assert h.spin_until(lambda: len(h.states) > n_states), "not blind within stale_after + 1 frame"
     want = {"raise": True, "hold": True, "clear": False}[policy]
