@@ -352,7 +352,7 @@ def test_e2e_lockstep_real_dad_clip_equals_offline(tmp_path, shared_data):
     _xen("score", "scene", "--frames", src, "--threads", 1, "--quiet", "-o", tmp_path / "s_scene.csv", env=env,
          timeout=900)
     for e in ("interaction", "behavior"):
-        extra = ["--frames", src] if e == "behavior" else []
+        extra = ["--frames", clip] if e == "behavior" else []
         _xen("score", e, "--tracks", tracks, "--format", "csv", "--image-size", "640x360", "--fps", 20, *extra,
              "--no-progress", "-o", tmp_path / f"s_{e}.csv", env=env, timeout=900)
     parts = [next(iter(read_scores_csv(tmp_path / f"s_{e}.csv").values())) for e in ("scene", "interaction", "behavior")]
