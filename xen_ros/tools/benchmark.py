@@ -98,6 +98,19 @@ def offline_throughput(scene_ckpt: Path | None, frames, boxes) -> dict[str, dict
         ms = ms[2:]  # first calls include lazy initialisation
         out[name] = {"p50_ms": pct(ms, 50), "p99_ms": pct(ms, 99), "fps": 1e3 / max(np.mean(ms), 1e-9),
                      "frames": len(ms)}
+    eager = REGISTRY["scene"].build(str(scene_ckpt) if scene_ckpt else None, threads=1, runtime="torch")
+    eager.reset()
+    ms = []
+    for k, (rgb, b) in enumerate(zip(frames, boxes)):
+        t0 = time.perf_counter()
+        eager.update(Frame(k / 10.0, rgb, b, k))
+        ms.append(1e3 * (time.perf_counter() - t0))
+    ms = ms[2:]
+    out["scene (eager torch)"] = {"p50_ms": pct(ms, 50), "p99_ms": pct(ms, 99), "fps": 1e3 / max(np.mean(ms), 1e-9),
+                                  "frames": len(ms)}
+    out["scene speed-up vs eager torch (p50 ratio)"] = {"p50_ms": out["scene (eager torch)"]["p50_ms"] /
+                                                        max(out["scene"]["p50_ms"], 1e-9), "p99_ms": float("nan"),
+                                                        "fps": float("nan"), "frames": len(ms)}
     from xen_core.inputs.flow import DISFlow
 
     flow, t = DISFlow(), []
@@ -145,8 +158,9 @@ def _children(pid: int) -> dict[str, int]:
 
 
 def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env: dict[str, str],
-              startup: float = 90.0) -> dict[str, Any]:
-    """Start the graph, feed it live at ``rate_hz`` for ``duration`` s, and measure."""
+              startup: float = 90.0, single: bool = False) -> dict[str, Any]:
+    """Start the graph (``single``: ``xen run --single-process``), feed it live at ``rate_hz`` for ``duration``
+    s, and measure."""
     import rclpy
     from diagnostic_msgs.msg import DiagnosticArray
     from std_msgs.msg import Float32
@@ -155,7 +169,8 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
     from xen_ros.conversions import Boxes
 
     log = tempfile.NamedTemporaryFile("w", prefix="xen-bench-graph-", suffix=".log", delete=False)
-    graph = subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "run", "--params", str(params), "--no-restart"],
+    graph = subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "run", "--params", str(params), "--no-restart",
+                              *(["--single-process"] if single else [])],
                              env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
     rclpy.init()
     node = rclpy.create_node("xen_bench_driver")
@@ -184,7 +199,8 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
     pub_img = node.create_publisher(Image, "camera/image_raw", qos_profile_sensor_data)
     pub_box = node.create_publisher(PointCloud2, "tracks", 100)
     pub_info = node.create_publisher(CameraInfo, "camera/camera_info", 10)
-    result: dict[str, Any] = {"rate_hz": rate_hz, "duration_s": duration}
+    result: dict[str, Any] = {"rate_hz": rate_hz, "duration_s": duration,
+                              "mode": "single process" if single else "one process per node"}
     try:
         t0 = time.monotonic()
         while time.monotonic() - t0 < startup:
@@ -197,7 +213,7 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
         else:
             raise XenError(f"the graph did not come up in {startup:.0f} s; see {log.name}")
         time.sleep(3.0)  # let the models load and warm up
-        pids = _children(graph.pid)
+        pids = {"graph (one process)": graph.pid} if single else _children(graph.pid)
         cpu0 = {n: _proc_stats(p)[0] for n, p in pids.items()}
         h, w = FRAME_SIZE
         period, k, published, stamps = 1.0 / rate_hz, 0, 0, []
@@ -237,6 +253,8 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
         "dropped": max(expected - len(states), 0), "drop_ratio": max(expected - len(states), 0) / max(expected, 1),
         "latency_p50_ms": pct(lat, 50), "latency_p99_ms": pct(lat, 99), "latency_max_ms": pct(lat, 100),
         "nodes": {}, "log": log.name,
+        "all_experts_fraction": float(sum(complete)) / max(len(states), 1),
+        "total_peak_rss_mb": sum(peak for _, peak in stats.values()) / 2**20,
     })
     for name, (cpu, peak) in stats.items():
         d = diag.get(f"xen: {name}", {})
@@ -292,9 +310,11 @@ def run_bench(profiles=("edge", "paper"), rates=(10.0, 30.0), duration: float = 
         ckpt = paper_scene_checkpoint(work / "scene-paper.pt") if prof == "paper" else None
         entry: dict[str, Any] = {"offline": offline_throughput(ckpt, frames, boxes), "graph": []}
         params = params_for(ckpt, work)
-        for r in rates:
-            print(f"[xen bench] {prof}: graph at {r:g} Hz for {duration:g} s", flush=True)
-            entry["graph"].append(graph_run(params, r, duration, frames, boxes, env))
+        for single in (False, True):
+            for r in rates:
+                mode = "single process" if single else "one process per node"
+                print(f"[xen bench] {prof}: graph ({mode}) at {r:g} Hz for {duration:g} s", flush=True)
+                entry["graph"].append(graph_run(params, r, duration, frames, boxes, env, single=single))
         report["profiles"][prof] = entry
     out_dir.mkdir(parents=True, exist_ok=True)
     stamp = time.strftime("%Y%m%d-%H%M%S")
@@ -323,12 +343,14 @@ def markdown(report: dict[str, Any]) -> str:
                   "| stage | p50 ms | p99 ms | frames/s |", "|---|---|---|---|"]
         for k, v in e["offline"].items():
             lines.append(f"| {k} | {_f(v['p50_ms'])} | {_f(v['p99_ms'])} | {_f(v['fps'])} |")
-        lines += ["", "Graph (four node processes, live 640x480 input, model rate 10 Hz):", "",
-                  "| input | e2e p50 ms | e2e p99 ms | fused / expected | with all 4 scores | dropped | node: compute p50/p99 ms, CPU %, peak RSS MB |",
-                  "|---|---|---|---|---|---|---|"]
+        lines += ["", "Graph (live 640x480 input and boxes, model rate 10 Hz):", "",
+                  "| mode | input | e2e p50 ms | e2e p99 ms | fused / expected | with all 4 scores | dropped | total peak RSS MB | node: compute p50/p99 ms, CPU %, peak RSS MB |",
+                  "|---|---|---|---|---|---|---|---|---|"]
         for g in e["graph"]:
             nodes = "; ".join(f"{n}: {_f(v['compute_p50_ms'])}/{_f(v['compute_p99_ms'])}, {_f(v['cpu_percent'], 0)}%, "
                               f"{_f(v['peak_rss_mb'], 0)}" for n, v in sorted(g["nodes"].items()))
-            lines.append(f"| {g['rate_hz']:g} Hz | {_f(g['latency_p50_ms'])} | {_f(g['latency_p99_ms'])} | "
-                         f"{g['fused']}/{g['expected_model_frames']} | {g['fused_with_all_experts']} | {g['dropped']} ({100 * g['drop_ratio']:.0f}%) | {nodes} |")
+            lines.append(f"| {g.get('mode', '')} | {g['rate_hz']:g} Hz | {_f(g['latency_p50_ms'])} | {_f(g['latency_p99_ms'])} | "
+                         f"{g['fused']}/{g['expected_model_frames']} | {g['fused_with_all_experts']} "
+                         f"({100 * g.get('all_experts_fraction', 0):.0f}%) | {g['dropped']} ({100 * g['drop_ratio']:.0f}%) | "
+                         f"{_f(g.get('total_peak_rss_mb'), 0)} | {nodes} |")
     return "\n".join(lines) + "\n"
