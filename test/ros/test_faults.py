@@ -388,7 +388,7 @@ def _env(tmp: Path) -> dict:
     env = dict(os.environ)
     domain = os.environ.get("XEN_TEST_DOMAIN_ID", os.environ.get("ROS_DOMAIN_ID", str(1 + os.getpid() % 100)))
     env.update(ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST", ROS_DOMAIN_ID=str(domain), ROS_LOG_DIR=str(tmp / "roslog"),
-               PYTHONPATH=os.pathsep.join([str(REPO / "test"), str(REPO), env.get("PYTHONPATH", "")]),
+               PYTHONPATH=os.pathsep.join([str(REPO / "test" / "ros"), str(REPO), env.get("PYTHONPATH", "")]),
                PYTHONUNBUFFERED="1", OMP_NUM_THREADS="1")
     env.pop("FASTRTPS_DEFAULT_PROFILES_FILE", None)
     return env

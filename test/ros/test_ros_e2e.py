@@ -33,7 +33,7 @@ pytest.importorskip("rclpy", reason="rclpy (ros-jazzy-rclpy) not importable")
 
 pytestmark = [pytest.mark.slow, pytest.mark.ros]
 
-REPO = Path(__file__).resolve().parents[1]
+REPO = Path(__file__).resolve().parents[2]
 W, H, FPS = 320, 180, 10.0
 
 
@@ -42,7 +42,7 @@ def _env(tmp: Path, domain: int) -> dict:
     # XEN_TEST_DOMAIN_ID pins the domain (a shared machine hands each engineer one).
     domain = int(os.environ.get("XEN_TEST_DOMAIN_ID", domain))
     env.update(ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST", ROS_DOMAIN_ID=str(domain), ROS_LOG_DIR=str(tmp / "roslog"),
-               PYTHONPATH=os.pathsep.join([str(REPO / "test"), str(REPO), env.get("PYTHONPATH", "")]),
+               PYTHONPATH=os.pathsep.join([str(REPO / "test" / "ros"), str(REPO), env.get("PYTHONPATH", "")]),
                PYTHONUNBUFFERED="1")
     env.pop("FASTRTPS_DEFAULT_PROFILES_FILE", None)  # xen uses its shipped profile
     return env
@@ -340,7 +340,8 @@ def test_e2e_real_experts_match_offline(tmp_path):
 
 def test_e2e_lockstep_real_dad_clip_equals_offline(tmp_path, shared_data):
     """A real crash clip with its tracker boxes, through the four real nodes (shipped checkpoints, default
-    runtime), replayed in lockstep at full speed: every fused frame equals ``xen score`` + ``xen fuse``, and
+    runtime), replayed in lockstep at full speed: every fused frame equals the offline scoring of the clip
+    (``xen evaluate``'s, :func:`score_clip`) + ``xen fuse``, and
     every expert contributes to every frame on which it has a score offline (all four once warmed up)."""
     from xen_core.checkpoint import WEIGHTS_DIR
     from xen_core.scores.io import ClipScores, read_scores_csv, write_scores_csv
@@ -348,20 +349,16 @@ def test_e2e_lockstep_real_dad_clip_equals_offline(tmp_path, shared_data):
     clip = shared_data / "dad" / "000493"
     env = _env(tmp_path, 10 + os.getpid() % 20)
     tracks = clip / "tracks.csv"
-    src = f"{clip}@20"
-    _xen("score", "scene", "--frames", src, "--threads", 1, "--quiet", "-o", tmp_path / "s_scene.csv", env=env,
-         timeout=900)
-    for e in ("interaction", "behavior"):
-        extra = ["--frames", clip] if e == "behavior" else []
-        _xen("score", e, "--tracks", tracks, "--format", "csv", "--image-size", "640x360", "--fps", 20, *extra,
-             "--no-progress", "-o", tmp_path / f"s_{e}.csv", env=env, timeout=900)
-    parts = [next(iter(read_scores_csv(tmp_path / f"s_{e}.csv").values())) for e in ("scene", "interaction", "behavior")]
-    frames_idx = parts[0].frames
-    cols = {}
-    for p in parts:
-        idx = {int(f): i for i, f in enumerate(p.frames)}
-        for c, v in p.columns.items():
-            cols[c] = np.array([v[idx[int(f)]] if int(f) in idx else np.nan for f in frames_idx])
+    # offline: the clip's frames drive the clock and each frame's boxes go to the box experts, exactly as
+    # `xen evaluate` and `xen calibrate --clips` score a clip (a tracks-only `xen score` cannot know that the
+    # video goes on after its last box)
+    from xen_core.eval.datasets import EvalClip
+    from xen_core.eval.evaluate import score_clip
+    from xen_core.experts.offline import load_scorers
+
+    raw = score_clip(EvalClip("000493", clip, 20.0, None, tracks),
+                     load_scorers(["scene", "interaction", "behavior"], threads=1))
+    frames_idx, cols = raw.frames, dict(raw.columns)
     write_scores_csv(tmp_path / "offline_scores.csv", {"clip": ClipScores(frames_idx, cols)})
     _xen("calibration", "show", *(WEIGHTS_DIR / f"{e}.pt" for e in ("scene", "interaction", "behavior")),
          "-o", tmp_path / "cal.json", env=env)
