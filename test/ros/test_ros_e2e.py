@@ -382,7 +382,8 @@ def test_e2e_lockstep_real_dad_clip_equals_offline(tmp_path, shared_data):
     assert all(len(st["contributed"]) == 4 for _, st in states[4:])  # the scene expert warms up on 4 frames
     on_s = next(iter(read_scores_csv(tmp_path / "online_scores.csv").values()))
     for c in ("ffp", "str", "int", "beh"):
-        np.testing.assert_allclose(on_s.columns[c], cols[c], rtol=1e-6, atol=1e-7, equal_nan=True)
+        # float32 rounding of the scene networks in another process (the fused score is checked above)
+        np.testing.assert_allclose(on_s.columns[c], cols[c], rtol=1e-5, atol=1e-6, equal_nan=True)
 
 
 # ----------------------------------------------------------------------------------------------- fault

@@ -47,12 +47,25 @@ _UDACITY = {"frames": "udacity/solidWhiteRight.mp4", "tracks": "udacity/solidWhi
 _UDACITY_TRACKS = {"tracks": "udacity/solidWhiteRight.tracks.csv", "tracks_format": "csv", "image_size": [960, 540],
                    "fps": 25.0}
 
+#: Tracker boxes of the normal clips: the track front-end's output (``scripts/make_normal_tracks.sh``), kept in the
+#: repository (``xen_core/data/tracks``; made by xen's own detector + tracker from the shared videos).
+_FRONT_END_TRACKS = [
+    {"tracks": f"repo:xen_core/data/tracks/{name}.tracks.csv", "tracks_format": "csv", "image_size": list(size),
+     "fps": fps}
+    for name, size, fps in (
+        ("driving_highway_640x360_24fps", (640, 360), 24.0),  # road_highway: no track (docs/tracking.md)
+        ("kitti_raw_2011_09_26_10fps", (1242, 375), 10.0), ("camvid_0016E5_15fps", (480, 360), 15.0),
+        ("project_video_cut_1280x720_25fps", (1280, 720), 25.0), ("test_small1_1280x720_25fps", (1280, 720), 25.0),
+        ("test_small2_1280x720_25fps", (1280, 720), 25.0))
+]
+
 #: Calibration data of shipped checkpoints without ``meta["calibration_data"]``: their training clips (never a
 #: ``dad/`` clip: the DAD clips are the evaluation set).
 FALLBACK_CALIBRATION_DATA: dict[str, list[dict[str, Any]]] = {
     "scene": [*_SCENE_NORMAL, *_UDACITY_EXTRA],
-    "interaction": [*_KITTI, _UDACITY_TRACKS],
-    "behavior": [*_KITTI, _UDACITY_TRACKS],
+    # the box experts run on tracker boxes (ours or a vehicle's), not on KITTI's ground truth: calibrated on them
+    "interaction": [_UDACITY_TRACKS, *_FRONT_END_TRACKS],
+    "behavior": [_UDACITY_TRACKS, *_FRONT_END_TRACKS],
     "conv_ae": [*_SCENE_NORMAL, *_UDACITY_EXTRA],
     "anopred": [*_SCENE_NORMAL, *_UDACITY_EXTRA],
     "fol": [*_KITTI_ALL, _UDACITY_TRACKS],
@@ -66,6 +79,9 @@ def shared_data_root() -> Path:
 
 
 def _resolve(path: str, root: Path) -> Path:
+    """A data path: absolute, ``repo:`` + a path in this repository, or relative to the shared data root."""
+    if str(path).startswith("repo:"):
+        return REPO / str(path)[5:]
     p = Path(path)
     return p if p.is_absolute() else root / p
 
