@@ -29,6 +29,13 @@ class FitResult:
     history: list[dict[str, Any]] = field(default_factory=list)
 
 
+def shuffled_batches(items: Sequence[Any], batch_size: int, rng: Any) -> Iterable[list[Any]]:
+    """One epoch of ``items`` in a random order (``rng.permutation``), in batches of ``batch_size``."""
+    order = rng.permutation(len(items))
+    for s in range(0, len(order), batch_size):
+        yield [items[i] for i in order[s:s + batch_size]]
+
+
 def fit(
     modules: torch.nn.Module | Sequence[torch.nn.Module],
     loss_fn: Callable[[Any], torch.Tensor],

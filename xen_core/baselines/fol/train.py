@@ -30,7 +30,7 @@ from xen_core.inputs.frames import FrameSource
 from xen_core.experts.offline import score_track_clips
 from xen_core.inputs.tracks import TrackClip
 from xen_core.scores.calibration import calibrate_clips
-from xen_core.training import fit
+from xen_core.training import fit, shuffled_batches
 
 
 def zero_motion_mse(runs, wins, delta: int) -> float:
@@ -111,9 +111,7 @@ def train_fol(
     reference = zero_motion_mse(runs, w_val, config.delta) if w_val else None
 
     def batches(_epoch: int):
-        order = rng.permutation(len(w_train))
-        for s in range(0, len(order), batch_size):
-            yield [w_train[i] for i in order[s:s + batch_size]]
+        return shuffled_batches(w_train, batch_size, rng)
 
     def loss_fn(wins) -> torch.Tensor:
         sq, n = batch_loss(model, runs, wins, trunk, POSITIONS, rng)

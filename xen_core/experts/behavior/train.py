@@ -32,7 +32,7 @@ from xen_core.scores.calibration import calibrate_clips
 from xen_core.checkpoint import Checkpoint
 from xen_core.errors import XenError
 from xen_core.inputs.tracks import TrackClip, sanitize_boxes, split_clips
-from xen_core.training import fit
+from xen_core.training import fit, shuffled_batches
 
 BATCH_SIZE = 16  # Table 8
 LEARNING_RATE = 5e-4  # Table 8
@@ -330,10 +330,8 @@ def train_behavior(
     model = BehaviorModel(config)
     train_loss: list[float] = []
 
-    def batches(epoch: int):
-        order = rng.permutation(len(w_train))
-        for s in range(0, len(order), batch_size):
-            yield [w_train[i] for i in order[s:s + batch_size]]
+    def batches(_epoch: int):
+        return shuffled_batches(w_train, batch_size, rng)
 
     def loss_fn(wins) -> torch.Tensor:
         sq, n = batch_loss(model, runs, wins, trunk, positions, rng)
