@@ -20,7 +20,7 @@ setup(
     ],
     python_requires=">=3.10",
     install_requires=[
-        # torch is capped below 2.14: a newer release is a multi-GB CUDA build here (DEVELOPERS.md).
+        # torch is capped below 2.14: a newer release is a multi-GB CUDA build on the development machine.
         "torch>=2.2,<2.14",
         "numpy>=1.24",
         "scipy>=1.10",
