@@ -261,7 +261,7 @@ def test_scorer_rejects_bad_frames(rng):
 # -------------------------------------------------------------------------------------- training
 def _clips(rng, n_clips=2, n=10):
     feats = SceneFeatures(DISFlow("ultrafast"), ExpansionDisparity(), SIZE)
-    return [extract_clip(f"c{k}", [type("F", (), {"number": i + 1, "rgb": f}) for i, f in
+    return [extract_clip(f"c{k}", [Frame(i / 10, f, index=i + 1) for i, f in
                                    enumerate(_scene_frames(rng, n, speed=(1.5 + k, 0.5), zoom=0.01 * k))], feats)
             for k in range(n_clips)]
 

@@ -51,8 +51,9 @@ def moving_frames(n: int, rng: np.random.Generator, h: int = 120, w: int = 200) 
 class EagerReference:
     """The scene step as it was before the runtimes (eager torch module by module), a reference."""
 
-    def __init__(self, nets: SceneNets, t_ffp: int, lambda_d: float, lambda_tv: float) -> None:
-        self.nets, self.t_ffp, self.ld, self.ltv = nets, t_ffp, lambda_d, lambda_tv
+    def __init__(self, nets: SceneNets, t_ffp: int, lambda_d: float, lambda_tv: float,
+                 reduction: str = "none") -> None:
+        self.nets, self.t_ffp, self.ld, self.ltv, self.reduction = nets, t_ffp, lambda_d, lambda_tv, reduction
         self.flows: deque = deque(maxlen=t_ffp - 1)
         self.pending = None
 
@@ -69,7 +70,7 @@ class EagerReference:
             fhat = self.nets.ofp(flow_tensor(np.stack(self.flows)))
             s = torch.cat([fhat, torch.from_numpy(np.ascontiguousarray(disp))[None, None]], dim=1)
             rec = self.nets.str(s)
-            out["str"] = float(str_loss(rec, s, self.ld, self.ltv, reduction="none")[0])
+            out["str"] = float(str_loss(rec, s, self.ld, self.ltv, reduction=self.reduction).reshape(-1)[0])
             self.pending = self.nets.ffp(image, fhat)
         return out
 
@@ -124,7 +125,7 @@ def test_torch_runtime_equals_the_pre_runtime_eager_path(rng):
     """The eager backend (SceneStep on numpy inputs) gives the scores of the module-by-module code."""
     nets, cfg = tiny_nets(), tiny_config()
     sc = SceneScorer(nets, cfg, runtime="torch")
-    ref = EagerReference(nets, sc.t_ffp, sc.lambda_d, sc.lambda_tv)
+    ref = EagerReference(nets, sc.t_ffp, sc.lambda_d, sc.lambda_tv, sc.str_reduction)  # the config's s_str scale
     frames = moving_frames(9, rng)
     got, want = [], []
     for f in frames:

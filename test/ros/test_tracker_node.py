@@ -48,17 +48,17 @@ class Rig:
         from diagnostic_msgs.msg import DiagnosticArray
         from sensor_msgs.msg import Image, PointCloud2
         from xen_core.experts.interaction import InteractionScorer
-        from xen_ros.nodes.interaction_node import InteractionExpertNode
+        from xen_ros.nodes.expert_node import GenericExpertNode
         from xen_ros.nodes.tracker_node import TrackerNode
 
         self.ctx = rclpy.Context()
         rclpy.init(context=self.ctx)
         self.tracker = TrackerNode(tracker=tracker, context=self.ctx,
                                    parameter_overrides=[Parameter("qos_depth", value=50)])
-        self.expert = InteractionExpertNode(
-            scorer=InteractionScorer.from_checkpoint(None), context=self.ctx,
+        self.expert = GenericExpertNode(
+            "interaction", scorer=InteractionScorer.from_checkpoint(None), context=self.ctx,
             parameter_overrides=[Parameter("image_width", value=640), Parameter("image_height", value=360),
-                                 Parameter("qos_depth", value=50), Parameter("boxes_type", value="cloud")])
+                                 Parameter("qos_depth", value=50), Parameter("boxes_type", value="pointcloud2")])
         self.io = rclpy.create_node("xen_test_tracker_io", context=self.ctx)
         q = QoSProfile(depth=50, reliability=ReliabilityPolicy.RELIABLE)
         self.img_pub = self.io.create_publisher(Image, "camera/image_raw", q)

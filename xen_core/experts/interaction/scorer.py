@@ -149,11 +149,11 @@ class InteractionScorer:
         self.windows.reset()
         self.last_pairs = []
 
-    @torch.no_grad()
     def update(self, frame: Frame) -> dict[str, float | None]:
         """Score one model-rate frame from its boxes: ``{"int": s_int or None}`` (see :meth:`score`)."""
         return {"int": self.score(frame.boxes or {})}
 
+    @torch.no_grad()
     def score(self, boxes: Mapping[int, Sequence[float]]) -> float | None:
         """Score one frame. ``boxes``: ``{track_id: [cx, cy, w, h]}`` normalised.
 
