@@ -259,7 +259,7 @@ def test_e2e_fake_scorers_match_offline(tmp_path):
         "interaction_expert": {"scorer_class": "test_ros_nodes:FakeInteraction", **box},
         "behavior_expert": {"scorer_class": "test_ros_nodes:FakeBehavior", **box},
         "fusion": {"calibration_file": str(tmp_path / "cal.json"), "max_wait": 3.0, "stale_after": 5.0}})
-    run_graph_on_bag(tmp_path, env, params, bag)
+    run_graph_on_bag(tmp_path, env, params, bag, lockstep=True)  # deterministic on a loaded machine
     # offline: the same fakes over the same frames and tracks
     from xen_core.inputs.tracks import read_tracks
 
