@@ -91,6 +91,28 @@ def write_params(path: Path, node_params: dict) -> Path:
     return path
 
 
+def fake_graph_on_clip(tmp: Path, n: int, domain: int, max_wait: float, stale_after: float):
+    """A generated clip of ``n`` frames, its bag, and params running the test fakes with their calibration file.
+
+    Returns ``(env, frames, tracks, bag, params)``.
+    """
+    from test_ros_nodes import FakeBehavior, FakeInteraction, FakeScene
+
+    env = _env(tmp, domain)
+    frames, tracks = make_clip(tmp, n)
+    bag = tmp / "bag"
+    _xen("bag", "from-video", frames, "--fps", FPS, "--tracks", tracks, "-o", bag, env=env)
+    cal = FakeScene.calibration.merged(FakeInteraction.calibration).merged(FakeBehavior.calibration)
+    cal.save(tmp / "cal.json")
+    box = {"image_width": W, "image_height": H}
+    params = write_params(tmp / "params.yaml", {
+        "scene_expert": {"scorer_class": "test_ros_nodes:FakeScene"},
+        "interaction_expert": {"scorer_class": "test_ros_nodes:FakeInteraction", **box},
+        "behavior_expert": {"scorer_class": "test_ros_nodes:FakeBehavior", **box},
+        "fusion": {"calibration_file": str(tmp / "cal.json"), "max_wait": max_wait, "stale_after": stale_after}})
+    return env, frames, tracks, bag, params
+
+
 class Graph:
     """`xen run` + `xen bag record` as subprocesses; stops them with SIGINT like a user."""
 
@@ -242,23 +264,13 @@ def compare(tmp: Path, env: dict, bag: Path, offline_frames, offline_score, n: i
 
 # ----------------------------------------------------------------------------------------------- fakes
 def test_e2e_fake_scorers_match_offline(tmp_path):
-    from test_ros_nodes import FakeBehavior, FakeInteraction, FakeScene, offline_fused
+    from test_ros_nodes import offline_fused
 
     from xen_core.inputs.video import read_clip
 
     n = 30
-    env = _env(tmp_path, 60 + os.getpid() % 30)
-    frames, tracks = make_clip(tmp_path, n)
-    bag = tmp_path / "bag"
-    _xen("bag", "from-video", frames, "--fps", FPS, "--tracks", tracks, "-o", bag, env=env)
-    cal = FakeScene.calibration.merged(FakeInteraction.calibration).merged(FakeBehavior.calibration)
-    cal.save(tmp_path / "cal.json")
-    box = {"image_width": W, "image_height": H}
-    params = write_params(tmp_path / "params.yaml", {
-        "scene_expert": {"scorer_class": "test_ros_nodes:FakeScene"},
-        "interaction_expert": {"scorer_class": "test_ros_nodes:FakeInteraction", **box},
-        "behavior_expert": {"scorer_class": "test_ros_nodes:FakeBehavior", **box},
-        "fusion": {"calibration_file": str(tmp_path / "cal.json"), "max_wait": 3.0, "stale_after": 5.0}})
+    env, frames, tracks, bag, params = fake_graph_on_clip(tmp_path, n, 60 + os.getpid() % 30, max_wait=3.0,
+                                                          stale_after=5.0)
     run_graph_on_bag(tmp_path, env, params, bag, lockstep=True)  # deterministic on a loaded machine
     # offline: the same fakes over the same frames and tracks
     from xen_core.inputs.tracks import read_tracks
@@ -397,20 +409,8 @@ def test_fault_kill_interaction_expert(tmp_path):
     from xen_ros.tools.bag import _any_reader, read_outputs
 
     n = 100
-    env = _env(tmp_path, 90 + os.getpid() % 9)
-    frames, tracks = make_clip(tmp_path, n)
-    bag = tmp_path / "bag"
-    _xen("bag", "from-video", frames, "--fps", FPS, "--tracks", tracks, "-o", bag, env=env)
-    from test_ros_nodes import FakeBehavior, FakeInteraction, FakeScene
-
-    cal = FakeScene.calibration.merged(FakeInteraction.calibration).merged(FakeBehavior.calibration)
-    cal.save(tmp_path / "cal.json")
-    box = {"image_width": W, "image_height": H}
-    params = write_params(tmp_path / "params.yaml", {
-        "scene_expert": {"scorer_class": "test_ros_nodes:FakeScene"},
-        "interaction_expert": {"scorer_class": "test_ros_nodes:FakeInteraction", **box},
-        "behavior_expert": {"scorer_class": "test_ros_nodes:FakeBehavior", **box},
-        "fusion": {"calibration_file": str(tmp_path / "cal.json"), "max_wait": 0.3, "stale_after": 0.6}})
+    env, frames, tracks, bag, params = fake_graph_on_clip(tmp_path, n, 90 + os.getpid() % 9, max_wait=0.3,
+                                                          stale_after=0.6)
 
     def player():
         return subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "bag", "play", str(bag), "--clock",
