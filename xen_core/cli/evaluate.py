@@ -51,14 +51,14 @@ def run(args: argparse.Namespace) -> int:
     from xen_core.eval.evaluate import score_clip, write_report
     from xen_core.fusion.kalman import START_MODES
 
-    from xen_core.experts import REGISTRY, fused_experts
+    from xen_core.experts import baselines as registry_baselines, fused_experts, references
     from xen_core.experts.offline import load_scorers
     from xen_core.fusion.kalman import VARIANTS
 
     rows = [v.strip() for v in args.variants.split(",") if v.strip()]
     variants = [v.upper() for v in rows if v.upper() in VARIANTS]
     base = [v.lower().replace("-", "_") for v in rows if v.upper() not in VARIANTS]
-    baselines = [n for n, s in REGISTRY.items() if not s.fused]
+    baselines = [s.name for s in registry_baselines()]
     bad = [b for b in base if b not in baselines]
     if bad or not variants:
         raise XenError(f"--variants: unknown {','.join(bad) or '(no Xen variant)'}; give at least one of "
@@ -76,7 +76,8 @@ def run(args: argparse.Namespace) -> int:
         from xen_core.eval.datasets import add_auto_tracks
 
         add_auto_tracks(clips, Path(args.output) / "tracks", say=lambda m: print(f"xen evaluate: {m}"))
-    scorers = load_scorers([s.name for s in fused_experts()] + base, args.checkpoints)
+    scorers = load_scorers([s.name for s in fused_experts()] + base + [s.name for s in references()],
+                           args.checkpoints)
     cal = Calibration()
     for s in scorers.values():
         cal = cal.merged(s.calibration)
@@ -88,7 +89,8 @@ def run(args: argparse.Namespace) -> int:
         n_frames += len(raw[clip.name])
     dt = time.perf_counter() - t0
     report = write_report(Path(args.output), raw, labels, cal, variants, starts,
-                          title=f"xen evaluation: {Path(args.dataset).name} ({args.format})")
+                          title=f"xen evaluation: {Path(args.dataset).name} ({args.format})",
+                          fps={c.name: c.fps for c in clips})
     report["timing"] = {"frames_scored": n_frames, "seconds": dt, "seconds_per_1000_frames": 1000 * dt / max(n_frames, 1)}
     import json
 

@@ -65,14 +65,25 @@ def fuse_variants(raw: Mapping[str, ClipScores], calibration: Calibration, varia
 
 
 def methods(raw: Mapping[str, ClipScores], fused: Mapping[str, Mapping[str, ClipScores]],
-            calibration: Calibration) -> list[Method]:
-    """Rows: each single expert at its raw τ, then every fused variant at the ensemble τ.
+            calibration: Calibration, labels: Mapping[str, ClipLabels] | None = None,
+            fps: Mapping[str, float] | None = None) -> list[Method]:
+    """Rows: the trivial references, each single expert at its raw τ, then every fused variant at the ensemble τ.
 
-    A single expert is scored as the fusion sees it: int/beh after the low-pass.
+    A single expert is scored as the fusion sees it: int/beh after the low-pass. The references
+    (:mod:`xen_core.eval.events`: ``time`` since the clip start, the ``cv_box`` constant-velocity box
+    reference when scored) come first, at the α-quantile of their values on the normal clips.
     """
+    from xen_core.eval.events import reference_threshold, time_since_start
     from xen_core.scores.lowpass import smooth_clip
 
     rows = []
+    if labels is not None:
+        refs = {"time": {c: ClipScores(s.frames, {"time": time_since_start(s, (fps or {}).get(c, MODEL_RATE_HZ))})
+                         for c, s in raw.items()}}
+        if all("cv_box" in c.columns for c in raw.values()):
+            refs["cv_box"] = {c: ClipScores(s.frames, {"cv_box": s.columns["cv_box"]}) for c, s in raw.items()}
+        for name, sc in refs.items():
+            rows.append(Method(name, sc, name, reference_threshold(sc, labels, name, calibration.alpha)))
     for e in EXPERTS + BASELINES:
         if e not in calibration.experts or not all(e in c.columns for c in raw.values()):
             continue
@@ -91,12 +102,28 @@ def methods(raw: Mapping[str, ClipScores], fused: Mapping[str, Mapping[str, Clip
     return rows
 
 
-def build_report(rows: Sequence[Method], labels: Mapping[str, ClipLabels], calibration: Calibration) -> dict:
-    """Metrics of every row, overall, by ego and by category. Empty expert cells count as normal (its mean)."""
+def build_report(rows: Sequence[Method], labels: Mapping[str, ClipLabels], calibration: Calibration,
+                 fps: Mapping[str, float] | None = None) -> dict:
+    """Metrics of every row, overall, by ego and by category, and its alarm events (:mod:`xen_core.eval.events`).
+
+    Empty expert cells count as normal (its mean). A row ``counts`` where it beats every reference on
+    frame AUC and on clip AUC (``beats_references``).
+    """
+    from xen_core.eval.events import REFERENCES, beats, event_metrics
+
     report: dict = {"protocol": "realistic", "n_clips": len(labels), "methods": {}}
+    rates = {c: (fps or {}).get(c, MODEL_RATE_HZ) for c in labels}
     for m in rows:
         fill = calibration[m.column].mean if m.column in calibration.experts else None
-        report["methods"][m.name] = evaluate(m.scores, labels, m.column, "realistic", m.threshold, fill)
+        r = evaluate(m.scores, labels, m.column, "realistic", m.threshold, fill)
+        r["events"] = event_metrics(m.scores, labels, m.column, m.threshold, rates)
+        r["reference"] = m.name in REFERENCES
+        report["methods"][m.name] = r
+    refs = [r for r in report["methods"].values() if r["reference"]]
+    for r in report["methods"].values():
+        if not r["reference"]:
+            r["beats_references"] = {"auc": beats(r, refs, "auc"),
+                                     "clip_auc": beats(r["events"], [x["events"] for x in refs], "clip_auc")}
     return report
 
 
@@ -104,6 +131,35 @@ def _cell(d: Mapping | None, key: str) -> str:
     if d is None or key not in d or d[key] is None or (isinstance(d[key], float) and math.isnan(d[key])):
         return "-"
     return f"{100 * d[key]:.1f}"
+
+
+def _yes(v: bool | None) -> str:
+    return "–" if v is None else ("yes" if v else "**no**")
+
+
+def events_markdown(ms: Mapping[str, dict]) -> list[str]:
+    """The alarm-event table: what a planner sees at each row's operating point."""
+    any_r = next(iter(ms.values()))["events"]
+    lines = ["", f"## Alarm events at the operating point ({any_r['n_crash']} crash clip(s), {any_r['n_normal']} "
+             f"normal clip(s), {60 * any_r['normal_hours']:.1f} min of normal driving)", "",
+             "Alarm = score > τ. *detected*: the alarm is on during the labelled anomaly; *time to alarm*: from the "
+             "anomaly start to the first alarm (median, s); *clip AUC*: crash vs normal clips, each scored by its "
+             f"maximum over the last {any_r['clip_window_s']:g} s. References (`time` since the clip start, the "
+             "`cv_box` constant-velocity box reference) use the α-quantile of their values on the normal clips as τ. "
+             "A method counts only where it beats every reference (last two columns).", "",
+             "| Method | τ | crashes detected | time to alarm (s) | normal clips alarmed | false alarms / h | "
+             "clip AUC | beats refs: AUC | clip AUC |", "|---|---|---|---|---|---|---|---|---|"]
+    for name, r in ms.items():
+        e = r["events"]
+        tta = e["time_to_alarm_s"]["median"]
+        fah = e["false_alarms_per_hour"]
+        b = r.get("beats_references", {})
+        lines.append(f"| {'*' + name + '* (reference)' if r.get('reference') else name} | {e['threshold']:.3g} | "
+                     f"{e['crashes_detected']}/{e['n_crash']} | {'–' if tta is None else f'{tta:.2f}'} | "
+                     f"{e['normal_clips_alarmed']}/{e['n_normal']} | {'–' if fah is None else f'{fah:.0f}'} | "
+                     f"{_cell(e, 'clip_auc')} | {_yes(b.get('auc')) if b else ''} | "
+                     f"{_yes(b.get('clip_auc')) if b else ''} |")
+    return lines
 
 
 def report_markdown(report: dict, title: str = "xen evaluation") -> str:
@@ -116,6 +172,8 @@ def report_markdown(report: dict, title: str = "xen evaluation") -> str:
              "## Overall (Table 2)", "", "| Method | AUC | F1 | best F1 | frames |", "|---|---|---|---|---|"]
     for name, r in ms.items():
         lines.append(f"| {name} | {_cell(r, 'auc')} | {_cell(r, 'f1')} | {_cell(r, 'best_f1')} | {r['n_frames']} |")
+    if any("events" in r for r in ms.values()):
+        lines += events_markdown(ms)
     if any("by_ego" in r for r in ms.values()):
         lines += ["", "## Ego involved vs non-ego involved (Table 3)", "",
                   "| Method | ego AUC | ego F1 | non-ego AUC | non-ego F1 |", "|---|---|---|---|---|"]
@@ -169,15 +227,30 @@ def plot_clip(path: Path, clip: str, fused: ClipScores, labels: ClipLabels | Non
 
 def write_report(out_dir: Path, raw: Mapping[str, ClipScores], labels: Mapping[str, ClipLabels],
                  calibration: Calibration, variants: Sequence[str], starts: Sequence[str],
-                 plot_method: str | None = None, title: str = "xen evaluation") -> dict:
-    """Fuse, measure and write ``report.json``, ``report.md``, ``scores.csv`` and one PNG per clip."""
+                 plot_method: str | None = None, title: str = "xen evaluation",
+                 fps: Mapping[str, float] | None = None) -> dict:
+    """Fuse, measure and write ``report.json``, ``report.md``, ``scores.csv``, one PNG per clip and
+    ``detection.png`` (detection rate against false alarms per hour as τ moves, every row).
+
+    Args:
+        fps: Source frame rate of each clip (frame numbers to seconds); default the model rate.
+    """
+    from xen_core.eval.events import detection_curve, plot_detection_curves
     from xen_core.scores.io import write_scores_csv
 
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
+    fps = {c: (fps or {}).get(c, MODEL_RATE_HZ) for c in raw}
     fused = fuse_variants(raw, calibration, variants, starts)
-    rows = methods(raw, fused, calibration)
-    report = build_report(rows, labels, calibration)
+    rows = methods(raw, fused, calibration, labels, fps)
+    report = build_report(rows, labels, calibration, fps)
+    ms = report["methods"]
+    if any(ms[m.name]["events"]["n_crash"] and ms[m.name]["events"]["n_normal"] for m in rows):
+        curves = {m.name: detection_curve(m.scores, labels, m.column, fps) for m in rows}
+        report["detection_curves"] = curves
+        points = {n: (ms[n]["events"]["false_alarms_per_hour"], ms[n]["events"]["crashes_detected"]
+                      / ms[n]["events"]["n_crash"]) for n in curves}
+        plot_detection_curves(out_dir / "detection.png", curves, points, title)
     report["variants"], report["starts"] = list(variants), list(starts)
     report["calibration"] = calibration.to_dict()
     (out_dir / "report.json").write_text(json.dumps(report, indent=2) + "\n")

@@ -32,6 +32,8 @@ class ExpertSpec:
         checkpoint: File name of its shipped default checkpoint in ``xen_core/weights/``.
         fused: True for the ensemble's experts (Sec. 5), False for the baselines (Table 2), which are
             calibrated and scored the same way but never fused.
+        reference: A trivial reference of the evaluation report (``xen_core.eval.events``): no weights, no
+            calibration, never fused, not a baseline; ``xen evaluate`` scores it beside every method.
         lowpass: Columns that go through the causal Butterworth low-pass before normalisation (Sec. 4.2, 4.3).
     """
 
@@ -42,6 +44,7 @@ class ExpertSpec:
     checkpoint: str
     fused: bool = True
     lowpass: tuple[str, ...] = ()
+    reference: bool = False
 
     @property
     def node(self) -> str:
@@ -94,6 +97,8 @@ REGISTRY: dict[str, ExpertSpec] = {
                    fused=False),
         ExpertSpec("fol_ensemble", ("fol_ensemble",), ("image", "boxes"),
                    "xen_core.baselines.fol_ensemble.scorer:FOLEnsembleScorer", "fol_ensemble.pt", fused=False),
+        ExpertSpec("cv_box", ("cv_box",), ("boxes",), "xen_core.eval.events:ConstantVelocityScorer", "",
+                   fused=False, reference=True),
     )
 }
 
@@ -101,6 +106,16 @@ REGISTRY: dict[str, ExpertSpec] = {
 def fused_experts() -> list[ExpertSpec]:
     """The ensemble's experts, in the order of the Kalman state's columns (Sec. 5.2)."""
     return [s for s in REGISTRY.values() if s.fused]
+
+
+def baselines() -> list[ExpertSpec]:
+    """The paper's baselines (Table 2): calibrated and scored like the experts, never fused."""
+    return [s for s in REGISTRY.values() if not s.fused and not s.reference]
+
+
+def references() -> list[ExpertSpec]:
+    """The trivial references scored beside every method in ``xen evaluate``."""
+    return [s for s in REGISTRY.values() if s.reference]
 
 
 def get(name: str) -> ExpertSpec:
