@@ -126,7 +126,10 @@ def test_report_on_fixture(tmp_path):
         cal = cal.merged(s.calibration)
     labels = {c.name: c.labels for c in clips}
     rep = write_report(tmp_path / "out", raw, labels, cal, ["S", "SIB"], ["all", "immediate"])
-    assert set(rep["methods"]) == {"ffp", "str", "int", "beh", "Xen-S", "Xen-S*", "Xen-SIB", "Xen-SIB*"}
+    assert set(rep["methods"]) == {"time", "ffp", "str", "int", "beh", "Xen-S", "Xen-S*", "Xen-SIB", "Xen-SIB*"}
+    assert rep["methods"]["time"]["reference"] and not rep["methods"]["ffp"]["reference"]
+    assert set(rep["methods"]["ffp"]["beats_references"]) == {"auc", "clip_auc"}
+    assert "Alarm events" in (tmp_path / "out" / "report.md").read_text()
     assert rep["methods"]["ffp"]["auc"] > 0.5  # the inverted frames are brighter or darker: not chance
     assert set(rep["methods"]["Xen-SIB"]["by_ego"]) == {"ego", "non_ego"}
     md = (tmp_path / "out" / "report.md").read_text()
@@ -167,7 +170,7 @@ def test_baselines_are_rows_beside_xen(tmp_path):
     assert np.isnan(raw[clips[0].name].columns["conv_ae"][:2]).all()
     cal = scorers["scene"].calibration.merged(base["conv_ae"].calibration)
     rep = write_report(tmp_path / "out", raw, {c.name: c.labels for c in clips}, cal, ["S"], ["all"])
-    assert list(rep["methods"]) == ["ffp", "str", "conv_ae", "Xen-S"]
+    assert list(rep["methods"]) == ["time", "ffp", "str", "conv_ae", "Xen-S"]
     assert rep["methods"]["conv_ae"]["threshold"] == 0.7
 
 

@@ -16,13 +16,17 @@ def reference_kf(zs, n, start):
     H = np.hstack([np.eye(n), np.zeros((n, 1))])
     Q, P0 = 0.1 * np.eye(n + 1), 0.1 * np.eye(n + 1)
     seen = np.zeros(n, bool)
-    x, P, filtering, out = np.zeros(n + 1), P0.copy(), False, []
+    x, P, filtering, started, out = np.zeros(n + 1), P0.copy(), False, False, []
     for z in zs:
         z = np.array([np.nan if v is None else v for v in z], float)
         seen |= np.isfinite(z)
-        obs = np.where(np.isfinite(z), z, np.where(seen, np.nan, 0.0))
+        obs = z  # not ready yet or missing: not observed
         m = np.isfinite(obs)
         if not filtering:
+            if not m.any() and not started:
+                out.append(x.copy())  # nothing scored yet: the prior
+                continue
+            started = True
             x[:n][m] = obs[m]
             x[n] = x[:n].mean()
             P = P0.copy()
@@ -42,7 +46,8 @@ def reference_kf(zs, n, start):
 
 def test_first_steps_by_hand():
     k = KalmanFusion(("ffp", "str"), "all")
-    np.testing.assert_allclose(k.update([None, 1.0]), [0.0, 1.0, 0.5])  # ffp not ready -> 0, still initialising
+    np.testing.assert_allclose(k.update([None, None]), [0.0, 0.0, 0.0])  # nothing scored: the prior, not started
+    np.testing.assert_allclose(k.update([None, 1.0]), [0.0, 1.0, 0.5])  # ffp not ready: prior 0, still initialising
     np.testing.assert_allclose(k.update([2.0, 1.0]), [2.0, 1.0, 1.5])  # first frame with all: initialise again
     # Predict: P_xx = 0.1 + 0.1 = 0.2 -> gain 0.2 / 1.2 = 1/6 on each observed state.
     x = k.update([1.0, 1.0])
@@ -72,8 +77,10 @@ def test_immediate_filters_from_frame_two_and_all_waits():
     imm = KalmanFusion(("ffp", "str"), "immediate")
     out = [imm.update(r) for r in z]
     assert imm.filtering
-    # immediate: the 0 assigned to the not-ready ffp is a measurement, so x_ffp stays near 0 then moves slowly
-    assert 0 < out[2][0] < 3.0
+    # immediate: the not-ready ffp is not observed; its prior 0 has variance p0 + 2q = 0.3 at frame 3, so its
+    # first score moves it by the gain 0.3 / 1.3 (it was an observed 0, with a shrinking variance, before)
+    assert out[1][0] == 0.0
+    assert out[2][0] == pytest.approx(3.0 * 0.3 / 1.3)
     allm = KalmanFusion(("ffp", "str"), "all")
     out2 = [allm.update(r) for r in z]
     assert out2[2][0] == 3.0  # re-initialised at the first frame where all experts have a score

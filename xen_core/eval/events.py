@@ -197,13 +197,14 @@ def detection_curve(scores: Mapping[str, ClipScores], labels: Mapping[str, ClipL
                     fps: Mapping[str, float] | float, n: int = 200) -> dict[str, list[float]]:
     """Detection rate of the crash clips against false alarms per hour of the normal clips as τ moves.
 
-    τ runs over ``n`` quantiles of the row's scores (and above its maximum: no alarm at all).
+    τ runs over ``n`` quantiles of the row's scores, below its minimum (alarm everywhere) and above its
+    maximum (no alarm at all).
     """
     allv = np.concatenate([np.asarray(s.columns[column], float) for s in scores.values()])
     allv = allv[np.isfinite(allv)]
     if not len(allv):
         return {"threshold": [], "detection_rate": [], "false_alarms_per_hour": []}
-    taus = np.unique(np.r_[np.quantile(allv, np.linspace(0, 1, n)), allv.max() + 1e-9])
+    taus = np.unique(np.r_[allv.min() - 1e-9, np.quantile(allv, np.linspace(0, 1, n)), allv.max() + 1e-9])
     out: dict[str, list[float]] = {"threshold": [], "detection_rate": [], "false_alarms_per_hour": []}
     for tau in taus:
         m = event_metrics(scores, labels, column, float(tau), fps)

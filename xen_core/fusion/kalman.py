@@ -33,11 +33,12 @@ Start modes (Sec. 6.1):
 * ``immediate`` (the starred variants): initialise at frame 1, then predict
   + update from frame 2.
 
-Before an expert can score, its observation is the normal value 0 (the paper
-"assigns a score assuming that the frame is normal"). A score missing later
-in the stream (a dropped message) is not a zero: that component's update is
-skipped by dropping its row of :math:`H` for that step. During the ``all``
-initialisation phase a missing component keeps its previous state value.
+An expert that is not ready yet (no score since the clip start) is **not observed**: its row of :math:`H`
+is dropped, and its state keeps the prior of a normalised score on normal data, 0. (Deviation from the
+paper, which "assigns a score assuming that the frame is normal": an observed 0, or for a raw score at
+its point mass, a strongly negative one, which biased the start of every clip low, issue 17.) A score
+missing later in the stream (a dropped message, no object to score) is skipped the same way. During the
+``all`` initialisation phase a missing component keeps its previous state value (0 before its first score).
 
 The pipeline :class:`XenFusion` also owns the causal 0.2 Hz Butterworth
 low-pass of ``int`` and ``beh`` and the normalisation, so that the fusion node
@@ -138,20 +139,20 @@ class KalmanFusion:
         z = np.array([np.nan if v is None else float(v) for v in z], dtype=float)
         if z.shape != (self.n,):
             raise XenError(f"expected {self.n} scores ({','.join(self.experts)}), got {len(z)}")
-        got = np.isfinite(z)
-        self.seen |= got
-        # Not ready yet -> the normal value 0; missing after the first score -> skip the component.
-        obs = np.where(got, z, np.where(self.seen, np.nan, 0.0))
-        present = np.isfinite(obs)
+        present = np.isfinite(z)
+        self.seen |= present
+        # Not ready yet, or missing: not observed (its state keeps the prior 0 / its last estimate).
         if not self.filtering:
-            self._initialise(obs, present)
-            # immediate: filter from frame 2; all: from the frame after every expert has scored.
+            if not present.any() and not self.initialised:
+                return self.state  # nothing to start from yet: the prior, all zeros
+            self._initialise(z, present)
+            # immediate: filter from the next frame; all: from the frame after every expert has scored.
             self.filtering = self.start == "immediate" or bool(self.seen.all())
             return self.state
         self.kf.predict()
         if present.any():
             idx = np.flatnonzero(present)
-            self.kf.update(obs[idx].reshape(-1, 1), R=self.r * np.eye(len(idx)), H=self.H[idx])
+            self.kf.update(z[idx].reshape(-1, 1), R=self.r * np.eye(len(idx)), H=self.H[idx])
         return self.state
 
     @property
