@@ -55,8 +55,10 @@ def test_time_reference_is_blind_at_clip_level():
     np.testing.assert_allclose(scores["c0"].columns["time"], np.arange(10) / 10.0)
     tau = reference_threshold(scores, labels, "time", 0.95)
     assert tau == pytest.approx(np.quantile(np.r_[np.arange(10), np.arange(10)] / 10.0, 0.95))
-    m = event_metrics(scores, labels, "time", tau, 10.0)
-    assert m["clip_auc"] == 0.5 and m["normal_clips_alarmed"] == 2
+    for t in (tau, 0.85):
+        m = event_metrics(scores, labels, "time", t, 10.0)
+        assert m["clip_auc"] == 0.5
+        assert m["normal_clips_alarmed"] == m["crashes_detected"] == (2 if t < 0.9 else 0)
 
 
 def test_constant_velocity_reference_by_hand():
