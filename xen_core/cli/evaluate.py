@@ -39,6 +39,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--tracks", choices=("auto", "given"), default="auto",
                    help="auto: a clip without tracks gets them from the track front-end (xen track), cached in "
                         "OUTPUT/tracks/; given: only the tracks found with the clips")
+    p.add_argument("--operating-point", default="shipped", metavar="PATH|shipped|paper",
+                   help="fused alarm thresholds: the shipped xen_core/weights/operating_point.json, a file of "
+                        "scripts/fit_operating_point.py, or 'paper' (Sec. 5.2's mean of the normalised expert "
+                        "thresholds); a file applies only to the variants, start mode and calibration it was fitted for")
     p.add_argument("-o", "--output", required=True, help="report folder")
     p.set_defaults(func=run)
 
@@ -69,6 +73,10 @@ def run(args: argparse.Namespace) -> int:
         raise XenError(f"--start takes a list of {','.join(START_MODES)}, got {args.start!r}")
     if args.checkpoints is not None and not Path(args.checkpoints).is_dir():
         raise XenError(f"{args.checkpoints}: no such checkpoint folder")
+    from xen_core.fusion.operating_point import OperatingPoint
+
+    op = None if args.operating_point == "paper" else OperatingPoint.load(  # read before any scoring
+        None if args.operating_point == "shipped" else args.operating_point)
     clips = load_dota(args.dataset, args.split) if args.format == "dota" else load_clips(args.dataset, args.fps)
     if args.limit:
         clips = clips[: args.limit]
@@ -88,7 +96,7 @@ def run(args: argparse.Namespace) -> int:
         labels[clip.name] = clip.labels
         n_frames += len(raw[clip.name])
     dt = time.perf_counter() - t0
-    report = write_report(Path(args.output), raw, labels, cal, variants, starts,
+    report = write_report(Path(args.output), raw, labels, cal, variants, starts, operating_point=op,
                           title=f"xen evaluation: {Path(args.dataset).name} ({args.format})",
                           fps={c.name: c.fps for c in clips})
     report["timing"] = {"frames_scored": n_frames, "seconds": dt, "seconds_per_1000_frames": 1000 * dt / max(n_frames, 1)}

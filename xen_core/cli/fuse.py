@@ -16,16 +16,21 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         description="Low-pass int/beh (0.2 Hz), normalise every expert with the calibration, and fuse them with\n"
                     "the Kalman filter of paper Sec. 5.2, clip by clip. Writes\n"
                     "clip,frame,score,threshold,alarm,x_<expert>... (alarm = score > threshold).\n"
-                    "Empty cells: leading = expert not ready (observed as the normal value 0), later = missing\n"
-                    "(that component's update is skipped).\n\n"
+                    "Empty cells (an expert not ready, or nothing to score) are not observed: that component's\n"
+                    "update is skipped.\n\n"
                     "example:\n  xen fuse scores.csv --calibration calibration.json --experts SIB -o fused.csv")
     p.add_argument("scores", help="scores CSV with columns clip,frame and any of ffp,str,int,beh")
     p.add_argument("--calibration", required=True, help="calibration JSON (xen calibrate / xen calibration show)")
     p.add_argument("--experts", default=None,
                    help="experts to fuse: a list like ffp,str,int or a variant S, SI, SIB "
                         "(default: every expert column in the CSV)")
-    p.add_argument("--start", choices=START_MODES, default="all",
-                   help="'all': initialise until every expert has scored (Table 2); 'immediate': filter from frame 2")
+    p.add_argument("--start", choices=START_MODES, default="immediate",
+                   help="'all': initialise until every expert has scored (Table 2); 'immediate': filter from the first "
+                        "score (the paper's starred variants; the fusion node's default)")
+    p.add_argument("--operating-point", default="shipped", metavar="PATH|shipped|paper",
+                   help="fused alarm threshold: the shipped xen_core/weights/operating_point.json, another file of "
+                        "scripts/fit_operating_point.py, or 'paper' (Sec. 5.2); a file applies only to the experts, "
+                        "start mode and calibration it was fitted for, else the paper's rule is used")
     p.add_argument("-o", "--output", required=True, help="fused CSV to write")
     p.set_defaults(func=run)
 
@@ -40,11 +45,17 @@ def run(args: argparse.Namespace) -> int:
     clips = read_scores_csv(args.scores, experts)
     if experts is None:
         experts = tuple(e for e in EXPERTS if any(e in c.columns for c in clips.values()))
-    fusion = XenFusion(cal, experts, args.start)
+    from xen_core.fusion.operating_point import OperatingPoint
+
+    op = None if args.operating_point == "paper" else OperatingPoint.load(
+        None if args.operating_point == "shipped" else args.operating_point)
+    tau, why = op.threshold_for(experts, args.start, cal) if op else (None, "paper rule asked for")
+    fusion = XenFusion(cal, experts, args.start, tau)
     out = {name: fuse_clip(fusion, clip) for name, clip in clips.items()}
     write_scores_csv(args.output, out)
     n = sum(len(c) for c in out.values())
     alarms = sum(int(c.columns["alarm"].sum()) for c in out.values())
     print(f"fused {','.join(experts)} ({args.start}) over {len(out)} clip(s), {n} frames, "
-          f"tau={fusion.threshold:.4f}, {alarms} alarm frame(s); wrote {args.output}")
+          f"tau={fusion.threshold:.4f} ({'operating point' if tau is not None else 'paper Sec. 5.2: ' + why}), "
+          f"{alarms} alarm frame(s); wrote {args.output}")
     return 0

@@ -52,14 +52,19 @@ def method_name(variant: str, start: str) -> str:
 
 
 def fuse_variants(raw: Mapping[str, ClipScores], calibration: Calibration, variants: Sequence[str],
-                  starts: Sequence[str]) -> dict[str, dict[str, ClipScores]]:
-    """``{method name: {clip: fused ClipScores (with z_ columns)}}`` for each variant and start mode."""
+                  starts: Sequence[str], operating_point=None) -> dict[str, dict[str, ClipScores]]:
+    """``{method name: {clip: fused ClipScores (with z_ columns)}}`` for each variant and start mode.
+
+    ``operating_point`` (:class:`~xen_core.fusion.operating_point.OperatingPoint`): the fused thresholds, where
+    it applies to a variant, start mode and calibration; elsewhere the paper's rule (Sec. 5.2).
+    """
     out = {}
     for v in variants:
         if v not in VARIANTS:
             raise XenError(f"unknown variant {v!r}; expected any of {','.join(VARIANTS)}")
         for start in starts:
-            fusion = XenFusion(calibration, VARIANTS[v], start)
+            tau = operating_point.threshold_for(VARIANTS[v], start, calibration)[0] if operating_point else None
+            fusion = XenFusion(calibration, VARIANTS[v], start, tau)
             out[method_name(v, start)] = {c: fuse_clip(fusion, s, normalized=True) for c, s in raw.items()}
     return out
 
@@ -228,12 +233,13 @@ def plot_clip(path: Path, clip: str, fused: ClipScores, labels: ClipLabels | Non
 def write_report(out_dir: Path, raw: Mapping[str, ClipScores], labels: Mapping[str, ClipLabels],
                  calibration: Calibration, variants: Sequence[str], starts: Sequence[str],
                  plot_method: str | None = None, title: str = "xen evaluation",
-                 fps: Mapping[str, float] | None = None) -> dict:
+                 fps: Mapping[str, float] | None = None, operating_point=None) -> dict:
     """Fuse, measure and write ``report.json``, ``report.md``, ``scores.csv``, one PNG per clip and
     ``detection.png`` (detection rate against false alarms per hour as τ moves, every row).
 
     Args:
         fps: Source frame rate of each clip (frame numbers to seconds); default the model rate.
+        operating_point: Fused thresholds (:func:`fuse_variants`); None: the paper's rule everywhere.
     """
     from xen_core.eval.events import detection_curve, plot_detection_curves
     from xen_core.scores.io import write_scores_csv
@@ -241,7 +247,7 @@ def write_report(out_dir: Path, raw: Mapping[str, ClipScores], labels: Mapping[s
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     fps = {c: (fps or {}).get(c, MODEL_RATE_HZ) for c in raw}
-    fused = fuse_variants(raw, calibration, variants, starts)
+    fused = fuse_variants(raw, calibration, variants, starts, operating_point)
     rows = methods(raw, fused, calibration, labels, fps)
     report = build_report(rows, labels, calibration, fps)
     ms = report["methods"]
@@ -252,6 +258,13 @@ def write_report(out_dir: Path, raw: Mapping[str, ClipScores], labels: Mapping[s
                       / ms[n]["events"]["n_crash"]) for n in curves}
         plot_detection_curves(out_dir / "detection.png", curves, points, title)
     report["variants"], report["starts"] = list(variants), list(starts)
+    report["operating_point"] = operating_point.to_dict() if operating_point else None
+    for v in variants:
+        for st in starts:
+            why = (operating_point.threshold_for(VARIANTS[v], st, calibration)[1] if operating_point
+                   else "no operating point given")
+            report["methods"][method_name(v, st)]["threshold_rule"] = (
+                "fused score (operating point)" if not why else f"paper Sec. 5.2 ({why})")
     report["calibration"] = calibration.to_dict()
     (out_dir / "report.json").write_text(json.dumps(report, indent=2) + "\n")
     (out_dir / "report.md").write_text(report_markdown(report, title))

@@ -230,15 +230,19 @@ class XenFusion:
         calibration: Per-expert mean, std and threshold (and the low-pass settings).
         experts: Expert names (default: all four). Each needs a calibration.
         start: ``"all"`` or ``"immediate"``.
+        threshold: The alarm threshold τ of the fused score; None: Sec. 5.2's
+            :math:`\tau = \frac1n\sum\bar\tau^{exp}` (:meth:`Calibration.ensemble_threshold`).
     """
 
-    def __init__(self, calibration: Calibration, experts: Sequence[str] = EXPERTS, start: str = "all") -> None:
+    def __init__(self, calibration: Calibration, experts: Sequence[str] = EXPERTS, start: str = "all",
+                 threshold: float | None = None) -> None:
         self.experts = parse_experts(list(experts))
         self.calibration = calibration
         for e in self.experts:
             calibration[e]  # every expert in use needs a calibration (XenError otherwise)
         self.normalizers = [ScoreNormalizer(e, calibration) for e in self.experts]
-        self.threshold = calibration.ensemble_threshold(self.experts)
+        # Sec. 5.2's rule, unless a threshold fitted on the fused score is given (fit_fused_threshold)
+        self.threshold = calibration.ensemble_threshold(self.experts) if threshold is None else float(threshold)
         self.kalman = KalmanFusion(self.experts, start)
         self.reset()
 
@@ -289,3 +293,26 @@ def fuse_clip(fusion: XenFusion, clip: "ClipScores", normalized: bool = False) -
         for e in fusion.experts:
             cols[f"z_{e}"] = np.array([np.nan if r.normalized[e] is None else r.normalized[e] for r in rows])
     return ClipScores(clip.frames.copy(), cols)
+
+
+def fit_fused_threshold(fusion: XenFusion, clips: Mapping[str, "ClipScores"], alpha: float) -> float:
+    r"""τ of the fused score itself: the upper ``alpha``-quantile of its KDE on normal clips (deviation).
+
+    Sec. 5.2 sets :math:`\tau = \frac1n\sum_{exp}\bar\tau^{exp}`: every expert at its own α-quantile at once.
+    The fused score averages n roughly independent, Kalman-smoothed states, so on normal driving its spread
+    is far below 1σ and that τ sits several of its own standard deviations out: it almost never fires, on
+    crashes too (issue 17). Fitting τ on the fused score of the normal calibration clips (raw expert scores
+    of every expert on the same clips) puts the same fraction ``1 - alpha`` of normal frames above it.
+
+    Args:
+        fusion: The pipeline whose output is thresholded (calibration, experts, start mode).
+        clips: Raw expert scores of normal clips (every expert of ``fusion``).
+        alpha: Confidence level.
+    """
+    from xen_core.scores.calibration import fit_expert
+
+    values = np.concatenate([fuse_clip(fusion, c).columns["score"] for c in clips.values()])
+    values = values[np.isfinite(values)]
+    if not len(values):
+        raise XenError("no fused score to fit a threshold on")
+    return float(fit_expert(values, "real", alpha).threshold)

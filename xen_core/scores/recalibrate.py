@@ -53,7 +53,7 @@ _FRONT_END_TRACKS = [
     {"tracks": f"repo:xen_core/data/tracks/{name}.tracks.csv", "tracks_format": "csv", "image_size": list(size),
      "fps": fps}
     for name, size, fps in (
-        ("driving_highway_640x360_24fps", (640, 360), 24.0),  # road_highway: no track (docs/tracking.md)
+        # road_highway: no track (docs/tracking.md); driving_highway is reserved for the mixed evaluation set
         ("kitti_raw_2011_09_26_10fps", (1242, 375), 10.0), ("camvid_0016E5_15fps", (480, 360), 15.0),
         ("project_video_cut_1280x720_25fps", (1280, 720), 25.0), ("test_small1_1280x720_25fps", (1280, 720), 25.0),
         ("test_small2_1280x720_25fps", (1280, 720), 25.0))
@@ -64,11 +64,11 @@ _FRONT_END_TRACKS = [
 FALLBACK_CALIBRATION_DATA: dict[str, list[dict[str, Any]]] = {
     "scene": [*_SCENE_NORMAL, *_UDACITY_EXTRA],
     # the box experts run on tracker boxes (ours or a vehicle's), not on KITTI's ground truth: calibrated on them
-    "interaction": [_UDACITY_TRACKS, *_FRONT_END_TRACKS],
-    "behavior": [_UDACITY_TRACKS, *_FRONT_END_TRACKS],
+    "interaction": list(_FRONT_END_TRACKS),
+    "behavior": list(_FRONT_END_TRACKS),
     "conv_ae": [*_SCENE_NORMAL, *_UDACITY_EXTRA],
     "anopred": [*_SCENE_NORMAL, *_UDACITY_EXTRA],
-    "fol": [*_KITTI_ALL, _UDACITY_TRACKS],
+    "fol": [*_KITTI_ALL, *_FRONT_END_TRACKS],
     "fol_ensemble": [_UDACITY],
 }
 

@@ -34,6 +34,9 @@ from xen_core.errors import XenError
 from xen_core.experts.interaction.model import anchor_transform
 
 MODALITIES = (("box",), ("box", "flow"), ("box", "flow", "image"))
+#: ``BehaviorConfig.box_input`` values (see :meth:`BehaviorModel.box_features`).
+BOX_INPUTS = ("absolute", "velocity")
+VELOCITY_GAIN = 10.0
 
 
 def parse_inputs(text: str | tuple | list) -> tuple[str, ...]:
@@ -64,6 +67,12 @@ class BehaviorConfig(ModelConfig):
     psi_fc: tuple[int, int] = (32, 4)
     score: str = "scaled"  # "scaled" (eq. s^beh) or "unscaled" (FOL, eq. fol-anomaly-score)
     velocity_prior: bool = False  # deviation: decode a residual over constant velocity (see BehaviorModel.decode)
+    box_input: str = "absolute"  # "absolute" (paper: X_t) | "velocity" (deviation: X_t and its last step, box_features)
+    # An object counts in s^beh once it has this many predictions for the step (paper's footnote: 2). With
+    # delta (deviation, issue 17) only objects tracked for the whole horizon count: with fewer, only the
+    # near-horizon predictions exist, they agree more, and every new track (all of them at a clip start)
+    # scored low, a warm-up ramp of about delta steps.
+    min_predictions: int = 2
     model_rate_hz: float = MODEL_RATE_HZ
 
     @property
@@ -86,7 +95,9 @@ class BehaviorModel(nn.Module):
         super().__init__()
         c = self.config = config or BehaviorConfig()
         c.inputs = parse_inputs(c.inputs)
-        self.phi_box = mlp([4, *c.box_fc], last_relu=True)
+        if c.box_input not in BOX_INPUTS:
+            raise XenError(f"behavior box_input must be one of {', '.join(BOX_INPUTS)}, got {c.box_input!r}")
+        self.phi_box = mlp([4 if c.box_input == "absolute" else 8, *c.box_fc], last_relu=True)
         self.gru_box = nn.GRUCell(c.box_fc[-1], c.hidden)
         self.use_flow = "flow" in c.inputs
         self.use_image = "image" in c.inputs
@@ -113,6 +124,20 @@ class BehaviorModel(nn.Module):
         """Zero hidden states of the encoder GRUs for n new tracks (Fig. bm: initialised to zeros)."""
         z = torch.zeros(n, self.config.hidden)
         return z, (z.clone() if self.use_flow else None)
+
+    def box_features(self, box: torch.Tensor, previous: torch.Tensor) -> torch.Tensor:
+        r"""The box encoder's input for :math:`X_t` (N, 4), given :math:`X_{t-1}` (X_t at a track's first step).
+
+        ``absolute`` (paper): :math:`X_t`. ``velocity`` (deviation): :math:`X_t` and its last step in box units,
+        :math:`g\,[\Delta c^x / h_t, \Delta c^y / h_t, \Delta w / w_t, \Delta h / h_t]` with gain
+        :math:`g = 10` (``VELOCITY_GAIN``): motions of ~1e-3 image units on top of positions ~0.5 are otherwise
+        near invisible to :math:`\phi^{box}`, so the GRU could not tell how fast a box moves.
+        """
+        if self.config.box_input == "absolute":
+            return box
+        d = box - previous
+        size = torch.cat([box[:, 3:4], box[:, 3:4], box[:, 2:3], box[:, 3:4]], dim=1).clamp(min=1e-6)
+        return torch.cat([box, VELOCITY_GAIN * d / size], dim=1)
 
     def encode(self, box: torch.Tensor, flow: torch.Tensor | None, h_box: torch.Tensor,
                h_flow: torch.Tensor | None) -> tuple[torch.Tensor, torch.Tensor | None]:
@@ -178,7 +203,7 @@ def count_macs(config: BehaviorConfig) -> dict[str, int]:
     def gru(i, h):
         return 3 * (i * h + h * h)
 
-    out = {"box_encoder": mlp([4, *c.box_fc]) + gru(c.box_fc[-1], c.hidden)}
+    out = {"box_encoder": mlp([4 if c.box_input == "absolute" else 8, *c.box_fc]) + gru(c.box_fc[-1], c.hidden)}
     if "flow" in c.inputs:
         out["flow_encoder"] = mlp([c.flow_dim, *c.flow_fc]) + gru(c.flow_fc[-1], c.hidden)
     fusion_in = c.hidden + (c.image_fc if "image" in c.inputs else 0)

@@ -5,14 +5,16 @@ Per step (one frame at the model rate), for time :math:`t`:
 1. the :class:`~xen_core.inputs.tracks.TrackBuffer` adds the frame's boxes (bad ones dropped and counted);
 2. **score**: each remembered object has the predictions :math:`\hat X_{t|t-k}`, :math:`1 \le k \le \delta`,
    made at earlier steps. Footnote cases: within the first :math:`\delta` steps of a track only
-   :math:`t - 1` exist; :math:`\Delta t_{lost}` steps after the track was lost only
+   :math:`t - 1` exist (objects count from ``config.min_predictions`` predictions: 2 in the paper, the
+   whole horizon :math:`\delta` in the shipped model, see :class:`BehaviorConfig`); :math:`\Delta t_{lost}` steps after the track was lost only
    :math:`\delta - \Delta t_{lost}` exist. An object counts in :math:`N` when it has at least 2
    predictions for :math:`t` (the STD of one value is 0 by construction and says nothing);
    lost objects keep counting while they do. Its term is
    :math:`\frac14 \sum_{\hat y} \mathrm{STD}(\hat y_{t|t-k})` (population STD over its predictions),
    divided by :math:`\lambda_{\hat h}`, the mean predicted height over the same predictions.
    ``score="unscaled"`` gives eq. (fol-anomaly-score) without the division (FOL baseline, Table 6 last row).
-   :math:`s_t` is the mean over the :math:`N` objects, 0 when :math:`N = 0`.
+   :math:`s_t` is the mean over the :math:`N` objects; None (not observed) when :math:`N = 0` (deviation,
+   issue 17: it was 0, a strongly "normal" observation after normalisation whenever no object was tracked).
 3. **predict**: every object present at :math:`t` updates its encoder GRUs with :math:`X_t` (and
    :math:`f^{obj}_t`), hidden states carried since its first appearance (zeros then), and the decoder
    predicts :math:`\hat X_{t+1|t} .. \hat X_{t+\delta|t}` with the anchor :math:`X_t`; all present objects
@@ -26,8 +28,8 @@ derives the scaling from :math:`\mathrm{STD} = \sqrt\alpha\,\hat h` and asks for
 the height, and Fig. (height-scaling) says a small object must score *higher* than a large one with the same
 STD. Only a division does both, so we divide (the text is the authority where the two disagree).
 
-Return value: None for the first two steps after ``reset()`` (no object can have two predictions yet),
-then a float.
+Return value: None for the first two steps after ``reset()`` (no object can have two predictions yet) and
+whenever no object has two predictions for the step, else a float.
 """
 from __future__ import annotations
 
@@ -121,6 +123,7 @@ class BehaviorScorer:
 
             self.backbone = load_backbone()
         self.delta = self.config.delta
+        self.min_predictions = max(2, int(getattr(self.config, "min_predictions", 2)))
         self.buffer = TrackBuffer(history=1, max_lost=self.delta)
         self.missing_inputs: Counter = Counter()
         self.flows = FlowStream(DISFlow())  # the flow input, as in training
@@ -200,7 +203,7 @@ class BehaviorScorer:
             image: RGB uint8 (H, W, 3) of this frame (needed for ``image``; counted when None).
 
         Returns:
-            None for the first two steps after ``reset()``, then :math:`s^{beh}_t` (0.0 with no object).
+            None for the first two steps after ``reset()`` or with no object to score, else :math:`s^{beh}_t`.
         """
         up = self.buffer.update(boxes)
         t = up.step
@@ -213,15 +216,15 @@ class BehaviorScorer:
         for tid in list(self.preds):
             p = self.predictions_for(tid, t)
             self.last_counts[tid] = len(p)
-            if len(p) >= 2:
+            if len(p) >= self.min_predictions:
                 scaled.append(object_score(p, True))
                 unscaled.append(object_score(p, False))
                 self.last_object_scores[tid] = scaled[-1] if self.score_mode == "scaled" else unscaled[-1]
             for s in [s for s in self.preds[tid] if t - s >= self.delta]:
                 del self.preds[tid][s]  # no longer needed for any future step
         self.last_objects = len(scaled)
-        self.last_scores = {"scaled": float(np.mean(scaled)) if scaled else 0.0,
-                            "unscaled": float(np.mean(unscaled)) if unscaled else 0.0}
+        self.last_scores = {"scaled": float(np.mean(scaled)) if scaled else None,
+                            "unscaled": float(np.mean(unscaled)) if unscaled else None}
         # 2. encode X_t (and f_t) and predict t+1 .. t+delta for every present object, in one batch
         ids = sorted(up.boxes)
         if ids:
@@ -242,13 +245,16 @@ class BehaviorScorer:
                     self.missing_inputs["image"] += 1
                 else:
                     e = self._embed_image(image)
-            hb, hf = self.model.encode(x, f, hb, hf)
             prev = None
-            if getattr(self.config, "velocity_prior", False):  # X_{t-1} when the track was seen at t-1, else X_t (V_t = 0)
+            if getattr(self.config, "velocity_prior", False) or self.config.box_input != "absolute":
+                # X_{t-1} when the track was seen at t-1, else X_t (V_t = 0)
                 prev = torch.tensor(np.stack([self.last_box[i][1] if self.last_box.get(i, (None,))[0] == t - 1
                                               else up.boxes[i] for i in ids]), dtype=torch.float32)
                 for i in ids:
                     self.last_box[i] = (t, np.asarray(up.boxes[i], np.float32))
+            hb, hf = self.model.encode(x if prev is None else self.model.box_features(x, prev), f, hb, hf)
+            if not getattr(self.config, "velocity_prior", False):
+                prev = None  # the decoder's constant-velocity anchor is off
             pred = (self.model.decode(x, hb, hf, e) if prev is None else
                     self.model.decode(x, hb, hf, e, prev)).numpy().astype(np.float64)
             for n, i in enumerate(ids):

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, Mapping
+from typing import Any, Mapping, Sequence
 
 import numpy as np
 import torch
@@ -151,11 +151,13 @@ def _gather(model: BehaviorModel, runs: list[Run], wins: list[tuple[int, int, in
     B = len(wins)
     T = max(stop - a for _, a, stop, _ in wins)
     box = torch.zeros(B, T, 4)
+    before = torch.zeros(B, 4)  # X_{a-1} of each window (X_a at a run's first step), for box_features
     flow = torch.zeros(B, T, c.flow_dim) if model.use_flow else None
     img = torch.full((B, T), -1, dtype=torch.long) if model.use_image else None
     for b, (n, a, stop, _) in enumerate(wins):
         r = runs[n]
         box[b, :stop - a] = torch.from_numpy(r.boxes[a:stop])
+        before[b] = torch.from_numpy(r.boxes[max(a - 1, 0)])
         if flow is not None:
             flow[b, :stop - a] = torch.from_numpy(r.flow[a:stop])
         if img is not None:
@@ -163,7 +165,8 @@ def _gather(model: BehaviorModel, runs: list[Run], wins: list[tuple[int, int, in
     hb, hf = model.init_state(B)
     hs_b, hs_f = [], []
     for k in range(T):
-        hb, hf = model.encode(box[:, k], flow[:, k] if flow is not None else None, hb, hf)
+        prev_k = box[:, k - 1] if k else before
+        hb, hf = model.encode(model.box_features(box[:, k], prev_k), flow[:, k] if flow is not None else None, hb, hf)
         hs_b.append(hb)
         hs_f.append(hf)
     sel_b, sel_k, targets, masks, prev = [], [], [], [], []
@@ -200,11 +203,16 @@ def _gather(model: BehaviorModel, runs: list[Run], wins: list[tuple[int, int, in
     return pred, tgt, msk, anchor, previous
 
 
-def split_windows(runs: list[Run], val_fraction: float, seed: int, rng: np.random.Generator
-                  ) -> tuple[list[str], list[str], list, list]:
-    """``(train clips, validation clips, train windows, validation windows)``: a clip split when there are
-    enough clips (:func:`split_clips`), else a random window split, else no validation."""
-    train_names, val_names = split_clips(sorted({r.clip for r in runs}), val_fraction, seed)
+def split_windows(runs: list[Run], val_fraction: float, seed: int, rng: np.random.Generator,
+                  val_clips: Sequence[str] | None = None) -> tuple[list[str], list[str], list, list]:
+    """``(train clips, validation clips, train windows, validation windows)``: the given ``val_clips``, else a
+    clip split when there are enough clips (:func:`split_clips`), else a random window split, else none."""
+    names = sorted({r.clip for r in runs})
+    if val_clips is not None:
+        val_names = [n for n in names if n in set(val_clips)]
+        train_names = [n for n in names if n not in set(val_clips)]
+    else:
+        train_names, val_names = split_clips(names, val_fraction, seed)
     all_w = windows(runs)
     if val_names:
         w_train = [w for w in all_w if runs[w[0]].clip in train_names]
@@ -221,15 +229,19 @@ def split_windows(runs: list[Run], val_fraction: float, seed: int, rng: np.rando
 
 def batch_loss(model: BehaviorModel, runs: list[Run], wins: list[tuple[int, int, int, int]],
                trunk: torch.Tensor | None, positions: int | None = None,
-               rng: np.random.Generator | None = None) -> tuple[torch.Tensor, int]:
+               rng: np.random.Generator | None = None,
+               horizon_weights: torch.Tensor | None = None) -> tuple[torch.Tensor, int]:
     """Summed squared error and number of (step, k, coordinate) terms of a batch of windows.
 
     ``positions``: decode at most this many random loss steps per window (training only: the decoder's
     delta steps dominate the cost, and neighbouring steps carry nearly the same gradient).
+    ``horizon_weights``: (delta,) weight of each horizon's squared error (None: all 1, the paper's MSE).
     """
     pred, tgt, msk, _, _ = _gather(model, runs, wins, trunk, positions, rng)
-    sq = ((pred - tgt) ** 2 * msk).sum()
-    return sq, int(msk.sum().item() * 4)
+    sq = (pred - tgt) ** 2 * msk
+    if horizon_weights is not None:
+        sq = sq * horizon_weights[None, :, None]
+    return sq.sum(), int(msk.sum().item() * 4)
 
 
 def constant_velocity(anchor: torch.Tensor, previous: torch.Tensor, delta: int) -> torch.Tensor:
@@ -270,10 +282,33 @@ def evaluate(model: BehaviorModel, runs: list[Run], wins: list, trunk, batch: in
 
 
 def check_beats_constant_velocity(errors: Mapping[str, Any]) -> None:
-    """XenError unless the model's held-out MSE is below constant velocity's (the trivial reference)."""
-    if not errors["loss"] < errors["cv"]:
+    """XenError unless the model's held-out MSE is below constant velocity's (the trivial reference), overall
+    and at every horizon k = 1..delta."""
+    model, cv = errors["per_horizon"]["model"], errors["per_horizon"]["cv"]
+    worse = [k + 1 for k, (m, c) in enumerate(zip(model, cv)) if not m < c]
+    if not errors["loss"] < errors["cv"] or worse:
         raise XenError(f"the behavior model does not beat constant-velocity extrapolation on the validation "
-                       f"windows (MSE {errors['loss']:.3g} vs {errors['cv']:.3g}): train longer or check the data")
+                       f"windows (MSE {errors['loss']:.3g} vs {errors['cv']:.3g}; worse at horizon(s) "
+                       f"{','.join(map(str, worse)) or '-'}): train longer or check the data")
+
+
+def cv_horizon_weights(runs: list[Run], wins: list, delta: int, batch: int = 256) -> torch.Tensor:
+    """(delta,) weights 1 / MSE_k of constant velocity on ``wins``, scaled to mean 1: every horizon counts
+    alike in the loss, relative to how hard it is (the raw MSE is dominated by the far horizons)."""
+    sse = torch.zeros(delta, dtype=torch.float64)
+    cnt = torch.zeros(delta, dtype=torch.float64)
+    for s in range(0, len(wins), batch):
+        for n, a, stop, first in wins[s:s + batch]:
+            b = torch.from_numpy(runs[n].boxes)
+            L = len(b)
+            for t in range(max(first, 1), min(stop, L - 1)):
+                kmax = min(delta, L - 1 - t)
+                cv = constant_velocity(b[t:t + 1], b[t - 1:t], delta)[0, :kmax]
+                sse[:kmax] += ((cv - b[t + 1:t + 1 + kmax]) ** 2).sum(-1).double()
+                cnt[:kmax] += 4
+    mse = sse / cnt.clamp(min=1)
+    w = torch.where(mse > 0, 1.0 / mse.clamp(min=1e-30), torch.zeros_like(mse))
+    return (w / w[w > 0].mean()).float() if (w > 0).any() else torch.ones(delta)
 
 
 def train_behavior(
@@ -293,6 +328,9 @@ def train_behavior(
     backbone: torch.nn.Module | None = None,
     positions: int | None = POSITIONS,
     check: bool = True,
+    val_clips: Sequence[str] | None = None,
+    calibration_clips: Mapping[str, TrackClip] | None = None,
+    horizon_weighting: bool = False,
 ) -> tuple[Checkpoint, dict]:
     """Train the behavior model, calibrate its scores on the training clips, return the checkpoint.
 
@@ -306,7 +344,13 @@ def train_behavior(
         model_rate_hz: Model rate (default ``config.model_rate_hz``).
         positions: Loss steps decoded per training window (None: all); validation uses all.
         check: Raise :class:`XenError` when the kept model does not beat constant-velocity extrapolation
-            on the validation windows (off only for smoke runs of a few steps).
+            on the validation windows, overall and at every horizon (off only for smoke runs of a few steps).
+        val_clips: Names of the clips to validate on (instead of a seeded ``val_fraction`` split).
+        calibration_clips: Normal box-only clips to calibrate on (default: ``clips``), e.g. tracker boxes
+            when the model trains on ground truth but runs on a tracker's boxes.
+        horizon_weighting: Weight each horizon's squared error by 1 / (constant velocity's MSE there) on the
+            training windows (a deviation from the paper's plain MSE: without it the far horizons dominate
+            and the near ones end up worse than constant velocity).
 
     Returns:
         ``(checkpoint, history)``; ``history["epochs"]`` holds, per epoch, the validation MSE next to
@@ -325,7 +369,8 @@ def train_behavior(
     runs, trunk = prepare_runs(clips, config, model_rate_hz, fps, frames, backbone, progress)
     if not runs:
         raise XenError("no track of the training clips is seen on two consecutive model-rate frames")
-    train_names, val_names, w_train, w_val = split_windows(runs, val_fraction, seed, rng)
+    train_names, val_names, w_train, w_val = split_windows(runs, val_fraction, seed, rng, val_clips)
+    weights = cv_horizon_weights(runs, w_train, config.delta) if horizon_weighting else None
     w_check = w_val or w_train  # without a validation split the check uses the training windows
     model = BehaviorModel(config)
     train_loss: list[float] = []
@@ -334,7 +379,7 @@ def train_behavior(
         return shuffled_batches(w_train, batch_size, rng)
 
     def loss_fn(wins) -> torch.Tensor:
-        sq, n = batch_loss(model, runs, wins, trunk, positions, rng)
+        sq, n = batch_loss(model, runs, wins, trunk, positions, rng, weights)
         loss = sq / max(1, n)  # MSE
         train_loss.append(float(loss.detach()))
         return loss
@@ -359,8 +404,11 @@ def train_behavior(
 
     # Calibrate on the model's own raw scores on its training clips, streamed exactly as online.
     scorer = BehaviorScorer(model, backbone=backbone)
-    modes = score_modes(scorer, clips, model_rate_hz, fps, dict(frames or {}) if len(config.inputs) > 1 else None,
-                        progress)
+    if calibration_clips is not None:
+        modes = score_modes(scorer, calibration_clips, model_rate_hz, None, None, progress)
+    else:
+        modes = score_modes(scorer, clips, model_rate_hz, fps,
+                            dict(frames or {}) if len(config.inputs) > 1 else None, progress)
     other = "unscaled" if config.score == "scaled" else "scaled"
     cal = calibrate_clips(modes[config.score], fs=model_rate_hz, experts=["beh"])
     cal_other = calibrate_clips(modes[other], fs=model_rate_hz, experts=["beh"])
@@ -373,6 +421,7 @@ def train_behavior(
          "val_loss_per_epoch": hist["val_loss"], "steps": res.steps, "seed": seed, "batch_size": batch_size, "lr": lr,
          "optimizer": "Adam (no weight decay)", "model_rate_hz": model_rate_hz, "inputs": list(config.inputs),
          "window": WINDOW, "burn_in": BURN_IN, "positions_per_window": positions,
+         "horizon_weights": None if weights is None else weights.tolist(),
          f"calibration_{other}": cal_other.to_dict(), "bad_boxes_in_calibration": scorer.bad_boxes,
          **(meta or {})}
     ck = Checkpoint("behavior", config.to_dict(), model.state_dict(), cal, m)

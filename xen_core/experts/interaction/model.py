@@ -14,7 +14,13 @@ Pure PyTorch, no I/O. Sizes are those of Sec. 6 ("Interaction expert"):
 * decoder input ``[P_{k-1}^i, P_{k-1}^j, z]`` (12 values), :math:`\phi_{decoder}` = FC(32) - ReLU - FC(64) - ReLU,
   decoder GRU 128 started from zeros (z is concatenated to the input, not used as the initial state),
   :math:`\psi_{decoder}` = FC(64) - ReLU - FC(8), eq. (im-decoder);
-* a learned start-of-sequence state :math:`P_0` (8 values) generates :math:`P_1`.
+* a learned start-of-sequence state :math:`P_0` (8 values) generates :math:`P_1`;
+* deviation 3 (``residual="linear_fit"``): the decoder's :math:`P_k` is a residual over the least-squares
+  straight line through the window (per coordinate, in the anchor-relative units of deviation 2), and the
+  last layer of :math:`\psi_{decoder}` starts at zero, so an untrained model reconstructs that line exactly.
+  The AE then only has to encode how a pair's motion departs from uniform motion (shared ego-motion
+  curvature is normal; two boxes bending toward each other is not). Without it the 4-unit bottleneck did
+  not beat the line (eq. im-loss 0.973 against 0.169 on held-out KITTI windows, issue 17).
 """
 from __future__ import annotations
 
@@ -41,8 +47,11 @@ TAU_STD = 1e-3
 #: ``input_norm`` values: ``"none"`` the paper's raw boxes; ``"anchor"`` see :func:`relative_units`.
 INPUT_NORMS = ("none", "anchor")
 
-#: What a checkpoint written before deviations 1 and 2 meant (its config has neither key).
-LEGACY_CONFIG = {"latent_relu": True, "input_norm": "none"}
+#: ``residual`` values: ``"none"`` the paper's decoder; ``"linear_fit"`` deviation 3 (module docstring).
+RESIDUALS = ("none", "linear_fit")
+
+#: What a checkpoint written before deviations 1-3 meant (its config has none of the keys).
+LEGACY_CONFIG = {"latent_relu": True, "input_norm": "none", "residual": "none"}
 
 
 @dataclass
@@ -56,6 +65,8 @@ class InteractionConfig(ModelConfig):
             ``"anchor"`` (deviation 2: :func:`relative_units`).
         input_gain: Multiplies the anchor-relative units (``"anchor"`` only): positions in units of
             ``lambda_h / input_gain``.
+        residual: ``"none"`` (paper) or ``"linear_fit"`` (deviation 3: a residual over the window's
+            least-squares line; needs ``input_norm="anchor"``).
         model_rate_hz: The model rate the windows were cut at (T_int steps at this rate).
     """
 
@@ -70,11 +81,16 @@ class InteractionConfig(ModelConfig):
     latent_relu: bool = False
     input_norm: str = "anchor"
     input_gain: float = 10.0
+    residual: str = "linear_fit"
     model_rate_hz: float = MODEL_RATE_HZ
 
     def __post_init__(self) -> None:
         if self.input_norm not in INPUT_NORMS:
             raise XenError(f"interaction input_norm must be one of {', '.join(INPUT_NORMS)}, got {self.input_norm!r}")
+        if self.residual not in RESIDUALS:
+            raise XenError(f"interaction residual must be one of {', '.join(RESIDUALS)}, got {self.residual!r}")
+        if self.residual != "none" and self.input_norm != "anchor":
+            raise XenError("interaction residual='linear_fit' needs input_norm='anchor'")
 
     @classmethod
     def from_dict(cls, d: Mapping[str, Any]) -> "InteractionConfig":
@@ -162,6 +178,16 @@ def relative_units(x: torch.Tensor, gain: float) -> tuple[torch.Tensor, torch.Te
     return p / scale, scale
 
 
+def linear_fit(u: torch.Tensor) -> torch.Tensor:
+    """The least-squares straight line through each coordinate of windows u (B, T, D), evaluated at k = 1..T."""
+    T = u.shape[1]
+    k = torch.arange(T, dtype=u.dtype, device=u.device)
+    kc = k - k.mean()
+    mean = u.mean(dim=1, keepdim=True)
+    slope = (kc[None, :, None] * (u - mean)).sum(dim=1, keepdim=True) / (kc ** 2).sum().clamp(min=1e-12)
+    return mean + slope * kc[None, :, None]
+
+
 class GRUAE(nn.Module):
     """The trajectory-pair GRU autoencoder of Fig. (im)."""
 
@@ -175,6 +201,9 @@ class GRUAE(nn.Module):
         self.decoder = nn.GRUCell(c.decoder_fc[-1], c.hidden)
         self.psi_decoder = mlp([c.hidden, *c.psi_fc], last_relu=False)
         self.sos = nn.Parameter(torch.zeros(8))  # the SOS state P_0
+        if c.residual == "linear_fit":  # deviation 3: start exactly at the window's straight line
+            nn.init.zeros_(self.psi_decoder[-1].weight)
+            nn.init.zeros_(self.psi_decoder[-1].bias)
 
     def encode(self, x: torch.Tensor) -> torch.Tensor:
         """eq. (im-encoder) over the window, then z = phi_z(h_T). x: (B, T, 8) -> z: (B, z_dim)."""
@@ -204,7 +233,10 @@ class GRUAE(nn.Module):
         """Reconstruct pair windows: x (B, T, 8) -> X~ (B, T, 8), anchors at k = 1 (eq. new-box-from-anchor-box)."""
         if self.config.input_norm == "anchor":
             u, scale = relative_units(x, self.config.input_gain)
-            p = self.decode(self.encode(u), x.shape[1]) * scale  # decoder speaks the same units
+            p = self.decode(self.encode(u), x.shape[1])  # decoder speaks the same units
+            if self.config.residual == "linear_fit":
+                p = p + linear_fit(u)
+            p = p * scale
         else:
             p = self.decode(self.encode(x), x.shape[1])
         anchor = x[:, :1].reshape(-1, 1, 2, 4)

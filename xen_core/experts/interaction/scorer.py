@@ -8,7 +8,9 @@ Per step (one frame at the model rate):
 3. the priority queue keeps the :math:`N_{max} = 20` pairs with the lowest :math:`ds^{ij}`
    (ties broken by track IDs, so the choice is deterministic);
 4. all queued pairs go through the GRU-AE in one batch; :math:`L^{ij}_{int}` (eq. im-loss) is each pair's score;
-5. :math:`s^{int}_t` is their mean, 0 when no pair is present for the whole window.
+5. :math:`s^{int}_t` is their mean; None (not observed) when no pair is present for the whole window.
+   Deviation (issue 17): it used to be 0, which the calibration's point mass turned into a strongly
+   "normal" observation (about -1.6σ) whenever the road was empty, biasing the fused score low.
 
 The raw score is returned; the 0.2 Hz Butterworth low-pass is applied by the fusion
 (and by the calibration), not here.
@@ -158,8 +160,8 @@ class InteractionScorer:
         """Score one frame. ``boxes``: ``{track_id: [cx, cy, w, h]}`` normalised.
 
         Returns:
-            None while fewer than T_int frames were seen since ``reset()``; then :math:`s^{int}_t`
-            (0.0 when no pair of tracks is present for the whole window).
+            None while fewer than T_int frames were seen since ``reset()`` or when no pair of tracks is
+            present for the whole window (nothing to score: not observed); else :math:`s^{int}_t`.
         """
         out = self.windows.update(boxes)
         if out is None:
@@ -168,7 +170,7 @@ class InteractionScorer:
         pairs, x = out
         if not pairs:
             self.last_pairs = []
-            return 0.0
+            return None
         losses = self.model.pair_loss(torch.from_numpy(x)).numpy().astype(float)  # one batch for all pairs
         self.last_pairs = [(i, j, d, float(v)) for (d, i, j), v in zip(pairs, losses)]
         return float(losses.mean())

@@ -12,7 +12,7 @@ the validation windows; a collapsed latent stops the training with a :class:`Xen
 from __future__ import annotations
 
 import math
-from typing import Mapping
+from typing import Mapping, Sequence
 
 import numpy as np
 import torch
@@ -22,7 +22,7 @@ from xen_core import MODEL_RATE_HZ
 from xen_core.scores.calibration import calibrate_clips
 from xen_core.checkpoint import Checkpoint
 from xen_core.errors import XenError
-from xen_core.experts.interaction.model import GRUAE, InteractionConfig, interaction_loss
+from xen_core.experts.interaction.model import GRUAE, InteractionConfig, interaction_loss, linear_fit
 from xen_core.experts.interaction.scorer import InteractionScorer, iter_pair_windows
 from xen_core.experts.offline import score_track_clips
 from xen_core.inputs.tracks import TrackClip, split_clips
@@ -52,15 +52,18 @@ def reference_losses(x: torch.Tensor, tau_std: float) -> dict[str, float]:
 
     * ``copy_anchor``: every step reconstructed as the anchor box (k = 1), what a decoder that ignores z
       and outputs P = 0 gives;
-    * ``linear_extrapolation``: :math:`X_1 + (k - 1)(X_2 - X_1)`, constant velocity from the first two steps.
+    * ``linear_extrapolation``: :math:`X_1 + (k - 1)(X_2 - X_1)`, constant velocity from the first two steps;
+    * ``linear_fit``: the least-squares straight line through the whole window, per coordinate (the
+      strictest of the three: a reconstruction from 2 numbers per coordinate instead of 4 latent units).
     """
     if not len(x):
-        return {"copy_anchor": math.nan, "linear_extrapolation": math.nan}
+        return {"copy_anchor": math.nan, "linear_extrapolation": math.nan, "linear_fit": math.nan}
     k = torch.arange(x.shape[1], dtype=x.dtype)[None, :, None]
     copy = x[:, :1].expand_as(x)
     lin = x[:, :1] + k * (x[:, 1:2] - x[:, :1])
     return {"copy_anchor": float(interaction_loss(copy, x, tau_std).mean()),
-            "linear_extrapolation": float(interaction_loss(lin, x, tau_std).mean())}
+            "linear_extrapolation": float(interaction_loss(lin, x, tau_std).mean()),
+            "linear_fit": float(interaction_loss(linear_fit(x), x, tau_std).mean())}
 
 
 @torch.no_grad()
@@ -89,11 +92,13 @@ def check_latent(latent_var: float, min_var: float = MIN_LATENT_VAR) -> None:
                        f"<= {min_var:g} (a dead bottleneck, e.g. a ReLU on phi_z); use latent_relu=False")
 
 
-def check_beats_copy_anchor(loss: float, refs: Mapping[str, float]) -> None:
-    """XenError unless the held-out loss is below that of copying the anchor box."""
-    if not loss < refs["copy_anchor"]:
-        raise XenError(f"the interaction model does not beat copying the anchor box on held-out windows "
-                       f"(eq. im-loss {loss:.4g} vs {refs['copy_anchor']:.4g}): train longer or check the data")
+def check_beats_references(loss: float, refs: Mapping[str, float]) -> None:
+    """XenError unless the held-out loss is below that of every trivial reference (:func:`reference_losses`)."""
+    worse = {k: v for k, v in refs.items() if not loss < v}
+    if worse:
+        raise XenError(f"the interaction model does not beat {', '.join(worse)} on held-out windows "
+                       f"(eq. im-loss {loss:.4g} vs " + ", ".join(f"{v:.4g}" for v in worse.values())
+                       + "): train longer or check the data")
 
 
 def train_interaction(
@@ -111,6 +116,8 @@ def train_interaction(
     meta: dict | None = None,
     check: bool = True,
     min_latent_var: float = MIN_LATENT_VAR,
+    val_clips: Sequence[str] | None = None,
+    calibration_clips: Mapping[str, TrackClip] | None = None,
 ) -> tuple[Checkpoint, dict]:
     """Train the GRU-AE, calibrate its scores on the training clips and return the checkpoint.
 
@@ -129,6 +136,9 @@ def train_interaction(
             validation windows (off only for smoke runs of a few steps). The latent-collapse check
             (every epoch) is always on.
         min_latent_var: The collapse threshold of :func:`check_latent`.
+        val_clips: Names of the clips to validate on (instead of a seeded ``val_fraction`` split).
+        calibration_clips: The normal clips to calibrate on (default: ``clips``), e.g. tracker boxes when the
+            model trains on ground truth but runs on a tracker's boxes.
 
     Returns:
         ``(checkpoint, history)``; ``history["epochs"]`` has per epoch the validation loss, the latent
@@ -143,7 +153,11 @@ def train_interaction(
     samples = pair_samples(clips, config, rate, fps)
     if not samples:
         raise XenError("no pair of tracks is present for a whole window in the training clips")
-    train_names, val_names = split_clips(list(samples), val_fraction, seed)
+    if val_clips is not None:
+        val_names = sorted(n for n in samples if n in set(val_clips))
+        train_names = sorted(n for n in samples if n not in set(val_clips))
+    else:
+        train_names, val_names = split_clips(list(samples), val_fraction, seed)
     x_train = np.concatenate([samples[n] for n in train_names])
     if val_names:
         x_val = np.concatenate([samples[n] for n in val_names])
@@ -176,7 +190,8 @@ def train_interaction(
     def on_epoch(epoch: int, rec: dict) -> None:
         if progress:
             tqdm.write(f"epoch {epoch + 1}: validation loss {rec['loss']:.4g} | copy anchor {refs['copy_anchor']:.4g} "
-                       f"| linear extrapolation {refs['linear_extrapolation']:.4g} | latent variance "
+                       f"| linear extrapolation {refs['linear_extrapolation']:.4g} | linear fit "
+                       f"{refs['linear_fit']:.4g} | latent variance "
                        f"{rec['latent_var']:.3g} (min unit {rec['latent_var_min']:.3g})")
         check_latent(rec["latent_var"], min_latent_var)
 
@@ -185,7 +200,7 @@ def train_interaction(
               progress=progress, on_epoch=on_epoch)
     best = res.history[res.best_epoch]
     if check:
-        check_beats_copy_anchor(best["loss"], refs)
+        check_beats_references(best["loss"], refs)
     hist: dict = {"train_loss": train_loss, "val_loss": [r["loss"] for r in res.history], "epochs": res.history,
                   "train_clips": train_names, "val_clips": val_names, "n_train": int(len(xt)), "n_val": int(len(xv)),
                   "best_val_loss": res.best_val, "best": best, "references": refs, "steps": res.steps,
@@ -193,10 +208,12 @@ def train_interaction(
 
     # Calibrate on the model's own raw scores on all its training clips, streamed as online.
     scorer = InteractionScorer(model)
-    scores = score_track_clips("interaction", scorer, clips, rate, fps, progress=progress)
+    scores = score_track_clips("interaction", scorer, calibration_clips or clips, rate,
+                               None if calibration_clips else fps, progress=progress)
     calibration = calibrate_clips(scores, fs=rate, experts=["int"])
     m = {"validation_loss": res.best_val, "validation_copy_anchor": refs["copy_anchor"],
-         "validation_linear_extrapolation": refs["linear_extrapolation"], "validation_latent_var": best["latent_var"],
+         "validation_linear_extrapolation": refs["linear_extrapolation"], "validation_linear_fit": refs["linear_fit"],
+         "validation_latent_var": best["latent_var"],
          "validation_split": "clips" if val_names else ("samples" if len(xv) else "none (training windows)"),
          "train_clips": train_names, "val_clips": val_names, "n_train_windows": hist["n_train"],
          "n_val_windows": hist["n_val"], "epochs": len(res.history), "best_epoch": res.best_epoch + 1,

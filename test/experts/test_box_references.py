@@ -1,0 +1,124 @@
+"""The box experts' residual designs start at their trivial references and are measured against them.
+
+* interaction (deviation 3): an untrained GRU-AE reconstructs the least-squares line through the window;
+* behavior (velocity prior + velocity input): an untrained model predicts constant velocity exactly, and its
+  box features carry the last step in box units;
+* a few training steps on normal tracks of a small fixture beat the references on held-out windows.
+"""
+import numpy as np
+import pytest
+import torch
+
+from xen_core.experts.behavior.model import VELOCITY_GAIN, BehaviorConfig, BehaviorModel, constant_velocity_boxes
+from xen_core.experts.interaction.model import GRUAE, InteractionConfig, interaction_loss, linear_fit
+from xen_core.experts.interaction.train import reference_losses
+from xen_core.inputs.tracks import TrackClip
+
+
+def test_linear_fit_by_hand():
+    u = torch.tensor([[[0.0], [1.0], [5.0]]])  # least squares through (0,0), (1,1), (2,5): slope 2.5, mean 2
+    np.testing.assert_allclose(linear_fit(u)[0, :, 0].numpy(), [2 - 2.5, 2.0, 2 + 2.5], atol=1e-6)
+    line = torch.tensor([[[1.0, -2.0], [3.0, -2.5], [5.0, -3.0]]])
+    np.testing.assert_allclose(linear_fit(line).numpy(), line.numpy(), atol=1e-6)
+
+
+def test_untrained_interaction_reconstructs_the_window_line(rng):
+    model = GRUAE(InteractionConfig()).eval()
+    x = np.zeros((16, 3, 8), np.float32)
+    for b in range(16):
+        for j in range(2):
+            c = rng.uniform(0.2, 0.8, 2)
+            v = rng.normal(0, 0.01, 2)
+            size = rng.uniform(0.05, 0.2, 2)
+            for k in range(3):
+                x[b, k, 4 * j:4 * j + 4] = [*(c + k * v), *size]  # uniform motion, constant size
+    x = torch.from_numpy(x)
+    with torch.no_grad():
+        np.testing.assert_allclose(model(x).numpy(), x.numpy(), atol=1e-5)  # a line is reconstructed exactly
+        bent = x.clone()
+        bent[:, 2, 0] += 0.02
+        loss = model.pair_loss(bent).numpy()
+    refs = reference_losses(bent, model.config.tau_std)
+    assert refs["linear_fit"] < refs["linear_extrapolation"]
+    # at init the model is the line in anchor-relative units: the same centres, so the same loss as the fit
+    assert loss.mean() == pytest.approx(refs["linear_fit"], rel=1e-3)
+
+
+def test_legacy_interaction_config_keeps_the_paper_decoder():
+    assert InteractionConfig.from_dict({}).residual == "none"
+
+
+def test_behavior_box_features_by_hand():
+    model = BehaviorModel(BehaviorConfig(box_input="velocity"))
+    x = torch.tensor([[0.5, 0.5, 0.1, 0.2]])
+    prev = torch.tensor([[0.48, 0.51, 0.1, 0.18]])
+    f = model.box_features(x, prev)[0].numpy()
+    np.testing.assert_allclose(f[:4], x[0].numpy())
+    np.testing.assert_allclose(f[4:], VELOCITY_GAIN * np.array([0.02 / 0.2, -0.01 / 0.2, 0.0, 0.02 / 0.2]),
+                               rtol=1e-5)
+    assert BehaviorModel(BehaviorConfig()).box_features(x, prev) is x  # the paper's input: X_t
+
+
+def test_untrained_behavior_predicts_constant_velocity():
+    model = BehaviorModel(BehaviorConfig(velocity_prior=True, box_input="velocity")).eval()
+    x = torch.tensor([[0.5, 0.5, 0.1, 0.2]])
+    prev = torch.tensor([[0.48, 0.5, 0.1, 0.2]])
+    hb, hf = model.init_state(1)
+    with torch.no_grad():
+        hb, hf = model.encode(model.box_features(x, prev), None, hb, hf)
+        pred = model.decode(x, hb, hf, None, prev)
+    np.testing.assert_allclose(pred.numpy(), constant_velocity_boxes(x, prev, 10).numpy(), atol=1e-7)
+
+
+def _fixture_clips(rng, n_clips=6, steps=60):
+    """Tracks of pedestrians walking with smooth, turning trajectories (normal), at 10 fps."""
+    clips = {}
+    for c in range(n_clips):
+        boxes = {}
+        for tid in range(4):
+            pos = rng.uniform(0.2, 0.8, 2)
+            ang = rng.uniform(0, 2 * np.pi)
+            turn = rng.normal(0, 0.05)
+            speed = rng.uniform(0.002, 0.01)
+            h = rng.uniform(0.1, 0.3)
+            for f in range(steps):
+                ang += turn
+                pos = pos + speed * np.array([np.cos(ang), np.sin(ang)])
+                boxes.setdefault(f, {})[tid] = np.array([pos[0], pos[1], 0.4 * h, h]) + rng.normal(0, 2e-4, 4)
+        clips[f"c{c}"] = TrackClip(f"c{c}", boxes, (1000, 1000), 10.0, first_image=0)
+    return clips
+
+
+def test_behavior_training_beats_constant_velocity_at_every_horizon(rng):
+    from xen_core.experts.behavior.train import horizon_errors, prepare_runs, train_behavior, windows
+
+    torch.set_num_threads(1)
+    clips = _fixture_clips(rng)
+    cfg = BehaviorConfig(velocity_prior=True, box_input="velocity", hidden=64, box_fc=(64, 32), fusion_fc=(64, 64),
+                         psi_fc=(32, 4))
+    ck, hist = train_behavior(clips, cfg, epochs=6, val_clips=["c0", "c1"], progress=False, seed=0,
+                              horizon_weighting=True)
+    best = hist["best"]
+    model_h, cv_h = best["per_horizon"]["model"], best["per_horizon"]["cv"]
+    assert all(m < c for m, c in zip(model_h, cv_h)), (model_h, cv_h)  # train_behavior also checks it
+    held = _fixture_clips(np.random.default_rng(1), n_clips=2)
+    from xen_core.experts.behavior.scorer import model_from_checkpoint
+
+    m = model_from_checkpoint(ck)
+    runs, trunk = prepare_runs(held, m.config, 10.0)
+    e = horizon_errors(m, runs, windows(runs), trunk)
+    assert e["loss"] < e["cv"] < e["copy"]
+
+
+def test_interaction_training_beats_the_line(rng):
+    from xen_core.experts.interaction.train import evaluate, pair_samples, train_interaction
+    from xen_core.experts.interaction.scorer import model_from_checkpoint
+
+    torch.set_num_threads(1)
+    clips = _fixture_clips(rng, n_clips=8)
+    ck, hist = train_interaction(clips, InteractionConfig(), epochs=4, val_clips=["c0", "c1"], progress=False)
+    held = _fixture_clips(np.random.default_rng(2), n_clips=3)
+    model = model_from_checkpoint(ck)
+    x = torch.from_numpy(np.concatenate(list(pair_samples(held, model.config).values())))
+    refs = reference_losses(x, model.config.tau_std)
+    assert evaluate(model, x)["loss"] < min(refs.values())
