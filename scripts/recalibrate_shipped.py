@@ -37,6 +37,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--weights", default=str(WEIGHTS_DIR), help="folder of the checkpoints")
     p.add_argument("--lowpass-start", choices=("zero", "steady"), default=None,
                    help="low-pass start for int/beh (default: keep the checkpoint's)")
+    p.add_argument("--lowpass-cutoff", type=float, default=None,
+                   help="low-pass cut-off in Hz for int/beh (default: keep the checkpoint's); every fused checkpoint "
+                        "must carry the same low-pass settings")
     p.add_argument("--dry-run", action="store_true", help="print the new calibrations, write nothing")
     p.add_argument("--from-stored", action="store_true",
                    help="re-fit on meta['calibration_scores'] (written by an earlier run) instead of re-scoring")
@@ -59,7 +62,7 @@ def main(argv: list[str] | None = None) -> int:
             scores = scores_from_meta(ck.meta["calibration_scores"])
         else:
             scores = score_calibration_data(ck, data)
-        cal = recalibrate_checkpoint(ck, scores, lowpass_start=args.lowpass_start)
+        cal = recalibrate_checkpoint(ck, scores, lowpass_start=args.lowpass_start, lowpass_cutoff=args.lowpass_cutoff)
         frac = fraction_above(scores, cal)
         old = fraction_above(scores, ck.calibration)
         if args.save_scores:

@@ -197,7 +197,8 @@ def fraction_above(scores: Mapping[str, ClipScores], cal: Calibration) -> dict[s
 
 
 def recalibrate_checkpoint(ck, scores: Mapping[str, ClipScores] | None = None, alpha: float | None = None,
-                           lowpass_start: str | None = None, progress: bool = True) -> Calibration:
+                           lowpass_start: str | None = None, progress: bool = True,
+                           lowpass_cutoff: float | None = None) -> Calibration:
     """A new calibration of ``ck``'s columns fitted on its calibration data (scored when ``scores`` is None).
 
     The low-pass settings and alpha of the checkpoint's calibration are kept unless overridden.
@@ -207,7 +208,8 @@ def recalibrate_checkpoint(ck, scores: Mapping[str, ClipScores] | None = None, a
     old = ck.calibration
     scores = scores if scores is not None else score_calibration_data(ck, progress=progress)
     return calibrate_clips(scores, alpha=alpha or old.alpha or DEFAULT_ALPHA, fs=old.fs,
-                           experts=list(get(ck.expert).columns), cutoff=old.lowpass_cutoff, order=old.lowpass_order,
+                           experts=list(get(ck.expert).columns), cutoff=lowpass_cutoff or old.lowpass_cutoff,
+                           order=old.lowpass_order,
                            start=lowpass_start or old.lowpass_start)
 
 
