@@ -46,7 +46,7 @@ setup(
         "test": ["pytest>=7", "scikit-learn>=1.3"],
         # Fast CPU inference of the scene networks (xen_core/runtime.py, docs/runtime.md): the ONNX export
         # (onnx) run by OpenVINO or ONNX Runtime; without them the scene expert runs on eager torch.
-        "fast": ["onnx==1.23.2", "onnxruntime==1.32.0", "openvino==2026.5.0"],
+        "fast": ["onnx==1.23.2", "onnxruntime==1.32.0", "openvino==2026.5.0", "nncf==3.4.0"],
     },
     zip_safe=True,
     entry_points={

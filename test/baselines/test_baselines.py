@@ -100,7 +100,7 @@ def anopred_ck():
     frames, _ = scene(20)
     torch.manual_seed(0)
     ck, hist = train_image_baseline("anopred", [], AP, epochs=1, max_steps=2, clips=[clipframes(frames)],
-                                    progress=False)
+                                    require_reference=False, progress=False)
     return ck
 
 
@@ -138,7 +138,7 @@ def test_train_image_baseline_keeps_best_and_calibrates():
     frames, _ = scene(30)
     clips = [clipframes(frames[:18], "a"), clipframes(frames[18:], "b")]
     ck, hist = train_image_baseline("conv_ae", [], CAE, epochs=2, batch=2, lr=1e-3, max_steps=4, clips=clips,
-                                    progress=False)
+                                    require_reference=False, progress=False)
     assert hist["train_clips"] == ["a"] and hist["val_clips"] == ["b"]  # default: the last clip validates
     assert ck.meta["validation_loss"] == pytest.approx(min(hist["val_loss"]))
     cal = ck.calibration["conv_ae"]

@@ -206,6 +206,9 @@ class ImageTask:
         reference_kind: What the reference is, for the model card.
         scorer: The streaming scorer class (``scorer(model)``).
         loss_kind: What the loss is, for the model card.
+        score: ``(model output, target)`` to the per-sample anomaly score the scorer streams (lower = better
+            predicted), or None; the validation reports its mean for the model and for ``reference``.
+        deviations: Config to the named deviations from the paper (stored in the checkpoint config).
     """
 
     kind: str
@@ -217,6 +220,8 @@ class ImageTask:
     reference_kind: str
     scorer: type
     loss_kind: str
+    score: Callable | None = None
+    deviations: Callable = lambda config: []
 
 
 def load_clip(name: str, frames, size: tuple[int, int]) -> ClipFrames:
@@ -289,17 +294,29 @@ def stream_scores(scorer, clips: Sequence[ClipFrames]) -> dict[str, ClipScores]:
 
 def _mean_loss(task: ImageTask, model, config, clips, items, batch: int = 8, mean_frame=None) -> dict[str, float]:
     """Mean loss over ``items`` (weighted by batch size), and that of the trivial reference."""
-    tot, ref, n = 0.0, 0.0, 0
-    for s in range(0, len(items), batch):
-        part = items[s:s + batch]
-        x, y = task.make_batch(config, clips, part, None)
-        tot += float(task.loss(model(x), y)) * len(part)
-        if task.reference is not None and mean_frame is not None:
-            ref += float(task.loss(task.reference(y, x, mean_frame), y)) * len(part)
-        n += len(part)
+    tot, ref, sc, sc_ref, n = 0.0, 0.0, 0.0, 0.0, 0
+    use_ref = task.reference is not None and mean_frame is not None
+    with torch.no_grad():
+        for s in range(0, len(items), batch):
+            part = items[s:s + batch]
+            x, y = task.make_batch(config, clips, part, None)
+            pred = model(x)
+            tot += float(task.loss(pred, y)) * len(part)
+            if task.score is not None:
+                sc += float(task.score(pred, y).sum())
+            if use_ref:
+                r = task.reference(y, x, mean_frame)
+                ref += float(task.loss(r, y)) * len(part)
+                if task.score is not None:
+                    sc_ref += float(task.score(r, y).sum())
+            n += len(part)
     out = {"loss": tot / max(1, n)}
-    if task.reference is not None and mean_frame is not None:
+    if task.score is not None:
+        out["score"] = sc / max(1, n)
+    if use_ref:
         out["reference"] = ref / max(1, n)
+        if task.score is not None:
+            out["score_reference"] = sc_ref / max(1, n)
     return out
 
 
@@ -348,6 +365,7 @@ def train_image(
     log: Callable[[str], None] | None = None,
     meta: dict | None = None,
     clips: list[ClipFrames] | None = None,
+    require_reference: bool = True,
 ) -> tuple[Checkpoint, dict]:
     """Train an image baseline on normal sources through :func:`~xen_core.training.fit` and calibrate it.
 
@@ -362,6 +380,8 @@ def train_image(
         progress, log: tqdm bars and a line logger.
         meta: Extra checkpoint meta (command, data, licence).
         clips: Already loaded clips (tests).
+        require_reference: Raise :class:`XenError` when the kept epoch's validation loss does not beat the
+            task's trivial reference on the validation clips (a model that did not learn is not written).
 
     Returns:
         ``(checkpoint, history)``; the checkpoint holds the weights of the epoch with the lowest
@@ -405,17 +425,26 @@ def train_image(
         hist["val_loss"].append(rec["loss"])
         if log:
             ref = f", reference {rec['reference']:.5f}" if "reference" in rec else ""
+            if "score" in rec:
+                ref += f"; score {rec['score']:.4f}" + (f" (reference {rec['score_reference']:.4f})"
+                                                         if "score_reference" in rec else "")
             log(f"{task.kind} epoch {ep + 1}: train {rec['train_loss']:.5f}, val {rec['loss']:.5f}{ref}")
 
     res = fit(model, loss_fn, batches, validate, epochs=epochs, lr=lr, steps_per_epoch=math.ceil(len(tr_items) / batch),
               max_steps=max_steps, desc=f"train {task.kind}", progress=progress, on_epoch=on_epoch)
+    best = res.history[res.best_epoch] if res.history else {}
+    if require_reference and best.get("reference") is not None and not res.best_val < best["reference"]:
+        raise XenError(f"{task.kind} did not learn: its best validation loss {res.best_val:.5f} (epoch "
+                       f"{res.best_epoch + 1}) does not beat the trivial reference, {task.reference_kind}, "
+                       f"{best['reference']:.5f}; train longer or check the data (nothing written)")
     t0 = time.time()
     scores = stream_scores(task.scorer(model), train)
     cal = calibrate_clips(scores, fs=rate, experts=[task.kind])
-    best = res.history[res.best_epoch] if res.history else {}
     m = {"validation_loss": res.best_val,
          "validation_loss_kind": task.loss_kind if va_items else "train loss (no validation clip)",
          "validation_reference_loss": best.get("reference"), "validation_reference_kind": task.reference_kind,
+         "validation_score": best.get("score"), "validation_reference_score": best.get("score_reference"),
+         "val_score_per_epoch": [h.get("score") for h in res.history],
          "best_epoch": res.best_epoch + 1, "epochs": len(res.history), "steps": res.steps, "batch_size": batch,
          "lr": lr, "optimizer": "Adam (no weight decay)", "trainer": "xen_core.training.fit", "seed": seed,
          "rate_hz": rate, "hflip": hflip, "train_clips": hist["train_clips"], "val_clips": hist["val_clips"],
@@ -423,4 +452,8 @@ def train_image(
          "train_loss_first10": float(np.mean(hist["train_loss"][:10])),
          "train_loss_last10": float(np.mean(hist["train_loss"][-10:])), "val_loss_per_epoch": hist["val_loss"],
          "train_seconds": res.seconds, "calibration_seconds": time.time() - t0, **(meta or {})}
-    return Checkpoint(task.kind, config.to_dict(), model.state_dict(), cal, m), hist
+    cfg = config.to_dict()
+    devs = task.deviations(config)
+    if devs:
+        cfg["deviations"] = list(devs)
+    return Checkpoint(task.kind, cfg, model.state_dict(), cal, m), hist

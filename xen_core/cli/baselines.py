@@ -99,6 +99,9 @@ def _add_image_train(sub, name: str, what: str, extra: str) -> None:
     p.add_argument("--licence", default=None, help="licence of the training data, stored in the checkpoint meta")
     p.add_argument("--threads", type=int, default=2, help="torch CPU threads")
     p.add_argument("--quiet", action="store_true", help="no progress bars")
+    if name == "anopred":
+        p.add_argument("--no-residual", action="store_true",
+                       help="Liu et al.'s tanh output instead of D-residual (the last frame + a correction)")
     p.set_defaults(func=run_train_image, baseline=NAMES[name])
 
 
@@ -113,6 +116,8 @@ def run_train_image(args: argparse.Namespace) -> int:
         raise XenError("--rate must be > 0")
     mod = conv_ae if args.baseline == "conv_ae" else anopred
     config = mod.get_profile(args.profile)
+    if getattr(args, "no_residual", False):
+        config.residual = False
     if args.size is not None:
         if min(args.size) < 16:
             raise XenError(f"--size must be >= 16 per side, got {args.size}")

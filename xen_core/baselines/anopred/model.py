@@ -19,6 +19,13 @@ not differentiable) and the adversarial loss (:math:`\lambda_{adv} = 0.05`: a di
 that the CPU budget here does not allow). Score: :math:`-\mathrm{PSNR} = 10 \log_{10}\mathrm{MSE}` of
 :math:`\hat I_t` against :math:`I_t` on [0, 1] images, as ``s^ffp``; the per-pixel squared error map
 (mean over the colour channels) is what FOL-Ensemble averages with FOL's object map.
+
+**D-residual** (``residual=True``, the shipped ``edge`` and ``paper`` profiles since issue 18): the u-net
+predicts a correction of the last past frame, :math:`\hat I_t = \mathrm{clip}_{[-1,1]}(I_{t-1} + g(I_{t-4:t-1}))`,
+with the last convolution zero-initialised, so an untrained network *is* the copy of the last frame (the
+trivial reference) and training can only move away from it where that helps. Liu et al.'s generator
+outputs :math:`\tanh(g)`; trained on minutes of CPU time it never reached the copy's PSNR. A config
+without the key (a checkpoint from before) keeps the original ``tanh`` output.
 """
 from __future__ import annotations
 
@@ -50,11 +57,14 @@ class AnoPredConfig(ModelConfig):
     features_root: int = 64
     levels: int = 4
     profile: str = "paper"
+    #: D-residual: predict I_{t-1} + correction (last conv zero-initialised); False = Liu et al.'s tanh output
+    #: (and the meaning of a checkpoint config without the key).
+    residual: bool = False
 
 
 PROFILES = {
-    "paper": AnoPredConfig(4, (256, 256), 64, 4, "paper"),
-    "edge": AnoPredConfig(4, (128, 128), 16, 4, "edge"),
+    "paper": AnoPredConfig(4, (256, 256), 64, 4, "paper", residual=True),
+    "edge": AnoPredConfig(4, (128, 128), 16, 4, "edge", residual=True),
 }
 
 
@@ -92,8 +102,12 @@ class UNet(nn.Module):
             self.upconv.append(nn.ConvTranspose2d(2 * f, f, 2, stride=2))
             self.up.append(_double_conv(2 * f, f))
         self.out = nn.Conv2d(feats[0], 3, 3, padding=1)
+        if c.residual:  # D-residual: an untrained network is the copy of the last past frame
+            nn.init.zeros_(self.out.weight)
+            nn.init.zeros_(self.out.bias)
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
+        last = x[:, -3:]
         skips = []
         for k, block in enumerate(self.down):
             x = block(x)
@@ -102,6 +116,8 @@ class UNet(nn.Module):
                 x = F.max_pool2d(x, 2)
         for upconv, block, skip in zip(self.upconv, self.up, reversed(skips)):
             x = block(torch.cat([skip, upconv(x)], dim=1))
+        if self.config.residual:
+            return (last + self.out(x)).clamp(-1.0, 1.0)
         return torch.tanh(self.out(x))
 
 

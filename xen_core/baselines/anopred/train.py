@@ -10,7 +10,7 @@ from typing import Sequence
 
 import torch
 
-from xen_core.baselines.anopred.model import AnoPredConfig, UNet, anopred_loss
+from xen_core.baselines.anopred.model import AnoPredConfig, UNet, anopred_loss, error_map, neg_psnr_from_map
 from xen_core.baselines.anopred.scorer import AnoPredScorer
 from xen_core.baselines.common import ClipFrames, ImageTask, train_image, window_tensor
 from xen_core.checkpoint import Checkpoint
@@ -36,10 +36,20 @@ def _reference(y: torch.Tensor, x: torch.Tensor, mean_frame: torch.Tensor) -> to
     return x[:, -3:]
 
 
+def _score(pred: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
+    """The streamed score, -PSNR in dB on [0, 1] frames, per sample."""
+    return neg_psnr_from_map(error_map(pred, target))
+
+
+def _deviations(config: AnoPredConfig) -> list[str]:
+    return (["D-residual: predicts I_{t-1} + a correction (last conv zero-initialised) instead of "
+             "tanh(u-net); an untrained model is the copy of the last frame"] if config.residual else [])
+
+
 TASK = ImageTask(
     kind="anopred", build=UNet, first=lambda c: c.past, make_batch=make_batch, loss=_loss, reference=_reference,
     reference_kind="copy of the last past frame (L_int + L_gd)", scorer=AnoPredScorer,
-    loss_kind="L_int + L_gd on [-1, 1] frames (mean-reduced)")
+    loss_kind="L_int + L_gd on [-1, 1] frames (mean-reduced)", score=_score, deviations=_deviations)
 
 
 def train_anopred(sources: Sequence, config: AnoPredConfig, **kw) -> tuple[Checkpoint, dict]:

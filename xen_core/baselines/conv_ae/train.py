@@ -11,7 +11,7 @@ from typing import Sequence
 import torch
 
 from xen_core.baselines.common import ClipFrames, ImageTask, train_image, window_tensor
-from xen_core.baselines.conv_ae.model import ConvAE, ConvAEConfig, conv_ae_loss
+from xen_core.baselines.conv_ae.model import ConvAE, ConvAEConfig, conv_ae_loss, frame_scores
 from xen_core.baselines.conv_ae.scorer import ConvAEScorer
 from xen_core.checkpoint import Checkpoint
 
@@ -35,7 +35,7 @@ def _reference(y: torch.Tensor, x: torch.Tensor, mean_frame: torch.Tensor) -> to
 TASK = ImageTask(
     kind="conv_ae", build=ConvAE, first=lambda c: c.frames - 1, make_batch=make_batch, loss=conv_ae_loss,
     reference=_reference, reference_kind="the mean training frame (MSE of the stack)", scorer=ConvAEScorer,
-    loss_kind="MSE of the 10-frame RGB stack on [0, 1]")
+    loss_kind="MSE of the 10-frame RGB stack on [0, 1]", score=frame_scores)
 
 
 def train_conv_ae(sources: Sequence, config: ConvAEConfig, **kw) -> tuple[Checkpoint, dict]:
