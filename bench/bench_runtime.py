@@ -34,7 +34,7 @@ from xen_core.inputs.frame import Frame
 from xen_core import runtime as rtm
 from xen_core.checkpoint import default_checkpoint_path, load_checkpoint
 from xen_core.experts.scene.model import PROFILES, SceneNets
-from xen_core.experts.scene.scorer import SceneScorer, SceneStep, step_check_inputs, step_inputs
+from xen_core.experts.scene.scorer import SceneScorer, SceneStep, int8_path, step_check_inputs, step_inputs
 from xen_core.experts.scene.train import scene_config
 from xen_core.inputs.depth import EXPANSION_BOUND, ExpansionDisparity, flow_divergence_scipy
 from xen_core.inputs.flow import DISFlow, resize_flow
@@ -58,18 +58,20 @@ def load_frames(n: int) -> tuple[list[np.ndarray], str]:
         "generated texture (640x360)"
 
 
-def nets_for(profile: str) -> tuple[SceneNets, dict, str]:
-    """The shipped checkpoint when it has this profile, else seeded random weights."""
+def nets_for(profile: str) -> tuple[SceneNets, dict, str, Path | None]:
+    """The shipped checkpoint when it has this profile (and its INT8 IR when there is one), else seeded random
+    weights."""
     path = default_checkpoint_path("scene")
     if path.is_file():
         ckpt = load_checkpoint(path, "scene")
         if ckpt.config.get("profile", {}).get("name") == profile:
             scorer = SceneScorer.from_loaded(ckpt, runtime="torch")
-            return scorer.nets, ckpt.config, "shipped checkpoint"
+            q = int8_path(path)
+            return scorer.nets, ckpt.config, "shipped checkpoint", (q if q.is_file() else None)
     torch.manual_seed(0)
     prof = PROFILES[profile]
-    nets = SceneNets(prof).eval()
-    return nets, scene_config(prof, DISFlow(prof.flow_preset), ExpansionDisparity()), "random weights"
+    nets = SceneNets(prof, residual=True).eval()
+    return nets, scene_config(prof, DISFlow(prof.flow_preset), ExpansionDisparity()), "random weights", None
 
 
 def round_robin(fns: dict[str, callable], n: int, warmup: int = 3) -> dict[str, np.ndarray]:
@@ -92,9 +94,11 @@ def stat(t: np.ndarray) -> dict[str, float]:
 
 
 def bench_profile(name: str, frames: list[np.ndarray], n: int, threads: list[int], cache: Path) -> list[dict]:
-    nets, cfg, what = nets_for(name)
+    nets, cfg, what, int8 = nets_for(name)
     size = tuple(cfg.get("size", (256, 256)))
     runtimes = [r for r in ("torch", "onnxruntime", "openvino") if rtm.available(r)]
+    if int8 is not None and rtm.available("openvino"):
+        runtimes.append("openvino-int8")
     rows: list[dict] = []
     x = step_check_inputs(nets, size)
     for th in threads:
@@ -102,7 +106,10 @@ def bench_profile(name: str, frames: list[np.ndarray], n: int, threads: list[int
         cv2.setNumThreads(th)
         # networks: OFP + FFP + STR as one step
         compiled = {r: rtm.compile_module(SceneStep(nets), step_inputs(nets, size), r, th, cache,
-                                          extra_key=f"scene|{name}", check=x) for r in runtimes}
+                                          extra_key=f"scene|{name}", check=x) for r in runtimes if r != "openvino-int8"}
+        if "openvino-int8" in runtimes:
+            compiled["openvino-int8"] = rtm.load_int8(int8, SceneStep(nets), step_inputs(nets, size), th,
+                                                      f"scene|{name}", x) or compiled["openvino"]
 
         def net_fn(r):
             rt = compiled[r]
@@ -118,7 +125,8 @@ def bench_profile(name: str, frames: list[np.ndarray], n: int, threads: list[int
             rows.append({"profile": name, "weights": what, "threads": th, "stage": "networks (OFP+FFP+STR)",
                          "runtime": compiled[r].name, **stat(t[r])})
         # the whole update()
-        scorers = {r: SceneScorer.from_loaded(_ckpt_like(nets, cfg), runtime=r, threads=th, cache=cache)
+        scorers = {r: SceneScorer.from_loaded(_ckpt_like(nets, cfg, int8), runtime=r.split("-")[0], threads=th,
+                                              cache=cache, precision="int8" if r.endswith("int8") else "f32")
                    for r in runtimes}
         for sc in scorers.values():
             for f in frames[:5]:
@@ -141,10 +149,13 @@ def bench_profile(name: str, frames: list[np.ndarray], n: int, threads: list[int
     return rows
 
 
-def _ckpt_like(nets: SceneNets, cfg: dict):
+def _ckpt_like(nets: SceneNets, cfg: dict, int8: Path | None = None):
     from xen_core.checkpoint import Checkpoint
 
-    return Checkpoint("scene", cfg, nets.state_dict())
+    ck = Checkpoint("scene", cfg, nets.state_dict())
+    if int8 is not None:  # the scorer finds the INT8 IR next to its checkpoint path
+        ck.path = int8.with_name(int8.name.replace(".int8.xml", ".pt"))
+    return ck
 
 
 def bench_inputs(name: str, cfg: dict, frames: list[np.ndarray], n: int, th: int) -> list[dict]:

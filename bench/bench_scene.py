@@ -56,7 +56,7 @@ def timed(fn, n: int, warmup: int = 3) -> np.ndarray:
 def bench_profile(name: str, frames: list[np.ndarray], n: int) -> list[tuple[str, np.ndarray]]:
     prof = PROFILES[name]
     torch.manual_seed(0)
-    nets = SceneNets(prof).eval()
+    nets = SceneNets(prof, residual=True).eval()
     dis = DISFlow(prof.flow_preset)
     depth = ExpansionDisparity()
     flows = [resize_flow(dis.compute(frames[i], frames[i + 1]), SCENE_SIZE) for i in range(4)]

@@ -160,7 +160,7 @@ class OpenVINORuntime:
     """OpenVINO CPU plugin: one stream, ``INFERENCE_NUM_THREADS`` = threads, latency hint, f32, no pinning.
 
     Args:
-        path: The ONNX file.
+        path: The ONNX file, or an OpenVINO IR (``.xml``, e.g. the INT8 model of :func:`quantize_openvino`).
         threads: Inference threads.
     """
 
@@ -173,13 +173,84 @@ class OpenVINORuntime:
         core = ov.Core()
         config = {"INFERENCE_NUM_THREADS": self.threads, "NUM_STREAMS": 1, "PERFORMANCE_HINT": "LATENCY",
                   "INFERENCE_PRECISION_HINT": "f32", "ENABLE_CPU_PINNING": False}
-        self.compiled = core.compile_model(core.read_model(str(path)), "CPU", config)
+        model = core.read_model(str(path))
+        self.precision = "int8" if any(op.get_type_name() == "FakeQuantize" for op in model.get_ops()) else "f32"
+        if self.precision == "int8":
+            self.name = "openvino-int8"
+        self.compiled = core.compile_model(model, "CPU", config)
         self.request = self.compiled.create_infer_request()
         self._outputs = list(self.compiled.outputs)
 
     def run(self, inputs: Sequence[np.ndarray]) -> list[np.ndarray]:
         res = self.request.infer([np.ascontiguousarray(x, dtype=np.float32) for x in inputs])
         return [np.array(res[o], dtype=np.float32, copy=True) for o in self._outputs]  # request buffers are reused
+
+
+#: rt_info key of an INT8 IR that holds the :func:`weights_key` of the module it was quantized from.
+INT8_KEY = "xen_weights_key"
+
+
+def quantize_openvino(module: nn.Module, example_inputs: Sequence[np.ndarray],
+                      calibration: Sequence[Sequence[np.ndarray]], path: str | Path, extra_key: str = "") -> Path:
+    """Post-training INT8 quantisation of ``module`` with ``nncf`` (OpenVINO backend), saved as IR ``path`` (.xml).
+
+    The module is exported to ONNX at the example shapes, read by OpenVINO and quantized by
+    ``nncf.quantize`` on ``calibration`` (a list of input lists, real inputs of the model: the activation
+    ranges come from them); the IR records :func:`weights_key` under :data:`INT8_KEY`, so that a loader
+    can check that it belongs to the weights at hand.
+    """
+    import nncf
+    import openvino as ov
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(prefix="xen-int8-") as tmp:
+        onnx_path = export_onnx(module, example_inputs, Path(tmp) / "model.onnx")
+        model = ov.Core().read_model(str(onnx_path))
+        data = [[np.ascontiguousarray(x, dtype=np.float32) for x in inp] for inp in calibration]
+        q = nncf.quantize(model, nncf.Dataset(data), subset_size=len(data))
+    q.set_rt_info(weights_key(module, example_inputs, extra_key), INT8_KEY)
+    ov.save_model(q, str(path), compress_to_fp16=False)
+    return path
+
+
+def load_int8(path: str | Path, module: nn.Module, example_inputs: Sequence[np.ndarray], threads: int | None,
+              extra_key: str = "", check: Sequence[np.ndarray] | None = None,
+              tolerance: float = 0.05) -> Runtime | None:
+    """The INT8 IR at ``path`` on OpenVINO, or None (one log line) when OpenVINO is missing, the file is
+    missing or belongs to other weights, or its outputs on ``check`` differ from eager torch by more than
+    ``tolerance x max|output|`` (INT8 rounding, not a wrong model)."""
+    path = Path(path)
+    if not path.is_file():
+        return None
+    if not available("openvino"):
+        log.info("INT8 model %s needs openvino: using f32", path)
+        return None
+    import openvino as ov
+
+    try:
+        model = ov.Core().read_model(str(path))
+        key = str(model.get_rt_info(INT8_KEY).astype(str)) if model.has_rt_info(INT8_KEY) else ""
+    except Exception as e:  # a truncated or foreign file
+        log.warning("INT8 model %s unreadable (%s): using f32", path, type(e).__name__)
+        return None
+    if key != weights_key(module, example_inputs, extra_key):
+        log.warning("INT8 model %s was quantized from other weights: using f32 (re-run the quantisation)", path)
+        return None
+    if threads is not None:
+        torch.set_num_threads(1)
+    rt = OpenVINORuntime(path, threads)
+    check = list(check) if check is not None else check_inputs(example_inputs)
+    with torch.inference_mode():
+        ref = TorchRuntime(module).run(check)
+    for i, (a, b) in enumerate(zip(rt.run(check), ref)):
+        err, scale = float(np.max(np.abs(a - b))), float(np.max(np.abs(b)))
+        if a.shape != b.shape or not err <= tolerance * max(scale, 1e-6):
+            log.warning("INT8 model %s: output %d differs from eager torch by %.3g (scale %.3g): using f32",
+                        path, i, err, scale)
+            return None
+    log.info("runtime openvino-int8 (%d thread(s)) from %s", rt.threads, path)
+    return rt
 
 
 def weights_key(module: nn.Module, example_inputs: Sequence[np.ndarray], extra: str = "") -> str:

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import cv2
 import numpy as np
@@ -446,3 +447,63 @@ def test_baseline_imports_flow_one_way_without_local_imports():
     for path in (root.parent / "experts").rglob("*.py"):  # no circle through the behavior expert
         top, local = _project_imports(path)
         assert not any(n.startswith("xen_core.baselines") for n in top + local), path
+
+
+# ------------------------------------------------------------------------------ D-residual (issue 18)
+APR = AnoPredConfig(past=4, size=(32, 32), features_root=4, levels=3, profile="test", residual=True)
+
+
+def test_untrained_residual_anopred_is_the_copy_of_the_last_frame():
+    torch.manual_seed(0)
+    x = torch.rand(2, 12, 32, 32) * 2 - 1
+    with torch.no_grad():
+        assert torch.equal(UNet(APR)(x), x[:, -3:])
+        assert not torch.allclose(UNet(AP)(x), x[:, -3:])  # Liu et al.'s tanh output
+    assert AnoPredConfig.from_dict({k: v for k, v in APR.to_dict().items() if k != "residual"}).residual is False
+
+
+def test_residual_anopred_beats_copying_the_last_frame_on_a_fixture():
+    """The trivial-reference comparison on a small fixture: held-out clip, -PSNR of AnoPred vs the copy."""
+    frames, _ = scene(40, seed=1)
+    val, _ = scene(20, seed=2, speed=2.0)
+    torch.manual_seed(0)
+    ck, hist = train_image_baseline("anopred", [], APR, epochs=4, batch=4, lr=3e-3, clips=[
+        clipframes(frames[:20], "a"), clipframes(frames[20:], "b"), clipframes(val, "v")], progress=False)
+    m = ck.meta  # train_image raises when the validation loss does not beat the copy
+    assert m["validation_loss"] < m["validation_reference_loss"]
+    assert m["validation_score"] < m["validation_reference_score"]  # -PSNR, dB
+    assert ck.config["residual"] and ck.config["deviations"][0].startswith("D-residual")
+
+
+def test_image_training_fails_loudly_when_it_does_not_beat_its_reference():
+    frames, _ = scene(30)
+    with pytest.raises(XenError, match="did not learn"):  # tanh output after one tiny step: far from the copy
+        train_image_baseline("anopred", [], AP, epochs=1, max_steps=1, lr=1e-6,
+                             clips=[clipframes(frames[:18], "a"), clipframes(frames[18:], "b")], progress=False)
+
+
+@pytest.mark.parametrize("clip", ["udacity/solidWhiteRight.mp4", "normal_driving/driving_highway_640x360_24fps.mp4",
+                                  "normal_driving/udacity_extra/night_rural_1080p_30fps.mp4"])
+def test_shipped_anopred_beats_copying_the_last_frame_on_held_out_data(shared_data, clip):
+    """Streamed -PSNR of the shipped AnoPred against copying the last frame (same size, same frames), on a
+    normal clip that no shipped checkpoint trained, validated or calibrated on."""
+    from xen_core.baselines.common import resize_rgb
+    from xen_core.checkpoint import default_checkpoint_path, load_checkpoint
+    from xen_core.inputs.video import iter_frames
+
+    path = default_checkpoint_path("anopred")
+    if not path.is_file() or not (shared_data / clip).exists():
+        pytest.skip(f"no shipped anopred checkpoint or no {clip}")
+    ck = load_checkpoint(path, "anopred")
+    assert Path(clip).stem not in ck.meta["train_clips"] + ck.meta["val_clips"]
+    assert Path(clip).stem not in str(ck.meta.get("calibration_data"))
+    sc = AnoPredScorer.from_checkpoint(None)
+    model, copy, prev = [], [], None
+    for fr in iter_frames(shared_data / clip):
+        s = sc.score(fr.image)
+        small = resize_rgb(fr.image, sc.config.size).astype(np.float64) / 255
+        if s is not None:
+            model.append(s)
+            copy.append(10 * math.log10(np.mean((prev - small) ** 2)))
+        prev = small
+    assert len(model) > 40 and np.mean(model) < np.mean(copy)

@@ -28,7 +28,7 @@ from xen_core.experts.scene.losses import (
     tv_loss,
 )
 from xen_core.complexity import count_macs, count_params
-from xen_core.experts.scene.model import OFP, SceneNets, SceneProfile
+from xen_core.experts.scene.model import OFP, SceneNets, SceneProfile, backward_warp
 from xen_core.experts.scene.train import (
     calibration_scores,
     extract_clip,
@@ -298,7 +298,7 @@ def test_train_checkpoint_score_roundtrip(tmp_path, rng):
     a = _write_folder(tmp_path / "clipA", _scene_frames(rng, 12, speed=(2.0, 0.5)))
     b = _write_folder(tmp_path / "clipB", _scene_frames(rng, 10, speed=(1.0, 1.0)), start=101)
     ckpt = train_scene([f"{a}@10", f"{b}@10"], TINY, epochs_ffp=1, epochs_str=1, size=SIZE,
-                       flow=DISFlow("ultrafast"), progress=False, log=None)
+                       flow=DISFlow("ultrafast"), progress=False, log=None, require_reference=False)
     assert ckpt.meta["clips"]["clipB"]["role"] == "validation"
     cal = ckpt.calibration
     assert cal["ffp"].support == "real" and cal["str"].support == "positive"
@@ -411,25 +411,35 @@ def test_checkpoint_with_the_old_loss_reduction_keeps_its_scale(rng):
     assert old == pytest.approx(str_loss(rec, x, reduction="mean").item(), rel=1e-5)
 
 
-def _held_out_clip(shared_data):
-    """The shipped scorer and its validation clip (never trained on), streamed: (scorer, clip, ClipScores)."""
+#: Normal clips held out of every shipped checkpoint (never trained, validated or calibrated on; issue 17).
+HELD_OUT = ("udacity/solidWhiteRight.mp4", "normal_driving/driving_highway_640x360_24fps.mp4",
+            "normal_driving/udacity_extra/night_rural_1080p_30fps.mp4")
+
+
+def _held_out_clip(shared_data, clip="udacity/solidWhiteRight.mp4"):
+    """The shipped scorer and a held-out clip it never saw, streamed: (scorer, clip, ClipScores)."""
     path = default_checkpoint_path("scene")
     if not path.is_file():
         pytest.skip(f"no shipped scene checkpoint at {path}")
+    if not (shared_data / clip).exists():
+        pytest.skip(f"no {clip} in the shared data")
     from xen_core.inputs.video import iter_frames
 
-    scorer = SceneScorer.from_checkpoint(None)
+    scorer = SceneScorer.from_checkpoint(None, runtime="torch")
     ckpt = load_checkpoint(path, "scene")
     val = [c for c, v in ckpt.meta["clips"].items() if v["role"] == "validation"]
-    assert val == ["solidWhiteRight"]
+    assert val == ["test_small2_1280x720_25fps"]
+    assert not set(ckpt.meta["clips"]) & {Path(h).stem for h in HELD_OUT}  # held out: never trained or validated on
+    assert not any(Path(h).stem in str(ckpt.meta.get("calibration_data")) for h in HELD_OUT)  # nor calibrated on
     assert not set(ckpt.meta["clips"]) & {d.name for d in (shared_data / "dad").iterdir()}  # no DAD frame, ever
-    clip = extract_clip("solidWhiteRight", iter_frames(shared_data / "udacity" / "solidWhiteRight.mp4"),
-                        scorer.features)
-    return scorer, clip, calibration_scores(scorer, clip)
+    name = Path(clip).stem
+    c = extract_clip(name, iter_frames(shared_data / clip), scorer.features)
+    return scorer, c, calibration_scores(scorer, c)
 
 
-def test_shipped_str_beats_a_constant_reconstruction_on_held_out_data(shared_data):
-    scorer, clip, s = _held_out_clip(shared_data)
+@pytest.mark.parametrize("clip", HELD_OUT)
+def test_shipped_str_beats_a_constant_reconstruction_on_held_out_data(shared_data, clip):
+    scorer, clip, s = _held_out_clip(shared_data, clip)
     strs = s.columns["str"]
     # reference: reconstruct [f_hat_t, d_t] by its per-channel mean (a constant map, no TV)
     triv = []
@@ -441,15 +451,84 @@ def test_shipped_str_beats_a_constant_reconstruction_on_held_out_data(shared_dat
     assert np.nanmean(strs) < np.mean(triv)
 
 
-@pytest.mark.xfail(strict=True, reason="the shipped checkpoint is under-trained (1 epoch on a shared CPU): its FFP "
-                   "predicts the held-out clip at 21.5 dB PSNR, copying the last frame gives 26.7 dB; retrain, "
-                   "then this must pass and the mark go")
-def test_shipped_ffp_beats_copying_the_last_frame_on_held_out_data(shared_data):
+@pytest.mark.parametrize("clip", HELD_OUT)
+def test_shipped_ffp_beats_copying_the_last_frame_on_held_out_data(shared_data, clip):
     from xen_core.experts.scene.scorer import image_tensor
 
-    _, clip, s = _held_out_clip(shared_data)
+    _, clip, s = _held_out_clip(shared_data, clip)
     ffp = s.columns["ffp"]
     imgs = (image_tensor(clip.images) + 1) / 2
     copy = neg_psnr(imgs[:-1], imgs[1:]).numpy()  # -PSNR of I_{t-1} taken as the prediction of I_t
     scored = np.where(~np.isnan(ffp))[0]
     assert np.mean(ffp[scored]) < np.mean(copy[scored - 1])
+
+
+# ------------------------------------------------------------------------------ D-residual (issue 18)
+def test_backward_warp_by_hand():
+    img = torch.arange(12.0).view(1, 1, 3, 4)
+    right = torch.zeros(1, 2, 3, 4)
+    right[:, 0] = 1.0  # everything moves one pixel to the right: out(x) = img(x - 1), border replicated
+    np.testing.assert_allclose(backward_warp(img, right)[0, 0].numpy(),
+                               [[0, 0, 1, 2], [4, 4, 5, 6], [8, 8, 9, 10]], atol=1e-5)
+    half = torch.zeros(1, 2, 3, 4)
+    half[:, 1] = -0.5  # half a pixel up: out(y) = img(y + 0.5), bilinear
+    np.testing.assert_allclose(backward_warp(img, half)[0, 0].numpy(),
+                               [[2, 3, 4, 5], [6, 7, 8, 9], [8, 9, 10, 11]], atol=1e-5)
+    assert torch.equal(backward_warp(img, torch.zeros(1, 2, 3, 4)), img)
+
+
+def test_untrained_residual_nets_are_the_references():
+    """D-residual: before training OFP predicts the last past flow and FFP the last frame warped by it."""
+    torch.manual_seed(0)
+    nets = SceneNets(TINY, residual=True).eval()
+    flows = 3 * torch.randn(2, 6, 32, 32)
+    img = torch.rand(2, 3, 32, 32) * 2 - 1
+    with torch.no_grad():
+        fhat = nets.ofp(flows)
+        assert torch.equal(fhat, flows[:, -2:])
+        np.testing.assert_allclose(nets.ffp(img, fhat).numpy(), backward_warp(img, fhat).clamp(-1, 1).numpy(), atol=1e-6)
+    paper = SceneNets(TINY).eval()  # the paper's outputs (a config without "residual")
+    with torch.no_grad():
+        assert not torch.allclose(paper.ofp(flows), flows[:, -2:])
+
+
+def test_residual_key_missing_means_the_old_networks():
+    from xen_core.experts.scene.scorer import build_nets
+
+    cfg = scene_config(TINY, DISFlow("ultrafast"), ExpansionDisparity(), SIZE)
+    assert cfg["residual"] is True and any(d and d.startswith("D-residual") for d in cfg["deviations"])
+    assert build_nets(cfg).residual and build_nets(cfg).ffp.residual
+    old = {k: v for k, v in cfg.items() if k != "residual"}
+    assert not build_nets(old).residual and not build_nets(old).ofp.residual
+
+
+def test_trained_ffp_beats_copying_the_last_frame_on_a_fixture(tmp_path, rng):
+    """The trivial-reference comparison on a small fixture: a held-out moving clip, PSNR of FFP vs copy."""
+    a = _write_folder(tmp_path / "trainA", _scene_frames(rng, 14, speed=(2.0, 0.5)))
+    b = _write_folder(tmp_path / "trainB", _scene_frames(rng, 14, speed=(-1.5, 1.0)), start=101)
+    v = _write_folder(tmp_path / "val", _scene_frames(rng, 12, speed=(1.0, -1.0)), start=201)
+    torch.manual_seed(0)
+    ckpt = train_scene([f"{a}@10", f"{b}@10", f"{v}@10"], TINY, epochs_ffp=3, epochs_str=1, size=SIZE,
+                       flow=DISFlow("ultrafast"), progress=False, log=None)  # raises if it does not beat the copy
+    best = ckpt.meta["ffp"]["val_terms"]
+    assert best["neg_psnr"] < best["copy_neg_psnr"]
+    # and streamed by the scorer on a clip it never saw
+    from xen_core.inputs.video import read_clip
+    from xen_core.experts.scene.scorer import image_tensor
+
+    test = _write_folder(tmp_path / "test", _scene_frames(rng, 12, speed=(-2.0, -0.5)), start=301)
+    scorer = SceneScorer.from_loaded(ckpt, runtime="torch")
+    clip = extract_clip("test", read_clip(test, fps=10), scorer.features)
+    ffp = calibration_scores(scorer, clip).columns["ffp"]
+    imgs = (image_tensor(clip.images) + 1) / 2
+    copy = neg_psnr(imgs[:-1], imgs[1:]).numpy()
+    scored = np.where(~np.isnan(ffp))[0]
+    assert np.mean(ffp[scored]) < np.mean(copy[scored - 1])
+
+
+def test_training_fails_loudly_when_ffp_does_not_beat_the_copy(tmp_path, rng):
+    a = _write_folder(tmp_path / "clipA", _scene_frames(rng, 10, speed=(2.0, 0.5)))
+    b = _write_folder(tmp_path / "clipB", _scene_frames(rng, 10, speed=(1.0, 1.0)), start=101)
+    with pytest.raises(XenError, match="FFP did not learn"):  # the paper's tanh output, 1 step: far from the copy
+        train_scene([f"{a}@10", f"{b}@10"], TINY, epochs_ffp=1, epochs_str=1, size=SIZE, max_steps=1,
+                    flow=DISFlow("ultrafast"), progress=False, log=None, residual=False)

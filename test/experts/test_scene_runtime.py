@@ -157,7 +157,7 @@ def test_compiled_runtime_equals_eager_on_real_frames(name, shared_data, tmp_pat
     frames = [f.image for _, f in zip(range(12), iter_frames(shared_data / "udacity" / "solidWhiteRight.mp4", fps=10))]
     ckpt = load_checkpoint(path, "scene")
     eager = SceneScorer.from_loaded(ckpt, runtime="torch")
-    fast = SceneScorer.from_loaded(ckpt, runtime=name, threads=1, cache=tmp_path)
+    fast = SceneScorer.from_loaded(ckpt, runtime=name, threads=1, cache=tmp_path, precision="f32")
     assert fast.runtime.name == name
     want = [eager.update(Frame(0.0, f)) for f in frames]
     assert sum(w["ffp"] is not None for w in want) == len(frames) - 4
@@ -285,3 +285,72 @@ def test_divergence_equals_the_scipy_reference(sigma, rng):
     r = int(np.ceil(4 * sigma))
     np.testing.assert_allclose(flow_divergence(lin, sigma)[r:-r, r:-r], 0.08, rtol=1e-5)
     assert ExpansionDisparity(sigma).compute(None, lin, (70, 90)).shape == (70, 90)
+
+
+# --- INT8 (nncf post-training quantisation, OpenVINO) ------------------------------------------------------
+HAS_NNCF = rtm.available("openvino") and __import__("importlib").util.find_spec("nncf") is not None
+#: Score tolerance of the INT8 networks against f32 (docs/runtime.md): |ffp| in dB, str relative.
+INT8_FFP_DB = 0.25
+INT8_STR_REL = 0.05
+
+
+def _step_samples(nets, cfg, rng, n=12):
+    """Real step inputs of the tiny scorer on a moving clip (calibration data for the quantisation)."""
+    sc = SceneScorer(nets, cfg, runtime="torch")
+    kept, run = [], sc.runtime.run
+
+    def rec(inputs):
+        kept.append([np.array(x, copy=True) for x in inputs])
+        return run(inputs)
+
+    sc.runtime.run = rec
+    for f in moving_frames(n, rng):
+        sc.update(Frame(0.0, f))
+    return kept
+
+
+@pytest.mark.skipif(not HAS_NNCF, reason="needs openvino and nncf (pip install 'xen[fast]')")
+def test_int8_is_used_for_its_weights_only(tmp_path, rng, caplog):
+    from xen_core.experts.scene.scorer import SceneStep, int8_path, step_inputs
+
+    nets, cfg = tiny_nets(), tiny_config()
+    size = tuple(cfg["size"])
+    out = int8_path(tmp_path / "scene.pt")
+    assert out.name == "scene.int8.xml"
+    rtm.quantize_openvino(SceneStep(nets), step_inputs(nets, size), _step_samples(nets, cfg, rng), out,
+                          extra_key=f"scene|{nets.profile.name}")
+    frames = moving_frames(9, rng)
+    q = SceneScorer(nets, cfg, runtime="openvino", threads=1, cache=tmp_path, int8=out)
+    assert q.runtime.name == "openvino-int8"
+    f32 = SceneScorer(nets, cfg, runtime="openvino", threads=1, cache=tmp_path)
+    assert f32.runtime.name == "openvino"
+    a, b = [q.update(Frame(0.0, f)) for f in frames], [f32.update(Frame(0.0, f)) for f in frames]
+    assert [x["ffp"] is None for x in a] == [y["ffp"] is None for y in b]
+    diff = [abs(x["ffp"] - y["ffp"]) for x, y in zip(a, b) if y["ffp"] is not None]
+    assert 0 < max(diff) <= INT8_FFP_DB  # quantized (not the f32 model), and close to it
+    # other weights: the IR is not used (f32, one warning); eager torch never reads it
+    with caplog.at_level(logging.WARNING, "xen.runtime"):
+        other = SceneScorer(tiny_nets(seed=1), cfg, runtime="openvino", threads=1, cache=tmp_path, int8=out)
+    assert other.runtime.name == "openvino" and any("other weights" in r.getMessage() for r in caplog.records)
+    assert SceneScorer(nets, cfg, runtime="torch", int8=out).runtime.name == "torch"
+
+
+@pytest.mark.skipif(not HAS_NNCF, reason="needs openvino and nncf (pip install 'xen[fast]')")
+def test_shipped_int8_scores_stay_within_tolerance_of_f32(shared_data, tmp_path):
+    """The shipped INT8 networks on a held-out clip (solidWhiteRight, 10 Hz): ffp within 0.25 dB, str within 5 %."""
+    from xen_core.experts.scene.scorer import int8_path
+    from xen_core.inputs.video import iter_frames
+
+    path = default_checkpoint_path("scene")
+    if not int8_path(path).is_file():
+        pytest.skip(f"no shipped INT8 model at {int8_path(path)}")
+    frames = [f.image for _, f in zip(range(30), iter_frames(shared_data / "udacity" / "solidWhiteRight.mp4", fps=10))]
+    ckpt = load_checkpoint(path, "scene")
+    q = SceneScorer.from_loaded(ckpt, runtime="openvino", threads=1, cache=tmp_path, precision="auto")
+    f32 = SceneScorer.from_loaded(ckpt, runtime="openvino", threads=1, cache=tmp_path, precision="f32")
+    assert q.runtime.name == "openvino-int8" and f32.runtime.name == "openvino"
+    for x, y in zip([q.update(Frame(0.0, f)) for f in frames], [f32.update(Frame(0.0, f)) for f in frames]):
+        if y["ffp"] is not None:
+            assert abs(x["ffp"] - y["ffp"]) <= INT8_FFP_DB, (x, y)
+        if y["str"] is not None:
+            assert abs(x["str"] - y["str"]) <= INT8_STR_REL * abs(y["str"]), (x, y)

@@ -453,7 +453,9 @@ def train_image(
          "train_loss_last10": float(np.mean(hist["train_loss"][-10:])), "val_loss_per_epoch": hist["val_loss"],
          "train_seconds": res.seconds, "calibration_seconds": time.time() - t0, **(meta or {})}
     cfg = config.to_dict()
-    devs = task.deviations(config)
+    devs = list(task.deviations(config))
+    if not math.isclose(lr, LEARNING_RATE):
+        devs.append(f"D-lr: Adam lr {lr:g} instead of {LEARNING_RATE:g}")
     if devs:
         cfg["deviations"] = list(devs)
     return Checkpoint(task.kind, cfg, model.state_dict(), cal, m), hist

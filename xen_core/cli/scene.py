@@ -65,6 +65,9 @@ def add_train(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--crop", type=int, default=None, metavar="PX",
                    help="train on random PXxPX windows (a multiple of 8; cheaper steps on a CPU); validation, "
                         "calibration and scoring use whole frames")
+    p.add_argument("--no-residual", action="store_true",
+                   help="the paper's network outputs instead of D-residual (OFP: f_{t-1} + correction, FFP: I_t "
+                        "warped by f^_t + correction; docs/scene.md)")
     p.add_argument("--cache", type=Path, default=None, metavar="DIR",
                    help="cache each clip's flow/disparity here (keyed by source, providers, size, rate) and "
                         "reuse it in later runs")
@@ -95,7 +98,7 @@ def run_train(args: argparse.Namespace) -> int:
                        batch=args.batch, lr=args.lr, seed=args.seed, flow=flow, depth=depth,
                        size=tuple(args.size), rate=args.rate, hflip=not args.no_hflip, max_steps=args.max_steps,
                        progress=not args.quiet, log=lambda s: print(s, flush=True), meta={"command": command},
-                       cache_dir=args.cache, crop=args.crop)
+                       cache_dir=args.cache, crop=args.crop, residual=not args.no_residual)
     ckpt.save(args.output)
     m = ckpt.meta
     print(f"wrote {args.output}: profile {args.profile}, {m['frames_train']} train / {m['frames_val']} val frames, "

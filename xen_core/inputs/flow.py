@@ -51,8 +51,11 @@ class FlowProvider(Protocol):
 
 
 def resize_flow(flow: np.ndarray, size: tuple[int, int]) -> np.ndarray:
-    """Resize a flow field (H, W, 2) to ``size`` = (H', W'), scaling u by W'/W and v by H'/H."""
+    """Resize a flow field (H, W, 2) to ``size`` = (H', W'), scaling u by W'/W and v by H'/H (the same array
+    when it already has that size)."""
     h, w = flow.shape[:2]
+    if (h, w) == tuple(size):
+        return flow
     out = cv2.resize(flow, (size[1], size[0]), interpolation=cv2.INTER_LINEAR)
     out[..., 0] *= size[1] / w
     out[..., 1] *= size[0] / h
@@ -86,8 +89,10 @@ class DISFlow:
 
     def prepare(self, rgb: np.ndarray) -> np.ndarray:
         """The estimator's input for one frame (grey at the working resolution); a stream prepares
-        each frame once and passes it to :meth:`between` twice (as ``cur``, then as ``prev``)."""
-        img = cv2.resize(rgb, (self.size[1], self.size[0]), interpolation=cv2.INTER_AREA)
+        each frame once and passes it to :meth:`between` twice (as ``cur``, then as ``prev``). A frame already
+        at the working size is not resized."""
+        img = rgb if rgb.shape[:2] == self.size else cv2.resize(rgb, (self.size[1], self.size[0]),
+                                                                 interpolation=cv2.INTER_AREA)
         return cv2.cvtColor(img, cv2.COLOR_RGB2GRAY) if img.ndim == 3 else img
 
     def between(self, prev: np.ndarray, cur: np.ndarray) -> np.ndarray:

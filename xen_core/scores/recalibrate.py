@@ -34,14 +34,6 @@ REPO = Path(__file__).resolve().parents[2]
 
 _KITTI = [{"tracks": f"kitti_tracking/label_02/{i:04d}.txt", "tracks_format": "kitti"} for i in range(13)]
 _KITTI_ALL = [{"tracks": f"kitti_tracking/label_02/{i:04d}.txt", "tracks_format": "kitti"} for i in range(16)]
-_SCENE_NORMAL = [
-    {"frames": "normal_driving/road_highway_640x360_30fps.mp4"},
-    {"frames": "normal_driving/driving_highway_640x360_24fps.mp4"},
-    {"frames": "normal_driving/kitti_raw_2011_09_26_10fps", "fps": 10.0},
-    {"frames": "normal_driving/camvid_0016E5_15fps", "fps": 15.0},
-]
-_UDACITY_EXTRA = [{"frames": f"normal_driving/udacity_extra/{n}_1280x720_25fps.mp4"}
-                  for n in ("project_video_cut", "test_small1", "test_small2")]
 _UDACITY = {"frames": "udacity/solidWhiteRight.mp4", "tracks": "udacity/solidWhiteRight.tracks.csv"}
 #: Udacity's tracker boxes alone (pixels of the 960x540 video at 25 fps): tracker boxes, not ground truth.
 _UDACITY_TRACKS = {"tracks": "udacity/solidWhiteRight.tracks.csv", "tracks_format": "csv", "image_size": [960, 540],
@@ -59,15 +51,26 @@ _FRONT_END_TRACKS = [
         ("test_small2_1280x720_25fps", (1280, 720), 25.0))
 ]
 
+#: The training clips of the image models (scene, conv_ae, anopred) since issue 17: held out for the evaluation are
+#: udacity/solidWhiteRight, normal_driving/driving_highway_640x360_24fps and udacity_extra/night_rural_1080p_30fps
+#: (never trained, validated or calibrated on); udacity_extra/test_small2 is the validation clip (not calibrated on).
+_IMAGE_TRAIN = [
+    {"frames": "normal_driving/road_highway_640x360_30fps.mp4"},
+    {"frames": "normal_driving/kitti_raw_2011_09_26_10fps", "fps": 10.0},
+    {"frames": "normal_driving/camvid_0016E5_15fps", "fps": 15.0},
+    {"frames": "normal_driving/udacity_extra/project_video_cut_1280x720_25fps.mp4"},
+    {"frames": "normal_driving/udacity_extra/test_small1_1280x720_25fps.mp4"},
+]
+
 #: Calibration data of shipped checkpoints without ``meta["calibration_data"]``: their training clips (never a
 #: ``dad/`` clip: the DAD clips are the evaluation set).
 FALLBACK_CALIBRATION_DATA: dict[str, list[dict[str, Any]]] = {
-    "scene": [*_SCENE_NORMAL, *_UDACITY_EXTRA],
+    "scene": _IMAGE_TRAIN,
     # the box experts run on tracker boxes (ours or a vehicle's), not on KITTI's ground truth: calibrated on them
     "interaction": [_UDACITY_TRACKS, *_FRONT_END_TRACKS],
     "behavior": [_UDACITY_TRACKS, *_FRONT_END_TRACKS],
-    "conv_ae": [*_SCENE_NORMAL, *_UDACITY_EXTRA],
-    "anopred": [*_SCENE_NORMAL, *_UDACITY_EXTRA],
+    "conv_ae": _IMAGE_TRAIN,
+    "anopred": _IMAGE_TRAIN,
     "fol": [*_KITTI_ALL, _UDACITY_TRACKS],
     "fol_ensemble": [_UDACITY],
 }

@@ -17,6 +17,14 @@ The figures with the channel widths are not available, so the widths are
 profiles (:data:`PROFILES`); see ``docs/scene.md`` for how ``paper`` was sized
 against Table 7.
 
+**D-residual** (``residual=True``, every checkpoint trained since issue 18; a config without the key
+keeps the original meaning): OFP predicts a correction of the last past flow,
+:math:`\hat f_t = f_{t-1} + g(f_{t-3:t-1})`, and FFP a correction of :math:`I_t` backward-warped by
+:math:`\hat f_t` (:func:`backward_warp`: the paper motivates FFP as "shifting pixels" by the flow),
+:math:`\hat I_{t+1} = \mathrm{clip}_{[-1,1]}(W(I_t, \hat f_t) + h(I_t, \hat f_t))`, instead of
+:math:`\tanh(h)`. Both last convolutions are zero-initialised, so an untrained scene expert predicts the
+last flow and the warped last frame: trained from there it can only improve on those references.
+
 Flow inputs are in pixels of the 256x256 grid, as the paper feeds them. The
 networks divide them by a fixed ``flow_scale`` on the way in (and OFP/STR
 multiply their flow outputs by it on the way out): a constant
@@ -56,9 +64,11 @@ class OFP(nn.Module):
         flow_scale: Fixed input/output scaling of flows (pixels).
     """
 
-    def __init__(self, widths: tuple[int, ...], t_ffp: int = T_FFP, flow_scale: float = 10.0) -> None:
+    def __init__(self, widths: tuple[int, ...], t_ffp: int = T_FFP, flow_scale: float = 10.0,
+                 residual: bool = False) -> None:
         super().__init__()
         self.flow_scale = float(flow_scale)
+        self.residual = bool(residual)
         cin = 2 * (t_ffp - 1)
         self.down = nn.ModuleList()
         for w in widths:
@@ -71,6 +81,9 @@ class OFP(nn.Module):
             self.dec.append(nn.Sequential(_conv(2 * w, w), _conv(w, w)))
             cin = w
         self.out = _conv(cin, 2, relu=False)
+        if self.residual:  # D-residual: an untrained OFP predicts the last past flow
+            nn.init.zeros_(self.out.weight)
+            nn.init.zeros_(self.out.bias)
 
     def forward(self, flows: torch.Tensor) -> torch.Tensor:
         """``flows`` (B, 2(T-1), H, W) in pixels, oldest first -> :math:`\\hat f_t` (B, 2, H, W) in pixels."""
@@ -83,7 +96,8 @@ class OFP(nn.Module):
             skips.append(x)
         for up, dec, skip in zip(self.up, self.dec, reversed(skips[:-1])):
             x = dec(torch.cat([skip, up(x)], dim=1))
-        return self.out(x) * self.flow_scale
+        out = self.out(x) * self.flow_scale
+        return flows[:, -2:] + out if self.residual else out
 
 
 class ResBlock(nn.Module):
@@ -98,25 +112,49 @@ class ResBlock(nn.Module):
         return F.relu(x + self.c2(self.c1(x)))
 
 
+def backward_warp(image: torch.Tensor, flow: torch.Tensor) -> torch.Tensor:
+    """``image`` (B, C, H, W) shifted by ``flow`` (B, 2, H, W), pixels, u first: ``out(p) = image(p - flow(p))``.
+
+    With :math:`f_t` the flow from :math:`I_t` to :math:`I_{t+1}` this is the usual backward-warp estimate
+    of :math:`I_{t+1}` (exact for a locally constant flow): bilinear sampling, the border replicated.
+    """
+    b, _, h, w = image.shape
+    ys = torch.arange(h, dtype=image.dtype, device=image.device).view(1, h, 1)
+    xs = torch.arange(w, dtype=image.dtype, device=image.device).view(1, 1, w)
+    gx = (xs - flow[:, 0]) * (2.0 / max(w - 1, 1)) - 1.0
+    gy = (ys - flow[:, 1]) * (2.0 / max(h - 1, 1)) - 1.0
+    grid = torch.stack([gx, gy], dim=-1)
+    return F.grid_sample(image, grid, mode="bilinear", padding_mode="border", align_corners=True)
+
+
 class FFP(nn.Module):
     """Future frame prediction: ``[I_t, \\hat f_t]`` -> :math:`\\hat I_{t+1}` in [-1, 1].
 
     Args:
         width: Filters of the first conv and of the residual blocks.
         flow_scale: Fixed scaling of the input flow.
+        residual: D-residual: the output is a correction of :math:`I_t` warped by :math:`\\hat f_t`
+            (last conv zero-initialised), clipped to [-1, 1]; False: ``tanh`` of the output (the paper).
     """
 
-    def __init__(self, width: int, flow_scale: float = 10.0) -> None:
+    def __init__(self, width: int, flow_scale: float = 10.0, residual: bool = False) -> None:
         super().__init__()
         self.flow_scale = float(flow_scale)
+        self.residual = bool(residual)
         self.inp = _conv(3 + 2, width)
         self.res = nn.Sequential(ResBlock(width), ResBlock(width))
         self.out = _conv(width, 3, relu=False)
+        if self.residual:  # an untrained FFP is the warped copy of I_t
+            nn.init.zeros_(self.out.weight)
+            nn.init.zeros_(self.out.bias)
 
     def forward(self, image: torch.Tensor, flow: torch.Tensor) -> torch.Tensor:
         """``image`` (B, 3, H, W) in [-1, 1], ``flow`` (B, 2, H, W) pixels -> (B, 3, H, W) in [-1, 1]."""
         x = torch.cat([image, flow / self.flow_scale], dim=1)
-        return torch.tanh(self.out(self.res(self.inp(x))))
+        h = self.out(self.res(self.inp(x)))
+        if self.residual:
+            return (backward_warp(image, flow) + h).clamp(-1.0, 1.0)
+        return torch.tanh(h)
 
 
 class STR(nn.Module):
@@ -192,7 +230,7 @@ PROFILES: dict[str, SceneProfile] = {
                         "1.5x edge widths, for a ~100 ms/frame budget on a 2-core CPU"),
     # Narrow enough to run at 10 Hz on a 2-core CPU next to the other experts: 0.47 GMACs (3.6x less
     # than the first edge widths 8-16-32-64 / 16 / 16-8-4, which took ~120 ms a frame here).
-    "edge": SceneProfile("edge", (4, 8, 16, 32), 8, (8, 4, 2), "fast",
+    "edge": SceneProfile("edge", (4, 8, 16, 32), 8, (8, 4, 2), "ultrafast",
                          "narrow widths for real time on a 2-core CPU"),
 }
 
@@ -206,14 +244,16 @@ def get_profile(name: str) -> SceneProfile:
 
 
 class SceneNets(nn.Module):
-    """OFP + FFP + STR of one profile."""
+    """OFP + FFP + STR of one profile (``residual``: D-residual of OFP and FFP, see the module docstring)."""
 
-    def __init__(self, profile: SceneProfile, t_ffp: int = T_FFP, flow_scale: float = 10.0) -> None:
+    def __init__(self, profile: SceneProfile, t_ffp: int = T_FFP, flow_scale: float = 10.0,
+                 residual: bool = False) -> None:
         super().__init__()
         self.profile = profile
         self.t_ffp = t_ffp
-        self.ofp = OFP(profile.ofp_widths, t_ffp, flow_scale)
-        self.ffp = FFP(profile.ffp_width, flow_scale)
+        self.residual = bool(residual)
+        self.ofp = OFP(profile.ofp_widths, t_ffp, flow_scale, residual)
+        self.ffp = FFP(profile.ffp_width, flow_scale, residual)
         self.str = STR(profile.str_widths, flow_scale)
 
 

@@ -24,6 +24,7 @@ rounding (checked at load and by ``test/test_scene_runtime.py``).
 """
 from __future__ import annotations
 
+import logging
 from collections import deque
 from pathlib import Path
 from typing import Any
@@ -39,10 +40,24 @@ from xen_core.checkpoint import Checkpoint, resolve_checkpoint
 from xen_core.inputs.depth import DepthProvider, make_depth_provider
 from xen_core.errors import XenError
 from xen_core.inputs.frame import Frame
+
+log = logging.getLogger("xen.scene")
 from xen_core.inputs.flow import FlowProvider, FlowStream, _check_rgb, make_flow_provider, resize_flow
 from xen_core.experts.scene.losses import LAMBDA_D, LAMBDA_TV, neg_psnr, str_loss
 from xen_core.experts.scene.model import SCENE_SIZE, T_FFP, SceneNets, profile_from_config
-from xen_core.runtime import Runtime, compile_module
+from xen_core.runtime import Runtime, compile_module, load_int8, resolve_runtime
+
+#: Precisions of :meth:`SceneScorer.from_checkpoint`.
+PRECISIONS = ("auto", "f32", "int8")
+#: Load-time tolerance of the INT8 networks against eager torch: max |a - b| <= INT8_TOLERANCE * max |b| per output
+#: (the scores' tolerance is tested in test/experts/test_scene_runtime.py).
+INT8_TOLERANCE = 0.05
+
+
+def int8_path(checkpoint: str | Path) -> Path:
+    """The INT8 OpenVINO IR that belongs to a scene checkpoint: ``scene.pt`` -> ``scene.int8.xml`` (same folder)."""
+    p = Path(checkpoint)
+    return p.with_name(p.stem + ".int8.xml")
 
 
 def scene_image(rgb: np.ndarray, size: tuple[int, int]) -> np.ndarray:
@@ -86,12 +101,18 @@ class SceneFeatures:
         self.flows.reset()
 
     def update(self, rgb: np.ndarray) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]:
-        """``rgb`` -> (image uint8 at size, flow f_{t-1} at size in px or None on the first frame, d_t)."""
+        """``rgb`` -> (image uint8 at size, flow f_{t-1} at size in px or None on the first frame, d_t).
+
+        When the flow's working size is the scene size, the flow is computed on the scene image (one
+        resize of the frame instead of two, and no resize of the flow).
+        """
         _check_rgb(rgb)
-        flow = self.flows.update(rgb)
+        img = scene_image(rgb, self.size)
+        same = tuple(getattr(self.flow, "size", ())) == self.size
+        flow = self.flows.update(img if same else rgb)
         if flow is not None:
-            flow = resize_flow(flow, self.size)  # endnote 1
-        return scene_image(rgb, self.size), flow, self.depth.compute(rgb, flow, self.size)
+            flow = resize_flow(flow, self.size)  # endnote 1 (a no-op at the scene size)
+        return img, flow, self.depth.compute(rgb, flow, self.size)
 
 
 class SceneStep(nn.Module):
@@ -144,13 +165,17 @@ class SceneScorer:
             with a compiled backend torch, left with the losses, gets 1) and ``cv2.setNumThreads``
             (process-wide settings). None keeps the process settings.
         cache: Cache directory of the ONNX export (default ``$XEN_CACHE_DIR`` or ``~/.cache/xen/runtime``).
+        int8: An INT8 OpenVINO IR of these networks (``scripts/quantize_scene.py``), used when ``runtime``
+            resolves to ``openvino`` and the IR belongs to ``nets`` and reproduces them within
+            :data:`INT8_TOLERANCE`; otherwise f32 (one log line). None: f32.
     """
 
     frame_inputs = ("image",)
 
     def __init__(self, nets: SceneNets, config: dict[str, Any], calibration: Calibration | None = None,
                  flow: FlowProvider | None = None, depth: DepthProvider | None = None, runtime: str = "torch",
-                 threads: int | None = None, cache: str | Path | None = None) -> None:
+                 threads: int | None = None, cache: str | Path | None = None,
+                 int8: str | Path | None = None) -> None:
         # Subnormal floats (activations/weights below 1e-38) make CPU convolutions 5-10x slower;
         # flushing them to zero changes no score measurably. Process-wide torch setting.
         torch.set_flush_denormal(True)
@@ -171,15 +196,19 @@ class SceneScorer:
         self.str_reduction = "none" if config.get("loss_reduction", "mean") == "pixel" else "mean"
         self.features = SceneFeatures(flow or make_flow_provider(config.get("flow")),
                                       depth or make_depth_provider(config.get("depth")), self.size)
-        self.runtime: Runtime = compile_module(SceneStep(self.nets), step_inputs(self.nets, self.size), runtime,
-                                               threads, cache, extra_key=f"scene|{self.nets.profile.name}",
-                                               check=step_check_inputs(self.nets, self.size))
+        step, inputs, key = SceneStep(self.nets), step_inputs(self.nets, self.size), f"scene|{self.nets.profile.name}"
+        rt: Runtime | None = None
+        if int8 is not None and resolve_runtime(runtime) == "openvino":
+            rt = load_int8(int8, step, inputs, threads, key, step_check_inputs(self.nets, self.size), INT8_TOLERANCE)
+        self.runtime: Runtime = rt or compile_module(step, inputs, runtime, threads, cache, extra_key=key,
+                                                     check=step_check_inputs(self.nets, self.size))
         self.reset()
 
     @classmethod
     def from_checkpoint(cls, path: str | Path | None = None, raft_weights: str | Path | None = None,
                         midas_weights: str | Path | None = None, runtime: str = "auto",
-                        threads: int | None = None, cache: str | Path | None = None) -> "SceneScorer":
+                        threads: int | None = None, cache: str | Path | None = None,
+                        precision: str = "auto") -> "SceneScorer":
         """Load a scene checkpoint (``None``: the shipped default ``xen_core/weights/scene.pt``).
 
         Args:
@@ -189,15 +218,21 @@ class SceneScorer:
             runtime: ``auto`` (default: the fastest installed backend), ``torch``, ``onnxruntime``, ``openvino``.
             threads: Thread budget (see the class); None keeps the process settings.
             cache: Cache directory of the ONNX export.
+            precision: ``auto`` (the INT8 IR next to the checkpoint, :func:`int8_path`, when it exists and the
+                runtime is OpenVINO; else f32), ``int8`` (the same, with a warning when it cannot be used) or
+                ``f32``.
         """
         ckpt = resolve_checkpoint(path, "scene")
-        return cls.from_loaded(ckpt, raft_weights, midas_weights, runtime, threads, cache)
+        return cls.from_loaded(ckpt, raft_weights, midas_weights, runtime, threads, cache, precision)
 
     @classmethod
     def from_loaded(cls, ckpt: Checkpoint, raft_weights: str | Path | None = None,
                     midas_weights: str | Path | None = None, runtime: str = "auto",
-                    threads: int | None = None, cache: str | Path | None = None) -> "SceneScorer":
+                    threads: int | None = None, cache: str | Path | None = None,
+                    precision: str = "auto") -> "SceneScorer":
         """Build from an already loaded :class:`Checkpoint` (arguments as :meth:`from_checkpoint`)."""
+        if precision not in PRECISIONS:
+            raise XenError(f"unknown precision {precision!r}; expected one of {','.join(PRECISIONS)}")
         cfg = ckpt.config
         nets = build_nets(cfg)
         try:
@@ -207,7 +242,16 @@ class SceneScorer:
                            f"({str(e).splitlines()[0][:160]})") from None
         flow = make_flow_provider(cfg.get("flow"), raft_weights)
         depth = make_depth_provider(cfg.get("depth"), midas_weights)
-        return cls(nets, cfg, ckpt.calibration, flow, depth, runtime, threads, cache)
+        int8 = None
+        if precision != "f32" and ckpt.path is not None:
+            int8 = int8_path(ckpt.path)
+            if not int8.is_file():
+                if precision == "int8":
+                    log.warning("no INT8 model %s for %s: using f32", int8, ckpt.path)
+                int8 = None
+            elif precision == "int8" and resolve_runtime(runtime) != "openvino":
+                log.warning("INT8 needs runtime openvino (got %s): using f32", resolve_runtime(runtime))
+        return cls(nets, cfg, ckpt.calibration, flow, depth, runtime, threads, cache, int8)
 
     def reset(self) -> None:
         """Start a new clip."""
@@ -256,4 +300,5 @@ class SceneScorer:
 
 def build_nets(cfg: dict[str, Any]) -> SceneNets:
     """The (untrained) networks a scene config describes."""
-    return SceneNets(profile_from_config(cfg), int(cfg.get("t_ffp", T_FFP)), float(cfg.get("flow_scale", 10.0)))
+    return SceneNets(profile_from_config(cfg), int(cfg.get("t_ffp", T_FFP)), float(cfg.get("flow_scale", 10.0)),
+                     residual=bool(cfg.get("residual", False)))  # a config without the key: the paper's outputs

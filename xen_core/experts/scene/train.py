@@ -256,9 +256,9 @@ def train_ffp(nets: SceneNets, clips: Sequence[ClipData], train: Sequence[tuple[
 @torch.inference_mode()
 def evaluate_ffp(nets: SceneNets, clips: Sequence[ClipData], items: Sequence[tuple[int, int]],
                  batch: int = 8) -> dict[str, float]:
-    """Mean L_ffp, its terms, and mean s_ffp (-PSNR) over ``items``."""
+    """Mean L_ffp, its terms, mean s_ffp (-PSNR) and that of copying the last frame (``copy_neg_psnr``) over ``items``."""
     nets.eval()
-    tot: dict[str, float] = {"loss": 0.0, "l2": 0.0, "grad": 0.0, "of": 0.0, "neg_psnr": 0.0}
+    tot: dict[str, float] = {"loss": 0.0, "l2": 0.0, "grad": 0.0, "of": 0.0, "neg_psnr": 0.0, "copy_neg_psnr": 0.0}
     n = 0
     for i in range(0, len(items), batch):
         chunk = items[i:i + batch]
@@ -271,6 +271,7 @@ def evaluate_ffp(nets: SceneNets, clips: Sequence[ClipData], items: Sequence[tup
         for key, v in parts.items():
             tot[key] += v * k
         tot["neg_psnr"] += float(neg_psnr((pred + 1) / 2, (nxt + 1) / 2).sum())
+        tot["copy_neg_psnr"] += float(neg_psnr((img + 1) / 2, (nxt + 1) / 2).sum())  # reference: I_t as I^_{t+1}
         n += k
     return {k: v / max(n, 1) for k, v in tot.items()}
 
@@ -348,7 +349,8 @@ def train_str(nets: SceneNets, clips: Sequence[ClipData], train: Sequence[tuple[
 
 
 def scene_config(profile: SceneProfile, flow: FlowProvider, depth: DepthProvider,
-                 size: tuple[int, int] = SCENE_SIZE, rate: float = MODEL_RATE_HZ) -> dict[str, Any]:
+                 size: tuple[int, int] = SCENE_SIZE, rate: float = MODEL_RATE_HZ,
+                 residual: bool = True) -> dict[str, Any]:
     """The checkpoint config: everything :func:`build_nets` and the scorer need."""
     return {
         "model": "xen-scene",
@@ -362,12 +364,27 @@ def scene_config(profile: SceneProfile, flow: FlowProvider, depth: DepthProvider
         "lambda_d": LAMBDA_D,
         "lambda_tv": LAMBDA_TV,
         "loss_reduction": "pixel",  # losses.py: the paper's sums / (H W), s_str included
+        "residual": bool(residual),  # D-residual (model.py); a config without the key: the paper's outputs
         "deviations": [
+            "D-residual: OFP predicts f_{t-1} + a correction and FFP I_t backward-warped by f^_t + a correction "
+            "(last convs zero-initialised, clipped to [-1, 1], no tanh)" if residual else None,
             "flow: OpenCV DIS instead of RAFT" if flow.name == "dis" else None,
             "disparity: inverse time-to-contact from flow divergence instead of MiDaS" if depth.name == "expansion"
             else None,
         ],
     }
+
+
+def training_deviations(lr: float, crop: int | None, hflip: bool) -> list[str]:
+    """The named deviations of a training run from Sec. 6 / Table 8 (for the checkpoint config)."""
+    out = []
+    if not math.isclose(lr, LEARNING_RATE):
+        out.append(f"D-lr: Adam lr {lr:g} instead of Table 8's {LEARNING_RATE:g} (more progress per CPU minute)")
+    if crop is not None:
+        out.append(f"D-crop: trained on random {crop}x{crop} windows (scored on whole frames)")
+    if hflip:
+        out.append("D-flip: random horizontal flips (u negated)")
+    return out
 
 
 def calibration_scores(scorer: SceneScorer, clip: ClipData) -> ClipScores:
@@ -411,7 +428,7 @@ def train_scene(sources: Sequence[Any], profile: SceneProfile, *, val: Sequence[
                 size: tuple[int, int] = SCENE_SIZE, rate: float = MODEL_RATE_HZ, hflip: bool = True,
                 max_steps: int | None = None, progress: bool = True, log: Callable[[str], None] | None = print,
                 meta: dict[str, Any] | None = None, cache_dir: str | Path | None = None,
-                crop: int | None = None) -> Checkpoint:
+                crop: int | None = None, residual: bool = True, require_reference: bool = True) -> Checkpoint:
     """Train FFP+OFP, then STR, calibrate, and return the checkpoint (not yet saved).
 
     Args:
@@ -436,6 +453,9 @@ def train_scene(sources: Sequence[Any], profile: SceneProfile, *, val: Sequence[
         cache_dir: Folder for the per-clip flow/disparity cache (:func:`load_clip`); None: no cache.
         crop: Train both stages on random ``crop`` x ``crop`` windows (a multiple of 8), ~(size/crop)^2
             times cheaper per step; validation, calibration and scoring use whole frames. None: whole frames.
+        residual: D-residual networks (``model.py``); False: the paper's outputs.
+        require_reference: Raise :class:`XenError` when the kept FFP epoch does not predict the validation
+            frames better (lower mean -PSNR) than copying the last frame.
     """
     from xen_core.inputs.video import Source, parse_source
 
@@ -473,12 +493,20 @@ def train_scene(sources: Sequence[Any], profile: SceneProfile, *, val: Sequence[
     if log:
         log(f"{len(clips)} clip(s), {sum(len(c) for c in clips)} frames at {rate:g} Hz; "
             f"FFP samples {len(tr_f)} train / {len(va_f)} val; validation: {','.join(val) or 'last 15% of the clip'}")
-    nets = SceneNets(profile)
+    nets = SceneNets(profile, residual=residual)
     r_ffp = train_ffp(nets, clips, tr_f, va_f, epochs_ffp, batch, lr, rng, hflip, max_steps, progress, log, crop)
+    best = r_ffp.history[r_ffp.best_epoch] if r_ffp.history else {}
+    if log and "copy_neg_psnr" in best:
+        log(f"ffp kept epoch {r_ffp.best_epoch + 1}: validation PSNR {-best['neg_psnr']:.2f} dB, copying the last "
+            f"frame {-best['copy_neg_psnr']:.2f} dB")
+    if require_reference and "copy_neg_psnr" in best and not best["neg_psnr"] < best["copy_neg_psnr"]:
+        raise XenError(f"FFP did not learn: validation PSNR {-best['neg_psnr']:.2f} dB (epoch {r_ffp.best_epoch + 1}) "
+                       f"does not beat copying the last frame, {-best['copy_neg_psnr']:.2f} dB; train longer or check "
+                       "the data (nothing written)")
     r_str = train_str(nets, clips, tr_s, va_s, epochs_str, batch, lr, rng=rng, hflip=hflip, max_steps=max_steps,
                       progress=progress, log=log, crop=crop)
-    config = scene_config(profile, flow, depth, size, rate)
-    config["deviations"] = [d for d in config["deviations"] if d]
+    config = scene_config(profile, flow, depth, size, rate, residual)
+    config["deviations"] = [d for d in config["deviations"] if d] + training_deviations(lr, crop, hflip)
     nets.eval()
     scorer = SceneScorer(nets, config, None, flow, depth)
     train_names = [c.name for c in clips if c.name not in val] or [c.name for c in clips]
