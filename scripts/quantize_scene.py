@@ -34,6 +34,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--checkpoint", default=None, help="scene checkpoint (default: the shipped one)")
     p.add_argument("--every", type=int, default=3, help="keep every k-th network step as calibration input")
     p.add_argument("--max-samples", type=int, default=300, help="at most this many calibration inputs")
+    p.add_argument("--keep-f32", nargs="*", default=[], choices=["ofp", "ffp", "str"],
+                   help="networks kept in f32 (not quantized)")
     args = p.parse_args(argv)
     torch.set_num_threads(1)
     ckpt = resolve_checkpoint(args.checkpoint, "scene")
@@ -68,8 +70,9 @@ def main(argv: list[str] | None = None) -> int:
 
     out = int8_path(ckpt.path)
     quantize_openvino(SceneStep(scorer.nets), step_inputs(scorer.nets, scorer.size), kept, out,
-                      extra_key=f"scene|{scorer.nets.profile.name}")
-    print(f"wrote {out} (+ .bin): INT8 from {len(kept)} calibration steps of {len(clips)} training clip(s), "
+                      extra_key=f"scene|{scorer.nets.profile.name}",
+                      ignored_patterns=[f".*/{n}/.*" for n in args.keep_f32])
+    print(f"wrote {out} (+ .bin): INT8 (f32: {','.join(args.keep_f32) or 'none'}) from {len(kept)} calibration steps of {len(clips)} training clip(s), "
           f"{time.time() - t0:.0f} s")
     return 0
 

@@ -313,7 +313,12 @@ def _step_samples(nets, cfg, rng, n=12):
 def test_int8_is_used_for_its_weights_only(tmp_path, rng, caplog):
     from xen_core.experts.scene.scorer import SceneStep, int8_path, step_inputs
 
-    nets, cfg = tiny_nets(), tiny_config()
+    cfg = {**tiny_config(), "residual": True}  # the shipped networks' outputs (D-residual)
+    torch.manual_seed(0)
+    nets = build_nets(cfg).eval()
+    with torch.no_grad():
+        for p in nets.parameters():
+            p.add_(0.05 * torch.randn_like(p))
     size = tuple(cfg["size"])
     out = int8_path(tmp_path / "scene.pt")
     assert out.name == "scene.int8.xml"
@@ -327,10 +332,10 @@ def test_int8_is_used_for_its_weights_only(tmp_path, rng, caplog):
     a, b = [q.update(Frame(0.0, f)) for f in frames], [f32.update(Frame(0.0, f)) for f in frames]
     assert [x["ffp"] is None for x in a] == [y["ffp"] is None for y in b]
     diff = [abs(x["ffp"] - y["ffp"]) for x, y in zip(a, b) if y["ffp"] is not None]
-    assert 0 < max(diff) <= INT8_FFP_DB  # quantized (not the f32 model), and close to it
+    assert 0 < max(diff) <= INT8_FFP_DB  # quantized (not the f32 model), and close to it on frames like its data
     # other weights: the IR is not used (f32, one warning); eager torch never reads it
     with caplog.at_level(logging.WARNING, "xen.runtime"):
-        other = SceneScorer(tiny_nets(seed=1), cfg, runtime="openvino", threads=1, cache=tmp_path, int8=out)
+        other = SceneScorer(build_nets(cfg).eval(), cfg, runtime="openvino", threads=1, cache=tmp_path, int8=out)
     assert other.runtime.name == "openvino" and any("other weights" in r.getMessage() for r in caplog.records)
     assert SceneScorer(nets, cfg, runtime="torch", int8=out).runtime.name == "torch"
 

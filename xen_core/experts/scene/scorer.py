@@ -49,11 +49,6 @@ from xen_core.runtime import Runtime, compile_module, load_int8, resolve_runtime
 
 #: Precisions of :meth:`SceneScorer.from_checkpoint`.
 PRECISIONS = ("auto", "f32", "int8")
-#: Load-time tolerance of the INT8 networks against eager torch: max |a - b| <= INT8_TOLERANCE * max |b| per output
-#: (the scores' tolerance is tested in test/experts/test_scene_runtime.py).
-INT8_TOLERANCE = 0.05
-
-
 def int8_path(checkpoint: str | Path) -> Path:
     """The INT8 OpenVINO IR that belongs to a scene checkpoint: ``scene.pt`` -> ``scene.int8.xml`` (same folder)."""
     p = Path(checkpoint)
@@ -166,8 +161,8 @@ class SceneScorer:
             (process-wide settings). None keeps the process settings.
         cache: Cache directory of the ONNX export (default ``$XEN_CACHE_DIR`` or ``~/.cache/xen/runtime``).
         int8: An INT8 OpenVINO IR of these networks (``scripts/quantize_scene.py``), used when ``runtime``
-            resolves to ``openvino`` and the IR belongs to ``nets`` and reproduces them within
-            :data:`INT8_TOLERANCE`; otherwise f32 (one log line). None: f32.
+            resolves to ``openvino`` and the IR belongs to ``nets`` (:func:`xen_core.runtime.load_int8`);
+            otherwise f32 (one log line). None: f32.
     """
 
     frame_inputs = ("image",)
@@ -199,7 +194,7 @@ class SceneScorer:
         step, inputs, key = SceneStep(self.nets), step_inputs(self.nets, self.size), f"scene|{self.nets.profile.name}"
         rt: Runtime | None = None
         if int8 is not None and resolve_runtime(runtime) == "openvino":
-            rt = load_int8(int8, step, inputs, threads, key, step_check_inputs(self.nets, self.size), INT8_TOLERANCE)
+            rt = load_int8(int8, step, inputs, threads, key)
         self.runtime: Runtime = rt or compile_module(step, inputs, runtime, threads, cache, extra_key=key,
                                                      check=step_check_inputs(self.nets, self.size))
         self.reset()
