@@ -10,7 +10,7 @@ setup(
     version="0.1.0",
     description="Xen expert ensemble: online anomaly detection for self-driving cars as ROS 2 nodes",
     packages=find_packages(include=["xen_core", "xen_core.*", "xen_ros", "xen_ros.*"]),
-    package_data={"xen_core": ["weights/*.pt", "weights/*.onnx", "weights/*.md", "weights/*.json", "data/demo/*"]},
+    package_data={"xen_core": ["weights/*.pt", "weights/*.onnx", "weights/*.md", "weights/*.json", "weights/*.int8.xml", "weights/*.int8.bin", "data/demo/*"]},
     include_package_data=True,
     data_files=[
         ("share/ament_index/resource_index/packages", ["resource/" + PACKAGE]),

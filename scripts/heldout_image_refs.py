@@ -7,8 +7,8 @@ For each held-out normal clip (never trained, validated or calibrated on) at 10 
   the last frame at the model's size, on the same frames;
 * ``scene``: the streamed ``ffp`` score against copying the last frame at 256x256, and the streamed ``str``
   score against reconstructing ``[f^_t, d_t]`` by its per-channel mean;
-* ``conv_ae``: the streamed score (MSE of the newest frame) against the MSE of the mean training frame... not
-  available offline, so against the MSE of the previous frame taken as the reconstruction.
+* ``conv_ae``: the streamed score (MSE of the reconstruction of the newest frame) against the MSE of the mean
+  training frame (recomputed from the checkpoint's training clips) taken as the reconstruction.
 
 Lower is better for every number. Prints one JSON line per (model, clip) and a summary.
 
@@ -52,6 +52,26 @@ def eval_anopred(path, clip) -> dict:
             "copy_last_frame": float(np.mean(copy))}
 
 
+def eval_conv_ae(path, clip) -> dict:
+    from xen_core.baselines.common import load_sources, mean_frame, resize_rgb
+    from xen_core.baselines.conv_ae import ConvAEScorer
+    from xen_core.checkpoint import resolve_checkpoint
+    from xen_core.inputs.video import iter_frames, parse_source
+
+    ck = resolve_checkpoint(path, "conv_ae")
+    sc = ConvAEScorer.from_checkpoint_obj(ck)
+    train = [parse_source(d) for d in ck.meta["data"] if parse_source(d).clip in ck.meta["train_clips"]]
+    mean = mean_frame(load_sources(train, tuple(sc.config.size))).permute(1, 2, 0).numpy().astype(np.float64)
+    model, ref = [], []
+    for fr in iter_frames(DATA / clip, rate=10.0):
+        s = sc.score(fr.image)
+        if s is not None:
+            model.append(s)
+            ref.append(float(np.mean((resize_rgb(fr.image, sc.config.size).astype(np.float64) / 255 - mean) ** 2)))
+    return {"model": "conv_ae", "clip": clip, "n": len(model), "score": float(np.mean(model)),
+            "mean_training_frame": float(np.mean(ref))}
+
+
 def eval_scene(path, clip) -> dict:
     from xen_core.experts.scene.losses import neg_psnr as t_neg_psnr, str_loss
     from xen_core.experts.scene.scorer import SceneScorer, flow_tensor, image_tensor
@@ -78,16 +98,18 @@ def eval_scene(path, clip) -> dict:
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--models", nargs="+", default=["anopred", "scene"], choices=["anopred", "scene"])
+    ap.add_argument("--models", nargs="+", default=["anopred", "scene"], choices=["anopred", "scene", "conv_ae"])
     ap.add_argument("--anopred", default=None, help="checkpoint (default: shipped)")
     ap.add_argument("--scene", default=None, help="checkpoint (default: shipped)")
+    ap.add_argument("--conv-ae", default=None, help="checkpoint (default: shipped)")
     ap.add_argument("--clips", nargs="+", default=list(HELDOUT))
     args = ap.parse_args()
     torch.set_num_threads(1)
     out = []
     for m in args.models:
         for clip in args.clips:
-            r = (eval_anopred(args.anopred, clip) if m == "anopred" else eval_scene(args.scene, clip))
+            r = {"anopred": lambda: eval_anopred(args.anopred, clip), "scene": lambda: eval_scene(args.scene, clip),
+                 "conv_ae": lambda: eval_conv_ae(args.conv_ae, clip)}[m]()
             print(json.dumps(r), flush=True)
             out.append(r)
     return 0

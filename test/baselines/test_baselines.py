@@ -478,7 +478,7 @@ def test_residual_anopred_beats_copying_the_last_frame_on_a_fixture():
 def test_image_training_fails_loudly_when_it_does_not_beat_its_reference():
     frames, _ = scene(30)
     with pytest.raises(XenError, match="did not learn"):  # tanh output after one tiny step: far from the copy
-        train_image_baseline("anopred", [], AP, epochs=1, max_steps=1, lr=1e-6,
+        train_image_baseline("anopred", [], AP, epochs=1, max_steps=1, lr=1e-6, require_reference=True,
                              clips=[clipframes(frames[:18], "a"), clipframes(frames[18:], "b")], progress=False)
 
 

@@ -531,4 +531,9 @@ def test_training_fails_loudly_when_ffp_does_not_beat_the_copy(tmp_path, rng):
     b = _write_folder(tmp_path / "clipB", _scene_frames(rng, 10, speed=(1.0, 1.0)), start=101)
     with pytest.raises(XenError, match="FFP did not learn"):  # the paper's tanh output, 1 step: far from the copy
         train_scene([f"{a}@10", f"{b}@10"], TINY, epochs_ffp=1, epochs_str=1, size=SIZE, max_steps=1,
-                    flow=DISFlow("ultrafast"), progress=False, log=None, residual=False)
+                    flow=DISFlow("ultrafast"), progress=False, log=None, residual=False, require_reference=True)
+    # a --max-steps smoke run warns instead, and records it
+    with pytest.warns(UserWarning, match="FFP did not learn.*smoke run"):
+        ck = train_scene([f"{a}@10", f"{b}@10"], TINY, epochs_ffp=1, epochs_str=1, size=SIZE, max_steps=1,
+                         flow=DISFlow("ultrafast"), progress=False, log=None, residual=False)
+    assert ck.meta["beats_copy"] is False

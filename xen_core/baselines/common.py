@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import math
 import time
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Mapping, Sequence
@@ -365,7 +366,7 @@ def train_image(
     log: Callable[[str], None] | None = None,
     meta: dict | None = None,
     clips: list[ClipFrames] | None = None,
-    require_reference: bool = True,
+    require_reference: bool | None = None,
 ) -> tuple[Checkpoint, dict]:
     """Train an image baseline on normal sources through :func:`~xen_core.training.fit` and calibrate it.
 
@@ -382,6 +383,8 @@ def train_image(
         clips: Already loaded clips (tests).
         require_reference: Raise :class:`XenError` when the kept epoch's validation loss does not beat the
             task's trivial reference on the validation clips (a model that did not learn is not written).
+            None (default): raise unless ``max_steps`` caps the run (a smoke run: one warning line instead,
+            and ``meta["beats_reference"]`` False).
 
     Returns:
         ``(checkpoint, history)``; the checkpoint holds the weights of the epoch with the lowest
@@ -433,17 +436,20 @@ def train_image(
     res = fit(model, loss_fn, batches, validate, epochs=epochs, lr=lr, steps_per_epoch=math.ceil(len(tr_items) / batch),
               max_steps=max_steps, desc=f"train {task.kind}", progress=progress, on_epoch=on_epoch)
     best = res.history[res.best_epoch] if res.history else {}
-    if require_reference and best.get("reference") is not None and not res.best_val < best["reference"]:
-        raise XenError(f"{task.kind} did not learn: its best validation loss {res.best_val:.5f} (epoch "
-                       f"{res.best_epoch + 1}) does not beat the trivial reference, {task.reference_kind}, "
-                       f"{best['reference']:.5f}; train longer or check the data (nothing written)")
+    beats = res.best_val < best["reference"] if best.get("reference") is not None else None
+    if beats is False:
+        why = (f"{task.kind} did not learn: its best validation loss {res.best_val:.5f} (epoch {res.best_epoch + 1}) "
+               f"does not beat the trivial reference, {task.reference_kind}, {best['reference']:.5f}")
+        if require_reference if require_reference is not None else max_steps is None:
+            raise XenError(why + "; train longer or check the data (nothing written)")
+        warnings.warn(why + f" (a max_steps={max_steps} smoke run: written anyway)", stacklevel=2)
     t0 = time.time()
     scores = stream_scores(task.scorer(model), train)
     cal = calibrate_clips(scores, fs=rate, experts=[task.kind])
     m = {"validation_loss": res.best_val,
          "validation_loss_kind": task.loss_kind if va_items else "train loss (no validation clip)",
          "validation_reference_loss": best.get("reference"), "validation_reference_kind": task.reference_kind,
-         "validation_score": best.get("score"), "validation_reference_score": best.get("score_reference"),
+         "beats_reference": beats, "validation_score": best.get("score"), "validation_reference_score": best.get("score_reference"),
          "val_score_per_epoch": [h.get("score") for h in res.history],
          "best_epoch": res.best_epoch + 1, "epochs": len(res.history), "steps": res.steps, "batch_size": batch,
          "lr": lr, "optimizer": "Adam (no weight decay)", "trainer": "xen_core.training.fit", "seed": seed,

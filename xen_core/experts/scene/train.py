@@ -28,6 +28,7 @@ import hashlib
 import json
 import math
 import time
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Iterable, Sequence
@@ -428,7 +429,7 @@ def train_scene(sources: Sequence[Any], profile: SceneProfile, *, val: Sequence[
                 size: tuple[int, int] = SCENE_SIZE, rate: float = MODEL_RATE_HZ, hflip: bool = True,
                 max_steps: int | None = None, progress: bool = True, log: Callable[[str], None] | None = print,
                 meta: dict[str, Any] | None = None, cache_dir: str | Path | None = None,
-                crop: int | None = None, residual: bool = True, require_reference: bool = True) -> Checkpoint:
+                crop: int | None = None, residual: bool = True, require_reference: bool | None = None) -> Checkpoint:
     """Train FFP+OFP, then STR, calibrate, and return the checkpoint (not yet saved).
 
     Args:
@@ -455,7 +456,8 @@ def train_scene(sources: Sequence[Any], profile: SceneProfile, *, val: Sequence[
             times cheaper per step; validation, calibration and scoring use whole frames. None: whole frames.
         residual: D-residual networks (``model.py``); False: the paper's outputs.
         require_reference: Raise :class:`XenError` when the kept FFP epoch does not predict the validation
-            frames better (lower mean -PSNR) than copying the last frame.
+            frames better (lower mean -PSNR) than copying the last frame. None (default): raise unless
+            ``max_steps`` caps the run (a smoke run: then one warning line, and ``meta["beats_copy"]`` False).
     """
     from xen_core.inputs.video import Source, parse_source
 
@@ -499,10 +501,13 @@ def train_scene(sources: Sequence[Any], profile: SceneProfile, *, val: Sequence[
     if log and "copy_neg_psnr" in best:
         log(f"ffp kept epoch {r_ffp.best_epoch + 1}: validation PSNR {-best['neg_psnr']:.2f} dB, copying the last "
             f"frame {-best['copy_neg_psnr']:.2f} dB")
-    if require_reference and "copy_neg_psnr" in best and not best["neg_psnr"] < best["copy_neg_psnr"]:
-        raise XenError(f"FFP did not learn: validation PSNR {-best['neg_psnr']:.2f} dB (epoch {r_ffp.best_epoch + 1}) "
-                       f"does not beat copying the last frame, {-best['copy_neg_psnr']:.2f} dB; train longer or check "
-                       "the data (nothing written)")
+    beats_copy = best["neg_psnr"] < best["copy_neg_psnr"] if "copy_neg_psnr" in best else None
+    if beats_copy is False:
+        why = (f"FFP did not learn: validation PSNR {-best['neg_psnr']:.2f} dB (epoch {r_ffp.best_epoch + 1}) does "
+               f"not beat copying the last frame, {-best['copy_neg_psnr']:.2f} dB")
+        if require_reference if require_reference is not None else max_steps is None:
+            raise XenError(why + "; train longer or check the data (nothing written)")
+        warnings.warn(why + f" (a --max-steps {max_steps} smoke run: written anyway)", stacklevel=2)
     r_str = train_str(nets, clips, tr_s, va_s, epochs_str, batch, lr, rng=rng, hflip=hflip, max_steps=max_steps,
                       progress=progress, log=log, crop=crop)
     config = scene_config(profile, flow, depth, size, rate, residual)
@@ -518,7 +523,7 @@ def train_scene(sources: Sequence[Any], profile: SceneProfile, *, val: Sequence[
         "frames_train": int(sum(len(c) for c in clips if c.name not in val)),
         "frames_val": int(sum(len(c) for c in clips if c.name in val)),
         "samples": {"ffp_train": len(tr_f), "ffp_val": len(va_f), "str_train": len(tr_s), "str_val": len(va_s)},
-        "epochs": {"ffp": epochs_ffp, "str": epochs_str}, "batch": batch, "lr": lr, "seed": seed, "hflip": hflip, "crop": crop,
+        "epochs": {"ffp": epochs_ffp, "str": epochs_str}, "beats_copy": beats_copy, "batch": batch, "lr": lr, "seed": seed, "hflip": hflip, "crop": crop,
         "ffp": _history(r_ffp),
         "str": _history(r_str),
         "max_steps": max_steps,
