@@ -10,7 +10,7 @@ setup(
     version="0.1.0",
     description="Xen expert ensemble: online anomaly detection for self-driving cars as ROS 2 nodes",
     packages=find_packages(include=["xen_core", "xen_core.*", "xen_ros", "xen_ros.*"]),
-    package_data={"xen_core": ["weights/*.pt", "weights/*.onnx", "weights/*.md", "weights/*.json", "data/demo/*"]},
+    package_data={"xen_core": ["weights/*.pt", "weights/*.onnx", "weights/*.md", "weights/*.json", "weights/*.int8.xml", "weights/*.int8.bin", "data/demo/*"]},
     include_package_data=True,
     data_files=[
         ("share/ament_index/resource_index/packages", ["resource/" + PACKAGE]),
@@ -46,7 +46,7 @@ setup(
         "test": ["pytest>=7", "scikit-learn>=1.3"],
         # Fast CPU inference of the scene networks (xen_core/runtime.py, docs/runtime.md): the ONNX export
         # (onnx) run by OpenVINO or ONNX Runtime; without them the scene expert runs on eager torch.
-        "fast": ["onnx==1.23.2", "onnxruntime==1.32.0", "openvino==2026.5.0"],
+        "fast": ["onnx==1.23.2", "onnxruntime==1.32.0", "openvino==2026.5.0", "nncf==3.4.0"],
     },
     zip_safe=True,
     entry_points={
