@@ -61,7 +61,8 @@ fusion:
     # docs/fusion.md: alignment rule, health, watchdog, alarm policy. (live) = takes effect when set
     # at run time (ros2 param set /fusion ...); every other fusion parameter is read-only.
     experts: ffp,str,int,beh   # or a variant S, SI, SIB (xen run sets it from --experts)
-    start: all                 # all (paper Table 2) | immediate
+    start: immediate           # immediate (paper ★, filter from the first score) | all (Table 2)
+    operating_point: shipped   # shipped (xen_core/weights/operating_point.json) | a file | paper (Sec. 5.2 rule)
     calibration_file: ""       # calibration JSON (xen calibrate) overriding the experts' published ones
     model_rate_hz: 10.0        # Hz grid: scores in the same 1/rate cell are one frame; watchdog rate
     max_wait: 0.5              # (live) s (node clock) a frame waits for every live expert; int or float

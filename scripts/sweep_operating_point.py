@@ -37,19 +37,20 @@ from xen_core.scores.recalibrate import scores_from_meta  # noqa: E402
 
 
 def warmup(fused, labels, experts, fps, first_s=3.0) -> dict[str, float]:
-    """Largest |mean z over the first ``first_s`` s - mean z over the rest| over the normal clips, per expert."""
+    """Pooled over the normal clips: mean normalised score over the first ``first_s`` s minus the mean over the
+    rest, per expert (the ramp a zero-state filter or a warm-up bias gives; issue 17 asks for |Δ| <= 0.5σ)."""
     out = {}
     for e in experts:
-        d = []
+        a, b = [], []
         for c, f in fused.items():
             if labels[c].labels.any():
                 continue
             z = f.columns[f"z_{e}"]
             t = (f.frames - f.frames[0]) / fps
-            a, b = z[t < first_s], z[t >= first_s]
-            if np.isfinite(a).any() and np.isfinite(b).any():
-                d.append(abs(np.nanmean(a) - np.nanmean(b)))
-        out[e] = max(d) if d else float("nan")
+            a.append(z[t < first_s])
+            b.append(z[t >= first_s])
+        a, b = np.concatenate(a) if a else np.array([]), np.concatenate(b) if b else np.array([])
+        out[e] = float(np.nanmean(a) - np.nanmean(b)) if np.isfinite(a).any() and np.isfinite(b).any() else np.nan
     return out
 
 
@@ -74,7 +75,7 @@ def main(argv=None) -> int:
         ck = load_checkpoint(args.weights / spec.checkpoint, spec.name)
         stored[spec.name] = (scores_from_meta(ck.meta["calibration_scores"]), list(spec.columns), ck.calibration)
     rows = ["| cut-off (Hz) | α fused | τ fused | τ paper | crashes detected | normal clips alarmed | "
-            "clip AUC | time to alarm (s) | warm-up max |Δz| (" + ", ".join(experts) + ") |",
+            "clip AUC | time to alarm (s) | warm-up Δz, first 3 s - rest (" + ", ".join(experts) + ") |",
             "|---|---|---|---|---|---|---|---|---|"]
     for cutoff, alpha in itertools.product([float(c) for c in args.cutoffs.split(",")],
                                            [float(a) for a in args.alphas.split(",")]):
@@ -91,7 +92,7 @@ def main(argv=None) -> int:
         tta = m["time_to_alarm_s"]["median"]
         rows.append(f"| {cutoff:g} | {alpha:g} | {tau:.3f} | {paper.threshold:.3f} | {m['crashes_detected']}/"
                     f"{m['n_crash']} | {m['normal_clips_alarmed']}/{m['n_normal']} | {m['clip_auc']:.3f} | "
-                    f"{'-' if tta is None else f'{tta:.2f}'} | " + ", ".join(f"{w[e]:.2f}" for e in experts) + " |")
+                    f"{'-' if tta is None else f'{tta:.2f}'} | " + ", ".join(f"{w[e]:+.2f}" for e in experts) + " |")
         print(rows[-1], flush=True)
     text = "\n".join(rows) + "\n"
     if args.output:

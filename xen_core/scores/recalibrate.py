@@ -34,10 +34,6 @@ REPO = Path(__file__).resolve().parents[2]
 
 _KITTI = [{"tracks": f"kitti_tracking/label_02/{i:04d}.txt", "tracks_format": "kitti"} for i in range(13)]
 _KITTI_ALL = [{"tracks": f"kitti_tracking/label_02/{i:04d}.txt", "tracks_format": "kitti"} for i in range(16)]
-_UDACITY = {"frames": "udacity/solidWhiteRight.mp4", "tracks": "udacity/solidWhiteRight.tracks.csv"}
-#: Udacity's tracker boxes alone (pixels of the 960x540 video at 25 fps): tracker boxes, not ground truth.
-_UDACITY_TRACKS = {"tracks": "udacity/solidWhiteRight.tracks.csv", "tracks_format": "csv", "image_size": [960, 540],
-                   "fps": 25.0}
 
 #: Tracker boxes of the normal clips: the track front-end's output (``scripts/make_normal_tracks.sh``), kept in the
 #: repository (``xen_core/data/tracks``; made by xen's own detector + tracker from the shared videos).
@@ -72,7 +68,10 @@ FALLBACK_CALIBRATION_DATA: dict[str, list[dict[str, Any]]] = {
     "conv_ae": _IMAGE_TRAIN,
     "anopred": _IMAGE_TRAIN,
     "fol": [*_KITTI_ALL, *_FRONT_END_TRACKS],
-    "fol_ensemble": [_UDACITY],
+    # the image training clips with the front-end's tracks (road_highway has none); never a reserved clip
+    "fol_ensemble": [{**_IMAGE_TRAIN[i], "tracks": f"repo:xen_core/data/tracks/{name}.tracks.csv"}
+                     for i, name in ((1, "kitti_raw_2011_09_26_10fps"), (2, "camvid_0016E5_15fps"),
+                                     (3, "project_video_cut_1280x720_25fps"), (4, "test_small1_1280x720_25fps"))],
 }
 
 

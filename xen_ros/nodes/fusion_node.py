@@ -54,8 +54,18 @@ class FusionNode(XenNode):
         P = self.declare_param
         self.experts = parse_experts(P("experts", "ffp,str,int,beh", "experts to fuse: a list like ffp,str,int or "
                                        "a variant S, SI, SIB", read_only=True))
-        self.start = P("start", "all", f"Kalman start mode: {', '.join(START_MODES)}", read_only=True,
+        self.start = P("start", "immediate", f"Kalman start mode: {', '.join(START_MODES)}", read_only=True,
                        choices=START_MODES)
+        op_file = P("operating_point", "shipped", "fused alarm threshold: 'shipped' (xen_core/weights/"
+                    "operating_point.json), a file of scripts/fit_operating_point.py, or 'paper' (Sec. 5.2's mean "
+                    "of the normalised expert thresholds); a file applies only to the experts, start mode and "
+                    "calibration it was fitted for", read_only=True)
+        from xen_core.fusion.operating_point import OperatingPoint
+
+        # read once at start: a missing or corrupt file is one clear error here, not at the first frame
+        self.operating_point = None if op_file == "paper" else OperatingPoint.load(
+            None if op_file == "shipped" else op_file)
+        self.threshold_rule = "paper"
         cal_file = P("calibration_file", "", "calibration JSON (xen calibrate / xen calibration show) that "
                                              "overrides the calibrations the experts publish; empty: use theirs",
                      read_only=True)
@@ -215,11 +225,14 @@ class FusionNode(XenNode):
             return
         if any(e not in cal.experts for e in self.experts):
             return
-        self.fusion = XenFusion(cal, self.experts, self.start)
+        tau, why = (self.operating_point.threshold_for(self.experts, self.start, cal) if self.operating_point
+                    else (None, "operating_point: paper"))
+        self.threshold_rule = "operating point" if tau is not None else f"paper Sec. 5.2 ({why})"
+        self.fusion = XenFusion(cal, self.experts, self.start, tau)
         if rebuild:
             self.gate.reset()
             self.get_logger().warning("calibration changed: fusion restarted")
-        self.get_logger().info(f"fusion ready, tau={self.fusion.threshold:.4f}")
+        self.get_logger().info(f"fusion ready, tau={self.fusion.threshold:.4f} ({self.threshold_rule})")
         backlog, self.waiting = list(self.waiting), deque(maxlen=self.waiting.maxlen)
         for src, stamp, values, t, frame_id in backlog:
             self._add(src, stamp, values, t, frame_id)
@@ -355,6 +368,7 @@ class FusionNode(XenNode):
                        "frames_incomplete": self.incomplete, "alarm_frames": self.alarms,
                        "heartbeats": self.heartbeats, "pending": self.aligner.pending,
                        "threshold": self.fusion.threshold if self.fusion is not None else float("nan"),
+                       "threshold_rule": self.threshold_rule,
                        "experts": ",".join(self.experts), "stale": ",".join(stale),
                        "waiting_calibration": self.waiting_calibration,
                        "calibration_missing": ",".join(cal_missing),
