@@ -81,9 +81,18 @@ def test_lost_track_bookkeeping_follows_the_footnote():
             assert v == pytest.approx(0.01 * np.std(np.arange(m, delta + 1)) / 4 / h, rel=1e-5)
             assert s.last_objects == 1
         else:
-            assert v == 0.0 and s.last_objects == 0
+            assert v is None and s.last_objects == 0  # nothing to score: not observed
     assert 1 not in s.preds and 1 not in s.h_box  # forgotten after delta steps
-    assert s.last_scores["unscaled"] == 0.0
+    assert s.last_scores["unscaled"] is None
+
+
+def test_min_predictions_counts_an_object_only_with_the_whole_horizon():
+    """min_predictions = delta (the shipped model): a new track is not scored until delta predictions exist."""
+    s = BehaviorScorer(_ConstantVelocityDecoder(BehaviorConfig(min_predictions=10)))
+    box = [0.5, 0.5, 0.1, 0.2]
+    out = [s.score({1: box}) for _ in range(13)]
+    assert all(v is None for v in out[:10])  # steps 0..9: at most 9 predictions for the step
+    assert s.last_counts == {1: 10} and out[10] is not None and out[10] > 0
 
 
 def test_hidden_state_carried_since_first_appearance_and_through_gaps():
@@ -103,11 +112,11 @@ def test_hidden_state_carried_since_first_appearance_and_through_gaps():
     torch.testing.assert_close(s.h_box[7], h)
 
 
-def test_no_objects_scores_zero_and_bad_boxes_are_counted():
+def test_no_objects_is_not_observed_and_bad_boxes_are_counted():
     s = BehaviorScorer(BehaviorModel(BehaviorConfig()))
     assert s.score({}) is None and s.score({}) is None
-    assert s.score({}) == 0.0
-    assert s.score({1: [np.nan, 0.5, 0.1, 0.1], 2: [2.0, 0.5, 0.1, 0.1]}) == 0.0
+    assert s.score({}) is None  # no object: nothing to score (issue 17: it was 0, a strongly normal value)
+    assert s.score({1: [np.nan, 0.5, 0.1, 0.1], 2: [2.0, 0.5, 0.1, 0.1]}) is None
     assert s.bad_boxes == 2 and s.bad_box_reasons == {"nonfinite": 1, "out_of_image": 1}
 
 

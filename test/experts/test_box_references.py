@@ -3,7 +3,9 @@
 * interaction (deviation 3): an untrained GRU-AE reconstructs the least-squares line through the window;
 * behavior (velocity prior + velocity input): an untrained model predicts constant velocity exactly, and its
   box features carry the last step in box units;
-* a few training steps on normal tracks of a small fixture beat the references on held-out windows.
+* a short training run on a small fixture (braking objects: constant velocity overshoots) beats constant
+  velocity at every horizon on held-out fixture clips;
+* the shipped checkpoints beat their references on held-out KITTI 0013-0015 (real data).
 """
 import numpy as np
 import pytest
@@ -71,54 +73,74 @@ def test_untrained_behavior_predicts_constant_velocity():
 
 
 def _fixture_clips(rng, n_clips=6, steps=60):
-    """Tracks of pedestrians walking with smooth, turning trajectories (normal), at 10 fps."""
+    """Normal tracks at 10 fps that the trivial references get wrong in a learnable way: boxes of one size
+    brake (speed x 0.8 per step after a push every 15 steps) and the camera sways sideways (a shared
+    sinusoid, so both boxes of a pair bend together)."""
     clips = {}
     for c in range(n_clips):
         boxes = {}
+        phase = rng.uniform(0, 2 * np.pi)
         for tid in range(4):
-            pos = rng.uniform(0.2, 0.8, 2)
-            ang = rng.uniform(0, 2 * np.pi)
-            turn = rng.normal(0, 0.05)
-            speed = rng.uniform(0.002, 0.01)
-            h = rng.uniform(0.1, 0.3)
+            pos = rng.uniform(0.3, 0.7, 2)
+            vel = np.zeros(2)
             for f in range(steps):
-                ang += turn
-                pos = pos + speed * np.array([np.cos(ang), np.sin(ang)])
-                boxes.setdefault(f, {})[tid] = np.array([pos[0], pos[1], 0.4 * h, h]) + rng.normal(0, 2e-4, 4)
+                if f % 15 == 0:
+                    vel = rng.normal(0, 0.01, 2)
+                vel = 0.8 * vel
+                pos = pos + vel
+                sway = np.array([0.03 * np.sin(0.6 * f + phase), 0.0])
+                boxes.setdefault(f, {})[tid] = np.array([*(pos + sway), 0.08, 0.2])
         clips[f"c{c}"] = TrackClip(f"c{c}", boxes, (1000, 1000), 10.0, first_image=0)
     return clips
 
 
 def test_behavior_training_beats_constant_velocity_at_every_horizon(rng):
+    from xen_core.experts.behavior.scorer import model_from_checkpoint
     from xen_core.experts.behavior.train import horizon_errors, prepare_runs, train_behavior, windows
 
     torch.set_num_threads(1)
-    clips = _fixture_clips(rng)
+    torch.manual_seed(0)
+    clips = _fixture_clips(rng, n_clips=16)
     cfg = BehaviorConfig(velocity_prior=True, box_input="velocity", hidden=64, box_fc=(64, 32), fusion_fc=(64, 64),
                          psi_fc=(32, 4))
-    ck, hist = train_behavior(clips, cfg, epochs=6, val_clips=["c0", "c1"], progress=False, seed=0,
-                              horizon_weighting=True)
-    best = hist["best"]
-    model_h, cv_h = best["per_horizon"]["model"], best["per_horizon"]["cv"]
-    assert all(m < c for m, c in zip(model_h, cv_h)), (model_h, cv_h)  # train_behavior also checks it
-    held = _fixture_clips(np.random.default_rng(1), n_clips=2)
-    from xen_core.experts.behavior.scorer import model_from_checkpoint
-
+    # train_behavior itself raises unless the kept model beats constant velocity at every validation horizon
+    ck, hist = train_behavior(clips, cfg, epochs=8, lr=2e-3, batch_size=8, val_clips=["c0", "c1"], progress=False,
+                              seed=0, horizon_weighting=True)
     m = model_from_checkpoint(ck)
-    runs, trunk = prepare_runs(held, m.config, 10.0)
+    val = {k: v for k, v in clips.items() if k in ("c0", "c1")}  # never trained on
+    runs, trunk = prepare_runs(val, m.config, 10.0)
     e = horizon_errors(m, runs, windows(runs), trunk)
-    assert e["loss"] < e["cv"] < e["copy"]
+    assert e["loss"] < min(e["cv"], e["copy"])  # braking: copying the last box beats constant velocity here
+    assert all(a < b for a, b in zip(e["per_horizon"]["model"], e["per_horizon"]["cv"]))
 
 
-def test_interaction_training_beats_the_line(rng):
-    from xen_core.experts.interaction.train import evaluate, pair_samples, train_interaction
-    from xen_core.experts.interaction.scorer import model_from_checkpoint
+def test_interaction_training_fails_loudly_unless_it_beats_every_reference():
+    from xen_core.errors import XenError
+    from xen_core.experts.interaction.train import check_beats_references
+
+    refs = {"copy_anchor": 2.0, "linear_extrapolation": 0.5, "linear_fit": 0.3}
+    check_beats_references(0.2, refs)
+    with pytest.raises(XenError, match="does not beat linear_fit"):
+        check_beats_references(0.3, refs)  # equal to the line is not better than the line
+
+
+def test_shipped_box_experts_beat_their_references_on_held_out_kitti(shared_data):
+    """The shipped interaction.pt and behavior.pt on KITTI 0013-0015 (held out of their training)."""
+    from xen_core.checkpoint import WEIGHTS_DIR, load_checkpoint
+    from xen_core.experts.behavior.scorer import model_from_checkpoint as beh_model
+    from xen_core.experts.behavior.train import horizon_errors, prepare_runs, windows
+    from xen_core.experts.interaction.scorer import model_from_checkpoint as int_model
+    from xen_core.experts.interaction.train import evaluate, pair_samples
+    from xen_core.inputs.tracks import read_tracks
 
     torch.set_num_threads(1)
-    clips = _fixture_clips(rng, n_clips=8)
-    ck, hist = train_interaction(clips, InteractionConfig(), epochs=4, val_clips=["c0", "c1"], progress=False)
-    held = _fixture_clips(np.random.default_rng(2), n_clips=3)
-    model = model_from_checkpoint(ck)
+    held = read_tracks([shared_data / "kitti_tracking" / "label_02" / f"{n:04d}.txt" for n in (13, 14, 15)], "kitti")
+    model = int_model(load_checkpoint(WEIGHTS_DIR / "interaction.pt", "interaction"))
     x = torch.from_numpy(np.concatenate(list(pair_samples(held, model.config).values())))
-    refs = reference_losses(x, model.config.tau_std)
-    assert evaluate(model, x)["loss"] < min(refs.values())
+    got, refs = evaluate(model, x)["loss"], reference_losses(x, model.config.tau_std)
+    assert got < min(refs.values()), (got, refs)
+    m = beh_model(load_checkpoint(WEIGHTS_DIR / "behavior.pt", "behavior"))
+    runs, trunk = prepare_runs(held, m.config, 10.0)
+    e = horizon_errors(m, runs, windows(runs), trunk)
+    assert e["loss"] < e["cv"], e
+    assert all(a < b for a, b in zip(e["per_horizon"]["model"], e["per_horizon"]["cv"])), e["per_horizon"]

@@ -10,7 +10,7 @@ from xen_core.scores.io import ClipScores
 
 
 def cal(mean=0.0):
-    return Calibration({e: ExpertCalibration(mean, 1.0, 1.645) for e in ("ffp", "str")})
+    return Calibration({e: ExpertCalibration(mean, 1.0, 1.645, "real") for e in ("ffp", "str")})
 
 
 def test_fused_threshold_is_the_quantile_of_the_fused_score(rng):
