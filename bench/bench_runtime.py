@@ -109,7 +109,7 @@ def bench_profile(name: str, frames: list[np.ndarray], n: int, threads: list[int
                                           extra_key=f"scene|{name}", check=x) for r in runtimes if r != "openvino-int8"}
         if "openvino-int8" in runtimes:
             compiled["openvino-int8"] = rtm.load_int8(int8, SceneStep(nets), step_inputs(nets, size), th,
-                                                      f"scene|{name}", x) or compiled["openvino"]
+                                                      f"scene|{name}") or compiled["openvino"]
 
         def net_fn(r):
             rt = compiled[r]

@@ -72,13 +72,13 @@ def eval_conv_ae(path, clip) -> dict:
             "mean_training_frame": float(np.mean(ref))}
 
 
-def eval_scene(path, clip) -> dict:
+def eval_scene(path, clip, runtime: str = "torch") -> dict:
     from xen_core.experts.scene.losses import neg_psnr as t_neg_psnr, str_loss
     from xen_core.experts.scene.scorer import SceneScorer, flow_tensor, image_tensor
     from xen_core.experts.scene.train import calibration_scores, extract_clip
     from xen_core.inputs.video import iter_frames
 
-    sc = SceneScorer.from_checkpoint(path, runtime="torch")
+    sc = SceneScorer.from_checkpoint(path, runtime=runtime, threads=1)
     c = extract_clip(Path(clip).stem, iter_frames(DATA / clip, rate=10.0), sc.features)
     s = calibration_scores(sc, c)
     ffp, strs = s.columns["ffp"], s.columns["str"]
@@ -91,7 +91,7 @@ def eval_scene(path, clip) -> dict:
             x = torch.cat([sc.nets.ofp(flow_tensor(c.flows[t - 3:t])),
                            torch.from_numpy(np.ascontiguousarray(c.disps[t]))[None, None]], 1)
             triv.append(float(str_loss(x.mean((2, 3), keepdim=True).expand_as(x), x, reduction="none")[0]))
-    return {"model": "scene", "clip": clip, "n": int(len(k)), "ffp": float(np.mean(ffp[k])),
+    return {"model": "scene", "runtime": sc.runtime.name, "clip": clip, "n": int(len(k)), "ffp": float(np.mean(ffp[k])),
             "copy_last_frame": float(np.mean(copy[k - 1])), "str": float(np.nanmean(strs)),
             "str_channel_mean": float(np.mean(triv))}
 
@@ -102,13 +102,14 @@ def main() -> int:
     ap.add_argument("--anopred", default=None, help="checkpoint (default: shipped)")
     ap.add_argument("--scene", default=None, help="checkpoint (default: shipped)")
     ap.add_argument("--conv-ae", default=None, help="checkpoint (default: shipped)")
+    ap.add_argument("--scene-runtime", default="torch", help="runtime of the scene scorer (auto: INT8 where shipped)")
     ap.add_argument("--clips", nargs="+", default=list(HELDOUT))
     args = ap.parse_args()
     torch.set_num_threads(1)
     out = []
     for m in args.models:
         for clip in args.clips:
-            r = {"anopred": lambda: eval_anopred(args.anopred, clip), "scene": lambda: eval_scene(args.scene, clip),
+            r = {"anopred": lambda: eval_anopred(args.anopred, clip), "scene": lambda: eval_scene(args.scene, clip, args.scene_runtime),
                  "conv_ae": lambda: eval_conv_ae(args.conv_ae, clip)}[m]()
             print(json.dumps(r), flush=True)
             out.append(r)
