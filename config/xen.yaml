@@ -19,6 +19,7 @@ scene_expert:
     threads: 1                 # intra-op threads of the model; the nodes' budgets sum to the 2 cores
     runtime: auto              # auto (fastest available) | torch | onnxruntime | openvino
     model_rate_hz: 10.0        # Hz the model was trained at; faster cameras are subsampled by stamp
+    period: 0                  # model-rate frames per scored frame (multi-rate); 0 = the registry's (xen score/evaluate run the same)
     image_topic: camera/image_raw
     image_transport: raw       # raw (sensor_msgs/Image) | compressed (<image_topic>/compressed)
     image_qos: sensor_data     # sensor_data (best effort: matches reliable and best-effort publishers) | reliable | default
@@ -28,6 +29,7 @@ interaction_expert:
     checkpoint: ""
     threads: 1
     model_rate_hz: 10.0
+    period: 0
     boxes_topic: tracks
     boxes_type: pointcloud2    # pointcloud2 (the xen box cloud) | vision_msgs (Detection2DArray, when installed)
     boxes_qos: sensor_data
@@ -42,6 +44,7 @@ behavior_expert:
     checkpoint: ""
     threads: 1
     model_rate_hz: 10.0
+    period: 0
     boxes_topic: tracks
     boxes_type: pointcloud2
     boxes_qos: sensor_data
@@ -65,6 +68,7 @@ fusion:
     calibration_file: ""       # calibration JSON (xen calibrate) overriding the experts' published ones
     model_rate_hz: 10.0        # Hz grid: scores in the same 1/rate cell are one frame; watchdog rate
     max_wait: 0.5              # (live) s (node clock) a frame waits for every live expert; int or float
+    period_wait: 0.0           # (live) ... and at most this many of an expert's periods (0 = max_wait only; --profile edge2: 1)
     stale_after: 1.0           # (live) s without a message -> expert stale; no fused frame -> blind
     alarm_when_blind: raise    # (live) raise (fail-safe) | hold (last fused alarm) | clear (false)
     alarm_mode: threshold      # (live) threshold (paper: score > tau) | hysteresis | k_of_n

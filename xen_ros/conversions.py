@@ -33,7 +33,9 @@ it can be imported):
   the low-passed raw score the fusion normalises); ``level`` is WARN when the
   expert alone is above its threshold tau (Sec. 5.1). Floats are written with
   ``repr`` so that they round-trip exactly; an invalid score (expert not
-  ready, bad input) has ``valid = false`` and ``raw = nan``.
+  ready, bad input, not scheduled) has ``valid = false`` and ``raw = nan``.
+  Every status also carries ``period``, the expert's model-rate frames per
+  scored frame (:func:`score_period`).
 * **Fusion state** (``xen/fusion/state``): a ``DiagnosticArray`` with one
   status ``xen/fusion`` (level WARN while the alarm is on) whose values are,
   in this order: ``score``, ``threshold``, ``alarm`` (``true``/``false``, the
@@ -46,7 +48,10 @@ it can be imported):
   an expert missing or stale, ``blind``: no usable input for ``stale_after``),
   ``fused`` (``false`` for a watchdog heartbeat: no frame was fused, the
   stamp is the node clock, score and states are ``nan``) and ``stale``
-  (comma-separated stale score sources). ``level``: ERROR when blind, WARN
+  (comma-separated stale score sources), ``fresh`` (comma-separated columns
+  whose last score is fresh: scored within its expert's period, issue 18)
+  and one ``fresh_for_<expert>`` per column (seconds a score of it stays
+  fresh, declared: its expert's period). ``level``: ERROR when blind, WARN
   while the alarm is on, else OK.
 * **Calibration** (``xen/<expert>/calibration``, latched): ``std_msgs/String``
   holding ``json.dumps(Calibration.to_dict())`` restricted to that expert's
@@ -527,17 +532,38 @@ def diagnostic_to_scores(msg: Any) -> tuple[int, dict[str, float | None]]:
     return stamp_to_ns(msg.header.stamp), out
 
 
+def score_period(msg: Any) -> int | None:
+    """The ``period`` (model-rate frames per score) an expert's score message declares, None without one."""
+    for st in msg.status:
+        if str(st.name).startswith(SCORE_PREFIX):
+            for kv in st.values:
+                if kv.key == "period":
+                    try:
+                        k = int(kv.value)
+                    except ValueError:
+                        raise ConversionError("scores", f"score message period {kv.value!r} is not an integer") \
+                            from None
+                    if k < 1:
+                        raise ConversionError("scores", f"score message period {k} is below 1")
+                    return k
+            return None
+    return None
+
+
 #: Health values of the fusion state.
 HEALTH = ("ok", "degraded", "blind")
 
 
 def fusion_state_to_msg(stamp_ns: int, frame_id: str, step: Any, alarm: bool, missing: Sequence[str] = (),
                         reset: bool = False, hardware_id: str = "fusion", health: str = "ok",
-                        stale: Sequence[str] = (), experts: Sequence[str] = (), threshold: float | None = None):
+                        stale: Sequence[str] = (), experts: Sequence[str] = (), threshold: float | None = None,
+                        fresh: Sequence[str] | None = None, fresh_for: Mapping[str, float] | None = None):
     """A :class:`xen_core.fusion.kalman.FusionStep` -> the fusion-state ``DiagnosticArray`` (layout in the module doc).
 
     ``step = None`` is a watchdog heartbeat (``fused = false``): ``experts`` names the ``x_``/``norm_``
-    keys (all ``nan``) and ``threshold`` the ensemble threshold.
+    keys (all ``nan``) and ``threshold`` the ensemble threshold. ``fresh``: the columns with a fresh score
+    (key ``fresh``; default: those that contributed); ``fresh_for``: ``{column: seconds a score stays fresh}``
+    (keys ``fresh_for_<column>``, the declared period of its expert).
     """
     from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 
@@ -558,7 +584,11 @@ def fusion_state_to_msg(stamp_ns: int, frame_id: str, step: Any, alarm: bool, mi
         kv += [(f"norm_{e}", fmt_float(v)) for e, v in step.normalized.items()]
         kv += [("contributed", ",".join(step.contributed)), ("missing", ",".join(missing)),
                ("reset", "true" if reset else "false")]
-    kv += [("health", health), ("fused", "false" if step is None else "true"), ("stale", ",".join(stale))]
+    if fresh is None:
+        fresh = () if step is None else step.contributed
+    kv += [("health", health), ("fused", "false" if step is None else "true"), ("stale", ",".join(stale)),
+           ("fresh", ",".join(fresh))]
+    kv += [(f"fresh_for_{e}", fmt_float(v)) for e, v in (fresh_for or {}).items()]
     level = (DiagnosticStatus.ERROR if health == "blind" else DiagnosticStatus.WARN if alarm
              else DiagnosticStatus.OK)
     message = "; ".join(m for m in ("alarm" if alarm else "", "" if health == "ok" else health) if m)
@@ -579,7 +609,7 @@ def msg_to_fusion_state(msg: Any) -> tuple[int, dict[str, Any]]:
             for kv in st.values:
                 if kv.value in ("true", "false"):
                     out[kv.key] = kv.value == "true"
-                elif kv.key in ("contributed", "missing", "stale"):
+                elif kv.key in ("contributed", "missing", "stale", "fresh"):
                     out[kv.key] = tuple(x for x in kv.value.split(",") if x)
                 elif kv.key == "health":
                     out[kv.key] = kv.value

@@ -537,3 +537,23 @@ def test_training_fails_loudly_when_ffp_does_not_beat_the_copy(tmp_path, rng):
         ck = train_scene([f"{a}@10", f"{b}@10"], TINY, epochs_ffp=1, epochs_str=1, size=SIZE, max_steps=1,
                          flow=DISFlow("ultrafast"), progress=False, log=None, residual=False)
     assert ck.meta["beats_copy"] is False
+
+
+@pytest.mark.parametrize("period", [2, 3])
+def test_scheduled_scores_are_the_full_rate_scores_of_their_frames(rng, period):
+    """Issue 18: with ``period`` k the networks run on frames 0, k, 2k, ... only (``update(frame, score=False)``
+    between: flow only); ``str`` of a scored frame and ``ffp`` of the frame after it (its prediction costs no
+    network) are exactly the scores of every-frame scoring, the other frames have none."""
+    from xen_core.experts.offline import ScoreSchedule, scheduled_update
+
+    frames = _scene_frames(rng, 13)
+    scorer = _scorer()
+    full = _run(scorer, frames)
+    sched = ScoreSchedule(period)
+    scorer.reset()
+    got = [scheduled_update(scorer, Frame(0.0, f), sched.due()) for f in frames]
+    for t, (g, f) in enumerate(zip(got, full)):
+        want_str = f["str"] if t % period == 0 else None
+        want_ffp = f["ffp"] if t % period == 1 else None
+        assert g.get("str") == want_str and g.get("ffp") == want_ffp, (t, g, f)
+    assert sum(g.get("str") is not None for g in got) >= 2 and sum(g.get("ffp") is not None for g in got) >= 2

@@ -370,3 +370,81 @@ def test_forward_gap_held_by_several_sources_loses_none():
     assert [c.stamp for c in out] == [k * FRAME + (gap if k >= 4 else 0) for k in range(8)]
     assert all(c.missing == () for c in out) and not al.dropped and al.time_jumps == 0
     assert [c.scores for c in out] == [row(k) for k in range(8)]
+
+
+# ----------------------------------------------------------------------------------------------- multi-rate
+def test_period_wait_bounds_the_wait_per_source():
+    """Rule 6: with period_wait 1, a frame waits for the period-2 scene at most 2 frames (0.2 s), for a
+    period-1 source at most 0.1 s, never more than max_wait."""
+    al = aligner(max_wait=0.5, periods={"scene": 2}, period_wait=1.0)
+    assert al.wait_of("scene") == pytest.approx(0.2) and al.wait_of("behavior") == pytest.approx(0.1)
+    al.add("interaction", 0, part("interaction", 0), 10.0)
+    al.add("behavior", 0, part("behavior", 0), 10.0)
+    assert al.poll(10.19) == []  # scene (period 2) still waited for
+    (c,) = al.poll(10.201)
+    assert c.missing == ("scene",)
+    al.add("scene", FRAME, part("scene", 1), 10.25)
+    al.add("interaction", FRAME, part("interaction", 1), 10.25)
+    assert al.poll(10.34) == []
+    (c,) = al.poll(10.351)  # behavior (period 1) waited for 0.1 s only
+    assert c.missing == ("behavior",)
+    assert aligner(max_wait=0.15, periods={"scene": 2}, period_wait=1.0).wait_of("scene") == pytest.approx(0.15)
+    assert aligner(max_wait=0.5, periods={"scene": 2}).wait_of("scene") == 0.5  # period_wait 0: max_wait only
+
+
+def test_late_score_of_a_slow_source_is_carried_while_fresh():
+    """Rule 6: a late scene score (period 2) is fused into the next cell (still fresh); one of period 1 is
+    dropped as late; a carried score that is no longer fresh is dropped as late too."""
+    al = aligner(max_wait=0.5, periods={"scene": 2}, period_wait=1.0)
+    for src in ("interaction", "behavior"):
+        al.add(src, 0, part(src, 0), 0.0)
+    (c0,) = al.poll(0.201)
+    assert c0.missing == ("scene",)
+    assert al.add("scene", 0, part("scene", 0), 0.21) == "carried"
+    assert al.add("behavior", 0, part("behavior", 0), 0.21) == "duplicate"
+    for src in ("interaction", "behavior"):
+        al.add(src, FRAME, part(src, 1), 0.22)
+    al.add("scene", FRAME, {"ffp": None, "str": None}, 0.23)  # scene's own message for cell 1 (not scheduled)
+    (c1,) = al.poll(0.23)
+    # the scene reported cell 1 itself: its carried score of cell 0 is superseded (counted late)
+    assert c1.carried == () and c1.contributed == ("scene", "interaction", "behavior")
+    assert al.dropped["late"] == 1 and al.carried == 0
+    al.add("interaction", 2 * FRAME, part("interaction", 2), 0.3)
+    al.add("behavior", 2 * FRAME, part("behavior", 2), 0.3)
+    (c2,) = al.poll(0.5)
+    assert c2.missing == ("scene",)
+    assert al.add("scene", 2 * FRAME, part("scene", 2), 0.51) == "carried"
+    for src in ("interaction", "behavior"):
+        al.add(src, 3 * FRAME, part(src, 3), 0.52)
+    (c3,) = al.poll(0.721)  # cell 3: the scene score of cell 2 is fresh (2 + period 2 > 3): carried
+    assert c3.carried == ("scene",) and c3.contributed == ("scene", "interaction", "behavior")
+    assert c3.scores["ffp"] == part("scene", 2)["ffp"] and c3.scores["int"] == part("interaction", 3)["int"]
+    assert al.carried == 1
+    # period 1: late is late
+    al2 = aligner(max_wait=0.1)
+    al2.add("interaction", 0, part("interaction", 0), 0.0)
+    al2.poll(0.2)
+    assert al2.add("scene", 0, part("scene", 0), 0.3) == "late"
+    # a carried score older than its period is dropped when the next cell comes
+    al3 = aligner(max_wait=0.1, periods={"scene": 2})
+    al3.add("interaction", 0, part("interaction", 0), 0.0)
+    al3.poll(0.2)
+    assert al3.add("scene", 0, part("scene", 0), 0.3) == "carried"
+    al3.add("interaction", 5 * FRAME, part("interaction", 5), 0.4)
+    (c,) = al3.poll(0.6)
+    assert c.carried == () and al3.dropped["late"] == 1
+
+
+def test_freshness_per_column():
+    from xen_core.fusion.freshness import Freshness
+
+    f = Freshness({"ffp": 2, "str": 2, "int": 1}, 10.0)
+    assert f.fresh_for("ffp") == pytest.approx(0.2) and f.fresh_for("int") == pytest.approx(0.1)
+    assert f.update(0, ["str", "int"]) == ("str", "int")
+    assert f.update(1, ["ffp"]) == ("ffp", "str")  # str scored at 0 is fresh at 1; int is not
+    assert f.update(2, ["int"]) == ("ffp", "int")
+    assert f.update(4, []) == ()
+    f.reset()
+    assert f.update(5, []) == ()
+    exact = Freshness({"ffp": 2}, 0.0)
+    assert exact.update(100, ["ffp"]) == ("ffp",) and exact.fresh(101) == ()

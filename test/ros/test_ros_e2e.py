@@ -91,8 +91,10 @@ def write_params(path: Path, node_params: dict) -> Path:
     return path
 
 
-def fake_graph_on_clip(tmp: Path, n: int, domain: int, max_wait: float, stale_after: float):
-    """A generated clip of ``n`` frames, its bag, and params running the test fakes with their calibration file.
+def fake_graph_on_clip(tmp: Path, n: int, domain: int, max_wait: float, stale_after: float,
+                       periods: dict[str, int] | None = None):
+    """A generated clip of ``n`` frames, its bag, and params running the test fakes with their calibration file
+    (``periods``: ``{expert: period}``, the expert nodes' ``period`` parameter).
 
     Returns ``(env, frames, tracks, bag, params)``.
     """
@@ -106,9 +108,11 @@ def fake_graph_on_clip(tmp: Path, n: int, domain: int, max_wait: float, stale_af
     cal.save(tmp / "cal.json")
     box = {"image_width": W, "image_height": H}
     params = write_params(tmp / "params.yaml", {
-        "scene_expert": {"scorer_class": "test_ros_nodes:FakeScene"},
-        "interaction_expert": {"scorer_class": "test_ros_nodes:FakeInteraction", **box},
-        "behavior_expert": {"scorer_class": "test_ros_nodes:FakeBehavior", **box},
+        "scene_expert": {"scorer_class": "test_ros_nodes:FakeScene", "period": (periods or {}).get("scene", 0)},
+        "interaction_expert": {"scorer_class": "test_ros_nodes:FakeInteraction", **box,
+                               "period": (periods or {}).get("interaction", 0)},
+        "behavior_expert": {"scorer_class": "test_ros_nodes:FakeBehavior", **box,
+                            "period": (periods or {}).get("behavior", 0)},
         "fusion": {"calibration_file": str(tmp / "cal.json"), "max_wait": max_wait, "stale_after": stale_after}})
     return env, frames, tracks, bag, params
 
@@ -280,6 +284,45 @@ def test_e2e_fake_scorers_match_offline(tmp_path):
     px = [{t: [b[0] * W, b[1] * H, b[2] * W, b[3] * H] for t, b in tb.get(f.index, {}).items()} for f in clip]
     expect, _ = offline_fused([f.image for f in clip], px, W, H)
     compare(tmp_path, env, bag, np.arange(1, n + 1), [e.score for e in expect], n)
+
+
+def test_e2e_multi_rate_fake_scorers_match_offline(tmp_path):
+    """Issue 18: slow experts (scene every 2nd frame, behavior every 3rd; the scene fake advances its state on
+    the others through the ``score=False`` hook, the behavior fake has none) replayed in lockstep: every fused
+    frame equals ``score_frames`` with the same periods + ``fuse_clip``, frame by frame; the slow experts
+    contribute on their frames only, and the fusion state says they stay fresh in between."""
+    from test_ros_nodes import FakeBehavior, FakeInteraction, FakeScene
+
+    from xen_core import EXPERTS
+    from xen_core.experts.offline import score_frames
+    from xen_core.fusion.kalman import XenFusion, fuse_clip
+    from xen_core.inputs.frame import Frame
+    from xen_core.inputs.tracks import read_tracks
+    from xen_core.inputs.video import read_clip
+    from xen_ros.tools.bag import read_outputs
+
+    n, periods = 30, {"scene": 2, "behavior": 3}
+    env, frames, tracks, bag, params = fake_graph_on_clip(tmp_path, n, 60 + (os.getpid() + 7) % 30, max_wait=3.0,
+                                                          stale_after=5.0, periods=periods)
+    run_graph_on_bag(tmp_path, env, params, bag, lockstep=True)
+    clip = read_clip(frames, FPS, None)
+    tb = next(iter(read_tracks(tracks, "csv", (W, H), FPS).values())).boxes
+    # the boxes as the nodes get them: pixels (the bag), normalised again (as offline_fused does)
+    px = [{t: [b[0] * W, b[1] * H, b[2] * W, b[3] * H] for t, b in tb.get(f.index, {}).items()} for f in clip]
+    nb = [{t: [b[0] / W, b[1] / H, b[2] / W, b[3] / H] for t, b in p.items()} for p in px]
+    raw = score_frames({"scene": FakeScene(), "interaction": FakeInteraction(), "behavior": FakeBehavior()},
+                       [Frame(k / FPS, f.image, nb[k], f.index) for k, f in enumerate(clip)], periods=periods)
+    assert np.isnan(raw.columns["beh"][4]) and np.isfinite(raw.columns["beh"][3])  # the schedule ran offline
+    cal = FakeScene.calibration.merged(FakeInteraction.calibration).merged(FakeBehavior.calibration)
+    off = fuse_clip(XenFusion(cal, EXPERTS), raw)
+    compare(tmp_path, env, bag, np.arange(1, n + 1), off.columns["score"], n)
+    _, states, _ = read_outputs(tmp_path / "out_bag")
+    for k, (_, st) in enumerate(states):
+        have = {c for c in EXPERTS if np.isfinite(raw.columns[c][k])}
+        assert set(st["contributed"]) == have, f"frame {k + 1}: online {st['contributed']} offline {have}"
+    assert all(set(st["fresh"]) == set(EXPERTS) for _, st in states[6:]), [st["fresh"] for _, st in states]
+    assert states[-1][1]["fresh_for_beh"] == pytest.approx(0.3) and states[-1][1]["fresh_for_int"] == pytest.approx(0.1)
+    assert all(st["health"] == "ok" for _, st in states[6:])
 
 
 # ----------------------------------------------------------------------------------------------- real experts

@@ -46,12 +46,12 @@ class FakeScene:
     def reset(self):
         self.n = 0
 
-    def update(self, frame):
+    def update(self, frame, score=True):
         rgb = frame.image
         if not (isinstance(rgb, np.ndarray) and rgb.dtype == np.uint8 and rgb.ndim == 3 and rgb.shape[2] == 3):
             raise XenError("expected RGB uint8")
         self.n += 1
-        if self.n < 2:
+        if self.n < 2 or not score:  # score=False: the multi-rate hook (state advanced, no score)
             return {"ffp": None, "str": None}
         return {"ffp": float(rgb.mean()) / 255.0 - 1.0, "str": float(rgb[..., 0].std()) / 100.0}
 

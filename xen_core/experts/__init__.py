@@ -35,6 +35,13 @@ class ExpertSpec:
         reference: A trivial reference of the evaluation report (``xen_core.eval.events``): no weights, no
             calibration, never fused, not a baseline; ``xen evaluate`` scores it beside every method.
         lowpass: Columns that go through the causal Butterworth low-pass before normalisation (Sec. 4.2, 4.3).
+        period: The rate the expert sustains, in model-rate frames per scored frame: 1 scores every frame
+            (:data:`xen_core.MODEL_RATE_HZ`), ``k`` every k-th one (:class:`xen_core.experts.offline.ScoreSchedule`:
+            frames 0, k, 2k, ... after a reset). The scorer still sees every frame (``update(frame, score=False)``
+            in between when it has that hook), so its causal state is that of every frame. Its scores stay
+            fresh for ``period`` frames (:mod:`xen_core.fusion.freshness`); the fusion skips the expert's
+            Kalman update on the frames without a score. The same schedule runs live (the expert node) and
+            offline (:func:`xen_core.experts.offline.score_frames`), so live equals offline frame by frame.
     """
 
     name: str
@@ -45,6 +52,15 @@ class ExpertSpec:
     fused: bool = True
     lowpass: tuple[str, ...] = ()
     reference: bool = False
+    period: int = 1
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.period, int) or isinstance(self.period, bool) or self.period < 1:
+            raise XenError(f"expert {self.name}: period must be an integer >= 1, got {self.period!r}")
+
+    def fresh_s(self, model_rate_hz: float) -> float:
+        """Seconds a score of this expert stays fresh: ``period`` model-rate frames."""
+        return self.period / model_rate_hz if model_rate_hz > 0 else 0.0
 
     @property
     def node(self) -> str:
@@ -81,6 +97,9 @@ class ExpertSpec:
         return cls.from_checkpoint(checkpoint or None, **{k: v for k, v in options.items() if k in accepted})
 
 
+#: Every entry scores every model-rate frame (``period=1``): measured on the quiet 2-core target, the scene
+#: expert's ``update`` p50 is ~100 ms (issue 18), so a live 10 Hz graph there needs ``period=2`` for it until
+#: its own speed-up lands; changing a period changes ``xen evaluate``'s numbers too (same schedule offline).
 REGISTRY: dict[str, ExpertSpec] = {
     s.name: s
     for s in (

@@ -5,6 +5,10 @@
 :func:`score_frames` steps scorers over it with ``update(frame)`` and collects their columns into one
 :class:`~xen_core.scores.io.ClipScores`. ``xen score``, ``xen evaluate``, ``xen calibrate`` and the
 trainers' calibration all go through these two functions, which is why online equals offline.
+
+**Schedule** (multi-rate ensemble, issue 18). An expert of registry ``period`` k scores the frames 0, k, 2k, ...
+after a reset (:class:`ScoreSchedule`) and only advances its state on the others (:func:`scheduled_update`);
+the expert node runs the same two, so a slow expert's live scores equal these frame by frame.
 """
 from __future__ import annotations
 
@@ -57,8 +61,65 @@ def clip_frames(source: Any = None, tracks: Mapping[int, Boxes] | None = None, *
             yield Frame(t, None, tracks.get(f, {}), f)
 
 
+class ScoreSchedule:
+    """Which frames an expert of period ``period`` scores: 0, k, 2k, ... counted from :meth:`reset`.
+
+    Args:
+        period: Model-rate frames per scored frame (``ExpertSpec.period``; 1 = every frame).
+    """
+
+    def __init__(self, period: int = 1) -> None:
+        if int(period) < 1:
+            raise ValueError(f"period must be >= 1, got {period}")
+        self.period = int(period)
+        self.reset()
+
+    def reset(self) -> None:
+        """Start a new stream: the next frame is scored."""
+        self.frames = 0
+
+    def due(self) -> bool:
+        """Advance by one frame; True when that frame is to be scored."""
+        d = self.frames % self.period == 0
+        self.frames += 1
+        return d
+
+
+def takes_score_flag(scorer: Any) -> bool:
+    """The scorer's ``update`` has the ``score`` keyword (it can advance its state without scoring)."""
+    import inspect
+
+    try:
+        return "score" in inspect.signature(scorer.update).parameters
+    except (TypeError, ValueError):
+        return False
+
+
+def scheduled_update(scorer: Any, frame: Frame, due: bool, score_flag: bool | None = None) -> dict[str, Any]:
+    """One frame through ``scorer`` under its schedule.
+
+    Due: ``scorer.update(frame)``. Not due: ``scorer.update(frame, score=False)`` when it has that hook (it
+    advances its causal state, e.g. the scene expert's flow, and returns the scores that come for free, maybe
+    none), else ``scorer.update(frame)`` with its scores discarded (the state is right; nothing is saved).
+
+    Args:
+        scorer: A streaming scorer.
+        frame: The model-rate frame.
+        due: :meth:`ScoreSchedule.due` for this frame.
+        score_flag: :func:`takes_score_flag` of the scorer (computed when None).
+    """
+    if due:
+        return scorer.update(frame)
+    if score_flag is None:
+        score_flag = takes_score_flag(scorer)
+    if score_flag:
+        return dict(scorer.update(frame, score=False) or {})
+    scorer.update(frame)
+    return {}
+
+
 def score_frames(scorers: Mapping[str, Any], frames: Iterable[Frame], progress: bool = False,
-                 desc: str = "score") -> ClipScores:
+                 desc: str = "score", periods: Mapping[str, int] | None = None) -> ClipScores:
     """Step every scorer over the same frames (each reset first) and collect their columns.
 
     Args:
@@ -66,13 +127,17 @@ def score_frames(scorers: Mapping[str, Any], frames: Iterable[Frame], progress: 
         frames: One clip's model-rate frames (:func:`clip_frames`).
         progress: A tqdm bar over the frames.
         desc: Its label.
+        periods: ``{name: period}`` overriding the registry's ``period`` (the schedule of
+            :class:`ScoreSchedule`); the expert node's ``period`` parameter is the live counterpart.
 
     Returns:
-        ``ClipScores(frame numbers, {column: values})``, NaN where a scorer returned None.
+        ``ClipScores(frame numbers, {column: values})``, NaN where a scorer returned None or was not due.
     """
     from tqdm import tqdm
 
     specs: dict[str, ExpertSpec] = {name: get(name) for name in scorers}
+    sched = {name: ScoreSchedule((periods or {}).get(name) or specs[name].period) for name in scorers}
+    flags = {name: takes_score_flag(s) for name, s in scorers.items()}
     for s in scorers.values():
         s.reset()
     numbers: list[int] = []
@@ -80,7 +145,7 @@ def score_frames(scorers: Mapping[str, Any], frames: Iterable[Frame], progress: 
     for i, fr in enumerate(tqdm(frames, desc=desc, unit="frame", disable=not progress, leave=False)):
         numbers.append(fr.index if fr.index is not None else i)
         for name, s in scorers.items():
-            out = s.update(fr)
+            out = scheduled_update(s, fr, sched[name].due(), flags[name])
             for c in specs[name].columns:
                 v = out.get(c)
                 cols[c].append(np.nan if v is None else float(v))

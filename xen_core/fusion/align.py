@@ -42,6 +42,15 @@ Alignment rule:
    camera stopped), the first message after the silence restarts these clocks: the sources that come back
    a little later are waited for, not taken as stale.
 
+6. **Multi-rate sources** (issue 18). Each source has a ``period`` (model-rate frames per score; 1 by default,
+   :meth:`StampAligner.set_period`). With ``period_wait > 0`` a cell waits for source ``s`` at most
+   ``period_wait * period_s / model_rate_hz`` seconds after its first score (and never more than ``max_wait``):
+   a slow expert never holds the others back beyond its declared period. A score of a source of period
+   ``k > 1`` that arrives for a cell already emitted is still **fresh** while the next emitted cell is within
+   ``k`` cells of its own: it is *carried* into that cell (counted in :attr:`StampAligner.carried`, listed
+   in :attr:`FusedCell.carried`) instead of being dropped as ``late``; a period-1 source's late score stays
+   ``late``. In lockstep or with no delay nothing is carried, so the fused frames equal the offline ones.
+
 Times: ``stamp`` is integer nanoseconds (the message stamp); ``now`` is seconds on any clock that the caller
 uses consistently (the fusion node passes its ROS clock, so ``use_sim_time`` is honoured). A clock that
 jumps back clamps the arrival times to the new ``now``.
@@ -72,6 +81,7 @@ class FusedCell:
         missing: Sources that did not (stale ones included).
         reset: True on the first cell after :meth:`StampAligner.reset` or a time jump.
         t_first: ``now`` when its first score arrived.
+        carried: Sources whose score in ``scores`` is a late, still fresh score of an earlier cell (rule 6).
     """
 
     stamp: int
@@ -82,6 +92,7 @@ class FusedCell:
     missing: tuple[str, ...]
     reset: bool
     t_first: float
+    carried: tuple[str, ...] = ()
 
 
 @dataclass
@@ -129,22 +140,44 @@ class StampAligner:
         max_wait: Seconds a cell waits for every expected source after its first score arrived.
         stale_after: Seconds without a message (or stamp lag) after which a source is stale.
         jump_threshold: Seconds; a stamp this far from its source's previous one is a discontinuity.
+        periods: ``{source: period}`` in model-rate frames (rule 6; default 1 each).
+        period_wait: Rule 6: a cell waits for a source at most this many of its periods; 0: ``max_wait`` only.
     """
 
     def __init__(self, sources: Mapping[str, Sequence[str]], model_rate_hz: float = MODEL_RATE_HZ,
-                 max_wait: float = 0.5, stale_after: float = 1.0, jump_threshold: float = 1.0) -> None:
+                 max_wait: float = 0.5, stale_after: float = 1.0, jump_threshold: float = 1.0,
+                 periods: Mapping[str, int] | None = None, period_wait: float = 0.0) -> None:
         if not sources:
             raise XenError("the stamp aligner needs at least one source")
-        if model_rate_hz < 0 or max_wait < 0 or stale_after <= 0 or jump_threshold <= 0:
+        if model_rate_hz < 0 or max_wait < 0 or stale_after <= 0 or jump_threshold <= 0 or period_wait < 0:
             raise XenError(f"bad aligner settings: model_rate_hz={model_rate_hz} (>= 0), max_wait={max_wait} "
-                           f"(>= 0), stale_after={stale_after} (> 0), jump_threshold={jump_threshold} (> 0)")
+                           f"(>= 0), stale_after={stale_after} (> 0), jump_threshold={jump_threshold} (> 0), "
+                           f"period_wait={period_wait} (>= 0)")
         self.columns = {s: tuple(c) for s, c in sources.items()}
         self.sources = tuple(self.columns)
         self.model_rate_hz = float(model_rate_hz)
         self.max_wait = float(max_wait)
         self.stale_after = float(stale_after)
         self.jump_threshold = float(jump_threshold)
+        self.period_wait = float(period_wait)
+        self.periods = {s: 1 for s in self.sources}
+        for s, k in (periods or {}).items():
+            self.set_period(s, k)
         self.reset()
+
+    def set_period(self, source: str, period: int) -> None:
+        """``source`` scores one model-rate frame in ``period`` (rule 6)."""
+        if source not in self.columns:
+            raise XenError(f"unknown source {source!r}")
+        if int(period) < 1:
+            raise XenError(f"period of {source} must be >= 1, got {period}")
+        self.periods[source] = int(period)
+
+    def wait_of(self, source: str) -> float:
+        """Seconds a cell waits for ``source`` after its first score (rule 6, capped by ``max_wait``)."""
+        if self.period_wait > 0 and self.model_rate_hz > 0:
+            return min(self.max_wait, self.period_wait * self.periods[source] / self.model_rate_hz)
+        return self.max_wait
 
     # -- state
     def reset(self) -> None:
@@ -154,6 +187,8 @@ class StampAligner:
         self.epoch = 0
         self.time_jumps = 0
         self.emitted = 0
+        self.carried = 0
+        self._carry: dict[str, tuple[tuple[int, int], dict[str, float | None]]] = {}  # source -> (key, scores)
         self._pending: dict[tuple[int, int], _Pending] = {}  # (epoch, cell) ->
         self._cells: dict[tuple[int, int], int] = {}  # (epoch, cell) -> the stamp standing for it
         self._last_key: tuple[int, int] | None = None  # last emitted (epoch, cell)
@@ -314,6 +349,13 @@ class StampAligner:
             if self._epoch_first is None:
                 self._epoch_first = stamp
         if self._last_key is not None and key <= self._last_key:
+            if (st.epoch == self.epoch and key[0] == self._last_key[0] and self.model_rate_hz > 0
+                    and self._last_key[1] + 1 < key[1] + self.periods[source]):
+                # rule 6: late but still fresh for the next cell: carried into it (a newer one replaces it)
+                if source in self._carry:
+                    self._drop("late")
+                self._carry[source] = (key, vals)
+                return "carried"
             return self._drop("late" if st.epoch == self.epoch else "old_epoch")
         p = self._pending.get(key)
         if p is None:
@@ -359,8 +401,9 @@ class StampAligner:
         while self._pending:
             key = min(self._pending)
             p = self._pending[key]
-            waiting = [s for s in self.sources if s not in p.got and self._may_report(s, key)]
-            if waiting and now - p.t_first < self.max_wait:
+            waiting = [s for s in self.sources if s not in p.got and self._may_report(s, key)
+                       and now - p.t_first < self.wait_of(s)]
+            if waiting:
                 break
             out.append(self._emit(key))
         return out
@@ -375,12 +418,22 @@ class StampAligner:
 
     def _emit(self, key: tuple[int, int]) -> FusedCell:
         p = self._pending.pop(key)
+        carried = []
+        for src, (ckey, vals) in list(self._carry.items()):
+            del self._carry[src]
+            if ckey[0] == key[0] and src not in p.got and key[1] < ckey[1] + self.periods[src]:
+                p.got[src] = vals  # rule 6: still fresh
+                carried.append(src)
+                self.carried += 1
+            else:
+                self._drop("late")
         scores: dict[str, float | None] = {}
         for src in self.sources:
             scores.update(p.got.get(src, {}))
         reset = self._last_key is None or self._last_key[0] != key[0]
         cell = FusedCell(p.stamp, key[1], key[0], scores, tuple(s for s in self.sources if s in p.got),
-                         tuple(s for s in self.sources if s not in p.got), reset, p.t_first)
+                         tuple(s for s in self.sources if s not in p.got), reset, p.t_first,
+                         tuple(s for s in self.sources if s in carried))
         self._last_key = key
         self.emitted += 1
         return cell

@@ -26,6 +26,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--tracker", action="store_true",
                    help="also run the tracker node (detector + tracker: camera in, boxes on 'tracks' out), so a "
                         "camera topic alone drives the box experts")
+    p.add_argument("--profile", default=None, metavar="NAME",
+                   help="deployment profile: thread budgets and fusion timing for a target (edge2: 2-core CPU, "
+                        "one sleeping intra-op thread per node, the fusion waits at most an expert's period); "
+                        "merged over --params, changes no score (docs/ros.md, Profiles)")
     p.add_argument("--use-sim-time", action="store_true", help="every node follows /clock (bag replay)")
     p.add_argument("--single-process", action="store_true",
                    help="every node in this one process on one executor (same node names and topics; torch and "
@@ -52,16 +56,29 @@ def run(args: argparse.Namespace) -> int:
     ros_args = list(args.ros_args)
     if args.use_sim_time:
         ros_args += ["-p", "use_sim_time:=true"]
+    params = args.params or config_file("xen.yaml")
+    env = None
+    if args.profile:
+        import os
+
+        from xen_ros.tools.profiles import apply_profile
+
+        env = dict(os.environ)
+        params = apply_profile(params, args.profile, env)
+        if args.single_process:  # this process runs the nodes: its pools are sized from here on
+            for k, v in env.items():
+                os.environ.setdefault(k, v)
+        print(f"[xen run] profile {args.profile}: {params}", flush=True)
     if args.single_process:
         from xen_ros.tools.install import ensure_fastdds_profile
         from xen_ros.tools.single_process import run_single_process
 
         ensure_fastdds_profile()
-        return run_single_process(args.params or config_file("xen.yaml"), parse_expert_nodes(args.experts),
+        return run_single_process(params, parse_expert_nodes(args.experts),
                                   ros_args, args.fusion_experts or "", tracker=args.tracker)
-    launcher = Launcher(args.params or config_file("xen.yaml"), parse_expert_nodes(args.experts), ros_args,
+    launcher = Launcher(params, parse_expert_nodes(args.experts), ros_args,
                         restart=not args.no_restart, restart_delay=args.restart_delay,
                         max_restarts=args.max_restarts, shutdown_timeout=args.shutdown_timeout,
                         fusion_experts=args.fusion_experts, max_backoff=args.max_backoff,
-                        healthy_after=args.healthy_after, tracker=args.tracker)
+                        healthy_after=args.healthy_after, tracker=args.tracker, env=env)
     return launcher.run()

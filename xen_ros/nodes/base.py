@@ -379,6 +379,10 @@ class ExpertNode(XenNode):
         threads = int(self.declare_param("threads", 1, "intra-op threads of this node's model (0: the runtime's "
                                          "default). The nodes share the CPU: give each a budget that sums to the "
                                          "cores", read_only=True, min_value=0, max_value=256))
+        period = int(self.declare_param("period", 0, "model-rate frames per scored frame (multi-rate ensemble): "
+                                        "k scores frames 0, k, 2k, ... after a reset and only advances the "
+                                        "scorer on the others, as xen score/evaluate do; 0: the registry's "
+                                        f"period ({spec.period})", read_only=True, min_value=0, max_value=1000))
         runtime = self.declare_param("runtime", "auto", "inference runtime for experts that offer one",
                                      read_only=True, choices=("auto", "torch", "onnxruntime", "openvino"))
         self.qos_names = {k: self.declare_param(f"{k}_qos", "sensor_data", f"QoS of the {k} subscription: "
@@ -390,9 +394,22 @@ class ExpertNode(XenNode):
             import torch
 
             torch.set_num_threads(threads)
+            try:
+                import cv2
+
+                cv2.setNumThreads(threads)  # flow, resizes (process-wide, like torch's)
+            except ImportError:
+                pass
+        self.threads = threads
         if scorer is None:
             scorer = spec.build(ckpt or None, cls_path, threads=threads, runtime=runtime)
         self.scorer = scorer
+        from xen_core.experts.offline import ScoreSchedule, takes_score_flag
+
+        self.schedule = ScoreSchedule(period or spec.period)
+        self.score_flag = takes_score_flag(scorer)
+        self.due = True  # the schedule's verdict on the frame being scored (score_frame)
+        self.unscheduled = 0
         cal = getattr(scorer, "calibration", None) or Calibration()
         self.cal = {e: cal.experts[e] for e in spec.columns if e in cal.experts}
         self.normalizers = {e: ScoreNormalizer(e, cal) for e in spec.columns}
@@ -435,6 +452,7 @@ class ExpertNode(XenNode):
         """A time jump: restart the scorer and the rate grid."""
         self.scorer.reset()
         self.subsampler.reset()
+        self.schedule.reset()
         for n in self.normalizers.values():
             n.reset()
         self.resets += 1
@@ -455,7 +473,10 @@ class ExpertNode(XenNode):
 
     def publish_scores(self, stamp_ns: int, frame_id: str, raw: Mapping[str, float | None], t_in: float,
                        message: str = "") -> None:
-        """Publish one frame's raw scores (None = no score) with normalised value and WARN level."""
+        """Publish one frame's raw scores (None = no score) with normalised value and WARN level.
+
+        ``message`` goes with the columns without a score; every status carries the expert's ``period``
+        (the fusion takes its schedule from it)."""
         values = {}
         for e in self.spec.columns:
             v = raw.get(e)
@@ -463,18 +484,24 @@ class ExpertNode(XenNode):
             norm = self.normalizers[e]
             signal, z = norm.update(v)
             values[e] = cv.ScoreValue(v, z, norm.above_threshold(signal),
-                                      signal if norm.lowpass is not None else None, message)
+                                      signal if norm.lowpass is not None else None, message if v is None else "")
         if all(s.raw is None for s in values.values()):
-            self.not_ready += 1
-        self.pub.publish(cv.scores_to_diagnostic(stamp_ns, frame_id, values, self.get_name()))
+            if self.due:
+                self.not_ready += 1
+            else:
+                self.unscheduled += 1
+        self.pub.publish(cv.scores_to_diagnostic(stamp_ns, frame_id, values, self.get_name(),
+                                                 {"period": self.schedule.period}))
         self.meter("out").tick()
         self.latency.add((time.monotonic() - t_in) * 1e3)
 
     def score_frame(self, stamp_ns: int, frame_id: str, t_in: float, fn: Callable[[], Mapping[str, Any]]) -> None:
-        """Run ``fn`` (the scorer update) and publish; a failure publishes an invalid score and is counted."""
+        """Run ``fn`` (the scorer update, which reads :attr:`due`: the schedule's verdict on this frame) and
+        publish; a failure publishes an invalid score and is counted."""
+        self.due = self.schedule.due()
         try:
             raw = fn()
-            msg = ""
+            msg = "" if self.due else "not scheduled"
         except cv.ConversionError as e:
             self.bad(e.reason, str(e))
             raw, msg = {}, f"bad input: {e.reason}"
@@ -490,6 +517,10 @@ class ExpertNode(XenNode):
         level, msg, values = super().diagnostics_values()
         values["skipped_by_rate"] = self.skipped
         values["frames_not_ready"] = self.not_ready
+        values["period"] = self.schedule.period
+        values["threads"] = self.threads
+        values["runtime"] = str(getattr(getattr(self.scorer, "runtime", None), "name", "torch"))
+        values["frames_not_scheduled"] = self.unscheduled
         bb = getattr(self.scorer, "bad_boxes", None)
         if bb is not None:
             values["bad_boxes"] = int(bb)

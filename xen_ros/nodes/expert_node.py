@@ -9,7 +9,10 @@ The node is the same for every expert (``xen_core.experts.REGISTRY``); only the 
   or both, paired by stamp), drops frames that are not on the model-rate grid *before* decoding them, builds
   one :class:`xen_core.inputs.frame.Frame` per model-rate stamp and calls ``scorer.update(frame)``, exactly
   as ``xen score`` does offline;
-* it publishes the frame's raw and normalised scores on ``xen/<name>/scores``.
+* it publishes the frame's raw and normalised scores on ``xen/<name>/scores``;
+* an expert of ``period`` k > 1 (the registry's, or the ``period`` parameter) scores every k-th model-rate frame
+  and only advances its scorer on the others (:func:`xen_core.experts.offline.scheduled_update`, as offline),
+  still publishing one message per frame (no score: ``not scheduled``), so the fusion never waits for it.
 
 A frame whose conversion fails is still published, with no score, and counted in ``/diagnostics``; no
 callback ever raises.
@@ -23,6 +26,7 @@ from typing import Any
 
 from xen_core.errors import XenError
 from xen_core.experts import get
+from xen_core.experts.offline import scheduled_update
 from xen_core.inputs.frame import Frame
 from xen_ros import conversions as cv
 from xen_ros.nodes.base import ExpertNode, spin_node, steady_clock
@@ -178,7 +182,7 @@ class GenericExpertNode(ExpertNode):
             boxes = self.boxes_in.boxes(boxes_msg, size)
         elif self.need_boxes:
             boxes = {}
-        return self.scorer.update(Frame(stamp * 1e-9, rgb, boxes))
+        return scheduled_update(self.scorer, Frame(stamp * 1e-9, rgb, boxes), self.due, self.score_flag)
 
     # -- two inputs: pair by stamp
     def _add(self, stamp: int, key: str, msg: Any, t_in: float) -> None:

@@ -30,10 +30,11 @@ from xen_core.errors import XenError
 from xen_core.experts import fused_experts
 from xen_core.fusion.alarm import ALARM_MODES, AlarmGate
 from xen_core.fusion.align import DROP_REASONS, FusedCell, StampAligner
+from xen_core.fusion.freshness import Freshness
 from xen_core.fusion.kalman import START_MODES, XenFusion, parse_experts
 from xen_core.scores.calibration import Calibration
 from xen_ros import conversions as cv
-from xen_ros.nodes.base import XenNode, spin_node, steady_clock
+from xen_ros.nodes.base import Latency, XenNode, spin_node, steady_clock
 
 #: What the alarm topic carries while the fusion is blind.
 BLIND_POLICIES = ("raise", "hold", "clear")
@@ -64,6 +65,11 @@ class FusionNode(XenNode):
                                "watchdog rate", read_only=True, min_value=0.0, max_value=1000.0)
         max_wait = P("max_wait", 0.5, "seconds (node clock) a frame waits for every live expert after its first "
                                       "score arrived", min_value=0.0, max_value=600.0, on_set=self._set_max_wait)
+        period_wait = P("period_wait", 0.0, "a frame waits for an expert at most this many of its periods "
+                                            "(model-rate frames per score, from its score messages) after the "
+                                            "frame's first score, capped by max_wait: bounded latency with a slow "
+                                            "expert; 0: max_wait only", min_value=0.0, max_value=1000.0,
+                        on_set=self._set_period_wait)
         self.stale_after = P("stale_after", 1.0, "an expert that sent nothing for this long (s, node clock, or "
                                                  "stamp lag) is stale and not waited for; no fused frame for this "
                                                  "long = blind", min_value=0.01, max_value=3600.0,
@@ -95,7 +101,13 @@ class FusionNode(XenNode):
         self.specs = {s.name: s for s in fused_experts() if set(s.columns) & set(self.experts)}
         self.sources = tuple(self.specs)
         self.aligner = StampAligner({n: [c for c in s.columns if c in self.experts] for n, s in self.specs.items()},
-                                    self.model_rate_hz, max_wait, self.stale_after, self.jump_threshold)
+                                    self.model_rate_hz, max_wait, self.stale_after, self.jump_threshold,
+                                    {n: s.period for n, s in self.specs.items()}, period_wait)
+        # which experts are fresh, and for how long a score stays fresh (the expert's period on the grid)
+        self.freshness = Freshness({c: s.period for s in self.specs.values() for c in s.columns if c in self.experts},
+                                   self.model_rate_hz)
+        self.last_fresh: tuple[str, ...] = ()
+        self.compute = Latency()  # fuse(): filter + alarm + publishing, per frame (latency = wait + this)
         self.override = calibration if calibration is not None else (Calibration.load(cal_file) if cal_file
                                                                      else None)
         self.received: dict[str, Calibration] = {}
@@ -159,6 +171,9 @@ class FusionNode(XenNode):
     # -- live parameters
     def _set_max_wait(self, v: float) -> None:
         self.aligner.max_wait = v
+
+    def _set_period_wait(self, v: float) -> None:
+        self.aligner.period_wait = v
 
     def _set_stale_after(self, v: float) -> None:
         self.stale_after = self.aligner.stale_after = v
@@ -229,6 +244,14 @@ class FusionNode(XenNode):
     def on_scores(self, src: str, msg: Any) -> None:
         self.meter(f"{src}_in").tick()
         stamp, values = cv.diagnostic_to_scores(msg)
+        period = cv.score_period(msg)
+        if period is not None and period != self.aligner.periods[src]:
+            self.aligner.set_period(src, period)
+            for c in self.specs[src].columns:
+                if c in self.experts:
+                    self.freshness.set_period(c, period)
+            self.get_logger().info(f"{src} expert scores one frame in {period}: fresh for "
+                                   f"{self.freshness.fresh_for(self.specs[src].columns[0]):g} s")
         now = self.now()
         if self.fusion is None:
             self.waiting_calibration += 1
@@ -278,6 +301,9 @@ class FusionNode(XenNode):
         self._stale = stale
 
     def fuse(self, cell: FusedCell, now: float) -> None:
+        t_compute = time.perf_counter()
+        if cell.reset:
+            self.freshness.reset()
         if cell.reset and self.fused:
             self.fusion.reset()
             self.gate.reset()
@@ -286,14 +312,19 @@ class FusionNode(XenNode):
         step = self.fusion.update(cell.scores)
         alarm = self.gate.update(step.score, step.threshold)
         stale = self.stale_sources()
-        # a source that reported without a score (not ready, bad input) leaves its columns out of the
-        # score just as a missing source does: the planner sees degraded, not ok
-        no_score = tuple(e for e in self.experts if e not in step.contributed)
-        health = "ok" if not cell.missing and not no_score and not stale else "degraded"
+        fresh = self.freshness.update(cell.cell, step.contributed)
+        # a column without a fresh score (a source missing, or reporting without a score: not ready, bad
+        # input) is out of the score: the planner sees degraded, not ok. A slow expert (period k) between its
+        # scored frames is fresh: its score of the last k frames stands (issue 18).
+        no_score = tuple(e for e in self.experts if e not in fresh)
+        health = "ok" if not no_score and not stale else "degraded"
         self.score_pub.publish(self.Float32(data=float(step.score)))
         self.alarm_pub.publish(self.Bool(data=bool(alarm)))
         self.state_pub.publish(cv.fusion_state_to_msg(cell.stamp, self.frame_id, step, alarm, cell.missing,
-                                                      cell.reset, self.get_name(), health, stale))
+                                                      cell.reset, self.get_name(), health, stale,
+                                                      fresh=fresh, fresh_for={e: self.freshness.fresh_for(e)
+                                                                              for e in self.experts}))
+        self.last_fresh = fresh
         self.last_alarm, self.last_missing, self.last_fused_at, self.last_stamp = alarm, cell.missing, now, cell.stamp
         self.last_no_score = no_score
         self.fused += 1
@@ -303,6 +334,7 @@ class FusionNode(XenNode):
         t0 = self._t_steady.pop(cell.cell, None)
         if t0 is not None:  # steady time: a simulated clock would quantise the latency
             self.latency.add((time.monotonic() - t0) * 1e3)
+        self.compute.add((time.perf_counter() - t_compute) * 1e3)
         self._set_health(health)
 
     def stale_sources(self) -> list[str]:
@@ -323,7 +355,7 @@ class FusionNode(XenNode):
         now = self.now()
         if not self.is_blind(now):
             if self.health == "blind" and self.fused:
-                self._set_health("degraded" if self.stale_sources() or self.last_missing or self.last_no_score
+                self._set_health("degraded" if self.stale_sources() or self.last_no_score
                                  else "ok")
             return
         alarm = {"raise": True, "clear": False, "hold": self.last_alarm}[self.alarm_when_blind]
@@ -360,6 +392,10 @@ class FusionNode(XenNode):
                        "calibration_missing": ",".join(cal_missing),
                        "calibration_source": "override" if self.override is not None else "experts",
                        "time_jumps": self.aligner.time_jumps, "alarm_when_blind": self.alarm_when_blind,
+                       "fresh": ",".join(self.last_fresh), "carried": self.aligner.carried,
+                       "max_wait": self.aligner.max_wait, "period_wait": self.aligner.period_wait,
+                       **{f"period_{s}": self.aligner.periods[s] for s in self.sources},
+                       **self.compute.report("compute"),
                        "last_fused_age_s": (now - self.last_fused_at) if self.last_fused_at is not None
                        else float("nan"),
                        "stamp_age_ms": (self.now_ns() - self.last_stamp) * 1e-6 if self.last_stamp is not None

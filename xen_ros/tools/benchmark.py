@@ -13,6 +13,21 @@ What it measures, for each scene profile (``edge`` = the shipped checkpoint,
   node's ``/diagnostics``), CPU percent and peak RSS per node (``/proc``);
 * the parameters and FLOPs of every model next to the paper's Table 7.
 
+* with ``tracker``: the graph with the tracker node (``xen run --tracker``), fed
+  images only ("video only"): the boxes come from the detector + tracker.
+
+Every row says the runtime, threads and period (model-rate frames per score) each expert used (read from
+its ``/diagnostics``) and the ``xen run`` profile (``--run-profiles``; ``edge2`` = the 2-core thread budgets
+of :mod:`xen_ros.tools.profiles`). A frame counts as "fresh from every expert" when the fusion state's
+``fresh`` lists every fused column (a slow expert's score stays fresh for its period). The fusion node's
+``compute`` is its own work per frame (filter, alarm, publishing); its ``wait`` is the time from a frame's
+first score to its fused output (the alignment waiting for the slowest expert).
+
+**A quiet machine**: the numbers mean something only when nothing else runs. :func:`check_load` refuses to
+start when the 1-minute load average is above :data:`LOAD_LIMIT_PER_CORE` per core, or, with
+``allow_load``, writes a loud warning at the top of the results; the load at the start and at the end is in
+every results file.
+
 Everything is reported as percentiles and ratios of one run; nothing here
 asserts a time. Results go to ``bench/results/<stamp>.json`` and ``.md``.
 """
@@ -32,10 +47,37 @@ from typing import Any
 import numpy as np
 
 from xen_core.errors import XenError
-from xen_ros.tools.launcher import FUSION, stop_group
+from xen_ros.tools.launcher import FUSION, TRACKER, stop_group
 
 FRAME_SIZE = (480, 640)  # H, W
 TICKS = os.sysconf("SC_CLK_TCK")
+#: ``xen bench`` refuses to run above this 1-minute load average per core (issue 18).
+LOAD_LIMIT_PER_CORE = 1.5
+#: The fused score columns (a frame "has every expert" when all are fresh).
+ALL_COLUMNS = ("ffp", "str", "int", "beh")
+
+
+def load_state() -> dict[str, Any]:
+    """The load averages now, per core too."""
+    one, five, fifteen = os.getloadavg()
+    cores = os.cpu_count() or 1
+    return {"loadavg": [one, five, fifteen], "cores": cores, "per_core": one / cores}
+
+
+def check_load(allow: bool = False, limit: float = LOAD_LIMIT_PER_CORE) -> dict[str, Any]:
+    """The load before a bench: an error above ``limit`` per core, or with ``allow`` a warning (returned in
+    ``warning``, written at the top of the results)."""
+    st = load_state()
+    st["limit_per_core"] = limit
+    if st["per_core"] > limit:
+        text = (f"load average {st['loadavg'][0]:.2f} on {st['cores']} cores ({st['per_core']:.2f} per core) is "
+                f"above {limit:g} per core: other work shares the CPU and the numbers say little")
+        if not allow:
+            raise XenError(text + "; run on a quiet machine, or pass --allow-load to measure anyway (with a "
+                                  "warning in the results)")
+        st["warning"] = text
+        print(f"[xen bench] WARNING: {text}", flush=True)
+    return st
 
 
 def pct(values, q: float) -> float:
@@ -89,6 +131,7 @@ def offline_throughput(scene_ckpt: Path | None, frames, boxes) -> dict[str, dict
     out = {}
     for name, spec in REGISTRY.items():
         s = spec.build(str(scene_ckpt) if (name == "scene" and scene_ckpt) else None, threads=1)
+        runtime = str(getattr(getattr(s, "runtime", None), "name", "torch"))
         s.reset()
         ms = []
         for k, (rgb, b) in enumerate(zip(frames, boxes)):
@@ -97,7 +140,7 @@ def offline_throughput(scene_ckpt: Path | None, frames, boxes) -> dict[str, dict
             ms.append(1e3 * (time.perf_counter() - t0))
         ms = ms[2:]  # first calls include lazy initialisation
         out[name] = {"p50_ms": pct(ms, 50), "p99_ms": pct(ms, 99), "fps": 1e3 / max(np.mean(ms), 1e-9),
-                     "frames": len(ms)}
+                     "frames": len(ms), "runtime": runtime, "threads": 1}
     eager = REGISTRY["scene"].build(str(scene_ckpt) if scene_ckpt else None, threads=1, runtime="torch")
     eager.reset()
     ms = []
@@ -107,7 +150,7 @@ def offline_throughput(scene_ckpt: Path | None, frames, boxes) -> dict[str, dict
         ms.append(1e3 * (time.perf_counter() - t0))
     ms = ms[2:]
     out["scene (eager torch)"] = {"p50_ms": pct(ms, 50), "p99_ms": pct(ms, 99), "fps": 1e3 / max(np.mean(ms), 1e-9),
-                                  "frames": len(ms)}
+                                  "frames": len(ms), "runtime": "torch", "threads": 1}
     out["scene speed-up vs eager torch (p50 ratio)"] = {"p50_ms": out["scene (eager torch)"]["p50_ms"] /
                                                         max(out["scene"]["p50_ms"], 1e-9), "p99_ms": float("nan"),
                                                         "fps": float("nan"), "frames": len(ms)}
@@ -118,7 +161,8 @@ def offline_throughput(scene_ckpt: Path | None, frames, boxes) -> dict[str, dict
         t0 = time.perf_counter()
         flow.compute(a, b)
         t.append(1e3 * (time.perf_counter() - t0))
-    out["dis_flow"] = {"p50_ms": pct(t, 50), "p99_ms": pct(t, 99), "fps": 1e3 / max(np.mean(t), 1e-9), "frames": len(t)}
+    out["dis_flow"] = {"p50_ms": pct(t, 50), "p99_ms": pct(t, 99), "fps": 1e3 / max(np.mean(t), 1e-9), "frames": len(t),
+                       "runtime": "opencv", "threads": 1}
     return out
 
 
@@ -152,15 +196,18 @@ def _children(pid: int) -> dict[str, int]:
         args = [c.decode(errors="replace") for c in cmd]
         if FUSION[1] in args:
             out[FUSION[0]] = int(d.name)
+        elif TRACKER[1] in args:
+            out[TRACKER[0]] = int(d.name)
         elif "--expert" in args and args.index("--expert") + 1 < len(args):
             out[f"{args[args.index('--expert') + 1]}_expert"] = int(d.name)
     return out
 
 
 def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env: dict[str, str],
-              startup: float = 90.0, single: bool = False) -> dict[str, Any]:
-    """Start the graph (``single``: ``xen run --single-process``), feed it live at ``rate_hz`` for ``duration``
-    s, and measure."""
+              startup: float = 90.0, single: bool = False, run_profile: str | None = None,
+              tracker: bool = False) -> dict[str, Any]:
+    """Start the graph (``single``: ``xen run --single-process``; ``run_profile``: ``--profile``; ``tracker``:
+    ``--tracker``, fed images only), feed it live at ``rate_hz`` for ``duration`` s, and measure."""
     import rclpy
     from diagnostic_msgs.msg import DiagnosticArray
     from std_msgs.msg import Float32
@@ -170,13 +217,15 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
 
     log = tempfile.NamedTemporaryFile("w", prefix="xen-bench-graph-", suffix=".log", delete=False)
     graph = subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "run", "--params", str(params), "--no-restart",
-                              *(["--single-process"] if single else [])],
+                              *(["--single-process"] if single else []),
+                              *(["--profile", run_profile] if run_profile else []), *(["--tracker"] if tracker else [])],
                              env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
     rclpy.init()
     node = rclpy.create_node("xen_bench_driver")
     arrivals: list[float] = []
     states: list[int] = []
     complete: list[bool] = []
+    fresh: list[bool] = []
     diag: dict[str, dict[str, str]] = {}
     node.create_subscription(Float32, "anomaly_score", lambda m: arrivals.append(time.time()), 1000)
     def on_state(msg):
@@ -184,7 +233,8 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
         if not st.get("fused", True):  # a watchdog heartbeat (fusion blind), not a frame
             return
         states.append(stamp)
-        complete.append(len(st.get("contributed", ())) == 4)
+        complete.append(len(st.get("contributed", ())) == len(ALL_COLUMNS))
+        fresh.append(set(st.get("fresh", st.get("contributed", ()))) >= set(ALL_COLUMNS))
 
     node.create_subscription(DiagnosticArray, "xen/fusion/state", on_state, 1000)
 
@@ -200,12 +250,15 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
     pub_box = node.create_publisher(PointCloud2, "tracks", 100)
     pub_info = node.create_publisher(CameraInfo, "camera/camera_info", 10)
     result: dict[str, Any] = {"rate_hz": rate_hz, "duration_s": duration,
-                              "mode": "single process" if single else "one process per node"}
+                              "mode": "single process" if single else "one process per node",
+                              "run_profile": run_profile or "none", "tracker": tracker,
+                              "input": "video only (tracker node)" if tracker else "video + boxes"}
+    wanted = {"fusion", "scene_expert", "interaction_expert", "behavior_expert"} | ({"tracker"} if tracker else set())
     try:
         t0 = time.monotonic()
         while time.monotonic() - t0 < startup:
             names = {n for n, _ in node.get_node_names_and_namespaces()}
-            if {"fusion", "scene_expert", "interaction_expert", "behavior_expert"} <= names:
+            if wanted <= names:
                 break
             if graph.poll() is not None:
                 raise XenError(f"the graph exited during start-up; see {log.name}")
@@ -226,8 +279,10 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
             ns = time.time_ns()
             i = k % len(frames)
             pub_info.publish(cv.camera_info(w, h, ns))
-            b = Boxes.from_pixels([(tid, x * w, y * h, bw * w, bh * h) for tid, (x, y, bw, bh) in boxes[i].items()])
-            pub_box.publish(cv.boxes_to_cloud(b, ns))
+            if not tracker:
+                b = Boxes.from_pixels([(tid, x * w, y * h, bw * w, bh * h)
+                                       for tid, (x, y, bw, bh) in boxes[i].items()])
+                pub_box.publish(cv.boxes_to_cloud(b, ns))
             pub_img.publish(cv.rgb_to_image(frames[i], ns))
             stamps.append(ns)
             published += 1
@@ -249,7 +304,8 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
     lat = [1e3 * (a - s / 1e9) for a, s in zip(arrivals, states)]
     result.update({
         "published": published, "expected_model_frames": expected, "fused": len(states),
-        "fused_with_all_experts": int(sum(complete)),
+        "fused_with_all_experts": int(sum(complete)), "fused_with_all_fresh": int(sum(fresh)),
+        "all_fresh_fraction": float(sum(fresh)) / max(len(states), 1),
         "dropped": max(expected - len(states), 0), "drop_ratio": max(expected - len(states), 0) / max(expected, 1),
         "latency_p50_ms": pct(lat, 50), "latency_p99_ms": pct(lat, 99), "latency_max_ms": pct(lat, 100),
         "nodes": {}, "log": log.name,
@@ -260,9 +316,31 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
         d = diag.get(f"xen: {name}", {})
         result["nodes"][name] = {
             "cpu_percent": 100 * (cpu - cpu0.get(name, 0.0)) / max(wall, 1e-9), "peak_rss_mb": peak / 2**20,
-            "compute_p50_ms": float(d.get("latency_p50_ms", "nan")), "compute_p99_ms": float(d.get("latency_p99_ms", "nan")),
+            **_node_timing(d),
         }
+    # what each node ran with (single process: one diagnostics status per node all the same)
+    result["config"] = {n.removeprefix("xen: "): {k: d[k] for k in ("runtime", "threads", "period") if k in d}
+                        for n, d in sorted(diag.items()) if n.startswith("xen: ")}
+    fus = diag.get("xen: fusion", {})
+    result["config"].setdefault("fusion", {}).update({k: fus[k] for k in ("period_wait", "max_wait") if k in fus})
+    if single:  # one process: each node's own timing from its /diagnostics (CPU and RSS are the process's)
+        for n, d in sorted(diag.items()):
+            if n.startswith("xen: "):
+                result["nodes"][n.removeprefix("xen: ")] = {"cpu_percent": math.nan, "peak_rss_mb": math.nan,
+                                                            **_node_timing(d)}
     return result
+
+
+def _node_timing(d: dict[str, str]) -> dict[str, float]:
+    """A node's compute p50/p99 from its /diagnostics: the fusion's own ``compute_*`` (its ``latency_*`` is the
+    wait for the slowest expert, reported as ``wait_*``), every other node's ``latency_*``."""
+    def f(k: str) -> float:
+        return float(d.get(k, "nan"))
+
+    if "compute_p50_ms" in d:
+        return {"compute_p50_ms": f("compute_p50_ms"), "compute_p99_ms": f("compute_p99_ms"),
+                "wait_p50_ms": f("latency_p50_ms"), "wait_p99_ms": f("latency_p99_ms")}
+    return {"compute_p50_ms": f("latency_p50_ms"), "compute_p99_ms": f("latency_p99_ms")}
 
 
 def machine() -> dict[str, Any]:
@@ -277,8 +355,9 @@ def machine() -> dict[str, Any]:
     return {"cpu": cpu, "cores": os.cpu_count(), "python": platform.python_version(), "host": platform.node()}
 
 
-def params_for(profile_ckpt: Path | None, workdir: Path) -> Path:
-    """A copy of ``config/xen.yaml`` pointing the scene expert and fusion at ``profile_ckpt``."""
+def params_for(profile_ckpt: Path | None, workdir: Path, periods: dict[str, int] | None = None) -> Path:
+    """A copy of ``config/xen.yaml`` pointing the scene expert and fusion at ``profile_ckpt`` (``periods``:
+    ``{expert: period}`` set on the expert nodes, for measuring a multi-rate schedule)."""
     import yaml
 
     from xen_ros.tools.bag import config_file
@@ -290,32 +369,58 @@ def params_for(profile_ckpt: Path | None, workdir: Path) -> Path:
         cfg[node]["ros__parameters"].update(image_width=FRAME_SIZE[1], image_height=FRAME_SIZE[0])
     # Live bench: wall-clock stamps, a generous bounded wait so slow experts show as latency, not loss.
     cfg["fusion"]["ros__parameters"]["max_wait"] = 1.0
+    for name, k in (periods or {}).items():
+        cfg[f"{name}_expert"]["ros__parameters"]["period"] = int(k)
     out = workdir / f"params-{'paper' if profile_ckpt else 'edge'}.yaml"
     out.write_text(yaml.safe_dump(cfg))
     return out
 
 
 def run_bench(profiles=("edge", "paper"), rates=(10.0, 30.0), duration: float = 20.0,
-              out_dir: Path = Path("bench/results")) -> dict[str, Any]:
+              out_dir: Path = Path("bench/results"), run_profiles=("edge2",), tracker_rates=(10.0,),
+              periods: dict[str, int] | None = None, allow_load: bool = False,
+              offline: bool = True) -> dict[str, Any]:
+    """The whole bench (module docstring).
+
+    Args:
+        profiles: Scene profiles (``edge``, ``paper``).
+        rates: Input rates of the graph with boxes (Hz).
+        duration: Seconds of live input per row.
+        out_dir: Results folder.
+        run_profiles: ``xen run --profile`` values to measure (``none``: the params file as it is).
+        tracker_rates: Input rates of the graph with the tracker node, video only (empty: none).
+        periods: ``{expert: period}`` on the expert nodes (default: the registry's).
+        allow_load: Measure on a loaded machine (a loud warning in the results) instead of refusing.
+        offline: Also time every scorer offline.
+    """
     from xen_core.cli.info import collect
     from xen_ros.commands.demo import ros_env
 
+    load = check_load(allow_load)
     env = ros_env()
     os.environ.update({k: v for k, v in env.items() if k.startswith(("ROS_", "FASTRTPS"))})
     work = Path(tempfile.mkdtemp(prefix="xen-bench-"))
     frames, boxes = demo_frames()
     report: dict[str, Any] = {"machine": machine(), "time": time.strftime("%Y-%m-%d %H:%M:%S"),
-                              "models": collect(), "profiles": {}}
+                              "load_start": load, "models": collect(), "profiles": {},
+                              "periods": dict(periods or {})}
     for prof in profiles:
         ckpt = paper_scene_checkpoint(work / "scene-paper.pt") if prof == "paper" else None
-        entry: dict[str, Any] = {"offline": offline_throughput(ckpt, frames, boxes), "graph": []}
-        params = params_for(ckpt, work)
-        for single in (False, True):
-            for r in rates:
+        entry: dict[str, Any] = {"offline": offline_throughput(ckpt, frames, boxes) if offline else {}, "graph": []}
+        params = params_for(ckpt, work, periods)
+        for rp in run_profiles:
+            rp = None if rp in ("", "none") else rp
+            for single in (False, True):
                 mode = "single process" if single else "one process per node"
-                print(f"[xen bench] {prof}: graph ({mode}) at {r:g} Hz for {duration:g} s", flush=True)
-                entry["graph"].append(graph_run(params, r, duration, frames, boxes, env, single=single))
+                for tracker, rs in ((False, rates), (True, tracker_rates)):
+                    for r in rs:
+                        print(f"[xen bench] {prof}: graph ({mode}, profile {rp or 'none'}"
+                              f"{', tracker, video only' if tracker else ''}) at {r:g} Hz for {duration:g} s",
+                              flush=True)
+                        entry["graph"].append(graph_run(params, r, duration, frames, boxes, env, single=single,
+                                                        run_profile=rp, tracker=tracker))
         report["profiles"][prof] = entry
+    report["load_end"] = load_state()
     out_dir.mkdir(parents=True, exist_ok=True)
     stamp = time.strftime("%Y%m%d-%H%M%S")
     (out_dir / f"{stamp}.json").write_text(json.dumps(report, indent=2) + "\n")
@@ -329,9 +434,31 @@ def _f(v: float, nd: int = 1) -> str:
     return "-" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v:.{nd}f}"
 
 
+def _config(g: dict[str, Any]) -> str:
+    """``scene: openvino/1 thread/period 1; ...`` of one graph row."""
+    parts = []
+    for n, c in sorted(g.get("config", {}).items()):
+        bits = [c[k] if k == "runtime" else f"{k} {c[k]}" for k in ("runtime", "threads", "period", "period_wait",
+                                                                     "max_wait") if k in c]
+        if bits:
+            parts.append(f"{n.removesuffix('_expert')}: {'/'.join(bits)}")
+    return "; ".join(parts) or "-"
+
+
 def markdown(report: dict[str, Any]) -> str:
     m = report["machine"]
-    lines = [f"Machine: {m['cpu']}, {m['cores']} cores, Python {m['python']}; {report['time']}.", ""]
+    lines = []
+    ls = report.get("load_start")
+    if ls and ls.get("warning"):
+        lines += [f"> **WARNING: NOT A QUIET MACHINE.** {ls['warning']}. Do not quote these numbers as the speed "
+                  "of xen.", ""]
+    load = ""
+    if ls:
+        le = report.get("load_end") or {}
+        load = (f" Load average at the start {' '.join(f'{v:.2f}' for v in ls['loadavg'])} "
+                f"({ls['per_core']:.2f} per core), at the end "
+                f"{' '.join(f'{v:.2f}' for v in le.get('loadavg', []))}.")
+    lines += [f"Machine: {m['cpu']}, {m['cores']} cores, Python {m['python']}; {report['time']}.{load}", ""]
     lines += ["| model | profile | params | paper params | FLOPs | paper FLOPs |", "|---|---|---|---|---|---|"]
     from xen_core.cli.info import _fmt
 
@@ -340,17 +467,26 @@ def markdown(report: dict[str, Any]) -> str:
                      f"| {_fmt(r.get('flops'))} | {_fmt(r.get('paper_flops'))} |")
     for prof, e in report["profiles"].items():
         lines += ["", f"### Profile `{prof}`", "", "Offline scoring (one process, 640x480):", "",
-                  "| stage | p50 ms | p99 ms | frames/s |", "|---|---|---|---|"]
+                  "| stage | runtime | threads | p50 ms | p99 ms | frames/s |", "|---|---|---|---|---|---|"]
         for k, v in e["offline"].items():
-            lines.append(f"| {k} | {_f(v['p50_ms'])} | {_f(v['p99_ms'])} | {_f(v['fps'])} |")
-        lines += ["", "Graph (live 640x480 input and boxes, model rate 10 Hz):", "",
-                  "| mode | input | e2e p50 ms | e2e p99 ms | fused / expected | with all 4 scores | dropped | total peak RSS MB | node: compute p50/p99 ms, CPU %, peak RSS MB |",
-                  "|---|---|---|---|---|---|---|---|---|"]
+            lines.append(f"| {k} | {v.get('runtime', '-')} | {v.get('threads', '-')} | {_f(v['p50_ms'])} | "
+                         f"{_f(v['p99_ms'])} | {_f(v['fps'])} |")
+        lines += ["", "Graph (live 640x480 input, model rate 10 Hz; 'fresh' = every fused column has a fresh score,"
+                      " a slow expert's stays fresh for its period; fusion: compute / wait for the slowest expert):",
+                  "",
+                  "| mode | profile | input | rate | runtime/threads/period | e2e p50 ms | e2e p99 ms | fused / expected "
+                  "| all 4 this frame | all 4 fresh | dropped | total peak RSS MB "
+                  "| node: compute p50/p99 ms, CPU %, peak RSS MB |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for g in e["graph"]:
-            nodes = "; ".join(f"{n}: {_f(v['compute_p50_ms'])}/{_f(v['compute_p99_ms'])}, {_f(v['cpu_percent'], 0)}%, "
-                              f"{_f(v['peak_rss_mb'], 0)}" for n, v in sorted(g["nodes"].items()))
-            lines.append(f"| {g.get('mode', '')} | {g['rate_hz']:g} Hz | {_f(g['latency_p50_ms'])} | {_f(g['latency_p99_ms'])} | "
+            nodes = "; ".join(f"{n}: {_f(v['compute_p50_ms'])}/{_f(v['compute_p99_ms'])}"
+                              + (f" (wait {_f(v['wait_p50_ms'])}/{_f(v['wait_p99_ms'])})" if "wait_p50_ms" in v else "")
+                              + f", {_f(v['cpu_percent'], 0)}%, {_f(v['peak_rss_mb'], 0)}"
+                              for n, v in sorted(g["nodes"].items()))
+            lines.append(f"| {g.get('mode', '')} | {g.get('run_profile', 'none')} | {g.get('input', 'video + boxes')} "
+                         f"| {g['rate_hz']:g} Hz | {_config(g)} | {_f(g['latency_p50_ms'])} | {_f(g['latency_p99_ms'])} | "
                          f"{g['fused']}/{g['expected_model_frames']} | {g['fused_with_all_experts']} "
-                         f"({100 * g.get('all_experts_fraction', 0):.0f}%) | {g['dropped']} ({100 * g['drop_ratio']:.0f}%) | "
+                         f"({100 * g.get('all_experts_fraction', 0):.0f}%) | {g.get('fused_with_all_fresh', '-')} "
+                         f"({100 * g.get('all_fresh_fraction', 0):.0f}%) | {g['dropped']} ({100 * g['drop_ratio']:.0f}%) | "
                          f"{_f(g.get('total_peak_rss_mb'), 0)} | {nodes} |")
     return "\n".join(lines) + "\n"

@@ -101,13 +101,20 @@ class SceneFeatures:
         When the flow's working size is the scene size, the flow is computed on the scene image (one
         resize of the frame instead of two, and no resize of the flow).
         """
+        img, flow = self.advance(rgb, image=True)
+        return img, flow, self.depth.compute(rgb, flow, self.size)
+
+    def advance(self, rgb: np.ndarray, image: bool = False) -> tuple[np.ndarray | None, np.ndarray | None]:
+        """The flow f_{t-1} at size (px; None on the first frame), and the scene image when ``image`` (or when
+        the flow is computed on it): what a frame that is not scored needs (the flow history of the next
+        scored frame), without the disparity. Returns ``(image or None, flow or None)``."""
         _check_rgb(rgb)
-        img = scene_image(rgb, self.size)
         same = tuple(getattr(self.flow, "size", ())) == self.size
+        img = scene_image(rgb, self.size) if (image or same) else None
         flow = self.flows.update(img if same else rgb)
         if flow is not None:
             flow = resize_flow(flow, self.size)  # endnote 1 (a no-op at the scene size)
-        return img, flow, self.depth.compute(rgb, flow, self.size)
+        return img, flow
 
 
 class SceneStep(nn.Module):
@@ -255,8 +262,15 @@ class SceneScorer:
         self._pending: torch.Tensor | None = None  # \hat I_t predicted at t-1, in [-1, 1]
         self.frames = 0
 
-    def update(self, frame: Frame) -> dict[str, float | None]:
+    def update(self, frame: Frame, score: bool = True) -> dict[str, float | None]:
         """Score one model-rate frame from its RGB uint8 HxWx3 image (flow and disparity computed here).
+
+        Args:
+            frame: The frame.
+            score: False on a frame that the expert's schedule does not score (registry ``period`` > 1,
+                :func:`xen_core.experts.offline.scheduled_update`): only the flow is computed (the next
+                scored frame's history) and the networks do not run; ``ffp`` still comes when the previous
+                frame was scored (its prediction of this frame costs no network), ``str`` is None.
 
         Returns:
             ``{"ffp": s_ffp or None, "str": s_str or None}``; ``str`` from the
@@ -267,22 +281,29 @@ class SceneScorer:
         """
         if frame.image is None:
             raise XenError("the scene expert needs the frame's image")
+        if not score:
+            img, flow = self.features.advance(frame.image, image=self._pending is not None)
+            return self.step(img, flow, None)
         img, flow, disp = self.features.update(frame.image)
         return self.step(img, flow, disp)
 
     @torch.inference_mode()
-    def step(self, img: np.ndarray, flow: np.ndarray | None, disp: np.ndarray) -> dict[str, float | None]:
-        """One step from precomputed :class:`SceneFeatures` outputs (training calibration uses this)."""
+    def step(self, img: np.ndarray | None, flow: np.ndarray | None,
+             disp: np.ndarray | None) -> dict[str, float | None]:
+        """One step from precomputed :class:`SceneFeatures` outputs (training calibration uses this).
+
+        ``disp = None``: a frame that is not scored (``update(frame, score=False)``): no network run;
+        ``img`` may then be None when no prediction of this frame is pending."""
         self.frames += 1
         out: dict[str, float | None] = {"ffp": None, "str": None}
-        image = image_tensor(img)
-        if self._pending is not None:
+        image = image_tensor(img) if img is not None else None
+        if self._pending is not None and image is not None:
             # eq. (s_ffp): -PSNR on [0, 1] images
             out["ffp"] = float(neg_psnr((self._pending + 1) / 2, (image + 1) / 2)[0])
         if flow is not None:
             self._flows.append(flow)
         self._pending = None
-        if len(self._flows) == self.t_ffp - 1:
+        if disp is not None and len(self._flows) == self.t_ffp - 1:
             flows = np.stack(self._flows)  # (T-1, H, W, 2) -> (1, 2(T-1), H, W), as flow_tensor
             k, h, w, _ = flows.shape
             flows = np.ascontiguousarray(flows.transpose(0, 3, 1, 2), np.float32).reshape(1, 2 * k, h, w)

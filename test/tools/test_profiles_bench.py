@@ -1,0 +1,74 @@
+"""``xen run --profile`` (deployment profiles) and ``xen bench``'s quiet-machine check and row labels (issue 18).
+No timing is asserted here (speed targets live in bench/)."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+import yaml
+
+from xen_core.errors import XenError
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+def test_edge2_profile_merges_over_the_params_and_keeps_the_users_env(tmp_path):
+    from xen_ros.tools.profiles import PROFILES, apply_profile, get_profile
+
+    params = tmp_path / "p.yaml"
+    params.write_text("fusion:\n  ros__parameters:\n    max_wait: 0.7\n    period_wait: 0.0\n"
+                      "scene_expert:\n  ros__parameters:\n    threads: 2\n    checkpoint: my.pt\n")
+    env = {"OMP_NUM_THREADS": "4"}
+    out = apply_profile(params, "edge2", env)
+    cfg = yaml.safe_load(out.read_text())
+    assert cfg["fusion"]["ros__parameters"] == {"max_wait": 0.7, "period_wait": 1.0}
+    assert cfg["scene_expert"]["ros__parameters"] == {"threads": 1, "checkpoint": "my.pt", "runtime": "auto"}
+    assert cfg["behavior_expert"]["ros__parameters"]["threads"] == 1 and cfg["tracker"]["ros__parameters"]["threads"] == 1
+    assert env["OMP_NUM_THREADS"] == "4" and env["OMP_WAIT_POLICY"] == "PASSIVE"  # the user's value wins
+    assert params.read_text().count("period_wait: 0.0") == 1  # the user's file is not changed
+    # every parameter a profile sets is declared by the node (no typo silently ignored)
+    shipped = yaml.safe_load((REPO / "config" / "xen.yaml").read_text())
+    for prof in PROFILES.values():
+        for node, values in prof.params.items():
+            if node in shipped:
+                known = set(shipped[node]["ros__parameters"])
+                assert set(values) <= known, (prof.name, node, set(values) - known)
+    with pytest.raises(XenError, match="unknown profile 'edge9'.*edge2"):
+        get_profile("edge9")
+
+
+def test_bench_refuses_a_loaded_machine_or_warns_loudly(monkeypatch):
+    from xen_ros.tools import benchmark as b
+
+    cores = b.os.cpu_count() or 1
+    monkeypatch.setattr(b.os, "getloadavg", lambda: (1.6 * cores, 1.0, 1.0))
+    with pytest.raises(XenError, match=r"above 1\.5 per core.*--allow-load"):
+        b.check_load()
+    st = b.check_load(allow=True)
+    assert st["per_core"] == pytest.approx(1.6) and "above 1.5 per core" in st["warning"]
+    md = b.markdown({"machine": {"cpu": "x", "cores": cores, "python": "3"}, "time": "t", "load_start": st,
+                     "load_end": b.load_state(), "models": [], "profiles": {}})
+    assert md.startswith("> **WARNING: NOT A QUIET MACHINE.**")
+    monkeypatch.setattr(b.os, "getloadavg", lambda: (1.4 * cores, 1.0, 1.0))
+    assert "warning" not in b.check_load()
+
+
+def test_bench_rows_name_runtime_threads_period_and_profile():
+    from xen_ros.tools import benchmark as b
+
+    g = {"mode": "one process per node", "run_profile": "edge2", "input": "video only (tracker node)",
+         "rate_hz": 10.0, "latency_p50_ms": 50.0, "latency_p99_ms": 90.0, "fused": 99, "expected_model_frames": 100,
+         "fused_with_all_experts": 50, "all_experts_fraction": 0.5, "fused_with_all_fresh": 97,
+         "all_fresh_fraction": 0.97, "dropped": 1, "drop_ratio": 0.01, "total_peak_rss_mb": 900.0,
+         "config": {"scene_expert": {"runtime": "openvino", "threads": "1", "period": "2"},
+                    "fusion": {"period_wait": "1"}},
+         "nodes": {"fusion": {"cpu_percent": 3.0, "peak_rss_mb": 80.0, **b._node_timing(
+             {"compute_p50_ms": "0.4", "compute_p99_ms": "0.9", "latency_p50_ms": "105", "latency_p99_ms": "900"})}}}
+    md = b.markdown({"machine": {"cpu": "x", "cores": 2, "python": "3"}, "time": "t", "models": [],
+                     "profiles": {"edge": {"offline": {"scene": {"p50_ms": 1.0, "p99_ms": 2.0, "fps": 3.0,
+                                                                 "runtime": "openvino", "threads": 1}},
+                                           "graph": [g]}}})
+    row = next(line for line in md.splitlines() if line.startswith("| one process"))
+    assert "| edge2 | video only (tracker node) | 10 Hz | fusion: period_wait 1; scene: openvino/threads 1/period 2 |" in row
+    assert "97 (97%)" in row and "fusion: 0.4/0.9 (wait 105.0/900.0)" in row
+    assert "| scene | openvino | 1 |" in md
