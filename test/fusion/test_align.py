@@ -407,7 +407,7 @@ def test_late_score_of_a_slow_source_is_carried_while_fresh():
     al.add("scene", FRAME, {"ffp": None, "str": None}, 0.23)  # scene's own message for cell 1 (not scheduled)
     (c1,) = al.poll(0.23)
     # the scene reported cell 1 itself: its carried score of cell 0 is superseded (counted late)
-    assert c1.carried == () and c1.contributed == ("scene", "interaction", "behavior")
+    assert c1.carried == {} and c1.contributed == ("scene", "interaction", "behavior")
     assert al.dropped["late"] == 1 and al.carried == 0
     al.add("interaction", 2 * FRAME, part("interaction", 2), 0.3)
     al.add("behavior", 2 * FRAME, part("behavior", 2), 0.3)
@@ -417,7 +417,7 @@ def test_late_score_of_a_slow_source_is_carried_while_fresh():
     for src in ("interaction", "behavior"):
         al.add(src, 3 * FRAME, part(src, 3), 0.52)
     (c3,) = al.poll(0.721)  # cell 3: the scene score of cell 2 is fresh (2 + period 2 > 3): carried
-    assert c3.carried == ("scene",) and c3.contributed == ("scene", "interaction", "behavior")
+    assert c3.carried == {"scene": 2} and c3.contributed == ("scene", "interaction", "behavior")
     assert c3.scores["ffp"] == part("scene", 2)["ffp"] and c3.scores["int"] == part("interaction", 3)["int"]
     assert al.carried == 1
     # period 1: late is late
@@ -432,7 +432,7 @@ def test_late_score_of_a_slow_source_is_carried_while_fresh():
     assert al3.add("scene", 0, part("scene", 0), 0.3) == "carried"
     al3.add("interaction", 5 * FRAME, part("interaction", 5), 0.4)
     (c,) = al3.poll(0.6)
-    assert c.carried == () and al3.dropped["late"] == 1
+    assert c.carried == {} and al3.dropped["late"] == 1
 
 
 def test_freshness_per_column():
@@ -446,5 +446,7 @@ def test_freshness_per_column():
     assert f.update(4, []) == ()
     f.reset()
     assert f.update(5, []) == ()
+    f.update(6, ["ffp"])
+    assert f.update(8, ["ffp"], {"ffp": 7}) == ("ffp",) and f.fresh(9) == ()  # a carried score: from its own cell
     exact = Freshness({"ffp": 2}, 0.0)
     assert exact.update(100, ["ffp"]) == ("ffp",) and exact.fresh(101) == ()

@@ -353,3 +353,60 @@ def test_int_for_float_in_a_yaml_params_file(tmp_path):
             node.destroy_node()
     finally:
         rclpy.shutdown(context=ctx)
+
+
+# ----------------------------------------------------------------------------------------------- multi-rate
+def test_slow_expert_never_holds_the_others_back_beyond_its_period(harness):
+    """Issue 18, on a simulated clock (no timed assertion): with ``period_wait`` 1 and ``max_wait`` 30 s, a
+    frame waits for the scene expert (period 2, said in its score messages) 0.2 s, not 30; its score of the
+    last frame is still fresh (health ok); its late score is fused into the next frame while fresh."""
+    from xen_ros import conversions as cv
+
+    h = harness(calibration=cal(), sim_time=True,
+                overrides={"max_wait": 30.0, "period_wait": 1.0, "stale_after": 100.0})
+    t0 = 50.0
+    base = int(t0 * 1e9)
+
+    def scene(k: int, scored: bool = True) -> None:
+        vals = {c: cv.ScoreValue(row(k)[c] if scored else None) for c in SOURCES["scene"]}
+        h.score_pubs["scene"].publish(cv.scores_to_diagnostic(base + k * FRAME, "camera", vals, "",
+                                                              {"period": 2}))
+
+    def boxes(k: int) -> None:  # received at the current node clock
+        n = {s: h.fusion.aligner.status[s].messages for s in ("interaction", "behavior")}
+        for s in n:
+            h.publish(s, base + k * FRAME, row(k))
+        assert h.spin_until(lambda: all(h.fusion.aligner.status[s].messages > n[s] for s in n))
+
+    h.set_clock(t0)
+    scene(0)
+    boxes(0)
+    assert h.spin_until(lambda: len(h.fused()) == 1)
+    assert h.fusion.aligner.periods["scene"] == 2 and h.fusion.freshness.fresh_for("ffp") == pytest.approx(0.2)
+    # frame 1: the scene is busy (no message); the others are not held beyond its period
+    h.set_clock(t0 + 0.1)
+    boxes(1)
+    h.set_clock(t0 + 0.25)
+    assert not h.spin_until(lambda: len(h.fused()) == 2, 0.5), "waited less than the scene's period (0.2 s)"
+    h.set_clock(t0 + 0.31)
+    assert h.spin_until(lambda: len(h.fused()) == 2), "held back beyond the scene's period"
+    _, st = h.fused()[1]
+    assert st["missing"] == ("scene",) and set(st["contributed"]) == {"int", "beh"}
+    assert set(st["fresh"]) == {"ffp", "str", "int", "beh"} and st["health"] == "ok"  # scene's frame-0 score
+    assert st["fresh_for_ffp"] == pytest.approx(0.2) and st["fresh_for_int"] == pytest.approx(0.1)
+    # the scene's score of frame 1 arrives late: still fresh for frame 2, so it is fused there
+    scene(1)
+    assert h.spin_until(lambda: h.fusion.aligner.carried + h.fusion.aligner.dropped["late"] == 0
+                        and h.fusion.aligner.status["scene"].messages == 2)
+    h.set_clock(t0 + 0.35)
+    boxes(2)
+    h.set_clock(t0 + 0.56)
+    assert h.spin_until(lambda: len(h.fused()) == 3)
+    _, st = h.fused()[2]
+    assert set(st["contributed"]) == {"ffp", "str", "int", "beh"} and h.fusion.aligner.carried == 1
+    # frame 3, nothing from the scene since frame 1: ffp/str are stale now (1 + 2 <= 3)
+    boxes(3)
+    h.set_clock(t0 + 0.8)
+    assert h.spin_until(lambda: len(h.fused()) == 4)
+    _, st = h.fused()[3]
+    assert set(st["fresh"]) == {"int", "beh"} and st["health"] == "degraded"

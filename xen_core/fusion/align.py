@@ -81,7 +81,8 @@ class FusedCell:
         missing: Sources that did not (stale ones included).
         reset: True on the first cell after :meth:`StampAligner.reset` or a time jump.
         t_first: ``now`` when its first score arrived.
-        carried: Sources whose score in ``scores`` is a late, still fresh score of an earlier cell (rule 6).
+        carried: ``{source: its own cell}`` of the sources whose score in ``scores`` is a late, still fresh
+            score of an earlier cell (rule 6).
     """
 
     stamp: int
@@ -92,7 +93,7 @@ class FusedCell:
     missing: tuple[str, ...]
     reset: bool
     t_first: float
-    carried: tuple[str, ...] = ()
+    carried: dict[str, int] = field(default_factory=dict)
 
 
 @dataclass
@@ -418,12 +419,12 @@ class StampAligner:
 
     def _emit(self, key: tuple[int, int]) -> FusedCell:
         p = self._pending.pop(key)
-        carried = []
+        carried: dict[str, int] = {}
         for src, (ckey, vals) in list(self._carry.items()):
             del self._carry[src]
             if ckey[0] == key[0] and src not in p.got and key[1] < ckey[1] + self.periods[src]:
                 p.got[src] = vals  # rule 6: still fresh
-                carried.append(src)
+                carried[src] = ckey[1]
                 self.carried += 1
             else:
                 self._drop("late")
@@ -433,7 +434,7 @@ class StampAligner:
         reset = self._last_key is None or self._last_key[0] != key[0]
         cell = FusedCell(p.stamp, key[1], key[0], scores, tuple(s for s in self.sources if s in p.got),
                          tuple(s for s in self.sources if s not in p.got), reset, p.t_first,
-                         tuple(s for s in self.sources if s in carried))
+                         {s: carried[s] for s in self.sources if s in carried})
         self._last_key = key
         self.emitted += 1
         return cell

@@ -41,11 +41,20 @@ class Freshness:
         """Seconds a score of ``column`` stays fresh (declared: its period on the grid)."""
         return self.periods.get(column, 1) / self.model_rate_hz if self.model_rate_hz > 0 else 0.0
 
-    def update(self, cell: int, scored: Sequence[str]) -> tuple[str, ...]:
+    def update(self, cell: int, scored: Sequence[str], scored_at: Mapping[str, int] | None = None) -> tuple[str, ...]:
         """Cell ``cell`` was fused with scores of the columns ``scored``; returns the fresh columns (in the
-        order of ``periods``)."""
+        order of ``periods``).
+
+        Args:
+            cell: The fused cell.
+            scored: Columns with a score in it.
+            scored_at: ``{column: cell}`` for a score of an earlier cell fused here (a late score carried by
+                the aligner, :attr:`xen_core.fusion.align.FusedCell.carried`): it is fresh from its own cell.
+        """
         for c in scored:
-            self.last[c] = cell
+            at = (scored_at or {}).get(c, cell)
+            if c not in self.last or at > self.last[c]:
+                self.last[c] = at
         return self.fresh(cell)
 
     def fresh(self, cell: int) -> tuple[str, ...]:

@@ -312,7 +312,8 @@ class FusionNode(XenNode):
         step = self.fusion.update(cell.scores)
         alarm = self.gate.update(step.score, step.threshold)
         stale = self.stale_sources()
-        fresh = self.freshness.update(cell.cell, step.contributed)
+        fresh = self.freshness.update(cell.cell, step.contributed,
+                                      {c: at for src, at in cell.carried.items() for c in self.specs[src].columns})
         # a column without a fresh score (a source missing, or reporting without a score: not ready, bad
         # input) is out of the score: the planner sees degraded, not ok. A slow expert (period k) between its
         # scored frames is fresh: its score of the last k frames stands (issue 18).
