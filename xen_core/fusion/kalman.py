@@ -93,7 +93,7 @@ class KalmanFusion:
         p0: Initial covariance (P(1|1) = p0 I), 0.1 in the paper.
     """
 
-    def __init__(self, experts: Sequence[str] = EXPERTS, start: str = "all",
+    def __init__(self, experts: Sequence[str] = EXPERTS, start: str = "immediate",
                  q: float = 0.1, r: float = 1.0, p0: float = 0.1) -> None:
         if start not in START_MODES:
             raise XenError(f"start mode must be one of {','.join(START_MODES)}, got {start!r}")
@@ -229,12 +229,12 @@ class XenFusion:
     Args:
         calibration: Per-expert mean, std and threshold (and the low-pass settings).
         experts: Expert names (default: all four). Each needs a calibration.
-        start: ``"all"`` or ``"immediate"``.
+        start: ``"immediate"`` (default, the fusion node's: the paper's starred variants) or ``"all"``.
         threshold: The alarm threshold τ of the fused score; None: Sec. 5.2's
             :math:`\tau = \frac1n\sum\bar\tau^{exp}` (:meth:`Calibration.ensemble_threshold`).
     """
 
-    def __init__(self, calibration: Calibration, experts: Sequence[str] = EXPERTS, start: str = "all",
+    def __init__(self, calibration: Calibration, experts: Sequence[str] = EXPERTS, start: str = "immediate",
                  threshold: float | None = None) -> None:
         self.experts = parse_experts(list(experts))
         self.calibration = calibration
