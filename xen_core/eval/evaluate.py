@@ -269,7 +269,8 @@ def write_report(out_dir: Path, raw: Mapping[str, ClipScores], labels: Mapping[s
     (out_dir / "report.json").write_text(json.dumps(report, indent=2) + "\n")
     (out_dir / "report.md").write_text(report_markdown(report, title))
     write_scores_csv(out_dir / "scores.csv", raw)
-    name = plot_method or method_name(variants[-1], starts[0])
+    # plot the shipped configuration (the fusion node's start mode) when it was evaluated
+    name = plot_method or method_name(variants[-1], "immediate" if "immediate" in starts else starts[0])
     experts = VARIANTS[variants[-1]]
     for clip, f in fused[name].items():
         plot_clip(out_dir / "plots" / f"{clip}.png", clip, f, labels.get(clip), experts, f"{clip}: {name}")
