@@ -62,6 +62,7 @@ short key under which the nodes count bad messages in ``/diagnostics``.
 """
 from __future__ import annotations
 
+import dataclasses
 import json
 import math
 import zlib
@@ -651,8 +652,8 @@ def calibration_to_msg(calibration: Any, columns: Sequence[str] | None = None):
         missing = [c for c in columns if c not in calibration.experts]
         if missing:
             raise XenError(f"calibration has no {','.join(missing)} (has {','.join(calibration.experts) or 'none'})")
-        calibration = Calibration({c: calibration.experts[c] for c in columns}, calibration.alpha, calibration.fs,
-                                  calibration.lowpass_order, calibration.lowpass_cutoff)
+        # every setting but the columns travels (the low-pass start included: the fusion runs the fitted filter)
+        calibration = dataclasses.replace(calibration, experts={c: calibration.experts[c] for c in columns})
     return String(data=json.dumps(calibration.to_dict()))
 
 

@@ -154,6 +154,12 @@ def test_calibration_message_round_trip():
     m = cv.calibration_to_msg(cal(), ("ffp", "str"))
     back = cv.msg_to_calibration(m)
     assert set(back.experts) == {"ffp", "str"} and back.experts["ffp"] == cal().experts["ffp"]
+    # every low-pass setting travels with the columns (the start was dropped once: online != offline)
+    import dataclasses
+
+    lp = dataclasses.replace(cal(), lowpass_cutoff=1.0, lowpass_start="steady")
+    back = cv.msg_to_calibration(cv.calibration_to_msg(lp, ("ffp",)))
+    assert (back.lowpass_cutoff, back.lowpass_start, back.alpha, back.fs) == (1.0, "steady", lp.alpha, lp.fs)
     with pytest.raises(cv.ConversionError) as e:
         cv.msg_to_calibration(String(data="{not json"))
     assert e.value.reason == "calibration"
