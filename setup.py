@@ -47,6 +47,9 @@ setup(
         # Fast CPU inference of the scene networks (xen_core/runtime.py, docs/runtime.md): the ONNX export
         # (onnx) run by OpenVINO or ONNX Runtime; without them the scene expert runs on eager torch.
         "fast": ["onnx==1.23.2", "onnxruntime==1.32.0", "openvino==2026.5.0"],
+        # Data-set scale scoring (xen evaluate / xen calibrate --workers N, docs/scale.md): Ray actors, one
+        # machine's cores or a cluster. Plain ray (core): the actors need no dashboard or Ray libraries.
+        "scale": ["ray==2.61.0"],
     },
     zip_safe=True,
     entry_points={

@@ -10,7 +10,7 @@ fi
 python -m pip install -q --upgrade pip
 # torch 2.13.0 is the local CPU build; a range admitting a newer torch pulls a multi-GB CUDA build.
 python -m pip install -q "torch==2.13.0"
-python -m pip install -q -e ".[ros,test,fast]"
+python -m pip install -q -e ".[ros,test,fast,scale]"
 # The track front-end's tracker library: --no-deps, since both ask for opencv-python, which would clash with
 # opencv-python-headless (their other dependencies are in setup.py).
 python -m pip install -q --no-deps "trackers==2.6.1" "supervision==0.33.4"

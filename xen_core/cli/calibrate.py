@@ -76,6 +76,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--threads", type=int, default=None, help="torch CPU threads")
     p.add_argument("--save-scores", default=None, help="also write the raw scores used as a scores CSV")
     p.add_argument("--no-progress", action="store_true", help="no progress bars")
+    from xen_core.cli.evaluate import add_scale_arguments
+
+    add_scale_arguments(p, resume=False)
     p.set_defaults(func=run)
 
 
@@ -88,6 +91,16 @@ def _score_clips(clips, args: argparse.Namespace) -> dict:
 
         torch.set_num_threads(args.threads)
     names = [s.name for s in parse_expert_names(args.experts)]
+    if args.workers:  # on Ray actors (docs/scale.md); a failed clip stops the calibration after the others
+        from xen_core.cli.evaluate import score_dataset
+        from xen_core.scores.recalibrate import normal_clip_experts
+
+        run = score_dataset(clips, names, args, None, "score normal clips", normal_clip_experts(clips, names),
+                            progress=not args.no_progress)
+        if run.failed:
+            raise XenError(f"{len(run.failed)} clip(s) failed, not calibrated: "
+                           + "; ".join(f"{k}: {v}" for k, v in run.failed.items()))
+        return run.scores
     scorers = load_expert_scorers(names, args.checkpoints)
     return score_normal_clips(clips, scorers, args.fps, progress=not args.no_progress)
 

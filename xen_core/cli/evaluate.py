@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import argparse
-import time
 from pathlib import Path
 
 from xen_core.errors import XenError
@@ -40,19 +39,32 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="auto: a clip without tracks gets them from the track front-end (xen track), cached in "
                         "OUTPUT/tracks/; given: only the tracks found with the clips")
     p.add_argument("-o", "--output", required=True, help="report folder")
+    add_scale_arguments(p, resume=True)
     p.set_defaults(func=run)
 
 
-def run(args: argparse.Namespace) -> int:
-    from tqdm import tqdm
+def add_scale_arguments(p: argparse.ArgumentParser, resume: bool) -> None:
+    """``--workers``, ``--worker-threads``, ``--ray-address`` (and ``--resume``): docs/scale.md."""
+    p.add_argument("--workers", type=int, default=None,
+                   help="score clips in parallel on N Ray actors, each loading the checkpoints once (needs the "
+                        "'xen[scale]' extra); default: one after another in this process")
+    p.add_argument("--worker-threads", type=int, default=None,
+                   help="intra-op threads per worker (default: this machine's cores / N; 1 on a cluster)")
+    p.add_argument("--ray-address", default=None,
+                   help="join this Ray cluster (HOST:PORT of 'ray start --head', or auto) instead of starting "
+                        "a local one")
+    if resume:
+        p.add_argument("--resume", action="store_true",
+                       help="score only the clips whose OUTPUT/clips/<clip>.csv is missing or stale (other "
+                            "checkpoints); the others are read back")
 
-    from xen_core.scores.calibration import Calibration
+
+def run(args: argparse.Namespace) -> int:
     from xen_core.eval.datasets import load_clips, load_dota
-    from xen_core.eval.evaluate import score_clip, write_report
+    from xen_core.eval.evaluate import write_report
     from xen_core.fusion.kalman import START_MODES
 
     from xen_core.experts import REGISTRY, fused_experts
-    from xen_core.experts.offline import load_scorers
     from xen_core.fusion.kalman import VARIANTS
 
     rows = [v.strip() for v in args.variants.split(",") if v.strip()]
@@ -76,24 +88,51 @@ def run(args: argparse.Namespace) -> int:
         from xen_core.eval.datasets import add_auto_tracks
 
         add_auto_tracks(clips, Path(args.output) / "tracks", say=lambda m: print(f"xen evaluate: {m}"))
-    scorers = load_scorers([s.name for s in fused_experts()] + base, args.checkpoints)
-    cal = Calibration()
-    for s in scorers.values():
-        cal = cal.merged(s.calibration)
-    raw, labels, n_frames = {}, {}, 0
-    t0 = time.perf_counter()
-    for clip in tqdm(clips, desc="evaluate", unit="clip"):
-        raw[clip.name] = score_clip(clip, scorers)
-        labels[clip.name] = clip.labels
-        n_frames += len(raw[clip.name])
-    dt = time.perf_counter() - t0
+    names = [s.name for s in fused_experts()] + base
+    run = score_dataset(clips, names, args, Path(args.output) / "clips", desc="evaluate")
+    raw, dt, n_frames, cal = run.scores, run.seconds, run.frames_scored, run.calibration
+    if not raw:
+        raise XenError(f"no clip could be scored ({len(run.failed)} failed)")
+    labels = {c.name: c.labels for c in clips if c.name in raw}
     report = write_report(Path(args.output), raw, labels, cal, variants, starts,
                           title=f"xen evaluation: {Path(args.dataset).name} ({args.format})")
-    report["timing"] = {"frames_scored": n_frames, "seconds": dt, "seconds_per_1000_frames": 1000 * dt / max(n_frames, 1)}
+    report["timing"] = {"frames_scored": n_frames, "seconds": dt, "seconds_per_1000_frames": 1000 * dt / max(n_frames, 1),
+                        "workers": args.workers or 0, "clips_scored": len(run.scored), "clips_read_back": len(run.cached)}
+    report["failed_clips"] = run.failed
     import json
 
     (Path(args.output) / "report.json").write_text(json.dumps(report, indent=2) + "\n")
     print((Path(args.output) / "report.md").read_text())
-    print(f"scored {n_frames} frames of {len(clips)} clip(s) in {dt:.1f} s "
-          f"({1000 * dt / max(n_frames, 1):.0f} s per 1000 frames); wrote {args.output}")
-    return 0
+    print(f"scored {n_frames} frames of {len(run.scored)} clip(s) in {dt:.1f} s "
+          f"({1000 * dt / max(n_frames, 1):.0f} s per 1000 frames)"
+          + (f", {len(run.cached)} read back" if run.cached else "") + f"; wrote {args.output}")
+    for name, err in run.failed.items():
+        print(f"xen evaluate: clip {name} failed: {err}")
+    return 1 if run.failed else 0
+
+
+def score_dataset(clips, names, args: argparse.Namespace, store_dir: Path | None, desc: str,
+                  experts_of=None, progress: bool = True):
+    """Score ``clips`` with the scorers ``names`` serially (as before) or on ``args.workers`` Ray actors
+    (:func:`xen_core.eval.parallel.score_clips`); each clip's scores go to ``store_dir/<clip>.csv``."""
+    import functools
+
+    from xen_core.eval.parallel import ClipStore, checkpoint_stamp, score_clips
+    from xen_core.experts.offline import load_scorers
+
+    if args.workers is not None and args.workers < 1:
+        raise XenError(f"--workers must be >= 1, got {args.workers}")
+    if (args.ray_address or args.worker_threads) and not args.workers:
+        raise XenError("--ray-address and --worker-threads go with --workers N")
+    store = ClipStore(store_dir, checkpoint_stamp(names, args.checkpoints)) if store_dir is not None else None
+    ckpts = str(Path(args.checkpoints).resolve()) if args.checkpoints is not None else None
+    common = dict(store=store, resume=getattr(args, "resume", False), experts_of=experts_of, progress=progress,
+                  desc=desc, say=lambda m: print(f"xen {args.command}: {m}"))
+    if not args.workers:
+        scorers = load_scorers(names, args.checkpoints)
+        return score_clips(clips, scorers=scorers, **common)
+    from xen_core.eval.parallel import default_worker_threads
+
+    threads = args.worker_threads or default_worker_threads(args.workers, args.ray_address)
+    return score_clips(clips, factory=functools.partial(load_scorers, names, ckpts, threads=threads),
+                       workers=args.workers, ray_address=args.ray_address, worker_threads=threads, **common)

@@ -303,15 +303,26 @@ def score_normal_clips(clips, scorers: Mapping[str, Any], rate: float = MODEL_RA
     from tqdm import tqdm
 
     from xen_core.eval.evaluate import score_clip
-    from xen_core.experts import get
 
-    box_experts = [n for n in scorers if "boxes" in get(n).inputs]
-    if box_experts and not any(c.tracks is not None for c in clips):
-        raise XenError(f"{', '.join(box_experts)} need tracked boxes and no clip has tracks "
-                       "(NAME.tracks.csv / tracks.csv, or a bag with a box topic); add them or choose --experts scene")
+    experts_of = normal_clip_experts(clips, list(scorers))
     out = {}
     for c in tqdm(clips, desc="score normal clips", unit="clip", disable=not progress):
-        use = {n: s for n, s in scorers.items() if c.tracks is not None or n not in box_experts}
+        use = {n: scorers[n] for n in experts_of[c.name]}
         if use:
             out[c.name] = score_clip(c, use, rate)
     return out
+
+
+def normal_clip_experts(clips, names: Sequence[str]) -> dict[str, list[str]]:
+    """``{clip: the experts of names to score it with}``: the box experts only on clips with tracks.
+
+    Raises:
+        XenError: When a box expert is asked for and no clip has tracks.
+    """
+    from xen_core.experts import get
+
+    box_experts = [n for n in names if "boxes" in get(n).inputs]
+    if box_experts and not any(c.tracks is not None for c in clips):
+        raise XenError(f"{', '.join(box_experts)} need tracked boxes and no clip has tracks "
+                       "(NAME.tracks.csv / tracks.csv, or a bag with a box topic); add them or choose --experts scene")
+    return {c.name: [n for n in names if c.tracks is not None or n not in box_experts] for c in clips}

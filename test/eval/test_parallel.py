@@ -1,0 +1,267 @@
+"""Data-set scale scoring (xen_core/eval/parallel.py): serial vs 2 Ray workers give the same report bit for bit,
+whatever order the workers finish in; resume scores only the missing, stale or failed clips; a failed clip does
+not stop the others; without --workers Ray is never imported.
+
+Tiny generated clips and fake scorers (as test_evaluate.py); one local Ray cluster (2 CPUs) for the module.
+"""
+from __future__ import annotations
+
+import functools
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+
+from xen_core.eval.datasets import load_clips
+from xen_core.eval.evaluate import write_report
+from xen_core.eval.parallel import ClipStore, read_clip_csv, score_clips, write_clip_csv
+from xen_core.scores.calibration import Calibration, ExpertCalibration
+from xen_core.scores.io import ClipScores
+
+REPO = Path(__file__).resolve().parents[2]
+NAMES = ["scene", "interaction", "behavior"]
+LONG = "c00"  # the one clip with frames past SHORT_T: its scorer can tell it apart
+SHORT_T, LONG_T = 12, 40
+
+
+def make_clips(root: Path, n: int = 6) -> Path:
+    """``root/cNN/`` clips (clips format): PNG frames, meta.json (10 fps, anomaly 6-9), tracks.csv; c00 is long."""
+    rng = np.random.default_rng(1)
+    for i in range(n):
+        d = root / f"c{i:02d}"
+        d.mkdir(parents=True)
+        T = LONG_T if i == 0 else SHORT_T
+        base = rng.integers(0, 255, (24, 32, 3), dtype=np.uint8)
+        for f in range(T):
+            img = np.roll(base, (i + 1) * f, axis=1)
+            if 6 <= f < 9:
+                img = 255 - img
+            cv2.imwrite(str(d / f"{f:04d}.png"), img)
+        (d / "meta.json").write_text(json.dumps({"anomaly_start": 6, "anomaly_end": 9, "fps": 10, "category": "VO"}))
+        rows = ["frame,track_id,label,x1,y1,x2,y2,score"]
+        for f in range(T):
+            rows += [f"{f},1,car,{2 + f % 9},3,{9 + f % 9 + i},10,0.9", f"{f},2,car,20,8,{26 + (f >= 6) * 3},16,0.8"]
+        (d / "tracks.csv").write_text("\n".join(rows) + "\n")
+    return root
+
+
+class FakeScene:
+    """ffp: mean brightness (from frame 3 on), str: its spread; logs each clip it starts; can wait on a flag."""
+
+    def __init__(self, log: str | None, wait_for: list[str] | None):
+        self.log, self.wait_for = log, wait_for
+        self.calibration = Calibration({"ffp": ExpertCalibration(120.0, 15.0, 140.0, "real"),
+                                        "str": ExpertCalibration(70.0, 5.0, 78.0, "positive")})
+
+    def reset(self):
+        self.n = 0
+        if self.log:
+            with open(self.log, "a") as f:
+                f.write("clip\n")
+
+    def update(self, frame):
+        self.n += 1
+        if self.wait_for and frame.index == LONG_T - 1:  # only the long clip has this frame
+            t = time.monotonic()
+            while not all(os.path.exists(p) for p in self.wait_for):
+                assert time.monotonic() - t < 120, "the short clips never finished"
+                time.sleep(0.05)
+        img = frame.image.astype(float)
+        return {"ffp": img.mean() / 3.0 + np.sin(img[0, 0, 0]) if self.n >= 3 else None,
+                "str": float(img.std()) if self.n >= 2 else None}
+
+
+class FakeBoxes:
+    def __init__(self, column):
+        self.column = column
+        self.calibration = Calibration({column: ExpertCalibration(0.3, 0.1, 0.5, "positive")})
+
+    def reset(self):
+        self.prev = None
+
+    def update(self, frame):
+        w = sum(b[2] * b[3] for b in frame.boxes.values())
+        out = None if self.prev is None else abs(w - self.prev) * 7.3 + 0.1 * len(frame.boxes)
+        self.prev = w
+        return {self.column: out}
+
+
+def fake_load(names, checkpoints=None, *, log=None, wait_for=None, **options):
+    """Stands in for ``xen_core.experts.offline.load_scorers`` (same call) with the fakes above."""
+    make = {"scene": lambda: FakeScene(log, wait_for), "interaction": lambda: FakeBoxes("int"),
+            "behavior": lambda: FakeBoxes("beh")}
+    return {n: make[n]() for n in names}
+
+
+@pytest.fixture(scope="module")
+def ray_cluster():
+    """One local Ray cluster for the module (2 CPUs), its logs in a temp dir; fakes pickled by value."""
+    ray = pytest.importorskip("ray", reason="Ray is the optional extra xen[scale] (scripts/setup.sh installs it)")
+    import ray.cloudpickle
+
+    ray.cloudpickle.register_pickle_by_value(sys.modules[__name__])
+    tmp = tempfile.mkdtemp(prefix="xr-")  # short: Ray's socket paths live under it
+    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False, _temp_dir=tmp,
+             runtime_env={"env_vars": {"PYTHONPATH": os.pathsep.join([str(REPO), os.environ.get("PYTHONPATH", "")])}})
+    yield ray
+    ray.shutdown()
+    shutil.rmtree(tmp, ignore_errors=True)
+
+
+@pytest.fixture()
+def data(tmp_path):
+    return load_clips(make_clips(tmp_path / "clips"))
+
+
+def bits(c: ClipScores) -> dict:
+    return {"frames": c.frames.tobytes(), **{k: np.asarray(v, np.float64).tobytes() for k, v in c.columns.items()}}
+
+
+def report_files(raw, clips, out: Path) -> dict[str, bytes]:
+    loaded = fake_load(NAMES)
+    cal = Calibration()
+    for s in loaded.values():
+        cal = cal.merged(s.calibration)
+    labels = {c.name: c.labels for c in clips if c.name in raw}
+    write_report(out, raw, labels, cal, ["S", "SI", "SIB"], ["all", "immediate"])
+    return {p: (out / p).read_bytes() for p in ("report.json", "report.md", "scores.csv")}
+
+
+def test_clip_csv_round_trip_is_exact(tmp_path):
+    rng = np.random.default_rng(0)
+    v = rng.normal(size=50) * 10.0 ** rng.integers(-300, 300, 50)
+    v[[0, 7]] = np.nan
+    v[3] = -0.0
+    s = ClipScores(np.arange(50, dtype=np.int64) * 2 + 5, {"ffp": v, "int": rng.random(50) / 3})
+    stamp = {"rate_hz": 10.0, "checkpoints": {"scene": "ab" * 32}}
+    write_clip_csv(tmp_path / "x.csv", "a clip/1", s, stamp)
+    name, st, back = read_clip_csv(tmp_path / "x.csv")
+    assert name == "a clip/1" and st == stamp and list(back.columns) == ["ffp", "int"]
+    assert bits(back) == bits(s)
+    store = ClipStore(tmp_path / "clips", stamp)
+    store.save("a clip/1", s)
+    assert store.path("a clip/1").parent == tmp_path / "clips"  # the name is quoted into one file name
+    assert bits(store.load("a clip/1")) == bits(s)
+    assert ClipStore(tmp_path / "clips", {**stamp, "rate_hz": 20.0}).load("a clip/1") is None  # stale
+    store.path("a clip/1").write_text("garbage\n")
+    assert store.load("a clip/1") is None
+
+
+def test_two_workers_give_the_serial_report_bit_for_bit(ray_cluster, data, tmp_path):
+    serial = score_clips(data, scorers=fake_load(NAMES), progress=False)
+    assert list(serial.scores) == [c.name for c in data] and not serial.failed
+    store = ClipStore(tmp_path / "par" / "clips", {"t": 1})
+    # The long clip c00 goes first but is held until every short clip's file is written: it finishes last.
+    wait = [str(store.path(c.name)) for c in data if c.name != LONG]
+    par = score_clips(data, factory=functools.partial(fake_load, NAMES, wait_for=wait), workers=2,
+                      worker_threads=1, store=store, progress=False)
+    assert par.scored[-1] == LONG and par.scored != [c.name for c in data]  # finishing order differed
+    assert list(par.scores) == [c.name for c in data]  # returned in clip order all the same
+    for k in serial.scores:
+        assert bits(par.scores[k]) == bits(serial.scores[k]), k
+    a = report_files(serial.scores, data, tmp_path / "serial")
+    b = report_files(par.scores, data, tmp_path / "par")
+    assert a == b
+    assert json.loads(a["report.json"])["methods"]["Xen-SIB"]["n_frames"] == LONG_T + 5 * SHORT_T
+    assert par.calibration.to_dict() == serial.calibration.to_dict()
+
+
+def test_failed_clip_and_resume(ray_cluster, data, tmp_path):
+    clip_dir = tmp_path / "clips"
+    good = (clip_dir / "c03" / "tracks.csv").read_text()
+    (clip_dir / "c03" / "tracks.csv").write_text("frame,track_id\n1,x\n")  # unreadable tracks: c03 fails
+    log = tmp_path / "scored.log"
+    factory = functools.partial(fake_load, NAMES, log=str(log))
+    store = ClipStore(tmp_path / "out" / "clips", {"t": 1})
+    for workers in (None, 2):  # the serial path and the workers both carry on past a failed clip
+        first = score_clips(data, scorers=None if workers else factory(), factory=factory, workers=workers,
+                            store=store, progress=False)
+        assert list(first.failed) == ["c03"] and "c03" not in first.scores and len(first.scores) == 5
+        assert not store.path("c03").exists()
+    # "Killed half way": two files gone, one written with other checkpoints (stale); c03 repaired.
+    (clip_dir / "c03" / "tracks.csv").write_text(good)
+    store.path("c01").unlink()
+    store.path("c05").unlink()
+    ClipStore(store.folder, {"t": 0}).save("c04", first.scores["c04"])
+    log.write_text("")
+    again = score_clips(data, factory=factory, workers=2, store=store, resume=True, progress=False)
+    assert sorted(again.scored) == ["c01", "c03", "c04", "c05"] and not again.failed
+    assert sorted(again.cached) == ["c00", "c02"]
+    assert log.read_text().count("clip") == 4  # the scorers themselves saw only those four clips
+    fresh = score_clips(data, scorers=fake_load(NAMES), progress=False)
+    assert report_files(again.scores, data, tmp_path / "r1") == report_files(fresh.scores, data, tmp_path / "r2")
+    # Nothing missing: a serial resume scores nothing and gives the same scores.
+    log.write_text("")
+    done = score_clips(data, scorers=factory(), store=store, resume=True, progress=False)
+    assert done.scored == [] and log.read_text() == ""
+    assert all(bits(done.scores[k]) == bits(fresh.scores[k]) for k in fresh.scores)
+
+
+def _evaluate(clips_root: Path, out: Path, *extra: str) -> int:
+    from xen_core.cli import main
+
+    return main(["evaluate", "--dataset", str(clips_root), "--format", "clips", "--tracks", "given",
+                 "--variants", "S,SIB", "-o", str(out), *extra])
+
+
+def _without_timing(p: Path) -> dict:
+    rep = json.loads(p.read_text())
+    rep.pop("timing")
+    return rep
+
+
+def test_evaluate_cli_workers_and_resume_equal_serial(ray_cluster, tmp_path, monkeypatch, capsys):
+    from xen_core.experts import offline
+
+    root = make_clips(tmp_path / "clips", n=4)
+    monkeypatch.setattr(offline, "load_scorers", fake_load)
+    assert _evaluate(root, tmp_path / "serial") == 0
+    assert _evaluate(root, tmp_path / "par", "--workers", "2") == 0
+    ref = _without_timing(tmp_path / "serial" / "report.json")
+    assert _without_timing(tmp_path / "par" / "report.json") == ref
+    assert (tmp_path / "par" / "scores.csv").read_bytes() == (tmp_path / "serial" / "scores.csv").read_bytes()
+    assert sorted(p.name for p in (tmp_path / "par" / "clips").iterdir()) == [f"c{i:02d}.csv" for i in range(4)]
+    (tmp_path / "par" / "clips" / "c02.csv").unlink()
+    assert _evaluate(root, tmp_path / "par", "--workers", "2", "--resume") == 0
+    rep = json.loads((tmp_path / "par" / "report.json").read_text())
+    assert rep["timing"]["clips_scored"] == 1 and rep["timing"]["clips_read_back"] == 3
+    assert _without_timing(tmp_path / "par" / "report.json") == ref
+    assert "3 read back" in capsys.readouterr().out
+
+
+def test_without_workers_ray_is_not_imported(tmp_path):
+    """The real CLI path (scorers patched to the fakes) in a fresh interpreter: no ``ray`` module, ever."""
+    root = make_clips(tmp_path / "clips", n=2)
+    code = (f"import sys; sys.path.insert(0, {str(Path(__file__).parent)!r}); import test_parallel as t; "
+            "from xen_core.experts import offline; offline.load_scorers = t.fake_load; "
+            "from xen_ros.cli import main; "
+            f"rc = main(['evaluate', '--dataset', {str(root)!r}, '--format', 'clips', '--tracks', 'given', "
+            f"'--variants', 'S', '-o', {str(tmp_path / 'out')!r}]); "
+            "import xen_core.cli.calibrate, xen_core.eval.parallel; "
+            "print('RC', rc, 'RAY', 'ray' in sys.modules)")
+    env = {**os.environ, "PYTHONPATH": str(REPO)}
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300, env=env, cwd=tmp_path)
+    assert "RC 0 RAY False" in p.stdout, p.stderr[-2000:]
+    assert (tmp_path / "out" / "clips" / "c01.csv").is_file()
+
+
+def test_workers_without_ray_says_what_to_install(tmp_path):
+    root = make_clips(tmp_path / "clips", n=1)
+    code = (f"import sys; sys.modules['ray'] = None; sys.path.insert(0, {str(Path(__file__).parent)!r}); "
+            "import test_parallel as t; from xen_core.experts import offline; offline.load_scorers = t.fake_load; "
+            "from xen_ros.cli import main; "
+            f"sys.exit(main(['evaluate', '--dataset', {str(root)!r}, '--format', 'clips', '--tracks', 'given', "
+            f"'-o', {str(tmp_path / 'out')!r}, '--workers', '2']))")
+    env = {**os.environ, "PYTHONPATH": str(REPO)}
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300, env=env, cwd=tmp_path)
+    assert p.returncode == 2
+    assert p.stderr.strip().splitlines()[-1] == ("xen evaluate: error: --workers needs Ray: pip install 'xen[scale]' "
+                                                 "(or pip install 'ray==2.61.0')")

@@ -1,0 +1,431 @@
+"""Scoring many clips: serially in this process or in parallel on Ray actors, resumable, same scores either way.
+
+``xen evaluate`` and ``xen calibrate --clips`` score each clip with every expert's streaming scorer
+(:func:`xen_core.eval.evaluate.score_clip`). :func:`score_clips` runs that over a data set:
+
+* **serial** (no ``workers``): in this process, with the scorers already loaded, as before; Ray is not
+  imported;
+* **parallel** (``workers=N``): N Ray actors, each loading the checkpoints once (``factory()``) with an
+  intra-op thread budget of ``worker_threads``, each scoring one clip at a time; ``ray_address`` joins an
+  existing cluster (``ray start --head``), else a local one is started for the run and shut down after.
+
+Clips are independent and every scorer is reset at the start of a clip (``score_frames``), so a clip's scores
+do not depend on which worker scored it, or after which clip: the result is the serial one, bit for bit, and
+is returned in the order of ``clips`` whatever order the workers finish in.
+
+**Resumable.** With a :class:`ClipStore`, each clip's raw scores are written the moment they arrive
+(``OUTPUT/clips/<clip>.csv``, written atomically; the first line records the stamp: the scorers and the
+SHA-256 of their checkpoints). With ``resume=True`` a clip whose file exists with the same stamp is read back
+instead of scored (floats are written with ``repr``, which round-trips exactly); a missing, unreadable or stale
+(other stamp) file is scored again. A clip that fails (bad frames, a scorer error, a worker that died) is
+reported with its error in :attr:`ScoringRun.failed` and does not stop the others.
+"""
+from __future__ import annotations
+
+import csv
+import hashlib
+import io
+import json
+import math
+import os
+import shutil
+import signal
+import tempfile
+import time
+import traceback
+import urllib.parse
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Iterator, Mapping, Sequence
+
+import numpy as np
+
+from xen_core import MODEL_RATE_HZ
+from xen_core.errors import XenError
+from xen_core.scores.io import ClipScores
+
+#: The optional extra that brings Ray (setup.py ``extras_require["scale"]``).
+RAY_REQUIREMENT = "ray==2.61.0"
+INSTALL_HINT = f"--workers needs Ray: pip install 'xen[scale]' (or pip install '{RAY_REQUIREMENT}')"
+#: First-line marker of a per-clip scores file.
+HEADER = "# xen clip scores "
+
+
+# ------------------------------------------------------------------------------------------- the per-clip files
+def file_sha256(path: str | Path) -> str:
+    """SHA-256 (hex) of a file's bytes."""
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def checkpoint_stamp(names: Sequence[str], checkpoints: str | Path | None = None,
+                     rate: float = MODEL_RATE_HZ) -> dict[str, Any]:
+    """What a clip's raw scores depend on besides the clip: the model rate and, per scorer, the SHA-256 of
+    the checkpoint it loads (``<checkpoints>/<file>`` when that exists, else the shipped default, as
+    :func:`xen_core.experts.offline.load_scorers` picks it)."""
+    from xen_core.checkpoint import WEIGHTS_DIR
+    from xen_core.experts import get
+
+    sums = {}
+    for n in names:
+        spec = get(n)
+        cand = Path(checkpoints) / spec.checkpoint if checkpoints is not None else None
+        path = cand if cand is not None and cand.is_file() else WEIGHTS_DIR / spec.checkpoint
+        sums[n] = file_sha256(path) if path.is_file() else "missing"
+    return {"rate_hz": float(rate), "checkpoints": sums}
+
+
+def _normal(stamp: Mapping[str, Any]) -> Any:
+    return json.loads(json.dumps(stamp, sort_keys=True))
+
+
+def write_clip_csv(path: str | Path, clip: str, scores: ClipScores, stamp: Mapping[str, Any]) -> None:
+    """One clip's raw scores: a ``# xen clip scores {json}`` line, then the scores CSV (``clip,frame,...``).
+
+    Floats are written with ``repr`` (shortest exact round trip), NaN as an empty cell. Written to a
+    temporary file and renamed, so a killed run leaves either the whole file or none.
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    buf = io.StringIO()
+    buf.write(HEADER + json.dumps({"clip": clip, "stamp": _normal(stamp)}, sort_keys=True) + "\n")
+    cols = list(scores.columns)
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(["clip", "frame", *cols])
+    for i, fr in enumerate(scores.frames):
+        cells = []
+        for c in cols:
+            v = float(scores.columns[c][i])
+            cells.append("" if math.isnan(v) else repr(v))
+        w.writerow([clip, int(fr), *cells])
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(buf.getvalue())
+    os.replace(tmp, path)
+
+
+def read_clip_csv(path: str | Path) -> tuple[str, dict[str, Any], ClipScores]:
+    """``(clip, stamp, scores)`` of a file written by :func:`write_clip_csv`.
+
+    Raises:
+        XenError: When the file is not such a file (no header line, bad cells).
+    """
+    path = Path(path)
+    text = path.read_text()
+    first, _, body = text.partition("\n")
+    if not first.startswith(HEADER):
+        raise XenError(f"{path}: not a xen clip scores file (no '{HEADER.strip()}' line)")
+    try:
+        head = json.loads(first[len(HEADER):])
+        rows = list(csv.reader(io.StringIO(body)))
+        cols = rows[0][2:]
+        frames = np.array([int(r[1]) for r in rows[1:]], dtype=np.int64)
+        values = {c: np.array([float(r[2 + j]) if r[2 + j] != "" else np.nan for r in rows[1:]], dtype=float)
+                  for j, c in enumerate(cols)}
+        return str(head["clip"]), head["stamp"], ClipScores(frames, values)
+    except (ValueError, KeyError, IndexError, TypeError) as e:
+        raise XenError(f"{path}: unreadable clip scores file ({e})") from None
+
+
+class ClipStore:
+    """``folder/<clip>.csv`` per clip (the clip name URL-quoted), each with the run's ``stamp``."""
+
+    def __init__(self, folder: str | Path, stamp: Mapping[str, Any]) -> None:
+        self.folder = Path(folder)
+        self.stamp = _normal(stamp)
+
+    def path(self, clip: str) -> Path:
+        return self.folder / (urllib.parse.quote(clip, safe="") + ".csv")
+
+    def load(self, clip: str) -> ClipScores | None:
+        """The stored scores of ``clip`` when its file exists, reads and has this store's stamp; else None."""
+        p = self.path(clip)
+        if not p.is_file():
+            return None
+        try:
+            name, stamp, scores = read_clip_csv(p)
+        except (XenError, OSError):
+            return None
+        return scores if name == clip and stamp == self.stamp else None
+
+    def save(self, clip: str, scores: ClipScores) -> None:
+        write_clip_csv(self.path(clip), clip, scores, self.stamp)
+
+
+# --------------------------------------------------------------------------------------------------- scoring
+@dataclass
+class ScoringRun:
+    """What :func:`score_clips` did.
+
+    Attributes:
+        scores: ``{clip: raw ClipScores}`` of every clip that has scores, in the order of the input clips.
+        failed: ``{clip: one-line error}`` of the clips that failed.
+        scored: Clips scored in this run (the rest of ``scores`` came from the store).
+        calibration: The scorers' calibrations merged (None when no scorer was loaded: all clips stored).
+        seconds: Wall time of the scoring (loading the scorers of the workers included).
+        frames_scored: Model-rate frames scored in this run.
+    """
+
+    scores: dict[str, ClipScores]
+    failed: dict[str, str] = field(default_factory=dict)
+    scored: list[str] = field(default_factory=list)
+    calibration: Any = None
+    seconds: float = 0.0
+    frames_scored: int = 0
+
+    @property
+    def cached(self) -> list[str]:
+        return [c for c in self.scores if c not in set(self.scored)]
+
+
+def merged_calibration(scorers: Mapping[str, Any]):
+    """The calibrations of ``scorers`` merged (:meth:`Calibration.merged`), in their order."""
+    from xen_core.scores.calibration import Calibration
+
+    cal = Calibration()
+    for s in scorers.values():
+        cal = cal.merged(s.calibration)
+    return cal
+
+
+def _error_line(e: BaseException) -> str:
+    msg = str(e).strip().splitlines()
+    return f"{type(e).__name__}: {msg[0] if msg else ''}".rstrip(": ")
+
+
+def _last_line(e: BaseException) -> str:
+    """The last non-empty line of an error's text (for a Ray error: the original exception)."""
+    lines = [ln.strip() for ln in str(e).splitlines() if ln.strip()]
+    return lines[-1] if lines else type(e).__name__
+
+
+def _score_one(scorers: Mapping[str, Any], clip, names: Sequence[str] | None, rate: float):
+    """``("ok", ClipScores)`` or ``("error", line, traceback)``: an error never escapes."""
+    from xen_core.eval.evaluate import score_clip
+
+    try:
+        use = dict(scorers) if names is None else {n: scorers[n] for n in names}
+        return ("ok", score_clip(clip, use, rate))
+    except Exception as e:  # noqa: BLE001 - a clip's failure is reported, the others go on
+        return ("error", _error_line(e), traceback.format_exc())
+
+
+class ClipWorker:
+    """The body of a Ray actor: loads the scorers once (``factory()``), then scores clips one at a time."""
+
+    def __init__(self, factory: Callable[[], Mapping[str, Any]], threads: int | None) -> None:
+        if threads:
+            os.environ["OMP_NUM_THREADS"] = str(threads)
+            import torch
+
+            torch.set_num_threads(threads)
+        self.scorers = dict(factory())
+
+    def calibration(self):
+        return merged_calibration(self.scorers)
+
+    def score(self, clip, names: Sequence[str] | None, rate: float):
+        return _score_one(self.scorers, clip, names, rate)
+
+
+class _Progress:
+    """One bar over clips: done (stored or scored), with running and failed in its postfix."""
+
+    def __init__(self, total: int, done: int, desc: str, enabled: bool) -> None:
+        from tqdm import tqdm
+
+        self.bar = tqdm(total=total, initial=done, desc=desc, unit="clip", disable=not enabled, dynamic_ncols=True)
+        self.running = self.failed = 0
+        self.show()
+
+    def show(self) -> None:
+        self.bar.set_postfix_str(f"running {self.running}, failed {self.failed}", refresh=True)
+
+    def finished(self, ok: bool) -> None:
+        self.running -= 1
+        self.failed += not ok
+        self.bar.update(1)
+        self.show()
+
+    def close(self) -> None:
+        self.bar.close()
+
+
+class _SigtermAsInterrupt:
+    """SIGTERM raises KeyboardInterrupt while active (main thread only), so workers are cleaned up."""
+
+    def __enter__(self):
+        self.old = None
+        try:
+            self.old = signal.signal(signal.SIGTERM, self._raise)
+        except ValueError:  # not the main thread
+            pass
+        return self
+
+    @staticmethod
+    def _raise(signum, frame):
+        raise KeyboardInterrupt
+
+    def __exit__(self, *exc):
+        if self.old is not None:
+            signal.signal(signal.SIGTERM, self.old)
+        return False
+
+
+def import_ray():
+    """``ray``, or a one-line :class:`XenError` saying what to install."""
+    try:
+        import ray
+    except ImportError:
+        raise XenError(INSTALL_HINT) from None
+    return ray
+
+
+def default_worker_threads(workers: int, ray_address: str | None) -> int:
+    """Intra-op threads per worker: this machine's cores shared out (local), else 1 per worker (a cluster)."""
+    if ray_address:
+        return 1
+    return max(1, (os.cpu_count() or 1) // max(1, workers))
+
+
+def score_clips(clips: Sequence[Any], *, scorers: Mapping[str, Any] | None = None,
+                factory: Callable[[], Mapping[str, Any]] | None = None, workers: int | None = None,
+                ray_address: str | None = None, worker_threads: int | None = None,
+                store: ClipStore | None = None, resume: bool = False,
+                experts_of: Mapping[str, Sequence[str]] | None = None, rate: float = MODEL_RATE_HZ,
+                progress: bool = True, desc: str = "score", say: Callable[[str], None] | None = None) -> ScoringRun:
+    """Score ``clips`` (``EvalClip``) serially or on ``workers`` Ray actors; see the module docstring.
+
+    Args:
+        clips: The clips, in report order (names unique).
+        scorers: Loaded ``{name: scorer}`` for the serial path (else ``factory()`` is called here).
+        factory: A picklable callable returning ``{name: scorer}``; each Ray actor calls it once.
+        workers: Number of Ray actors; None or 0: serial, in this process, without importing Ray.
+        ray_address: An existing Ray cluster (``HOST:PORT`` or ``auto``); None: a local one for this run.
+        worker_threads: Intra-op thread budget per actor (default :func:`default_worker_threads`).
+        store: Where each clip's scores are written as they arrive (None: nowhere).
+        resume: Read the clips whose stored file is present and current instead of scoring them.
+        experts_of: ``{clip: scorer names}`` to run on that clip (default: all); a clip with none is skipped.
+        rate: Model rate in Hz.
+        progress: The bar over clips (on stderr).
+        desc: Its label.
+        say: Where one-line notes go (a failed clip, the Ray cluster), default ``print``.
+
+    Raises:
+        XenError: Duplicate clip names, a bad ``workers`` / ``worker_threads``, Ray missing.
+    """
+    say = say or print
+    names = [c.name for c in clips]
+    if len(set(names)) != len(names):
+        dup = sorted({n for n in names if names.count(n) > 1})
+        raise XenError(f"clip names must be unique; repeated: {', '.join(dup[:5])}")
+    if workers is not None and workers < 0:
+        raise XenError(f"--workers must be >= 1, got {workers}")
+    if worker_threads is not None and worker_threads < 1:
+        raise XenError(f"--worker-threads must be >= 1, got {worker_threads}")
+    if scorers is None and factory is None:
+        raise ValueError("score_clips needs scorers or a factory")
+    t0 = time.perf_counter()
+    got: dict[str, ClipScores] = {}
+    todo = []
+    for c in clips:
+        use = None if experts_of is None else list(experts_of.get(c.name, ()))
+        if use is not None and not use:
+            continue
+        old = store.load(c.name) if (store is not None and resume) else None
+        if old is not None:
+            got[c.name] = old
+        else:
+            todo.append((c, use))
+    run = ScoringRun({})
+    bar = _Progress(len(todo) + len(got), len(got), desc, progress)
+    try:
+        with _SigtermAsInterrupt():
+            if workers:
+                _run_ray(todo, factory, workers, ray_address, worker_threads, rate, store, got, run, bar, say)
+            elif todo or scorers is not None:
+                loaded = dict(scorers) if scorers is not None else dict(factory())
+                run.calibration = merged_calibration(loaded)
+                for c, use in todo:
+                    bar.running = 1
+                    bar.show()
+                    _arrived(c, _score_one(loaded, c, use, rate), store, got, run, bar, say)
+    finally:
+        bar.close()
+    run.scores = {n: got[n] for n in names if n in got}
+    run.seconds = time.perf_counter() - t0
+    return run
+
+
+def _arrived(clip, result, store: ClipStore | None, got: dict, run: ScoringRun, bar: _Progress, say) -> None:
+    if result[0] == "ok":
+        scores = result[1]
+        if store is not None:
+            store.save(clip.name, scores)
+        got[clip.name] = scores
+        run.scored.append(clip.name)
+        run.frames_scored += len(scores)
+    else:
+        run.failed[clip.name] = result[1]
+        bar.bar.write(f"clip {clip.name} failed: {result[1]}")
+    bar.finished(result[0] == "ok")
+
+
+def _run_ray(todo, factory, workers: int, address: str | None, threads: int | None, rate: float,
+             store: ClipStore | None, got: dict, run: ScoringRun, bar: _Progress, say) -> None:
+    if factory is None:
+        raise ValueError("--workers needs a scorer factory (the actors load their own scorers)")
+    ray = import_ray()
+    threads = threads or default_worker_threads(workers, address)
+    started, tmp = False, None
+    if not ray.is_initialized():
+        if address:
+            ray.init(address=address, log_to_driver=False)
+        else:
+            tmp = tempfile.mkdtemp(prefix="xen-ray-")
+            ray.init(num_cpus=workers * threads, include_dashboard=False, log_to_driver=False, _temp_dir=tmp)
+        started = True
+    actors: list = []
+    try:
+        remote = ray.remote(num_cpus=threads, max_restarts=1, max_task_retries=0)(ClipWorker)
+        n = min(workers, max(1, len(todo)))
+        actors = [remote.remote(factory, threads) for _ in range(n)]
+        try:
+            run.calibration = ray.get(actors[0].calibration.remote())
+        except ray.exceptions.RayError as e:
+            raise XenError(f"the workers could not load the scorers: {_last_line(e)}") from None
+        queue: Iterator = iter(todo)
+        inflight: dict = {}
+
+        def submit(actor) -> None:
+            item = next(queue, None)
+            if item is None:
+                return
+            c, use = item
+            inflight[actor.score.remote(c, use, rate)] = (actor, c)
+            bar.running += 1
+            bar.show()
+
+        for a in actors:
+            submit(a)
+        while inflight:
+            ready, _ = ray.wait(list(inflight), num_returns=1)
+            actor, clip = inflight.pop(ready[0])
+            try:
+                result = ray.get(ready[0])
+            except ray.exceptions.RayError as e:  # the actor died (it is restarted once) or the task was lost
+                result = ("error", _error_line(e), "")
+            _arrived(clip, result, store, got, run, bar, say)
+            submit(actor)
+    finally:
+        for a in actors:
+            try:
+                ray.kill(a)
+            except Exception:  # noqa: BLE001 - already gone
+                pass
+        if started:
+            ray.shutdown()
+        if tmp is not None:
+            shutil.rmtree(tmp, ignore_errors=True)
