@@ -1,0 +1,165 @@
+"""Wall time of ``xen evaluate`` on the same clips: serial vs ``--workers N`` (Ray actors), and the reports equal.
+
+The data set (a temporary ``clips``-format folder of links, nothing copied): the 4 DAD crash clips (evaluation
+only) plus real normal clips from ``../shared/data/normal_driving`` and ``udacity`` (labels all normal), with
+their tracks where the repository has them (``xen_core/data/tracks``; DAD's own ``tracks.csv``), scored with
+``--tracks given``. The scores are only timed here (several normal clips are training clips of the scene expert);
+the AUC of this report means nothing. Each command is one fresh process (``python -m xen_ros.cli evaluate``),
+loading of the checkpoints and Ray's start-up included. Then ``report.json`` (without ``timing``) and
+``scores.csv`` of the two runs are compared byte for byte.
+
+Takes the quiet lock (``/tmp/xen-quiet.lock``), waits (at most 3 min) for a 1-min load under 1.0, records the
+load averages, and frees the lock at the end:
+
+    python bench/bench_scale.py                 # serial vs --workers 2
+    python bench/bench_scale.py --workers 2 --no-lock
+
+Writes ``bench/results/scale-<time>.json`` and ``.md``.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+DATA = Path(os.environ.get("XEN_SHARED_DATA", REPO.parent / "shared" / "data"))
+LOCK = Path("/tmp/xen-quiet.lock")
+#: (clip name, source under the shared data, fps, tracks: a repository file, or None)
+NORMAL = [
+    ("project_video_cut", "normal_driving/udacity_extra/project_video_cut_1280x720_25fps.mp4", 25.0,
+     "xen_core/data/tracks/project_video_cut_1280x720_25fps.tracks.csv"),
+    ("test_small1", "normal_driving/udacity_extra/test_small1_1280x720_25fps.mp4", 25.0,
+     "xen_core/data/tracks/test_small1_1280x720_25fps.tracks.csv"),
+    ("test_small2", "normal_driving/udacity_extra/test_small2_1280x720_25fps.mp4", 25.0,
+     "xen_core/data/tracks/test_small2_1280x720_25fps.tracks.csv"),
+    ("kitti_raw", "normal_driving/kitti_raw_2011_09_26_10fps", 10.0,
+     "xen_core/data/tracks/kitti_raw_2011_09_26_10fps.tracks.csv"),
+    ("camvid", "normal_driving/camvid_0016E5_15fps", 15.0, "xen_core/data/tracks/camvid_0016E5_15fps.tracks.csv"),
+    ("road_highway", "normal_driving/road_highway_640x360_30fps.mp4", 30.0, None),
+    ("night_rural", "normal_driving/udacity_extra/night_rural_1080p_30fps.mp4", 30.0, None),
+    ("solidWhiteRight", "udacity/solidWhiteRight.mp4", 25.0, "shared:udacity/solidWhiteRight.tracks.csv"),
+]
+
+
+def make_dataset(root: Path) -> list[str]:
+    """Links to the clips in ``root/<clip>/`` (clips format); returns the clip names."""
+    names = []
+    for d in sorted((DATA / "dad").iterdir()):
+        if d.is_dir():
+            (root / d.name).symlink_to(d, target_is_directory=True)
+            names.append(d.name)
+    for name, src, fps, tracks in NORMAL:
+        s = DATA / src
+        d = root / name
+        d.mkdir()
+        if s.is_dir():
+            for p in sorted(s.iterdir()):
+                (d / p.name).symlink_to(p)
+        else:
+            (d / s.name).symlink_to(s)
+        if tracks:
+            t = DATA / tracks[7:] if tracks.startswith("shared:") else REPO / tracks
+            (d / "tracks.csv").symlink_to(t)
+        (d / "meta.json").write_text(json.dumps({"fps": fps, "anomaly_start": 10 ** 6, "anomaly_end": 10 ** 6 + 1}))
+        names.append(name)
+    return names
+
+
+def loadavg() -> list[float]:
+    return [float(x) for x in Path("/proc/loadavg").read_text().split()[:3]]
+
+
+def take_lock() -> None:
+    while True:
+        try:
+            LOCK.mkdir()
+            break
+        except FileExistsError:
+            time.sleep(20)
+    (LOCK / "owner").write_text(f"ray: bench/bench_scale.py (pid {os.getpid()})\n")
+    t = time.monotonic()
+    while loadavg()[0] >= 1.0 and time.monotonic() - t < 180:
+        time.sleep(10)
+
+
+def evaluate(dataset: Path, out: Path, extra: list[str], env: dict, cwd: Path) -> dict:
+    cmd = [sys.executable, "-m", "xen_ros.cli", "evaluate", "--dataset", str(dataset), "--format", "clips",
+           "--tracks", "given", "--variants", "S,SI,SIB", "-o", str(out), *extra]
+    t = time.perf_counter()
+    p = subprocess.run(cmd, env=env, cwd=cwd, capture_output=True, text=True)
+    wall = time.perf_counter() - t
+    if p.returncode != 0:
+        raise SystemExit(f"{' '.join(cmd)} failed ({p.returncode}):\n{p.stderr[-3000:]}")
+    rep = json.loads((out / "report.json").read_text())
+    return {"command": "xen " + " ".join(cmd[3:]), "wall_s": wall, "timing": rep["timing"],
+            "load_after": loadavg()}
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--no-lock", action="store_true", help="do not take the quiet lock")
+    ap.add_argument("--keep", action="store_true", help="keep the temporary folder")
+    args = ap.parse_args()
+    if not (DATA / "dad").is_dir():
+        raise SystemExit(f"shared data not found at {DATA}")
+    tmp = Path(tempfile.mkdtemp(prefix="xen-bench-scale-"))
+    env = {**os.environ, "PYTHONPATH": str(REPO), "PYTHONUNBUFFERED": "1"}
+    locked = False
+    try:
+        dataset = tmp / "data"
+        dataset.mkdir()
+        names = make_dataset(dataset)
+        if not args.no_lock:
+            take_lock()
+            locked = True
+        load_before = loadavg()
+        serial = evaluate(dataset, tmp / "serial", [], env, tmp)
+        par = evaluate(dataset, tmp / "par", ["--workers", str(args.workers)], env, tmp)
+        if locked:
+            shutil.rmtree(LOCK, ignore_errors=True)
+            locked = False
+        a, b = (json.loads((tmp / d / "report.json").read_text()) for d in ("serial", "par"))
+        for r in (a, b):
+            r.pop("timing")
+        same_report = a == b
+        same_scores = (tmp / "serial" / "scores.csv").read_bytes() == (tmp / "par" / "scores.csv").read_bytes()
+        frames = serial["timing"]["frames_scored"]
+        cores = os.cpu_count() or 1
+        result = {
+            "date": time.strftime("%Y-%m-%d %H:%M:%S"), "clips": names, "n_clips": len(names), "frames": frames,
+            "cores": cores, "workers": args.workers, "load_before": load_before,
+            "serial": serial, "parallel": par, "speedup": serial["wall_s"] / par["wall_s"],
+            "report_identical": same_report, "scores_csv_identical": same_scores,
+            "fps_per_core": {"serial": frames / serial["wall_s"] / cores, "parallel": frames / par["wall_s"] / cores},
+        }
+    finally:
+        if locked:
+            shutil.rmtree(LOCK, ignore_errors=True)
+        if not args.keep:
+            shutil.rmtree(tmp, ignore_errors=True)
+    out = REPO / "bench" / "results" / f"scale-{time.strftime('%Y%m%d-%H%M%S')}"
+    out.with_suffix(".json").write_text(json.dumps(result, indent=2) + "\n")
+    md = [f"# xen evaluate: serial vs --workers {args.workers} ({result['date']})", "",
+          f"{len(names)} clips ({', '.join(names)}), {frames} model-rate frames, {cores} cores; "
+          f"load average before {load_before}.", "",
+          "| run | wall s | scoring s | frames/s | frames/s per core | load after |", "|---|---|---|---|---|---|"]
+    for k, r in (("serial", serial), (f"--workers {args.workers}", par)):
+        md.append(f"| {k} | {r['wall_s']:.1f} | {r['timing']['seconds']:.1f} | {frames / r['wall_s']:.2f} | "
+                  f"{frames / r['wall_s'] / cores:.2f} | {r['load_after']} |")
+    md += ["", f"Speed-up (wall): {result['speedup']:.2f}x. report.json identical (less timing): {same_report}; "
+               f"scores.csv identical: {same_scores}.", ""]
+    out.with_suffix(".md").write_text("\n".join(md))
+    print("\n".join(md))
+    return 0 if same_report and same_scores else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
