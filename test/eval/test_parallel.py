@@ -22,7 +22,7 @@ import pytest
 
 from xen_core.eval.datasets import load_clips
 from xen_core.eval.evaluate import write_report
-from xen_core.eval.parallel import ClipStore, read_clip_csv, score_clips, write_clip_csv
+from xen_core.eval.parallel import OBJECT_STORE_BYTES, ClipStore, read_clip_csv, score_clips, write_clip_csv
 from xen_core.scores.calibration import Calibration, ExpertCalibration
 from xen_core.scores.io import ClipScores
 
@@ -110,7 +110,7 @@ def ray_cluster():
     ray.cloudpickle.register_pickle_by_value(sys.modules[__name__])
     tmp = tempfile.mkdtemp(prefix="xr-")  # short: Ray's socket paths live under it
     ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False, _temp_dir=tmp,
-             runtime_env={"env_vars": {"PYTHONPATH": os.pathsep.join([str(REPO), os.environ.get("PYTHONPATH", "")])}})
+             object_store_memory=OBJECT_STORE_BYTES)
     yield ray
     ray.shutdown()
     shutil.rmtree(tmp, ignore_errors=True)

@@ -127,7 +127,7 @@ def score_dataset(clips, names, args: argparse.Namespace, store_dir: Path | None
     store = ClipStore(store_dir, checkpoint_stamp(names, args.checkpoints)) if store_dir is not None else None
     ckpts = str(Path(args.checkpoints).resolve()) if args.checkpoints is not None else None
     common = dict(store=store, resume=getattr(args, "resume", False), experts_of=experts_of, progress=progress,
-                  desc=desc, say=lambda m: print(f"xen {args.command}: {m}"))
+                  desc=desc)
     if not args.workers:
         scorers = load_scorers(names, args.checkpoints)
         return score_clips(clips, scorers=scorers, **common)

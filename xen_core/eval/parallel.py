@@ -49,6 +49,8 @@ RAY_REQUIREMENT = "ray==2.61.0"
 INSTALL_HINT = f"--workers needs Ray: pip install 'xen[scale]' (or pip install '{RAY_REQUIREMENT}')"
 #: First-line marker of a per-clip scores file.
 HEADER = "# xen clip scores "
+#: Object store of a local Ray instance: only clips (paths) and scores travel, so it stays small.
+OBJECT_STORE_BYTES = 256 * 1024 ** 2
 
 
 # ------------------------------------------------------------------------------------------- the per-clip files
@@ -295,7 +297,7 @@ def score_clips(clips: Sequence[Any], *, scorers: Mapping[str, Any] | None = Non
                 ray_address: str | None = None, worker_threads: int | None = None,
                 store: ClipStore | None = None, resume: bool = False,
                 experts_of: Mapping[str, Sequence[str]] | None = None, rate: float = MODEL_RATE_HZ,
-                progress: bool = True, desc: str = "score", say: Callable[[str], None] | None = None) -> ScoringRun:
+                progress: bool = True, desc: str = "score") -> ScoringRun:
     """Score ``clips`` (``EvalClip``) serially or on ``workers`` Ray actors; see the module docstring.
 
     Args:
@@ -311,12 +313,10 @@ def score_clips(clips: Sequence[Any], *, scorers: Mapping[str, Any] | None = Non
         rate: Model rate in Hz.
         progress: The bar over clips (on stderr).
         desc: Its label.
-        say: Where one-line notes go (a failed clip, the Ray cluster), default ``print``.
 
     Raises:
         XenError: Duplicate clip names, a bad ``workers`` / ``worker_threads``, Ray missing.
     """
-    say = say or print
     names = [c.name for c in clips]
     if len(set(names)) != len(names):
         dup = sorted({n for n in names if names.count(n) > 1})
@@ -344,14 +344,14 @@ def score_clips(clips: Sequence[Any], *, scorers: Mapping[str, Any] | None = Non
     try:
         with _SigtermAsInterrupt():
             if workers:
-                _run_ray(todo, factory, workers, ray_address, worker_threads, rate, store, got, run, bar, say)
+                _run_ray(todo, factory, workers, ray_address, worker_threads, rate, store, got, run, bar)
             elif todo or scorers is not None:
                 loaded = dict(scorers) if scorers is not None else dict(factory())
                 run.calibration = merged_calibration(loaded)
                 for c, use in todo:
                     bar.running = 1
                     bar.show()
-                    _arrived(c, _score_one(loaded, c, use, rate), store, got, run, bar, say)
+                    _arrived(c, _score_one(loaded, c, use, rate), store, got, run, bar)
     finally:
         bar.close()
     run.scores = {n: got[n] for n in names if n in got}
@@ -359,7 +359,7 @@ def score_clips(clips: Sequence[Any], *, scorers: Mapping[str, Any] | None = Non
     return run
 
 
-def _arrived(clip, result, store: ClipStore | None, got: dict, run: ScoringRun, bar: _Progress, say) -> None:
+def _arrived(clip, result, store: ClipStore | None, got: dict, run: ScoringRun, bar: _Progress) -> None:
     if result[0] == "ok":
         scores = result[1]
         if store is not None:
@@ -373,8 +373,17 @@ def _arrived(clip, result, store: ClipStore | None, got: dict, run: ScoringRun, 
     bar.finished(result[0] == "ok")
 
 
+def _absolute(clip):
+    """The clip with absolute frame and track paths (a worker's working directory is not ours)."""
+    import dataclasses
+
+    change = {k: Path(getattr(clip, k)).resolve() for k in ("frames", "tracks")
+              if isinstance(getattr(clip, k, None), (str, Path))}
+    return dataclasses.replace(clip, **change) if change else clip
+
+
 def _run_ray(todo, factory, workers: int, address: str | None, threads: int | None, rate: float,
-             store: ClipStore | None, got: dict, run: ScoringRun, bar: _Progress, say) -> None:
+             store: ClipStore | None, got: dict, run: ScoringRun, bar: _Progress) -> None:
     if factory is None:
         raise ValueError("--workers needs a scorer factory (the actors load their own scorers)")
     ray = import_ray()
@@ -385,7 +394,8 @@ def _run_ray(todo, factory, workers: int, address: str | None, threads: int | No
             ray.init(address=address, log_to_driver=False)
         else:
             tmp = tempfile.mkdtemp(prefix="xen-ray-")
-            ray.init(num_cpus=workers * threads, include_dashboard=False, log_to_driver=False, _temp_dir=tmp)
+            ray.init(num_cpus=workers * threads, include_dashboard=False, log_to_driver=False, _temp_dir=tmp,
+                     object_store_memory=OBJECT_STORE_BYTES)
         started = True
     actors: list = []
     try:
@@ -396,7 +406,7 @@ def _run_ray(todo, factory, workers: int, address: str | None, threads: int | No
             run.calibration = ray.get(actors[0].calibration.remote())
         except ray.exceptions.RayError as e:
             raise XenError(f"the workers could not load the scorers: {_last_line(e)}") from None
-        queue: Iterator = iter(todo)
+        queue: Iterator = iter([(_absolute(c), use) for c, use in todo])
         inflight: dict = {}
 
         def submit(actor) -> None:
@@ -417,7 +427,7 @@ def _run_ray(todo, factory, workers: int, address: str | None, threads: int | No
                 result = ray.get(ready[0])
             except ray.exceptions.RayError as e:  # the actor died (it is restarted once) or the task was lost
                 result = ("error", _error_line(e), "")
-            _arrived(clip, result, store, got, run, bar, say)
+            _arrived(clip, result, store, got, run, bar)
             submit(actor)
     finally:
         for a in actors:
