@@ -72,6 +72,31 @@ def make_dataset(root: Path) -> list[str]:
     return names
 
 
+def compare(a: Path, b: Path) -> tuple[bool, bool]:
+    """(report.json less timing equal, scores.csv bytes equal) of two report folders."""
+    ra, rb = (json.loads((d / "report.json").read_text()) for d in (a, b))
+    for r in (ra, rb):
+        r.pop("timing")
+    return ra == rb, (a / "scores.csv").read_bytes() == (b / "scores.csv").read_bytes()
+
+
+def score_diff(a: Path, b: Path) -> dict[str, float]:
+    """Largest |difference| per score column between the per-clip files of two runs."""
+    import numpy as np
+
+    sys.path.insert(0, str(REPO))
+    from xen_core.eval.parallel import read_clip_csv
+
+    out: dict[str, float] = {}
+    for p in sorted((a / "clips").glob("*.csv")):
+        _, _, x = read_clip_csv(p)
+        _, _, y = read_clip_csv(b / "clips" / p.name)
+        for k, v in x.columns.items():
+            d = np.abs(v - y.columns[k])
+            out[k] = max(out.get(k, 0.0), float(np.nanmax(d)) if np.isfinite(d).any() else 0.0)
+    return out
+
+
 def loadavg() -> list[float]:
     return [float(x) for x in Path("/proc/loadavg").read_text().split()[:3]]
 
@@ -123,21 +148,24 @@ def main() -> int:
         load_before = loadavg()
         serial = evaluate(dataset, tmp / "serial", [], env, tmp)
         par = evaluate(dataset, tmp / "par", ["--workers", str(args.workers)], env, tmp)
+        threads = par["timing"].get("worker_threads") or max(1, (os.cpu_count() or 1) // args.workers)
+        serial_k = evaluate(dataset, tmp / "serial_k", ["--threads", str(threads)], env, tmp)
         if locked:
             shutil.rmtree(LOCK, ignore_errors=True)
             locked = False
-        a, b = (json.loads((tmp / d / "report.json").read_text()) for d in ("serial", "par"))
-        for r in (a, b):
-            r.pop("timing")
-        same_report = a == b
-        same_scores = (tmp / "serial" / "scores.csv").read_bytes() == (tmp / "par" / "scores.csv").read_bytes()
+        same_report, same_scores = compare(tmp / "serial_k", tmp / "par")
+        same_default, _ = compare(tmp / "serial", tmp / "par")
+        diff = score_diff(tmp / "serial", tmp / "par")
         frames = serial["timing"]["frames_scored"]
         cores = os.cpu_count() or 1
         result = {
             "date": time.strftime("%Y-%m-%d %H:%M:%S"), "clips": names, "n_clips": len(names), "frames": frames,
             "cores": cores, "workers": args.workers, "load_before": load_before,
             "serial": serial, "parallel": par, "speedup": serial["wall_s"] / par["wall_s"],
+            "serial_same_threads": serial_k, "worker_threads": threads,
             "report_identical": same_report, "scores_csv_identical": same_scores,
+            "report_identical_to_default_threads_serial": same_default,
+            "max_abs_score_diff_vs_default_threads_serial": diff,
             "fps_per_core": {"serial": frames / serial["wall_s"] / cores, "parallel": frames / par["wall_s"] / cores},
         }
     finally:
@@ -154,8 +182,13 @@ def main() -> int:
     for k, r in (("serial", serial), (f"--workers {args.workers}", par)):
         md.append(f"| {k} | {r['wall_s']:.1f} | {r['timing']['seconds']:.1f} | {frames / r['wall_s']:.2f} | "
                   f"{frames / r['wall_s'] / cores:.2f} | {r['load_after']} |")
-    md += ["", f"Speed-up (wall): {result['speedup']:.2f}x. report.json identical (less timing): {same_report}; "
-               f"scores.csv identical: {same_scores}.", ""]
+    md.append(f"| serial --threads {threads} | {serial_k['wall_s']:.1f} | {serial_k['timing']['seconds']:.1f} | "
+              f"{frames / serial_k['wall_s']:.2f} | {frames / serial_k['wall_s'] / cores:.2f} | {serial_k['load_after']} |")
+    md += ["", f"Speed-up (wall, serial default threads / --workers {args.workers}): {result['speedup']:.2f}x.", "",
+           f"--workers {args.workers} ({threads} thread(s) each) vs serial --threads {threads}: report.json identical "
+           f"(less timing): {same_report}; scores.csv identical: {same_scores}. Vs serial with the default threads: "
+           f"report identical {same_default}, largest score difference per column {diff} (float32 reductions "
+           "split over another number of threads).", ""]
     out.with_suffix(".md").write_text("\n".join(md))
     print("\n".join(md))
     return 0 if same_report and same_scores else 1

@@ -265,3 +265,25 @@ def test_workers_without_ray_says_what_to_install(tmp_path):
     assert p.returncode == 2
     assert p.stderr.strip().splitlines()[-1] == ("xen evaluate: error: --workers needs Ray: pip install 'xen[scale]' "
                                                  "(or pip install 'ray==2.61.0')")
+
+
+def test_calibrate_clips_workers_equal_serial(ray_cluster, tmp_path, monkeypatch, capsys):
+    from xen_core.cli import main
+    from xen_core.experts import offline
+    from xen_core.scores import recalibrate
+
+    root = make_clips(tmp_path / "clips", n=3)
+    (root / "c01" / "tracks.csv").unlink(missing_ok=True)  # a clip without tracks: scene only, as serially
+    monkeypatch.setattr(offline, "load_scorers", fake_load)
+    monkeypatch.setattr(recalibrate, "load_expert_scorers", lambda names, ck=None: fake_load(names))
+    base = ["calibrate", "--clips", str(root), "--no-progress"]
+    assert main([*base, "-o", str(tmp_path / "a.json"), "--save-scores", str(tmp_path / "a.csv")]) == 0
+    assert main([*base, "-o", str(tmp_path / "b.json"), "--save-scores", str(tmp_path / "b.csv"),
+                 "--workers", "2"]) == 0
+    assert (tmp_path / "a.json").read_text() == (tmp_path / "b.json").read_text()
+    assert (tmp_path / "a.csv").read_bytes() == (tmp_path / "b.csv").read_bytes()
+    (root / "c02" / "tracks.csv").write_text("frame,track_id\n1,x\n")
+    capsys.readouterr()
+    assert main([*base, "-o", str(tmp_path / "c.json"), "--workers", "2"]) == 2
+    assert "1 clip(s) failed, not calibrated: c02: " in capsys.readouterr().err
+    assert not (tmp_path / "c.json").exists()

@@ -39,6 +39,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="auto: a clip without tracks gets them from the track front-end (xen track), cached in "
                         "OUTPUT/tracks/; given: only the tracks found with the clips")
     p.add_argument("-o", "--output", required=True, help="report folder")
+    p.add_argument("--threads", type=int, default=None,
+                   help="intra-op threads of the serial scoring (default: the process default); scores depend on "
+                        "it in the last float32 bits, so --threads K equals --workers N --worker-threads K bit for bit")
     add_scale_arguments(p, resume=True)
     p.set_defaults(func=run)
 
@@ -97,7 +100,8 @@ def run(args: argparse.Namespace) -> int:
     report = write_report(Path(args.output), raw, labels, cal, variants, starts,
                           title=f"xen evaluation: {Path(args.dataset).name} ({args.format})")
     report["timing"] = {"frames_scored": n_frames, "seconds": dt, "seconds_per_1000_frames": 1000 * dt / max(n_frames, 1),
-                        "workers": args.workers or 0, "clips_scored": len(run.scored), "clips_read_back": len(run.cached)}
+                        "workers": args.workers or 0,
+                        "worker_threads": run.worker_threads, "clips_scored": len(run.scored), "clips_read_back": len(run.cached)}
     report["failed_clips"] = run.failed
     import json
 
@@ -129,7 +133,12 @@ def score_dataset(clips, names, args: argparse.Namespace, store_dir: Path | None
     common = dict(store=store, resume=getattr(args, "resume", False), experts_of=experts_of, progress=progress,
                   desc=desc)
     if not args.workers:
-        scorers = load_scorers(names, args.checkpoints)
+        threads = getattr(args, "threads", None) if args.command == "evaluate" else None
+        if threads:
+            from xen_core.cli import set_threads
+
+            set_threads(threads)
+        scorers = load_scorers(names, args.checkpoints, **({"threads": threads} if threads else {}))
         return score_clips(clips, scorers=scorers, **common)
     from xen_core.eval.parallel import default_worker_threads
 

@@ -168,6 +168,7 @@ class ScoringRun:
         calibration: The scorers' calibrations merged (None when no scorer was loaded: all clips stored).
         seconds: Wall time of the scoring (loading the scorers of the workers included).
         frames_scored: Model-rate frames scored in this run.
+        worker_threads: The intra-op thread budget of each Ray worker (None: serial).
     """
 
     scores: dict[str, ClipScores]
@@ -176,6 +177,7 @@ class ScoringRun:
     calibration: Any = None
     seconds: float = 0.0
     frames_scored: int = 0
+    worker_threads: int | None = None
 
     @property
     def cached(self) -> list[str]:
@@ -388,6 +390,7 @@ def _run_ray(todo, factory, workers: int, address: str | None, threads: int | No
         raise ValueError("--workers needs a scorer factory (the actors load their own scorers)")
     ray = import_ray()
     threads = threads or default_worker_threads(workers, address)
+    run.worker_threads = threads
     started, tmp = False, None
     if not ray.is_initialized():
         if address:
