@@ -22,6 +22,7 @@ import argparse
 import json
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -136,6 +137,8 @@ def main() -> int:
     if not (DATA / "dad").is_dir():
         raise SystemExit(f"shared data not found at {DATA}")
     tmp = Path(tempfile.mkdtemp(prefix="xen-bench-scale-"))
+    print(f"working in {tmp}", flush=True)
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))  # the finally below frees the lock
     env = {**os.environ, "PYTHONPATH": str(REPO), "PYTHONUNBUFFERED": "1"}
     locked = False
     try:
