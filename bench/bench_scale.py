@@ -68,7 +68,15 @@ def make_dataset(root: Path) -> list[str]:
         if tracks:
             t = DATA / tracks[7:] if tracks.startswith("shared:") else REPO / tracks
             (d / "tracks.csv").symlink_to(t)
-        (d / "meta.json").write_text(json.dumps({"fps": fps, "anomaly_start": 10 ** 6, "anomaly_end": 10 ** 6 + 1}))
+        (d / "meta.json").write_text(json.dumps({"fps": fps}))
+        # all normal; frames 0..n+1 cover both numberings (a video's frames are 1-based, images as named)
+        if s.is_dir():
+            n = max(int(p.stem) for p in s.iterdir() if p.stem.isdigit())
+        else:
+            import cv2
+
+            n = int(cv2.VideoCapture(str(s)).get(cv2.CAP_PROP_FRAME_COUNT))
+        (d / "labels.csv").write_text("clip,frame,label\n" + "".join(f"{name},{f},0\n" for f in range(n + 2)))
         names.append(name)
     return names
 

@@ -244,14 +244,18 @@ class _Progress:
         self.running = self.failed = 0
         self.show()
 
-    def show(self) -> None:
-        self.bar.set_postfix_str(f"running {self.running}, failed {self.failed}", refresh=True)
+    def show(self, refresh: bool = True) -> None:
+        self.bar.set_postfix_str(f"running {self.running}, failed {self.failed}", refresh=refresh)
+
+    def started(self) -> None:
+        self.running += 1
+        self.show(refresh=False)  # shown with the next update: one line per finished clip in a log
 
     def finished(self, ok: bool) -> None:
         self.running -= 1
         self.failed += not ok
+        self.show(refresh=False)
         self.bar.update(1)
-        self.show()
 
     def close(self) -> None:
         self.bar.close()
@@ -351,8 +355,7 @@ def score_clips(clips: Sequence[Any], *, scorers: Mapping[str, Any] | None = Non
                 loaded = dict(scorers) if scorers is not None else dict(factory())
                 run.calibration = merged_calibration(loaded)
                 for c, use in todo:
-                    bar.running = 1
-                    bar.show()
+                    bar.started()
                     _arrived(c, _score_one(loaded, c, use, rate), store, got, run, bar)
     finally:
         bar.close()
@@ -418,8 +421,7 @@ def _run_ray(todo, factory, workers: int, address: str | None, threads: int | No
                 return
             c, use = item
             inflight[actor.score.remote(c, use, rate)] = (actor, c)
-            bar.running += 1
-            bar.show()
+            bar.started()
 
         for a in actors:
             submit(a)
