@@ -176,7 +176,7 @@ def load_clips(root: str | Path, fps: float | None = None) -> list[EvalClip]:
                 import cv2
 
                 n = int(cv2.VideoCapture(str(src)).get(cv2.CAP_PROP_FRAME_COUNT))
-                numbers = list(range(n))
+                numbers = list(range(1, n + 1))  # a video's frames are numbered from 1 (xen_core.inputs.video)
             labels = window_labels(np.array(numbers), int(meta["anomaly_start"]), int(meta["anomaly_end"]),
                                    meta.get("category"))
         else:
