@@ -38,10 +38,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--tracks", choices=("auto", "given"), default="auto",
                    help="auto: a clip without tracks gets them from the track front-end (xen track), cached in "
                         "OUTPUT/tracks/; given: only the tracks found with the clips")
-    p.add_argument("--operating-point", default="shipped", metavar="PATH|shipped|paper",
-                   help="fused alarm thresholds: the shipped xen_core/weights/operating_point.json, a file of "
-                        "scripts/fit_operating_point.py, or 'paper' (Sec. 5.2's mean of the normalised expert "
-                        "thresholds); a file applies only to the variants, start mode and calibration it was fitted for")
+    from xen_core.fusion.operating_point import OPTION_HELP
+
+    p.add_argument("--operating-point", default="shipped", metavar="PATH|shipped|paper", help=OPTION_HELP)
     p.add_argument("-o", "--output", required=True, help="report folder")
     p.add_argument("--threads", type=int, default=None,
                    help="intra-op threads of the serial scoring (default: the process default); scores depend on "
@@ -88,10 +87,9 @@ def run(args: argparse.Namespace) -> int:
         raise XenError(f"--start takes a list of {','.join(START_MODES)}, got {args.start!r}")
     if args.checkpoints is not None and not Path(args.checkpoints).is_dir():
         raise XenError(f"{args.checkpoints}: no such checkpoint folder")
-    from xen_core.fusion.operating_point import OperatingPoint
+    from xen_core.fusion.operating_point import from_option
 
-    op = None if args.operating_point == "paper" else OperatingPoint.load(  # read before any scoring
-        None if args.operating_point == "shipped" else args.operating_point)
+    op = from_option(args.operating_point)  # read before any scoring: a bad file fails here
     clips = load_dota(args.dataset, args.split) if args.format == "dota" else load_clips(args.dataset, args.fps)
     if args.limit:
         clips = clips[: args.limit]

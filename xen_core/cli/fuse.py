@@ -13,7 +13,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "fuse", help="fuse expert scores into the final anomaly score",
         formatter_class=HelpFormatter,
-        description="Low-pass int/beh (0.2 Hz), normalise every expert with the calibration, and fuse them with\n"
+        description="Low-pass int/beh (the calibration's cut-off: 1 Hz shipped, 0.2 Hz in the paper), normalise every expert\nwith the calibration, and fuse them with "
                     "the Kalman filter of paper Sec. 5.2, clip by clip. Writes\n"
                     "clip,frame,score,threshold,alarm,x_<expert>... (alarm = score > threshold).\n"
                     "Empty cells (an expert not ready, or nothing to score) are not observed: that component's\n"
@@ -27,10 +27,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--start", choices=START_MODES, default="immediate",
                    help="'all': initialise until every expert has scored (Table 2); 'immediate': filter from the first "
                         "score (the paper's starred variants; the fusion node's default)")
-    p.add_argument("--operating-point", default="shipped", metavar="PATH|shipped|paper",
-                   help="fused alarm threshold: the shipped xen_core/weights/operating_point.json, another file of "
-                        "scripts/fit_operating_point.py, or 'paper' (Sec. 5.2); a file applies only to the experts, "
-                        "start mode and calibration it was fitted for, else the paper's rule is used")
+    from xen_core.fusion.operating_point import OPTION_HELP
+
+    p.add_argument("--operating-point", default="shipped", metavar="PATH|shipped|paper", help=OPTION_HELP)
     p.add_argument("-o", "--output", required=True, help="fused CSV to write")
     p.set_defaults(func=run)
 
@@ -45,10 +44,9 @@ def run(args: argparse.Namespace) -> int:
     clips = read_scores_csv(args.scores, experts)
     if experts is None:
         experts = tuple(e for e in EXPERTS if any(e in c.columns for c in clips.values()))
-    from xen_core.fusion.operating_point import OperatingPoint
+    from xen_core.fusion.operating_point import from_option
 
-    op = None if args.operating_point == "paper" else OperatingPoint.load(
-        None if args.operating_point == "shipped" else args.operating_point)
+    op = from_option(args.operating_point)
     tau, why = op.threshold_for(experts, args.start, cal) if op else (None, "paper rule asked for")
     fusion = XenFusion(cal, experts, args.start, tau)
     out = {name: fuse_clip(fusion, clip) for name, clip in clips.items()}

@@ -27,6 +27,20 @@ from xen_core.errors import XenError
 DEFAULT_PATH = Path(__file__).resolve().parents[1] / "weights" / "operating_point.json"
 
 
+#: What ``--operating-point`` (``xen evaluate``, ``xen fuse``) and the fusion node's ``operating_point`` take.
+OPTION_HELP = ("fused alarm threshold: 'shipped' (xen_core/weights/operating_point.json), a file of "
+               "scripts/fit_operating_point.py, or 'paper' (Sec. 5.2: the mean of the normalised expert thresholds); "
+               "a file applies only to the experts, start mode and calibration it was fitted for, else the paper's "
+               "rule is used")
+
+
+def from_option(value: str) -> "OperatingPoint | None":
+    """The operating point an option value names (``shipped``, ``paper`` or a path); None for ``paper``."""
+    if value == "paper":
+        return None
+    return OperatingPoint.load(None if value in ("", "shipped") else value)
+
+
 def key(experts: Sequence[str]) -> str:
     return ",".join(experts)
 

@@ -57,15 +57,10 @@ class FusionNode(XenNode):
                                        "a variant S, SI, SIB", read_only=True))
         self.start = P("start", "immediate", f"Kalman start mode: {', '.join(START_MODES)}", read_only=True,
                        choices=START_MODES)
-        op_file = P("operating_point", "shipped", "fused alarm threshold: 'shipped' (xen_core/weights/"
-                    "operating_point.json), a file of scripts/fit_operating_point.py, or 'paper' (Sec. 5.2's mean "
-                    "of the normalised expert thresholds); a file applies only to the experts, start mode and "
-                    "calibration it was fitted for", read_only=True)
-        from xen_core.fusion.operating_point import OperatingPoint
+        from xen_core.fusion.operating_point import OPTION_HELP, from_option
 
         # read once at start: a missing or corrupt file is one clear error here, not at the first frame
-        self.operating_point = None if op_file == "paper" else OperatingPoint.load(
-            None if op_file == "shipped" else op_file)
+        self.operating_point = from_option(P("operating_point", "shipped", OPTION_HELP, read_only=True))
         self.threshold_rule = "paper"
         cal_file = P("calibration_file", "", "calibration JSON (xen calibrate / xen calibration show) that "
                                              "overrides the calibrations the experts publish; empty: use theirs",
