@@ -30,9 +30,10 @@ class AlarmGate:
                  k: int = 3, n: int = 5) -> None:
         if mode not in ALARM_MODES:
             raise XenError(f"alarm mode must be one of {','.join(ALARM_MODES)}, got {mode!r}")
-        if mode == "k_of_n" and not 1 <= k <= n:
+        # checked in every mode, so that any mode can be switched to later (issue 20)
+        if not 1 <= k <= n:
             raise XenError(f"k-of-n alarm needs 1 <= k <= n, got k={k} n={n}")
-        if mode == "hysteresis" and on_margin < -off_margin:
+        if on_margin < -off_margin:
             raise XenError("hysteresis needs tau + on_margin >= tau - off_margin")
         self.mode, self.on_margin, self.off_margin, self.k, self.n = mode, on_margin, off_margin, int(k), int(n)
         self.reset()

@@ -12,14 +12,31 @@
   with ``grid=True`` (anchored on ``k / rate``): every node (and the offline
   tools, whose clips start at t = 0) keeps the same stamps of a faster camera,
   even when a node missed the first frame.
+* Every xen node is a **lifecycle (managed) node** (:class:`rclpy.lifecycle.LifecycleNode`): the constructor
+  declares the parameters; ``configure`` (:meth:`XenNode.configure_node`) loads weights and calibration and
+  creates the topics; ``activate`` starts the callbacks (an expert publishes its latched calibration then);
+  ``deactivate`` stops them; ``cleanup`` and ``shutdown`` destroy what ``configure`` made. With the parameter
+  ``autostart`` (default true: ``xen run``, ``ros2 run``) a node drives ``configure`` and ``activate`` itself
+  as it is built, so nothing changes for a user who does not care; ``autostart:=false`` (``xen run
+  --managed``) leaves it unconfigured for a vehicle's lifecycle manager. A configuration error
+  (:class:`XenError`) fails ``configure`` with its one line; under ``autostart`` the process exits 2.
+* A parameter set is all-or-nothing (issue 20): every value of the batch is checked, then the whole batch is
+  validated (:meth:`XenNode.validate_parameters`) before any ``on_set`` runs, so a refused set has no side
+  effect and the node runs with exactly the values it reports.
+* An expert holds a time jump back until it is confirmed (:meth:`ExpertNode.admit`): by the next stamp
+  continuing from it, or after ``jump_hold`` seconds without another stamp; an isolated stray old stamp
+  (the next one continues the old stream) is dropped and counted as ``stray``, never a stream reset.
 * :class:`ExpertNode` is the common part of every expert node (the generic node of
   :mod:`xen_ros.nodes.expert_node`): the scorer (built from its checkpoint), the order/rate gate, the
   latched calibration, and the score message.
 """
 from __future__ import annotations
 
+import ctypes
 import importlib
 import math
+import os
+import signal
 import time
 from collections import Counter, deque
 from typing import Any, Callable, Mapping
@@ -30,6 +47,7 @@ from dataclasses import dataclass
 
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor, SetParametersResult
 from rclpy.clock import Clock, ClockType
+from rclpy.lifecycle import LifecycleNode, LifecycleState, TransitionCallbackReturn
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, qos_profile_sensor_data
 
@@ -39,6 +57,27 @@ from xen_core.errors import XenError
 from xen_core.fusion.kalman import ScoreNormalizer
 from xen_core.inputs.timing import RateSubsampler
 from xen_ros import conversions as cv
+
+
+def die_with_parent(sig: int = signal.SIGTERM) -> bool:
+    """Ask the kernel to send ``sig`` to this process when the ``xen run`` that started it dies.
+
+    ``prctl(PR_SET_PDEATHSIG)`` through ctypes (Linux), only when ``XEN_PARENT_PID`` (set by the launcher)
+    names the parent; if the parent is already gone (it died before the call), the signal is sent at once.
+    Returns True when the signal is armed.
+    """
+    want = os.environ.get("XEN_PARENT_PID")
+    if not want or not want.isdigit():
+        return False
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        if libc.prctl(1, int(sig), 0, 0, 0) != 0:  # PR_SET_PDEATHSIG = 1
+            return False
+    except (OSError, AttributeError):
+        return False
+    if os.getppid() != int(want):  # the launcher died before prctl: act as if the signal had come
+        os.kill(os.getpid(), sig)
+    return True
 
 
 class StampOrder:
@@ -57,14 +96,19 @@ class StampOrder:
     def reset(self) -> None:
         self.last = None
 
-    def classify(self, ns: int) -> str:
+    def peek(self, ns: int) -> str:
+        """The class of ``ns`` without taking it as the last stamp."""
         if self.last is None or ns > self.last:
-            self.last = ns
             return self.NEW
         if ns < self.last - self.jump:
-            self.last = ns
             return self.RESET
         return self.DUPLICATE if ns == self.last else self.OLD
+
+    def classify(self, ns: int) -> str:
+        kind = self.peek(ns)
+        if kind in (self.NEW, self.RESET):
+            self.last = ns
+        return kind
 
 
 class RateMeter:
@@ -156,8 +200,26 @@ class ParamSpec:
         return value, ""
 
 
-class XenNode(Node):
-    """Base node: parameters with descriptions, counters and the /diagnostics status.
+class _AutoStart(type):
+    """Metaclass of :class:`XenNode`: once a node is fully built, drive ``configure`` and ``activate`` when its
+    ``autostart`` parameter is true (a configuration error raises its :class:`XenError`)."""
+
+    def __call__(cls, *args: Any, **kwargs: Any) -> Any:
+        node = super().__call__(*args, **kwargs)
+        try:
+            node.autostart()
+        except BaseException:
+            node.destroy_node()
+            raise
+        return node
+
+
+class XenNode(LifecycleNode, metaclass=_AutoStart):
+    """Base node: parameters with descriptions, counters, the /diagnostics status and the lifecycle.
+
+    Subclasses declare their parameters in ``__init__`` and build everything else (models, topics,
+    timers) in :meth:`configure_node`, which ``configure`` calls; what it creates is destroyed again by
+    ``cleanup``/``shutdown``. Callbacks wrapped by :meth:`guarded` run only while the node is active.
 
     Parameters are declared with :meth:`declare_param`: a type check (a float parameter also takes an int:
     ``max_wait: 1`` in a YAML file), optional range (published in the ``ParameterDescriptor``) or choices,
@@ -174,7 +236,14 @@ class XenNode(Node):
         super().__init__(name, **kwargs)
         self._specs: dict[str, ParamSpec] = {}
         self._declaring: str | None = None
+        self.active = False
+        self.config_error: XenError | None = None
+        self.inactive_drops = 0
+        self._configured: tuple[list, list, list] | None = None  # entities made by configure_node
         self.add_on_set_parameters_callback(self._on_set_parameters)
+        self.autostart_enabled = bool(self.declare_param(
+            "autostart", True, "configure and activate this lifecycle node as it starts (xen run, ros2 run); "
+                               "false: stay unconfigured for a lifecycle manager", read_only=True))
         self.qos_depth = int(self.declare_param("qos_depth", 10, "history depth of every subscription and "
                                                 "publisher", read_only=True, min_value=1, max_value=100000))
         self.jump_threshold = float(self.declare_param(
@@ -196,6 +265,89 @@ class XenNode(Node):
         self.resets = 0
         self._diag_pub = self.create_publisher(_diag_type(), self.diag_topic, 10)
         self._diag_timer = self.create_timer(period, self._publish_diagnostics, clock=steady_clock())
+
+    # -- lifecycle
+    def configure_node(self) -> None:
+        """``configure``: load models and calibration, create topics and timers (subclasses; may raise XenError)."""
+
+    def cleanup_node(self) -> None:
+        """``cleanup``/``shutdown``: release what :meth:`configure_node` loaded (its topics are destroyed here)."""
+
+    def on_activated(self) -> None:
+        """``activate`` succeeded (subclasses: e.g. publish a latched calibration)."""
+
+    def lifecycle_state(self) -> str:
+        """The lifecycle state's label (unconfigured, inactive, active, finalized...)."""
+        return str(self._state_machine.current_state[1])
+
+    def autostart(self) -> None:
+        """Configure and activate now when ``autostart`` is true.
+
+        Raises:
+            XenError: ``configure`` failed (the node's configuration error).
+        """
+        if not self.autostart_enabled:
+            self.get_logger().info("autostart false: unconfigured, waiting for a lifecycle manager")
+            return
+        if self.trigger_configure() != TransitionCallbackReturn.SUCCESS:
+            raise self.config_error or XenError(f"{self.get_name()}: configure failed")
+        if self.trigger_activate() != TransitionCallbackReturn.SUCCESS:
+            raise XenError(f"{self.get_name()}: activate failed")
+
+    def _entities(self) -> tuple[list, list, list]:
+        return list(self.publishers), list(self.subscriptions), list(self.timers)
+
+    def on_configure(self, state: LifecycleState) -> TransitionCallbackReturn:
+        before = self._entities()
+        self.config_error = None
+        try:
+            self.configure_node()
+        except Exception as e:  # one clear line; the node stays unconfigured
+            self.config_error = e if isinstance(e, XenError) else XenError(f"{type(e).__name__}: {e}")
+            if not self.autostart_enabled:  # under autostart, spin_node prints the one line
+                self.get_logger().error(f"configure failed: {self.config_error}")
+            self._configured = self._new_entities(before)
+            self._destroy_configured()
+            return TransitionCallbackReturn.FAILURE
+        self._configured = self._new_entities(before)
+        return TransitionCallbackReturn.SUCCESS
+
+    def _new_entities(self, before: tuple[list, list, list]) -> tuple[list, list, list]:
+        return tuple([e for e in now if all(e is not b for b in old)]  # type: ignore[return-value]
+                     for now, old in zip(self._entities(), before))
+
+    def _destroy_configured(self) -> None:
+        pubs, subs, timers = self._configured or ([], [], [])
+        for t in timers:
+            self.destroy_timer(t)
+        for sub in subs:
+            self.destroy_subscription(sub)
+        for pub in pubs:
+            self.destroy_publisher(pub)
+        self._configured = None
+
+    def on_activate(self, state: LifecycleState) -> TransitionCallbackReturn:
+        self.active = True
+        self.on_activated()
+        self.get_logger().info("active")
+        return TransitionCallbackReturn.SUCCESS
+
+    def on_deactivate(self, state: LifecycleState) -> TransitionCallbackReturn:
+        self.active = False
+        return TransitionCallbackReturn.SUCCESS
+
+    def on_cleanup(self, state: LifecycleState) -> TransitionCallbackReturn:
+        self.active = False
+        self._destroy_configured()
+        self.cleanup_node()
+        return TransitionCallbackReturn.SUCCESS
+
+    def on_shutdown(self, state: LifecycleState) -> TransitionCallbackReturn:
+        return self.on_cleanup(state)
+
+    def on_error(self, state: LifecycleState) -> TransitionCallbackReturn:
+        self.active = False
+        return TransitionCallbackReturn.SUCCESS
 
     # -- parameters
     def declare(self, name: str, default: Any, description: str, read_only: bool = False) -> Any:
@@ -234,6 +386,12 @@ class XenNode(Node):
         if choices is not None:
             desc.additional_constraints = "one of: " + ", ".join(choices)
         self._specs[name] = spec
+        if self.has_parameter(name):  # configured again after a cleanup: the current value
+            value = self.get_parameter(name).value
+            coerced, reason = spec.check(name, value)
+            if reason:
+                raise XenError(f"{self.get_name()}: parameter {reason}")
+            return coerced
         self._declaring = name
         try:
             value = self.declare_parameter(name, default, desc).value
@@ -247,6 +405,21 @@ class XenNode(Node):
             raise XenError(f"{self.get_name()}: parameter {reason}")
         return coerced
 
+    def validate_parameters(self, batch: dict[str, Any]) -> str:
+        """Check a whole batch of new values (already type/range checked) before any is applied.
+
+        Args:
+            batch: ``{name: coerced value}`` of one ``set_parameters`` call (an atomic set: all its values).
+
+        Returns:
+            "" to accept, else the one-line reason to refuse the whole batch. Subclasses check values that
+            depend on each other (``alarm_k <= alarm_n``) here; ``on_set`` callbacks must then not fail.
+        """
+        return ""
+
+    def parameters_applied(self, names: list[str]) -> None:
+        """After every ``on_set`` of an accepted batch ran (subclasses: rebuild what depends on several)."""
+
     def _on_set_parameters(self, params: list) -> SetParametersResult:
         checked = []
         for p in params:
@@ -256,15 +429,23 @@ class XenNode(Node):
             value, reason = spec.check(p.name, p.value)
             if reason:
                 return SetParametersResult(successful=False, reason=reason)
-            checked.append((spec, value))
+            checked.append((p.name, spec, value))
         if self._declaring is not None:
             return SetParametersResult(successful=True)
-        for spec, value in checked:
+        try:
+            reason = self.validate_parameters({name: value for name, _, value in checked})
+        except XenError as e:
+            reason = str(e)
+        if reason:
+            return SetParametersResult(successful=False, reason=reason)
+        for name, spec, value in checked:
             if spec.on_set is not None:
                 try:
                     spec.on_set(value)
-                except XenError as e:
+                except XenError as e:  # a contract breach: validate_parameters should have refused it
+                    self.get_logger().error(f"parameter {name} = {value!r} accepted but not applied: {e}")
                     return SetParametersResult(successful=False, reason=str(e))
+        self.parameters_applied([name for name, _, _ in checked])
         return SetParametersResult(successful=True)
 
     def set_jump_threshold(self, value: float) -> None:
@@ -287,6 +468,12 @@ class XenNode(Node):
     def meter(self, name: str) -> RateMeter:
         return self.meters.setdefault(name, RateMeter())
 
+    def note_recent(self, reason: str, n: int = 1) -> None:
+        """Record ``n`` bad events of ``reason`` in the recent window only (those counted elsewhere)."""
+        t = time.monotonic()
+        for _ in range(max(0, int(n))):
+            self.recent_bad.append((t, reason))
+
     def bad(self, reason: str, detail: str = "") -> None:
         """Count a bad message under ``reason`` and log it (throttled)."""
         self.bad_counts[reason] += 1
@@ -294,9 +481,17 @@ class XenNode(Node):
         self.get_logger().warning(f"bad input ({reason}): {detail}" if detail else f"bad input ({reason})",
                                   throttle_duration_sec=5.0)
 
-    def guarded(self, fn: Callable[..., None]) -> Callable[..., None]:
-        """Wrap a callback so that no exception escapes it (counted as ``internal_error``)."""
+    def guarded(self, fn: Callable[..., None], always: bool = False) -> Callable[..., None]:
+        """Wrap a callback so that no exception escapes it (counted as ``internal_error``).
+
+        The callback runs only while the node is active (a message that arrives before ``activate`` or after
+        ``deactivate`` is counted as ``inactive_drops``), unless ``always`` (configuration data such as a
+        latched calibration, which is sent only once).
+        """
         def cb(*args: Any) -> None:
+            if not (self.active or always):
+                self.inactive_drops += 1
+                return
             try:
                 fn(*args)
             except cv.ConversionError as e:
@@ -314,6 +509,7 @@ class XenNode(Node):
         values["bad_total"] = sum(self.bad_counts.values())
         values.update({f"bad_{k}": v for k, v in sorted(self.bad_counts.items())})
         values["resets"] = self.resets
+        values["inactive_drops"] = self.inactive_drops
         recent = self.recent_bad_counts()
         values["bad_recent"] = sum(recent.values())
         level = "warn" if recent else "ok"
@@ -330,7 +526,14 @@ class XenNode(Node):
 
     def _publish_diagnostics(self) -> None:
         try:
-            level, msg, values = self.diagnostics_values()
+            if self.active:
+                level, msg, values = self.diagnostics_values()
+            else:  # not configured yet, or deactivated: its counters may not exist
+                state = self.lifecycle_state()
+                level, msg = "warn", f"lifecycle state {state}" + (f": {self.config_error}" if self.config_error
+                                                                  else "")
+                values = {"inactive_drops": self.inactive_drops}
+            values["lifecycle_state"] = self.lifecycle_state()
             arr = _diag_type()()
             arr.header.stamp = self.get_clock().now().to_msg()
             arr.status.append(cv.diagnostic_status(f"xen: {self.get_name()}", level, msg, values,
@@ -386,6 +589,22 @@ class ExpertNode(XenNode):
                                                 "best-effort publishers) | reliable | default", read_only=True,
                                                 choices=cv.QOS_KINDS)
                           for k in ("image", "boxes", "camera_info")}
+        self.jump_hold = float(self.declare_param(
+            "jump_hold", 0.5, "seconds (steady) a time jump back waits for the next stamp to confirm it; an "
+                              "isolated stray old stamp is dropped (counted as stray), not a stream reset",
+            min_value=0.0, max_value=60.0, on_set=lambda v: setattr(self, "jump_hold", v)))
+        self._build = (ckpt, cls_path, threads, runtime, scorer)
+        self.scorer = scorer
+        self._held: tuple[int, Callable[[], None], float] | None = None  # a jump back waiting for confirmation
+        self.stray = 0
+        self._bad_boxes_seen = 0
+        self.calibration_pub = None
+        self._cal_to_publish: Calibration | None = None
+
+    def configure_node(self) -> None:
+        """Build the scorer from its checkpoint, the normalisers, the stamp gate and the score publisher."""
+        ckpt, cls_path, threads, runtime, scorer = self._build
+        spec = self.spec
         if threads > 0:
             import torch
 
@@ -401,10 +620,25 @@ class ExpertNode(XenNode):
         self.pub = self.create_publisher(_diag_type(), self.scores_topic, self.qos_depth)
         self.skipped = 0
         self.not_ready = 0
+        self._held = None
         if not self.cal:
             self.get_logger().warning(f"the {spec.name} checkpoint has no calibration: scores are published "
                                       "without normalised value or WARN level")
-        self._cal_to_publish = cal  # published by the subclass once its subscriptions exist
+        self._cal_to_publish = cal  # published on activate, once the subscriptions exist
+        self.hold_timer = self.create_timer(0.05, self.guarded(self.release_held), clock=steady_clock())
+
+    def on_activated(self) -> None:
+        """Publish the latched calibration (a lockstep player takes it as "ready")."""
+        if self.calibration_pub is None and self._cal_to_publish is not None:
+            self.calibration_pub = self.publish_calibration(self._cal_to_publish)
+
+    def cleanup_node(self) -> None:
+        if self.calibration_pub is not None:
+            self.destroy_publisher(self.calibration_pub)
+        self.calibration_pub = None
+        self._held = None
+        if self._build[4] is None:
+            self.scorer = None  # the weights are loaded again by the next configure
 
     def set_jump_threshold(self, value: float) -> None:
         super().set_jump_threshold(value)
@@ -440,8 +674,66 @@ class ExpertNode(XenNode):
         self.resets += 1
         self.get_logger().info("time jump back: stream reset")
 
+    def admit(self, stamp_ns: int, work: Callable[[], None]) -> None:
+        """Order and rate gate with a held time jump: run ``work`` (score the frame) when its stamp passes.
+
+        A stamp more than ``jump_threshold`` before the last one is held (with its ``work``) until the next
+        stamp: if that one continues from the held stamp, or none came within ``jump_hold`` seconds, the jump
+        is confirmed (the stream resets and the held frame is scored); if it continues the old stream, the
+        held stamp was stray: dropped and counted (``stray``), the stream goes on untouched.
+        """
+        if self._held is not None:
+            h_stamp, h_work, _ = self._held
+            if self.order.peek(stamp_ns) == StampOrder.NEW:  # the old stream goes on: the held one was stray
+                self._held = None
+                self.stray += 1
+                self.bad("stray", f"an isolated stamp {h_stamp * 1e-9:.9f} s dropped (the stream continued at "
+                                  f"{stamp_ns * 1e-9:.9f} s)")
+            elif stamp_ns == h_stamp:
+                self.bad(StampOrder.DUPLICATE, f"stamp {stamp_ns * 1e-9:.9f} s twice")
+                return
+            elif h_stamp < stamp_ns <= h_stamp + self.order.jump:  # continues from the held stamp: a jump
+                self._confirm_held()
+            else:  # led nowhere: stray, and this one is judged on its own
+                self._held = None
+                self.stray += 1
+                self.bad("stray", f"an isolated stamp {h_stamp * 1e-9:.9f} s dropped")
+        kind = self.order.peek(stamp_ns)
+        if kind == StampOrder.RESET:
+            if self.jump_hold <= 0:
+                self.order.classify(stamp_ns)
+                self.reset_stream()
+                self._run_on_grid(stamp_ns, work)
+            else:
+                self._held = (stamp_ns, work, time.monotonic())
+            return
+        if kind != StampOrder.NEW:
+            self.bad(kind, f"stamp {stamp_ns * 1e-9:.9f} s is not after the last one {self.order.last * 1e-9:.9f} s")
+            return
+        self.order.classify(stamp_ns)
+        self._run_on_grid(stamp_ns, work)
+
+    def _run_on_grid(self, stamp_ns: int, work: Callable[[], None]) -> None:
+        if not self.subsampler.update(stamp_ns * 1e-9):
+            self.skipped += 1
+            return
+        work()
+
+    def _confirm_held(self) -> None:
+        h_stamp, h_work, _ = self._held
+        self._held = None
+        self.order.classify(h_stamp)
+        self.reset_stream()
+        self._run_on_grid(h_stamp, h_work)
+
+    def release_held(self) -> None:
+        """Timer: a held jump back with no further stamp for ``jump_hold`` seconds is confirmed."""
+        if self._held is not None and time.monotonic() - self._held[2] >= self.jump_hold:
+            self._confirm_held()
+
     def gate(self, stamp_ns: int) -> bool:
-        """Order and rate gate: True when the frame stamped ``stamp_ns`` is to be scored."""
+        """Order and rate gate: True when the frame stamped ``stamp_ns`` is to be scored (no held jumps;
+        the expert node uses :meth:`admit`)."""
         kind = self.order.classify(stamp_ns)
         if kind == StampOrder.RESET:
             self.reset_stream()
@@ -485,18 +777,22 @@ class ExpertNode(XenNode):
             self.bad("internal_error", f"{type(e).__name__}: {e}")
             raw, msg = {}, "internal error"
         self.publish_scores(stamp_ns, frame_id, raw, t_in, msg)
+        bb = getattr(self.scorer, "bad_boxes", None)
+        if bb is not None:  # the scorer's lifetime counter -> the recent window
+            if int(bb) > self._bad_boxes_seen:
+                self.note_recent("bad_boxes", int(bb) - self._bad_boxes_seen)
+            self._bad_boxes_seen = int(bb)
 
     def diagnostics_values(self) -> tuple[str, str, dict[str, Any]]:
         level, msg, values = super().diagnostics_values()
         values["skipped_by_rate"] = self.skipped
         values["frames_not_ready"] = self.not_ready
+        values["stray"] = self.stray
         bb = getattr(self.scorer, "bad_boxes", None)
-        if bb is not None:
+        if bb is not None:  # lifetime counts in the values; the level follows the recent window (bad_boxes)
             values["bad_boxes"] = int(bb)
             for k, v in (getattr(self.scorer, "bad_box_reasons", None) or {}).items():
                 values[f"bad_boxes_{k}"] = int(v)
-            if bb and level == "ok":
-                level, msg = "warn", f"{bb} bad box(es) dropped"
         return level, msg, values
 
 

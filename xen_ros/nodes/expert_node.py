@@ -18,14 +18,15 @@ from __future__ import annotations
 
 import sys
 import time
-from typing import Any
+from collections import deque
+from typing import Any, Callable
 
 
 from xen_core.errors import XenError
 from xen_core.experts import get
 from xen_core.inputs.frame import Frame
 from xen_ros import conversions as cv
-from xen_ros.nodes.base import ExpertNode, spin_node, steady_clock
+from xen_ros.nodes.base import ExpertNode, die_with_parent, spin_node, steady_clock
 
 
 class BoxesInput:
@@ -60,18 +61,57 @@ class BoxesInput:
             except ImportError:
                 raise XenError("boxes_type vision_msgs: the vision_msgs package is not installed") from None
             msg_type, self.convert = Detection2DArray, cv.detections_to_boxes
+        self.info_wait = float(node.declare_param(
+            "camera_info_wait", 2.0, "seconds (steady) box messages wait for the first camera_info when the image "
+                                     "size is not known yet (image_width/height 0, no image); 0: do not wait",
+            min_value=0.0, max_value=60.0, on_set=lambda v: setattr(self, "info_wait", v)))
         self.kind = kind
         self.sub = node.create_subscription(msg_type, self.topic, node.guarded(callback), node.input_qos("boxes"))
         self.info_size: tuple[int, int] | None = None
+        #: box messages that came before the image size was known: (stamp, msg, t_in, then), in order
+        self.waiting: deque[tuple[int, Any, float, Callable[[int, Any, float], None]]] = deque()
+        self.waited = 0
         if self.info_topic:
             from sensor_msgs.msg import CameraInfo
 
             self.info_sub = node.create_subscription(CameraInfo, self.info_topic, node.guarded(self.on_info),
                                                      node.input_qos("camera_info"))
+            self.wait_timer = node.create_timer(0.05, node.guarded(self.expire_wait), clock=steady_clock())
 
     def on_info(self, msg: Any) -> None:
         if int(msg.width) > 0 and int(msg.height) > 0:
             self.info_size = (int(msg.width), int(msg.height))
+            self.flush_waiting()
+
+    def size_known(self) -> bool:
+        return (self.width > 0 and self.height > 0) or self.info_size is not None
+
+    def wait_for_size(self, stamp: int, msg: Any, t_in: float, then: Callable[[int, Any, float], None]) -> bool:
+        """Hold a box message while the image size is unknown (a camera_info may come just after the first
+        boxes: a bag replay, a tracker faster than the camera driver). True when held: ``then(stamp, msg,
+        t_in)`` runs once camera_info gives the size, or after ``camera_info_wait`` seconds (it then fails as
+        ``no_image_size``). Order is kept: once one message waits, every later one waits behind it."""
+        if not self.info_topic or self.info_wait <= 0 or (self.size_known() and not self.waiting):
+            return False
+        if len(self.waiting) >= max(1, self.node.qos_depth) * 10:  # bounded: the oldest goes on now
+            self._release(1)
+        self.waiting.append((stamp, msg, t_in, then))
+        self.waited += 1
+        return True
+
+    def flush_waiting(self) -> None:
+        self._release(len(self.waiting))
+
+    def _release(self, n: int) -> None:
+        for _ in range(min(n, len(self.waiting))):
+            stamp, msg, t_in, then = self.waiting.popleft()
+            then(stamp, msg, t_in)
+
+    def expire_wait(self) -> None:
+        """Timer: box messages that waited ``camera_info_wait`` for a camera_info go on (without a size)."""
+        now = time.monotonic()
+        while self.waiting and (self.size_known() or now - self.waiting[0][2] >= self.info_wait):
+            self._release(1)
 
     def size(self, image_size: tuple[int, int] | None = None) -> tuple[int, int]:
         """The image size (W, H) for normalisation: parameters, else the image's, else camera_info."""
@@ -127,6 +167,11 @@ class GenericExpertNode(ExpertNode):
         spec = get(name)
         self.spec = spec
         super().__init__(spec, scorer=scorer, **kwargs)
+
+    def configure_node(self) -> None:
+        """The scorer (:class:`ExpertNode`), then the subscriptions of what it reads."""
+        super().configure_node()
+        spec = self.spec
         needs = tuple(getattr(self.scorer, "frame_inputs", spec.inputs))
         self.need_image, self.need_boxes = "image" in needs, "boxes" in needs
         self.paired = self.need_image and self.need_boxes
@@ -140,8 +185,7 @@ class GenericExpertNode(ExpertNode):
                                                          "the image of its stamp", min_value=0.0, max_value=60.0,
                                                          on_set=lambda v: setattr(self, "pair_timeout", v)))
             self.pair_timer = self.create_timer(0.02, self.guarded(self.expire), clock=steady_clock())
-        # Latched, and only now that the subscriptions exist: a lockstep player takes it as "ready".
-        self.calibration_pub = self.publish_calibration(self._cal_to_publish)
+        # The latched calibration is published on activate (ExpertNode.on_activated), once these exist.
         self.get_logger().info(f"{spec.name} expert: inputs {','.join(needs)}; scores {','.join(spec.columns)}")
 
     # -- one input
@@ -151,8 +195,9 @@ class GenericExpertNode(ExpertNode):
         stamp = cv.stamp_to_ns(msg.header.stamp)
         if self.paired:
             self._add(stamp, "image", msg, t_in)
-        elif self.gate(stamp):  # off-grid images are dropped here, before decoding
-            self.score_frame(stamp, msg.header.frame_id, t_in, lambda: self._frame(stamp, msg, None))
+        else:  # off-grid images are dropped by admit, before decoding
+            self.admit(stamp, lambda: self.score_frame(stamp, msg.header.frame_id, t_in,
+                                                       lambda: self._frame(stamp, msg, None)))
 
     def on_boxes(self, msg: Any) -> None:
         t_in = time.monotonic()
@@ -160,8 +205,14 @@ class GenericExpertNode(ExpertNode):
         stamp = cv.stamp_to_ns(msg.header.stamp)
         if self.paired:
             self._add(stamp, "boxes", msg, t_in)
-        elif self.gate(stamp):
-            self.score_frame(stamp, msg.header.frame_id, t_in, lambda: self._frame(stamp, None, msg))
+        elif self.boxes_in.wait_for_size(stamp, msg, t_in, self._boxes_now):
+            return
+        else:
+            self._boxes_now(stamp, msg, t_in)
+
+    def _boxes_now(self, stamp: int, msg: Any, t_in: float) -> None:
+        self.admit(stamp, lambda: self.score_frame(stamp, msg.header.frame_id, t_in,
+                                                   lambda: self._frame(stamp, None, msg)))
 
     def _frame(self, stamp: int, img_msg: Any, boxes_msg: Any) -> dict:
         rgb = None
@@ -209,15 +260,23 @@ class GenericExpertNode(ExpertNode):
             return
         if not paired:
             self.bad("unpaired_boxes", f"no image with stamp {stamp * 1e-9:.9f} s within {self.pair_timeout} s")
-        if self.gate(stamp):
-            boxes_msg, img_msg = p["boxes"], p.get("image")
-            self.score_frame(stamp, boxes_msg.header.frame_id, p["t"], lambda: self._frame(stamp, img_msg, boxes_msg))
+        boxes_msg, img_msg = p["boxes"], p.get("image")
+        if img_msg is None and self.boxes_in.wait_for_size(stamp, boxes_msg, p["t"], self._boxes_unpaired):
+            return
+        self._boxes_unpaired(stamp, boxes_msg, p["t"], img_msg)
+
+    def _boxes_unpaired(self, stamp: int, boxes_msg: Any, t_in: float, img_msg: Any = None) -> None:
+        self.admit(stamp, lambda: self.score_frame(stamp, boxes_msg.header.frame_id, t_in,
+                                                   lambda: self._frame(stamp, img_msg, boxes_msg)))
 
     def diagnostics_values(self):
         level, msg, values = super().diagnostics_values()
         if self.paired:
             values["pending_pairs"] = len(self.pending)
             values["images_without_boxes"] = self.images_without_boxes
+        if self.boxes_in is not None:
+            values["boxes_waiting_camera_info"] = len(self.boxes_in.waiting)
+            values["boxes_waited_camera_info"] = self.boxes_in.waited
         for k, v in dict(getattr(self.scorer, "missing_inputs", {}) or {}).items():
             values[f"missing_input_{k}"] = int(v)
         return level, msg, values
@@ -225,6 +284,7 @@ class GenericExpertNode(ExpertNode):
 
 def main(args: list[str] | None = None, name: str | None = None) -> int:
     """Run the expert ``name`` (or the ``--expert NAME`` argument before ``--ros-args``)."""
+    die_with_parent()  # before anything heavy: a killed `xen run` takes this node with it
     argv = list(sys.argv[1:] if args is None else args)
     if name is None:
         if "--expert" in argv:

@@ -33,7 +33,7 @@ from xen_core.fusion.align import DROP_REASONS, FusedCell, StampAligner
 from xen_core.fusion.kalman import START_MODES, XenFusion, parse_experts
 from xen_core.scores.calibration import Calibration
 from xen_ros import conversions as cv
-from xen_ros.nodes.base import XenNode, spin_node, steady_clock
+from xen_ros.nodes.base import XenNode, die_with_parent, spin_node, steady_clock
 
 #: What the alarm topic carries while the fusion is blind.
 BLIND_POLICIES = ("raise", "hold", "clear")
@@ -91,6 +91,14 @@ class FusionNode(XenNode):
         alarm_topic = P("alarm_topic", "anomaly_alarm", "alarm flag (std_msgs/Bool)", read_only=True)
         state_topic = P("state_topic", "xen/fusion/state", "stamped fusion state (DiagnosticArray)", read_only=True)
         self.gate = AlarmGate(**self.alarm_cfg)
+        self._alarm_dirty: list[str] = []
+        self._topics = (cal_file, latched, score_topic, alarm_topic, state_topic, calibration)
+        self.fusion: XenFusion | None = None
+
+    def configure_node(self) -> None:
+        """Load the calibration override, create the aligner, the subscriptions, the publishers and timers."""
+        cal_file, latched, score_topic, alarm_topic, state_topic, calibration = self._topics
+        max_wait = float(self.get_parameter("max_wait").value)
 
         self.specs = {s.name: s for s in fused_experts() if set(s.columns) & set(self.experts)}
         self.sources = tuple(self.specs)
@@ -127,8 +135,9 @@ class FusionNode(XenNode):
         for name, spec in self.specs.items():
             self.subs.append(self.create_subscription(DiagnosticArray, spec.scores_topic,
                                                       self.guarded(self._cb(name, self.on_scores)), score_qos))
-            self.subs.append(self.create_subscription(String, spec.calibration_topic,
-                                                      self.guarded(self._cb(name, self.on_calibration)), cal_qos))
+            self.subs.append(self.create_subscription(  # latched, sent once: taken also while inactive
+                String, spec.calibration_topic, self.guarded(self._cb(name, self.on_calibration), always=True),
+                cal_qos))
         rel = QoSProfile(depth=self.qos_depth, reliability=ReliabilityPolicy.RELIABLE)
         self.score_pub = self.create_publisher(Float32, score_topic, rel)
         self.alarm_pub = self.create_publisher(Bool, alarm_topic, QoSProfile(
@@ -158,21 +167,42 @@ class FusionNode(XenNode):
 
     # -- live parameters
     def _set_max_wait(self, v: float) -> None:
-        self.aligner.max_wait = v
+        if hasattr(self, "aligner"):
+            self.aligner.max_wait = v
 
     def _set_stale_after(self, v: float) -> None:
-        self.stale_after = self.aligner.stale_after = v
+        self.stale_after = v
+        if hasattr(self, "aligner"):
+            self.aligner.stale_after = v
 
     def set_jump_threshold(self, value: float) -> None:
         super().set_jump_threshold(value)
         if hasattr(self, "aligner"):
             self.aligner.jump_threshold = float(value)
 
+    #: parameter name -> key of the alarm gate's configuration
+    ALARM_PARAMS = {"alarm_mode": "mode", "alarm_on_margin": "on_margin", "alarm_off_margin": "off_margin",
+                    "alarm_k": "k", "alarm_n": "n"}
+
+    def validate_parameters(self, batch: dict[str, Any]) -> str:
+        """The alarm gate's configuration after the whole batch must be valid (k <= n in every mode)."""
+        cfg = {**self.alarm_cfg, **{self.ALARM_PARAMS[k]: v for k, v in batch.items() if k in self.ALARM_PARAMS}}
+        try:
+            AlarmGate(**cfg)
+        except XenError as e:
+            return str(e)
+        return ""
+
     def _set_alarm(self, key: str, value: Any) -> None:
-        cfg = {**self.alarm_cfg, key: value}
-        self.gate = AlarmGate(**cfg)  # XenError (k > n, ...) rejects the value
-        self.alarm_cfg = cfg
-        self.get_logger().info(f"alarm {key} = {value}: alarm gate restarted")
+        """Stage one alarm value (validated with its batch); the gate restarts once per batch."""
+        self.alarm_cfg = {**self.alarm_cfg, key: value}
+        self._alarm_dirty.append(f"{key} = {value}")
+
+    def parameters_applied(self, names: list[str]) -> None:
+        if self._alarm_dirty:
+            self.gate = AlarmGate(**self.alarm_cfg)
+            self.get_logger().info(f"alarm {', '.join(self._alarm_dirty)}: alarm gate restarted")
+            self._alarm_dirty = []
 
     # -- calibration
     def on_calibration(self, src: str, msg: Any) -> None:
@@ -375,6 +405,8 @@ class FusionNode(XenNode):
             why = (f"waiting for calibration of {','.join(cal_missing)}" if cal_missing
                    else f"no fused frame for {self.stale_after:g} s")
             level, msg = "error", f"blind: {why}" + (f"; stale: {', '.join(stale)}" if stale else "") + tail
+        elif cal_missing:  # not blind yet (within stale_after of the start), but it cannot fuse: never ok
+            level, msg = "warn", f"waiting for calibration of {','.join(cal_missing)}" + tail
         elif stale:
             level, msg = "stale", "stale: " + ", ".join(stale) + tail
         elif self.health == "degraded":
@@ -385,6 +417,7 @@ class FusionNode(XenNode):
 
 
 def main(args: list[str] | None = None) -> int:
+    die_with_parent()  # a killed `xen run` takes this node with it
     return spin_node(FusionNode, "fusion", args)
 
 

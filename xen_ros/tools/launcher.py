@@ -22,13 +22,24 @@
   configuration error, else 1.
 * Each node's stderr passes through the launcher (line by line, unchanged), which keeps the last
   non-empty line for its reports.
-* The fusion node is told which experts run (``-p experts:=...``) unless the params file or
-  ``--fusion-experts`` says otherwise.
+* Every option reaches the node it names (issue 20): a plain ``--ros-args -p NAME:=V`` is rewritten into
+  ``-p NODE:NAME:=V`` for every node of the graph, so that it beats the per-node keys of the params file
+  (rcl applies a node's own section after ``/**``, whatever the order on the command line); the fusion's
+  ``experts`` (from ``--experts`` or ``--fusion-experts``) is passed the same way. A ``-p`` that names no
+  parameter of the params file (or a node that is not started), a malformed one, or fused experts whose
+  expert node is not started, is refused with one line before anything starts (:func:`graph_ros_args`).
+* The launcher owns its children: each node sets ``PR_SET_PDEATHSIG`` (SIGTERM) on itself as it starts
+  (``XEN_PARENT_PID``, :func:`xen_ros.nodes.base.die_with_parent`), so a SIGKILL of ``xen run`` stops every
+  node; SIGHUP (a closed terminal), SIGTERM and SIGINT shut the graph down cleanly. While it runs, ``xen run``
+  holds a lock per ``ROS_DOMAIN_ID`` (:func:`graph_lock`): a second ``xen run`` on the same domain warns that a
+  graph is already running there.
+* After a node's configuration error, the exit status stays 2 even when the user stops the rest with Ctrl-C.
 * ``FASTRTPS_DEFAULT_PROFILES_FILE`` is set to ``config/fastdds_shm.xml`` (the 32 MB
   shared-memory segment) when the user has not set it.
 """
 from __future__ import annotations
 
+import fcntl
 import os
 import signal
 import subprocess
@@ -75,6 +86,127 @@ def parse_expert_nodes(text: str) -> list[str]:
     return [s.name for s in fused_experts() if s.name in names]
 
 
+#: Parameters every ROS node has (rclpy), beside those of the params file.
+ROS_PARAMETERS = ("use_sim_time", "start_type_description_service")
+
+
+def known_parameters(*params_files: str | Path) -> dict[str, set[str]]:
+    """``{section: parameter names}`` of YAML params files (``/**`` and one section per node)."""
+    import yaml
+
+    out: dict[str, set[str]] = {}
+    for f in params_files:
+        try:
+            d = yaml.safe_load(Path(f).read_text()) or {}
+        except (OSError, yaml.YAMLError) as e:
+            raise XenError(f"{f}: cannot read the params file: {str(e).splitlines()[0]}") from None
+        if not isinstance(d, dict):
+            raise XenError(f"{f}: a params file is a mapping of node names")
+        for node, sec in d.items():
+            p = (sec or {}).get("ros__parameters") if isinstance(sec, dict) else None
+            out.setdefault(str(node).lstrip("/"), set()).update(p or {})
+    return out
+
+
+def graph_ros_args(ros_args: Sequence[str], nodes: Sequence[str], known: dict[str, set[str]]) -> list[str]:
+    """The ``--ros-args`` of every node of the graph, with each ``-p`` made to reach the node(s) it names.
+
+    ``-p NAME:=V`` becomes ``-p NODE:NAME:=V`` for every node of ``nodes`` (a node-named override beats the
+    params file's per-node keys; a plain one does not), ``-p NODE:NAME:=V`` stays as it is; every other
+    argument (``-r``, ``--params-file``, ``--log-level``...) passes unchanged.
+
+    Args:
+        ros_args: The user's ``--ros-args`` arguments.
+        nodes: Node names of the graph.
+        known: :func:`known_parameters` of the params files in use.
+
+    Raises:
+        XenError: A malformed ``-p``, an unknown node, or a parameter that no node of the params files has.
+    """
+    every = set(ROS_PARAMETERS).union(*known.values()) if known else set(ROS_PARAMETERS)
+    out: list[str] = []
+    it = iter(list(ros_args))
+    for a in it:
+        if a not in ("-p", "--param"):
+            out.append(a)
+            continue
+        rule = next(it, None)
+        if rule is None or ":=" not in rule:
+            raise XenError(f"--ros-args {a} {rule or ''}: expected {a} NAME:=VALUE (or NODE:NAME:=VALUE)".replace(
+                "  ", " "))
+        name, value = rule.split(":=", 1)
+        node, _, pname = name.rpartition(":")
+        if not pname:
+            raise XenError(f"--ros-args {a} {rule}: no parameter name")
+        if not (pname in every or pname.startswith("qos_overrides.")):
+            raise XenError(f"--ros-args {a} {rule}: no xen node has a parameter {pname!r} (the params file "
+                           "lists them all)")
+        if node:
+            if node.lstrip("/") not in nodes:
+                raise XenError(f"--ros-args {a} {rule}: node {node!r} is not started (nodes: {', '.join(nodes)})")
+            out += [a, rule]
+        else:
+            for n in nodes:
+                out += [a, f"{n}:{pname}:={value}"]
+    return out
+
+
+def check_fusion_experts(columns: str, experts: Sequence[str]) -> str:
+    """``columns`` (the fusion's ``experts``: a list or a variant) checked against the started expert nodes.
+
+    Raises:
+        XenError: A column whose expert node is not started (the fusion would wait for it forever).
+    """
+    from xen_core.experts import expert_of_column
+    from xen_core.fusion.kalman import parse_experts
+
+    cols = parse_experts(columns)
+    missing = sorted({expert_of_column(c).name for c in cols} - set(experts))
+    if missing:
+        raise XenError(f"the fusion would fuse {','.join(cols)} but the {', '.join(missing)} expert is not "
+                       f"started (--experts {','.join(experts)})")
+    return ",".join(cols)
+
+
+def _fusion_experts_arg(ros_args: Sequence[str]) -> str | None:
+    """The value of a ``-p [fusion:]experts:=V`` among ``ros_args`` (the last one), else None."""
+    found = None
+    for a, b in zip(ros_args, list(ros_args)[1:]):
+        if a in ("-p", "--param") and ":=" in b:
+            name, value = b.split(":=", 1)
+            if name in ("experts", "fusion:experts"):
+                found = value
+    return found
+
+
+def graph_lock(domain: str | None = None):
+    """Take the lock of ``xen run`` on this ROS domain; None (and the pid of its holder) when it is taken.
+
+    An ``flock`` on ``<tmp>/xen-run-<uid>-domain-<id>.lock``: released by the kernel when the holder dies,
+    however it dies, so a killed launcher never leaves a stale lock.
+
+    Returns:
+        ``(file, None)`` with the lock held (keep the file open), or ``(None, holder pid text)``.
+    """
+    import tempfile
+
+    domain = domain if domain is not None else os.environ.get("ROS_DOMAIN_ID", "0")
+    path = Path(tempfile.gettempdir()) / f"xen-run-{os.getuid()}-domain-{domain or '0'}.lock"
+    f = open(path, "a+")
+    try:
+        fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:
+        f.seek(0)
+        holder = f.read().strip()
+        f.close()
+        return None, holder
+    f.seek(0)
+    f.truncate()
+    f.write(str(os.getpid()))
+    f.flush()
+    return f, None
+
+
 #: Exit status of a node's configuration error (``XenError`` in ``spin_node``): never restarted.
 CONFIG_ERROR = 2
 
@@ -94,6 +226,38 @@ class Child:
     given_up: bool = False
     last_error: str = ""  # last non-empty stderr line
     reader: threading.Thread | None = None
+
+
+def graph_commands(params: str | Path, experts: Sequence[str], ros_args: Sequence[str] = (),
+                   fusion_experts: str | None = None, tracker: bool = False) -> list[tuple[str, list[str]]]:
+    """``[(node name, command line)]`` of the graph, every option checked (:func:`graph_ros_args`).
+
+    Raises:
+        XenError: An option that would not reach its node (one line saying why).
+    """
+    from xen_core.experts import get
+    from xen_ros.tools.install import config_file
+
+    specs = [get(e) for e in experts]
+    names = ([TRACKER[0]] if tracker else []) + [s.node for s in specs] + [FUSION[0]]
+    files = [Path(params)]
+    try:
+        files.append(config_file("xen.yaml"))
+    except XenError:
+        pass
+    args = graph_ros_args(ros_args, names, known_parameters(*files))
+    in_args = _fusion_experts_arg(ros_args)
+    if fusion_experts and in_args is not None:
+        raise XenError("give the fused experts once: --fusion-experts or --ros-args -p experts:=, not both")
+    scores = check_fusion_experts(fusion_experts or in_args or ",".join(c for s in specs for c in s.columns),
+                                  [s.name for s in specs])
+    base = ["--ros-args", "--params-file", str(params), *args]
+    out = [(s.node, [*expert_command(s.name), *base]) for s in specs]
+    if tracker:
+        out.insert(0, (TRACKER[0], [sys.executable, "-m", TRACKER[1], *base]))
+    # node-named, after the user's: the fusion fuses what runs, whatever the params file's fusion section says
+    out.append((FUSION[0], [sys.executable, "-m", FUSION[1], *base, "-p", f"{FUSION[0]}:experts:={scores}"]))
+    return out
 
 
 class Launcher:
@@ -144,19 +308,12 @@ class Launcher:
         # Four processes share the CPU: torch's OpenMP workers must sleep, not spin, when idle, or a
         # waiting node steals the cores of a computing one. The user's own setting wins.
         self.env.setdefault("OMP_WAIT_POLICY", "PASSIVE")
+        self.env["XEN_PARENT_PID"] = str(os.getpid())  # each node dies with the launcher (PR_SET_PDEATHSIG)
         if nodes is not None:
             self.children = [Child(name, list(cmd)) for name, cmd in nodes]
         else:
-            base = ["--ros-args", "--params-file", str(self.params), *ros_args]
-            from xen_core.experts import get
-
-            specs = [get(e) for e in experts]
-            scores = fusion_experts or ",".join(c for s in specs for c in s.columns)
-            self.children = [Child(s.node, [*expert_command(s.name), *base]) for s in specs]
-            if tracker:
-                self.children.insert(0, Child(TRACKER[0], [sys.executable, "-m", TRACKER[1], *base]))
-            self.children.append(Child(FUSION[0], [sys.executable, "-m", FUSION[1], *base,
-                                                   "-p", f"experts:={scores}"]))
+            self.children = [Child(n, cmd) for n, cmd in graph_commands(self.params, experts, ros_args,
+                                                                         fusion_experts, tracker)]
         self.stopping = False
         self._lock = threading.Lock()
 
@@ -187,6 +344,10 @@ class Launcher:
     def _on_signal(self, signum: int, _frame) -> None:
         self.stopping = True
 
+    def config_failed(self) -> bool:
+        """A node exited with a configuration error (its last exit)."""
+        return any(c.exits and c.exits[-1] == CONFIG_ERROR for c in self.children)
+
     def stop(self) -> None:
         """Ask :meth:`run` to shut the graph down (what SIGINT / SIGTERM do)."""
         self.stopping = True
@@ -196,14 +357,20 @@ class Launcher:
         return min(self.restart_delay * 2.0 ** (k - 1), self.max_backoff)
 
     def run(self) -> int:
-        """Run until SIGINT/SIGTERM (or :meth:`stop`), or until no node is left to run.
+        """Run until SIGINT/SIGTERM/SIGHUP (or :meth:`stop`), or until no node is left to run.
 
         Returns:
             0 after a clean shutdown; 1 if a node had to be killed, or if every node is down for good
-            after crashes; 2 if every node is down and one of them had a configuration error.
+            after crashes; 2 if a node had a configuration error (also when the rest is stopped by a signal).
         """
         in_main = threading.current_thread() is threading.main_thread()
-        old = {s: signal.signal(s, self._on_signal) for s in (signal.SIGINT, signal.SIGTERM)} if in_main else {}
+        sigs = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
+        old = {s: signal.signal(s, self._on_signal) for s in sigs} if in_main else {}
+        lock, holder = graph_lock(self.env.get("ROS_DOMAIN_ID", "0"))
+        if lock is None:
+            self.say(f"warning: a xen graph is already running on ROS_DOMAIN_ID "
+                     f"{self.env.get('ROS_DOMAIN_ID', '0')} (xen run pid {holder or '?'}); this one runs beside it "
+                     "(stop it, or set another ROS_DOMAIN_ID)")
         try:
             if self.profile:
                 self.say(f"Fast DDS profile {self.profile}")
@@ -212,12 +379,14 @@ class Launcher:
             while not self.stopping:
                 self.poll()
                 if not any(c.proc is not None or c.due for c in self.children):
-                    config = any(c.exits and c.exits[-1] == CONFIG_ERROR for c in self.children)
                     self.say("no node left running; exiting")
-                    return CONFIG_ERROR if config else 1
+                    return CONFIG_ERROR if self.config_failed() else 1
                 time.sleep(0.05)
-            return self.shutdown()
+            rc = self.shutdown()
+            return CONFIG_ERROR if self.config_failed() else rc
         finally:
+            if lock is not None:
+                lock.close()
             for c in self.children:
                 if c.reader is not None:
                     c.reader.join(timeout=self.shutdown_timeout)
