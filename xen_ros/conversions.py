@@ -367,10 +367,15 @@ def boxes_to_cloud(boxes: Boxes, stamp_ns: int = 0, frame_id: str = "camera"):
 def cloud_to_boxes(msg: Any) -> Boxes:
     """The box cloud (``sensor_msgs/PointCloud2``) -> :class:`Boxes` (duplicate IDs dropped and counted).
 
+    A cloud without points and data (``width * height == 0``) is a frame with no objects, also when it has no
+    ``fields`` (a tracker's empty message): scored as a frame without boxes, never a bad message.
+
     Raises:
         ConversionError: ``fields`` when a required field is missing or has an
             unknown datatype, ``size`` when the data length disagrees with the layout.
     """
+    if int(msg.width) * int(msg.height) == 0 and not len(msg.data):
+        return Boxes()  # an empty cloud is "no objects" (what trackers send), whatever its fields say
     fields = {f.name: f for f in msg.fields}
     missing = [k for k in REQUIRED_BOX_FIELDS if k not in fields]
     if missing:

@@ -107,7 +107,8 @@ def pgraph():
 
 # ----------------------------------------------------------------------------------------------- stamps
 def test_stray_old_stamp_on_one_expert(pgraph):
-    """One image stamped 5 s in the past reaches the scene expert only: nothing lost for the other experts."""
+    """One image stamped 5 s in the past reaches the scene expert only: nothing lost for the other experts, and
+    the scene expert itself drops it as stray (counted, WARN) without resetting its stream (issue 20)."""
     from xen_ros import conversions as cv
 
     n = 12
@@ -122,14 +123,14 @@ def test_stray_old_stamp_on_one_expert(pgraph):
     fused = [st for _, st in pgraph.fused()]
     assert len(fused) == n and not any(st["reset"] for st in fused[1:])
     assert all({"int", "beh"} <= set(st["contributed"]) for st in fused[3:])
-    # int and beh exactly as without the stray stamp (their filter states; the scene's may differ)
+    # every expert exactly as without the stray stamp: the scene expert held it and dropped it as stray
     for st, e in zip(fused, expect):
-        assert st["x_int"] == pytest.approx(e.states["int"], rel=1e-12, abs=1e-12)
-        assert st["x_beh"] == pytest.approx(e.states["beh"], rel=1e-12, abs=1e-12)
+        for c in COLUMNS:
+            assert st[f"x_{c}"] == pytest.approx(e.states[c], rel=1e-12, abs=1e-12), c
     assert pgraph.fusion.resets == 0 and pgraph.inter.resets == 0 and pgraph.beh.resets == 0
-    assert pgraph.fusion.aligner.dropped["stray"] == 1
+    assert pgraph.scene.resets == 0 and pgraph.scene.stray == 1
     assert fused[-1]["health"] == "ok"
-    level, msg, values = pgraph.diag("fusion")
+    level, msg, values = pgraph.diag("scene")
     assert values["bad_stray"] == "1" and LEVEL[level] == "WARN", msg  # counted, recent -> WARN, not ERROR
 
 

@@ -66,6 +66,12 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--checkpoints", default=None, help="folder with scene.pt, interaction.pt, behavior.pt "
                                                         "(default: the shipped ones)")
     p.add_argument("--input-fps", type=float, default=None, help="frame rate of image folders without meta.json")
+    p.add_argument("--tracks", choices=("auto", "given"), default="auto",
+                   help="--clips: auto: a clip without tracks gets them from the track front-end (xen track), as "
+                        "xen evaluate and xen demo do, cached in --tracks-cache; given: only the tracks found "
+                        "with the clips")
+    p.add_argument("--tracks-cache", default=None,
+                   help="folder of the front-end tracks (default: OUTPUT without .json + '.tracks/')")
     p.add_argument("--alpha", type=float, default=DEFAULT_ALPHA, help="confidence level of the thresholds")
     p.add_argument("--fps", type=float, default=MODEL_RATE_HZ, help="score rate in Hz (for the low-pass)")
     p.add_argument("--lowpass-start", choices=LOWPASS_STARTS, default="zero",
@@ -90,6 +96,21 @@ def _score_clips(clips, args: argparse.Namespace) -> dict:
     names = [s.name for s in parse_expert_names(args.experts)]
     scorers = load_expert_scorers(names, args.checkpoints)
     return score_normal_clips(clips, scorers, args.fps, progress=not args.no_progress)
+
+
+def _auto_tracks(clips: list, args: argparse.Namespace) -> list[str]:
+    """``--tracks auto``: front-end tracks for the clips without tracks, when a box expert is scored."""
+    from xen_core.experts import parse_expert_names
+
+    if getattr(args, "tracks", "auto") != "auto":
+        return []
+    if not any("boxes" in s.inputs for s in parse_expert_names(args.experts)):
+        return []
+    from xen_core.eval.datasets import add_auto_tracks
+
+    out = Path(args.output)
+    cache = Path(args.tracks_cache) if getattr(args, "tracks_cache", None) else out.with_name(out.stem + ".tracks")
+    return add_auto_tracks(clips, cache, rate=args.fps, say=lambda m: print(f"xen calibrate: {m}"))
 
 
 def _bag_clip(bag: str, tmp: Path, progress: bool):
@@ -147,7 +168,9 @@ def run(args: argparse.Namespace) -> int:
         elif args.clips:
             from xen_core.scores.recalibrate import normal_clips
 
-            clips = _score_clips(normal_clips(args.clips, args.input_fps), args)
+            found = normal_clips(args.clips, args.input_fps)
+            _auto_tracks(found, args)
+            clips = _score_clips(found, args)
         else:
             clips = scores_from_bags(args.bag, args, Path(tmp))
     if args.save_scores:

@@ -176,7 +176,7 @@ def write_tracks_csv(rows: Iterable[Sequence], path: str | Path) -> int:
         p.parent.mkdir(parents=True, exist_ok=True)
     n = 0
     with open(p, "w", newline="") as f:
-        w = csv.writer(f)
+        w = csv.writer(f, lineterminator="\n")  # LF, like every other xen CSV (csv's default is CRLF)
         w.writerow(CSV_HEADER)
         for fr, tid, label, x1, y1, x2, y2, score in rows:
             w.writerow([int(fr), int(tid), label, f"{x1:.1f}", f"{y1:.1f}", f"{x2:.1f}", f"{y2:.1f}", f"{score:.3f}"])

@@ -74,6 +74,14 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     r.add_argument("--use-sim-time", action="store_true", help="log times from /clock instead of the system clock")
     r.set_defaults(func=run_record)
 
+    i = bsub.add_parser("info", formatter_class=HelpFormatter, help="what a bag holds: topics, counts, time span",
+                        description="Print a bag's storage, time span, message count and rate per topic, the\n"
+                                    "camera size (first CameraInfo) and the metadata 'xen bag from-video' wrote.\n\n"
+                                    "example:\n  xen bag info clip_bag")
+    i.add_argument("bag", help="bag folder (or .mcap / .db3 file)")
+    i.add_argument("--json", action="store_true", help="print it as JSON")
+    i.set_defaults(func=run_info)
+
     c = bsub.add_parser("to-csv", formatter_class=HelpFormatter, help="recorded scores -> scores / fused CSV",
                         description="Write the expert scores recorded in a bag as the scores CSV\n"
                                     "(clip,frame,ffp,str,int,beh) and the fusion states as the fused CSV of\n"
@@ -136,4 +144,30 @@ def run_to_csv(args: argparse.Namespace) -> int:
     print("wrote " + ", ".join(wrote))
     for note in r["missing"]:
         print(f"xen bag to-csv: note: {note}", file=sys.stderr)
+    return 0
+
+
+def run_info(args: argparse.Namespace) -> int:
+    import json
+
+    from xen_ros.tools.bag import bag_info
+
+    info = bag_info(args.bag)
+    if args.json:
+        print(json.dumps(info, indent=1))
+        return 0
+    print(f"bag:       {info['path']} ({info['storage']})")
+    print(f"duration:  {info['duration_s']:.3f} s (stamps {info['start_s']:.3f} .. {info['end_s']:.3f} s)")
+    print(f"messages:  {info['messages']}")
+    if info["camera"]:
+        print(f"camera:    {info['camera'][0]}x{info['camera'][1]} (CameraInfo)")
+    w = max([len(t["topic"]) for t in info["topics"]] + [5])
+    print("topics:")
+    for t in info["topics"]:
+        rate = f"{t['rate_hz']:.2f} Hz" if t["rate_hz"] else "-"
+        print(f"  {t['topic']:<{w}}  {t['count']:>7}  {rate:>10}  {t['type']}")
+    if info["custom_data"]:
+        print("metadata:")
+    for k, v in sorted(info["custom_data"].items()):
+        print(f"  {k}: {v}")
     return 0

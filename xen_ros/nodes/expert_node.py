@@ -29,6 +29,19 @@ from xen_ros import conversions as cv
 from xen_ros.nodes.base import ExpertNode, die_with_parent, spin_node, steady_clock
 
 
+def lost_counter(node: ExpertNode, topic: str, owner: Any = None):
+    """Subscription event callbacks that count a message lost by the middleware as ``message_lost`` (an input-
+    level counter: such a message never reaches the callback, issue 20)."""
+    from rclpy.event_handler import SubscriptionEventCallbacks
+
+    def lost(info: Any) -> None:
+        n = int(getattr(info, "total_count_change", 0) or 0)
+        for _ in range(n):
+            node.bad("message_lost", f"message(s) on {topic} lost by the middleware")
+
+    return SubscriptionEventCallbacks(message_lost=owner.on_lost if owner is not None else lost)
+
+
 class BoxesInput:
     """The box subscription of an expert node: message type, image size, the 1000-box guard."""
 
@@ -66,7 +79,8 @@ class BoxesInput:
                                      "size is not known yet (image_width/height 0, no image); 0: do not wait",
             min_value=0.0, max_value=60.0, on_set=lambda v: setattr(self, "info_wait", v)))
         self.kind = kind
-        self.sub = node.create_subscription(msg_type, self.topic, node.guarded(callback), node.input_qos("boxes"))
+        self.sub = node.create_subscription(msg_type, self.topic, node.guarded(callback), node.input_qos("boxes"),
+                                            event_callbacks=lost_counter(node, self.topic))
         self.info_size: tuple[int, int] | None = None
         #: box messages that came before the image size was known: (stamp, msg, t_in, then), in order
         self.waiting: deque[tuple[int, Any, float, Callable[[int, Any, float], None]]] = deque()
@@ -152,7 +166,17 @@ class ImageInput:
             from sensor_msgs.msg import Image
 
             msg_type, topic, self.decode = Image, self.topic, cv.image_to_rgb
-        self.sub = node.create_subscription(msg_type, topic, node.guarded(callback), node.input_qos("image"))
+        self.node = node
+        self.sub = node.create_subscription(msg_type, topic, node.guarded(callback), node.input_qos("image"),
+                                            event_callbacks=lost_counter(node, topic, self))
+
+    def on_lost(self, info: Any) -> None:
+        """Messages the middleware lost before the callback (a best-effort image too big for the transport)."""
+        n = int(getattr(info, "total_count_change", 0) or 0)
+        for _ in range(n):
+            self.node.bad("message_lost", f"{n} message(s) on {self.sub.topic_name} lost by the middleware "
+                                          f"({int(getattr(info, 'total_count', n))} in all): too big for the "
+                                          "transport? (config/fastdds_shm.xml sets a 32 MB shared-memory segment)")
 
 
 class GenericExpertNode(ExpertNode):

@@ -2,7 +2,7 @@
 
 The tools live in one module each; this module gathers them (``from xen_ros.tools import bag``):
 
-* :mod:`xen_ros.tools.bag_common`: topics, storages, opening bags (a ``*.bag`` folder works);
+* :mod:`xen_ros.tools.bag_common`: topics, storages, opening bags (a ``*.bag`` folder works), :func:`bag_info`;
 * :mod:`xen_ros.tools.bag_write`: :func:`from_video` (images + CameraInfo + box clouds);
 * :mod:`xen_ros.tools.bag_play`: :func:`play` at the bag's timing, optionally with ``/clock``;
 * :mod:`xen_ros.tools.bag_record`: :func:`record` until SIGINT / SIGTERM, closing the bag cleanly;
@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from xen_ros.tools.bag_common import (ANOMALY_TOPIC, BOX_TYPES, CUSTOM_KEYS, DEFAULT_TOPICS, POINTCLOUD2,  # noqa: F401
                                       SCORE_TOPICS, STATE_TOPIC, STORAGES, VISION_DETECTIONS, abs_topic, check_bag,
-                                      msg_class, open_reader, open_writer, read_custom_data, typestore)
+                                      bag_info, msg_class, open_reader, open_writer, read_custom_data, typestore)
 from xen_ros.tools.install import config_file, ensure_fastdds_profile  # noqa: F401
 
 from xen_ros.tools.bag_csv import read_camera, read_outputs, to_csv  # noqa: F401

@@ -124,3 +124,44 @@ def open_reader(path: str | Path):
 def connection_summary(reader: Any) -> dict[str, str]:
     """``{topic: msgtype}`` of an open reader."""
     return {c.topic: c.msgtype for c in reader.connections}
+
+
+def bag_info(path: str | Path) -> dict[str, Any]:
+    """What a bag holds (``xen bag info``): storage, time span, message count per topic, xen metadata.
+
+    Returns:
+        ``{"path", "storage", "start_s", "end_s", "duration_s", "messages", "topics": [{"topic", "type",
+        "count", "rate_hz"}], "camera": (width, height) | None, "custom_data": {...}}``.
+
+    Raises:
+        XenError: The bag is missing or unreadable.
+    """
+    path = check_bag(path)
+    reader = open_reader(path)
+    try:
+        counts = {c.id: int(getattr(c, "msgcount", 0) or 0) for c in reader.connections}
+        start, end = int(reader.start_time), int(reader.end_time)
+        if not any(counts.values()) and reader.message_count:  # a storage without per-connection counts
+            for c, _, _ in reader.messages():
+                counts[c.id] += 1
+        span = max(end - start, 0) * 1e-9
+        topics: dict[str, dict[str, Any]] = {}
+        for c in reader.connections:
+            t = topics.setdefault(c.topic, {"topic": c.topic, "type": c.msgtype, "count": 0})
+            t["count"] += counts.get(c.id, 0)
+        for t in topics.values():
+            t["rate_hz"] = (t["count"] - 1) / span if t["count"] > 1 and span > 0 else None
+        camera = None
+        infos = [c for c in reader.connections if c.msgtype == "sensor_msgs/msg/CameraInfo"]
+        if infos:
+            for c, _, raw in reader.messages(connections=infos[:1]):
+                msg = reader.deserialize(raw, c.msgtype)
+                camera = (int(msg.width), int(msg.height))
+                break
+        storage = "mcap" if any(Path(path).glob("*.mcap")) or str(path).endswith(".mcap") else "sqlite3"
+        return {"path": str(path), "storage": storage, "start_s": start * 1e-9, "end_s": end * 1e-9,
+                "duration_s": span, "messages": sum(t["count"] for t in topics.values()),
+                "topics": sorted(topics.values(), key=lambda t: t["topic"]), "camera": camera,
+                "custom_data": read_custom_data(path) if Path(path).is_dir() else {}}
+    finally:
+        reader.close()
