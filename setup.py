@@ -55,6 +55,7 @@ setup(
             "expert_node = xen_ros.nodes.expert_node:main",
             "fusion = xen_ros.nodes.fusion_node:main",
             "tracker = xen_ros.nodes.tracker_node:main",
+            "overlay = xen_ros.nodes.overlay_node:main",
         ],
     },
 )

@@ -3,11 +3,16 @@
 # Topic names are relative (resolved in the node's namespace) and can also be remapped
 # with --ros-args -r old:=new. Empty checkpoint = the shipped default xen_core/weights/<expert>.pt.
 
+# A plain `xen run --ros-args -p NAME:=V` beats every section of this file (xen run makes it node-named);
+# `-p NODE:NAME:=V` sets one node. A name that is in no section here is refused.
+
 /**:
   ros__parameters:
+    autostart: true            # lifecycle: configure + activate at start; false (xen run --managed): wait for a manager
     qos_depth: 10              # history depth of subscriptions/publishers
-    jump_threshold: 1.0        # s: a stamp this much earlier than the last one = time jump (bag loop) -> reset
-    diagnostics_period: 1.0    # s between /diagnostics messages
+    jump_threshold: 1.0        # (live) s: a stamp this much earlier than the last one = time jump (bag loop) -> reset
+    diagnostics_period: 1.0    # (live) s between /diagnostics messages
+    diagnostics_window: 10.0   # (live) s of recent history that set the /diagnostics level (a bad message: WARN that long)
     diagnostics_topic: diagnostics
 
 # Expert nodes: one generic node per entry of the expert registry (xen_core.experts); every expert takes
@@ -15,6 +20,9 @@
 # (live) = takes effect when set at run time; every other parameter is read-only.
 scene_expert:
   ros__parameters:
+    scores_topic: xen/scene/scores            # (DiagnosticArray) raw + normalised scores
+    calibration_topic: xen/scene/calibration  # (String JSON, latched) the checkpoint's calibration
+    scorer_class: ""           # advanced/testing: module:Class of a scorer with the expert API; "" = the real one
     checkpoint: ""             # .pt; "" = the shipped xen_core/weights/scene.pt (its calibration is published latched)
     threads: 1                 # intra-op threads of the model; the nodes' budgets sum to the 2 cores
     runtime: auto              # auto (fastest available) | torch | onnxruntime | openvino
@@ -22,9 +30,13 @@ scene_expert:
     image_topic: camera/image_raw
     image_transport: raw       # raw (sensor_msgs/Image) | compressed (<image_topic>/compressed)
     image_qos: sensor_data     # sensor_data (best effort: matches reliable and best-effort publishers) | reliable | default
+    jump_hold: 0.5             # (live) s a jump back waits for the next stamp; an isolated stray old stamp is dropped
 
 interaction_expert:
   ros__parameters:
+    scores_topic: xen/interaction/scores            # (DiagnosticArray) raw + normalised scores
+    calibration_topic: xen/interaction/calibration  # (String JSON, latched) the checkpoint's calibration
+    scorer_class: ""
     checkpoint: ""
     threads: 1
     model_rate_hz: 10.0
@@ -35,10 +47,15 @@ interaction_expert:
     image_height: 0            # (live)
     camera_info_topic: camera/camera_info
     camera_info_qos: sensor_data
+    camera_info_wait: 2.0      # (live) s boxes wait for the first camera_info when the size is unknown (0: no wait)
     max_boxes: 256             # (live) more boxes in one frame are cut (counted as too_many_boxes); 0 = no limit
+    jump_hold: 0.5             # (live)
 
 behavior_expert:
   ros__parameters:
+    scores_topic: xen/behavior/scores            # (DiagnosticArray) raw + normalised scores
+    calibration_topic: xen/behavior/calibration  # (String JSON, latched) the checkpoint's calibration
+    scorer_class: ""
     checkpoint: ""
     threads: 1
     model_rate_hz: 10.0
@@ -49,7 +66,9 @@ behavior_expert:
     image_height: 0            # (live)
     camera_info_topic: camera/camera_info
     camera_info_qos: sensor_data
+    camera_info_wait: 2.0      # (live)
     max_boxes: 256             # (live)
+    jump_hold: 0.5             # (live)
     image_topic: camera/image_raw   # subscribed only when the model reads the image (flow or appearance)
     image_transport: raw
     image_qos: sensor_data
@@ -70,10 +89,32 @@ fusion:
     alarm_mode: threshold      # (live) threshold (paper: score > tau) | hysteresis | k_of_n
     alarm_on_margin: 0.0       # (live) hysteresis: on above tau + margin
     alarm_off_margin: 0.0      # (live) hysteresis: off below tau - margin
-    alarm_k: 3                 # (live) k_of_n: frames above tau needed (1 <= k <= n)
+    alarm_k: 3                 # (live) k_of_n: frames above tau needed (1 <= k <= n, checked in every mode)
     alarm_n: 5                 # (live) k_of_n: window in frames
     alarm_transient_local: true
-    diagnostics_window: 10.0   # (live) s of recent history that set the /diagnostics level
     score_topic: anomaly_score
     alarm_topic: anomaly_alarm
     state_topic: xen/fusion/state
+
+# The track front-end (xen run --tracker): camera in, the box cloud on `tracks` out.
+tracker:
+  ros__parameters:
+    image_topic: camera/image_raw
+    image_transport: raw
+    boxes_topic: tracks
+    model_rate: 10.0           # Hz tracked (by stamp, on the experts' k/rate grid); 0 = every frame
+    tracker: bytetrack         # sort | bytetrack | ocsort | botsort
+    detector_model: ""         # "" = the shipped xen_core/weights/detector.onnx
+    tiles: 0                   # 0 = whole frame; 2 = also two strips (3x the time)
+    threads: 1
+    score_threshold: 0.3
+
+# The overlay (xen run --overlay; off by default): what xen sees, on xen/overlay (sensor_msgs/Image rgb8).
+overlay:
+  ros__parameters:
+    image_topic: camera/image_raw
+    image_transport: raw
+    boxes_topic: tracks
+    state_topic: xen/fusion/state
+    overlay_topic: xen/overlay
+    trace_frames: 100          # (live) fused frames in the score trace

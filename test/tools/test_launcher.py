@@ -146,3 +146,231 @@ def test_no_restart_and_bad_options(tmp_path):
 
     with pytest.raises(XenError, match="max-restarts"):
         _launcher(tmp_path, [("n", crash)], max_restarts=-1)
+
+
+# ----------------------------------------------------------------------------------------------- issue 20
+REPO = Path(__file__).resolve().parents[2]
+SHIPPED = REPO / "config" / "xen.yaml"
+
+
+def _resolved(cmd: list[str], node: str, names: list[str]) -> dict:
+    """The values rcl gives node ``node`` for ``names`` from the ``--ros-args`` of ``cmd`` (the real resolution:
+    params file, then the overrides, node sections over ``/**``)."""
+    rclpy = pytest.importorskip("rclpy")
+    from rclpy.node import Node
+
+    ctx = rclpy.Context()
+    rclpy.init(args=["x", *cmd[cmd.index("--ros-args"):]], context=ctx)
+    try:
+        n = Node(node, context=ctx, automatically_declare_parameters_from_overrides=True)
+        try:
+            return {k: n.get_parameter(k).value for k in names if n.has_parameter(k)}
+        finally:
+            n.destroy_node()
+    finally:
+        rclpy.shutdown(context=ctx)
+
+
+def test_every_option_reaches_its_node_over_the_shipped_yaml(tmp_path):
+    """Against the shipped config/xen.yaml: ``--experts interaction,behavior`` gives a fusion that fuses int,beh
+    (the YAML's ``fusion: experts: ffp,str,int,beh`` used to win), a plain ``-p`` reaches every node that has
+    it (the YAML's per-node keys used to win), ``-p NODE:NAME:=V`` only that node, ``--use-sim-time`` and
+    ``--managed`` every node, ``--fusion-experts`` the fusion."""
+    from xen_ros.tools.launcher import graph_commands
+
+    cal = tmp_path / "cal.json"
+    cmds = dict(graph_commands(SHIPPED, ["interaction", "behavior"], [
+        "-p", f"calibration_file:={cal}", "-p", "max_boxes:=17", "-p", "behavior_expert:pair_timeout:=0.25",
+        "-p", "use_sim_time:=true", "-p", "autostart:=false"]))
+    assert list(cmds) == ["interaction_expert", "behavior_expert", "fusion"]
+    f = _resolved(cmds["fusion"], "fusion", ["experts", "calibration_file", "use_sim_time", "autostart"])
+    assert f == {"experts": "int,beh", "calibration_file": str(cal), "use_sim_time": True, "autostart": False}
+    i = _resolved(cmds["interaction_expert"], "interaction_expert", ["max_boxes", "pair_timeout", "use_sim_time"])
+    b = _resolved(cmds["behavior_expert"], "behavior_expert", ["max_boxes", "pair_timeout"])
+    assert i["max_boxes"] == 17 and b["max_boxes"] == 17 and i["use_sim_time"] is True
+    assert b["pair_timeout"] == 0.25 and "pair_timeout" not in i
+    cmds = dict(graph_commands(SHIPPED, ["scene", "interaction"], [], fusion_experts="ffp,int"))
+    assert _resolved(cmds["fusion"], "fusion", ["experts"]) == {"experts": "ffp,int"}
+    cmds = dict(graph_commands(SHIPPED, ["interaction"], ["-p", "experts:=int"], tracker=True))
+    assert list(cmds) == ["tracker", "interaction_expert", "fusion"]
+    assert _resolved(cmds["fusion"], "fusion", ["experts"]) == {"experts": "int"}
+
+
+@pytest.mark.parametrize("experts,ros_args,fusion,words", [
+    (["interaction"], ["-p", "calibraton_file:=x.json"], None, "no xen node has a parameter 'calibraton_file'"),
+    (["interaction"], ["-p", "max_wait"], None, "expected -p NAME:=VALUE"),
+    (["interaction"], ["-p"], None, "expected -p NAME:=VALUE"),
+    (["interaction"], ["-p", "scene_expert:threads:=2"], None, "node 'scene_expert' is not started"),
+    (["interaction"], [], "ffp,int", "the scene expert is not started"),
+    (["interaction", "behavior"], ["-p", "experts:=SIB"], None, "the scene expert is not started"),
+    (["interaction"], ["-p", "experts:=int"], "int", "give the fused experts once"),
+    (["interaction"], [], "int,xyz", "xyz"),
+])
+def test_options_that_cannot_reach_a_node_are_refused_with_one_line(experts, ros_args, fusion, words):
+    from xen_core.errors import XenError
+    from xen_ros.tools.launcher import graph_commands
+
+    with pytest.raises(XenError) as e:
+        graph_commands(SHIPPED, experts, ros_args, fusion)
+    assert words in str(e.value) and "\n" not in str(e.value), str(e.value)
+
+
+def _cli(*args: str, env: dict | None = None, timeout: float = 120) -> "subprocess.CompletedProcess":
+    import os
+    import subprocess
+
+    e = dict(os.environ if env is None else env)
+    e["PYTHONPATH"] = os.pathsep.join([str(REPO), e.get("PYTHONPATH", "")])
+    return subprocess.run([sys.executable, "-m", "xen_ros.cli", "run", *args], capture_output=True, text=True,
+                          timeout=timeout, env=e)
+
+
+@pytest.mark.parametrize("args,words", [
+    (["--experts", "interaction", "--ros-args", "-p", "no_such:=1"], "no xen node has a parameter"),
+    (["--single-process", "--max-restarts", "3"], "--max-restarts: no effect with --single-process"),
+    (["--single-process", "--no-restart"], "--no-restart: no effect with --single-process"),
+    (["--shutdown-timeout", "-1"], "--shutdown-timeout must be >= 0"),
+    (["--restart-delay", "-1"], "--restart-delay must be >= 0"),
+    (["--experts", "lidar"], "unknown expert"),
+    (["--params", "/no/such.yaml"], "no such params file"),
+])
+def test_xen_run_refuses_bad_options_before_starting_anything(args, words):
+    r = _cli(*args)
+    assert r.returncode != 0 and words in r.stderr, (r.stdout, r.stderr)
+    assert "started" not in r.stdout
+
+
+def test_every_declared_parameter_is_in_the_shipped_yaml():
+    """The refusal of unknown ``-p`` names relies on config/xen.yaml listing every parameter of every node."""
+    rclpy = pytest.importorskip("rclpy")
+    sys.path.insert(0, str(REPO / "test" / "ros"))
+    from test_ros_nodes import FakeBehavior, FakeInteraction, FakeScene
+
+    from xen_ros.nodes.expert_node import GenericExpertNode
+    from xen_ros.nodes.fusion_node import FusionNode
+    from xen_ros.tools.launcher import ROS_PARAMETERS, known_parameters
+
+    known = known_parameters(SHIPPED)
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx)
+    try:
+        nodes = [GenericExpertNode("scene", scorer=FakeScene(), context=ctx),
+                 GenericExpertNode("interaction", scorer=FakeInteraction(), context=ctx),
+                 GenericExpertNode("behavior", scorer=FakeBehavior(), context=ctx), FusionNode(context=ctx)]
+        for n in nodes:
+            have = set().union(*known.values())  # what graph_ros_args accepts
+            missing = sorted(set(n._specs) - have - set(ROS_PARAMETERS))
+            assert not missing, f"{n.get_name()}: {missing} not in config/xen.yaml"
+            n.destroy_node()
+    finally:
+        rclpy.shutdown(context=ctx)
+    import re
+
+    src = (REPO / "xen_ros" / "nodes" / "tracker_node.py").read_text()
+    declared = set(re.findall(r'self\.declare(?:_param)?\(\s*"(\w+)"', src))
+    assert declared and declared <= known["tracker"] | known["**"], declared - known["tracker"]
+
+
+def _owner_graph(tmp: Path, env: dict):
+    """A real ``Launcher`` (in its own process) of three nodes that arm the parent-death signal as xen's nodes
+    do and then ignore SIGINT (the worst case: only the parent-death SIGTERM or the launcher stops them)."""
+    import os
+    import subprocess
+
+    node = _script(tmp, "node", f"""
+        import signal, sys, time
+        sys.path.insert(0, {str(REPO)!r})
+        from xen_ros.nodes.base import die_with_parent
+        die_with_parent()
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+        print("node up", flush=True)
+        while True:
+            time.sleep(0.05)
+    """)
+    (tmp / "params.yaml").write_text("{}\n")
+    code = ("import sys; sys.path.insert(0, %r)\n"
+            "from xen_ros.tools.launcher import Launcher\n"
+            "la = Launcher(%r, nodes=[('a', %r), ('b', %r), ('c', %r)], shutdown_timeout=1.0)\n"
+            "sys.exit(la.run())\n") % (str(REPO), str(tmp / "params.yaml"), node, node, node)
+    return subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            text=True, env=env)
+
+
+def _alive(pid: int) -> bool:
+    import os
+
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            return f.read().split(")")[-1].split()[0] != "Z"
+    except OSError:
+        return False
+
+
+@pytest.mark.parametrize("sig", ["SIGHUP", "SIGTERM", "SIGINT", "SIGKILL"])
+def test_no_node_outlives_the_launcher(tmp_path, sig):
+    """SIGHUP (a closed terminal), SIGTERM, SIGINT or SIGKILL of the launcher: no node left after 5 s
+    (before: SIGHUP and SIGKILL left every node running with parent 1)."""
+    import os
+    import re
+    import signal
+
+    env = dict(os.environ, ROS_DOMAIN_ID=os.environ.get("ROS_DOMAIN_ID", "0"))
+    proc = _owner_graph(tmp_path, env)
+    lines: list[str] = []
+    t = threading.Thread(target=lambda: lines.extend(iter(proc.stdout.readline, "")), daemon=True)
+    t.start()
+    try:
+        _poll(lambda: sum("node up" in ln for ln in lines) == 3, 60.0)
+        pids = [int(m) for ln in lines for m in re.findall(r"started \w+ \(pid (\d+)\)", ln)]
+        assert len(pids) == 3
+        os.kill(proc.pid, getattr(signal, sig))
+        proc.wait(30)
+        t_end = time.monotonic() + 5.0
+        while any(_alive(p) for p in pids) and time.monotonic() < t_end:
+            time.sleep(0.05)
+        assert not any(_alive(p) for p in pids), f"{sig}: nodes left: {[p for p in pids if _alive(p)]}"
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+
+
+def test_second_launcher_on_the_same_domain_warns(tmp_path):
+    from xen_ros.tools.launcher import graph_lock
+
+    domain = f"graphtest{time.monotonic_ns()}"
+    first, holder = graph_lock(domain)
+    assert first is not None and holder is None
+    try:
+        second, holder = graph_lock(domain)
+        assert second is None and holder == str(__import__("os").getpid())
+        node = _script(tmp_path, "n", "import sys; sys.exit(0)\n")
+        la, out, _ = _launcher(tmp_path, [("n", node)], env={"ROS_DOMAIN_ID": domain, "PATH": "/usr/bin:/bin"})
+        la.run()
+        assert "a xen graph is already running on ROS_DOMAIN_ID" in out.getvalue()
+    finally:
+        first.close()
+    again, _ = graph_lock(domain)  # released with its holder
+    assert again is not None
+    again.close()
+
+
+def test_stop_after_a_configuration_error_exits_2(tmp_path):
+    """A node had a configuration error, the others run; Ctrl-C stops them: exit 2, not 0."""
+    bad = _script(tmp_path, "bad", "import sys; print('fusion: error: bad', file=sys.stderr); sys.exit(2)\n")
+    good = _script(tmp_path, "good", """
+        import signal, sys, time
+        stop = []
+        signal.signal(signal.SIGINT, lambda *_: stop.append(1))
+        while not stop:
+            time.sleep(0.01)
+    """)
+    la, out, _ = _launcher(tmp_path, [("good", good), ("fusion", bad)])
+    result = {}
+    th = threading.Thread(target=lambda: result.setdefault("rc", la.run()))
+    th.start()
+    try:
+        _poll(lambda: la.children[1].exits == [2])
+    finally:
+        la.stop()
+        th.join(60)
+    assert result["rc"] == CONFIG_ERROR

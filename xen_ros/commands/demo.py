@@ -50,6 +50,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--mark", type=int, default=None, help="frame to mark on the plot (e.g. 90 for DAD crashes)")
     p.add_argument("-o", "--output", default=None, help="output folder (default: ./xen-demo/<clip>)")
     p.add_argument("--startup", type=float, default=60.0, help="seconds to wait for the nodes to come up")
+    p.add_argument("--video", action="store_true",
+                   help="also write demo.mp4 beside demo.png: the overlay the graph publishes on xen/overlay "
+                        "(xen run --overlay: boxes coloured by their anomaly contribution, score trace, tau, alarm)")
     p.set_defaults(func=run)
 
 
@@ -119,13 +122,18 @@ def run(args: argparse.Namespace) -> int:
     # for a CameraInfo message that may arrive after the first boxes.
     w, h = info["size"] if isinstance(info, dict) and info.get("size") else (0, 0)
     size_args = ["--ros-args", "-p", f"image_width:={w}", "-p", f"image_height:={h}"] if w and h else []
-    graph = subprocess.Popen(_xen("run", "--use-sim-time", "--experts", args.experts, *size_args), env=env, stdout=log,
+    video = out / "demo.mp4" if getattr(args, "video", False) else None
+    graph = subprocess.Popen(_xen("run", "--use-sim-time", "--experts", args.experts,
+                                  *(["--overlay"] if video else []), *size_args), env=env, stdout=log,
                              stderr=subprocess.STDOUT, start_new_session=True)
+    writer = OverlayVideo(video, 10.0) if video else None
     try:
-        rows = _watch_and_play(bag, env, graph, args.startup, args.rate, args.experts)
+        rows = _watch_and_play(bag, env, graph, args.startup, args.rate, args.experts, writer)
     finally:
         stop_group(graph)
         log.close()
+        if writer is not None:
+            writer.close()
     if not rows:
         raise XenError(f"no fused score arrived; see {out / 'graph.log'}")
     fps = float(info.get("fps") or args.fps or 10.0) if isinstance(info, dict) else float(args.fps or 10.0)
@@ -135,11 +143,42 @@ def run(args: argparse.Namespace) -> int:
     print()
     print(summary)
     print(f"[xen demo] plot: {png}   log: {out / 'graph.log'}")
+    if writer is not None:
+        print(f"[xen demo] video: {video} ({writer.frames} overlay frames)")
     return 0
 
 
+class OverlayVideo:
+    """``xen/overlay`` images -> an MP4 (OpenCV ``VideoWriter``, mp4v), opened at the first frame's size."""
+
+    def __init__(self, path: Path, fps: float) -> None:
+        self.path, self.fps = Path(path), float(fps)
+        self.writer = None
+        self.frames = 0
+
+    def add(self, msg) -> None:
+        import cv2
+
+        from xen_ros.conversions import image_to_rgb
+
+        rgb = image_to_rgb(msg)
+        if self.writer is None:
+            self.writer = cv2.VideoWriter(str(self.path), cv2.VideoWriter_fourcc(*"mp4v"), self.fps,
+                                          (rgb.shape[1], rgb.shape[0]))
+            if not self.writer.isOpened():
+                raise XenError(f"{self.path}: OpenCV cannot write an MP4 here (no mp4v encoder)")
+        self.writer.write(cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR))
+        self.frames += 1
+
+    def close(self) -> None:
+        if self.writer is not None:
+            self.writer.release()
+            self.writer = None
+
+
 def _watch_and_play(bag: Path, env: dict[str, str], graph: subprocess.Popen, startup: float,
-                    rate: float | None = None, experts: str = "scene,interaction,behavior") -> list[dict]:
+                    rate: float | None = None, experts: str = "scene,interaction,behavior",
+                    video: "OverlayVideo | None" = None) -> list[dict]:
     """Subscribe to the fusion outputs, replay the bag with /clock, and collect one row per fused frame.
 
     ``rate`` None replays in lockstep (``xen bag play --lockstep``): every expert scores every frame before the
@@ -169,6 +208,11 @@ def _watch_and_play(bag: Path, env: dict[str, str], graph: subprocess.Popen, sta
               f"tau={st.get('threshold', float('nan')):+6.3f}  {flag}  frames={len(rows):4d}", end="", flush=True)
 
     node.create_subscription(DiagnosticArray, "xen/fusion/state", on_state, 100)
+    if video is not None:
+        from sensor_msgs.msg import Image
+
+        node.create_subscription(Image, "xen/overlay", video.add,
+                                 QoSProfile(depth=100, reliability=QoSReliabilityPolicy.RELIABLE))
     node.create_subscription(Float32, "anomaly_score", lambda m: last.__setitem__("score", m.data), 100)
     node.create_subscription(Bool, "anomaly_alarm", lambda m: last.__setitem__("alarm", m.data),
                              QoSProfile(depth=10, reliability=QoSReliabilityPolicy.RELIABLE,
@@ -180,7 +224,7 @@ def _watch_and_play(bag: Path, env: dict[str, str], graph: subprocess.Popen, sta
             if graph.poll() is not None:
                 raise XenError("the graph exited during start-up; see graph.log")
             names = {n for n, _ in node.get_node_names_and_namespaces()}
-            if {"fusion"} <= names and len(names) >= 3:
+            if {"fusion"} <= names and len(names) >= 3 and (video is None or "overlay" in names):
                 break
             rclpy.spin_once(node, timeout_sec=0.5)
         else:

@@ -26,42 +26,85 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--tracker", action="store_true",
                    help="also run the tracker node (detector + tracker: camera in, boxes on 'tracks' out), so a "
                         "camera topic alone drives the box experts")
+    p.add_argument("--overlay", action="store_true",
+                   help="also run the overlay node: xen/overlay (sensor_msgs/Image), the camera image with the boxes "
+                        "coloured by their anomaly contribution, the score trace with tau and the alarm (rviz, "
+                        "Foxglove: docs/foxglove_layout.json)")
     p.add_argument("--use-sim-time", action="store_true", help="every node follows /clock (bag replay)")
     p.add_argument("--single-process", action="store_true",
                    help="every node in this one process on one executor (same node names and topics; torch and "
                         "the runtime are loaded once; no restarts)")
+    p.add_argument("--managed", action="store_true",
+                   help="leave the lifecycle nodes unconfigured (autostart:=false) for an external lifecycle "
+                        "manager; by default every node configures and activates itself")
     p.add_argument("--no-restart", action="store_true", help="do not restart a node that dies")
-    p.add_argument("--restart-delay", type=float, default=1.0,
-                   help="seconds before the first restart of a crashed node (doubled for each further one)")
-    p.add_argument("--max-restarts", type=int, default=5,
-                   help="give up on a node after this many restarts in a row")
-    p.add_argument("--max-backoff", type=float, default=60.0, help="longest wait before a restart (s)")
-    p.add_argument("--healthy-after", type=float, default=30.0,
-                   help="a node that ran this many seconds before crashing starts its back-off afresh")
-    p.add_argument("--shutdown-timeout", type=float, default=20.0,
-                   help="seconds to wait after Ctrl-C before forcing a node down")
+    p.add_argument("--restart-delay", type=float, default=None,
+                   help="seconds before the first restart of a crashed node (doubled for each further one; "
+                        "default 1)")
+    p.add_argument("--max-restarts", type=int, default=None,
+                   help="give up on a node after this many restarts in a row (default 5)")
+    p.add_argument("--max-backoff", type=float, default=None, help="longest wait before a restart (s, default 60)")
+    p.add_argument("--healthy-after", type=float, default=None,
+                   help="a node that ran this many seconds before crashing starts its back-off afresh (default 30)")
+    p.add_argument("--shutdown-timeout", type=float, default=None,
+                   help="seconds to wait after Ctrl-C before forcing a node down (default 20)")
     p.add_argument("--ros-args", dest="ros_args", nargs=argparse.REMAINDER, default=[],
-                   help="extra --ros-args for every node (must come last), e.g. --ros-args -p qos_depth:=20")
+                   help="extra --ros-args for every node (must come last), e.g. --ros-args -p qos_depth:=20 "
+                        "(a plain -p NAME:=V reaches every node that has NAME, over the params file; "
+                        "-p NODE:NAME:=V only that node)")
     p.set_defaults(func=run)
+
+
+#: Options of the process launcher, with their defaults (refused with --single-process, which has no restarts).
+LAUNCHER_OPTIONS = {"restart_delay": 1.0, "max_restarts": 5, "max_backoff": 60.0, "healthy_after": 30.0,
+                    "shutdown_timeout": 20.0}
+
+
+def check_options(args: argparse.Namespace) -> dict:
+    """The launcher options (defaults filled in), each checked: one line naming the option when it is refused.
+
+    Raises:
+        XenError: A negative time, or a launcher option given with ``--single-process``.
+    """
+    from xen_core.errors import XenError
+
+    given = {k: getattr(args, k) for k in LAUNCHER_OPTIONS if getattr(args, k) is not None}
+    if args.single_process:
+        bad = [f"--{k.replace('_', '-')}" for k in given] + (["--no-restart"] if args.no_restart else [])
+        if bad:
+            raise XenError(f"{', '.join(bad)}: no effect with --single-process (one process, no restarts)")
+    opts = {**LAUNCHER_OPTIONS, **given}
+    for k in ("restart_delay", "max_backoff", "healthy_after", "shutdown_timeout"):
+        if not opts[k] >= 0:
+            raise XenError(f"--{k.replace('_', '-')} must be >= 0 seconds, got {opts[k]}")
+    return opts
 
 
 def run(args: argparse.Namespace) -> int:
     from xen_ros.tools.install import config_file
-    from xen_ros.tools.launcher import Launcher, parse_expert_nodes
+    from xen_ros.tools.launcher import Launcher, graph_commands, parse_expert_nodes
 
+    opts = check_options(args)
     ros_args = list(args.ros_args)
     if args.use_sim_time:
         ros_args += ["-p", "use_sim_time:=true"]
+    if args.managed:
+        ros_args += ["-p", "autostart:=false"]
+    params = args.params or config_file("xen.yaml")
+    experts = parse_expert_nodes(args.experts)
     if args.single_process:
         from xen_ros.tools.install import ensure_fastdds_profile
         from xen_ros.tools.single_process import run_single_process
 
         ensure_fastdds_profile()
-        return run_single_process(args.params or config_file("xen.yaml"), parse_expert_nodes(args.experts),
-                                  ros_args, args.fusion_experts or "", tracker=args.tracker)
-    launcher = Launcher(args.params or config_file("xen.yaml"), parse_expert_nodes(args.experts), ros_args,
-                        restart=not args.no_restart, restart_delay=args.restart_delay,
-                        max_restarts=args.max_restarts, shutdown_timeout=args.shutdown_timeout,
-                        fusion_experts=args.fusion_experts, max_backoff=args.max_backoff,
-                        healthy_after=args.healthy_after, tracker=args.tracker)
+        cmds = dict(graph_commands(params, experts, ros_args, args.fusion_experts, args.tracker, args.overlay))
+        cmd = cmds["fusion"]
+        scores = cmd[-1].split(":=", 1)[1]  # the checked fused experts (graph_commands puts them last)
+        node_args = cmd[cmd.index("--ros-args") + 3:-2]  # without --params-file PARAMS and that -p
+        return run_single_process(params, experts, node_args, scores, tracker=args.tracker, overlay=args.overlay)
+    launcher = Launcher(params, experts, ros_args,
+                        restart=not args.no_restart, restart_delay=opts["restart_delay"],
+                        max_restarts=opts["max_restarts"], shutdown_timeout=opts["shutdown_timeout"],
+                        fusion_experts=args.fusion_experts, max_backoff=opts["max_backoff"],
+                        healthy_after=opts["healthy_after"], tracker=args.tracker, overlay=args.overlay)
     return launcher.run()

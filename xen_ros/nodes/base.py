@@ -758,9 +758,23 @@ class ExpertNode(XenNode):
                                       signal if norm.lowpass is not None else None, message)
         if all(s.raw is None for s in values.values()):
             self.not_ready += 1
-        self.pub.publish(cv.scores_to_diagnostic(stamp_ns, frame_id, values, self.get_name()))
+        self.pub.publish(cv.scores_to_diagnostic(stamp_ns, frame_id, values, self.get_name(),
+                                                 self.box_scores_extra(raw)))
         self.meter("out").tick()
         self.latency.add((time.monotonic() - t_in) * 1e3)
+
+    def box_scores_extra(self, raw: Mapping[str, float | None]) -> dict[str, str] | None:
+        """``{"box_scores": JSON {track_id: score / threshold}}`` of a box expert's frame (the overlay colours
+        boxes by it: :func:`xen_core.overlay.box_contributions`), None for other experts or without a score."""
+        if "boxes" not in self.spec.inputs or all(raw.get(e) is None for e in self.spec.columns):
+            return None
+        import json
+
+        from xen_core.overlay import box_contributions
+
+        col = self.spec.columns[0]
+        c = box_contributions(self.scorer, self.cal[col].threshold if col in self.cal else None)
+        return {"box_scores": json.dumps({str(k): round(v, 4) for k, v in c.items()})} if c else None
 
     def score_frame(self, stamp_ns: int, frame_id: str, t_in: float, fn: Callable[[], Mapping[str, Any]]) -> None:
         """Run ``fn`` (the scorer update) and publish; a failure publishes an invalid score and is counted."""

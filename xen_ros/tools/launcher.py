@@ -57,6 +57,8 @@ EXPERT_MODULE = "xen_ros.nodes.expert_node"
 FUSION = ("fusion", "xen_ros.nodes.fusion_node")
 #: The track front-end node (``xen run --tracker``): camera in, the box cloud on ``tracks`` out.
 TRACKER = ("tracker", "xen_ros.nodes.tracker_node")
+#: The overlay node (``xen run --overlay``): the camera image with boxes, score trace and alarm on ``xen/overlay``.
+OVERLAY = ("overlay", "xen_ros.nodes.overlay_node")
 
 
 def expert_command(name: str) -> list[str]:
@@ -229,7 +231,8 @@ class Child:
 
 
 def graph_commands(params: str | Path, experts: Sequence[str], ros_args: Sequence[str] = (),
-                   fusion_experts: str | None = None, tracker: bool = False) -> list[tuple[str, list[str]]]:
+                   fusion_experts: str | None = None, tracker: bool = False,
+                   overlay: bool = False) -> list[tuple[str, list[str]]]:
     """``[(node name, command line)]`` of the graph, every option checked (:func:`graph_ros_args`).
 
     Raises:
@@ -239,7 +242,8 @@ def graph_commands(params: str | Path, experts: Sequence[str], ros_args: Sequenc
     from xen_ros.tools.install import config_file
 
     specs = [get(e) for e in experts]
-    names = ([TRACKER[0]] if tracker else []) + [s.node for s in specs] + [FUSION[0]]
+    names = ([TRACKER[0]] if tracker else []) + [s.node for s in specs] + [FUSION[0]] + \
+        ([OVERLAY[0]] if overlay else [])
     files = [Path(params)]
     try:
         files.append(config_file("xen.yaml"))
@@ -257,6 +261,8 @@ def graph_commands(params: str | Path, experts: Sequence[str], ros_args: Sequenc
         out.insert(0, (TRACKER[0], [sys.executable, "-m", TRACKER[1], *base]))
     # node-named, after the user's: the fusion fuses what runs, whatever the params file's fusion section says
     out.append((FUSION[0], [sys.executable, "-m", FUSION[1], *base, "-p", f"{FUSION[0]}:experts:={scores}"]))
+    if overlay:
+        out.append((OVERLAY[0], [sys.executable, "-m", OVERLAY[1], *base]))
     return out
 
 
@@ -280,6 +286,7 @@ class Launcher:
         err: Where the nodes' stderr lines go (default: ``sys.stderr``).
         tracker: Also run the ``tracker`` node (detector + tracker), so that a camera topic alone feeds the
             box experts.
+        overlay: Also run the ``overlay`` node (``xen/overlay``: what xen sees, for rviz / Foxglove).
     """
 
     def __init__(self, params: str | Path, experts: Sequence[str] = ("scene", "interaction", "behavior"),
@@ -288,7 +295,7 @@ class Launcher:
                  shutdown_timeout: float = 20.0, fusion_experts: str | None = None, out: TextIO = sys.stdout,
                  env: dict | None = None, max_backoff: float = 60.0, healthy_after: float = 30.0,
                  nodes: Sequence[tuple[str, Sequence[str]]] | None = None, err: TextIO | None = None,
-                 tracker: bool = False) -> None:
+                 tracker: bool = False, overlay: bool = False) -> None:
         self.params = Path(params)
         if not self.params.is_file():
             raise XenError(f"{self.params}: no such params file")
@@ -313,7 +320,7 @@ class Launcher:
             self.children = [Child(name, list(cmd)) for name, cmd in nodes]
         else:
             self.children = [Child(n, cmd) for n, cmd in graph_commands(self.params, experts, ros_args,
-                                                                         fusion_experts, tracker)]
+                                                                         fusion_experts, tracker, overlay)]
         self.stopping = False
         self._lock = threading.Lock()
 

@@ -16,7 +16,7 @@ from xen_core.errors import XenError
 
 
 def run_single_process(params: str | Path, experts: Sequence[str], ros_args: Sequence[str] = (),
-                       fusion_experts: str = "", tracker: bool = False) -> int:
+                       fusion_experts: str = "", tracker: bool = False, overlay: bool = False) -> int:
     """Build the expert nodes (and the tracker) and the fusion node in this process and spin them.
 
     Args:
@@ -25,6 +25,7 @@ def run_single_process(params: str | Path, experts: Sequence[str], ros_args: Seq
         ros_args: Extra ``--ros-args`` arguments (remappings, ``use_sim_time``).
         fusion_experts: The fusion's ``experts`` parameter (default: the columns of ``experts``).
         tracker: Also start the tracker node (camera in, boxes out).
+        overlay: Also start the overlay node (``xen/overlay``).
 
     Returns:
         The exit status: 0 after Ctrl-C / SIGTERM, 2 on a configuration error (one line on stderr).
@@ -57,6 +58,10 @@ def run_single_process(params: str | Path, experts: Sequence[str], ros_args: Seq
 
             nodes.append(TrackerNode())
         nodes.append(FusionNode(parameter_overrides=[Parameter("experts", value=columns)]))
+        if overlay:
+            from xen_ros.nodes.overlay_node import OverlayNode
+
+            nodes.append(OverlayNode())
         ex = SingleThreadedExecutor()
         for n in nodes:
             ex.add_node(n)
