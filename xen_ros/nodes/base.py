@@ -815,6 +815,7 @@ def spin_node(factory: Callable[[], Node], name: str, args: list[str] | None = N
     import signal
     import sys
 
+    die_with_parent()  # (again: idempotent) every node of `xen run` dies with it
     rclpy.init(args=args)
     node = None
     try:

@@ -244,7 +244,7 @@ def graph_commands(params: str | Path, experts: Sequence[str], ros_args: Sequenc
     specs = [get(e) for e in experts]
     names = ([TRACKER[0]] if tracker else []) + [s.node for s in specs] + [FUSION[0]] + \
         ([OVERLAY[0]] if overlay else [])
-    files = [Path(params)]
+    files = [Path(params)] + [Path(b) for a, b in zip(ros_args, list(ros_args)[1:]) if a == "--params-file"]
     try:
         files.append(config_file("xen.yaml"))
     except XenError:
