@@ -38,16 +38,15 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="leave the lifecycle nodes unconfigured (autostart:=false) for an external lifecycle "
                         "manager; by default every node configures and activates itself")
     p.add_argument("--no-restart", action="store_true", help="do not restart a node that dies")
-    p.add_argument("--restart-delay", type=float, default=None,
-                   help="seconds before the first restart of a crashed node (doubled for each further one; "
-                        "default 1)")
-    p.add_argument("--max-restarts", type=int, default=None,
-                   help="give up on a node after this many restarts in a row (default 5)")
-    p.add_argument("--max-backoff", type=float, default=None, help="longest wait before a restart (s, default 60)")
-    p.add_argument("--healthy-after", type=float, default=None,
-                   help="a node that ran this many seconds before crashing starts its back-off afresh (default 30)")
-    p.add_argument("--shutdown-timeout", type=float, default=None,
-                   help="seconds to wait after Ctrl-C before forcing a node down (default 20)")
+    p.add_argument("--restart-delay", type=float, default=1.0,
+                   help="seconds before the first restart of a crashed node (doubled for each further one)")
+    p.add_argument("--max-restarts", type=int, default=5,
+                   help="give up on a node after this many restarts in a row")
+    p.add_argument("--max-backoff", type=float, default=60.0, help="longest wait before a restart (s)")
+    p.add_argument("--healthy-after", type=float, default=30.0,
+                   help="a node that ran this many seconds before crashing starts its back-off afresh")
+    p.add_argument("--shutdown-timeout", type=float, default=20.0,
+                   help="seconds to wait after Ctrl-C before forcing a node down")
     p.add_argument("--ros-args", dest="ros_args", nargs=argparse.REMAINDER, default=[],
                    help="extra --ros-args for every node (must come last), e.g. --ros-args -p qos_depth:=20 "
                         "(a plain -p NAME:=V reaches every node that has NAME, over the params file; "
@@ -68,7 +67,8 @@ def check_options(args: argparse.Namespace) -> dict:
     """
     from xen_core.errors import XenError
 
-    given = {k: getattr(args, k) for k in LAUNCHER_OPTIONS if getattr(args, k) is not None}
+    given = {k: getattr(args, k) for k in LAUNCHER_OPTIONS if getattr(args, k, None) is not None
+             and getattr(args, k) != LAUNCHER_OPTIONS[k]}  # (a value equal to the default changes nothing)
     if args.single_process:
         bad = [f"--{k.replace('_', '-')}" for k in given] + (["--no-restart"] if args.no_restart else [])
         if bad:
