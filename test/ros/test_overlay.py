@@ -59,7 +59,9 @@ def test_overlay_node_publishes_one_image_per_fused_frame():
                                                                           reliability=ReliabilityPolicy.RELIABLE))
     try:
         frames, boxes = make_clip(6)
-        assert g.spin_until(lambda: g.img_pub.get_subscription_count() >= 3, 5.0)
+        assert g.spin_until(lambda: g.img_pub.get_subscription_count() >= 2 and g.box_pub.get_subscription_count()
+                            >= 3 and g.fusion.state_pub.get_subscription_count() >= 2
+                            and g.inter.pub.get_subscription_count() >= 2, 10.0), "overlay not connected"
         for k, (rgb, fb) in enumerate(zip(frames, boxes)):
             g.publish(k, rgb, fb)
             assert g.spin_until(lambda: len(got) > k, 10.0), f"no overlay for frame {k}"
