@@ -86,11 +86,13 @@ def test_box_experts_only_lockstep_dad_no_image_size_equals_offline(tmp_path, sh
         run = subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "run", "--experts", "interaction,behavior",
                                 "--use-sim-time", "--shutdown-timeout", "30"], env=env, stdout=lf,
                                stderr=subprocess.STDOUT)
-    rec = subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "bag", "record", "-o", str(tmp_path / "out"),
-                            "/xen/fusion/state", "/anomaly_score"], env=env, stdout=subprocess.DEVNULL,
-                           stderr=subprocess.STDOUT)
+    rec_log = tmp_path / "record.log"
+    with open(rec_log, "w") as rf:
+        rec = subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "bag", "record", "-o", str(tmp_path / "out"),
+                                "/xen/fusion/state", "/anomaly_score"], env=env, stdout=rf, stderr=subprocess.STDOUT)
     pids: list[int] = []
     try:
+        _wait_text(rec_log, r"recording", 1, rec)
         text = _wait_text(log, r"\]: active", 3, run)
         assert "fusing int,beh" in text, text
         pids = _pids(text)
@@ -113,7 +115,8 @@ def test_box_experts_only_lockstep_dad_no_image_size_equals_offline(tmp_path, sh
     for k, (_, st) in enumerate(states):
         have = {c for c in ("int", "beh") if np.isfinite(cols[c][k])}
         assert set(st["contributed"]) == have, f"frame {raw.frames[k]}: online {st['contributed']} offline {have}"
-    assert all(set(st["contributed"]) == {"int", "beh"} for _, st in states[1:])
+    both = [set(st["contributed"]) == {"int", "beh"} for _, st in states]
+    assert both[-1] and sum(both) >= len(both) // 2, both  # int,beh fused (once int has its window)
 
 
 def test_sigkill_of_xen_run_leaves_no_node_and_a_second_run_warns(tmp_path):
