@@ -84,12 +84,13 @@ def test_calibrate_errors(tmp_path, normal_dir, capsys):
     (empty / "c" / "001.png").write_bytes(b"")
     with pytest.raises(XenError, match="without a rate"):
         normal_clips(empty)
-    # Frames without tracks: the box experts cannot be calibrated; a clear error names them.
+    # Frames without tracks and --tracks given (no front-end; the default runs it, issue 20): the box experts
+    # cannot be calibrated; a clear error names them.
     notracks = tmp_path / "nt"
     (notracks / "c").mkdir(parents=True)
     for p in (normal_dir / "sWR").glob("000*.png"):
         (notracks / "c" / p.name).write_bytes(p.read_bytes())
     (notracks / "c" / "meta.json").write_text('{"fps": 25}')
     assert main(["calibrate", "--clips", str(notracks), "--experts", "interaction", "-o", str(tmp_path / "x.json"),
-                 "--no-progress"]) == 2
+                 "--no-progress", "--tracks", "given"]) == 2
     assert "need tracked boxes" in capsys.readouterr().err
