@@ -96,8 +96,10 @@ class FakeBoxes:
 
 def fake_load(names, checkpoints=None, *, log=None, wait_for=None, **options):
     """Stands in for ``xen_core.experts.offline.load_scorers`` (same call) with the fakes above."""
+    from xen_core.eval.events import ConstantVelocityScorer
+
     make = {"scene": lambda: FakeScene(log, wait_for), "interaction": lambda: FakeBoxes("int"),
-            "behavior": lambda: FakeBoxes("beh")}
+            "behavior": lambda: FakeBoxes("beh"), "cv_box": ConstantVelocityScorer}  # the reference: no weights
     return {n: make[n]() for n in names}
 
 
@@ -276,7 +278,7 @@ def test_calibrate_clips_workers_equal_serial(ray_cluster, tmp_path, monkeypatch
     (root / "c01" / "tracks.csv").unlink(missing_ok=True)  # a clip without tracks: scene only, as serially
     monkeypatch.setattr(offline, "load_scorers", fake_load)
     monkeypatch.setattr(recalibrate, "load_expert_scorers", lambda names, ck=None: fake_load(names))
-    base = ["calibrate", "--clips", str(root), "--no-progress"]
+    base = ["calibrate", "--clips", str(root), "--no-progress", "--tracks", "given"]
     assert main([*base, "-o", str(tmp_path / "a.json"), "--save-scores", str(tmp_path / "a.csv")]) == 0
     assert main([*base, "-o", str(tmp_path / "b.json"), "--save-scores", str(tmp_path / "b.csv"),
                  "--workers", "2"]) == 0

@@ -597,7 +597,7 @@ class ExpertNode(XenNode):
             "jump_hold", 0.5, "seconds (steady) a time jump back waits for the next stamp to confirm it; an "
                               "isolated stray old stamp is dropped (counted as stray), not a stream reset",
             min_value=0.0, max_value=60.0, on_set=lambda v: setattr(self, "jump_hold", v)))
-        self._build = (ckpt, cls_path, threads, runtime, scorer)
+        self._build = (ckpt, cls_path, threads, runtime, scorer, period)
         self.scorer = scorer
         self._held: tuple[int, Callable[[], None], float] | None = None  # a jump back waiting for confirmation
         self.stray = 0
@@ -607,7 +607,7 @@ class ExpertNode(XenNode):
 
     def configure_node(self) -> None:
         """Build the scorer from its checkpoint, the normalisers, the stamp gate and the score publisher."""
-        ckpt, cls_path, threads, runtime, scorer = self._build
+        ckpt, cls_path, threads, runtime, scorer, period = self._build
         spec = self.spec
         if threads > 0:
             import torch

@@ -70,7 +70,7 @@ class FusionNode(XenNode):
                                "watchdog rate", read_only=True, min_value=0.0, max_value=1000.0)
         max_wait = P("max_wait", 0.5, "seconds (node clock) a frame waits for every live expert after its first "
                                       "score arrived", min_value=0.0, max_value=600.0, on_set=self._set_max_wait)
-        period_wait = P("period_wait", 0.0, "a frame waits for an expert at most this many of its periods "
+        P("period_wait", 0.0, "a frame waits for an expert at most this many of its periods "
                                             "(model-rate frames per score, from its score messages) after the "
                                             "frame's first score, capped by max_wait: bounded latency with a slow "
                                             "expert; 0: max_wait only", min_value=0.0, max_value=1000.0,
@@ -110,6 +110,7 @@ class FusionNode(XenNode):
         """Load the calibration override, create the aligner, the subscriptions, the publishers and timers."""
         cal_file, latched, score_topic, alarm_topic, state_topic, calibration = self._topics
         max_wait = float(self.get_parameter("max_wait").value)
+        period_wait = float(self.get_parameter("period_wait").value)
 
         self.specs = {s.name: s for s in fused_experts() if set(s.columns) & set(self.experts)}
         self.sources = tuple(self.specs)
@@ -188,7 +189,8 @@ class FusionNode(XenNode):
             self.aligner.max_wait = v
 
     def _set_period_wait(self, v: float) -> None:
-        self.aligner.period_wait = v
+        if hasattr(self, "aligner"):
+            self.aligner.period_wait = v
 
     def _set_stale_after(self, v: float) -> None:
         self.stale_after = v
