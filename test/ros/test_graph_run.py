@@ -111,12 +111,16 @@ def test_box_experts_only_lockstep_dad_no_image_size_equals_offline(tmp_path, sh
     assert not _gone_within(pids), f"nodes left after SIGHUP of xen run:\n{text}"
     _, states, anomaly = read_outputs(tmp_path / "out")
     assert len(states) == len(off), (len(states), len(off))
-    np.testing.assert_allclose(np.float32(anomaly), np.float32(off.columns["score"]), rtol=2e-6, atol=2e-6)
+    # float32 rounding of the networks' raw scores in another process (~1e-6), times 1/σ of the normalisation
+    # (σ_int ≈ 0.23): a few 1e-6 on the fused score
+    np.testing.assert_allclose(np.float32(anomaly), np.float32(off.columns["score"]), rtol=1e-5, atol=1e-5)
     for k, (_, st) in enumerate(states):
         have = {c for c in ("int", "beh") if np.isfinite(cols[c][k])}
         assert set(st["contributed"]) == have, f"frame {raw.frames[k]}: online {st['contributed']} offline {have}"
     both = [set(st["contributed"]) == {"int", "beh"} for _, st in states]
-    assert both[-1] and sum(both) >= len(both) // 2, both  # int,beh fused (once int has its window)
+    # int,beh fused together on many frames (the behavior expert counts an object after its 1 s horizon and
+    # loses its objects near the crash; the per-frame sets equal the offline ones, checked above)
+    assert sum(both) >= len(both) // 4, both
 
 
 def test_sigkill_of_xen_run_leaves_no_node_and_a_second_run_warns(tmp_path):
