@@ -79,3 +79,26 @@ def test_beats():
     assert beats({"auc": 0.8}, [{"auc": 0.7}, {"auc": 0.75}], "auc") is True
     assert beats({"auc": 0.8}, [{"auc": 0.9}], "auc") is False
     assert beats({"auc": 0.8}, [{"auc": float("nan")}], "auc") is None
+
+
+def test_detection_curve_equals_event_metrics_at_every_threshold():
+    """The all-τ-at-once curve is :func:`event_metrics` at each τ (random clips, NaN gaps, unlabelled frames)."""
+    rng = np.random.default_rng(3)
+    scores, labels = {}, {}
+    for i in range(7):
+        n = int(rng.integers(5, 40))
+        s = rng.normal(size=n)
+        s[rng.random(n) < 0.1] = np.nan
+        frames = np.arange(1, n + 1) * 2  # every other source frame, as at 20 fps -> 10 Hz
+        lab = np.zeros(n + 1, int)
+        if i < 3:
+            lab[n - 3:] = 1
+        scores[f"c{i}"] = ClipScores(frames, {"s": s})
+        labels[f"c{i}"] = ClipLabels(np.arange(1, 2 * n, 2) + 1, lab[:n])
+    fps = {c: 20.0 for c in scores}
+    curve = detection_curve(scores, labels, "s", fps, n=50)
+    assert len(curve["threshold"]) > 10
+    for tau, d, fa in zip(curve["threshold"], curve["detection_rate"], curve["false_alarms_per_hour"]):
+        m = event_metrics(scores, labels, "s", tau, fps)
+        assert d == pytest.approx(m["crashes_detected"] / m["n_crash"])
+        assert fa == pytest.approx(m["false_alarms_per_hour"])

@@ -122,6 +122,12 @@ class ClipEvent:
     clip_score: float
 
 
+def _frame_labels(frames: np.ndarray, labels: ClipLabels) -> np.ndarray:
+    """The label (bool) of each of ``frames``; a frame without a label is normal."""
+    pos = {int(fr): i for i, fr in enumerate(labels.frames)}
+    return np.array([labels.labels[pos[int(fr)]] if int(fr) in pos else 0 for fr in frames], dtype=bool)
+
+
 def _alarm_onsets(alarm: np.ndarray) -> int:
     a = np.asarray(alarm, bool)
     return int(a[0]) + int((a[1:] & ~a[:-1]).sum()) if len(a) else 0
@@ -132,8 +138,7 @@ def clip_events(clip: str, scores: np.ndarray, frames: np.ndarray, labels: ClipL
     """The events of one clip at ``threshold`` (alarm = score > threshold; NaN = no alarm)."""
     s = np.asarray(scores, dtype=float)
     f = np.asarray(frames, dtype=np.int64)
-    pos = {int(fr): i for i, fr in enumerate(labels.frames)}
-    lab = np.array([labels.labels[pos[int(fr)]] if int(fr) in pos else 0 for fr in f], dtype=bool)
+    lab = _frame_labels(f, labels)
     alarm = np.where(np.isfinite(s), s, -np.inf) > threshold
     crash = bool(labels.labels.any())
     detected, tta = False, None
@@ -198,21 +203,41 @@ def detection_curve(scores: Mapping[str, ClipScores], labels: Mapping[str, ClipL
     """Detection rate of the crash clips against false alarms per hour of the normal clips as τ moves.
 
     τ runs over ``n`` quantiles of the row's scores, below its minimum (alarm everywhere) and above its
-    maximum (no alarm at all).
+    maximum (no alarm at all). At every τ the numbers are those of :func:`event_metrics` (a test checks it),
+    computed for all τ at once: a crash clip is detected while the peak of its labelled frames is above τ,
+    and a normal clip's alarm onsets are counted on the ``frames x τ`` alarm matrix.
     """
+    out: dict[str, list[float]] = {"threshold": [], "detection_rate": [], "false_alarms_per_hour": []}
     allv = np.concatenate([np.asarray(s.columns[column], float) for s in scores.values()])
     allv = allv[np.isfinite(allv)]
     if not len(allv):
-        return {"threshold": [], "detection_rate": [], "false_alarms_per_hour": []}
+        return out
     taus = np.unique(np.r_[allv.min() - 1e-9, np.quantile(allv, np.linspace(0, 1, n)), allv.max() + 1e-9])
-    out: dict[str, list[float]] = {"threshold": [], "detection_rate": [], "false_alarms_per_hour": []}
-    for tau in taus:
-        m = event_metrics(scores, labels, column, float(tau), fps)
-        if not m["n_crash"] or not m["normal_hours"]:
-            break
-        out["threshold"].append(float(tau))
-        out["detection_rate"].append(m["crashes_detected"] / m["n_crash"])
-        out["false_alarms_per_hour"].append(float(m["false_alarms_per_hour"]))
+    detected = np.zeros(len(taus))
+    onsets = np.zeros(len(taus))
+    n_crash, seconds = 0, 0.0
+    for c, sc in scores.items():
+        if c not in labels:
+            raise XenError(f"clip {c!r} has no labels")
+        s = np.asarray(sc.columns[column], dtype=float)
+        s = np.where(np.isfinite(s), s, -np.inf)
+        f = np.asarray(sc.frames, dtype=np.int64)
+        if labels[c].labels.any():
+            n_crash += 1
+            lab = _frame_labels(f, labels[c])
+            if lab.any():
+                detected += s[lab].max() > taus
+        else:
+            r = fps[c] if isinstance(fps, Mapping) else fps
+            seconds += float((f[-1] - f[0] + 1) / float(r)) if len(f) else 0.0
+            if len(s):
+                a = s[:, None] > taus[None, :]
+                onsets += a[0] + (a[1:] & ~a[:-1]).sum(axis=0)
+    if not n_crash or not seconds:
+        return out
+    out["threshold"] = [float(x) for x in taus]
+    out["detection_rate"] = [float(x) for x in detected / n_crash]
+    out["false_alarms_per_hour"] = [float(x) for x in onsets / (seconds / 3600.0)]
     return out
 
 

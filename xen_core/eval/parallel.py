@@ -378,6 +378,16 @@ def _arrived(clip, result, store: ClipStore | None, got: dict, run: ScoringRun, 
     bar.finished(result[0] == "ok")
 
 
+def _cost(item) -> float:
+    """Estimated scoring cost of a ``(clip, names)`` item: the clip's duration in seconds (its labelled frames
+    over its rate; 0 when unknown)."""
+    clip = item[0]
+    try:
+        return len(clip.labels.frames) / float(clip.fps)
+    except (AttributeError, TypeError, ZeroDivisionError):
+        return 0.0
+
+
 def _absolute(clip):
     """The clip with absolute frame and track paths (a worker's working directory is not ours)."""
     import dataclasses
@@ -408,11 +418,10 @@ def _run_ray(todo, factory, workers: int, address: str | None, threads: int | No
         remote = ray.remote(num_cpus=threads, max_restarts=1, max_task_retries=0)(ClipWorker)
         n = min(workers, max(1, len(todo)))
         actors = [remote.remote(factory, threads) for _ in range(n)]
-        try:
-            run.calibration = ray.get(actors[0].calibration.remote())
-        except ray.exceptions.RayError as e:
-            raise XenError(f"the workers could not load the scorers: {_last_line(e)}") from None
-        queue: Iterator = iter([(_absolute(c), use) for c, use in todo])
+        calibration = actors[0].calibration.remote()
+        # longest clips first (their duration is the cost estimate), so that no worker is left with a long
+        # clip at the end while the others idle; the results are put back in the clips' order
+        queue: Iterator = iter([(_absolute(c), use) for c, use in sorted(todo, key=_cost, reverse=True)])
         inflight: dict = {}
 
         def submit(actor) -> None:
@@ -423,8 +432,12 @@ def _run_ray(todo, factory, workers: int, address: str | None, threads: int | No
             inflight[actor.score.remote(c, use, rate)] = (actor, c)
             bar.started()
 
-        for a in actors:
+        for a in actors:  # queued behind the loading: scoring starts the moment a worker is ready
             submit(a)
+        try:
+            run.calibration = ray.get(calibration)
+        except ray.exceptions.RayError as e:
+            raise XenError(f"the workers could not load the scorers: {_last_line(e)}") from None
         while inflight:
             ready, _ = ray.wait(list(inflight), num_returns=1)
             actor, clip = inflight.pop(ready[0])
