@@ -1,7 +1,8 @@
 """Wall time of ``xen evaluate`` on the same clips: serial vs ``--workers N`` (Ray actors), and the reports equal.
 
 The data set (a temporary ``clips``-format folder of links, nothing copied): the 4 DAD crash clips (evaluation
-only) plus real normal clips from ``../shared/data/normal_driving`` and ``udacity`` (labels all normal), with
+only) plus real normal clips from ``../shared/data/normal_driving`` and ``udacity`` (labels all normal; the two
+frame-folder clips also as two halves: 15 clips), with
 their tracks where the repository has them (``xen_core/data/tracks``; DAD's own ``tracks.csv``), scored with
 ``--tracks given``. The scores are only timed here (several normal clips are training clips of the scene expert);
 the AUC of this report means nothing. Each command is one fresh process (``python -m xen_ros.cli evaluate``),
@@ -46,7 +47,11 @@ NORMAL = [
     ("road_highway", "normal_driving/road_highway_640x360_30fps.mp4", 30.0, None),
     ("night_rural", "normal_driving/udacity_extra/night_rural_1080p_30fps.mp4", 30.0, None),
     ("solidWhiteRight", "udacity/solidWhiteRight.mp4", 25.0, "shared:udacity/solidWhiteRight.tracks.csv"),
+    ("driving_highway", "normal_driving/driving_highway_640x360_24fps.mp4", 24.0,
+     "xen_core/data/tracks/driving_highway_640x360_24fps.tracks.csv"),
 ]
+#: Frame-folder clips also scored as two halves (clips of their own, without tracks), to reach 15 clips.
+HALVES = ("kitti_raw", "camvid")
 
 
 def make_dataset(root: Path) -> list[str]:
@@ -58,26 +63,28 @@ def make_dataset(root: Path) -> list[str]:
             names.append(d.name)
     for name, src, fps, tracks in NORMAL:
         s = DATA / src
-        d = root / name
-        d.mkdir()
-        if s.is_dir():
-            for p in sorted(s.iterdir()):
-                (d / p.name).symlink_to(p)
-        else:
-            (d / s.name).symlink_to(s)
-        if tracks:
-            t = DATA / tracks[7:] if tracks.startswith("shared:") else REPO / tracks
-            (d / "tracks.csv").symlink_to(t)
-        (d / "meta.json").write_text(json.dumps({"fps": fps}))
-        # all normal; frames 0..n+1 cover both numberings (a video's frames are 1-based, images as named)
-        if s.is_dir():
-            n = max(int(p.stem) for p in s.iterdir() if p.stem.isdigit())
-        else:
+        if s.is_dir():  # frame numbers as named
+            frames = sorted(p for p in s.iterdir() if p.stem.isdigit())
+            parts = ({f"{name}_half{k}": part for k, part in
+                      enumerate((frames[: len(frames) // 2], frames[len(frames) // 2:]))} if name in HALVES
+                     else {name: frames})
+        else:  # a video's frames are numbered from 1
             import cv2
 
+            parts = {name: [s]}
             n = int(cv2.VideoCapture(str(s)).get(cv2.CAP_PROP_FRAME_COUNT))
-        (d / "labels.csv").write_text("clip,frame,label\n" + "".join(f"{name},{f},0\n" for f in range(n + 2)))
-        names.append(name)
+        for clip, part in parts.items():
+            d = root / clip
+            d.mkdir()
+            for p in part:
+                (d / p.name).symlink_to(p)
+            if tracks:
+                t = DATA / tracks[7:] if tracks.startswith("shared:") else REPO / tracks
+                (d / "tracks.csv").symlink_to(t)
+            (d / "meta.json").write_text(json.dumps({"fps": fps}))
+            numbers = [int(p.stem) for p in part] if s.is_dir() else range(1, n + 1)
+            (d / "labels.csv").write_text("clip,frame,label\n" + "".join(f"{clip},{f},0\n" for f in numbers))
+            names.append(clip)
     return names
 
 
