@@ -2,11 +2,11 @@
 """False alarms on held-out normal traffic and AUC on injected anomalies for the interaction and behavior experts.
 
     python scripts/eval_tracks_experts.py --tracks ../shared/data/kitti_tracking/label_02/00{13..15}.txt \
-        [--interaction CKPT] [--behavior CKPT] [--variants 10] [--seed 0] [-o out/eval_tracks.json]
+        [--jaad test] [--interaction CKPT] [--behavior CKPT] [--variants 10] [--seed 0] [-o out/eval_tracks.json]
 
 1. False alarms: every held-out clip (normal traffic, not seen in training) is streamed frame by frame
    through each expert, exactly as ``xen score``; the raw score is low-passed as the fusion sees it
-   (order-2 Butterworth, 0.2 Hz, from the checkpoint's calibration) and compared with the expert's
+   (order-2 Butterworth, cut-off and start from the checkpoint's calibration) and compared with the expert's
    calibrated threshold tau. Reported: the fraction of scored frames above tau (the design value is
    1 - alpha = 5% on the training data), for the low-passed and for the raw score.
 2. Injected anomalies, per held-out clip ``--variants`` seeded copies per type:
@@ -161,7 +161,10 @@ def auc(neg: np.ndarray, pos: np.ndarray) -> float:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--tracks", nargs="+", required=True, help="held-out KITTI label_02 files (normal traffic)")
+    ap.add_argument("--tracks", nargs="+", default=[], help="held-out KITTI label_02 files (normal traffic)")
+    ap.add_argument("--jaad", default=None, metavar="SPLIT",
+                    help="also the held-out JAAD videos of this split (test: never trained or validated on), from "
+                         "../shared/data/jaad_tracks (pedestrian ground truth, 30 fps)")
     ap.add_argument("--interaction", default=None, help="interaction checkpoint (default: shipped)")
     ap.add_argument("--behavior", default=None, help="behavior checkpoint (default: shipped)")
     ap.add_argument("--variants", type=int, default=10, help="injected copies per clip and anomaly type")
@@ -172,10 +175,19 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     torch.set_num_threads(1)
     t0 = time.time()
-    clips = read_tracks(args.tracks, "kitti")
+    clips = read_tracks(args.tracks, "kitti") if args.tracks else {}
+    if args.jaad:
+        from xen_core.inputs.tracks.jaad import read_jaad
+        from xen_core.scores.recalibrate import shared_data_root
+
+        clips.update(read_jaad(shared_data_root() / "jaad_tracks", args.jaad))
+    if not clips:
+        ap.error("give --tracks and/or --jaad")
     rng = np.random.default_rng(args.seed)
     injected: dict[str, list[tuple[TrackClip, list[int], tuple]]] = {"swerve": [], "collision": []}
     for name, clip in clips.items():
+        if clip.fps not in (None, 10.0):
+            continue  # the injections are written for clips at the model rate (KITTI); JAAD (30 fps): false alarms only
         for v in range(args.variants):
             for kind in injected:
                 r = inject_swerve(clip, rng, args.swerve_amplitude) if kind == "swerve" else inject_collision(clip, rng)
@@ -217,8 +229,10 @@ def main(argv=None) -> int:
                                                      "trained_unscaled": {k: v["unscaled"] for k, v in res_beh.items()}},
                           cal_unscaled)
 
+    cal0 = (int_s or beh_s).calibration  # the fusion's low-pass settings (every fused checkpoint carries the same)
+
     def lp(x):
-        return smooth_clip(x, 10.0, 0.2, 2)
+        return smooth_clip(x, cal0.fs, cal0.lowpass_cutoff, cal0.lowpass_order, cal0.lowpass_start)
 
     report: dict = {"held_out": sorted(clips), "n_frames": {k: int(len(v.frame_range())) for k, v in clips.items()},
                     "variants": {k: len(v) for k, v in injected.items()}, "false_alarms": {}, "auc": {},
@@ -238,6 +252,8 @@ def main(argv=None) -> int:
             neg_raw = np.concatenate(list(r["normal"].values()))
             neg_lp = np.concatenate([lp(v) for v in r["normal"].values()])
             for kind, lst in injected.items():
+                if not lst:
+                    continue
                 pos_raw, pos_lp = [], []
                 for c, frames, _ in lst:
                     v = r[kind][c.name]
@@ -260,7 +276,7 @@ def main(argv=None) -> int:
                                                   "raw_above_tau": float(np.mean(raw[ok] > cu.threshold))}
     # Unit-level diagnostic: does the injected pair / object itself score higher than normal pairs / objects?
     # (s_int and s_beh average over all queued pairs / tracked objects, which dilutes one anomalous unit.)
-    report["unit_auc"] = unit_level(int_s, beh_s, clips, injected)
+    report["unit_auc"] = unit_level(int_s, beh_s, clips, injected) if any(injected.values()) else {}
     report["seconds"] = time.time() - t0
 
     print(f"held-out clips {', '.join(report['held_out'])}; variants {report['variants']}")
