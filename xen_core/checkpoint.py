@@ -23,12 +23,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
-
-import torch
+from typing import TYPE_CHECKING, Any
 
 from xen_core.scores.calibration import Calibration
 from xen_core.errors import XenError
+
+if TYPE_CHECKING:  # torch is imported where a file is read or written: WEIGHTS_DIR stays light
+    import torch
 
 FORMAT = "xen-checkpoint"
 VERSION = 1
@@ -61,6 +62,8 @@ class Checkpoint:
         return model.eval()
 
     def save(self, path: str | Path) -> None:
+        import torch
+
         path = Path(path)
         path.parent.mkdir(parents=True, exist_ok=True)
         torch.save(
@@ -92,6 +95,8 @@ def load_checkpoint(path: str | Path, expert: str | None = None) -> Checkpoint:
     path = Path(path)
     if not path.is_file():
         raise XenError(f"{path}: no such checkpoint file")
+    import torch
+
     try:
         d = torch.load(path, map_location="cpu", weights_only=True)
     except Exception as e:  # torch raises many types for a bad file
