@@ -14,7 +14,8 @@ import argparse
 
 import numpy as np
 
-from xen_core import LOWPASS_EXPERTS, MODEL_RATE_HZ
+from xen_core import MODEL_RATE_HZ
+from xen_core.experts import LOWPASS_COLUMNS as LOWPASS_EXPERTS
 from xen_core.scores.calibration import calibrate_clips
 from xen_core.scores.io import read_scores_csv
 from xen_core.scores.lowpass import LOWPASS_STARTS, smooth_clip

@@ -523,7 +523,7 @@ def diagnostic_to_scores(msg: Any) -> tuple[int, dict[str, float | None]]:
     Raises:
         ConversionError: ``scores`` when no status is a xen score.
     """
-    from xen_core import EXPERTS
+    from xen_core.experts import FUSED_COLUMNS as EXPERTS
 
     out: dict[str, float | None] = {}
     for st in msg.status:

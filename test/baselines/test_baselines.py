@@ -10,7 +10,7 @@ import pytest
 import torch
 
 from xen_core.inputs.frame import Frame
-from xen_core import BASELINES
+from xen_core.experts import BASELINE_COLUMNS as BASELINES
 from xen_core.baselines import SCORERS, AnoPredScorer, ConvAEScorer, FOLEnsembleScorer, FOLScorer, describe
 from xen_core.baselines.anopred import AnoPredConfig, UNet
 from xen_core.baselines.conv_ae import ConvAE, ConvAEConfig

@@ -294,7 +294,7 @@ def test_e2e_multi_rate_fake_scorers_match_offline(tmp_path):
     contribute on their frames only, and the fusion state says they stay fresh in between."""
     from test_ros_nodes import FakeBehavior, FakeInteraction, FakeScene
 
-    from xen_core import EXPERTS
+    from xen_core.experts import FUSED_COLUMNS as EXPERTS
     from xen_core.experts.offline import score_frames
     from xen_core.fusion.kalman import XenFusion, fuse_clip
     from xen_core.inputs.frame import Frame

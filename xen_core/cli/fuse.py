@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import argparse
 
-from xen_core import EXPERTS
+from xen_core.experts import FUSED_COLUMNS
 from xen_core.cli.defaults import FUSION_START_MODES as START_MODES
 
 
@@ -43,7 +43,7 @@ def run(args: argparse.Namespace) -> int:
     experts = parse_experts(args.experts) if args.experts else None
     clips = read_scores_csv(args.scores, experts)
     if experts is None:
-        experts = tuple(e for e in EXPERTS if any(e in c.columns for c in clips.values()))
+        experts = tuple(e for e in FUSED_COLUMNS if any(e in c.columns for c in clips.values()))
     from xen_core.fusion.operating_point import from_option
 
     op = from_option(args.operating_point)

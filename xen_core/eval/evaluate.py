@@ -26,7 +26,8 @@ from pathlib import Path
 from typing import Iterable, Mapping, Sequence
 
 
-from xen_core import BASELINES, EXPERTS, LOWPASS_EXPERTS, MODEL_RATE_HZ
+from xen_core import MODEL_RATE_HZ
+from xen_core.experts import CALIBRATED_COLUMNS, LOWPASS_COLUMNS, colours
 from xen_core.scores.calibration import Calibration
 from xen_core.eval.datasets import EvalClip
 from xen_core.errors import XenError
@@ -89,14 +90,14 @@ def methods(raw: Mapping[str, ClipScores], fused: Mapping[str, Mapping[str, Clip
             refs["cv_box"] = {c: ClipScores(s.frames, {"cv_box": s.columns["cv_box"]}) for c, s in raw.items()}
         for name, sc in refs.items():
             rows.append(Method(name, sc, name, reference_threshold(sc, labels, name, calibration.alpha)))
-    for e in EXPERTS + BASELINES:
+    for e in CALIBRATED_COLUMNS:
         if e not in calibration.experts or not all(e in c.columns for c in raw.values()):
             continue
         cal = calibration[e]
         sc = {}
         for name, c in raw.items():
             v = c.columns[e]
-            if e in LOWPASS_EXPERTS:
+            if e in LOWPASS_COLUMNS:
                 v = smooth_clip(v, calibration.fs, calibration.lowpass_cutoff, calibration.lowpass_order,
                                 calibration.lowpass_start)
             sc[name] = ClipScores(c.frames, {e: v})
@@ -208,7 +209,7 @@ def plot_clip(path: Path, clip: str, fused: ClipScores, labels: ClipLabels | Non
 
     fig, ax = plt.subplots(figsize=(9, 3.6), dpi=100)
     f = fused.frames
-    colors = {"ffp": "tab:blue", "str": "tab:cyan", "int": "tab:orange", "beh": "tab:green"}
+    colors = colours()
     for e in experts:
         z = fused.columns.get(f"z_{e}")
         if z is not None:

@@ -18,6 +18,9 @@ from xen_core.errors import XenError
 
 #: Inputs a scorer can take from a :class:`xen_core.inputs.frame.Frame`.
 INPUTS = ("image", "boxes")
+#: Supports of the KDE of a score (``xen_core.scores.calibration``): the score's range, whose boundary is
+#: reflected (Sec. 5.1).
+SUPPORTS = ("real", "positive", "nonnegative")
 
 
 @dataclass(frozen=True)
@@ -35,6 +38,14 @@ class ExpertSpec:
         reference: A trivial reference of the evaluation report (``xen_core.eval.events``): no weights, no
             calibration, never fused, not a baseline; ``xen evaluate`` scores it beside every method.
         lowpass: Columns that go through the causal Butterworth low-pass before normalisation (Sec. 4.2, 4.3).
+        support: KDE support of each column, in the order of ``columns`` (one of :data:`SUPPORTS`).
+        colours: Matplotlib colour of each column in the plots (``xen evaluate --plot``, ``xen demo``).
+        cli: Module of its command-line hooks (``xen_core.cli.<module>``), each optional:
+            ``add_train(subparsers)`` registers its ``xen train`` sub-command(s) (a module shared by
+            several entries is called once), ``score_options(parser, spec)`` adds the flags of its own to
+            the generic ``xen score <cli_name>`` (:mod:`xen_core.cli.score`), ``score_kwargs(args)`` maps
+            them to ``from_checkpoint`` keywords and ``check_score(args, spec)`` rejects bad combinations.
+        about: One sentence on what its score is, for ``xen score <cli_name> --help``.
         period: The rate the expert sustains, in model-rate frames per scored frame: 1 scores every frame
             (:data:`xen_core.MODEL_RATE_HZ`), ``k`` every k-th one (:class:`xen_core.experts.offline.ScoreSchedule`:
             frames 0, k, 2k, ... after a reset). The scorer still sees every frame (``update(frame, score=False)``
@@ -53,10 +64,33 @@ class ExpertSpec:
     lowpass: tuple[str, ...] = ()
     reference: bool = False
     period: int = 1
+    support: tuple[str, ...] = ()
+    colours: tuple[str, ...] = ()
+    cli: str = ""
+    about: str = ""
 
     def __post_init__(self) -> None:
         if not isinstance(self.period, int) or isinstance(self.period, bool) or self.period < 1:
             raise XenError(f"expert {self.name}: period must be an integer >= 1, got {self.period!r}")
+        bad = [c for c in self.lowpass if c not in self.columns]
+        if bad:
+            raise XenError(f"expert {self.name}: low-pass columns {bad} are not among its columns {self.columns}")
+        for field, values in (("support", self.support), ("colours", self.colours)):
+            if values and len(values) != len(self.columns):
+                raise XenError(f"expert {self.name}: one {field} entry per column {self.columns}, got {values}")
+        if any(v not in SUPPORTS for v in self.support):
+            raise XenError(f"expert {self.name}: support must be among {', '.join(SUPPORTS)}, got {self.support}")
+
+    @property
+    def cli_name(self) -> str:
+        """Its sub-command name in ``xen score`` / ``xen train`` (``conv_ae`` -> ``conv-ae``)."""
+        return self.name.replace("_", "-")
+
+    def cli_hook(self, hook: str) -> Any:
+        """The function ``hook`` of its :attr:`cli` module, or None (no module, or no such function)."""
+        if not self.cli:
+            return None
+        return getattr(importlib.import_module(self.cli), hook, None)
 
     def fresh_s(self, model_rate_hz: float) -> float:
         """Seconds a score of this expert stays fresh: ``period`` model-rate frames."""
@@ -100,24 +134,47 @@ class ExpertSpec:
 #: Every entry scores every model-rate frame (``period=1``): measured on the quiet 2-core target, the scene
 #: expert's ``update`` p50 is ~100 ms (issue 18), so a live 10 Hz graph there needs ``period=2`` for it until
 #: its own speed-up lands; changing a period changes ``xen evaluate``'s numbers too (same schedule offline).
+#: KDE supports: ffp and AnoPred are -PSNR (real); str, Conv-AE's MSE, FOL's STD and the FOL-Ensemble map mean are
+#: positive; the low-passed int / beh are nonnegative.
 REGISTRY: dict[str, ExpertSpec] = {
     s.name: s
     for s in (
-        ExpertSpec("scene", ("ffp", "str"), ("image",), "xen_core.experts.scene.scorer:SceneScorer", "scene.pt"),
+        ExpertSpec("scene", ("ffp", "str"), ("image",), "xen_core.experts.scene.scorer:SceneScorer", "scene.pt",
+                   support=("real", "positive"), colours=("tab:blue", "tab:cyan"), cli="xen_core.cli.scene",
+                   about="ffp (-PSNR of the predicted frame, eq. ffp-score) and str (the scene-reconstruction "
+                         "error); str starts at the 4th frame at the model rate (T_ffp), ffp at the 5th."),
         ExpertSpec("interaction", ("int",), ("boxes",), "xen_core.experts.interaction.scorer:InteractionScorer",
-                   "interaction.pt", lowpass=("int",)),
+                   "interaction.pt", lowpass=("int",), support=("nonnegative",), colours=("tab:orange",),
+                   cli="xen_core.cli.interaction",
+                   about="the raw (unfiltered) s_int of the GRU-AE over object pairs (Sec. 4.2); frames before "
+                         "the first full T_int window are empty cells."),
         ExpertSpec("behavior", ("beh",), ("image", "boxes"), "xen_core.experts.behavior.scorer:BehaviorScorer",
-                   "behavior.pt", lowpass=("beh",)),
+                   "behavior.pt", lowpass=("beh",), support=("nonnegative",), colours=("tab:green",),
+                   cli="xen_core.cli.behavior",
+                   about="the raw (unfiltered) s_beh of the future-object-localisation network (Sec. 4.3); the "
+                         "first two frames of a clip are empty cells."),
         ExpertSpec("conv_ae", ("conv_ae",), ("image",), "xen_core.baselines.conv_ae.scorer:ConvAEScorer", "conv_ae.pt",
-                   fused=False),
+                   fused=False, support=("positive",), colours=("tab:purple",), cli="xen_core.cli.baselines",
+                   about="Conv-AE: the pixel MSE of the reconstruction of frame t from the stack of frames t-9..t "
+                         "(empty for the first 9 frames at the model rate)."),
         ExpertSpec("anopred", ("anopred",), ("image",), "xen_core.baselines.anopred.scorer:AnoPredScorer", "anopred.pt",
-                   fused=False),
+                   fused=False, support=("real",), colours=("tab:brown",), cli="xen_core.cli.baselines",
+                   about="AnoPred: -PSNR of the frame predicted from the 4 previous ones (empty for the first 4 "
+                         "frames)."),
         ExpertSpec("fol", ("fol",), ("image", "boxes"), "xen_core.baselines.fol.scorer:FOLScorer", "fol.pt",
-                   fused=False),
+                   fused=False, support=("positive",), colours=("tab:pink",), cli="xen_core.cli.baselines",
+                   about="FOL: the unscaled prediction-consistency STD over the tracked objects (eq. "
+                         "fol-anomaly-score; 0 without objects, empty for the first 2 frames). Needs --tracks."),
         ExpertSpec("fol_ensemble", ("fol_ensemble",), ("image", "boxes"),
-                   "xen_core.baselines.fol_ensemble.scorer:FOLEnsembleScorer", "fol_ensemble.pt", fused=False),
+                   "xen_core.baselines.fol_ensemble.scorer:FOLEnsembleScorer", "fol_ensemble.pt", fused=False,
+                   support=("positive",), colours=("tab:olive",), cli="xen_core.cli.baselines",
+                   about="FOL-Ensemble: the mean of AnoPred's error map averaged with a Gaussian map of FOL's "
+                         "object scores (empty for the first 4 frames). Give --tracks (without, no object is "
+                         "scored)."),
         ExpertSpec("cv_box", ("cv_box",), ("boxes",), "xen_core.eval.events:ConstantVelocityScorer", "",
-                   fused=False, reference=True),
+                   fused=False, reference=True, colours=("tab:gray",),
+                   about="the constant-velocity box reference of the evaluation report (no weights, no "
+                         "calibration)."),
     )
 }
 
@@ -137,12 +194,40 @@ def references() -> list[ExpertSpec]:
     return [s for s in REGISTRY.values() if s.reference]
 
 
+#: The fused score columns, in the order of the Kalman state (Sec. 5.2): ``ffp, str, int, beh``.
+FUSED_COLUMNS: tuple[str, ...] = tuple(c for s in fused_experts() for c in s.columns)
+#: The baselines' score columns (Table 2), calibrated like the experts but never fused.
+BASELINE_COLUMNS: tuple[str, ...] = tuple(c for s in baselines() for c in s.columns)
+#: Every calibrated score column: the fused ones, then the baselines'.
+CALIBRATED_COLUMNS: tuple[str, ...] = FUSED_COLUMNS + BASELINE_COLUMNS
+#: Columns that go through the causal Butterworth low-pass before normalisation (Sec. 4.2, 4.3).
+LOWPASS_COLUMNS: tuple[str, ...] = tuple(c for s in REGISTRY.values() for c in s.lowpass)
+
+
+def default_support() -> dict[str, str]:
+    """``{column: KDE support}`` of every calibrated column (``xen calibrate --support`` overrides it)."""
+    return {c: sup for s in REGISTRY.values() for c, sup in zip(s.columns, s.support)}
+
+
+def colours() -> dict[str, str]:
+    """``{column: matplotlib colour}`` of every column that has one."""
+    return {c: col for s in REGISTRY.values() for c, col in zip(s.columns, s.colours)}
+
+
 def get(name: str) -> ExpertSpec:
     """The registry entry ``name``; a clear error listing the known names otherwise."""
     try:
         return REGISTRY[name]
     except KeyError:
         raise XenError(f"unknown expert {name!r} (known: {', '.join(REGISTRY)})") from None
+
+
+def by_cli_name(name: str) -> ExpertSpec:
+    """The registry entry whose :attr:`ExpertSpec.cli_name` (or name) is ``name``."""
+    for s in REGISTRY.values():
+        if name in (s.cli_name, s.name):
+            return s
+    raise XenError(f"unknown expert {name!r} (known: {', '.join(s.cli_name for s in REGISTRY.values())})")
 
 
 def expert_of_column(column: str) -> ExpertSpec:

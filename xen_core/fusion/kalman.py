@@ -52,7 +52,7 @@ from typing import TYPE_CHECKING, Mapping, Sequence
 import numpy as np
 from filterpy.kalman import KalmanFilter
 
-from xen_core import EXPERTS, LOWPASS_EXPERTS
+from xen_core.experts import FUSED_COLUMNS, LOWPASS_COLUMNS
 from xen_core.scores.calibration import Calibration
 from xen_core.errors import XenError
 from xen_core.scores.lowpass import ButterworthLowPass
@@ -73,13 +73,13 @@ def parse_experts(text: str | Sequence[str]) -> tuple[str, ...]:
         names = [t.strip() for t in text.split(",") if t.strip()]
     else:
         names = list(text)
-    bad = [n for n in names if n not in EXPERTS]
+    bad = [n for n in names if n not in FUSED_COLUMNS]
     if bad or not names:
-        raise XenError(f"unknown expert(s) {','.join(bad) or '(none)'}; choose from {','.join(EXPERTS)} "
+        raise XenError(f"unknown expert(s) {','.join(bad) or '(none)'}; choose from {','.join(FUSED_COLUMNS)} "
                        f"or a variant {','.join(VARIANTS)}")
     if len(set(names)) != len(names):
         raise XenError(f"expert listed twice in {','.join(names)}")
-    return tuple(e for e in EXPERTS if e in names)
+    return tuple(e for e in FUSED_COLUMNS if e in names)
 
 
 class KalmanFusion:
@@ -93,7 +93,7 @@ class KalmanFusion:
         p0: Initial covariance (P(1|1) = p0 I), 0.1 in the paper.
     """
 
-    def __init__(self, experts: Sequence[str] = EXPERTS, start: str = "immediate",
+    def __init__(self, experts: Sequence[str] = FUSED_COLUMNS, start: str = "immediate",
                  q: float = 0.1, r: float = 1.0, p0: float = 0.1) -> None:
         if start not in START_MODES:
             raise XenError(f"start mode must be one of {','.join(START_MODES)}, got {start!r}")
@@ -202,7 +202,7 @@ class ScoreNormalizer:
         # The low-pass start (zero | steady) travels in the calibration, as used when it was fitted.
         self.lowpass = (ButterworthLowPass(calibration.fs, calibration.lowpass_cutoff, calibration.lowpass_order,
                                            calibration.lowpass_start)
-                        if expert in LOWPASS_EXPERTS else None)
+                        if expert in LOWPASS_COLUMNS else None)
 
     def reset(self) -> None:
         if self.lowpass is not None:
@@ -234,7 +234,7 @@ class XenFusion:
             :math:`\tau = \frac1n\sum\bar\tau^{exp}` (:meth:`Calibration.ensemble_threshold`).
     """
 
-    def __init__(self, calibration: Calibration, experts: Sequence[str] = EXPERTS, start: str = "immediate",
+    def __init__(self, calibration: Calibration, experts: Sequence[str] = FUSED_COLUMNS, start: str = "immediate",
                  threshold: float | None = None) -> None:
         self.experts = parse_experts(list(experts))
         self.calibration = calibration

@@ -76,18 +76,16 @@ from typing import TYPE_CHECKING, Mapping
 import numpy as np
 from scipy import integrate, stats
 
-from xen_core import BASELINES, EXPERTS, LOWPASS_EXPERTS, MODEL_RATE_HZ
+from xen_core import MODEL_RATE_HZ
+from xen_core.experts import BASELINE_COLUMNS as BASELINES, FUSED_COLUMNS as EXPERTS, LOWPASS_COLUMNS as LOWPASS_EXPERTS
+from xen_core.experts import SUPPORTS, default_support
 from xen_core.errors import XenError
 from xen_core.scores.lowpass import LOWPASS_STARTS, smooth_clip
 
 if TYPE_CHECKING:
     from xen_core.scores.io import ClipScores
 
-SUPPORTS = ("real", "positive", "nonnegative")
-DEFAULT_SUPPORT = {"ffp": "real", "str": "positive", "int": "nonnegative", "beh": "nonnegative",
-                   # Baselines: Conv-AE's MSE and FOL's STD are positive; AnoPred is -PSNR like ffp; the
-                   # FOL-Ensemble map mean is positive.
-                   "conv_ae": "positive", "anopred": "real", "fol": "positive", "fol_ensemble": "positive"}
+DEFAULT_SUPPORT = default_support()  # per column, from the registry
 DEFAULT_ALPHA = 0.95
 THRESHOLD_METHODS = ("empirical", "kde")
 DEFAULT_THRESHOLD_METHOD = "empirical"

@@ -25,7 +25,7 @@ from typing import Iterable, Mapping, Sequence
 
 import numpy as np
 
-from xen_core import BASELINES, EXPERTS
+from xen_core.experts import BASELINE_COLUMNS as BASELINES, FUSED_COLUMNS as EXPERTS
 from xen_core.errors import XenError
 
 

@@ -24,7 +24,8 @@ from typing import Any, Mapping, Sequence
 
 import numpy as np
 
-from xen_core import LOWPASS_EXPERTS, MODEL_RATE_HZ
+from xen_core import MODEL_RATE_HZ
+from xen_core.experts import LOWPASS_COLUMNS as LOWPASS_EXPERTS
 from xen_core.errors import XenError
 from xen_core.scores.calibration import DEFAULT_ALPHA, Calibration, calibrate_clips
 from xen_core.scores.io import ClipScores

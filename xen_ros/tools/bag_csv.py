@@ -7,7 +7,7 @@ import math
 from pathlib import Path
 from typing import Any, Iterable
 
-from xen_core import EXPERTS
+from xen_core.experts import FUSED_COLUMNS as EXPERTS
 from xen_core.errors import XenError
 from xen_ros.tools.bag_common import (DEFAULT_TOPICS, SCORE_TOPICS, STATE_TOPIC, VISION_DETECTIONS, abs_topic,
                                       open_reader, read_custom_data)
