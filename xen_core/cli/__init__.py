@@ -7,9 +7,11 @@ returns an exit status. ``xen_ros.cli`` adds the ROS commands (``run``,
 ``bag``, ``demo``, ...) to the same parser.
 
 Expert training and scoring are nested: ``xen train <expert>`` and
-``xen score <expert>``. Each expert module (``xen_core.cli.scene`` /
-``interaction`` / ``behavior``) provides ``add_train(subparsers)`` and
-``add_score(subparsers)``.
+``xen score <expert>``, both built from the registry
+(:data:`xen_core.experts.REGISTRY`): ``xen score`` is one generic command
+(:mod:`xen_core.cli.score`), and each entry's ``cli`` module (``xen_core.cli.scene``,
+``interaction``, ``behavior``, ``baselines``) provides ``add_train(subparsers)`` and
+the hooks of its ``xen score`` flags.
 """
 from __future__ import annotations
 
@@ -22,8 +24,6 @@ from xen_core.errors import XenError
 
 #: Top-level commands of xen_core, in ``--help`` order.
 CORE_COMMANDS = ["calibrate", "calibration", "fuse", "metrics", "classify", "evaluate", "track", "info"]
-#: Modules that add ``train <expert>`` / ``score <expert>`` sub-commands.
-EXPERT_MODULES = ["scene", "interaction", "behavior", "baselines"]
 
 
 def set_threads(n: int) -> None:
@@ -54,20 +54,18 @@ def register(sub: argparse._SubParsersAction) -> None:
         mod = _import(name)
         if mod is not None:
             mod.add_parser(sub)
-    experts = [m for m in (_import(n) for n in EXPERT_MODULES) if m is not None]
-    if experts:
-        train = sub.add_parser("train", help="train an expert on normal data", formatter_class=HelpFormatter,
-                               description="Train an expert on normal data only. The checkpoint carries the "
-                                           "weights, the model config and the calibration of its scores.")
-        tsub = train.add_subparsers(dest="expert", metavar="EXPERT", required=True)
-        score = sub.add_parser("score", help="score clips with an expert, writing the scores CSV",
-                               formatter_class=HelpFormatter,
-                               description="Score clips with an expert and write the per-frame scores CSV "
-                                           "(clip,frame,<expert columns>) that 'xen fuse' reads.")
-        ssub = score.add_subparsers(dest="expert", metavar="EXPERT", required=True)
-        for m in experts:
-            m.add_train(tsub)
-            m.add_score(ssub)
+    from xen_core.cli import score
+    from xen_core.experts import REGISTRY
+
+    train = sub.add_parser("train", help="train an expert on normal data", formatter_class=HelpFormatter,
+                           description="Train an expert on normal data only. The checkpoint carries the "
+                                       "weights, the model config and the calibration of its scores.")
+    tsub = train.add_subparsers(dest="expert", metavar="EXPERT", required=True)
+    for module in dict.fromkeys(s.cli for s in REGISTRY.values() if s.cli):  # each module once, registry order
+        add_train = getattr(importlib.import_module(module), "add_train", None)
+        if add_train is not None:
+            add_train(tsub)
+    score.register(sub)
 
 
 def build_parser(extra: Sequence[Callable[[argparse._SubParsersAction], None]] = ()) -> argparse.ArgumentParser:

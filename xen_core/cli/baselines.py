@@ -1,4 +1,5 @@
-"""``xen train`` / ``xen score`` for the paper's baselines: conv-ae, anopred, fol, fol-ensemble (Table 2).
+"""``xen train`` for the paper's baselines: conv-ae, anopred, fol, fol-ensemble (Table 2), and the check of
+``xen score fol`` (the generic :mod:`xen_core.cli.score`).
 
 The project modules that pull in torch are imported inside the ``run_*`` functions: the CLI imports every
 command module to build its parser, and ``xen --help`` must not pay for torch.
@@ -6,68 +7,24 @@ command module to build its parser, and ``xen --help`` must not pay for torch.
 from __future__ import annotations
 
 import argparse
-import shlex
-import sys
 from pathlib import Path
 
 from xen_core import MODEL_RATE_HZ
 from xen_core.cli import HelpFormatter, set_threads
+from xen_core.cli.options import SOURCE_HELP, add_frames, add_progress, add_threads
+from xen_core.cli.options import command_line as _command
+from xen_core.cli.options import paired_tracks as _paired_tracks
+from xen_core.cli.options import parse_sources as _sources
 from xen_core.errors import XenError
+from xen_core.experts import REGISTRY
 
-SOURCE_HELP = ("frame folders or videos; PATH[@FPS][:FIRST-LAST] gives a folder's frame rate and keeps input "
-               "frames FIRST..LAST (e.g. normal_driving/camvid_0016E5_15fps@15:1-60)")
 TRACKS_HELP = ("tracks files, one per --frames source and in the same order ('none' for a clip without tracks); "
                "csv boxes are in pixels of that source's frames unless --image-size is given")
 #: CLI name -> score column / checkpoint expert.
-NAMES = {"conv-ae": "conv_ae", "anopred": "anopred", "fol": "fol", "fol-ensemble": "fol_ensemble"}
+NAMES = {s.cli_name: s.name for s in REGISTRY.values() if s.cli == __name__}
 DATA_NOTE = ("Train on normal driving only, e.g. ../shared/data/normal_driving/* (udacity_extra/* without the night "
              "clip) and udacity/solidWhiteRight.mp4. Never train on any frame of ../shared/data/dad/: it is the "
              "only real-crash evaluation.")
-
-
-def _sources(specs: list[str], fps: float | None):
-    from xen_core.inputs.video import parse_source, source_fps
-
-    if fps is not None and not fps > 0:
-        raise XenError(f"--fps must be > 0, got {fps}")
-    out = [parse_source(s, fps) for s in specs]
-    for s in out:
-        source_fps(s)  # fail early: missing path, no frame rate
-    names = [s.clip for s in out]
-    dup = sorted({n for n in names if names.count(n) > 1})
-    if dup:
-        raise XenError(f"two sources have the clip name {dup[0]!r}")
-    return out
-
-
-def _command() -> str | None:
-    return "xen " + " ".join(shlex.quote(a) for a in sys.argv[1:]) if sys.argv[1:2] in (["train"], ["score"]) else None
-
-
-def _paired_tracks(sources, tracks: list[str] | None, fmt: str, image_size: str | None) -> dict:
-    """``{clip: TrackClip restricted to the source's frame range, or None}`` for each source."""
-    from xen_core.baselines.common import restrict_tracks
-    from xen_core.inputs.tracks import parse_image_size, read_tracks
-    from xen_core.inputs.video import iter_frames, source_fps
-
-    if not tracks:
-        return {s.clip: None for s in sources}
-    if len(tracks) != len(sources):
-        raise XenError(f"--tracks needs one file per --frames source ('none' for no tracks): got {len(tracks)} "
-                       f"tracks for {len(sources)} sources")
-    size = parse_image_size(image_size) if image_size else None
-    out = {}
-    for src, t in zip(sources, tracks):
-        if t.lower() == "none":
-            out[src.clip] = None
-            continue
-        sz = size
-        if sz is None and fmt == "csv":
-            first = next(iter(iter_frames(src, rate=None)))
-            sz = (first.image.shape[1], first.image.shape[0])
-        clip = next(iter(read_tracks(t, fmt, sz, source_fps(src)).values()))
-        out[src.clip] = restrict_tracks(clip, src.first, src.last, src.clip)
-    return out
 
 
 # ----------------------------------------------------------------------------------------------- train
@@ -80,8 +37,7 @@ def _add_image_train(sub, name: str, what: str, extra: str) -> None:
                     "weights, config and the calibration of its score on the training clips.\n\n" + DATA_NOTE +
                     f"\n\nexample:\n  xen train {name} --frames ../shared/data/udacity/solidWhiteRight.mp4 "
                     f"../shared/data/normal_driving/kitti_raw_2011_09_26_10fps@10 -o {NAMES[name]}.pt")
-    p.add_argument("--frames", nargs="+", required=True, metavar="SRC", help=SOURCE_HELP)
-    p.add_argument("--fps", type=float, default=None, help="frame rate of frame folders without @FPS")
+    add_frames(p, fps_help="frame rate of frame folders without @FPS")
     p.add_argument("--profile", choices=["edge", "paper"], default="edge",
                    help="edge: small image and widths (shipped); paper: the original sizes (Table 7)")
     p.add_argument("--size", type=int, nargs=2, default=None, metavar=("H", "W"),
@@ -97,8 +53,8 @@ def _add_image_train(sub, name: str, what: str, extra: str) -> None:
     p.add_argument("--rate", type=float, default=MODEL_RATE_HZ, help="model rate in Hz")
     p.add_argument("--no-hflip", action="store_true", help="no horizontal-flip augmentation")
     p.add_argument("--licence", default=None, help="licence of the training data, stored in the checkpoint meta")
-    p.add_argument("--threads", type=int, default=2, help="torch CPU threads")
-    p.add_argument("--quiet", action="store_true", help="no progress bars")
+    add_threads(p)
+    add_progress(p)
     if name == "anopred":
         p.add_argument("--no-residual", action="store_true",
                        help="Liu et al.'s tanh output instead of D-residual (the last frame + a correction)")
@@ -131,8 +87,8 @@ def run_train_image(args: argparse.Namespace) -> int:
             "licence": args.licence}
     ckpt, hist = train_image_baseline(args.baseline, sources, config, val=args.val, epochs=args.epochs,
                                       batch=args.batch, lr=args.lr, max_steps=args.max_steps, seed=args.seed,
-                                      rate=args.rate, hflip=not args.no_hflip, progress=not args.quiet,
-                                      log=None if args.quiet else print, meta=meta)
+                                      rate=args.rate, hflip=not args.no_hflip, progress=not args.no_progress,
+                                      log=None if args.no_progress else print, meta=meta)
     ckpt.save(args.output)
     m = ckpt.meta
     print(f"wrote {args.output}: {args.baseline} profile {args.profile}, {m['frames_train']} train / "
@@ -180,8 +136,8 @@ def _add_fol_train(sub) -> None:
     p.add_argument("--seed", type=int, default=0, help="random seed")
     p.add_argument("--rate", type=float, default=MODEL_RATE_HZ, help="model rate in Hz")
     p.add_argument("--licence", default=None, help="licence of the training data, stored in the checkpoint meta")
-    p.add_argument("--threads", type=int, default=2, help="torch CPU threads")
-    p.add_argument("--quiet", action="store_true", help="no progress bars")
+    add_threads(p)
+    add_progress(p)
     p.set_defaults(func=run_train_fol)
 
 
@@ -231,7 +187,7 @@ def run_train_fol(args: argparse.Namespace) -> int:
             + [str(f) for f in (args.frames or [])], "licence": args.licence}
     ckpt, hist = train_fol(tracks, frames, args.profile, config.inputs, epochs=args.epochs, max_steps=args.max_steps,
                            batch_size=args.batch, lr=args.lr, val_fraction=args.val_fraction, seed=args.seed,
-                           rate_hz=args.rate, sources=sources, progress=not args.quiet, meta=meta)
+                           rate_hz=args.rate, sources=sources, progress=not args.no_progress, meta=meta)
     ckpt.save(args.output)
     m = ckpt.meta
     print(f"wrote {args.output}: fol profile {args.profile}, inputs {'+'.join(config.inputs)}, {len(tracks)} clip(s), "
@@ -263,8 +219,8 @@ def _add_ensemble_train(sub) -> None:
     p.add_argument("-o", "--output", required=True, type=Path, metavar="CHECKPOINT", help="checkpoint to write")
     p.add_argument("--rate", type=float, default=MODEL_RATE_HZ, help="model rate in Hz")
     p.add_argument("--licence", default=None, help="licence of the training data, stored in the checkpoint meta")
-    p.add_argument("--threads", type=int, default=2, help="torch CPU threads")
-    p.add_argument("--quiet", action="store_true", help="no progress bars")
+    add_threads(p)
+    add_progress(p)
     p.set_defaults(func=run_train_ensemble)
 
 
@@ -281,7 +237,7 @@ def run_train_ensemble(args: argparse.Namespace) -> int:
     meta = {"command": _command(), "data": [str(s) for s in srcs] + [str(t) for t in (args.tracks or [])],
             "rate_hz": args.rate, "licence": args.licence}
     ckpt = build_fol_ensemble(ap, fol, {s.clip: s for s in srcs}, tracks, args.rate, args.sigma_scale,
-                              progress=not args.quiet, meta=meta)
+                              progress=not args.no_progress, meta=meta)
     ckpt.save(args.output)
     sc = ckpt.meta["scales"]
     print(f"wrote {args.output}: fol_ensemble, kappa_E {sc['kappa_err']:.5g} over {sc['frames']} frames, "
@@ -301,59 +257,7 @@ def add_train(sub: argparse._SubParsersAction) -> None:
 
 
 # ----------------------------------------------------------------------------------------------- score
-def add_score(sub: argparse._SubParsersAction) -> None:
-    """Register ``xen score conv-ae|anopred|fol|fol-ensemble``."""
-    texts = {
-        "conv-ae": "Conv-AE: the pixel MSE of the reconstruction of frame t from the stack of frames t-9..t "
-                   "(empty for the first 9 frames at the model rate).",
-        "anopred": "AnoPred: -PSNR of the frame predicted from the 4 previous ones (empty for the first 4 frames).",
-        "fol": "FOL: the unscaled prediction-consistency STD over the tracked objects (eq. fol-anomaly-score; 0 "
-               "without objects, empty for the first 2 frames). Needs --tracks.",
-        "fol-ensemble": "FOL-Ensemble: the mean of AnoPred's error map averaged with a Gaussian map of FOL's object "
-                        "scores (empty for the first 4 frames). Give --tracks (without, no object is scored).",
-    }
-    for name, text in texts.items():
-        col = NAMES[name]
-        p = sub.add_parser(
-            name, help=f"score clips with the {name} baseline ({col})", formatter_class=HelpFormatter,
-            description=f"Score frame folders or videos frame by frame at the model rate with the same streaming "
-                        f"scorer as 'xen evaluate' and write the scores CSV (clip,frame,{col}). {text} 'frame' "
-                        f"keeps the input's frame numbers; 'clip' is the folder name or video stem.\n\n"
-                        f"example:\n  xen score {name} --frames ../shared/data/dad/000478 --fps 20"
-                        + (" --tracks ../shared/data/dad/000478/tracks.csv" if col in ("fol", "fol_ensemble") else "")
-                        + " -o scores.csv")
-        p.add_argument("--frames", nargs="+", required=True, metavar="SRC", help=SOURCE_HELP)
-        p.add_argument("--fps", type=float, default=None, help="the input's frame rate (a video's own rate wins)")
-        if col in ("fol", "fol_ensemble"):
-            p.add_argument("--tracks", nargs="*", default=None, metavar="FILE", help=TRACKS_HELP)
-            p.add_argument("--tracks-format", choices=["csv", "kitti", "dota"], default="csv", help="tracks format")
-            p.add_argument("--image-size", default=None, metavar="WxH",
-                           help="image size of the track boxes (default: the frames' size for csv)")
-        p.add_argument("--checkpoint", type=Path, default=None,
-                       help=f"{col} checkpoint (default: the shipped xen_core/weights/{col}.pt)")
-        p.add_argument("-o", "--output", required=True, type=Path, metavar="CSV", help="scores CSV to write")
-        p.add_argument("--threads", type=int, default=2, help="torch CPU threads")
-        p.add_argument("--quiet", action="store_true", help="no progress bar")
-        p.set_defaults(func=run_score, baseline=col)
-
-
-def run_score(args: argparse.Namespace) -> int:
-    from xen_core.baselines import SCORERS, score_source
-    from xen_core.scores.io import write_scores_csv
-
-    set_threads(args.threads)
-    sources = _sources(args.frames, args.fps)
-    tracks = {s.clip: None for s in sources}
-    if getattr(args, "tracks", None):
-        tracks = {c: (t.boxes if t is not None else None)
-                  for c, t in _paired_tracks(sources, args.tracks, args.tracks_format, args.image_size).items()}
-    elif args.baseline == "fol":
+def check_score(args: argparse.Namespace, spec) -> None:
+    """``xen score fol`` scores tracked objects: frames without tracks would score 0 everywhere."""
+    if spec.name == NAMES["fol"] and args.frames and not args.tracks:
         raise XenError("fol scores tracked objects: give --tracks (one file per --frames source)")
-    scorer = SCORERS[args.baseline].from_checkpoint(args.checkpoint)
-    clips = {s.clip: score_source(scorer, s, tracks[s.clip], progress=not args.quiet) for s in sources}
-    write_scores_csv(args.output, clips, [args.baseline])
-    n = sum(len(c) for c in clips.values())
-    bad = getattr(scorer, "bad_frames", 0)
-    print(f"wrote {args.output}: {len(clips)} clip(s), {n} frames at {scorer.rate:g} Hz"
-          + (f", {bad} bad frame(s) skipped" if bad else ""))
-    return 0

@@ -1,12 +1,11 @@
-"""``xen train behavior`` and ``xen score behavior`` (Sec. 4.3)."""
+"""``xen train behavior`` (Sec. 4.3) and the flags of ``xen score behavior`` (:mod:`xen_core.cli.score`)."""
 from __future__ import annotations
 
 import argparse
 
-from xen_core import MODEL_RATE_HZ
-from xen_core.cli import HelpFormatter
-from xen_core.cli.interaction import (TRACKS_HELP, add_tracks_args, add_train_common, load_clips, set_threads,
-                                      train_meta, write_scores)
+from xen_core.cli import HelpFormatter, set_threads
+from xen_core.cli.interaction import add_train_common, train_meta
+from xen_core.cli.options import TRAIN_TRACKS_HELP, add_tracks_args, load_clips
 from xen_core.errors import XenError
 
 FRAMES_HELP = """\
@@ -53,30 +52,6 @@ def _train(args: argparse.Namespace) -> int:
     return 0
 
 
-def _score(args: argparse.Namespace) -> int:
-    from xen_core.experts.behavior.scorer import BehaviorScorer
-    from xen_core.experts.behavior.train import score_modes
-
-    set_threads(args.threads)
-    clips = load_clips(args)
-    scorer = BehaviorScorer.from_checkpoint(args.checkpoint, args.score)
-    frames = _frames(args, clips)
-    if len(scorer.inputs) > 1 and not frames:
-        raise XenError(f"this checkpoint needs {'+'.join(scorer.inputs)}: give --frames")
-    scores = score_modes(scorer, clips, MODEL_RATE_HZ, None, frames if len(scorer.inputs) > 1 else None,
-                         progress=not args.no_progress)[scorer.score_mode]
-    write_scores(scores, args.output, "beh")
-    n = sum(len(s) for s in scores.values())
-    msg = (f"wrote {args.output}: {len(scores)} clip(s), {n} frames at {MODEL_RATE_HZ:g} Hz "
-           f"(raw s_beh, {scorer.score_mode}, inputs {'+'.join(scorer.inputs)})")
-    if scorer.bad_boxes:
-        msg += f"; dropped {scorer.bad_boxes} bad box(es): {scorer.bad_box_reasons}"
-    if scorer.missing_inputs:
-        msg += f"; frames without {dict(scorer.missing_inputs)} (zeros used)"
-    print(msg)
-    return 0
-
-
 def add_train(sub: argparse._SubParsersAction) -> None:
     from xen_core.cli.defaults import BEHAVIOR_BATCH_SIZE as BATCH_SIZE
     from xen_core.cli.defaults import BEHAVIOR_LEARNING_RATE as LEARNING_RATE
@@ -84,7 +59,7 @@ def add_train(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("behavior", help="train the behavior expert (FOL-style, Sec. 4.3) on normal tracks",
                        formatter_class=HelpFormatter,
                        description="Train the behavior expert's future-object-localisation network on normal "
-                                   "tracks and store its calibration.\n\n" + TRACKS_HELP + "\n\n" + FRAMES_HELP)
+                                   "tracks and store its calibration.\n\n" + TRAIN_TRACKS_HELP + "\n\n" + FRAMES_HELP)
     add_tracks_args(p)
     add_train_common(p, epochs=5, batch=BATCH_SIZE, lr=LEARNING_RATE)
     p.add_argument("--inputs", default="box", help="modalities: box | box,flow | box,flow,image (Table 6)")
@@ -97,16 +72,12 @@ def add_train(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=_train)
 
 
-def add_score(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("behavior", help="score tracks with the behavior expert (column beh)",
-                       formatter_class=HelpFormatter,
-                       description="Stream tracks frame by frame through the behavior expert, exactly as the online "
-                                   "node, and write the raw (unfiltered) s_beh per model-rate frame (the first two "
-                                   "frames of a clip are empty cells).\n\n" + TRACKS_HELP + "\n\n" + FRAMES_HELP)
-    add_tracks_args(p)
-    p.add_argument("--checkpoint", default=None, help="behavior checkpoint (default: the shipped one)")
-    p.add_argument("--frames", nargs="+", default=None, metavar="PATH", help="frames per tracks file (flow/image)")
+def score_options(p: argparse.ArgumentParser, spec) -> None:
+    """``xen score behavior``'s own flag: which of the two scores."""
     p.add_argument("--score", choices=["scaled", "unscaled"], default=None,
                    help="scaled (Xen) or unscaled (FOL) score (default: the checkpoint's)")
-    p.add_argument("-o", "--output", required=True, metavar="SCORES_CSV", help="scores CSV to write")
-    p.set_defaults(func=_score)
+
+
+def score_kwargs(args: argparse.Namespace) -> dict:
+    """``BehaviorScorer.from_checkpoint`` keywords of :func:`score_options`."""
+    return {"score": args.score}

@@ -1,25 +1,14 @@
-"""``xen train scene`` and ``xen score scene``: the scene expert (FFP + STR) on frame folders or videos."""
+"""``xen train scene`` and the flags of ``xen score scene`` (:mod:`xen_core.cli.score`): the scene expert
+(FFP + STR) on frame folders or videos."""
 from __future__ import annotations
 
 import argparse
-import shlex
-import sys
 from pathlib import Path
 
 from xen_core import MODEL_RATE_HZ
 from xen_core.cli import HelpFormatter, set_threads
+from xen_core.cli.options import add_frames, add_progress, add_threads, command_line, parse_sources
 from xen_core.errors import XenError
-
-SOURCE_HELP = ("frame folders or videos; PATH[@FPS][:FIRST-LAST] gives a folder's frame rate and keeps input "
-               "frames FIRST..LAST (e.g. dad/000478@20:1-60)")
-
-
-def _sources(specs: list[str], fps: float | None):
-    from xen_core.inputs.video import parse_source
-
-    if fps is not None and not fps > 0:
-        raise XenError(f"--fps must be > 0, got {fps}")
-    return [parse_source(s, fps) for s in specs]
 
 
 def add_train(sub: argparse._SubParsersAction) -> None:
@@ -35,9 +24,7 @@ def add_train(sub: argparse._SubParsersAction) -> None:
                     "on the training clips.\n\n"
                     "example:\n  xen train scene --frames ../shared/data/udacity/solidWhiteRight.mp4 "
                     "../shared/data/normal_driving/kitti_raw_2011_09_26_10fps@10 -o scene.pt")
-    p.add_argument("--frames", nargs="+", required=True, metavar="SRC", help=SOURCE_HELP)
-    p.add_argument("--fps", type=float, default=None,
-                   help="frame rate of frame folders without @FPS (a video's own rate wins)")
+    add_frames(p, fps_help="frame rate of frame folders without @FPS (a video's own rate wins)")
     p.add_argument("--profile", choices=["edge", "mid", "paper"], default="edge",
                    help="channel widths (xen_core/experts/scene/model.py PROFILES)")
     p.add_argument("-o", "--output", required=True, type=Path, metavar="CHECKPOINT", help="checkpoint to write")
@@ -71,8 +58,8 @@ def add_train(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--cache", type=Path, default=None, metavar="DIR",
                    help="cache each clip's flow/disparity here (keyed by source, providers, size, rate) and "
                         "reuse it in later runs")
-    p.add_argument("--threads", type=int, default=2, help="torch CPU threads")
-    p.add_argument("--quiet", action="store_true", help="no progress bars")
+    add_threads(p)
+    add_progress(p)
     p.set_defaults(func=run_train)
 
 
@@ -92,12 +79,12 @@ def run_train(args: argparse.Namespace) -> int:
     else:
         flow = make_flow_provider({"name": "raft", "small": args.raft_small}, args.raft_weights)
     depth = make_depth_provider({"name": args.depth}, args.midas_weights)
-    sources = _sources(args.frames, args.fps)
-    command = "xen " + " ".join(shlex.quote(a) for a in sys.argv[1:]) if sys.argv[1:2] == ["train"] else None
+    sources = parse_sources(args.frames, args.fps, check=False)
+    command = command_line()
     ckpt = train_scene(sources, profile, val=args.val, epochs_ffp=args.epochs_ffp, epochs_str=args.epochs_str,
                        batch=args.batch, lr=args.lr, seed=args.seed, flow=flow, depth=depth,
                        size=tuple(args.size), rate=args.rate, hflip=not args.no_hflip, max_steps=args.max_steps,
-                       progress=not args.quiet, log=lambda s: print(s, flush=True), meta={"command": command},
+                       progress=not args.no_progress, log=lambda s: print(s, flush=True), meta={"command": command},
                        cache_dir=args.cache, crop=args.crop, residual=not args.no_residual)
     ckpt.save(args.output)
     m = ckpt.meta
@@ -107,52 +94,12 @@ def run_train(args: argparse.Namespace) -> int:
     return 0
 
 
-def add_score(sub: argparse._SubParsersAction) -> None:
-    """Register ``xen score scene``."""
-    p = sub.add_parser(
-        "scene", help="score clips with the scene expert (ffp, str)", formatter_class=HelpFormatter,
-        description="Score frame folders or videos with the scene expert, frame by frame with the same "
-                    "streaming scorer as the ROS node, and write the scores CSV (clip,frame,ffp,str). Frames "
-                    "are resampled to the model rate; 'frame' keeps the input's frame numbers (file numbers "
-                    "for folders, 1-based positions for videos); 'clip' is the folder name or video stem. "
-                    "str starts at the 4th frame at the model rate (T_ffp), ffp at the 5th.\n\n"
-                    "example:\n  xen score scene --frames ../shared/data/dad/000478 --fps 20 -o scores.csv")
-    p.add_argument("--frames", nargs="+", required=True, metavar="SRC", help=SOURCE_HELP)
-    p.add_argument("--fps", type=float, default=None,
-                   help="the input's frame rate (a video's own rate is used when it has one)")
-    p.add_argument("--checkpoint", type=Path, default=None,
-                   help="scene checkpoint (default: the shipped xen_core/weights/scene.pt)")
-    p.add_argument("-o", "--output", required=True, type=Path, metavar="CSV", help="scores CSV to write")
+def score_options(p: argparse.ArgumentParser, spec) -> None:
+    """``xen score scene``'s own flags: the local weights of a RAFT- or MiDaS-trained checkpoint."""
     p.add_argument("--raft-weights", type=Path, default=None, help="local RAFT weights (RAFT-trained checkpoints)")
     p.add_argument("--midas-weights", type=Path, default=None, help="local MiDaS file (MiDaS-trained checkpoints)")
-    p.add_argument("--threads", type=int, default=2, help="torch CPU threads")
-    p.add_argument("--quiet", action="store_true", help="no progress bar")
-    p.set_defaults(func=run_score)
 
 
-def score_clips(scorer, sources, progress: bool = True) -> dict:
-    """``{clip: ClipScores}`` of ``sources``, streamed frame by frame through ``scorer``."""
-    from xen_core.experts.offline import score_frames
-    from xen_core.inputs.video import iter_frames
-
-    out = {}
-    for src in sources:
-        if src.clip in out:
-            raise XenError(f"two sources have the clip name {src.clip!r}")
-        out[src.clip] = score_frames({"scene": scorer}, iter_frames(src, rate=scorer.rate), progress=progress,
-                                     desc=f"score {src.clip}")
-    return out
-
-
-def run_score(args: argparse.Namespace) -> int:
-    from xen_core.experts.scene import SceneScorer
-    from xen_core.scores.io import write_scores_csv
-
-    set_threads(args.threads)
-    sources = _sources(args.frames, args.fps)
-    scorer = SceneScorer.from_checkpoint(args.checkpoint, args.raft_weights, args.midas_weights)
-    clips = score_clips(scorer, sources, progress=not args.quiet)
-    write_scores_csv(args.output, clips, ["ffp", "str"])
-    n = sum(len(c) for c in clips.values())
-    print(f"wrote {args.output}: {len(clips)} clip(s), {n} frames at {scorer.rate:g} Hz")
-    return 0
+def score_kwargs(args: argparse.Namespace) -> dict:
+    """``SceneScorer.from_checkpoint`` keywords of :func:`score_options`."""
+    return {"raft_weights": args.raft_weights, "midas_weights": args.midas_weights}
