@@ -107,7 +107,7 @@ tracker:
     image_topic: camera/image_raw
     image_transport: raw
     boxes_topic: tracks
-    model_rate: 10.0           # Hz tracked (by stamp, on the experts' k/rate grid); 0 = every frame
+    model_rate_hz: 10.0        # Hz tracked (by stamp, on the experts' k/rate grid); 0 = every frame
     tracker: bytetrack         # sort | bytetrack | ocsort | botsort
     detector_model: ""         # "" = the shipped xen_core/weights/detector.onnx
     tiles: 0                   # 0 = whole frame; 2 = also two strips (3x the time)

@@ -6,12 +6,10 @@ import json
 from typing import TYPE_CHECKING
 
 from xen_core.errors import XenError
+from xen_core.experts import FUSED_EXPERTS
 
 if TYPE_CHECKING:
     from xen_core.scores.calibration import Calibration
-
-DEFAULT_EXPERTS = ("scene", "interaction", "behavior")
-
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     from xen_core.cli import HelpFormatter
@@ -37,7 +35,7 @@ def merged_calibration(paths: list[str] | None = None) -> Calibration:
     from xen_core.scores.calibration import Calibration
 
     if not paths:
-        paths = [str(default_checkpoint_path(e)) for e in DEFAULT_EXPERTS if default_checkpoint_path(e).is_file()]
+        paths = [str(default_checkpoint_path(e)) for e in FUSED_EXPERTS if default_checkpoint_path(e).is_file()]
         if not paths:
             raise XenError("no shipped checkpoint found; name checkpoint files")
     cal = Calibration()

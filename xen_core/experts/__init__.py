@@ -194,6 +194,8 @@ def references() -> list[ExpertSpec]:
     return [s for s in REGISTRY.values() if s.reference]
 
 
+#: The ensemble's experts by name, in registry (Kalman state) order: the default graph of ``xen run`` / ``xen demo``.
+FUSED_EXPERTS: tuple[str, ...] = tuple(s.name for s in fused_experts())
 #: The fused score columns, in the order of the Kalman state (Sec. 5.2): ``ffp, str, int, beh``.
 FUSED_COLUMNS: tuple[str, ...] = tuple(c for s in fused_experts() for c in s.columns)
 #: The baselines' score columns (Table 2), calibrated like the experts but never fused.

@@ -18,7 +18,9 @@ import tempfile
 import time
 from pathlib import Path
 
+from xen_core import MODEL_RATE_HZ
 from xen_core.errors import XenError
+from xen_core.experts import FUSED_COLUMNS, FUSED_EXPERTS, colours, parse_expert_names
 
 DEMO_DIR = Path(__file__).resolve().parents[2] / "xen_core" / "data" / "demo"
 DEMO_CLIP = DEMO_DIR / "solidWhiteRight.mp4"
@@ -43,7 +45,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                         "or <video stem>.tracks.csv beside the video; when there is none, or with 'auto', the "
                         "track front-end (xen track) makes them)")
     p.add_argument("--fps", type=float, default=None, help="frame rate of a frame folder (a video's own rate wins)")
-    p.add_argument("--experts", default="scene,interaction,behavior", help="expert nodes to run")
+    p.add_argument("--experts", default=",".join(FUSED_EXPERTS), help="expert nodes to run")
     p.add_argument("--rate", type=float, default=None,
                    help="replay at the bag's timing with this speed factor instead of in lockstep (on a machine "
                         "too slow for the graph the fusion then fuses without the late experts)")
@@ -104,18 +106,18 @@ def run(args: argparse.Namespace) -> int:
 
         shutil.rmtree(bag)
     source = f"{clip}@{args.fps}" if args.fps else str(clip)
-    if tracks is None and ({"interaction", "behavior"} & {e.strip() for e in args.experts.split(",")}):
+    if tracks is None and any("boxes" in s.inputs for s in parse_expert_names(args.experts)):
         from xen_core.inputs.track import track_source
 
         tracks = out / f"{name}.tracks.csv"
         print(f"[xen demo] no tracks for {clip}: running the track front-end (detector + tracker, xen track) "
               f"-> {tracks}")
-        rows, _, n = track_source(source, tracks, args.fps, 10.0)
+        rows, _, n = track_source(source, tracks, args.fps, MODEL_RATE_HZ)
         print(f"[xen demo] {len(rows)} boxes, {len({r[1] for r in rows})} tracks on {n} frames")
     print(f"[xen demo] 1/4 building a bag from {clip}" + (f" with tracks {tracks}" if tracks else " (no tracks)"))
     # The bag holds the model-rate frames only: the nodes would drop the others anyway, and on a small CPU
     # the extra image traffic costs the scene expert its real-time budget.
-    info = from_video(source, bag, tracks=str(tracks) if tracks else None, fps=args.fps, rate=10.0, progress=True)
+    info = from_video(source, bag, tracks=str(tracks) if tracks else None, fps=args.fps, rate=MODEL_RATE_HZ, progress=True)
     print(f"[xen demo] 2/4 starting the graph ({args.experts} + fusion)")
     log = open(out / "graph.log", "w")
     # The box experts normalise by the image size: give it to them, so that the first frames do not wait
@@ -126,7 +128,7 @@ def run(args: argparse.Namespace) -> int:
     graph = subprocess.Popen(_xen("run", "--use-sim-time", "--experts", args.experts,
                                   *(["--overlay"] if video else []), *size_args), env=env, stdout=log,
                              stderr=subprocess.STDOUT, start_new_session=True)
-    writer = OverlayVideo(video, 10.0) if video else None
+    writer = OverlayVideo(video, MODEL_RATE_HZ) if video else None
     try:
         rows = _watch_and_play(bag, env, graph, args.startup, args.rate, args.experts, writer)
     finally:
@@ -136,7 +138,7 @@ def run(args: argparse.Namespace) -> int:
             writer.close()
     if not rows:
         raise XenError(f"no fused score arrived; see {out / 'graph.log'}")
-    fps = float(info.get("fps") or args.fps or 10.0) if isinstance(info, dict) else float(args.fps or 10.0)
+    fps = float((info.get("fps") if isinstance(info, dict) else None) or args.fps or MODEL_RATE_HZ)
     png = out / "demo.png"
     summary = summarise(rows, name, fps, png, args.mark, args.experts)
     (out / "summary.txt").write_text(summary + "\n")
@@ -177,7 +179,7 @@ class OverlayVideo:
 
 
 def _watch_and_play(bag: Path, env: dict[str, str], graph: subprocess.Popen, startup: float,
-                    rate: float | None = None, experts: str = "scene,interaction,behavior",
+                    rate: float | None = None, experts: str = ",".join(FUSED_EXPERTS),
                     video: "OverlayVideo | None" = None) -> list[dict]:
     """Subscribe to the fusion outputs, replay the bag with /clock, and collect one row per fused frame.
 
@@ -254,7 +256,7 @@ def _watch_and_play(bag: Path, env: dict[str, str], graph: subprocess.Popen, sta
 
 
 def summarise(rows: list[dict], name: str, fps: float, png: Path, mark: int | None,
-              experts: str = "scene,interaction,behavior") -> str:
+              experts: str = ",".join(FUSED_EXPERTS)) -> str:
     """Plot the run and return a one-paragraph summary."""
     import matplotlib
 
@@ -268,8 +270,9 @@ def summarise(rows: list[dict], name: str, fps: float, png: Path, mark: int | No
     tau = float(rows[-1].get("threshold", np.nan))
     alarm = np.array([bool(r.get("alarm")) for r in rows])
     fig, ax = plt.subplots(figsize=(9, 3.6), dpi=100)
-    colors = {"ffp": "tab:blue", "str": "tab:cyan", "int": "tab:orange", "beh": "tab:green"}
-    for e, c in colors.items():
+    colors = colours()
+    for e in FUSED_COLUMNS:
+        c = colors[e]
         z = np.array([r.get(f"norm_{e}", np.nan) for r in rows], dtype=float)
         if np.isfinite(z).any():
             ax.plot(frames, z, lw=1, alpha=0.8, color=c, label=f"{e} (normalised)")
@@ -290,7 +293,6 @@ def summarise(rows: list[dict], name: str, fps: float, png: Path, mark: int | No
     plt.close(fig)
     i = int(np.nanargmax(score))
     first = frames[np.argmax(alarm)] if alarm.any() else None
-    from xen_core.experts import parse_expert_names
 
     columns = {c for s in parse_expert_names(experts) for c in s.columns}
     expected = len(columns)

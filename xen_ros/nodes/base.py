@@ -33,7 +33,6 @@
 from __future__ import annotations
 
 import ctypes
-import importlib
 import math
 import os
 import signal
@@ -153,15 +152,6 @@ class Latency:
 
         return {f"{prefix}_last_ms": self.last, f"{prefix}_p50_ms": pct(0.50), f"{prefix}_p99_ms": pct(0.99),
                 f"{prefix}_max_ms": s[-1] if s else math.nan, f"{prefix}_frames": float(len(s))}
-
-
-def load_class(path: str) -> type:
-    """``package.module:Class`` or ``package.module.Class`` -> the class."""
-    mod, _, name = path.replace(":", ".").rpartition(".")
-    try:
-        return getattr(importlib.import_module(mod), name)
-    except (ImportError, AttributeError, ValueError) as e:
-        raise XenError(f"cannot load scorer class {path!r}: {e}") from None
 
 
 def steady_clock() -> Clock:
@@ -350,10 +340,6 @@ class XenNode(LifecycleNode, metaclass=_AutoStart):
         return TransitionCallbackReturn.SUCCESS
 
     # -- parameters
-    def declare(self, name: str, default: Any, description: str, read_only: bool = False) -> Any:
-        """Declare a parameter with a description and return its value (kept API; see :meth:`declare_param`)."""
-        return self.declare_param(name, default, description, read_only=read_only)
-
     def declare_param(self, name: str, default: Any, description: str, *, read_only: bool = False,
                       min_value: float | None = None, max_value: float | None = None,
                       choices: tuple[str, ...] | list[str] | None = None,
@@ -565,20 +551,20 @@ class ExpertNode(XenNode):
     def __init__(self, spec: Any, scorer: Any = None, **kwargs: Any) -> None:
         super().__init__(spec.node, **kwargs)
         self.spec = spec
-        ckpt = self.declare("checkpoint", "", f"{spec.name} expert checkpoint (.pt); empty: the shipped default "
-                                              f"xen_core/weights/{spec.checkpoint}", read_only=True)
-        cls_path = self.declare("scorer_class", "", "advanced/testing: module:Class of a scorer with the "
-                                                     "from_checkpoint/reset/update(frame) API; empty: the real expert",
-                                read_only=True)
+        ckpt = self.declare_param("checkpoint", "", f"{spec.name} expert checkpoint (.pt); empty: the shipped "
+                                  f"default xen_core/weights/{spec.checkpoint}", read_only=True)
+        cls_path = self.declare_param("scorer_class", "", "advanced/testing: module:Class of a scorer with the "
+                                      "from_checkpoint/reset/update(frame) API; empty: the real expert",
+                                      read_only=True)
         self.model_rate_hz = float(self.declare_param("model_rate_hz", MODEL_RATE_HZ,
                                                       "rate (Hz) the model was trained at; a faster input is "
                                                       "subsampled by stamp; 0 keeps every frame", read_only=True,
                                                       min_value=0.0, max_value=1000.0))
-        self.scores_topic = self.declare("scores_topic", spec.scores_topic,
-                                         "per-expert scores (diagnostic_msgs/DiagnosticArray)", read_only=True)
-        self.calibration_topic = self.declare("calibration_topic", spec.calibration_topic,
-                                              "the checkpoint's calibration, published once, latched "
-                                              "(std_msgs/String, JSON)", read_only=True)
+        self.scores_topic = self.declare_param("scores_topic", spec.scores_topic,
+                                               "per-expert scores (diagnostic_msgs/DiagnosticArray)", read_only=True)
+        self.calibration_topic = self.declare_param("calibration_topic", spec.calibration_topic,
+                                                    "the checkpoint's calibration, published once, latched "
+                                                    "(std_msgs/String, JSON)", read_only=True)
         threads = int(self.declare_param("threads", 1, "intra-op threads of this node's model (0: the runtime's "
                                          "default). The nodes share the CPU: give each a budget that sums to the "
                                          "cores", read_only=True, min_value=0, max_value=256))

@@ -330,17 +330,5 @@ def main(args: list[str] | None = None, name: str | None = None) -> int:
     return spin_node(lambda: GenericExpertNode(spec.name), spec.node, [sys.argv[0], *argv])
 
 
-def scene_main(args: list[str] | None = None) -> int:
-    return main(args, "scene")
-
-
-def interaction_main(args: list[str] | None = None) -> int:
-    return main(args, "interaction")
-
-
-def behavior_main(args: list[str] | None = None) -> int:
-    return main(args, "behavior")
-
-
 if __name__ == "__main__":
     sys.exit(main())

@@ -1,7 +1,7 @@
 """``tracker``: camera images in, tracked boxes out - the track front-end online.
 
 Subscribes (SensorDataQoS) to ``image_topic`` (``sensor_msgs/Image``) or, with ``image_transport:
-compressed``, to ``<image_topic>/compressed``. Frames are subsampled by stamp to ``model_rate`` on the
+compressed``, to ``<image_topic>/compressed``. Frames are subsampled by stamp to ``model_rate_hz`` on the
 ``k / rate`` grid (:class:`xen_core.inputs.timing.RateSubsampler`, as every expert node does, so the box
 experts receive a cloud for exactly the frames they score) and fed to
 :class:`xen_core.inputs.track.Tracker` (the detector + tracker that ``xen track`` steps offline). Each processed
@@ -35,33 +35,35 @@ class TrackerNode(XenNode):
 
     def __init__(self, tracker: Any = None, **kwargs: Any) -> None:
         super().__init__("tracker", **kwargs)
-        self.image_topic = self.declare("image_topic", "camera/image_raw", "camera topic (relative)", read_only=True)
-        self.transport = self.declare("image_transport", "raw", "raw: sensor_msgs/Image on image_topic; "
-                                      "compressed: sensor_msgs/CompressedImage on <image_topic>/compressed",
-                                      read_only=True)
-        self.boxes_topic = self.declare("boxes_topic", "tracks", "tracked boxes out (box cloud, relative)",
-                                        read_only=True)
-        self.model_rate = float(self.declare("model_rate", MODEL_RATE_HZ, "frames per second tracked (by stamp, "
-                                             "on the k/rate grid of the experts); 0 tracks every frame",
-                                             read_only=True))
-        method = self.declare("tracker", "bytetrack", "tracker of the 'trackers' library: sort, bytetrack, "
-                                                      "ocsort, botsort (camera-motion compensated)", read_only=True)
-        model = self.declare("detector_model", "", "detector ONNX; empty: the shipped xen_core/weights/detector.onnx",
-                             read_only=True)
-        tiles = int(self.declare("tiles", 0, "0: detect on the whole frame; 2: also on two strips (3x the time)",
-                                 read_only=True))
-        threads = int(self.declare("threads", 1, "onnxruntime intra-op threads of the detector", read_only=True))
-        score = float(self.declare("score_threshold", 0.3, "detections below this score are dropped",
-                                   read_only=True))
+        self.image_topic = self.declare_param("image_topic", "camera/image_raw", "camera topic (relative)",
+                                              read_only=True)
+        self.transport = self.declare_param("image_transport", "raw", "raw: sensor_msgs/Image on image_topic; "
+                                            "compressed: sensor_msgs/CompressedImage on <image_topic>/compressed",
+                                            read_only=True)
+        self.boxes_topic = self.declare_param("boxes_topic", "tracks", "tracked boxes out (box cloud, relative)",
+                                              read_only=True)
+        self.model_rate_hz = float(self.declare_param(
+            "model_rate_hz", MODEL_RATE_HZ, "frames per second tracked (by stamp, on the k/rate grid of the experts); "
+            "0 tracks every frame", read_only=True))
+        method = self.declare_param("tracker", "bytetrack", "tracker of the 'trackers' library: sort, bytetrack, "
+                                    "ocsort, botsort (camera-motion compensated)", read_only=True)
+        model = self.declare_param("detector_model", "", "detector ONNX; empty: the shipped "
+                                   "xen_core/weights/detector.onnx", read_only=True)
+        tiles = int(self.declare_param("tiles", 0, "0: detect on the whole frame; 2: also on two strips (3x the "
+                                       "time)", read_only=True))
+        threads = int(self.declare_param("threads", 1, "onnxruntime intra-op threads of the detector",
+                                         read_only=True))
+        score = float(self.declare_param("score_threshold", 0.3, "detections below this score are dropped",
+                                         read_only=True))
         if tracker is None:
             from xen_core.inputs.detect import Detector
             from xen_core.inputs.track import Tracker
 
             tracker = Tracker(Detector(model or None, threads=threads, score_threshold=score, tiles=tiles),
-                              method=method, rate_hz=self.model_rate or MODEL_RATE_HZ)
+                              method=method, rate_hz=self.model_rate_hz or MODEL_RATE_HZ)
         self.tracker = tracker
         self.order = StampOrder(self.jump_threshold)
-        self.subsampler = RateSubsampler(self.model_rate or None, grid=True)
+        self.subsampler = RateSubsampler(self.model_rate_hz or None, grid=True)
         self.skipped = 0
         self.n_boxes = 0
         from sensor_msgs.msg import PointCloud2

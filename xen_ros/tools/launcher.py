@@ -51,6 +51,7 @@ from pathlib import Path
 from typing import Sequence, TextIO
 
 from xen_core.errors import XenError
+from xen_core.experts import FUSED_EXPERTS
 
 #: The module of the one generic expert node (``--expert NAME`` picks the registry entry).
 EXPERT_MODULE = "xen_ros.nodes.expert_node"
@@ -289,7 +290,7 @@ class Launcher:
         overlay: Also run the ``overlay`` node (``xen/overlay``: what xen sees, for rviz / Foxglove).
     """
 
-    def __init__(self, params: str | Path, experts: Sequence[str] = ("scene", "interaction", "behavior"),
+    def __init__(self, params: str | Path, experts: Sequence[str] = FUSED_EXPERTS,
                  ros_args: Sequence[str] = (),
                  restart: bool = True, restart_delay: float = 1.0, max_restarts: int | None = 5,
                  shutdown_timeout: float = 20.0, fusion_experts: str | None = None, out: TextIO = sys.stdout,
