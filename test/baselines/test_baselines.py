@@ -429,9 +429,9 @@ def test_baseline_imports_flow_one_way_without_local_imports():
     import xen_core
 
     root = Path(xen_core.__file__).parent / "baselines"
-    parts = ("common", "complexity", "conv_ae", "anopred", "fol", "fol_ensemble")
-    allowed = {"common": set(), "complexity": set(), "conv_ae": {"common", "complexity"},
-               "anopred": {"common", "complexity"}, "fol": {"common"}, "fol_ensemble": {"common", "anopred", "fol"}}
+    parts = ("common", "conv_ae", "anopred", "fol", "fol_ensemble")
+    allowed = {"common": set(), "conv_ae": {"common"}, "anopred": {"common"}, "fol": {"common"},
+               "fol_ensemble": {"common", "anopred", "fol"}}
     seen = set()
     for path in sorted(root.rglob("*.py")):
         rel = path.relative_to(root).with_suffix("")

@@ -161,13 +161,6 @@ def test_mac_counter_hand_computed():
     assert count_macs(anopred.to("meta"), x12) / 1e9 == pytest.approx(42.2, abs=0.3)
 
 
-def test_baselines_alias_counts_the_same():
-    from xen_core.baselines.complexity import count_macs as old_count_macs
-
-    got = old_count_macs(lambda: nn.ConvTranspose2d(6, 4, 2, stride=2), lambda: (torch.zeros(1, 6, 4, 4),))
-    assert got == {"macs": 4 * 8 * 8 * 6 * 4, "macs_input": 6 * 4 * 4 * 4 * 4}
-
-
 def test_describe_profiles_against_table7():
     rows = {d["profile"]: d for d in describe()}
     assert set(rows) == {"paper", "mid", "edge"}

@@ -4,7 +4,7 @@ One sub-package each (``conv_ae/``, ``anopred/``, ``fol/``, ``fol_ensemble/``: `
 ``scorer.py``, ``train.py``), shared pieces in :mod:`xen_core.baselines.common`. Imports flow one way:
 ``fol_ensemble`` -> ``anopred``, ``fol``; ``fol`` -> ``experts.behavior``; all -> ``common``. Each is a
 streaming scorer (``reset()`` / ``update(rgb, boxes=None, flow=None)``) with a checkpoint of its own
-and a calibration of its column (:data:`xen_core.BASELINES`), so that ``xen evaluate`` can score them
+and a calibration of its column (:data:`xen_core.experts.BASELINE_COLUMNS`), so that ``xen evaluate`` can score them
 beside Xen with the same data pipeline and the realistic protocol. See ``docs/baselines.md`` for what
 each is and where it departs from the original.
 """
@@ -28,7 +28,7 @@ def describe() -> list[dict]:
     """Parameters and MACs of each baseline in its ``paper`` and ``edge`` profiles, next to Table 7.
 
     The paper's "FLOPs" are multiply-accumulates; for the image models with ConvTranspose2d counted
-    per output position (see :mod:`xen_core.baselines.complexity`), which reproduces Table 7.
+    per output position (:func:`xen_core.baselines.common.profile_row`), which reproduces Table 7.
     """
     rows = []
     for profile in ("paper", "edge"):

@@ -3,7 +3,7 @@ r"""What the four baselines share: frame helpers, the scorer base classes, clip 
 Every baseline scorer (``conv_ae/scorer.py``, ``anopred/scorer.py``, ``fol/scorer.py``,
 ``fol_ensemble/scorer.py``) derives from :class:`BaselineScorer` and has
 
-* ``column``: its score column (one of :data:`xen_core.BASELINES`) and checkpoint ``expert``;
+* ``column``: its score column (one of :data:`xen_core.experts.BASELINE_COLUMNS`) and checkpoint ``expert``;
 * ``inputs``: what :meth:`update` needs, a subset of ``("image", "box", "flow")``;
 * ``calibration``: a :class:`~xen_core.scores.calibration.Calibration` holding ``column``, fitted with
   :func:`~xen_core.scores.calibration.calibrate_clips` on the scorer's own scores on its training clips;
@@ -41,6 +41,7 @@ from tqdm import tqdm
 
 from xen_core import MODEL_RATE_HZ
 from xen_core.checkpoint import Checkpoint, resolve_checkpoint
+from xen_core.complexity import count_macs_both, count_params
 from xen_core.errors import XenError
 from xen_core.experts.offline import clip_frames, score_frames
 from xen_core.inputs.frame import Frame
@@ -177,6 +178,28 @@ def score_source(scorer, source, tracks: Mapping[int, Mapping[int, Sequence[floa
     """
     frames = clip_frames(source, tracks or {}, model_rate_hz=rate or scorer.rate)
     return score_frames({scorer.column: scorer}, frames, progress=progress, desc=f"score {scorer.column}")
+
+
+def profile_row(model: str, profile: str, build: Callable[[], torch.nn.Module],
+                inputs: Callable[[], tuple[torch.Tensor, ...]], paper: tuple[int, int], note: str) -> dict:
+    """Params and MACs of one profile of an image baseline, next to its row of Table 7.
+
+    ``flops`` is :func:`xen_core.complexity.count_macs` in the ``"output"`` convention (ConvTranspose2d counted
+    per output position), which reproduces Table 7; the note gives the ``"input"`` count too.
+
+    Args:
+        model: Its score column (``conv_ae``).
+        profile: The profile name (``paper``, ``edge``).
+        build: Builds the network of that profile.
+        inputs: Its forward's inputs (batch 1).
+        paper: Table 7's ``(params, flops)``.
+        note: What the profile is (frames, size, widths).
+    """
+    macs = count_macs_both(build, inputs)
+    return {"model": model, "profile": profile, "params": count_params(build()), "flops": float(macs["output"]),
+            "paper_params": paper[0], "paper_flops": paper[1],
+            "note": f"{note}; flops = MACs per frame with ConvTranspose2d counted per output position (the "
+                    f"convention that reproduces Table 7); per input position it is {macs['input'] / 1e9:.2f}G."}
 
 
 # ------------------------------------------------------------------------------------------ image training

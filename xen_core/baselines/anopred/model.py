@@ -35,7 +35,7 @@ import torch
 from torch import nn
 from torch.nn import functional as F
 
-from xen_core.baselines.complexity import count_macs, count_params
+from xen_core.baselines.common import profile_row
 from xen_core.config import ModelConfig
 from xen_core.errors import XenError
 from xen_core.experts.scene.losses import gradient_loss, l2_loss
@@ -138,11 +138,8 @@ def neg_psnr_from_map(err: torch.Tensor) -> torch.Tensor:
 
 
 def describe_profile(name: str) -> dict:
-    """Params and MACs (Table 7 convention, see :mod:`xen_core.baselines.complexity`) of a profile."""
+    """Params and MACs of a profile, next to Table 7 (:func:`xen_core.baselines.common.profile_row`)."""
     cfg = get_profile(name)
-    macs = count_macs(lambda: UNet(cfg), lambda: (torch.zeros(1, 3 * cfg.past, *cfg.size),))
-    return {"model": "anopred", "profile": name, "params": count_params(UNet(cfg)), "flops": float(macs["macs"]),
-            "paper_params": PAPER_PARAMS, "paper_flops": PAPER_FLOPS,
-            "note": (f"u-net, {cfg.past} RGB frames at {cfg.size[0]}x{cfg.size[1]}, features_root "
-                     f"{cfg.features_root}; flops = MACs per frame, ConvTranspose2d per output position (Table 7's "
-                     f"convention); per input position {macs['macs_input'] / 1e9:.2f}G.")}
+    return profile_row("anopred", name, lambda: UNet(cfg), lambda: (torch.zeros(1, 3 * cfg.past, *cfg.size),),
+                       (PAPER_PARAMS, PAPER_FLOPS), f"u-net, {cfg.past} RGB frames at {cfg.size[0]}x{cfg.size[1]}, "
+                       f"features_root {cfg.features_root}")

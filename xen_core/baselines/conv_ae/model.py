@@ -31,7 +31,7 @@ import torch
 from torch import nn
 from torch.nn import functional as F
 
-from xen_core.baselines.complexity import count_macs, count_params
+from xen_core.baselines.common import profile_row
 from xen_core.config import ModelConfig
 from xen_core.errors import XenError
 
@@ -112,11 +112,8 @@ def frame_scores(recon: torch.Tensor, stack: torch.Tensor) -> torch.Tensor:
 
 
 def describe_profile(name: str) -> dict:
-    """Params and MACs (Table 7 convention, see :mod:`xen_core.baselines.complexity`) of a profile."""
+    """Params and MACs of a profile, next to Table 7 (:func:`xen_core.baselines.common.profile_row`)."""
     cfg = get_profile(name)
-    macs = count_macs(lambda: ConvAE(cfg), lambda: (torch.zeros(1, 3 * cfg.frames, *cfg.size),))
-    return {"model": "conv_ae", "profile": name, "params": count_params(ConvAE(cfg)), "flops": float(macs["macs"]),
-            "paper_params": PAPER_PARAMS, "paper_flops": PAPER_FLOPS,
-            "note": (f"{cfg.frames} RGB frames at {cfg.size[0]}x{cfg.size[1]}, widths {'/'.join(map(str, cfg.widths))}; "
-                     f"flops = MACs per frame with ConvTranspose2d counted per output position (the convention "
-                     f"that reproduces Table 7); per input position it is {macs['macs_input'] / 1e9:.2f}G.")}
+    return profile_row("conv_ae", name, lambda: ConvAE(cfg), lambda: (torch.zeros(1, 3 * cfg.frames, *cfg.size),),
+                       (PAPER_PARAMS, PAPER_FLOPS), f"{cfg.frames} RGB frames at {cfg.size[0]}x{cfg.size[1]}, widths "
+                       f"{'/'.join(map(str, cfg.widths))}")
