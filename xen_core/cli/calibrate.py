@@ -18,8 +18,7 @@ from pathlib import Path
 
 from xen_core import MODEL_RATE_HZ
 from xen_core.cli.defaults import CALIBRATION_ALPHA as DEFAULT_ALPHA
-from xen_core.cli.defaults import CALIBRATION_SUPPORT as DEFAULT_SUPPORT
-from xen_core.cli.defaults import CALIBRATION_SUPPORTS as SUPPORTS
+from xen_core.experts import DEFAULT_SUPPORT, SUPPORTS
 from xen_core.cli.defaults import LOWPASS_STARTS
 from xen_core.errors import XenError
 

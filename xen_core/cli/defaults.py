@@ -8,11 +8,6 @@ from __future__ import annotations
 
 #: = ``xen_core.scores.calibration.DEFAULT_ALPHA`` (confidence level of the thresholds, Sec. 5.1).
 CALIBRATION_ALPHA = 0.95
-#: = ``xen_core.scores.calibration.DEFAULT_SUPPORT`` (KDE support per expert score).
-CALIBRATION_SUPPORT = {"ffp": "real", "str": "positive", "int": "nonnegative", "beh": "nonnegative",
-                       "conv_ae": "positive", "anopred": "real", "fol": "positive", "fol_ensemble": "positive"}
-#: = ``xen_core.scores.calibration.SUPPORTS``.
-CALIBRATION_SUPPORTS = ("real", "positive", "nonnegative")
 #: = ``xen_core.scores.lowpass.LOWPASS_STARTS`` (zero state, the paper's, or steady state).
 LOWPASS_STARTS = ("zero", "steady")
 #: = ``xen_core.fusion.kalman.START_MODES``.
@@ -35,8 +30,6 @@ TRACKER_DEFAULT = "bytetrack"
 #: (owner module, owner name, mirror name) for the consistency test.
 MIRRORS = (
     ("xen_core.scores.calibration", "DEFAULT_ALPHA", "CALIBRATION_ALPHA"),
-    ("xen_core.scores.calibration", "DEFAULT_SUPPORT", "CALIBRATION_SUPPORT"),
-    ("xen_core.scores.calibration", "SUPPORTS", "CALIBRATION_SUPPORTS"),
     ("xen_core.scores.lowpass", "LOWPASS_STARTS", "LOWPASS_STARTS"),
     ("xen_core.fusion.kalman", "START_MODES", "FUSION_START_MODES"),
     ("xen_core.inputs.track", "METHODS", "TRACKER_METHODS"),

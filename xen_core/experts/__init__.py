@@ -12,7 +12,8 @@ from __future__ import annotations
 
 import importlib
 from dataclasses import dataclass
-from typing import Any
+from types import MappingProxyType
+from typing import Any, Mapping
 
 from xen_core.errors import XenError
 
@@ -206,9 +207,9 @@ CALIBRATED_COLUMNS: tuple[str, ...] = FUSED_COLUMNS + BASELINE_COLUMNS
 LOWPASS_COLUMNS: tuple[str, ...] = tuple(c for s in REGISTRY.values() for c in s.lowpass)
 
 
-def default_support() -> dict[str, str]:
-    """``{column: KDE support}`` of every calibrated column (``xen calibrate --support`` overrides it)."""
-    return {c: sup for s in REGISTRY.values() for c, sup in zip(s.columns, s.support)}
+#: ``{column: KDE support}`` of every calibrated column (``xen calibrate --support`` overrides it), read-only.
+DEFAULT_SUPPORT: Mapping[str, str] = MappingProxyType(
+    {c: sup for s in REGISTRY.values() for c, sup in zip(s.columns, s.support)})
 
 
 def colours() -> dict[str, str]:

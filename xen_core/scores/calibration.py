@@ -78,14 +78,13 @@ from scipy import integrate, stats
 
 from xen_core import MODEL_RATE_HZ
 from xen_core.experts import BASELINE_COLUMNS as BASELINES, FUSED_COLUMNS as EXPERTS, LOWPASS_COLUMNS as LOWPASS_EXPERTS
-from xen_core.experts import SUPPORTS, default_support
+from xen_core.experts import DEFAULT_SUPPORT, SUPPORTS
 from xen_core.errors import XenError
 from xen_core.scores.lowpass import LOWPASS_STARTS, smooth_clip
 
 if TYPE_CHECKING:
     from xen_core.scores.io import ClipScores
 
-DEFAULT_SUPPORT = default_support()  # per column, from the registry
 DEFAULT_ALPHA = 0.95
 THRESHOLD_METHODS = ("empirical", "kde")
 DEFAULT_THRESHOLD_METHOD = "empirical"
