@@ -11,7 +11,7 @@ import torch
 
 from xen_core.inputs.frame import Frame
 from xen_core.experts import BASELINE_COLUMNS as BASELINES
-from xen_core.baselines import SCORERS, AnoPredScorer, ConvAEScorer, FOLEnsembleScorer, FOLScorer, describe
+from xen_core.baselines import AnoPredScorer, ConvAEScorer, FOLEnsembleScorer, FOLScorer, describe
 from xen_core.baselines.anopred import AnoPredConfig, UNet
 from xen_core.baselines.conv_ae import ConvAE, ConvAEConfig
 from xen_core.baselines.common import ClipFrames, sample_indices
@@ -267,9 +267,12 @@ def test_causality_prefix_scores_do_not_change(kind, fol_ck, anopred_ck):
 
 # ------------------------------------------------------------------------------------------ interface
 def test_registry_and_interface():
-    assert set(SCORERS) == set(BASELINES)
-    for col, cls in SCORERS.items():
-        assert cls.column == col
+    from xen_core.experts import baselines
+
+    assert [s.name for s in baselines()] == list(BASELINES)
+    for spec in baselines():  # each baseline's registry entry names its scorer class, whose column is its own
+        cls = spec.scorer_class()
+        assert spec.columns == (cls.column,) == (spec.name,)
         assert callable(cls.from_checkpoint)
     assert ConvAEScorer.inputs == ("image",) and AnoPredScorer.inputs == ("image",)
     assert FOLEnsembleScorer.inputs == ("image", "box", "flow")
@@ -391,7 +394,9 @@ def test_shipped_checkpoint_scores_a_dad_clip(kind, shared_data):
     if not default_checkpoint_path(kind).is_file():
         pytest.skip(f"no shipped {kind} checkpoint")
     clip = shared_data / "dad" / "000478"
-    scorer = SCORERS[kind].from_checkpoint(None)
+    from xen_core.experts import get
+
+    scorer = get(kind).scorer_class().from_checkpoint(None)
     assert kind in scorer.calibration.experts
     tracks = next(iter(read_tracks(clip / "tracks.csv", "csv", (640, 360), 20.0).values())).boxes
     sc = score_source(scorer, f"{clip}@20:1-40", tracks)

@@ -17,10 +17,7 @@ from xen_core.baselines.conv_ae import ConvAE, ConvAEConfig, ConvAEScorer
 from xen_core.baselines.fol import FOLScorer
 from xen_core.baselines.fol_ensemble import FOLEnsembleScorer
 
-#: Column -> scorer class, for ``xen evaluate --variants ...,conv_ae,anopred,fol,fol_ensemble``.
-SCORERS = {"conv_ae": ConvAEScorer, "anopred": AnoPredScorer, "fol": FOLScorer, "fol_ensemble": FOLEnsembleScorer}
-
-__all__ = ["SCORERS", "ConvAEScorer", "AnoPredScorer", "FOLScorer", "FOLEnsembleScorer", "score_source",
+__all__ = ["ConvAEScorer", "AnoPredScorer", "FOLScorer", "FOLEnsembleScorer", "score_source",
            "ConvAE", "ConvAEConfig", "UNet", "AnoPredConfig", "describe"]
 
 

@@ -18,7 +18,7 @@ from xen_core.checkpoint import Checkpoint
 from xen_core.errors import XenError
 
 #: Name -> image training task.
-TASKS: dict[str, ImageTask] = {"conv_ae": conv_ae.TASK, "anopred": anopred.TASK}
+TASKS: dict[str, ImageTask] = {t.kind: t for t in (conv_ae.TASK, anopred.TASK)}
 KINDS = tuple(TASKS)
 
 __all__ = ["TASKS", "KINDS", "ClipFrames", "sample_indices", "task", "train_image_baseline", "train_steps"]

@@ -52,7 +52,7 @@ from typing import TYPE_CHECKING, Mapping, Sequence
 import numpy as np
 from filterpy.kalman import KalmanFilter
 
-from xen_core.experts import FUSED_COLUMNS, LOWPASS_COLUMNS
+from xen_core.experts import FUSED_COLUMNS, LOWPASS_COLUMNS, fused_experts
 from xen_core.scores.calibration import Calibration
 from xen_core.errors import XenError
 from xen_core.scores.lowpass import ButterworthLowPass
@@ -61,8 +61,11 @@ if TYPE_CHECKING:
     from xen_core.scores.io import ClipScores
 
 START_MODES = ("all", "immediate")
-#: The paper's ensembles (Sec. 6.1).
-VARIANTS = {"S": ("ffp", "str"), "SI": ("ffp", "str", "int"), "SIB": ("ffp", "str", "int", "beh")}
+#: The paper's ensembles (Sec. 6.1): Xen-S, Xen-SI, Xen-SIB, each adding the next expert of the registry
+#: (named by its initial) to the one before: ``{"S": ("ffp", "str"), "SI": (.., "int"), "SIB": (.., "beh")}``.
+VARIANTS: dict[str, tuple[str, ...]] = {
+    "".join(s.name[0].upper() for s in fused_experts()[:k]): tuple(c for s in fused_experts()[:k] for c in s.columns)
+    for k in range(1, len(fused_experts()) + 1)}
 
 
 def parse_experts(text: str | Sequence[str]) -> tuple[str, ...]:

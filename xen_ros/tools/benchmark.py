@@ -46,7 +46,9 @@ from typing import Any
 
 import numpy as np
 
+from xen_core import MODEL_RATE_HZ
 from xen_core.errors import XenError
+from xen_core.experts import FUSED_COLUMNS
 from xen_ros.tools.launcher import FUSION, TRACKER, stop_group
 
 FRAME_SIZE = (480, 640)  # H, W
@@ -54,7 +56,7 @@ TICKS = os.sysconf("SC_CLK_TCK")
 #: ``xen bench`` refuses to run above this 1-minute load average per core (issue 18).
 LOAD_LIMIT_PER_CORE = 1.5
 #: The fused score columns (a frame "has every expert" when all are fresh).
-ALL_COLUMNS = ("ffp", "str", "int", "beh")
+ALL_COLUMNS = FUSED_COLUMNS
 
 
 def load_state() -> dict[str, Any]:
@@ -95,7 +97,7 @@ def demo_frames(n: int = 60) -> tuple[list[np.ndarray], list[dict[int, np.ndarra
 
     tracks = next(iter(read_tracks(DEMO_TRACKS, "csv", (640, 360), 25.0).values())).boxes
     frames, boxes = [], []
-    for fr in iter_frames(DEMO_CLIP, None, 10.0):
+    for fr in iter_frames(DEMO_CLIP, None, MODEL_RATE_HZ):
         frames.append(cv2.resize(fr.image, (FRAME_SIZE[1], FRAME_SIZE[0]), interpolation=cv2.INTER_AREA))
         boxes.append(tracks.get(fr.index, {}))
         if len(frames) == n:
@@ -136,7 +138,7 @@ def offline_throughput(scene_ckpt: Path | None, frames, boxes) -> dict[str, dict
         ms = []
         for k, (rgb, b) in enumerate(zip(frames, boxes)):
             t0 = time.perf_counter()
-            s.update(Frame(k / 10.0, rgb, b, k))
+            s.update(Frame(k / MODEL_RATE_HZ, rgb, b, k))
             ms.append(1e3 * (time.perf_counter() - t0))
         ms = ms[2:]  # first calls include lazy initialisation
         out[name] = {"p50_ms": pct(ms, 50), "p99_ms": pct(ms, 99), "fps": 1e3 / max(np.mean(ms), 1e-9),
@@ -146,7 +148,7 @@ def offline_throughput(scene_ckpt: Path | None, frames, boxes) -> dict[str, dict
     ms = []
     for k, (rgb, b) in enumerate(zip(frames, boxes)):
         t0 = time.perf_counter()
-        eager.update(Frame(k / 10.0, rgb, b, k))
+        eager.update(Frame(k / MODEL_RATE_HZ, rgb, b, k))
         ms.append(1e3 * (time.perf_counter() - t0))
     ms = ms[2:]
     out["scene (eager torch)"] = {"p50_ms": pct(ms, 50), "p99_ms": pct(ms, 99), "fps": 1e3 / max(np.mean(ms), 1e-9),
@@ -299,7 +301,7 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
         log.close()
     from xen_core.inputs.timing import RateSubsampler
 
-    sub = RateSubsampler(10.0)
+    sub = RateSubsampler(MODEL_RATE_HZ)
     expected = sum(sub.update(s / 1e9) for s in stamps)
     lat = [1e3 * (a - s / 1e9) for a, s in zip(arrivals, states)]
     result.update({
