@@ -15,9 +15,13 @@ from typing import Mapping
 import numpy as np
 
 from xen_core.errors import XenError
+from xen_core.experts import FUSED_COLUMNS, get
 
 TOP_FRACTION = 0.10
-STATE_COLUMNS = ("x_ffp", "x_str", "x_int", "x_beh")
+#: The Kalman state columns of Xen-SIB (``x_ffp, x_str, x_int, x_beh``).
+STATE_COLUMNS = tuple(f"x_{c}" for c in FUSED_COLUMNS)
+#: The ego side of eq. (classifier-decision): the scene expert's columns; the object experts' are the other side.
+EGO_COLUMNS = get("scene").columns
 
 
 def top_mean(x: np.ndarray, fraction: float = TOP_FRACTION) -> float:
@@ -39,5 +43,6 @@ def classify_clip(states: Mapping[str, np.ndarray]) -> dict:
     if missing:
         raise XenError(f"the classifier needs all four states (Xen-SIB); missing {','.join(missing)}")
     m = {c[2:]: top_mean(states[c]) for c in STATE_COLUMNS}
-    ego = m["ffp"] + m["str"] > m["int"] + m["beh"]  # eq. (classifier-decision)
+    # eq. (classifier-decision): m^ffp + m^str > m^int + m^beh
+    ego = sum(m[c] for c in EGO_COLUMNS) > sum(v for c, v in m.items() if c not in EGO_COLUMNS)
     return {**{f"m_{k}": v for k, v in m.items()}, "ego": bool(ego), "class": "ego" if ego else "non-ego"}

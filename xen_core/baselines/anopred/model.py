@@ -123,8 +123,8 @@ class UNet(nn.Module):
 
 def anopred_loss(pred: torch.Tensor, target: torch.Tensor) -> tuple[torch.Tensor, dict[str, float]]:
     """:math:`\\lambda_{int} L_{int} + \\lambda_{gd} L_{gd}` on [-1, 1] frames (Liu et al. eq. 1-2, mean-reduced)."""
-    parts = {"int": l2_loss(pred, target), "gd": gradient_loss(pred, target)}
-    return LAMBDA_INT * parts["int"] + LAMBDA_GD * parts["gd"], {k: float(v.detach()) for k, v in parts.items()}
+    parts = {"l_int": l2_loss(pred, target), "l_gd": gradient_loss(pred, target)}
+    return LAMBDA_INT * parts["l_int"] + LAMBDA_GD * parts["l_gd"], {k: float(v.detach()) for k, v in parts.items()}
 
 
 def error_map(pred: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
