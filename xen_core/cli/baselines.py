@@ -9,9 +9,8 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from xen_core import MODEL_RATE_HZ
 from xen_core.cli import HelpFormatter, set_threads
-from xen_core.cli.options import SOURCE_HELP, add_frames, add_progress, add_threads
+from xen_core.cli.options import SOURCE_HELP, add_frames, add_train_tail
 from xen_core.cli.options import command_line as _command
 from xen_core.cli.options import paired_tracks as _paired_tracks
 from xen_core.cli.options import parse_sources as _sources
@@ -50,11 +49,8 @@ def _add_image_train(sub, name: str, what: str, extra: str) -> None:
     p.add_argument("--lr", type=float, default=2e-4, help="Adam learning rate")
     p.add_argument("--max-steps", type=int, default=None, help="cap the optimiser steps (smoke runs)")
     p.add_argument("--seed", type=int, default=0, help="random seed")
-    p.add_argument("--rate", type=float, default=MODEL_RATE_HZ, help="model rate in Hz")
     p.add_argument("--no-hflip", action="store_true", help="no horizontal-flip augmentation")
-    p.add_argument("--licence", default=None, help="licence of the training data, stored in the checkpoint meta")
-    add_threads(p)
-    add_progress(p)
+    add_train_tail(p)
     if name == "anopred":
         p.add_argument("--no-residual", action="store_true",
                        help="Liu et al.'s tanh output instead of D-residual (the last frame + a correction)")
@@ -134,10 +130,7 @@ def _add_fol_train(sub) -> None:
     p.add_argument("--val-fraction", type=float, default=0.15, help="fraction of clips held out for validation")
     p.add_argument("--max-steps", type=int, default=None, help="cap the optimiser steps (smoke runs)")
     p.add_argument("--seed", type=int, default=0, help="random seed")
-    p.add_argument("--rate", type=float, default=MODEL_RATE_HZ, help="model rate in Hz")
-    p.add_argument("--licence", default=None, help="licence of the training data, stored in the checkpoint meta")
-    add_threads(p)
-    add_progress(p)
+    add_train_tail(p)
     p.set_defaults(func=run_train_fol)
 
 
@@ -217,10 +210,7 @@ def _add_ensemble_train(sub) -> None:
     p.add_argument("--fol", type=Path, default=None, help="FOL checkpoint (default: the shipped xen_core/weights/fol.pt)")
     p.add_argument("--sigma-scale", type=float, default=0.25, help="Gaussian sigma as a fraction of the box size")
     p.add_argument("-o", "--output", required=True, type=Path, metavar="CHECKPOINT", help="checkpoint to write")
-    p.add_argument("--rate", type=float, default=MODEL_RATE_HZ, help="model rate in Hz")
-    p.add_argument("--licence", default=None, help="licence of the training data, stored in the checkpoint meta")
-    add_threads(p)
-    add_progress(p)
+    add_train_tail(p)
     p.set_defaults(func=run_train_ensemble)
 
 

@@ -65,6 +65,14 @@ def add_tracks_format(p: argparse.ArgumentParser, image_size_help: str) -> None:
     p.add_argument("--image-size", default=None, metavar="WxH", help=image_size_help)
 
 
+def add_train_tail(p: argparse.ArgumentParser) -> None:
+    """The last flags of a trainer: ``--rate`` (the model rate), ``--licence``, ``--threads``, ``--no-progress``."""
+    p.add_argument("--rate", type=float, default=MODEL_RATE_HZ, help="model rate in Hz")
+    p.add_argument("--licence", default=None, help="licence of the training data, stored in the checkpoint meta")
+    add_threads(p)
+    add_progress(p)
+
+
 def add_tracks_args(p: argparse.ArgumentParser) -> None:
     """The tracks-only inputs of the box experts: ``--tracks`` (files or folders), format, size, ``--fps``,
     ``--threads`` (default 1) and ``--no-progress``."""
