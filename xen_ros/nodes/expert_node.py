@@ -51,7 +51,7 @@ class BoxesInput:
 
     def __init__(self, node: ExpertNode, callback) -> None:
         self.node = node
-        self.topic = node.declare("boxes_topic", "tracks", "tracked boxes topic (relative)", read_only=True)
+        self.topic = node.declare_param("boxes_topic", "tracks", "tracked boxes topic (relative)", read_only=True)
         kind = node.declare_param("boxes_type", "pointcloud2", "pointcloud2: sensor_msgs/PointCloud2 box cloud "
                                   "(what every xen tool publishes); vision_msgs: vision_msgs/Detection2DArray",
                                   read_only=True, choices=("pointcloud2", "vision_msgs"))
@@ -61,9 +61,8 @@ class BoxesInput:
         self.height = int(node.declare_param("image_height", 0, "image height (px) the boxes refer to; 0: from "
                                              "the image or camera_info", min_value=0, max_value=65535,
                                              on_set=lambda v: setattr(self, "height", v)))
-        self.info_topic = node.declare("camera_info_topic", "camera/camera_info",
-                                       "sensor_msgs/CameraInfo giving the image size when image_width/height are 0",
-                                       read_only=True)
+        self.info_topic = node.declare_param("camera_info_topic", "camera/camera_info", "sensor_msgs/CameraInfo "
+                                             "giving the image size when image_width/height are 0", read_only=True)
         self.max_boxes = int(node.declare_param("max_boxes", 256, "more boxes than this in one frame are cut to the "
                                                 "most confident ones (counted as too_many_boxes); 0: no limit",
                                                 min_value=0, max_value=100000,
@@ -158,7 +157,7 @@ class ImageInput:
     """The camera subscription of an expert node (raw or compressed transport)."""
 
     def __init__(self, node: ExpertNode, callback) -> None:
-        self.topic = node.declare("image_topic", "camera/image_raw", "camera topic (relative)", read_only=True)
+        self.topic = node.declare_param("image_topic", "camera/image_raw", "camera topic (relative)", read_only=True)
         transport = node.declare_param("image_transport", "raw", "raw: sensor_msgs/Image on image_topic; "
                                        "compressed: sensor_msgs/CompressedImage on <image_topic>/compressed",
                                        read_only=True, choices=("raw", "compressed"))
