@@ -73,9 +73,11 @@ def add_train(sub: argparse._SubParsersAction) -> None:
 
 
 def score_options(p: argparse.ArgumentParser, spec) -> None:
-    """``xen score behavior``'s own flag: which of the two scores."""
+    """``xen score behavior``'s own flag (which of the two scores) and its thread default (one: small recurrent
+    ops run fastest on one core)."""
     p.add_argument("--score", choices=["scaled", "unscaled"], default=None,
                    help="scaled (Xen) or unscaled (FOL) score (default: the checkpoint's)")
+    p.set_defaults(threads=1)
 
 
 def score_kwargs(args: argparse.Namespace) -> dict:
