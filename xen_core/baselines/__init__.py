@@ -4,7 +4,7 @@ One sub-package each (``conv_ae/``, ``anopred/``, ``fol/``, ``fol_ensemble/``: `
 ``scorer.py``, ``train.py``), shared pieces in :mod:`xen_core.baselines.common`. Imports flow one way:
 ``fol_ensemble`` -> ``anopred``, ``fol``; ``fol`` -> ``experts.behavior``; all -> ``common``. Each is a
 streaming scorer (``reset()`` / ``update(rgb, boxes=None, flow=None)``) with a checkpoint of its own
-and a calibration of its column (:data:`xen_core.BASELINES`), so that ``xen evaluate`` can score them
+and a calibration of its column (:data:`xen_core.experts.BASELINE_COLUMNS`), so that ``xen evaluate`` can score them
 beside Xen with the same data pipeline and the realistic protocol. See ``docs/baselines.md`` for what
 each is and where it departs from the original.
 """
@@ -17,10 +17,7 @@ from xen_core.baselines.conv_ae import ConvAE, ConvAEConfig, ConvAEScorer
 from xen_core.baselines.fol import FOLScorer
 from xen_core.baselines.fol_ensemble import FOLEnsembleScorer
 
-#: Column -> scorer class, for ``xen evaluate --variants ...,conv_ae,anopred,fol,fol_ensemble``.
-SCORERS = {"conv_ae": ConvAEScorer, "anopred": AnoPredScorer, "fol": FOLScorer, "fol_ensemble": FOLEnsembleScorer}
-
-__all__ = ["SCORERS", "ConvAEScorer", "AnoPredScorer", "FOLScorer", "FOLEnsembleScorer", "score_source",
+__all__ = ["ConvAEScorer", "AnoPredScorer", "FOLScorer", "FOLEnsembleScorer", "score_source",
            "ConvAE", "ConvAEConfig", "UNet", "AnoPredConfig", "describe"]
 
 
@@ -28,7 +25,7 @@ def describe() -> list[dict]:
     """Parameters and MACs of each baseline in its ``paper`` and ``edge`` profiles, next to Table 7.
 
     The paper's "FLOPs" are multiply-accumulates; for the image models with ConvTranspose2d counted
-    per output position (see :mod:`xen_core.baselines.complexity`), which reproduces Table 7.
+    per output position (:func:`xen_core.baselines.common.profile_row`), which reproduces Table 7.
     """
     rows = []
     for profile in ("paper", "edge"):
