@@ -27,7 +27,7 @@ from xen_core.fusion.kalman import VARIANTS, XenFusion, fit_fused_threshold  # n
 from xen_core.fusion.operating_point import DEFAULT_PATH, OperatingPoint, key, normalization_of  # noqa: E402
 from xen_core.scores.calibration import Calibration  # noqa: E402
 from xen_core.scores.io import ClipScores  # noqa: E402
-from xen_core.scores.recalibrate import scores_from_meta  # noqa: E402
+from xen_core.scores.io import scores_from_meta  # noqa: E402
 
 
 def clip_key(name: str) -> str:

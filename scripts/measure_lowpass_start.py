@@ -14,7 +14,8 @@ import argparse
 
 import numpy as np
 
-from xen_core import LOWPASS_EXPERTS, MODEL_RATE_HZ
+from xen_core import MODEL_RATE_HZ
+from xen_core.eval.recalibrate import lowpass_columns
 from xen_core.scores.calibration import calibrate_clips
 from xen_core.scores.io import read_scores_csv
 from xen_core.scores.lowpass import LOWPASS_STARTS, smooth_clip
@@ -26,7 +27,7 @@ def measure(clips, column: str, head_s: float = 2.0, fs: float = MODEL_RATE_HZ) 
     n_head = int(round(head_s * fs))
     out = {}
     for start in LOWPASS_STARTS:
-        cal = calibrate_clips(clips, fs=fs, experts=[column], start=start)[column]
+        cal = calibrate_clips(clips, fs=fs, experts=[column], start=start, lowpass=[column])[column]
         heads, rests = [], []
         for c in clips.values():
             z = cal.normalize(smooth_clip(c.columns[column], fs, start=start))
@@ -52,7 +53,7 @@ def main() -> int:
                 clips[k].columns.update(c.columns)
             else:
                 clips[k] = c
-    for column in LOWPASS_EXPERTS:
+    for column in lowpass_columns():
         if not any(column in c.columns for c in clips.values()):
             continue
         for start, m in measure(clips, column, args.head).items():

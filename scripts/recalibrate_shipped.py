@@ -27,8 +27,9 @@ from xen_core.checkpoint import WEIGHTS_DIR, load_checkpoint
 from xen_core.errors import XenError
 from xen_core.experts import REGISTRY
 from xen_core.scores.io import write_scores_csv
-from xen_core.scores.recalibrate import (calibration_data, fraction_above, recalibrate_checkpoint,
-                                        score_calibration_data, scores_from_meta, scores_to_meta)
+from xen_core.eval.recalibrate import calibration_data, recalibrate_checkpoint, score_calibration_data
+from xen_core.scores.calibration import fraction_above
+from xen_core.scores.io import scores_from_meta, scores_to_meta
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -33,7 +33,7 @@ from xen_core.experts import fused_experts  # noqa: E402
 from xen_core.fusion.kalman import VARIANTS, XenFusion, fit_fused_threshold, fuse_clip  # noqa: E402
 from xen_core.scores.calibration import Calibration, calibrate_clips  # noqa: E402
 from xen_core.scores.io import read_scores_csv  # noqa: E402
-from xen_core.scores.recalibrate import scores_from_meta  # noqa: E402
+from xen_core.scores.io import scores_from_meta  # noqa: E402
 
 
 def warmup(fused, labels, experts, fps, first_s=3.0) -> dict[str, float]:
@@ -82,7 +82,8 @@ def main(argv=None) -> int:
         cal = Calibration()
         for name, (sc, cols, old) in stored.items():
             cal = cal.merged(calibrate_clips(sc, alpha=old.alpha, fs=old.fs, experts=cols, cutoff=cutoff,
-                                             order=old.lowpass_order, start=old.lowpass_start))
+                                             order=old.lowpass_order, start=old.lowpass_start,
+                                             lowpass=old.lowpass_columns))
         paper = XenFusion(cal, experts, args.start)
         tau = fit_fused_threshold(paper, calib_clips, alpha)
         fusion = XenFusion(cal, experts, args.start, tau)

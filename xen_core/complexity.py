@@ -37,6 +37,16 @@ ModelArg = Union[nn.Module, Callable[[], nn.Module]]
 InputsArg = Union[torch.Tensor, Sequence[torch.Tensor], Callable[[], Union[torch.Tensor, Sequence[torch.Tensor]]]]
 
 
+def format_count(n: float | None, unit: str = "") -> str:
+    """A parameter or MAC count for a table: ``1.23G``, ``4.56M``, ``7.89k``, ``12`` (``-`` for None)."""
+    if n is None:
+        return "-"
+    for div, suffix in ((1e9, "G"), (1e6, "M"), (1e3, "k")):
+        if abs(n) >= div:
+            return f"{n / div:.2f}{suffix}{unit}"
+    return f"{n:.0f}{unit}"
+
+
 def count_params(model: nn.Module) -> int:
     """Number of parameters (trainable or not)."""
     return int(sum(p.numel() for p in model.parameters()))

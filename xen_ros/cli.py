@@ -17,6 +17,10 @@ ROS_COMMANDS = ["run", "bag", "demo", "bench"]
 
 
 def register(sub: argparse._SubParsersAction) -> None:
+    from xen_core.cli.calibrate import register_bag_reader
+    from xen_ros.tools.bag_calibrate import scores_from_bags
+
+    register_bag_reader(scores_from_bags)  # xen calibrate --bag (the core never imports ROS)
     for name in ROS_COMMANDS:
         try:
             mod = importlib.import_module(f"xen_ros.commands.{name}")

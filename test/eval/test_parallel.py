@@ -272,12 +272,10 @@ def test_workers_without_ray_says_what_to_install(tmp_path):
 def test_calibrate_clips_workers_equal_serial(ray_cluster, tmp_path, monkeypatch, capsys):
     from xen_core.cli import main
     from xen_core.experts import offline
-    from xen_core.scores import recalibrate
 
     root = make_clips(tmp_path / "clips", n=3)
     (root / "c01" / "tracks.csv").unlink(missing_ok=True)  # a clip without tracks: scene only, as serially
     monkeypatch.setattr(offline, "load_scorers", fake_load)
-    monkeypatch.setattr(recalibrate, "load_expert_scorers", lambda names, ck=None: fake_load(names))
     base = ["calibrate", "--clips", str(root), "--no-progress", "--tracks", "given"]
     assert main([*base, "-o", str(tmp_path / "a.json"), "--save-scores", str(tmp_path / "a.csv")]) == 0
     assert main([*base, "-o", str(tmp_path / "b.json"), "--save-scores", str(tmp_path / "b.csv"),

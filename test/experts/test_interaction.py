@@ -154,6 +154,28 @@ def test_training_loss_falls_and_checkpoint_roundtrip(tmp_path):
     assert [s1.score(b) for b in frames] == [s2.score(b) for b in frames]
 
 
+def test_train_options_object_equals_keywords_and_defaults():
+    """TrainOptions is the trainers' one option set: an options object trains exactly as the same keywords."""
+    from xen_core.experts.interaction.train import BATCH_SIZE, LEARNING_RATE, train_interaction
+    from xen_core.training import TrainOptions
+
+    torch.set_num_threads(1)
+    clips = {f"c{k}": synthetic_clip(f"c{k}", n_frames=40, n_tracks=6, seed=k) for k in range(3)}
+    cfg = InteractionConfig(residual="none")
+    a, ha = train_interaction(clips, cfg, TrainOptions(epochs=2, max_steps=4, batch_size=16, lr=2e-3, seed=3,
+                                                       progress=False, meta={"x": 1}), check=False)
+    b, hb = train_interaction(clips, InteractionConfig(residual="none"), epochs=2, max_steps=4, batch_size=16,
+                              lr=2e-3, seed=3, progress=False, meta={"x": 1}, check=False)
+    assert ha["train_loss"] == hb["train_loss"] and len(ha["train_loss"]) == 4
+    assert (a.meta["batch_size"], a.meta["lr"], a.meta["seed"], a.meta["x"]) == (16, 2e-3, 3, 1)
+    # keywords win over the object; fields left None get the trainer's defaults
+    opts = TrainOptions.resolve(TrainOptions(lr=1.0, seed=5), {"lr": 0.5}, epochs=10, batch_size=BATCH_SIZE,
+                                lr=LEARNING_RATE)
+    assert (opts.lr, opts.seed, opts.epochs, opts.batch_size) == (0.5, 5, 10, BATCH_SIZE)
+    with pytest.raises(TypeError, match="unknown training option.*epoch\b"):
+        train_interaction(clips, cfg, epoch=1)
+
+
 def test_relative_units_hand_values_and_roundtrip():
     from xen_core.experts.interaction.model import relative_units
 

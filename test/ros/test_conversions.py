@@ -150,7 +150,7 @@ def test_bag_from_frames_round_trip(tmp_path, rng, storage):
     assert s["frames"] == 4 and s["boxes"] == 2 and s["first_frame"] == 1
     meta = bag.read_custom_data(out)
     assert meta["xen.fps"] == "10.0" and meta["xen.first_frame"] == "1" and meta["xen.clip"] == "clip"
-    r = bag._any_reader(out)
+    r = bag.open_reader(out)
     try:
         got = {}
         for c, t, raw in r.messages():

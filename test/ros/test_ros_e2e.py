@@ -452,7 +452,7 @@ def test_fault_kill_interaction_expert(tmp_path):
     expert is up (its /diagnostics is the signal: the restart takes 10-30 s on a loaded machine, longer than
     the rest of a replay), has ``int`` again. Issue 11: the fusion used to drop every later ``int`` score.
     """
-    from xen_ros.tools.bag import _any_reader, read_outputs
+    from xen_ros.tools.bag import open_reader, read_outputs
 
     n = 100
     env, frames, tracks, bag, params = fake_graph_on_clip(tmp_path, n, 90 + os.getpid() % 9, max_wait=0.3,
@@ -513,7 +513,7 @@ def test_fault_kill_interaction_expert(tmp_path):
     assert all(set(st["contributed"]) >= {"ffp", "str", "beh"} for _, st in states[5:n] + states[n + 5:]), \
         "nothing lost for the other experts"
     # /diagnostics names the stale expert, then clears it
-    r = _any_reader(tmp_path / "out_bag")
+    r = open_reader(tmp_path / "out_bag")
     msgs = []
     try:
         for c, _, raw in r.messages():

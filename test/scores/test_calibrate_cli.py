@@ -5,10 +5,10 @@ import json
 
 import pytest
 
-from xen_core.cli import main
-from xen_core.scores.calibration import Calibration, calibrate_clips
+from xen_ros.cli import main
+from xen_core.scores.calibration import Calibration, calibrate_clips, fraction_above
 from xen_core.scores.io import read_scores_csv
-from xen_core.scores.recalibrate import fraction_above, normal_clips
+from xen_core.eval.recalibrate import normal_clips
 from xen_core.errors import XenError
 
 SECONDS = 6.0  # a 6 s prefix of the clip (60 model-rate frames) keeps the test to about a minute on 1 thread
@@ -45,7 +45,7 @@ def test_calibrate_clips_end_to_end(normal_dir, tmp_path, capsys):
     raw = read_scores_csv(scores)
     assert list(raw) == ["sWR"] and len(raw["sWR"]) == pytest.approx(SECONDS * 10, abs=1)
     # The file is exactly the fit of these scores (independent path: scores CSV -> calibrate_clips).
-    ref = calibrate_clips(raw)
+    ref = calibrate_clips(raw, lowpass=("int", "beh"))
     for e in cal.experts:
         assert cal[e].mean == pytest.approx(ref[e].mean) and cal[e].threshold == pytest.approx(ref[e].threshold)
     # Thresholds mean what they say on the user's own data: alpha of the frames at or below (within one frame).
@@ -74,9 +74,17 @@ def test_calibrate_bag_from_video_matches_clips(normal_dir, tmp_path):
     assert bb.mean == pytest.approx(a.mean, rel=1e-3) and bb.threshold == pytest.approx(a.threshold, rel=1e-3)
 
 
-def test_calibrate_errors(tmp_path, normal_dir, capsys):
+def test_calibrate_errors(tmp_path, normal_dir, capsys, monkeypatch):
     assert main(["calibrate", "-o", str(tmp_path / "x.json")]) == 2
     assert "exactly one input" in capsys.readouterr().err
+    # The ROS-free core reads no bag itself: without xen_ros's reader, --bag says so in one line.
+    from xen_core.cli import calibrate
+    from xen_core.cli import main as core_main
+
+    monkeypatch.setattr(calibrate, "_BAG_READER", [])
+    assert core_main(["calibrate", "--bag", str(tmp_path), "-o", str(tmp_path / "x.json")]) == 2
+    assert "--bag needs xen_ros" in capsys.readouterr().err
+    monkeypatch.undo()
     assert main(["calibrate", "--clips", str(tmp_path / "nope"), "-o", str(tmp_path / "x.json")]) == 2
     assert "no such folder" in capsys.readouterr().err
     empty = tmp_path / "empty"

@@ -6,7 +6,7 @@ import pytest
 from scipy import stats
 
 from xen_core.scores.calibration import (DEFAULT_SUPPORT, Calibration, ExpertCalibration, calibrate_clips,
-                                        fit_expert)
+                                        fit_expert, fitted_signal, fraction_above)
 from xen_core.errors import XenError
 from xen_core.scores.lowpass import smooth_clip
 from xen_core.scores.io import ClipScores
@@ -171,26 +171,45 @@ def test_missing_file_and_degenerate_scores_raise(tmp_path):
 def test_calibrate_clips_lowpasses_int_per_clip(rng):
     clips = {f"c{i}": ClipScores(np.arange(40), {"int": rng.random(40), "ffp": rng.normal(size=40)})
              for i in range(3)}
-    cal = calibrate_clips(clips)
+    cal = calibrate_clips(clips, lowpass=("int", "beh"))
     pooled = np.concatenate([smooth_clip(c.columns["int"]) for c in clips.values()])
     ref = fit_expert(pooled, DEFAULT_SUPPORT["int"])
     assert cal["int"].mean == pytest.approx(ref.mean)
     assert cal["int"].threshold == pytest.approx(ref.threshold)
     raw = fit_expert(np.concatenate([c.columns["ffp"] for c in clips.values()]), "real")
     assert cal["ffp"].mean == pytest.approx(raw.mean)
+    # the low-passed columns are the caller's (the registry's), recorded in the calibration and its JSON
+    assert cal.lowpass_columns == ("int",)
+    assert Calibration.from_dict(cal.to_dict()).lowpass_columns == ("int",)
+    unfiltered = calibrate_clips(clips)
+    assert unfiltered.lowpass_columns == ()
+    assert unfiltered["int"].mean == pytest.approx(fit_expert(np.concatenate([c.columns["int"] for c in clips.values()]),
+                                                              DEFAULT_SUPPORT["int"]).mean)
+    # fraction_above / fitted_signal rebuild the fitted signal from the calibration alone
+    assert np.array_equal(fitted_signal(clips, "int", cal), pooled[np.isfinite(pooled)])
+    assert fraction_above(clips, cal)["int"] == pytest.approx(np.mean(pooled > cal["int"].threshold))
+
+
+def test_calibration_known_columns_and_unknown_support(rng):
+    d = {"experts": {"xyz": {"mean": 0.0, "std": 1.0, "threshold": 1.0, "support": "real"}}}
+    assert set(Calibration.from_dict(d).experts) == {"xyz"}
+    with pytest.raises(XenError, match="unknown score.*xyz.*expected any of ffp,str"):
+        Calibration.from_dict(d, known=["ffp", "str"])
+    with pytest.raises(XenError, match="'xyz' has no KDE support"):
+        calibrate_clips({"c": ClipScores(np.arange(5), {"xyz": rng.random(5)})})
 
 
 def test_calibrate_clips_steady_start_is_stored_and_used(rng, tmp_path):
     clips = {f"c{i}": ClipScores(np.arange(40), {"beh": rng.random(40) + 1.0}) for i in range(3)}
-    cal = calibrate_clips(clips, start="steady")
+    cal = calibrate_clips(clips, start="steady", lowpass=("beh",))
     pooled = np.concatenate([smooth_clip(c.columns["beh"], start="steady") for c in clips.values()])
     assert cal["beh"].mean == pytest.approx(fit_expert(pooled, DEFAULT_SUPPORT["beh"]).mean)
-    assert cal["beh"].mean != pytest.approx(calibrate_clips(clips)["beh"].mean)
+    assert cal["beh"].mean != pytest.approx(calibrate_clips(clips, lowpass=("beh",))["beh"].mean)
     cal.save(tmp_path / "c.json")
     back = Calibration.load(tmp_path / "c.json")
     assert back.lowpass_start == "steady"
     assert json.loads((tmp_path / "c.json").read_text())["lowpass"]["start"] == "steady"
     with pytest.raises(XenError):
-        back.merged(calibrate_clips(clips))  # zero vs steady low-pass: not one filter
+        back.merged(calibrate_clips(clips, lowpass=("beh",)))  # zero vs steady low-pass: not one filter
     with pytest.raises(XenError):
         calibrate_clips(clips, start="warm")

@@ -20,8 +20,9 @@ import pytest
 
 from xen_core.checkpoint import WEIGHTS_DIR, load_checkpoint
 from xen_core.experts import REGISTRY
-from xen_core.scores.recalibrate import (calibration_data, fraction_above, recalibrate_checkpoint,
-                                        score_calibration_data, scores_from_meta)
+from xen_core.eval.recalibrate import calibration_data, recalibrate_checkpoint, score_calibration_data
+from xen_core.scores.calibration import fraction_above
+from xen_core.scores.io import scores_from_meta
 
 FULL = os.environ.get("XEN_FULL_CALIBRATION_CHECK") == "1"
 PREFIX_S = 2.5

@@ -7,14 +7,18 @@ Three inputs, one output (a calibration JSON, :meth:`xen_core.scores.calibration
   with the experts' streaming scorers;
 * ``xen calibrate --bag BAG``: a bag of normal driving, either recorded with ``xen bag record`` (it holds the
   ``/xen/<expert>/scores`` topics: those scores are used) or made by ``xen bag from-video`` (camera and tracks
-  only: it is scored here first, as ``--clips``).
+  only: it is scored here first, as ``--clips``). Reading bags is ROS's business: the ``xen`` entry point
+  (:mod:`xen_ros.cli`) registers its reader (:func:`register_bag_reader`), so this module never imports ROS.
+
+The orchestration (scoring clips with the experts) is :mod:`xen_core.eval.recalibrate`; the maths
+:mod:`xen_core.scores.calibration`.
 """
 from __future__ import annotations
 
 import argparse
 import json
-import tempfile
 from pathlib import Path
+from typing import Any, Callable
 
 from xen_core import MODEL_RATE_HZ
 from xen_core.cli.defaults import CALIBRATION_ALPHA as DEFAULT_ALPHA
@@ -22,6 +26,15 @@ from xen_core.cli.defaults import CALIBRATION_SUPPORT as DEFAULT_SUPPORT
 from xen_core.cli.defaults import CALIBRATION_SUPPORTS as SUPPORTS
 from xen_core.cli.defaults import LOWPASS_STARTS
 from xen_core.errors import XenError
+
+#: The ``--bag`` reader: ``(bags, score_clips, tmp=None, progress=True) -> {clip: ClipScores}``
+#: (:func:`xen_ros.tools.bag_calibrate.scores_from_bags`), registered by the ``xen`` entry point.
+_BAG_READER: list[Callable[..., dict]] = []
+
+
+def register_bag_reader(reader: Callable[..., dict]) -> None:
+    """Set the reader of ``xen calibrate --bag`` (``xen_ros`` does, so that the core never imports ROS)."""
+    _BAG_READER[:] = [reader]
 
 
 def parse_support(text: str | None) -> dict[str, str]:
@@ -89,8 +102,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def _score_clips(clips, args: argparse.Namespace) -> dict:
+    from xen_core.eval.recalibrate import score_normal_clips
     from xen_core.experts import parse_expert_names
-    from xen_core.scores.recalibrate import load_expert_scorers, score_normal_clips
+    from xen_core.experts.offline import load_scorers
 
     if args.threads:
         import torch
@@ -99,7 +113,7 @@ def _score_clips(clips, args: argparse.Namespace) -> dict:
     names = [s.name for s in parse_expert_names(args.experts)]
     if args.workers:  # on Ray actors (docs/scale.md); a failed clip stops the calibration after the others
         from xen_core.cli.evaluate import score_dataset
-        from xen_core.scores.recalibrate import normal_clip_experts
+        from xen_core.eval.recalibrate import normal_clip_experts
 
         run = score_dataset(clips, names, args, None, "score normal clips", normal_clip_experts(clips, names),
                             progress=not args.no_progress)
@@ -107,7 +121,7 @@ def _score_clips(clips, args: argparse.Namespace) -> dict:
             raise XenError(f"{len(run.failed)} clip(s) failed, not calibrated: "
                            + "; ".join(f"{k}: {v}" for k, v in run.failed.items()))
         return run.scores
-    scorers = load_expert_scorers(names, args.checkpoints)
+    scorers = load_scorers(names, args.checkpoints)
     return score_normal_clips(clips, scorers, args.fps, progress=not args.no_progress)
 
 
@@ -126,48 +140,21 @@ def _auto_tracks(clips: list, args: argparse.Namespace) -> list[str]:
     return add_auto_tracks(clips, cache, rate=args.fps, say=lambda m: print(f"xen calibrate: {m}"))
 
 
-def _bag_clip(bag: str, tmp: Path, progress: bool):
-    """A camera bag (``xen bag from-video``) as a clip folder of PNG frames + tracks.csv (an ``EvalClip``)."""
-    from xen_core.eval.datasets import EvalClip
-    from xen_ros.tools.bag import read_camera
+def scores_from_bags(bags: list[str], args: argparse.Namespace) -> dict:
+    """``{clip: ClipScores}`` of each bag (its recorded expert scores, or its camera scored here) by the
+    registered bag reader.
 
-    out = tmp / Path(bag).name
-    frames_dir = out / "frames"
-    frames_dir.mkdir(parents=True)
-    info = read_camera(bag, frames_dir, out / "tracks.csv", progress=progress)
-    return EvalClip(info["clip"], frames_dir, info["fps"], None, out / "tracks.csv" if info["boxes_topic"] else None)
-
-
-def scores_from_bags(bags: list[str], args: argparse.Namespace, tmp: Path) -> dict:
-    """``{clip: ClipScores}`` of each bag: its recorded expert scores, or its camera scored here."""
-    from xen_core.scores.io import read_scores_csv
-    from xen_ros.tools.bag import read_outputs, to_csv
-
-    out: dict = {}
-    camera = []
-    for i, bag in enumerate(bags):
-        scores, _, _ = read_outputs(bag)
-        if scores:
-            csv = tmp / f"bag{i}.csv"
-            to_csv(bag, csv)
-            got = read_scores_csv(csv)
-        else:
-            camera.append(_bag_clip(bag, tmp / f"bag{i}", not args.no_progress))
-            continue
-        for k, v in got.items():
-            if k in out:
-                raise XenError(f"{bag}: clip {k!r} also comes from another bag; give bags of different clips")
-            out[k] = v
-    if camera:
-        for k, v in _score_clips(camera, args).items():
-            if k in out:
-                raise XenError(f"clip {k!r} comes from two bags; give bags of different clips")
-            out[k] = v
-    return out
+    Raises:
+        XenError: No bag reader is registered (``xen_core.cli`` run without ``xen_ros``).
+    """
+    if not _BAG_READER:
+        raise XenError("--bag needs xen_ros (run the 'xen' command, not python -m xen_core.cli)")
+    return _BAG_READER[0](bags, lambda clips: _score_clips(clips, args), progress=not args.no_progress)
 
 
 def run(args: argparse.Namespace) -> int:
-    from xen_core.scores.calibration import calibrate_clips
+    from xen_core.eval.recalibrate import lowpass_columns, score_columns
+    from xen_core.scores.calibration import calibrate_clips, fraction_above
     from xen_core.scores.io import read_scores_csv
 
     given = [x for x in ("scores", "clips", "bag") if getattr(args, x)]
@@ -175,26 +162,25 @@ def run(args: argparse.Namespace) -> int:
         raise XenError("give exactly one input: a SCORES_CSV, --clips DIR or --bag BAG "
                        f"(got {', '.join(given) or 'none'})")
     support = parse_support(args.support)
-    with tempfile.TemporaryDirectory(prefix="xen-calibrate-") as tmp:
-        if args.scores:
-            clips = read_scores_csv(args.scores)
-        elif args.clips:
-            from xen_core.scores.recalibrate import normal_clips
+    clips: dict[str, Any]
+    if args.scores:
+        clips = read_scores_csv(args.scores, any_of=score_columns())
+    elif args.clips:
+        from xen_core.eval.recalibrate import normal_clips
 
-            found = normal_clips(args.clips, args.input_fps)
-            _auto_tracks(found, args)
-            clips = _score_clips(found, args)
-        else:
-            clips = scores_from_bags(args.bag, args, Path(tmp))
+        found = normal_clips(args.clips, args.input_fps)
+        _auto_tracks(found, args)
+        clips = _score_clips(found, args)
+    else:
+        clips = scores_from_bags(args.bag, args)
     if args.save_scores:
         from xen_core.scores.io import write_scores_csv
 
-        cols = [c for c in DEFAULT_SUPPORT if any(c in v.columns for v in clips.values())]
+        cols = [c for c in score_columns() if any(c in v.columns for v in clips.values())]
         write_scores_csv(args.save_scores, clips, cols)
-    cal = calibrate_clips(clips, alpha=args.alpha, fs=args.fps, support=support, start=args.lowpass_start)
+    cal = calibrate_clips(clips, alpha=args.alpha, fs=args.fps, support=support, start=args.lowpass_start,
+                          lowpass=lowpass_columns())
     cal.save(args.output)
-    from xen_core.scores.recalibrate import fraction_above
-
     frac = fraction_above(clips, cal)
     print(json.dumps({k: {"mean": round(v.mean, 6), "std": round(v.std, 6), "threshold": round(v.threshold, 6),
                           "support": v.support, "n": v.n, "p_zero": None if v.p_zero is None else round(v.p_zero, 4),

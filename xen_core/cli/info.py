@@ -34,16 +34,9 @@ def collect() -> list[dict]:
     return rows
 
 
-def _fmt(n: float | None, unit: str = "") -> str:
-    if n is None:
-        return "-"
-    for div, suffix in ((1e9, "G"), (1e6, "M"), (1e3, "k")):
-        if abs(n) >= div:
-            return f"{n / div:.2f}{suffix}{unit}"
-    return f"{n:.0f}{unit}"
-
-
 def run(args: argparse.Namespace) -> int:
+    from xen_core.complexity import format_count as _fmt
+
     rows = collect()
     if args.json:
         print(json.dumps(rows, indent=2))

@@ -71,12 +71,12 @@ import json
 import math
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Mapping
+from typing import TYPE_CHECKING, Iterable, Mapping
 
 import numpy as np
 from scipy import integrate, stats
 
-from xen_core import BASELINES, EXPERTS, LOWPASS_EXPERTS, MODEL_RATE_HZ
+from xen_core import MODEL_RATE_HZ
 from xen_core.errors import XenError
 from xen_core.scores.lowpass import LOWPASS_STARTS, smooth_clip
 
@@ -242,6 +242,10 @@ class Calibration:
         {"alpha": 0.95, "fs": 10.0,
          "lowpass": {"experts": ["int", "beh"], "order": 2, "cutoff_hz": 0.2, "start": "zero"},
          "experts": {"ffp": {"mean": .., "std": .., "threshold": .., "support": "real"}, ...}}
+
+    ``lowpass_columns`` (``lowpass.experts`` in JSON) are the columns that were low-passed per clip before the
+    fit (the registry's ``ExpertSpec.lowpass`` of the experts calibrated), so that the fitted signal can be
+    rebuilt from raw scores (:func:`fitted_signal`) without the registry.
     """
 
     experts: dict[str, ExpertCalibration] = field(default_factory=dict)
@@ -250,10 +254,12 @@ class Calibration:
     lowpass_order: int = 2
     lowpass_cutoff: float = 0.2
     lowpass_start: str = "zero"
+    lowpass_columns: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
         if self.lowpass_start not in LOWPASS_STARTS:
             raise XenError(f"lowpass start must be one of {','.join(LOWPASS_STARTS)}, got {self.lowpass_start!r}")
+        self.lowpass_columns = tuple(self.lowpass_columns)
 
     def __getitem__(self, name: str) -> ExpertCalibration:
         try:
@@ -275,29 +281,42 @@ class Calibration:
                            other.fs if other.experts else self.fs,
                            other.lowpass_order if other.experts else self.lowpass_order,
                            other.lowpass_cutoff if other.experts else self.lowpass_cutoff,
-                           other.lowpass_start if other.experts else self.lowpass_start)
+                           other.lowpass_start if other.experts else self.lowpass_start,
+                           tuple(dict.fromkeys((*self.lowpass_columns, *other.lowpass_columns))))
 
     def to_dict(self) -> dict:
         return {
             "alpha": self.alpha,
             "fs": self.fs,
-            "lowpass": {"experts": list(LOWPASS_EXPERTS), "order": self.lowpass_order, "cutoff_hz": self.lowpass_cutoff,
+            "lowpass": {"experts": list(self.lowpass_columns), "order": self.lowpass_order, "cutoff_hz": self.lowpass_cutoff,
                         "start": self.lowpass_start},
             "experts": {k: v.to_dict() for k, v in self.experts.items()},
         }
 
     @classmethod
-    def from_dict(cls, d: Mapping, where: str = "calibration") -> "Calibration":
+    def from_dict(cls, d: Mapping, where: str = "calibration", known: Iterable[str] | None = None) -> "Calibration":
+        """The calibration of :meth:`to_dict` output.
+
+        Args:
+            d: The JSON object.
+            where: Its origin, for the error messages.
+            known: Score columns a calibration may hold (the registry's, from the caller); None: any.
+
+        Raises:
+            XenError: On a malformed object or a column not in ``known``.
+        """
         if not isinstance(d, Mapping) or not isinstance(d.get("experts"), Mapping):
             raise XenError(f"{where}: not a xen calibration (no 'experts' object)")
-        unknown = [k for k in d["experts"] if k not in EXPERTS + BASELINES]
-        if unknown:
-            raise XenError(f"{where}: unknown score(s) {','.join(unknown)}; expected any of "
-                           f"{','.join(EXPERTS + BASELINES)}")
+        if known is not None:
+            known = list(known)
+            unknown = [k for k in d["experts"] if k not in known]
+            if unknown:
+                raise XenError(f"{where}: unknown score(s) {','.join(unknown)}; expected any of {','.join(known)}")
         lp = d.get("lowpass", {})
         return cls({k: ExpertCalibration.from_dict(v, f"{where}: expert {k}") for k, v in d["experts"].items()},
                    float(d.get("alpha", DEFAULT_ALPHA)), float(d.get("fs", MODEL_RATE_HZ)),
-                   int(lp.get("order", 2)), float(lp.get("cutoff_hz", 0.2)), str(lp.get("start", "zero")))
+                   int(lp.get("order", 2)), float(lp.get("cutoff_hz", 0.2)), str(lp.get("start", "zero")),
+                   tuple(str(c) for c in lp.get("experts", ())))
 
     def save(self, path: str | Path) -> None:
         path = Path(path)
@@ -305,7 +324,8 @@ class Calibration:
         path.write_text(json.dumps(self.to_dict(), indent=2) + "\n")
 
     @classmethod
-    def load(cls, path: str | Path) -> "Calibration":
+    def load(cls, path: str | Path, known: Iterable[str] | None = None) -> "Calibration":
+        """The calibration JSON at ``path`` (``known`` as :meth:`from_dict`)."""
         path = Path(path)
         if not path.is_file():
             raise XenError(f"{path}: no such calibration file")
@@ -313,7 +333,7 @@ class Calibration:
             d = json.loads(path.read_text())
         except (json.JSONDecodeError, UnicodeDecodeError) as e:
             raise XenError(f"{path}: not valid JSON ({e})") from None
-        return cls.from_dict(d, str(path))
+        return cls.from_dict(d, str(path), known)
 
 
 def calibrate_clips(
@@ -326,35 +346,39 @@ def calibrate_clips(
     order: int = 2,
     start: str = "zero",
     threshold_method: str = DEFAULT_THRESHOLD_METHOD,
+    lowpass: Iterable[str] = (),
 ) -> Calibration:
-    """Calibrate every expert column of normal-data clips.
+    """Calibrate every score column of normal-data clips.
 
-    ``int`` and ``beh`` are low-passed per clip first (:func:`xen_core.scores.lowpass.smooth_clip`),
-    so the fit sees exactly what the fusion normalises.
+    The ``lowpass`` columns (``int`` and ``beh``: the registry's ``ExpertSpec.lowpass``, passed by the caller)
+    are low-passed per clip first (:func:`xen_core.scores.lowpass.smooth_clip`), so the fit sees exactly what
+    the fusion normalises.
 
     Args:
         clips: ``{clip: ClipScores}`` of normal data (e.g. from ``read_scores_csv``).
         alpha: Confidence level of the thresholds.
         fs: Score rate in Hz, for the low-pass.
         support: Per-expert override of ``DEFAULT_SUPPORT``.
-        experts: Columns to calibrate (default: all expert columns present).
+        experts: Columns to calibrate (default: every column present, in first-seen order).
         cutoff, order: The low-pass of int/beh (0.2 Hz, order 2 in the paper).
         start: Low-pass initial state, ``zero`` (paper) or ``steady``; stored in the calibration so that the
             fusion runs the same filter.
         threshold_method: ``empirical`` (default) or ``kde`` (see the module docstring).
+        lowpass: Columns low-passed before the fit (recorded as the calibration's ``lowpass_columns``).
+
+    Raises:
+        XenError: A column without a score or without a known support.
     """
     support = {**DEFAULT_SUPPORT, **(support or {})}
-    names = experts or [e for e in EXPERTS + BASELINES if any(e in c.columns for c in clips.values())]
-    cal = Calibration(alpha=alpha, fs=fs, lowpass_order=order, lowpass_cutoff=cutoff, lowpass_start=start)
+    names = list(experts) if experts else list(dict.fromkeys(k for c in clips.values() for k in c.columns))
+    lowpass = tuple(c for c in dict.fromkeys(lowpass) if c in names)
+    cal = Calibration(alpha=alpha, fs=fs, lowpass_order=order, lowpass_cutoff=cutoff, lowpass_start=start,
+                      lowpass_columns=lowpass)
     for name in names:
-        pooled = []
-        for c in clips.values():
-            if name not in c.columns:
-                continue
-            v = c.columns[name]
-            pooled.append(smooth_clip(v, fs, cutoff, order, start) if name in LOWPASS_EXPERTS else v)
-        values = np.concatenate(pooled) if pooled else np.array([])
-        values = values[np.isfinite(values)]
+        if name not in support:
+            raise XenError(f"score column {name!r} has no KDE support; give one with support={{{name!r}: ...}} "
+                           f"(one of {', '.join(SUPPORTS)})")
+        values = fitted_signal(clips, name, cal)
         if len(values) == 0:
             raise XenError(f"expert {name!r} has no score to calibrate on")
         try:
@@ -362,3 +386,27 @@ def calibrate_clips(
         except XenError as e:
             raise XenError(f"expert {name!r}: {e}") from None
     return cal
+
+
+def fitted_signal(clips: Mapping[str, "ClipScores"], column: str, cal: Calibration) -> np.ndarray:
+    """The pooled signal a calibration of ``column`` is fitted on: per clip low-passed when ``column`` is one of
+    ``cal.lowpass_columns`` (with ``cal``'s filter), NaN dropped."""
+    pooled = []
+    for c in clips.values():
+        if column not in c.columns:
+            continue
+        v = c.columns[column]
+        if column in cal.lowpass_columns:
+            v = smooth_clip(v, cal.fs, cal.lowpass_cutoff, cal.lowpass_order, cal.lowpass_start)
+        pooled.append(v)
+    v = np.concatenate(pooled) if pooled else np.array([])
+    return v[np.isfinite(v)]
+
+
+def fraction_above(clips: Mapping[str, "ClipScores"], cal: Calibration) -> dict[str, float]:
+    """``{column: fraction of the fitted signal above its threshold}`` for every column of ``cal``."""
+    out = {}
+    for col, ec in cal.experts.items():
+        v = fitted_signal(clips, col, cal)
+        out[col] = float(np.mean(v > ec.threshold)) if len(v) else float("nan")
+    return out

@@ -25,8 +25,8 @@ from typing import Iterable, Mapping, Sequence
 
 import numpy as np
 
-from xen_core import BASELINES, EXPERTS
 from xen_core.errors import XenError
+from xen_core.inputs.table import dict_reader
 
 
 @dataclass
@@ -55,14 +55,8 @@ def _open_rows(path: str | Path, required: Sequence[str]) -> tuple[list[str], li
     if not path.is_file():
         raise XenError(f"{path}: no such file")
     with path.open(newline="") as f:
-        reader = csv.DictReader(f)
-        header = [h.strip() for h in (reader.fieldnames or [])]
-        if not header:
-            raise XenError(f"{path}: empty file (expected a header with columns {','.join(required)})")
-        reader.fieldnames = header
-        missing = [c for c in required if c not in header]
-        if missing:
-            raise XenError(f"{path}: missing column(s) {','.join(missing)}; found {','.join(header)}")
+        reader = dict_reader(f, path, required)
+        header = list(reader.fieldnames or [])
         rows = list(reader)
     if not rows:
         raise XenError(f"{path}: no data rows")
@@ -107,13 +101,15 @@ def _group(path: Path, rows: list[dict[str, str]]) -> dict[str, list[tuple[int, 
     return clips
 
 
-def read_scores_csv(path: str | Path, columns: Iterable[str] | None = None) -> dict[str, ClipScores]:
+def read_scores_csv(path: str | Path, columns: Iterable[str] | None = None,
+                    any_of: Iterable[str] | None = None) -> dict[str, ClipScores]:
     """Read a scores (or fused) CSV into ``{clip: ClipScores}``.
 
     Args:
         path: The CSV file.
-        columns: Score columns to read. Default: whichever of the four expert
-            columns are present (at least one must be).
+        columns: Score columns to read (all must be present).
+        any_of: Without ``columns``: read whichever of these are present (at least one must be; the caller
+            passes the registry's score columns). With neither: every column but ``clip`` and ``frame``.
 
     Raises:
         XenError: On a missing file or column, a non-numeric or NaN cell, or
@@ -122,9 +118,10 @@ def read_scores_csv(path: str | Path, columns: Iterable[str] | None = None) -> d
     path = Path(path)
     header, rows = _open_rows(path, ["clip", "frame"])
     if columns is None:
-        columns = [c for c in EXPERTS + BASELINES if c in header]
+        known = [c for c in header if c not in ("clip", "frame")] if any_of is None else list(any_of)
+        columns = [c for c in known if c in header]
         if not columns:
-            raise XenError(f"{path}: no score column; expected any of {','.join(EXPERTS + BASELINES)}, "
+            raise XenError(f"{path}: no score column; expected any of {','.join(known) or 'a score column'}, "
                            f"found {','.join(header)}")
     else:
         columns = list(columns)
@@ -209,3 +206,16 @@ def write_labels_csv(path: str | Path, labels: Mapping[str, ClipLabels]) -> None
                 if has_ego:
                     row.append("" if l.ego is None else int(l.ego))
                 w.writerow(row)
+
+
+def scores_to_meta(scores: Mapping[str, ClipScores]) -> dict[str, dict[str, list]]:
+    """``{clip: {"frames": [...], column: [...]}}`` (plain lists, for a checkpoint's ``meta["calibration_scores"]``)."""
+    return {k: {"frames": [int(f) for f in c.frames], **{col: [float(v) for v in vals] for col, vals in c.columns.items()}}
+            for k, c in scores.items()}
+
+
+def scores_from_meta(d: Mapping[str, Mapping[str, Sequence]]) -> dict[str, ClipScores]:
+    """Inverse of :func:`scores_to_meta`."""
+    return {k: ClipScores(np.asarray(v["frames"], np.int64),
+                          {col: np.asarray(vals, float) for col, vals in v.items() if col != "frames"})
+            for k, v in d.items()}

@@ -14,15 +14,13 @@ import argparse
 import os
 import subprocess
 import sys
-import tempfile
 import time
 from pathlib import Path
 
 from xen_core.errors import XenError
 
-DEMO_DIR = Path(__file__).resolve().parents[2] / "xen_core" / "data" / "demo"
-DEMO_CLIP = DEMO_DIR / "solidWhiteRight.mp4"
-DEMO_TRACKS = DEMO_DIR / "solidWhiteRight.tracks.csv"
+from xen_core.inputs.bundled import DEMO_CLIP, DEMO_DIR, DEMO_TRACKS  # noqa: F401
+from xen_ros.tools.install import ros_env
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -65,18 +63,6 @@ def _tracks_for(clip: Path, tracks: str | None) -> Path | None:
         return Path(tracks)
     cands = [clip / "tracks.csv"] if clip.is_dir() else [clip.with_suffix(".tracks.csv"), clip.parent / "tracks.csv"]
     return next((c for c in cands if c.is_file()), None)
-
-
-def ros_env() -> dict[str, str]:
-    """The environment for the graph: localhost-only discovery, a private domain, a temp log dir."""
-    env = dict(os.environ)
-    env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
-    env.setdefault("ROS_DOMAIN_ID", str(50 + os.getpid() % 50))
-    env.setdefault("ROS_LOG_DIR", tempfile.mkdtemp(prefix="xen-demo-roslog-"))
-    from xen_ros.tools.install import ensure_fastdds_profile
-
-    ensure_fastdds_profile(env)
-    return env
 
 
 def _xen(*args: str) -> list[str]:

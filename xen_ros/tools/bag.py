@@ -6,7 +6,8 @@ The tools live in one module each; this module gathers them (``from xen_ros.tool
 * :mod:`xen_ros.tools.bag_write`: :func:`from_video` (images + CameraInfo + box clouds);
 * :mod:`xen_ros.tools.bag_play`: :func:`play` at the bag's timing, optionally with ``/clock``;
 * :mod:`xen_ros.tools.bag_record`: :func:`record` until SIGINT / SIGTERM, closing the bag cleanly;
-* :mod:`xen_ros.tools.bag_csv`: :func:`to_csv` (scores CSV and fused CSV), :func:`read_outputs`;
+* :mod:`xen_ros.tools.bag_csv`: :func:`to_csv` (scores CSV and fused CSV), :func:`read_outputs`, :func:`read_camera`;
+* :mod:`xen_ros.tools.bag_calibrate`: :func:`scores_from_bags` (``xen calibrate --bag``, registered by the ``xen`` CLI);
 * :mod:`xen_ros.tools.install`: :func:`config_file`, :func:`ensure_fastdds_profile`.
 
 Importing this module is cheap (numpy, rclpy and rosbags load inside the functions).
@@ -18,12 +19,8 @@ from xen_ros.tools.bag_common import (ANOMALY_TOPIC, BOX_TYPES, CUSTOM_KEYS, DEF
                                       bag_info, msg_class, open_reader, open_writer, read_custom_data, typestore)
 from xen_ros.tools.install import config_file, ensure_fastdds_profile  # noqa: F401
 
+from xen_ros.tools.bag_calibrate import scores_from_bags  # noqa: F401
 from xen_ros.tools.bag_csv import read_camera, read_outputs, to_csv  # noqa: F401
 from xen_ros.tools.bag_play import play  # noqa: F401
 from xen_ros.tools.bag_record import record  # noqa: F401
 from xen_ros.tools.bag_write import from_video  # noqa: F401
-
-#: Old private names, kept for callers (tests) that used them.
-_any_reader = open_reader
-_check_bag = check_bag
-_abs = abs_topic

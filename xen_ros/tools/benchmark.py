@@ -91,7 +91,7 @@ def demo_frames(n: int = 60) -> tuple[list[np.ndarray], list[dict[int, np.ndarra
 
     from xen_core.inputs.tracks import read_tracks
     from xen_core.inputs.video import iter_frames
-    from xen_ros.commands.demo import DEMO_CLIP, DEMO_TRACKS
+    from xen_core.inputs.bundled import DEMO_CLIP, DEMO_TRACKS
 
     tracks = next(iter(read_tracks(DEMO_TRACKS, "csv", (640, 360), 25.0).values())).boxes
     frames, boxes = [], []
@@ -394,7 +394,7 @@ def run_bench(profiles=("edge", "paper"), rates=(10.0, 30.0), duration: float = 
         offline: Also time every scorer offline.
     """
     from xen_core.cli.info import collect
-    from xen_ros.commands.demo import ros_env
+    from xen_ros.tools.install import ros_env
 
     load = check_load(allow_load)
     env = ros_env()
@@ -460,7 +460,7 @@ def markdown(report: dict[str, Any]) -> str:
                 f"{' '.join(f'{v:.2f}' for v in le.get('loadavg', []))}.")
     lines += [f"Machine: {m['cpu']}, {m['cores']} cores, Python {m['python']}; {report['time']}.{load}", ""]
     lines += ["| model | profile | params | paper params | FLOPs | paper FLOPs |", "|---|---|---|---|---|---|"]
-    from xen_core.cli.info import _fmt
+    from xen_core.complexity import format_count as _fmt
 
     for r in report["models"]:
         lines.append(f"| {r['model']} | {r.get('profile') or '-'} | {_fmt(r['params'])} | {_fmt(r.get('paper_params'))} "

@@ -83,3 +83,16 @@ def ensure_fastdds_profile(env: dict | None = None) -> str | None:
         return None
     env[FASTDDS_ENV] = path
     return path
+
+
+def ros_env() -> dict[str, str]:
+    """The environment for a graph xen starts (``xen demo``, ``xen bench``): localhost-only discovery, a private
+    domain, a temp log dir (each unless already set) and the shipped Fast DDS profile."""
+    import tempfile
+
+    env = dict(os.environ)
+    env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
+    env.setdefault("ROS_DOMAIN_ID", str(50 + os.getpid() % 50))
+    env.setdefault("ROS_LOG_DIR", tempfile.mkdtemp(prefix="xen-demo-roslog-"))
+    ensure_fastdds_profile(env)
+    return env

@@ -28,11 +28,12 @@ from xen_core.inputs.flow import DISFlow, FlowStream
 from xen_core.inputs.frames import FrameSource, with_images
 from xen_core.experts.behavior.model import BehaviorConfig, BehaviorModel, constant_velocity_boxes
 from xen_core.experts.behavior.scorer import BehaviorScorer, flow_features
+from xen_core.experts import get
 from xen_core.scores.calibration import calibrate_clips
 from xen_core.checkpoint import Checkpoint
 from xen_core.errors import XenError
 from xen_core.inputs.tracks import TrackClip, sanitize_boxes, split_clips
-from xen_core.training import fit, shuffled_batches
+from xen_core.training import TrainOptions, fit, shuffled_batches
 
 BATCH_SIZE = 16  # Table 8
 LEARNING_RATE = 5e-4  # Table 8
@@ -315,22 +316,15 @@ def train_behavior(
     clips: Mapping[str, TrackClip],
     config: BehaviorConfig | None = None,
     frames: Mapping[str, FrameSource] | None = None,
-    epochs: int = 5,
-    max_steps: int | None = None,
-    batch_size: int = BATCH_SIZE,
-    lr: float = LEARNING_RATE,
-    val_fraction: float = 0.15,
-    seed: int = 0,
-    model_rate_hz: float | None = None,
-    fps: float | None = None,
-    progress: bool = True,
-    meta: dict | None = None,
+    options: TrainOptions | None = None,
+    *,
     backbone: torch.nn.Module | None = None,
     positions: int | None = POSITIONS,
     check: bool = True,
     val_clips: Sequence[str] | None = None,
     calibration_clips: Mapping[str, TrackClip] | None = None,
     horizon_weighting: bool = False,
+    **train_options: Any,
 ) -> tuple[Checkpoint, dict]:
     """Train the behavior model, calibrate its scores on the training clips, return the checkpoint.
 
@@ -338,10 +332,10 @@ def train_behavior(
         clips: Normal-traffic clips.
         config: Model config; ``config.inputs`` picks the modalities.
         frames: ``{clip: FrameSource}`` for flow / image.
-        epochs, max_steps, batch_size, lr, val_fraction, seed, fps, progress, meta:
-            as for :func:`xen_core.experts.interaction.train.train_interaction`.
+        options: :class:`~xen_core.training.TrainOptions` (defaults here: 5 epochs, Table 8's batch size and
+            learning rate; ``model_rate_hz`` None: ``config.model_rate_hz``); ``train_options``: the same
+            fields as keywords, which win.
         backbone: Frozen MobileNetV2 trunk (loaded from the local weights file when needed).
-        model_rate_hz: Model rate (default ``config.model_rate_hz``).
         positions: Loss steps decoded per training window (None: all); validation uses all.
         check: Raise :class:`XenError` when the kept model does not beat constant-velocity extrapolation
             on the validation windows, overall and at every horizon (off only for smoke runs of a few steps).
@@ -357,26 +351,27 @@ def train_behavior(
         constant velocity and copy-the-last-box, overall and per horizon.
     """
     config = config or BehaviorConfig()
-    if model_rate_hz is not None:
-        config.model_rate_hz = float(model_rate_hz)
-    model_rate_hz = config.model_rate_hz
-    torch.manual_seed(seed)
-    rng = np.random.default_rng(seed)
+    o = TrainOptions.resolve(options, train_options, epochs=5, batch_size=BATCH_SIZE, lr=LEARNING_RATE)
+    if o.model_rate_hz is not None:
+        config.model_rate_hz = float(o.model_rate_hz)
+    o.model_rate_hz = config.model_rate_hz
+    torch.manual_seed(o.seed)
+    rng = np.random.default_rng(o.seed)
     if "image" in config.inputs and backbone is None:
         from xen_core.experts.behavior.backbone import load_backbone
 
         backbone = load_backbone()
-    runs, trunk = prepare_runs(clips, config, model_rate_hz, fps, frames, backbone, progress)
+    runs, trunk = prepare_runs(clips, config, o.model_rate_hz, o.fps, frames, backbone, o.progress)
     if not runs:
         raise XenError("no track of the training clips is seen on two consecutive model-rate frames")
-    train_names, val_names, w_train, w_val = split_windows(runs, val_fraction, seed, rng, val_clips)
+    train_names, val_names, w_train, w_val = split_windows(runs, o.val_fraction, o.seed, rng, val_clips)
     weights = cv_horizon_weights(runs, w_train, config.delta) if horizon_weighting else None
     w_check = w_val or w_train  # without a validation split the check uses the training windows
     model = BehaviorModel(config)
     train_loss: list[float] = []
 
     def batches(_epoch: int):
-        return shuffled_batches(w_train, batch_size, rng)
+        return shuffled_batches(w_train, o.batch_size, rng)
 
     def loss_fn(wins) -> torch.Tensor:
         sq, n = batch_loss(model, runs, wins, trunk, positions, rng, weights)
@@ -388,13 +383,13 @@ def train_behavior(
         return horizon_errors(model, runs, w_check, trunk)
 
     def on_epoch(epoch: int, rec: dict[str, Any]) -> None:
-        if progress:
+        if o.progress:
             tqdm.write(f"epoch {epoch + 1}: validation MSE {rec['loss']:.3g} | constant velocity {rec['cv']:.3g} "
                        f"| copy last box {rec['copy']:.3g}")
 
-    res = fit(model, loss_fn, batches, validate, epochs=epochs, lr=lr,
-              steps_per_epoch=math.ceil(len(w_train) / batch_size), max_steps=max_steps,
-              desc="train behavior", progress=progress, on_epoch=on_epoch)
+    res = fit(model, loss_fn, batches, validate, epochs=o.epochs, lr=o.lr,
+              steps_per_epoch=math.ceil(len(w_train) / o.batch_size), max_steps=o.max_steps,
+              desc="train behavior", progress=o.progress, on_epoch=on_epoch)
     best = res.history[res.best_epoch]
     if check:
         check_beats_constant_velocity(best)
@@ -405,25 +400,26 @@ def train_behavior(
     # Calibrate on the model's own raw scores on its training clips, streamed exactly as online.
     scorer = BehaviorScorer(model, backbone=backbone)
     if calibration_clips is not None:
-        modes = score_modes(scorer, calibration_clips, model_rate_hz, None, None, progress)
+        modes = score_modes(scorer, calibration_clips, o.model_rate_hz, None, None, o.progress)
     else:
-        modes = score_modes(scorer, clips, model_rate_hz, fps,
-                            dict(frames or {}) if len(config.inputs) > 1 else None, progress)
+        modes = score_modes(scorer, clips, o.model_rate_hz, o.fps,
+                            dict(frames or {}) if len(config.inputs) > 1 else None, o.progress)
     other = "unscaled" if config.score == "scaled" else "scaled"
-    cal = calibrate_clips(modes[config.score], fs=model_rate_hz, experts=["beh"])
-    cal_other = calibrate_clips(modes[other], fs=model_rate_hz, experts=["beh"])
+    lowpass = get("behavior").lowpass
+    cal = calibrate_clips(modes[config.score], fs=o.model_rate_hz, experts=["beh"], lowpass=lowpass)
+    cal_other = calibrate_clips(modes[other], fs=o.model_rate_hz, experts=["beh"], lowpass=lowpass)
     m = {"validation_loss": res.best_val, "validation_loss_kind": "MSE of normalised boxes over the delta horizon",
          "validation_constant_velocity": best["cv"], "validation_copy_last_box": best["copy"],
          "validation_per_horizon": best["per_horizon"], "beats_constant_velocity": best["loss"] < best["cv"],
          "validation_split": "clips" if val_names else ("windows" if w_val else "none (training windows)"),
          "train_clips": train_names, "val_clips": val_names, "n_train_windows": len(w_train),
          "n_val_windows": len(w_val), "epochs": len(res.history), "best_epoch": res.best_epoch + 1,
-         "val_loss_per_epoch": hist["val_loss"], "steps": res.steps, "seed": seed, "batch_size": batch_size, "lr": lr,
-         "optimizer": "Adam (no weight decay)", "model_rate_hz": model_rate_hz, "inputs": list(config.inputs),
+         "val_loss_per_epoch": hist["val_loss"], "steps": res.steps, "seed": o.seed, "batch_size": o.batch_size, "lr": o.lr,
+         "optimizer": "Adam (no weight decay)", "model_rate_hz": o.model_rate_hz, "inputs": list(config.inputs),
          "window": WINDOW, "burn_in": BURN_IN, "positions_per_window": positions,
          "horizon_weights": None if weights is None else weights.tolist(),
          f"calibration_{other}": cal_other.to_dict(), "bad_boxes_in_calibration": scorer.bad_boxes,
-         **(meta or {})}
+         **(o.meta or {})}
     ck = Checkpoint("behavior", config.to_dict(), model.state_dict(), cal, m)
     return ck, hist
 

@@ -12,7 +12,7 @@ the validation windows; a collapsed latent stops the training with a :class:`Xen
 from __future__ import annotations
 
 import math
-from typing import Mapping, Sequence
+from typing import Any, Mapping, Sequence
 
 import numpy as np
 import torch
@@ -24,9 +24,10 @@ from xen_core.checkpoint import Checkpoint
 from xen_core.errors import XenError
 from xen_core.experts.interaction.model import GRUAE, InteractionConfig, interaction_loss, linear_fit
 from xen_core.experts.interaction.scorer import InteractionScorer, iter_pair_windows
+from xen_core.experts import get
 from xen_core.experts.offline import score_track_clips
 from xen_core.inputs.tracks import TrackClip, split_clips
-from xen_core.training import fit
+from xen_core.training import TrainOptions, fit
 
 BATCH_SIZE = 64  # Table 8
 LEARNING_RATE = 2e-4  # Table 8
@@ -104,34 +105,22 @@ def check_beats_references(loss: float, refs: Mapping[str, float]) -> None:
 def train_interaction(
     clips: Mapping[str, TrackClip],
     config: InteractionConfig | None = None,
-    epochs: int = 10,
-    max_steps: int | None = None,
-    batch_size: int = BATCH_SIZE,
-    lr: float = LEARNING_RATE,
-    val_fraction: float = 0.15,
-    seed: int = 0,
-    model_rate_hz: float | None = None,
-    fps: float | None = None,
-    progress: bool = True,
-    meta: dict | None = None,
+    options: TrainOptions | None = None,
+    *,
     check: bool = True,
     min_latent_var: float = MIN_LATENT_VAR,
     val_clips: Sequence[str] | None = None,
     calibration_clips: Mapping[str, TrackClip] | None = None,
+    **train_options: Any,
 ) -> tuple[Checkpoint, dict]:
     """Train the GRU-AE, calibrate its scores on the training clips and return the checkpoint.
 
     Args:
         clips: Normal-traffic clips.
         config: Model config (Sec. 6 sizes, deviations of :class:`InteractionConfig`).
-        epochs: Passes over the training samples.
-        max_steps: Stop after this many optimiser steps (for tests), whatever ``epochs``.
-        batch_size, lr: Table 8.
-        val_fraction: Fraction of clips held out for validation (sample-level when < 3 clips).
-        seed: Seeds the split, the init and the shuffling.
-        model_rate_hz: Model rate (default ``config.model_rate_hz``); input fps from the clips or ``fps``.
-        progress: tqdm bars and one line per epoch.
-        meta: Extra checkpoint meta (command, data, licence).
+        options: :class:`~xen_core.training.TrainOptions` (defaults here: 10 epochs, Table 8's batch size and
+            learning rate; ``model_rate_hz`` None: ``config.model_rate_hz``); ``train_options``: the same
+            fields as keywords, which win.
         check: Also raise :class:`XenError` when the kept model does not beat copy-the-anchor on the
             validation windows (off only for smoke runs of a few steps). The latent-collapse check
             (every epoch) is always on.
@@ -145,25 +134,26 @@ def train_interaction(
         variance and the two references of :func:`reference_losses`.
     """
     config = config or InteractionConfig()
-    if model_rate_hz is not None:
-        config.model_rate_hz = float(model_rate_hz)
+    o = TrainOptions.resolve(options, train_options, epochs=10, batch_size=BATCH_SIZE, lr=LEARNING_RATE)
+    if o.model_rate_hz is not None:
+        config.model_rate_hz = float(o.model_rate_hz)
     rate = config.model_rate_hz
-    torch.manual_seed(seed)
-    rng = np.random.default_rng(seed)
-    samples = pair_samples(clips, config, rate, fps)
+    torch.manual_seed(o.seed)
+    rng = np.random.default_rng(o.seed)
+    samples = pair_samples(clips, config, rate, o.fps)
     if not samples:
         raise XenError("no pair of tracks is present for a whole window in the training clips")
     if val_clips is not None:
         val_names = sorted(n for n in samples if n in set(val_clips))
         train_names = sorted(n for n in samples if n not in set(val_clips))
     else:
-        train_names, val_names = split_clips(list(samples), val_fraction, seed)
+        train_names, val_names = split_clips(list(samples), o.val_fraction, o.seed)
     x_train = np.concatenate([samples[n] for n in train_names])
     if val_names:
         x_val = np.concatenate([samples[n] for n in val_names])
-    elif val_fraction > 0 and len(x_train) >= 10:
+    elif o.val_fraction > 0 and len(x_train) >= 10:
         perm = rng.permutation(len(x_train))
-        n_val = max(1, int(round(val_fraction * len(x_train))))
+        n_val = max(1, int(round(o.val_fraction * len(x_train))))
         x_val, x_train = x_train[perm[:n_val]], x_train[perm[n_val:]]
     else:
         x_val = x_train[:0]
@@ -176,8 +166,8 @@ def train_interaction(
 
     def batches(epoch: int):
         perm = torch.from_numpy(rng.permutation(len(xt)))
-        for s in range(0, len(xt), batch_size):
-            yield xt[perm[s:s + batch_size]]
+        for s in range(0, len(xt), o.batch_size):
+            yield xt[perm[s:s + o.batch_size]]
 
     def loss_fn(x: torch.Tensor) -> torch.Tensor:
         loss = model.pair_loss(x).mean()  # mean eq. (im-loss) of the batch
@@ -188,16 +178,16 @@ def train_interaction(
         return {**evaluate(model, x_check), **refs}
 
     def on_epoch(epoch: int, rec: dict) -> None:
-        if progress:
+        if o.progress:
             tqdm.write(f"epoch {epoch + 1}: validation loss {rec['loss']:.4g} | copy anchor {refs['copy_anchor']:.4g} "
                        f"| linear extrapolation {refs['linear_extrapolation']:.4g} | linear fit "
                        f"{refs['linear_fit']:.4g} | latent variance "
                        f"{rec['latent_var']:.3g} (min unit {rec['latent_var_min']:.3g})")
         check_latent(rec["latent_var"], min_latent_var)
 
-    res = fit(model, loss_fn, batches, validate, epochs=epochs, lr=lr,
-              steps_per_epoch=math.ceil(len(xt) / batch_size), max_steps=max_steps, desc="train interaction",
-              progress=progress, on_epoch=on_epoch)
+    res = fit(model, loss_fn, batches, validate, epochs=o.epochs, lr=o.lr,
+              steps_per_epoch=math.ceil(len(xt) / o.batch_size), max_steps=o.max_steps, desc="train interaction",
+              progress=o.progress, on_epoch=on_epoch)
     best = res.history[res.best_epoch]
     if check:
         check_beats_references(best["loss"], refs)
@@ -209,8 +199,8 @@ def train_interaction(
     # Calibrate on the model's own raw scores on all its training clips, streamed as online.
     scorer = InteractionScorer(model)
     scores = score_track_clips("interaction", scorer, calibration_clips or clips, rate,
-                               None if calibration_clips else fps, progress=progress)
-    calibration = calibrate_clips(scores, fs=rate, experts=["int"])
+                               None if calibration_clips else o.fps, progress=o.progress)
+    calibration = calibrate_clips(scores, fs=rate, experts=["int"], lowpass=get("interaction").lowpass)
     m = {"validation_loss": res.best_val, "validation_copy_anchor": refs["copy_anchor"],
          "validation_linear_extrapolation": refs["linear_extrapolation"], "validation_linear_fit": refs["linear_fit"],
          "validation_latent_var": best["latent_var"],
@@ -218,7 +208,7 @@ def train_interaction(
          "train_clips": train_names, "val_clips": val_names, "n_train_windows": hist["n_train"],
          "n_val_windows": hist["n_val"], "epochs": len(res.history), "best_epoch": res.best_epoch + 1,
          "val_loss_per_epoch": hist["val_loss"], "latent_var_per_epoch": [r["latent_var"] for r in res.history],
-         "steps": res.steps, "seed": seed, "batch_size": batch_size, "lr": lr, "optimizer": "Adam (no weight decay)",
-         "model_rate_hz": rate, "bad_boxes_in_calibration": scorer.bad_boxes, **(meta or {})}
+         "steps": res.steps, "seed": o.seed, "batch_size": o.batch_size, "lr": o.lr, "optimizer": "Adam (no weight decay)",
+         "model_rate_hz": rate, "bad_boxes_in_calibration": scorer.bad_boxes, **(o.meta or {})}
     ck = Checkpoint("interaction", config.to_dict(), model.state_dict(), calibration, m)
     return ck, hist

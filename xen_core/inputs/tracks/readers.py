@@ -1,7 +1,6 @@
 """Readers of the three user track formats (csv, kitti, dota) into ``{clip: TrackClip}``."""
 from __future__ import annotations
 
-import csv
 import json
 import math
 from pathlib import Path
@@ -10,7 +9,7 @@ from typing import Sequence
 import numpy as np
 
 from xen_core.errors import XenError
-
+from xen_core.inputs.table import dict_reader
 from xen_core.inputs.tracks.types import DEFAULT_FPS, DEFAULT_IMAGE_SIZE, FORMATS, TrackClip
 
 # --------------------------------------------------------------------------------------------- readers
@@ -71,14 +70,7 @@ def read_csv_tracks(path: Path, image_size: tuple[int, int]) -> TrackClip:
     """MOT-style ``frame,track_id,label,x1,y1,x2,y2,score`` (pixels); rows with a negative id are skipped."""
     required = ["frame", "track_id", "x1", "y1", "x2", "y2"]
     with path.open(newline="") as f:
-        reader = csv.DictReader(f)
-        header = [h.strip() for h in (reader.fieldnames or [])]
-        if not header:
-            raise XenError(f"{path}: empty file (expected columns frame,track_id,label,x1,y1,x2,y2,score)")
-        reader.fieldnames = header
-        missing = [c for c in required if c not in header]
-        if missing:
-            raise XenError(f"{path}: missing column(s) {','.join(missing)}; found {','.join(header)}")
+        reader = dict_reader(f, path, required, "frame,track_id,label,x1,y1,x2,y2,score")
         boxes: dict[int, dict[int, np.ndarray]] = {}
         labels: dict[int, str] = {}
         for i, row in enumerate(reader, start=2):

@@ -1,4 +1,9 @@
-"""Re-fit a checkpoint's calibration on its calibration data, without retraining (Sec. 5.1).
+"""Calibration orchestration: score normal data with the experts, re-fit a checkpoint's calibration (Sec. 5.1).
+
+This is the pipeline above the score maths of :mod:`xen_core.scores` (which knows no expert): it reads the
+registry, loads scorers (:func:`xen_core.experts.offline.load_scorers`), streams clips through them
+(:func:`xen_core.eval.evaluate.score_clip`) and hands the scores to
+:func:`xen_core.scores.calibration.calibrate_clips` with the registry's columns and low-pass columns.
 
 A checkpoint records the normal data its calibration was fitted on in ``meta["calibration_data"]``:
 a list of entries ::
@@ -15,6 +20,7 @@ No entry may point into ``dad/``: those clips are the only real-crash evaluation
 :func:`score_calibration_data` streams the checkpoint's own scorer (its public ``reset()`` /
 ``update(...)``) over that data frame by frame at the model rate, exactly as online;
 :func:`recalibrate_checkpoint` fits a new :class:`~xen_core.scores.calibration.Calibration` on the scores.
+:func:`normal_clips` and :func:`score_normal_clips` are ``xen calibrate --clips`` (a user's own normal driving).
 """
 from __future__ import annotations
 
@@ -22,13 +28,11 @@ import os
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
-import numpy as np
-
-from xen_core import LOWPASS_EXPERTS, MODEL_RATE_HZ
+from xen_core import MODEL_RATE_HZ
 from xen_core.errors import XenError
+from xen_core.experts import REGISTRY, get
 from xen_core.scores.calibration import DEFAULT_ALPHA, Calibration, calibrate_clips
 from xen_core.scores.io import ClipScores
-from xen_core.scores.lowpass import smooth_clip
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -107,14 +111,26 @@ def calibration_data(ck, root: Path | None = None) -> list[dict[str, Any]]:
     return [dict(e) for e in data]
 
 
-def _scorer(ck):
-    from xen_core.experts import get
+def score_columns() -> list[str]:
+    """Every score column of the registry (experts, baselines, references), in registry order."""
+    return [c for s in REGISTRY.values() for c in s.columns]
 
+
+def lowpass_columns() -> list[str]:
+    """The registry's low-passed score columns (``ExpertSpec.lowpass``: ``int``, ``beh``)."""
+    return [c for s in REGISTRY.values() for c in s.lowpass]
+
+
+def calibrate_scores(clips: Mapping[str, ClipScores], **kwargs: Any) -> Calibration:
+    """:func:`~xen_core.scores.calibration.calibrate_clips` with the registry's low-pass columns."""
+    return calibrate_clips(clips, lowpass=lowpass_columns(), **kwargs)
+
+
+def _scorer(ck):
     spec = get(ck.expert)
-    cls = spec.scorer_class()
     if ck.path is None:
         raise XenError(f"{ck.expert}: checkpoint has no file to load the scorer from")
-    return spec, cls.from_checkpoint(ck.path)
+    return spec, spec.build(str(ck.path))
 
 
 def score_calibration_data(ck, data: Sequence[Mapping[str, Any]] | None = None, root: Path | None = None,
@@ -133,15 +149,13 @@ def score_calibration_data(ck, data: Sequence[Mapping[str, Any]] | None = None, 
     """
     import dataclasses
 
-    from xen_core.inputs.video import Source, iter_frames, parse_source, source_fps
-
     from tqdm import tqdm
 
     from xen_core.eval.datasets import EvalClip
     from xen_core.eval.evaluate import score_clip
     from xen_core.experts.offline import score_track_clips
     from xen_core.inputs.tracks import read_tracks
-    from xen_core.inputs.video import clip_name
+    from xen_core.inputs.video import Source, clip_name, iter_frames, parse_source, source_fps
 
     root = root or shared_data_root()
     data = list(data) if data is not None else calibration_data(ck, root)
@@ -175,29 +189,6 @@ def score_calibration_data(ck, data: Sequence[Mapping[str, Any]] | None = None, 
     return out
 
 
-def fitted_signal(scores: Mapping[str, ClipScores], column: str, cal: Calibration) -> np.ndarray:
-    """The pooled signal a calibration of ``column`` is fitted on: low-passed per clip for int/beh, NaN dropped."""
-    pooled = []
-    for c in scores.values():
-        if column not in c.columns:
-            continue
-        v = c.columns[column]
-        if column in LOWPASS_EXPERTS:
-            v = smooth_clip(v, cal.fs, cal.lowpass_cutoff, cal.lowpass_order, cal.lowpass_start)
-        pooled.append(v)
-    v = np.concatenate(pooled) if pooled else np.array([])
-    return v[np.isfinite(v)]
-
-
-def fraction_above(scores: Mapping[str, ClipScores], cal: Calibration) -> dict[str, float]:
-    """``{column: fraction of the fitted signal above its threshold}`` for every column of ``cal``."""
-    out = {}
-    for col, ec in cal.experts.items():
-        v = fitted_signal(scores, col, cal)
-        out[col] = float(np.mean(v > ec.threshold)) if len(v) else float("nan")
-    return out
-
-
 def recalibrate_checkpoint(ck, scores: Mapping[str, ClipScores] | None = None, alpha: float | None = None,
                            lowpass_start: str | None = None, progress: bool = True,
                            lowpass_cutoff: float | None = None) -> Calibration:
@@ -205,27 +196,13 @@ def recalibrate_checkpoint(ck, scores: Mapping[str, ClipScores] | None = None, a
 
     The low-pass settings and alpha of the checkpoint's calibration are kept unless overridden.
     """
-    from xen_core.experts import get
-
+    spec = get(ck.expert)
     old = ck.calibration
     scores = scores if scores is not None else score_calibration_data(ck, progress=progress)
     return calibrate_clips(scores, alpha=alpha or old.alpha or DEFAULT_ALPHA, fs=old.fs,
-                           experts=list(get(ck.expert).columns), cutoff=lowpass_cutoff or old.lowpass_cutoff,
-                           order=old.lowpass_order,
-                           start=lowpass_start or old.lowpass_start)
-
-
-def scores_to_meta(scores: Mapping[str, ClipScores]) -> dict[str, dict[str, list]]:
-    """``{clip: {"frames": [...], column: [...]}}`` (plain lists, for ``meta["calibration_scores"]``)."""
-    return {k: {"frames": [int(f) for f in c.frames], **{col: [float(v) for v in vals] for col, vals in c.columns.items()}}
-            for k, c in scores.items()}
-
-
-def scores_from_meta(d: Mapping[str, Mapping[str, Sequence]]) -> dict[str, ClipScores]:
-    """Inverse of :func:`scores_to_meta`."""
-    return {k: ClipScores(np.asarray(v["frames"], np.int64),
-                          {col: np.asarray(vals, float) for col, vals in v.items() if col != "frames"})
-            for k, v in d.items()}
+                           experts=list(spec.columns), cutoff=lowpass_cutoff or old.lowpass_cutoff,
+                           order=old.lowpass_order, start=lowpass_start or old.lowpass_start,
+                           lowpass=spec.lowpass)
 
 
 # ------------------------------------------------------------------ a user's own normal driving (xen calibrate)
@@ -282,24 +259,15 @@ def normal_clips(folder: str | Path, input_fps: float | None = None):
     return out
 
 
-def load_expert_scorers(names: Sequence[str], checkpoints: str | Path | None = None) -> dict[str, Any]:
-    """``{expert: streaming scorer}`` of the fused experts ``names`` from ``checkpoints/<file>`` or the shipped ones."""
-    from xen_core.experts import get
-
-    out = {}
-    for n in names:
-        spec = get(n)
-        path = None
-        if checkpoints is not None:
-            cand = Path(checkpoints) / spec.checkpoint
-            path = cand if cand.is_file() else None
-        out[n] = spec.scorer_class().from_checkpoint(path)
-    return out
-
-
 def score_normal_clips(clips, scorers: Mapping[str, Any], rate: float = MODEL_RATE_HZ,
                        progress: bool = True) -> dict[str, ClipScores]:
     """Raw scores of the experts on normal clips, frame by frame (the box experts only on clips with tracks).
+
+    Args:
+        clips: ``[EvalClip]`` (:func:`normal_clips`).
+        scorers: ``{expert: scorer}`` (:func:`xen_core.experts.offline.load_scorers`).
+        rate: Model rate in Hz.
+        progress: A tqdm bar over the clips.
 
     Raises:
         XenError: When a box expert is asked for and no clip has tracks.
@@ -323,8 +291,6 @@ def normal_clip_experts(clips, names: Sequence[str]) -> dict[str, list[str]]:
     Raises:
         XenError: When a box expert is asked for and no clip has tracks.
     """
-    from xen_core.experts import get
-
     box_experts = [n for n in names if "boxes" in get(n).inputs]
     if box_experts and not any(c.tracks is not None for c in clips):
         raise XenError(f"{', '.join(box_experts)} need tracked boxes and no clip has tracks "
