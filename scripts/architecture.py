@@ -46,7 +46,7 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
                 "xen_core.overlay", "xen_core.examples")),
     ("pipeline", ("xen_core.eval", "xen_core.calibrate")),
     ("core CLI", ("xen_core.cli",)),
-    ("ROS", ("xen_ros.conversions", "xen_ros.nodes", "xen_ros.tools", "xen_ros.commands", "xen_ros.cli",
+    ("ROS", ("xen_ros.messages", "xen_ros.nodes", "xen_ros.tools", "xen_ros.commands", "xen_ros.cli",
              "xen_ros")),
 )
 

@@ -1,4 +1,4 @@
-"""Message <-> NumPy conversions (xen_ros.conversions), the alarm gate and the bag round trip."""
+"""Message <-> NumPy conversions (xen_ros.messages), the alarm gate and the bag round trip."""
 from __future__ import annotations
 
 import math
@@ -8,82 +8,85 @@ import pytest
 
 pytest.importorskip("rclpy", reason="rclpy (ros-jazzy-rclpy) not importable")
 
-from xen_ros import conversions as cv  # noqa: E402
+from xen_ros.messages.boxes import _track_int, Boxes, boxes_to_cloud, cloud_to_boxes, detections_to_boxes  # noqa: E402
+from xen_ros.messages.common import ConversionError  # noqa: E402
+from xen_ros.messages.diagnostics import diagnostic_to_scores, fusion_state_to_msg, msg_to_fusion_state, scores_to_diagnostic, ScoreValue  # noqa: E402
+from xen_ros.messages.images import compressed_to_rgb, image_to_rgb, rgb_to_compressed, rgb_to_image  # noqa: E402
 from xen_core.fusion.alarm import AlarmGate  # noqa: E402
 
 
 def test_image_encodings_and_padding(rng):
     rgb = rng.integers(0, 256, (5, 7, 3), dtype=np.uint8)
     for enc in ("rgb8", "bgr8"):
-        msg = cv.rgb_to_image(rgb, 123, "cam", enc)
+        msg = rgb_to_image(rgb, 123, "cam", enc)
         assert msg.encoding == enc and msg.header.stamp.nanosec == 123
-        np.testing.assert_array_equal(cv.image_to_rgb(msg), rgb)
-    mono = cv.image_to_rgb(cv.rgb_to_image(rgb, encoding="mono8"))
+        np.testing.assert_array_equal(image_to_rgb(msg), rgb)
+    mono = image_to_rgb(rgb_to_image(rgb, encoding="mono8"))
     assert mono.shape == (5, 7, 3) and (mono[..., 0] == mono[..., 2]).all()
     # a padded step (row stride > width * 3) is honoured
-    msg = cv.rgb_to_image(rgb)
+    msg = rgb_to_image(rgb)
     padded = np.zeros((5, 7 * 3 + 4), np.uint8)
     padded[:, :21] = rgb.reshape(5, 21)
     msg.step, msg.data = 25, padded.tobytes()
-    np.testing.assert_array_equal(cv.image_to_rgb(msg), rgb)
+    np.testing.assert_array_equal(image_to_rgb(msg), rgb)
 
 
 def test_bad_images_raise_with_reason(rng):
-    msg = cv.rgb_to_image(rng.integers(0, 256, (4, 4, 3), dtype=np.uint8))
+    msg = rgb_to_image(rng.integers(0, 256, (4, 4, 3), dtype=np.uint8))
     msg.encoding = "yuv422"
-    with pytest.raises(cv.ConversionError) as e:
-        cv.image_to_rgb(msg)
+    with pytest.raises(ConversionError) as e:
+        image_to_rgb(msg)
     assert e.value.reason == "encoding"
-    msg = cv.rgb_to_image(rng.integers(0, 256, (4, 4, 3), dtype=np.uint8))
+    msg = rgb_to_image(rng.integers(0, 256, (4, 4, 3), dtype=np.uint8))
     msg.height = 40
-    with pytest.raises(cv.ConversionError) as e:
-        cv.image_to_rgb(msg)
+    with pytest.raises(ConversionError) as e:
+        image_to_rgb(msg)
     assert e.value.reason == "size"
 
 
 def test_compressed_png_is_lossless(rng):
     rgb = rng.integers(0, 256, (6, 9, 3), dtype=np.uint8)
-    np.testing.assert_array_equal(cv.compressed_to_rgb(cv.rgb_to_compressed(rgb, fmt="png")), rgb)
-    bad = cv.rgb_to_compressed(rgb, fmt="png")
+    np.testing.assert_array_equal(compressed_to_rgb(rgb_to_compressed(rgb, fmt="png")), rgb)
+    bad = rgb_to_compressed(rgb, fmt="png")
     bad.data = b"not an image"
-    with pytest.raises(cv.ConversionError):
-        cv.compressed_to_rgb(bad)
+    with pytest.raises(ConversionError):
+        compressed_to_rgb(bad)
 
 
 def test_box_cloud_round_trip_and_layout():
-    b = cv.Boxes.from_pixels([(3, 10.5, 20.25, 4.0, 8.0, 0.9, 2), (7, 100.0, 50.0, 30.0, 10.0, 0.5, 1)])
-    msg = cv.boxes_to_cloud(b, 5, "cam")
+    b = Boxes.from_pixels([(3, 10.5, 20.25, 4.0, 8.0, 0.9, 2), (7, 100.0, 50.0, 30.0, 10.0, 0.5, 1)])
+    msg = boxes_to_cloud(b, 5, "cam")
     assert [f.name for f in msg.fields] == ["track_id", "x", "y", "w", "h", "score", "class_id"]
     assert msg.point_step == 28 and msg.width == 2 and len(msg.data) == 56
     # hand-decoded: the first point's x is the little-endian float32 at offset 4
     assert np.frombuffer(bytes(msg.data[4:8]), "<f4")[0] == np.float32(10.5)
-    back = cv.cloud_to_boxes(msg)
+    back = cloud_to_boxes(msg)
     np.testing.assert_array_equal(back.track_id, [3, 7])
     np.testing.assert_allclose(back.xywh, b.xywh)
     assert back.normalized(200, 100)[7] == [0.5, 0.5, 0.15, 0.1]
-    empty = cv.cloud_to_boxes(cv.boxes_to_cloud(cv.Boxes()))
+    empty = cloud_to_boxes(boxes_to_cloud(Boxes()))
     assert len(empty) == 0
 
 
 def test_box_cloud_duplicates_missing_fields_short_data():
-    b = cv.Boxes.from_pixels([(1, 1, 1, 1, 1), (1, 2, 2, 2, 2), (2, 3, 3, 3, 3)])
-    out = cv.cloud_to_boxes(cv.boxes_to_cloud(b))
+    b = Boxes.from_pixels([(1, 1, 1, 1, 1), (1, 2, 2, 2, 2), (2, 3, 3, 3, 3)])
+    out = cloud_to_boxes(boxes_to_cloud(b))
     assert out.duplicates == 1 and list(out.track_id) == [1, 2] and out.xywh[0, 0] == 1
-    msg = cv.boxes_to_cloud(b)
+    msg = boxes_to_cloud(b)
     msg.data = bytes(msg.data[:30])
-    with pytest.raises(cv.ConversionError) as e:
-        cv.cloud_to_boxes(msg)
+    with pytest.raises(ConversionError) as e:
+        cloud_to_boxes(msg)
     assert e.value.reason == "size"
-    msg = cv.boxes_to_cloud(b)
+    msg = boxes_to_cloud(b)
     msg.fields = [f for f in msg.fields if f.name != "h"]
-    with pytest.raises(cv.ConversionError) as e:
-        cv.cloud_to_boxes(msg)
+    with pytest.raises(ConversionError) as e:
+        cloud_to_boxes(msg)
     assert e.value.reason == "fields"
 
 
 def test_nan_box_passes_through_and_limit_keeps_most_confident():
-    b = cv.Boxes.from_pixels([(1, math.nan, 1, 1, 1, 0.1), (2, 5, 5, 2, 2, 0.9), (3, 5, 5, 2, 2, 0.5)])
-    back = cv.cloud_to_boxes(cv.boxes_to_cloud(b))
+    b = Boxes.from_pixels([(1, math.nan, 1, 1, 1, 0.1), (2, 5, 5, 2, 2, 0.9), (3, 5, 5, 2, 2, 0.5)])
+    back = cloud_to_boxes(boxes_to_cloud(b))
     assert math.isnan(back.normalized(10, 10)[1][0])  # the experts' sanitiser counts it, as offline
     kept, cut = back.limit(2)
     assert cut == 1 and list(kept.track_id) == [2, 3]
@@ -94,23 +97,23 @@ def test_detections_duck_typed():
 
     det = lambda i, x: NS(id=i, bbox=NS(center=NS(position=NS(x=x, y=2.0), theta=0.0), size_x=4.0, size_y=6.0),
                           results=[NS(hypothesis=NS(class_id="3", score=0.7))])
-    b = cv.detections_to_boxes(NS(detections=[det("12", 1.0), det("car-a", 5.0)]))
+    b = detections_to_boxes(NS(detections=[det("12", 1.0), det("car-a", 5.0)]))
     assert b.track_id[0] == 12 and b.class_id[0] == 3 and b.score[0] == 0.7
-    assert b.track_id[1] == cv._track_int("car-a") >= 0
+    assert b.track_id[1] == _track_int("car-a") >= 0
     np.testing.assert_array_equal(b.xywh[1], [5.0, 2.0, 4.0, 6.0])
 
 
 def test_scores_round_trip_exact():
     v = 0.1 + 0.2  # not representable in few digits
-    msg = cv.scores_to_diagnostic(1_500_000_000, "cam", {"ffp": cv.ScoreValue(v, 1.25, True),
-                                                         "str": cv.ScoreValue(None)})
+    msg = scores_to_diagnostic(1_500_000_000, "cam", {"ffp": ScoreValue(v, 1.25, True),
+                                                         "str": ScoreValue(None)})
     assert [s.name for s in msg.status] == ["xen/ffp", "xen/str"]
     from diagnostic_msgs.msg import DiagnosticStatus
 
     assert msg.status[0].level == DiagnosticStatus.WARN and msg.status[1].level == DiagnosticStatus.OK
     vals = {kv.key: kv.value for kv in msg.status[1].values}
     assert vals["valid"] == "false"
-    stamp, scores = cv.diagnostic_to_scores(msg)
+    stamp, scores = diagnostic_to_scores(msg)
     assert stamp == 1_500_000_000 and scores == {"ffp": v, "str": None}
 
 
@@ -118,7 +121,7 @@ def test_fusion_state_round_trip():
     from xen_core.fusion.kalman import FusionStep
 
     step = FusionStep(0.5, 0.25, True, {"ffp": 1.0, "int": -0.5}, {"ffp": 2.0, "int": None}, ("ffp",))
-    stamp, st = cv.msg_to_fusion_state(cv.fusion_state_to_msg(7, "cam", step, False, ["interaction"]))
+    stamp, st = msg_to_fusion_state(fusion_state_to_msg(7, "cam", step, False, ["interaction"]))
     assert stamp == 7 and st["score"] == 0.5 and st["alarm"] is False and st["alarm_raw"] is True
     assert st["x_int"] == -0.5 and math.isnan(st["norm_int"]) and st["contributed"] == ("ffp",)
     assert st["missing"] == ("interaction",)
@@ -160,7 +163,7 @@ def test_bag_from_frames_round_trip(tmp_path, rng, storage):
     assert [t for t, _ in got["/camera/image_raw"]] == [0, 100_000_000, 200_000_000, 300_000_000]
     clouds = [m for _, m in got["/tracks"]]
     assert [c.width for c in clouds] == [1, 0, 1, 0]  # every frame has a cloud, empty without objects
-    b = cv.cloud_to_boxes(clouds[2])
+    b = cloud_to_boxes(clouds[2])
     np.testing.assert_allclose(b.xywh[0], [8.0, 5.0, 8.0, 6.0])
-    img = cv.image_to_rgb(got["/camera/image_raw"][0][1])
+    img = image_to_rgb(got["/camera/image_raw"][0][1])
     np.testing.assert_array_equal(img, cv2.cvtColor(cv2.imread(str(frames / "001.png")), cv2.COLOR_BGR2RGB))

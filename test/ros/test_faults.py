@@ -28,6 +28,7 @@ import pytest
 
 rclpy = pytest.importorskip("rclpy", reason="rclpy (ros-jazzy-rclpy) not importable")
 
+from ros_harness import closing, LEVEL, level_name as _level, ros_context, ros_env, write_params  # noqa: E402
 from test_fusion_node import FRAME, Harness, cal as harness_cal  # noqa: E402
 from test_ros_nodes import FakeBehavior, FakeInteraction, FakeScene, Graph, make_clip, offline_fused  # noqa: E402
 
@@ -38,7 +39,6 @@ pytestmark = pytest.mark.ros
 REPO = Path(__file__).resolve().parents[2]
 W, H = 32, 18
 COLUMNS = ("ffp", "str", "int", "beh")
-LEVEL = {0: "OK", 1: "WARN", 2: "ERROR", 3: "STALE"}
 
 
 # ----------------------------------------------------------------------------------------------- helpers
@@ -66,9 +66,9 @@ class PlannerGraph(Graph):
             assert self.spin_until(lambda: len(self.fused()) > n0, 20.0), f"frame {k} not fused"
 
     def fused(self) -> list[tuple[int, dict]]:
-        from xen_ros import conversions as cv
+        from xen_ros.messages.diagnostics import msg_to_fusion_state
 
-        return [s for s in map(cv.msg_to_fusion_state, self.states) if s[1]["fused"]]
+        return [s for s in map(msg_to_fusion_state, self.states) if s[1]["fused"]]
 
     def diag(self, node: str) -> tuple[int, str, dict]:
         """The latest ``/diagnostics`` status of ``node`` (published now)."""
@@ -109,7 +109,7 @@ def pgraph():
 def test_stray_old_stamp_on_one_expert(pgraph):
     """One image stamped 5 s in the past reaches the scene expert only: nothing lost for the other experts, and
     the scene expert itself drops it as stray (counted, WARN) without resetting its stream (issue 20)."""
-    from xen_ros import conversions as cv
+    from xen_ros.messages.images import rgb_to_image
 
     n = 12
     frames, boxes = make_clip(n)
@@ -117,7 +117,7 @@ def test_stray_old_stamp_on_one_expert(pgraph):
 
     def stray(g, k):
         if k == 6:
-            g.img_pub.publish(cv.rgb_to_image(frames[0], k * FRAME))  # 5 s before frame k
+            g.img_pub.publish(rgb_to_image(frames[0], k * FRAME))  # 5 s before frame k
 
     pgraph.run(frames, boxes, stamp=lambda k: 5_000_000_000 + k * FRAME, extra=stray)
     fused = [st for _, st in pgraph.fused()]
@@ -187,15 +187,15 @@ def test_duplicate_stamps(pgraph):
 def test_image_encodings(pgraph, encoding):
     """bgra8/rgba8 (alpha dropped) and mono8 are converted; yuv422 (no conversion) is a counted error and the
     frames are fused without the scene expert."""
-    from xen_ros import conversions as cv
+    from xen_ros.messages.images import rgb_to_image
 
     n = 8
     frames, boxes = make_clip(n)
 
     def image(k, rgb, s):
         if encoding == "mono8":
-            return cv.rgb_to_image(rgb, s, encoding="mono8")
-        msg = cv.rgb_to_image(rgb, s)
+            return rgb_to_image(rgb, s, encoding="mono8")
+        msg = rgb_to_image(rgb, s)
         a = np.full(rgb.shape[:2] + (1,), 200, np.uint8)
         px = {"bgra8": np.concatenate([rgb[:, :, ::-1], a], 2), "rgba8": np.concatenate([rgb, a], 2),
               "yuv422": np.zeros(rgb.shape[:2] + (2,), np.uint8)}[encoding]
@@ -222,9 +222,9 @@ def test_image_encodings(pgraph, encoding):
 
 
 def _cloud(rows, s):
-    from xen_ros import conversions as cv
+    from xen_ros.messages.boxes import Boxes, boxes_to_cloud
 
-    return cv.boxes_to_cloud(cv.Boxes.from_pixels(rows), s)
+    return boxes_to_cloud(Boxes.from_pixels(rows), s)
 
 
 @pytest.mark.parametrize("case", ["1000_boxes", "nan_boxes", "huge_boxes"])
@@ -258,20 +258,7 @@ def test_box_faults(pgraph, case):
 # ----------------------------------------------------------------------------------------------- blind
 @pytest.fixture()
 def harness():
-    hs = []
-
-    def make(**kw):
-        h = Harness(**kw)
-        hs.append(h)
-        return h
-
-    yield make
-    for h in hs:
-        h.close()
-
-
-def _level(lv) -> str:
-    return LEVEL[int.from_bytes(lv, "little") if isinstance(lv, bytes) else int(lv)]
+    yield from closing(Harness)
 
 
 @pytest.mark.parametrize("policy", ["raise", "hold", "clear"])
@@ -311,9 +298,7 @@ def test_corrupt_calibration_file_is_one_clear_line(tmp_path):
     from xen_ros.nodes.fusion_node import FusionNode
 
     bad = {"not_json.json": "{ffp: 1,", "not_cal.json": '{"experts": 3}', "missing.json": None}
-    ctx = rclpy.Context()
-    rclpy.init(context=ctx)
-    try:
+    with ros_context() as ctx:
         for name, text in bad.items():
             p = tmp_path / name
             if text is not None:
@@ -323,8 +308,6 @@ def test_corrupt_calibration_file_is_one_clear_line(tmp_path):
             with pytest.raises(XenError) as e:
                 FusionNode(context=ctx, parameter_overrides=[Parameter("calibration_file", value=str(p))])
             assert "\n" not in str(e.value) and name in str(e.value), str(e.value)
-    finally:
-        rclpy.shutdown(context=ctx)
 
 
 def test_corrupt_calibration_message(harness):
@@ -332,11 +315,11 @@ def test_corrupt_calibration_message(harness):
     'waiting for calibration'), nothing is fused with it; the good one then fuses normally."""
     from std_msgs.msg import String
 
-    from xen_ros import conversions as cv
+    from xen_ros.messages.calibration import calibration_to_msg
 
     h = harness(calibration=None, overrides={"stale_after": 0.3, "diagnostics_period": 0.1})
     h.cal_pubs["scene"].publish(String(data="{not json"))
-    h.cal_pubs["interaction"].publish(cv.calibration_to_msg(harness_cal(), ("beh",)))  # lacks int
+    h.cal_pubs["interaction"].publish(calibration_to_msg(harness_cal(), ("beh",)))  # lacks int
     h.cal_pubs["behavior"].publish(String(data='{"experts": {"beh": {"mean": "x"}}}'))
     assert h.spin_until(lambda: h.fusion.bad_counts["calibration"] >= 3), h.fusion.bad_counts
     h.frame(0)
@@ -368,9 +351,7 @@ def test_wrong_parameter_type(harness):
     # an expert node: a string for an int
     from xen_ros.nodes.expert_node import GenericExpertNode
 
-    ctx = rclpy.Context()
-    rclpy.init(context=ctx)
-    try:
+    with ros_context() as ctx:
         with pytest.raises(XenError) as e:
             GenericExpertNode("interaction", scorer=FakeInteraction(), context=ctx,
                               parameter_overrides=[Parameter("max_boxes", value="many")])
@@ -379,38 +360,19 @@ def test_wrong_parameter_type(harness):
                                  parameter_overrides=[Parameter("image_width", value=32),
                                                       Parameter("pair_timeout", value=1)])
         node.destroy_node()
-    finally:
-        rclpy.shutdown(context=ctx)
 
 
 # ----------------------------------------------------------------------------------------------- processes
 def _env(tmp: Path) -> dict:
-    """The children's environment: the test runner's domain (``XEN_TEST_DOMAIN_ID`` pins it), localhost only."""
-    env = dict(os.environ)
-    domain = os.environ.get("XEN_TEST_DOMAIN_ID", os.environ.get("ROS_DOMAIN_ID", str(1 + os.getpid() % 100)))
-    env.update(ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST", ROS_DOMAIN_ID=str(domain), ROS_LOG_DIR=str(tmp / "roslog"),
-               PYTHONPATH=os.pathsep.join([str(REPO / "test" / "ros"), str(REPO), env.get("PYTHONPATH", "")]),
-               PYTHONUNBUFFERED="1", OMP_NUM_THREADS="1")
-    env.pop("FASTRTPS_DEFAULT_PROFILES_FILE", None)
-    return env
-
-
-def _params(path: Path, nodes: dict) -> Path:
-    import yaml
-
-    d = yaml.safe_load((REPO / "config" / "xen.yaml").read_text())
-    d["/**"]["ros__parameters"].update(qos_depth=50)
-    for node, p in nodes.items():
-        d[node]["ros__parameters"].update(p)
-    path.write_text(yaml.safe_dump(d))
-    return path
+    """The children's environment (:func:`ros_harness.ros_env`), one torch thread each."""
+    return ros_env(tmp, OMP_NUM_THREADS="1")
 
 
 def test_corrupt_checkpoint_and_bad_parameter_exit_2_not_restarted(tmp_path):
     """A corrupt checkpoint (scene) and a string for a number (fusion ``max_wait``): each node says one line
     and exits 2, ``xen run`` never restarts them and exits 2 once both are down."""
     (tmp_path / "scene.pt").write_bytes(b"PK\x03\x04 not a checkpoint")
-    params = _params(tmp_path / "params.yaml", {"scene_expert": {"checkpoint": str(tmp_path / "scene.pt")},
+    params = write_params(tmp_path / "params.yaml", {"scene_expert": {"checkpoint": str(tmp_path / "scene.pt")},
                                                 "fusion": {"max_wait": "soon"}})
     r = subprocess.run([sys.executable, "-m", "xen_ros.cli", "run", "--params", str(params), "--experts", "scene",
                         "--restart-delay", "0.1"], env=_env(tmp_path), capture_output=True, text=True, timeout=300)
@@ -438,7 +400,7 @@ class LiveGraph:
         cal = FakeScene.calibration.merged(FakeInteraction.calibration).merged(FakeBehavior.calibration)
         cal.save(tmp / "cal.json")
         box = {"image_width": W, "image_height": H}
-        params = _params(tmp / "params.yaml", {
+        params = write_params(tmp / "params.yaml", {
             "scene_expert": {"scorer_class": "test_ros_nodes:FakeScene"},
             "interaction_expert": {"scorer_class": "test_ros_nodes:FakeInteraction", **box},
             "behavior_expert": {"scorer_class": "test_ros_nodes:FakeBehavior", **box},
@@ -479,18 +441,18 @@ class LiveGraph:
 
     # -- recording
     def _on_state(self, msg) -> None:
-        from xen_ros import conversions as cv
+        from xen_ros.messages.diagnostics import msg_to_fusion_state
 
-        stamp, st = cv.msg_to_fusion_state(msg)
+        stamp, st = msg_to_fusion_state(msg)
         if st["fused"]:
             self.fused.append((time.monotonic(), stamp, st))
         else:
             self.heartbeats.append((time.monotonic(), st))
 
     def _on_scores(self, expert):
-        from xen_ros import conversions as cv
+        from xen_ros.messages.diagnostics import diagnostic_to_scores
 
-        return lambda m: self.expert_scores[expert].append((time.monotonic(), cv.diagnostic_to_scores(m)[0]))
+        return lambda m: self.expert_scores[expert].append((time.monotonic(), diagnostic_to_scores(m)[0]))
 
     def _on_diag(self, msg) -> None:
         for s in msg.status:
@@ -499,7 +461,8 @@ class LiveGraph:
     # -- driving
     def pump(self, cond, timeout: float, what: str = "") -> None:
         """Publish a frame every 0.1 s (stamps on the 10 Hz grid) and spin until ``cond()``."""
-        from xen_ros import conversions as cv
+        from xen_ros.messages.boxes import Boxes, boxes_to_cloud
+        from xen_ros.messages.images import rgb_to_image
 
         t_end = time.monotonic() + timeout
         while not cond():
@@ -509,8 +472,8 @@ class LiveGraph:
             if now >= self.t0 + 0.1 * self.k:
                 i = self.k % len(self.frames)
                 stamp = 1000 * 10**9 + self.k * FRAME
-                self.img_pub.publish(cv.rgb_to_image(self.frames[i], stamp))
-                self.box_pub.publish(cv.boxes_to_cloud(cv.Boxes.from_pixels(
+                self.img_pub.publish(rgb_to_image(self.frames[i], stamp))
+                self.box_pub.publish(boxes_to_cloud(Boxes.from_pixels(
                     [(t, *b) for t, b in self.boxes[i].items()]), stamp))
                 self.sent[stamp] = now
                 self.k += 1

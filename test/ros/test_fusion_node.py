@@ -5,13 +5,12 @@ Blind detection runs on the node clock: those tests drive a simulated ``/clock``
 """
 from __future__ import annotations
 
-import time
-
 import numpy as np
 import pytest
 
 rclpy = pytest.importorskip("rclpy", reason="rclpy (ros-jazzy-rclpy) not importable")
 
+from ros_harness import closing, InProcess, latched, reliable, ros_context  # noqa: E402
 from xen_core.errors import XenError  # noqa: E402
 from xen_core.fusion.kalman import XenFusion  # noqa: E402
 from xen_core.scores.calibration import Calibration, ExpertCalibration  # noqa: E402
@@ -33,51 +32,34 @@ def row(k: int) -> dict[str, float]:
             "beh": 0.2 + 0.01 * (k % 3)}
 
 
-class Harness:
+class Harness(InProcess):
     """A FusionNode and a test node (score, calibration and /clock publishers; output subscribers)."""
 
     def __init__(self, overrides: dict | None = None, calibration: Calibration | None = None,
                  sim_time: bool = False) -> None:
         from diagnostic_msgs.msg import DiagnosticArray
-        from rclpy.executors import SingleThreadedExecutor
         from rclpy.parameter import Parameter
-        from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
         from rosgraph_msgs.msg import Clock
         from std_msgs.msg import Bool, Float32, String
 
         from xen_ros.nodes.fusion_node import FusionNode
 
-        self.ctx = rclpy.Context()
-        rclpy.init(context=self.ctx)
+        super().__init__("xen_fusion_test_io")
         ov = {"max_wait": 2.0, "stale_after": 100.0, **(overrides or {})}
         if sim_time:
             ov["use_sim_time"] = True
-        self.io = rclpy.create_node("xen_fusion_test_io", context=self.ctx)
         self.clock_pub = self.io.create_publisher(Clock, "/clock", 10)
         self.fusion = FusionNode(calibration=calibration, context=self.ctx,
                                  parameter_overrides=[Parameter(k, value=v) for k, v in ov.items()])
-        q = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE)
-        latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
-                             durability=DurabilityPolicy.TRANSIENT_LOCAL)
-        self.score_pubs = {s: self.io.create_publisher(DiagnosticArray, f"xen/{s}/scores", q) for s in SOURCES}
-        self.cal_pubs = {s: self.io.create_publisher(String, f"xen/{s}/calibration", latched) for s in SOURCES}
-        self.states, self.alarms, self.scores, self.diags = [], [], [], []
-        self.io.create_subscription(DiagnosticArray, "xen/fusion/state", self.states.append, q)
-        self.io.create_subscription(Bool, "anomaly_alarm", lambda m: self.alarms.append(m.data), latched)
-        self.io.create_subscription(Float32, "anomaly_score", lambda m: self.scores.append(m.data), q)
-        self.io.create_subscription(DiagnosticArray, "diagnostics", self.diags.append, q)
-        self.ex = SingleThreadedExecutor(context=self.ctx)
-        self.ex.add_node(self.fusion)
-        self.ex.add_node(self.io)
+        q = reliable(100)
+        self.score_pubs = {s: self.publisher(DiagnosticArray, f"xen/{s}/scores", q) for s in SOURCES}
+        self.cal_pubs = {s: self.publisher(String, f"xen/{s}/calibration", latched()) for s in SOURCES}
+        self.states = self.collect(DiagnosticArray, "xen/fusion/state", q)
+        self.alarms = self.collect(Bool, "anomaly_alarm", latched(), lambda m: m.data)
+        self.scores = self.collect(Float32, "anomaly_score", q, lambda m: m.data)
+        self.diags = self.collect(DiagnosticArray, "diagnostics", q)
+        self.add(self.fusion, self.io)
         assert self.spin_until(lambda: all(p.get_subscription_count() for p in self.score_pubs.values()), 10.0)
-
-    def spin_until(self, cond, timeout: float = 20.0) -> bool:
-        t_end = time.monotonic() + timeout
-        while time.monotonic() < t_end:
-            if cond():
-                return True
-            self.ex.spin_once(timeout_sec=0.02)
-        return bool(cond())
 
     def set_clock(self, t: float) -> None:
         from builtin_interfaces.msg import Time
@@ -88,25 +70,25 @@ class Harness:
         assert self.spin_until(lambda: self.fusion.now_ns() == ns), f"clock {t} not received"
 
     def publish_calibrations(self, c: Calibration, sources=SOURCES) -> None:
-        from xen_ros import conversions as cv
+        from xen_ros.messages.calibration import calibration_to_msg
 
         for s in sources:
-            self.cal_pubs[s].publish(cv.calibration_to_msg(c, SOURCES[s]))
+            self.cal_pubs[s].publish(calibration_to_msg(c, SOURCES[s]))
 
     def publish(self, src: str, stamp: int, values: dict[str, float]) -> None:
-        from xen_ros import conversions as cv
+        from xen_ros.messages.diagnostics import scores_to_diagnostic, ScoreValue
 
-        self.score_pubs[src].publish(cv.scores_to_diagnostic(
-            stamp, "camera", {c: cv.ScoreValue(values[c]) for c in SOURCES[src]}))
+        self.score_pubs[src].publish(scores_to_diagnostic(
+            stamp, "camera", {c: ScoreValue(values[c]) for c in SOURCES[src]}))
 
     def frame(self, k: int, stamp: int | None = None) -> None:
         for s in SOURCES:
             self.publish(s, k * FRAME if stamp is None else stamp, row(k))
 
     def state(self, i: int):
-        from xen_ros import conversions as cv
+        from xen_ros.messages.diagnostics import msg_to_fusion_state
 
-        return cv.msg_to_fusion_state(self.states[i])
+        return msg_to_fusion_state(self.states[i])
 
     def fused(self):
         return [self.state(i) for i in range(len(self.states)) if self.state(i)[1]["fused"]]
@@ -119,25 +101,10 @@ class Harness:
                     out.append((s.level, s.message, {kv.key: kv.value for kv in s.values}))
         return out
 
-    def close(self) -> None:
-        self.ex.shutdown()
-        self.fusion.destroy_node()
-        self.io.destroy_node()
-        rclpy.shutdown(context=self.ctx)
-
 
 @pytest.fixture()
-def harness(request):
-    hs = []
-
-    def make(**kw):
-        h = Harness(**kw)
-        hs.append(h)
-        return h
-
-    yield make
-    for h in hs:
-        h.close()
+def harness():
+    yield from closing(Harness)
 
 
 def offline(n: int, c: Calibration):
@@ -149,40 +116,41 @@ def offline(n: int, c: Calibration):
 def test_calibration_message_round_trip():
     from std_msgs.msg import String
 
-    from xen_ros import conversions as cv
+    from xen_ros.messages.calibration import calibration_to_msg, msg_to_calibration
+    from xen_ros.messages.common import ConversionError
 
-    m = cv.calibration_to_msg(cal(), ("ffp", "str"))
-    back = cv.msg_to_calibration(m)
+    m = calibration_to_msg(cal(), ("ffp", "str"))
+    back = msg_to_calibration(m)
     assert set(back.experts) == {"ffp", "str"} and back.experts["ffp"] == cal().experts["ffp"]
     # every low-pass setting travels with the columns (the start was dropped once: online != offline)
     import dataclasses
 
     lp = dataclasses.replace(cal(), lowpass_cutoff=1.0, lowpass_start="steady")
-    back = cv.msg_to_calibration(cv.calibration_to_msg(lp, ("ffp",)))
+    back = msg_to_calibration(calibration_to_msg(lp, ("ffp",)))
     assert (back.lowpass_cutoff, back.lowpass_start, back.alpha, back.fs) == (1.0, "steady", lp.alpha, lp.fs)
-    with pytest.raises(cv.ConversionError) as e:
-        cv.msg_to_calibration(String(data="{not json"))
+    with pytest.raises(ConversionError) as e:
+        msg_to_calibration(String(data="{not json"))
     assert e.value.reason == "calibration"
-    with pytest.raises(cv.ConversionError):
-        cv.msg_to_calibration(String(data='{"experts": {"zzz": {}}}'))
+    with pytest.raises(ConversionError):
+        msg_to_calibration(String(data='{"experts": {"zzz": {}}}'))
     with pytest.raises(XenError):
-        cv.calibration_to_msg(Calibration({"ffp": cal().experts["ffp"]}), ("ffp", "str"))
+        calibration_to_msg(Calibration({"ffp": cal().experts["ffp"]}), ("ffp", "str"))
 
 
 def test_heartbeat_state_round_trip():
     from diagnostic_msgs.msg import DiagnosticStatus
 
-    from xen_ros import conversions as cv
+    from xen_ros.messages.diagnostics import fusion_state_to_msg, msg_to_fusion_state
 
-    m = cv.fusion_state_to_msg(7, "cam", None, True, ("scene",), health="blind", stale=("scene",),
+    m = fusion_state_to_msg(7, "cam", None, True, ("scene",), health="blind", stale=("scene",),
                                experts=("ffp", "str"), threshold=1.25)
     assert m.status[0].level == DiagnosticStatus.ERROR
-    stamp, st = cv.msg_to_fusion_state(m)
+    stamp, st = msg_to_fusion_state(m)
     assert stamp == 7 and st["fused"] is False and st["health"] == "blind" and st["alarm"] is True
     assert np.isnan(st["score"]) and np.isnan(st["x_ffp"]) and st["threshold"] == 1.25
     assert st["contributed"] == () and st["missing"] == ("scene",) and st["stale"] == ("scene",)
     with pytest.raises(XenError):
-        cv.fusion_state_to_msg(7, "cam", None, False, health="fine")
+        fusion_state_to_msg(7, "cam", None, False, health="fine")
 
 
 # ----------------------------------------------------------------------------------------------- calibration
@@ -348,17 +316,13 @@ def test_int_for_float_in_a_yaml_params_file(tmp_path):
 
     p = tmp_path / "params.yaml"
     p.write_text("fusion:\n  ros__parameters:\n    max_wait: 1\n    stale_after: 2\n    alarm_when_blind: hold\n")
-    ctx = rclpy.Context()
-    rclpy.init(context=ctx, args=["--ros-args", "--params-file", str(p)])
-    try:
+    with ros_context(["--ros-args", "--params-file", str(p)]) as ctx:
         node = FusionNode(calibration=cal(), context=ctx)
         try:
             assert node.aligner.max_wait == 1.0 and node.aligner.stale_after == 2.0
             assert node.alarm_when_blind == "hold"
         finally:
             node.destroy_node()
-    finally:
-        rclpy.shutdown(context=ctx)
 
 
 # ----------------------------------------------------------------------------------------------- multi-rate
@@ -366,7 +330,7 @@ def test_slow_expert_never_holds_the_others_back_beyond_its_period(harness):
     """Issue 18, on a simulated clock (no timed assertion): with ``period_wait`` 1 and ``max_wait`` 30 s, a
     frame waits for the scene expert (period 2, said in its score messages) 0.2 s, not 30; its score of the
     last frame is still fresh (health ok); its late score is fused into the next frame while fresh."""
-    from xen_ros import conversions as cv
+    from xen_ros.messages.diagnostics import scores_to_diagnostic, ScoreValue
 
     h = harness(calibration=cal(), sim_time=True,
                 overrides={"max_wait": 30.0, "period_wait": 1.0, "stale_after": 100.0})
@@ -374,8 +338,8 @@ def test_slow_expert_never_holds_the_others_back_beyond_its_period(harness):
     base = int(t0 * 1e9)
 
     def scene(k: int, scored: bool = True) -> None:
-        vals = {c: cv.ScoreValue(row(k)[c] if scored else None) for c in SOURCES["scene"]}
-        h.score_pubs["scene"].publish(cv.scores_to_diagnostic(base + k * FRAME, "camera", vals, "",
+        vals = {c: ScoreValue(row(k)[c] if scored else None) for c in SOURCES["scene"]}
+        h.score_pubs["scene"].publish(scores_to_diagnostic(base + k * FRAME, "camera", vals, "",
                                                               {"period": 2}))
 
     def boxes(k: int) -> None:  # received at the current node clock

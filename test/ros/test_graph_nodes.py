@@ -12,30 +12,16 @@ import pytest
 
 rclpy = pytest.importorskip("rclpy", reason="rclpy (ros-jazzy-rclpy) not importable")
 
+from ros_harness import closing, level_name as _lv, ros_context  # noqa: E402
 from test_fusion_node import Harness, _p, cal  # noqa: E402
 from test_ros_nodes import FakeInteraction, Graph, make_clip  # noqa: E402
 
 pytestmark = pytest.mark.ros
 
-LEVEL = {0: "OK", 1: "WARN", 2: "ERROR", 3: "STALE"}
-
-
-def _lv(level) -> str:
-    return LEVEL[int.from_bytes(level, "little") if isinstance(level, bytes) else int(level)]
-
 
 @pytest.fixture()
 def harness():
-    hs = []
-
-    def make(**kw):
-        h = Harness(**kw)
-        hs.append(h)
-        return h
-
-    yield make
-    for h in hs:
-        h.close()
+    yield from closing(Harness)
 
 
 # ----------------------------------------------------------------------------------------------- parameters
@@ -96,7 +82,7 @@ def test_lifecycle_transitions_of_a_managed_expert_and_fusion():
     from rclpy.qos import QoSProfile, ReliabilityPolicy
     from sensor_msgs.msg import PointCloud2
 
-    from xen_ros import conversions as cv
+    from xen_ros.messages.boxes import Boxes, boxes_to_cloud
     from xen_ros.nodes.expert_node import GenericExpertNode
     from xen_ros.nodes.fusion_node import FusionNode
 
@@ -123,7 +109,7 @@ def test_lifecycle_transitions_of_a_managed_expert_and_fusion():
         return bool(cond())
 
     def send(k):
-        pub.publish(cv.boxes_to_cloud(cv.Boxes.from_pixels([(1, 3 + k, 4, 5, 6)]), k * 100_000_000))
+        pub.publish(boxes_to_cloud(Boxes.from_pixels([(1, 3 + k, 4, 5, 6)]), k * 100_000_000))
 
     try:
         assert inter.lifecycle_state() == "unconfigured" and fusion.lifecycle_state() == "unconfigured"
@@ -173,17 +159,13 @@ def test_configure_error_of_a_managed_node_is_one_line_and_stays_unconfigured(tm
 
     bad = tmp_path / "bad.pt"
     bad.write_bytes(b"not a checkpoint")
-    ctx = rclpy.Context()
-    rclpy.init(context=ctx)
-    try:
+    with ros_context() as ctx:
         n = GenericExpertNode("interaction", context=ctx, parameter_overrides=[
             Parameter("autostart", value=False), Parameter("checkpoint", value=str(bad))])
         assert n.trigger_configure() == TransitionCallbackReturn.FAILURE
         assert n.lifecycle_state() == "unconfigured" and n.config_error is not None
         assert "\n" not in str(n.config_error)
         n.destroy_node()
-    finally:
-        rclpy.shutdown(context=ctx)
 
 
 # ----------------------------------------------------------------------------------------------- box inputs
@@ -192,18 +174,19 @@ def test_empty_pointcloud_is_a_frame_without_objects():
     message; int and beh score it as a frame with no boxes, exactly like xen's own empty cloud."""
     from sensor_msgs.msg import PointCloud2
 
-    from xen_ros import conversions as cv
+    from xen_ros.messages.boxes import Boxes, boxes_to_cloud
+    from xen_ros.messages.diagnostics import msg_to_fusion_state
 
     frames, boxes = make_clip(6)
     runs = []
-    for empty in (lambda s: cv.boxes_to_cloud(cv.Boxes(), s), lambda s: _bare_cloud(PointCloud2(), s)):
+    for empty in (lambda s: boxes_to_cloud(Boxes(), s), lambda s: _bare_cloud(PointCloud2(), s)):
         g = Graph()
         try:
             for k, (rgb, fb) in enumerate(zip(frames, boxes)):
                 s = k * 100_000_000
                 g.publish(k, rgb, fb, cloud=empty(s) if k == 3 else None)
                 assert g.spin_until(lambda: len(g.states) > k, 10.0), f"frame {k} not fused"
-            st = [cv.msg_to_fusion_state(m)[1] for m in g.states]
+            st = [msg_to_fusion_state(m)[1] for m in g.states]
             assert g.inter.bad_counts.get("fields", 0) == 0 and g.beh.bad_counts.get("fields", 0) == 0
             assert {"int", "beh"} <= set(st[3]["contributed"]), st[3]
             runs.append([(x["x_int"], x["x_beh"]) for x in st])
@@ -213,16 +196,16 @@ def test_empty_pointcloud_is_a_frame_without_objects():
 
 
 def _bare_cloud(msg, stamp_ns: int):
-    from xen_ros import conversions as cv
+    from xen_ros.messages.common import ns_to_stamp
 
-    msg.header.stamp = cv.ns_to_stamp(stamp_ns)
+    msg.header.stamp = ns_to_stamp(stamp_ns)
     return msg
 
 
 def test_one_nan_box_warns_for_the_window_not_forever():
     """One NaN box: the box experts WARN for ``diagnostics_window`` seconds, then OK (the lifetime count stays
     in the values). Before: WARN for the rest of the run."""
-    from xen_ros import conversions as cv
+    from xen_ros.messages.boxes import Boxes, boxes_to_cloud
 
     g = Graph(overrides={"diagnostics_window": 0.5})
     try:
@@ -230,7 +213,7 @@ def test_one_nan_box_warns_for_the_window_not_forever():
         frames, boxes = make_clip(3)
         for k, (rgb, fb) in enumerate(zip(frames, boxes)):
             s = k * 100_000_000
-            cloud = cv.boxes_to_cloud(cv.Boxes.from_pixels([(1, math.nan, 1, 1, 1), (2, 5, 5, 2, 2)]), s) \
+            cloud = boxes_to_cloud(Boxes.from_pixels([(1, math.nan, 1, 1, 1), (2, 5, 5, 2, 2)]), s) \
                 if k == 1 else None
             g.publish(k, rgb, fb, cloud=cloud)
             assert g.spin_until(lambda: len(g.states) > k, 10.0)
@@ -251,7 +234,9 @@ def test_boxes_before_the_first_camera_info_are_scored():
     from sensor_msgs.msg import CameraInfo, PointCloud2
     from rclpy.qos import QoSProfile, ReliabilityPolicy
 
-    from xen_ros import conversions as cv
+    from xen_ros.messages.boxes import Boxes, boxes_to_cloud
+    from xen_ros.messages.diagnostics import msg_to_fusion_state
+    from xen_ros.messages.images import rgb_to_image
 
     frames, boxes = make_clip(5)
     ref = Graph()  # with the sizes as parameters: the reference
@@ -259,7 +244,7 @@ def test_boxes_before_the_first_camera_info_are_scored():
         for k, (rgb, fb) in enumerate(zip(frames, boxes)):
             ref.publish(k, rgb, fb)
             assert ref.spin_until(lambda: len(ref.states) > k, 10.0)
-        want = [cv.msg_to_fusion_state(m)[1] for m in ref.states]
+        want = [msg_to_fusion_state(m)[1] for m in ref.states]
     finally:
         ref.close()
     g = Graph(overrides={"image_width": 0, "image_height": 0})
@@ -275,13 +260,13 @@ def test_boxes_before_the_first_camera_info_are_scored():
 
         for k, (rgb, fb) in enumerate(zip(frames, boxes)):
             s = k * 100_000_000
-            g.box_pub.publish(cv.boxes_to_cloud(cv.Boxes.from_pixels([(t, *b) for t, b in fb.items()]), s))
+            g.box_pub.publish(boxes_to_cloud(Boxes.from_pixels([(t, *b) for t, b in fb.items()]), s))
             if k == 0:  # the boxes of frame 0 reach the expert before its camera_info
                 assert g.spin_until(lambda: len(g.inter.boxes_in.waiting) == 1, 5.0)
             info_pub.publish(info(s))
-            g.img_pub.publish(cv.rgb_to_image(rgb, s))
+            g.img_pub.publish(rgb_to_image(rgb, s))
             assert g.spin_until(lambda: len(g.states) > k, 10.0), f"frame {k} not fused"
-        got = [cv.msg_to_fusion_state(m)[1] for m in g.states]
+        got = [msg_to_fusion_state(m)[1] for m in g.states]
         assert g.inter.bad_counts.get("no_image_size", 0) == 0
         assert [x["contributed"] for x in got] == [x["contributed"] for x in want]
         assert [x["x_int"] for x in got] == [x["x_int"] for x in want]
@@ -295,9 +280,7 @@ def test_message_lost_is_counted_at_the_input():
     from xen_ros.nodes.expert_node import GenericExpertNode
     from test_ros_nodes import FakeScene
 
-    ctx = rclpy.Context()
-    rclpy.init(context=ctx)
-    try:
+    with ros_context() as ctx:
         n = GenericExpertNode("scene", scorer=FakeScene(), context=ctx)
 
         class Info:
@@ -307,5 +290,3 @@ def test_message_lost_is_counted_at_the_input():
         level, msg, values = n.diagnostics_values()
         assert n.bad_counts["message_lost"] == 2 and level == "warn" and "message_lost" in msg
         n.destroy_node()
-    finally:
-        rclpy.shutdown(context=ctx)

@@ -22,17 +22,10 @@ import pytest
 
 pytest.importorskip("rclpy", reason="rclpy (ros-jazzy-rclpy) not importable")
 
+from ros_harness import gone_within as _gone_within  # noqa: E402
 from test_ros_e2e import _env, _xen, read_fused_csv  # noqa: E402
 
 pytestmark = [pytest.mark.slow, pytest.mark.ros]
-
-
-def _alive(pid: int) -> bool:
-    try:
-        with open(f"/proc/{pid}/stat") as f:
-            return f.read().split(")")[-1].split()[0] != "Z"
-    except OSError:
-        return False
 
 
 def _wait_text(path: Path, pattern: str, n: int, proc: subprocess.Popen, timeout: float = 240.0) -> str:
@@ -49,13 +42,6 @@ def _wait_text(path: Path, pattern: str, n: int, proc: subprocess.Popen, timeout
 
 def _pids(text: str) -> list[int]:
     return [int(p) for p in re.findall(r"started \w+ \(pid (\d+)\)", text)]
-
-
-def _gone_within(pids: list[int], seconds: float = 5.0) -> list[int]:
-    t_end = time.monotonic() + seconds
-    while any(_alive(p) for p in pids) and time.monotonic() < t_end:
-        time.sleep(0.05)
-    return [p for p in pids if _alive(p)]
 
 
 def test_box_experts_only_lockstep_dad_no_image_size_equals_offline(tmp_path, shared_data):

@@ -48,7 +48,8 @@ def test_overlay_node_publishes_one_image_per_fused_frame():
     from sensor_msgs.msg import Image
 
     from test_ros_nodes import Graph, make_clip
-    from xen_ros import conversions as cv
+    from xen_ros.messages.common import stamp_to_ns
+    from xen_ros.messages.images import image_to_rgb
     from xen_ros.nodes.overlay_node import OverlayNode
 
     g = Graph()
@@ -66,8 +67,8 @@ def test_overlay_node_publishes_one_image_per_fused_frame():
             g.publish(k, rgb, fb)
             assert g.spin_until(lambda: len(got) > k, 10.0), f"no overlay for frame {k}"
         assert len(got) == len(g.states) == 6
-        assert [cv.stamp_to_ns(m.header.stamp) for m in got] == [k * 100_000_000 for k in range(6)]
-        img = cv.image_to_rgb(got[-1])
+        assert [stamp_to_ns(m.header.stamp) for m in got] == [k * 100_000_000 for k in range(6)]
+        img = image_to_rgb(got[-1])
         assert img.shape == frames[0].shape and not np.array_equal(img, frames[-1])
     finally:
         g.ex.remove_node(ov)
@@ -79,12 +80,12 @@ def test_overlay_video_writes_an_mp4(tmp_path):
     pytest.importorskip("rclpy")
     import cv2
 
-    from xen_ros import conversions as cv
+    from xen_ros.messages.images import rgb_to_image
     from xen_ros.commands.demo import OverlayVideo
 
     v = OverlayVideo(tmp_path / "demo.mp4", 10.0)
     for k in range(12):
-        v.add(cv.rgb_to_image(np.full((64, 96, 3), 20 * k, np.uint8), k))
+        v.add(rgb_to_image(np.full((64, 96, 3), 20 * k, np.uint8), k))
     v.close()
     cap = cv2.VideoCapture(str(tmp_path / "demo.mp4"))
     n = 0

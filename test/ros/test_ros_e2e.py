@@ -31,6 +31,8 @@ import pytest
 
 pytest.importorskip("rclpy", reason="rclpy (ros-jazzy-rclpy) not importable")
 
+from ros_harness import ros_env, write_params as harness_params  # noqa: E402
+
 pytestmark = [pytest.mark.slow, pytest.mark.ros]
 
 REPO = Path(__file__).resolve().parents[2]
@@ -38,14 +40,9 @@ W, H, FPS = 320, 180, 10.0
 
 
 def _env(tmp: Path, domain: int) -> dict:
-    env = {k: v for k, v in os.environ.items()}
-    # XEN_TEST_DOMAIN_ID pins the domain (a shared machine hands each engineer one).
-    domain = int(os.environ.get("XEN_TEST_DOMAIN_ID", domain))
-    env.update(ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST", ROS_DOMAIN_ID=str(domain), ROS_LOG_DIR=str(tmp / "roslog"),
-               PYTHONPATH=os.pathsep.join([str(REPO / "test" / "ros"), str(REPO), env.get("PYTHONPATH", "")]),
-               PYTHONUNBUFFERED="1")
-    env.pop("FASTRTPS_DEFAULT_PROFILES_FILE", None)  # xen uses its shipped profile
-    return env
+    """:func:`ros_harness.ros_env` on ``domain`` (``XEN_TEST_DOMAIN_ID`` pins it: a shared machine hands each
+    engineer one)."""
+    return ros_env(tmp, domain)
 
 
 def _xen(*args, env, timeout=300, check=True) -> subprocess.CompletedProcess:
@@ -81,14 +78,8 @@ def make_clip(tmp: Path, n: int, seed: int = 0) -> tuple[Path, Path]:
 
 
 def write_params(path: Path, node_params: dict) -> Path:
-    import yaml
-
-    d = yaml.safe_load((REPO / "config" / "xen.yaml").read_text())
-    d["/**"]["ros__parameters"].update(qos_depth=200)
-    for node, p in node_params.items():
-        d[node]["ros__parameters"].update(p)
-    path.write_text(yaml.safe_dump(d))
-    return path
+    """:func:`ros_harness.write_params` with a deep queue (a whole clip may wait for a slow expert)."""
+    return harness_params(path, node_params, qos_depth=200)
 
 
 def fake_graph_on_clip(tmp: Path, n: int, domain: int, max_wait: float, stale_after: float,

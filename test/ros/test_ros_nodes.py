@@ -9,13 +9,13 @@ path ``test_ros_nodes:FakeScene`` ...) when the real experts cannot run.
 from __future__ import annotations
 
 import math
-import time
 
 import numpy as np
 import pytest
 
 rclpy = pytest.importorskip("rclpy", reason="rclpy (ros-jazzy-rclpy) not importable")
 
+from ros_harness import InProcess, reliable  # noqa: E402
 from xen_core.scores.calibration import Calibration, ExpertCalibration  # noqa: E402
 from xen_core.errors import XenError  # noqa: E402
 from xen_core.fusion.kalman import XenFusion  # noqa: E402
@@ -145,18 +145,16 @@ def offline_fused(frames, boxes, w, h, experts=("ffp", "str", "int", "beh")):
     return out, cal
 
 
-class Graph:
+class Graph(InProcess):
     """The four nodes plus a test node in one executor."""
 
     def __init__(self, overrides=None, cal=None):
-        from rclpy.executors import SingleThreadedExecutor
         from rclpy.parameter import Parameter
 
         from xen_ros.nodes.expert_node import GenericExpertNode
         from xen_ros.nodes.fusion_node import FusionNode
 
-        self.ctx = rclpy.Context()
-        rclpy.init(context=self.ctx)
+        super().__init__("xen_test_io")
         ov = {"image_width": 32, "image_height": 18, "qos_depth": 50, "max_wait": 2.0, "stale_after": 100.0,
               **(overrides or {})}
 
@@ -176,46 +174,28 @@ class Graph:
         # cal=False: the fusion gets the calibrations the expert nodes publish (xen/<expert>/calibration)
         self.fusion = FusionNode(calibration=cal or None, context=self.ctx, parameter_overrides=params(
             *common, "max_wait", "stale_after", "alarm_mode", "experts"))
-        self.io = rclpy.create_node("xen_test_io", context=self.ctx)
         from diagnostic_msgs.msg import DiagnosticArray
-        from rclpy.qos import QoSProfile, ReliabilityPolicy
         from sensor_msgs.msg import Image, PointCloud2
         from std_msgs.msg import Float32
 
-        q = QoSProfile(depth=50, reliability=ReliabilityPolicy.RELIABLE)
-        self.img_pub = self.io.create_publisher(Image, "camera/image_raw", q)
-        self.box_pub = self.io.create_publisher(PointCloud2, "tracks", q)
-        self.scores, self.states, self.diags = [], [], []
-        self.io.create_subscription(Float32, "anomaly_score", lambda m: self.scores.append(m.data), q)
-        self.io.create_subscription(DiagnosticArray, "xen/fusion/state", self.states.append, q)
-        self.io.create_subscription(DiagnosticArray, "diagnostics", self.diags.append, q)
-        self.ex = SingleThreadedExecutor(context=self.ctx)
-        for n in (self.scene, self.inter, self.beh, self.fusion, self.io):
-            self.ex.add_node(n)
+        q = reliable(50)
+        self.img_pub = self.publisher(Image, "camera/image_raw", q)
+        self.box_pub = self.publisher(PointCloud2, "tracks", q)
+        self.scores = self.collect(Float32, "anomaly_score", q, lambda m: m.data)
+        self.states = self.collect(DiagnosticArray, "xen/fusion/state", q)
+        self.diags = self.collect(DiagnosticArray, "diagnostics", q)
+        self.add(self.scene, self.inter, self.beh, self.fusion, self.io)
         self.spin_until(lambda: self.img_pub.get_subscription_count() and self.box_pub.get_subscription_count() >= 2,
                         5.0)
 
-    def spin_until(self, cond, timeout):
-        t_end = time.monotonic() + timeout
-        while time.monotonic() < t_end:
-            if cond():
-                return True
-            self.ex.spin_once(timeout_sec=0.02)
-        return bool(cond())
-
     def publish(self, k, rgb, boxes_px, stamp_ns=None, image=None, cloud=None):
-        from xen_ros import conversions as cv
+        from xen_ros.messages.boxes import Boxes, boxes_to_cloud
+        from xen_ros.messages.images import rgb_to_image
 
         stamp = k * 100_000_000 if stamp_ns is None else stamp_ns
-        self.img_pub.publish(image if image is not None else cv.rgb_to_image(rgb, stamp))
-        self.box_pub.publish(cloud if cloud is not None else cv.boxes_to_cloud(
-            cv.Boxes.from_pixels([(t, *b) for t, b in boxes_px.items()]), stamp))
-
-    def close(self):
-        self.ex.shutdown()
-        for n in (self.scene, self.inter, self.beh, self.fusion, self.io):
-            n.destroy_node()
-        rclpy.shutdown(context=self.ctx)
+        self.img_pub.publish(image if image is not None else rgb_to_image(rgb, stamp))
+        self.box_pub.publish(cloud if cloud is not None else boxes_to_cloud(
+            Boxes.from_pixels([(t, *b) for t, b in boxes_px.items()]), stamp))
 
 
 @pytest.fixture()
@@ -226,7 +206,7 @@ def graph():
 
 
 def test_online_equals_offline_frame_by_frame(graph):
-    from xen_ros import conversions as cv
+    from xen_ros.messages.diagnostics import msg_to_fusion_state
 
     frames, boxes = make_clip(12)
     expect, _ = offline_fused(frames, boxes, 32, 18)
@@ -235,7 +215,7 @@ def test_online_equals_offline_frame_by_frame(graph):
         assert graph.spin_until(lambda: len(graph.states) > k, 10.0), f"frame {k} not fused"
     assert len(graph.scores) == len(expect) == 12
     for k, (got, st_msg, exp) in enumerate(zip(graph.scores, graph.states, expect)):
-        stamp, st = cv.msg_to_fusion_state(st_msg)
+        stamp, st = msg_to_fusion_state(st_msg)
         assert stamp == k * 100_000_000
         assert np.float32(got) == np.float32(exp.score)
         assert st["score"] == pytest.approx(exp.score, rel=1e-12, abs=1e-12)
@@ -247,7 +227,7 @@ def test_online_equals_offline_frame_by_frame(graph):
 
 def test_fusion_uses_the_calibrations_the_experts_publish():
     """No calibration given to the fusion: it merges the experts' latched calibration messages."""
-    from xen_ros import conversions as cv
+    from xen_ros.messages.diagnostics import msg_to_fusion_state
 
     g = Graph(cal=False)
     try:
@@ -259,35 +239,37 @@ def test_fusion_uses_the_calibrations_the_experts_publish():
             g.publish(k, rgb, fb)
             assert g.spin_until(lambda: len(g.states) > k, 10.0), f"frame {k} not fused"
         for m, exp in zip(g.states, expect):
-            assert cv.msg_to_fusion_state(m)[1]["score"] == pytest.approx(exp.score, rel=1e-12, abs=1e-12)
+            assert msg_to_fusion_state(m)[1]["score"] == pytest.approx(exp.score, rel=1e-12, abs=1e-12)
     finally:
         g.close()
 
 
 def test_bad_inputs_counted_no_frame_lost(graph):
-    from xen_ros import conversions as cv
+    from xen_ros.messages.boxes import Boxes, boxes_to_cloud
+    from xen_ros.messages.diagnostics import msg_to_fusion_state
+    from xen_ros.messages.images import rgb_to_image
 
     frames, boxes = make_clip(10)
     for k, (rgb, fb) in enumerate(zip(frames, boxes)):
         stamp = k * 100_000_000
         if k == 3:  # a wrong encoding and a NaN box
-            bad = cv.rgb_to_image(rgb, stamp)
+            bad = rgb_to_image(rgb, stamp)
             bad.encoding = "yuv422"
-            graph.publish(k, rgb, fb, image=bad, cloud=cv.boxes_to_cloud(
-                cv.Boxes.from_pixels([(1, math.nan, 1, 1, 1), (2, 5, 5, 2, 2)]), stamp))
+            graph.publish(k, rgb, fb, image=bad, cloud=boxes_to_cloud(
+                Boxes.from_pixels([(1, math.nan, 1, 1, 1), (2, 5, 5, 2, 2)]), stamp))
         elif k == 4:  # a truncated image and 1000 boxes in one frame
-            short = cv.rgb_to_image(rgb, stamp)
+            short = rgb_to_image(rgb, stamp)
             short.data = bytes(short.data[:100])
-            many = cv.Boxes.from_pixels([(i, 16, 9, 1, 1) for i in range(1000)])
-            graph.publish(k, rgb, fb, image=short, cloud=cv.boxes_to_cloud(many, stamp))
+            many = Boxes.from_pixels([(i, 16, 9, 1, 1) for i in range(1000)])
+            graph.publish(k, rgb, fb, image=short, cloud=boxes_to_cloud(many, stamp))
         else:
             if k == 6:  # out-of-order stamps: an image and a box cloud older than the last frame
                 graph.publish(0, frames[0], boxes[0], stamp_ns=450_000_000)
             graph.publish(k, rgb, fb)
         assert graph.spin_until(lambda: len(graph.states) > k, 10.0), f"frame {k} not fused"
-    stamps = [cv.msg_to_fusion_state(m)[0] for m in graph.states]
+    stamps = [msg_to_fusion_state(m)[0] for m in graph.states]
     assert stamps == [k * 100_000_000 for k in range(10)]  # every frame fused, the bad ones too
-    st = [cv.msg_to_fusion_state(m)[1] for m in graph.states]
+    st = [msg_to_fusion_state(m)[1] for m in graph.states]
     assert "ffp" not in st[3]["contributed"] and "ffp" not in st[4]["contributed"]
     assert "int" in st[3]["contributed"] and "ffp" in st[5]["contributed"]
     c = graph.scene.bad_counts
@@ -301,7 +283,7 @@ def test_bad_inputs_counted_no_frame_lost(graph):
 
 
 def test_time_jump_resets_everything(graph):
-    from xen_ros import conversions as cv
+    from xen_ros.messages.diagnostics import msg_to_fusion_state
 
     n = 14  # 1.3 s: the jump back at the loop is more than jump_threshold (1 s)
     frames, boxes = make_clip(n)
@@ -310,7 +292,7 @@ def test_time_jump_resets_everything(graph):
         for k, (rgb, fb) in enumerate(zip(frames, boxes)):
             graph.publish(k, rgb, fb, stamp_ns=5_000_000_000 + k * 100_000_000)
             assert graph.spin_until(lambda: len(graph.states) > loop * n + k, 10.0)
-    got = [cv.msg_to_fusion_state(m)[1] for m in graph.states]
+    got = [msg_to_fusion_state(m)[1] for m in graph.states]
     assert [g["score"] for g in got[n:]] == pytest.approx([g["score"] for g in got[:n]], rel=1e-12)
     assert [g["score"] for g in got[:n]] == pytest.approx([e.score for e in expect], rel=1e-12)
     assert got[n]["reset"] and not got[n + 1]["reset"]
@@ -318,7 +300,7 @@ def test_time_jump_resets_everything(graph):
 
 
 def test_stale_expert_is_named_and_recovers():
-    from xen_ros import conversions as cv
+    from xen_ros.messages.diagnostics import msg_to_fusion_state
 
     g = Graph({"max_wait": 0.3, "stale_after": 0.5})
     try:
@@ -328,7 +310,7 @@ def test_stale_expert_is_named_and_recovers():
             g.publish(k, frames[k], boxes[k])
             assert g.spin_until(lambda: len(g.states) > k, 5.0), f"frame {k} not fused"
             g.spin_until(lambda: False, 0.1)
-        st = [cv.msg_to_fusion_state(m)[1] for m in g.states]
+        st = [msg_to_fusion_state(m)[1] for m in g.states]
         assert all("int" not in s["contributed"] for s in st)
         assert g.fusion.aligner.status["interaction"].stale
         assert "interaction" in g.fusion.diagnostics_values()[1]
@@ -336,7 +318,7 @@ def test_stale_expert_is_named_and_recovers():
         for k in range(15, 30):
             g.publish(k, frames[k], boxes[k])
             assert g.spin_until(lambda: len(g.states) > k, 5.0)
-        st = [cv.msg_to_fusion_state(m)[1] for m in g.states]
+        st = [msg_to_fusion_state(m)[1] for m in g.states]
         assert not g.fusion.aligner.status["interaction"].stale
         assert "int" in st[-1]["contributed"]
     finally:
@@ -345,18 +327,20 @@ def test_stale_expert_is_named_and_recovers():
 
 def test_scores_in_one_grid_cell_are_one_frame(graph):
     """The scene expert lost the on-grid image and scored the next one (33 ms later): still one frame."""
-    from xen_ros import conversions as cv
+    from xen_ros.messages.boxes import Boxes, boxes_to_cloud
+    from xen_ros.messages.diagnostics import msg_to_fusion_state
+    from xen_ros.messages.images import rgb_to_image
 
     frames, boxes = make_clip(6)
     for k, (rgb, fb) in enumerate(zip(frames, boxes)):
         t = k * 100_000_000
-        graph.img_pub.publish(cv.rgb_to_image(rgb, t + 33_000_000))
-        graph.box_pub.publish(cv.boxes_to_cloud(cv.Boxes.from_pixels([(i, *b) for i, b in fb.items()]), t))
+        graph.img_pub.publish(rgb_to_image(rgb, t + 33_000_000))
+        graph.box_pub.publish(boxes_to_cloud(Boxes.from_pixels([(i, *b) for i, b in fb.items()]), t))
         assert graph.spin_until(lambda: len(graph.states) > k, 10.0), f"frame {k} not fused"
     graph.spin_until(lambda: False, 0.5)
     assert len(graph.states) == 6  # not 12 half-frames
     for k, m in enumerate(graph.states):
-        stamp, st = cv.msg_to_fusion_state(m)
+        stamp, st = msg_to_fusion_state(m)
         assert round(stamp * 1e-8) == k
-    _, last = cv.msg_to_fusion_state(graph.states[-1])
+    _, last = msg_to_fusion_state(graph.states[-1])
     assert set(last["contributed"]) == {"ffp", "str", "int", "beh"}

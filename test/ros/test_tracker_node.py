@@ -1,7 +1,6 @@
 """The ``tracker`` node: a camera topic alone drives a box expert (tracker node + interaction expert node)."""
 from __future__ import annotations
 
-import time
 
 import cv2
 import numpy as np
@@ -11,6 +10,7 @@ rclpy = pytest.importorskip("rclpy", reason="rclpy (ros-jazzy-rclpy) not importa
 pytest.importorskip("onnxruntime", reason="onnxruntime not installed")
 pytest.importorskip("trackers", reason="trackers not installed")
 
+from ros_harness import InProcess, reliable  # noqa: E402
 from xen_core.inputs.detect import Detections  # noqa: E402
 from xen_core.inputs.track import Tracker  # noqa: E402
 
@@ -37,13 +37,11 @@ def scripted_frames(n: int) -> list[np.ndarray]:
     return out
 
 
-class Rig:
+class Rig(InProcess):
     """Tracker node + interaction expert node (real scorer, shipped weights) + a test node, one executor."""
 
     def __init__(self, tracker: Tracker) -> None:
-        from rclpy.executors import SingleThreadedExecutor
         from rclpy.parameter import Parameter
-        from rclpy.qos import QoSProfile, ReliabilityPolicy
 
         from diagnostic_msgs.msg import DiagnosticArray
         from sensor_msgs.msg import Image, PointCloud2
@@ -51,47 +49,27 @@ class Rig:
         from xen_ros.nodes.expert_node import GenericExpertNode
         from xen_ros.nodes.tracker_node import TrackerNode
 
-        self.ctx = rclpy.Context()
-        rclpy.init(context=self.ctx)
+        super().__init__("xen_test_tracker_io")
         self.tracker = TrackerNode(tracker=tracker, context=self.ctx,
                                    parameter_overrides=[Parameter("qos_depth", value=50)])
         self.expert = GenericExpertNode(
             "interaction", scorer=InteractionScorer.from_checkpoint(None), context=self.ctx,
             parameter_overrides=[Parameter("image_width", value=640), Parameter("image_height", value=360),
                                  Parameter("qos_depth", value=50), Parameter("boxes_type", value="pointcloud2")])
-        self.io = rclpy.create_node("xen_test_tracker_io", context=self.ctx)
-        q = QoSProfile(depth=50, reliability=ReliabilityPolicy.RELIABLE)
-        self.img_pub = self.io.create_publisher(Image, "camera/image_raw", q)
-        self.clouds: list = []
-        self.scores: list = []
-        self.io.create_subscription(PointCloud2, "tracks", self.clouds.append, q)
-        self.io.create_subscription(DiagnosticArray, "xen/interaction/scores", self.scores.append, q)
-        self.ex = SingleThreadedExecutor(context=self.ctx)
-        for n in (self.tracker, self.expert, self.io):
-            self.ex.add_node(n)
+        q = reliable(50)
+        self.img_pub = self.publisher(Image, "camera/image_raw", q)
+        self.clouds = self.collect(PointCloud2, "tracks", q)
+        self.scores = self.collect(DiagnosticArray, "xen/interaction/scores", q)
+        self.add(self.tracker, self.expert, self.io)
         assert self.spin_until(lambda: self.img_pub.get_subscription_count() >= 1
                                and self.tracker.pub.get_subscription_count() >= 2, 10.0)
 
-    def spin_until(self, cond, timeout: float) -> bool:
-        t_end = time.monotonic() + timeout
-        while time.monotonic() < t_end:
-            if cond():
-                return True
-            self.ex.spin_once(timeout_sec=0.02)
-        return bool(cond())
-
-    def close(self) -> None:
-        self.ex.shutdown()
-        for n in (self.tracker, self.expert, self.io):
-            n.destroy_node()
-        rclpy.shutdown(context=self.ctx)
-
 
 def _publish_and_collect(rig: Rig, frames: list[np.ndarray], period_ns: int, timeout: float) -> int:
-    from xen_ros import conversions as cv
+    from xen_ros.messages.images import rgb_to_image
 
     for k, f in enumerate(frames):
-        rig.img_pub.publish(cv.rgb_to_image(f, k * period_ns))
+        rig.img_pub.publish(rgb_to_image(f, k * period_ns))
         # Let the tracker take each image before the next (best-effort QoS drops a backlog).
         rig.spin_until(lambda: rig.tracker.meters.get("in") is not None and rig.tracker.meters["in"].total >= k + 1,
                        timeout)
@@ -101,7 +79,9 @@ def _publish_and_collect(rig: Rig, frames: list[np.ndarray], period_ns: int, tim
 
 
 def test_camera_alone_drives_the_interaction_expert():
-    from xen_ros import conversions as cv
+    from xen_ros.messages.boxes import cloud_to_boxes
+    from xen_ros.messages.common import stamp_to_ns
+    from xen_ros.messages.diagnostics import diagnostic_to_scores
 
     frames = scripted_frames(16)
     rig = Rig(Tracker(ContentScript(), method="botsort"))
@@ -109,10 +89,10 @@ def test_camera_alone_drives_the_interaction_expert():
         expected = _publish_and_collect(rig, frames, 50_000_000, 20.0)  # a 20 Hz camera
         assert expected == 8
         # One cloud per model-rate (10 Hz grid) frame, stamped with the image stamp: every other image.
-        stamps = [cv.stamp_to_ns(c.header.stamp) for c in rig.clouds]
+        stamps = [stamp_to_ns(c.header.stamp) for c in rig.clouds]
         assert stamps == [k * 100_000_000 for k in range(8)]
         assert rig.tracker.skipped == 8
-        boxes = [cv.cloud_to_boxes(c) for c in rig.clouds]
+        boxes = [cloud_to_boxes(c) for c in rig.clouds]
         # min_hits 2 -> from the second kept frame on both cars, with stable IDs and class car (COCO 2).
         assert all(len(b) == 2 for b in boxes[1:]), [len(b) for b in boxes]
         assert {tuple(sorted(b.track_id.tolist())) for b in boxes[1:]} == {(1, 2)}
@@ -122,7 +102,7 @@ def test_camera_alone_drives_the_interaction_expert():
         i = int(np.argmin(last.xywh[:, 0]))
         np.testing.assert_allclose(last.xywh[i], [130 + 4 * 14, 220, 60, 40], atol=1e-3)
         # The expert scored every cloud, and produced a valid interaction score once it had history.
-        got = [cv.diagnostic_to_scores(m) for m in rig.scores]
+        got = [diagnostic_to_scores(m) for m in rig.scores]
         assert [s for s, _ in got] == stamps
         assert any(v.get("int") is not None for _, v in got)
     finally:
@@ -130,21 +110,22 @@ def test_camera_alone_drives_the_interaction_expert():
 
 
 def test_time_jump_resets_the_tracker():
-    from xen_ros import conversions as cv
+    from xen_ros.messages.boxes import cloud_to_boxes
+    from xen_ros.messages.images import rgb_to_image
 
     frames = scripted_frames(6)
     rig = Rig(Tracker(ContentScript(), method="sort"))
     try:
         for k, f in enumerate(frames):
-            rig.img_pub.publish(cv.rgb_to_image(f, (100 + k) * 100_000_000))
+            rig.img_pub.publish(rgb_to_image(f, (100 + k) * 100_000_000))
             rig.spin_until(lambda: len(rig.clouds) >= k + 1, 10.0)
-        ids_before = {int(t) for c in rig.clouds for t in cv.cloud_to_boxes(c).track_id}
+        ids_before = {int(t) for c in rig.clouds for t in cloud_to_boxes(c).track_id}
         n = len(rig.clouds)
         for k, f in enumerate(frames[:3]):  # a bag loop: the stamps go back by 10 s
-            rig.img_pub.publish(cv.rgb_to_image(f, k * 100_000_000))
+            rig.img_pub.publish(rgb_to_image(f, k * 100_000_000))
             rig.spin_until(lambda: len(rig.clouds) >= n + k + 1, 10.0)
         assert rig.tracker.resets == 1
-        after = [cv.cloud_to_boxes(c) for c in rig.clouds[n:]]
+        after = [cloud_to_boxes(c) for c in rig.clouds[n:]]
         assert len(after[0]) == 0  # a fresh tracker: nothing confirmed on its first frame
         assert {int(t) for b in after for t in b.track_id} <= ids_before and ids_before == {1, 2}
     finally:
@@ -152,17 +133,18 @@ def test_time_jump_resets_the_tracker():
 
 
 def test_real_detector_on_dad_frames_gives_cars(shared_data):
-    from xen_ros import conversions as cv
+    from xen_ros.messages.boxes import cloud_to_boxes
+    from xen_ros.messages.images import rgb_to_image
 
     clip = shared_data / "dad" / "000478"
     frames = [cv2.cvtColor(cv2.imread(str(clip / f"{k:03d}.jpg")), cv2.COLOR_BGR2RGB) for k in range(1, 5)]
     rig = Rig(Tracker(method="botsort"))
     try:
         for k, f in enumerate(frames):
-            rig.img_pub.publish(cv.rgb_to_image(f, k * 100_000_000))
+            rig.img_pub.publish(rgb_to_image(f, k * 100_000_000))
             rig.spin_until(lambda: len(rig.clouds) >= k + 1, 60.0)
         assert len(rig.clouds) == 4
-        last = cv.cloud_to_boxes(rig.clouds[-1])
+        last = cloud_to_boxes(rig.clouds[-1])
         assert len(last) >= 3 and set(last.class_id.tolist()) <= {0, 1, 2, 3, 5, 7}
         assert (last.xywh[:, 0] > 0).all() and (last.xywh[:, 0] < 640).all()
     finally:

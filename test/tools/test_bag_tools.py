@@ -2,7 +2,6 @@
 ``to-csv`` writes what the bag holds."""
 from __future__ import annotations
 
-import os
 import signal
 import subprocess
 import sys
@@ -15,22 +14,11 @@ import pytest
 
 pytest.importorskip("rclpy", reason="rclpy (ros-jazzy-rclpy) not importable")
 
+from ros_harness import ros_env  # noqa: E402
 from xen_core.errors import XenError  # noqa: E402
 from xen_ros.tools import bag  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[2]
-
-
-def ros_env(tmp: Path) -> dict[str, str]:
-    """The child environment: localhost discovery, this engineer's domain, a temp log dir."""
-    env = dict(os.environ)
-    env.update(ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST", ROS_DOMAIN_ID=os.environ.get("XEN_TEST_DOMAIN", "28"),
-               ROS_LOG_DIR=str(tmp / "roslog"), PYTHONUNBUFFERED="1",
-               PYTHONPATH=os.pathsep.join([str(REPO), env.get("PYTHONPATH", "")]))
-    if Path(sys.executable).resolve().parents[1] != Path(sys.prefix).resolve():  # another venv's python
-        env.pop("_ROS_WHEELS_BOOTSTRAP_COMPLETE", None)
-        env.pop("LD_LIBRARY_PATH", None)
-    return env
 
 
 class Lines:
@@ -156,7 +144,7 @@ def _fusion_only_bag(path: Path, n: int = 3) -> None:
     from rclpy.serialization import serialize_message
 
     from xen_core.fusion.kalman import FusionStep
-    from xen_ros import conversions as cv
+    from xen_ros.messages.diagnostics import fusion_state_to_msg
 
     w = bag.open_writer(path)
     try:
@@ -164,7 +152,7 @@ def _fusion_only_bag(path: Path, n: int = 3) -> None:
         for k in range(n):
             stamp = k * 100_000_000  # 10 Hz
             step = FusionStep(0.5 * k, 1.0, 0.5 * k > 1.0, {"ffp": 0.1 * k}, {"ffp": 0.2 * k}, ("ffp",))
-            w.write(conn, stamp, serialize_message(cv.fusion_state_to_msg(stamp, "cam", step, step.alarm)))
+            w.write(conn, stamp, serialize_message(fusion_state_to_msg(stamp, "cam", step, step.alarm)))
     finally:
         w.close()
 

@@ -297,13 +297,9 @@ def _owner_graph(tmp: Path, env: dict):
 
 
 def _alive(pid: int) -> bool:
-    import os
+    from ros_harness import alive
 
-    try:
-        with open(f"/proc/{pid}/stat") as f:
-            return f.read().split(")")[-1].split()[0] != "Z"
-    except OSError:
-        return False
+    return alive(pid)
 
 
 @pytest.mark.parametrize("sig", ["SIGHUP", "SIGTERM", "SIGINT", "SIGKILL"])

@@ -11,7 +11,7 @@ from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSCompatibility, QoSPro
                        ReliabilityPolicy, qos_check_compatible)
 
 from xen_core.errors import XenError  # noqa: E402
-from xen_ros.conversions import QOS_KINDS, qos_compatible, subscription_qos  # noqa: E402
+from xen_ros.messages.qos import qos_compatible, QOS_KINDS, subscription_qos  # noqa: E402
 
 R, D = ReliabilityPolicy, DurabilityPolicy
 PUBLISHERS = [QoSProfile(depth=10, reliability=r, durability=d)

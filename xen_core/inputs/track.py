@@ -49,7 +49,7 @@ class TrackedBox:
     score: float
 
     def cxcywh(self) -> tuple[float, float, float, float]:
-        """Centre and size in pixels (the box-cloud convention of ``xen_ros.conversions``)."""
+        """Centre and size in pixels (the box-cloud convention of ``xen_ros.messages.boxes``)."""
         x1, y1, x2, y2 = self.xyxy
         return (x1 + x2) / 2, (y1 + y2) / 2, x2 - x1, y2 - y1
 

@@ -19,7 +19,7 @@ from pathlib import Path
 
 from xen_core.errors import XenError
 
-from xen_core.inputs.bundled import DEMO_CLIP, DEMO_DIR, DEMO_TRACKS  # noqa: F401
+from xen_core.inputs.bundled import DEMO_CLIP, DEMO_TRACKS
 from xen_ros.tools.install import ros_env
 
 
@@ -145,7 +145,7 @@ class OverlayVideo:
     def add(self, msg) -> None:
         import cv2
 
-        from xen_ros.conversions import image_to_rgb
+        from xen_ros.messages.images import image_to_rgb
 
         rgb = image_to_rgb(msg)
         if self.writer is None:
@@ -175,7 +175,7 @@ def _watch_and_play(bag: Path, env: dict[str, str], graph: subprocess.Popen, sta
     from rclpy.qos import QoSDurabilityPolicy, QoSProfile, QoSReliabilityPolicy
     from std_msgs.msg import Bool, Float32
 
-    from xen_ros.conversions import msg_to_fusion_state
+    from xen_ros.messages.diagnostics import msg_to_fusion_state
 
     rclpy.init()
     node = rclpy.create_node("xen_demo_monitor", parameter_overrides=[Parameter("use_sim_time", value=True)])

@@ -56,7 +56,10 @@ from xen_core.scores.calibration import Calibration
 from xen_core.errors import XenError
 from xen_core.fusion.kalman import ScoreNormalizer
 from xen_core.inputs.timing import RateSubsampler
-from xen_ros import conversions as cv
+from xen_ros.messages.calibration import calibration_to_msg
+from xen_ros.messages.common import ConversionError
+from xen_ros.messages.diagnostics import diagnostic_status, scores_to_diagnostic, ScoreValue
+from xen_ros.messages.qos import QOS_KINDS, subscription_qos
 
 
 def die_with_parent(sig: int = signal.SIGTERM) -> bool:
@@ -494,7 +497,7 @@ class XenNode(LifecycleNode, metaclass=_AutoStart):
                 return
             try:
                 fn(*args)
-            except cv.ConversionError as e:
+            except ConversionError as e:
                 self.bad(e.reason, str(e))
             except Exception as e:  # a node never dies of one message
                 self.bad("internal_error", f"{type(e).__name__}: {e}")
@@ -536,7 +539,7 @@ class XenNode(LifecycleNode, metaclass=_AutoStart):
             values["lifecycle_state"] = self.lifecycle_state()
             arr = _diag_type()()
             arr.header.stamp = self.get_clock().now().to_msg()
-            arr.status.append(cv.diagnostic_status(f"xen: {self.get_name()}", level, msg, values,
+            arr.status.append(diagnostic_status(f"xen: {self.get_name()}", level, msg, values,
                                                    hardware_id=self.get_fully_qualified_name()))
             self._diag_pub.publish(arr)
         except Exception as e:
@@ -591,7 +594,7 @@ class ExpertNode(XenNode):
         self.qos_names = {k: self.declare_param(f"{k}_qos", "sensor_data", f"QoS of the {k} subscription: "
                                                 "sensor_data (best effort, REP 2003: connects to reliable and "
                                                 "best-effort publishers) | reliable | default", read_only=True,
-                                                choices=cv.QOS_KINDS)
+                                                choices=QOS_KINDS)
                           for k in ("image", "boxes", "camera_info")}
         self.jump_hold = float(self.declare_param(
             "jump_hold", 0.5, "seconds (steady) a time jump back waits for the next stamp to confirm it; an "
@@ -664,7 +667,7 @@ class ExpertNode(XenNode):
 
     def input_qos(self, kind: str) -> QoSProfile:
         """QoS of the ``kind`` subscription from its ``<kind>_qos`` parameter (:func:`cv.subscription_qos`)."""
-        return cv.subscription_qos(self.qos_names.get(kind, "sensor_data"), self.qos_depth)
+        return subscription_qos(self.qos_names.get(kind, "sensor_data"), self.qos_depth)
 
     def publish_calibration(self, cal: Calibration):
         """Publish this expert's calibration once on its latched topic (``calibration_topic``).
@@ -679,7 +682,7 @@ class ExpertNode(XenNode):
             return None
         pub = self.create_publisher(String, self.calibration_topic, QoSProfile(
             depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL))
-        pub.publish(cv.calibration_to_msg(cal, cols))
+        pub.publish(calibration_to_msg(cal, cols))
         return pub
 
     def reset_stream(self) -> None:
@@ -775,14 +778,14 @@ class ExpertNode(XenNode):
             v = None if v is None or not math.isfinite(v) else float(v)
             norm = self.normalizers[e]
             signal, z = norm.update(v)
-            values[e] = cv.ScoreValue(v, z, norm.above_threshold(signal),
+            values[e] = ScoreValue(v, z, norm.above_threshold(signal),
                                       signal if norm.lowpass is not None else None, message if v is None else "")
         if all(s.raw is None for s in values.values()):
             if self.due:
                 self.not_ready += 1
             else:
                 self.unscheduled += 1
-        self.pub.publish(cv.scores_to_diagnostic(stamp_ns, frame_id, values, self.get_name(),
+        self.pub.publish(scores_to_diagnostic(stamp_ns, frame_id, values, self.get_name(),
                                                  {"period": self.schedule.period, **(self.box_scores_extra(raw) or {})}))
         self.meter("out").tick()
         self.latency.add((time.monotonic() - t_in) * 1e3)
@@ -807,7 +810,7 @@ class ExpertNode(XenNode):
         try:
             raw = fn()
             msg = "" if self.due else "not scheduled"
-        except cv.ConversionError as e:
+        except ConversionError as e:
             self.bad(e.reason, str(e))
             raw, msg = {}, f"bad input: {e.reason}"
         except XenError as e:

@@ -29,7 +29,9 @@ from xen_core.errors import XenError
 from xen_core.experts import get
 from xen_core.experts.offline import scheduled_update
 from xen_core.inputs.frame import Frame
-from xen_ros import conversions as cv
+from xen_ros.messages.boxes import cloud_to_boxes, detections_to_boxes
+from xen_ros.messages.common import ConversionError, stamp_to_ns
+from xen_ros.messages.images import compressed_to_rgb, image_to_rgb
 from xen_ros.nodes.base import ExpertNode, die_with_parent, spin_node, steady_clock
 
 
@@ -71,13 +73,13 @@ class BoxesInput:
         if kind == "pointcloud2":
             from sensor_msgs.msg import PointCloud2
 
-            msg_type, self.convert = PointCloud2, cv.cloud_to_boxes
+            msg_type, self.convert = PointCloud2, cloud_to_boxes
         elif kind == "vision_msgs":
             try:
                 from vision_msgs.msg import Detection2DArray
             except ImportError:
                 raise XenError("boxes_type vision_msgs: the vision_msgs package is not installed") from None
-            msg_type, self.convert = Detection2DArray, cv.detections_to_boxes
+            msg_type, self.convert = Detection2DArray, detections_to_boxes
         self.info_wait = float(node.declare_param(
             "camera_info_wait", 2.0, "seconds (steady) box messages wait for the first camera_info when the image "
                                      "size is not known yet (image_width/height 0, no image); 0: do not wait",
@@ -139,7 +141,7 @@ class BoxesInput:
             return image_size
         if self.info_size is not None:
             return self.info_size
-        raise cv.ConversionError("no_image_size", "image size unknown: set image_width/image_height or publish "
+        raise ConversionError("no_image_size", "image size unknown: set image_width/image_height or publish "
                                                   f"sensor_msgs/CameraInfo on {self.info_topic}")
 
     def boxes(self, msg: Any, image_size: tuple[int, int] | None = None) -> dict[int, list[float]]:
@@ -165,11 +167,11 @@ class ImageInput:
         if transport == "compressed":
             from sensor_msgs.msg import CompressedImage
 
-            msg_type, topic, self.decode = CompressedImage, self.topic + "/compressed", cv.compressed_to_rgb
+            msg_type, topic, self.decode = CompressedImage, self.topic + "/compressed", compressed_to_rgb
         elif transport == "raw":
             from sensor_msgs.msg import Image
 
-            msg_type, topic, self.decode = Image, self.topic, cv.image_to_rgb
+            msg_type, topic, self.decode = Image, self.topic, image_to_rgb
         self.node = node
         self.sub = node.create_subscription(msg_type, topic, node.guarded(callback), node.input_qos("image"),
                                             event_callbacks=lost_counter(node, topic, self))
@@ -220,7 +222,7 @@ class GenericExpertNode(ExpertNode):
     def on_image(self, msg: Any) -> None:
         t_in = time.monotonic()
         self.meter("images_in").tick()
-        stamp = cv.stamp_to_ns(msg.header.stamp)
+        stamp = stamp_to_ns(msg.header.stamp)
         if self.paired:
             self._add(stamp, "image", msg, t_in)
         else:  # off-grid images are dropped by admit, before decoding
@@ -230,7 +232,7 @@ class GenericExpertNode(ExpertNode):
     def on_boxes(self, msg: Any) -> None:
         t_in = time.monotonic()
         self.meter("boxes_in").tick()
-        stamp = cv.stamp_to_ns(msg.header.stamp)
+        stamp = stamp_to_ns(msg.header.stamp)
         if self.paired:
             self._add(stamp, "boxes", msg, t_in)
         elif self.boxes_in.wait_for_size(stamp, msg, t_in, self._boxes_now):
@@ -247,7 +249,7 @@ class GenericExpertNode(ExpertNode):
         if img_msg is not None:
             try:
                 rgb = self.image_in.decode(img_msg)
-            except cv.ConversionError as e:
+            except ConversionError as e:
                 if boxes_msg is None:
                     raise
                 self.bad(e.reason, str(e))  # the boxes are still scored, without the image

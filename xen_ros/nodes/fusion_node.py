@@ -13,7 +13,7 @@ output) overrides the received calibrations. Until every fused column has a cali
 
 Outputs: ``score_topic`` (``std_msgs/Float32``, one per fused frame), ``alarm_topic`` (``std_msgs/Bool``,
 per fused frame and, while blind, per watchdog tick with the ``alarm_when_blind`` policy; transient-local
-depth 1 by default), ``state_topic`` (the fusion-state ``DiagnosticArray`` of :mod:`xen_ros.conversions`,
+depth 1 by default), ``state_topic`` (the fusion-state ``DiagnosticArray`` of :mod:`xen_ros.messages.diagnostics`,
 per fused frame and per watchdog tick while blind, always with ``health``), ``/diagnostics``.
 """
 from __future__ import annotations
@@ -33,7 +33,9 @@ from xen_core.fusion.align import DROP_REASONS, FusedCell, StampAligner
 from xen_core.fusion.freshness import Freshness
 from xen_core.fusion.kalman import START_MODES, XenFusion, parse_experts
 from xen_core.scores.calibration import Calibration
-from xen_ros import conversions as cv
+from xen_ros.messages.calibration import msg_to_calibration
+from xen_ros.messages.common import ConversionError
+from xen_ros.messages.diagnostics import diagnostic_to_scores, fusion_state_to_msg, score_period
 from xen_ros.nodes.base import Latency, XenNode, die_with_parent, spin_node, steady_clock
 
 #: What the alarm topic carries while the fusion is blind.
@@ -228,11 +230,11 @@ class FusionNode(XenNode):
 
     # -- calibration
     def on_calibration(self, src: str, msg: Any) -> None:
-        cal = cv.msg_to_calibration(msg)
+        cal = msg_to_calibration(msg)
         cols = [c for c in self.specs[src].columns if c in self.experts]
         missing = [c for c in cols if c not in cal.experts]
         if missing:
-            raise cv.ConversionError("calibration", f"{src} calibration lacks {','.join(missing)}")
+            raise ConversionError("calibration", f"{src} calibration lacks {','.join(missing)}")
         old = self.received.get(src)
         if old is not None and old.to_dict() == cal.to_dict():
             return  # the same one again (an expert restarted)
@@ -283,8 +285,8 @@ class FusionNode(XenNode):
     # -- input
     def on_scores(self, src: str, msg: Any) -> None:
         self.meter(f"{src}_in").tick()
-        stamp, values = cv.diagnostic_to_scores(msg)
-        period = cv.score_period(msg)
+        stamp, values = diagnostic_to_scores(msg)
+        period = score_period(msg)
         if period is not None and period != self.aligner.periods[src]:
             self.aligner.set_period(src, period)
             for c in self.specs[src].columns:
@@ -361,7 +363,7 @@ class FusionNode(XenNode):
         health = "ok" if not no_score and not stale else "degraded"
         self.score_pub.publish(self.Float32(data=float(step.score)))
         self.alarm_pub.publish(self.Bool(data=bool(alarm)))
-        self.state_pub.publish(cv.fusion_state_to_msg(cell.stamp, self.frame_id, step, alarm, cell.missing,
+        self.state_pub.publish(fusion_state_to_msg(cell.stamp, self.frame_id, step, alarm, cell.missing,
                                                       cell.reset, self.get_name(), health, stale,
                                                       fresh=fresh, fresh_for={e: self.freshness.fresh_for(e)
                                                                               for e in self.experts}))
@@ -402,7 +404,7 @@ class FusionNode(XenNode):
         alarm = {"raise": True, "clear": False, "hold": self.last_alarm}[self.alarm_when_blind]
         self.alarm_pub.publish(self.Bool(data=bool(alarm)))
         stale = list(self.sources) if self.fusion is None else self.stale_sources()
-        self.state_pub.publish(cv.fusion_state_to_msg(
+        self.state_pub.publish(fusion_state_to_msg(
             self.now_ns(), self.frame_id, None, alarm, self.sources, False, self.get_name(), "blind", stale,
             self.experts, self.fusion.threshold if self.fusion is not None else None))
         self.heartbeats += 1

@@ -16,7 +16,10 @@ from typing import Any
 from rclpy.qos import QoSProfile, ReliabilityPolicy
 
 from xen_core.experts import fused_experts
-from xen_ros import conversions as cv
+from xen_ros.messages.boxes import cloud_to_boxes
+from xen_ros.messages.common import stamp_to_ns
+from xen_ros.messages.diagnostics import msg_to_fusion_state
+from xen_ros.messages.images import compressed_to_rgb, image_to_rgb, rgb_to_image
 from xen_ros.nodes.base import XenNode, die_with_parent, spin_node
 
 #: Images and box messages kept per stamp, waiting for their fused state.
@@ -51,10 +54,10 @@ class OverlayNode(XenNode):
         q = self.sensor_qos()
         if self.transport == "compressed":
             self.create_subscription(CompressedImage, self.image_topic + "/compressed",
-                                     self.guarded(lambda m: self._keep(self.images, m, cv.compressed_to_rgb)), q)
+                                     self.guarded(lambda m: self._keep(self.images, m, compressed_to_rgb)), q)
         else:
             self.create_subscription(Image, self.image_topic,
-                                     self.guarded(lambda m: self._keep(self.images, m, cv.image_to_rgb)), q)
+                                     self.guarded(lambda m: self._keep(self.images, m, image_to_rgb)), q)
         self.create_subscription(PointCloud2, self.boxes_topic, self.guarded(lambda m: self._keep(self.boxes, m)), q)
         rel = QoSProfile(depth=max(self.qos_depth, 10), reliability=ReliabilityPolicy.RELIABLE)
         for spec in fused_experts():
@@ -65,12 +68,12 @@ class OverlayNode(XenNode):
         self.get_logger().info(f"overlay on {self.overlay_topic}")
 
     def _keep(self, store: OrderedDict, msg: Any, decode=None) -> None:
-        store[cv.stamp_to_ns(msg.header.stamp)] = (msg, decode)
+        store[stamp_to_ns(msg.header.stamp)] = (msg, decode)
         while len(store) > KEEP:
             store.popitem(last=False)
 
     def on_scores(self, msg: Any) -> None:
-        stamp = cv.stamp_to_ns(msg.header.stamp)
+        stamp = stamp_to_ns(msg.header.stamp)
         for st in msg.status:
             for kv in st.values:
                 if kv.key == "box_scores":
@@ -83,7 +86,7 @@ class OverlayNode(XenNode):
     def on_state(self, msg: Any) -> None:
         from xen_core.overlay import render_overlay
 
-        stamp, st = cv.msg_to_fusion_state(msg)
+        stamp, st = msg_to_fusion_state(msg)
         if not st.get("fused", True):
             return
         self.trace.append(float(st.get("score", float("nan"))))
@@ -94,12 +97,12 @@ class OverlayNode(XenNode):
         rgb = img[1](img[0])
         boxes_px = {}
         if stamp in self.boxes:
-            b = cv.cloud_to_boxes(self.boxes[stamp][0])
+            b = cloud_to_boxes(self.boxes[stamp][0])
             boxes_px = {int(t): (x - w / 2, y - h / 2, w, h) for t, (x, y, w, h) in zip(b.track_id, b.xywh)}
         out = render_overlay(rgb, boxes_px, self.contrib.get(stamp, {}), list(self.trace)[-self.trace_len:],
                              st.get("threshold"), bool(st.get("alarm")), str(st.get("health", "ok")), stamp * 1e-9,
                              self.trace_len)
-        self.pub.publish(cv.rgb_to_image(out, stamp, img[0].header.frame_id or "camera"))
+        self.pub.publish(rgb_to_image(out, stamp, img[0].header.frame_id or "camera"))
         self.published += 1
         self.meter("out").tick()
 

@@ -6,7 +6,7 @@ compressed``, to ``<image_topic>/compressed``. Frames are subsampled by stamp to
 experts receive a cloud for exactly the frames they score) and fed to
 :class:`xen_core.inputs.track.Tracker` (the detector + tracker that ``xen track`` steps offline). Each processed
 frame is published on ``boxes_topic`` as the box cloud (``sensor_msgs/PointCloud2``,
-:func:`xen_ros.conversions.boxes_to_cloud`: centre/size in pixels, score, COCO ``class_id``), stamped with the
+:func:`xen_ros.messages.boxes.boxes_to_cloud`: centre/size in pixels, score, COCO ``class_id``), stamped with the
 image stamp and ``frame_id``; a frame without object is an empty cloud (it is still a frame). A time jump
 back (bag loop) resets the tracker; a frame that cannot be decoded is counted and gets no cloud.
 """
@@ -21,7 +21,9 @@ from rclpy.qos import QoSProfile, ReliabilityPolicy
 from xen_core import MODEL_RATE_HZ
 from xen_core.errors import XenError
 from xen_core.inputs.timing import RateSubsampler
-from xen_ros import conversions as cv
+from xen_ros.messages.boxes import Boxes, boxes_to_cloud
+from xen_ros.messages.common import stamp_to_ns
+from xen_ros.messages.images import compressed_to_rgb, image_to_rgb
 from xen_ros.nodes.base import StampOrder, XenNode, spin_node
 
 
@@ -73,20 +75,20 @@ class TrackerNode(XenNode):
 
             self.sub = self.create_subscription(CompressedImage, self.image_topic + "/compressed",
                                                 self.guarded(self.on_image), self.sensor_qos())
-            self.decode = cv.compressed_to_rgb
+            self.decode = compressed_to_rgb
         elif self.transport == "raw":
             from sensor_msgs.msg import Image
 
             self.sub = self.create_subscription(Image, self.image_topic, self.guarded(self.on_image),
                                                 self.sensor_qos())
-            self.decode = cv.image_to_rgb
+            self.decode = image_to_rgb
         else:
             raise XenError(f"image_transport must be raw or compressed, got {self.transport!r}")
 
     def on_image(self, msg: Any) -> None:
         t_in = time.monotonic()
         self.meter("in").tick()
-        stamp = cv.stamp_to_ns(msg.header.stamp)
+        stamp = stamp_to_ns(msg.header.stamp)
         kind = self.order.classify(stamp)
         if kind == StampOrder.RESET:
             self.tracker.reset()
@@ -102,7 +104,7 @@ class TrackerNode(XenNode):
         rgb = self.decode(msg)  # a ConversionError is counted by guarded()
         boxes = self.tracker.update(rgb)
         rows = [(b.track_id, *b.cxcywh(), b.score, b.class_id) for b in boxes]
-        self.pub.publish(cv.boxes_to_cloud(cv.Boxes.from_pixels(rows), stamp, msg.header.frame_id))
+        self.pub.publish(boxes_to_cloud(Boxes.from_pixels(rows), stamp, msg.header.frame_id))
         self.n_boxes += len(rows)
         self.meter("out").tick()
         self.latency.add((time.monotonic() - t_in) * 1e3)

@@ -21,7 +21,8 @@ def read_outputs(bag: str | Path) -> tuple[dict[str, list], list[tuple[int, dict
         the score messages (each topic in arrival order), ``[(stamp, fusion state)]`` from
         ``xen/fusion/state``, and the ``/anomaly_score`` values, in bag order.
     """
-    from xen_ros import conversions as cv
+    from xen_ros.messages.common import ConversionError
+    from xen_ros.messages.diagnostics import diagnostic_to_scores, FUSION_STATUS, msg_to_fusion_state, SCORE_PREFIX
 
     reader = open_reader(bag)
     scores: dict[str, list[tuple[int, dict]]] = {}
@@ -32,14 +33,14 @@ def read_outputs(bag: str | Path) -> tuple[dict[str, list], list[tuple[int, dict
             if c.msgtype == "diagnostic_msgs/msg/DiagnosticArray" and c.topic not in ("/diagnostics",):
                 msg = reader.deserialize(raw, c.msgtype)
                 names = {s.name for s in msg.status}
-                if cv.FUSION_STATUS in names:
-                    state = cv.msg_to_fusion_state(msg)
+                if FUSION_STATUS in names:
+                    state = msg_to_fusion_state(msg)
                     if state[1].get("fused", True):  # not the watchdog's heartbeats (no frame fused)
                         states.append(state)
-                elif any(n.startswith(cv.SCORE_PREFIX) for n in names):
+                elif any(n.startswith(SCORE_PREFIX) for n in names):
                     try:
-                        scores.setdefault(c.topic, []).append(cv.diagnostic_to_scores(msg))
-                    except cv.ConversionError:
+                        scores.setdefault(c.topic, []).append(diagnostic_to_scores(msg))
+                    except ConversionError:
                         continue
             elif c.msgtype == "std_msgs/msg/Float32" and c.topic.endswith("anomaly_score"):
                 anomaly.append(float(reader.deserialize(raw, c.msgtype).data))
@@ -174,7 +175,9 @@ def read_camera(bag: str | Path, frames_dir: str | Path, tracks_csv: str | Path 
     import cv2
     from tqdm import tqdm
 
-    from xen_ros import conversions as cv
+    from xen_ros.messages.boxes import Boxes, cloud_to_boxes, detections_to_boxes
+    from xen_ros.messages.common import stamp_to_ns
+    from xen_ros.messages.images import compressed_to_rgb, image_to_rgb
 
     meta = read_custom_data(bag)
     fps = float(meta.get("xen.fps", 10.0))
@@ -196,20 +199,20 @@ def read_camera(bag: str | Path, frames_dir: str | Path, tracks_csv: str | Path 
         clouds: dict[int, Any] = {}
         for c, stamp, raw in reader.messages(connections=boxes):
             msg = reader.deserialize(raw, c.msgtype)
-            b = cv.cloud_to_boxes(msg) if c.msgtype.endswith("PointCloud2") else cv.detections_to_boxes(msg)
-            clouds[cv.stamp_to_ns(msg.header.stamp)] = b
+            b = cloud_to_boxes(msg) if c.msgtype.endswith("PointCloud2") else detections_to_boxes(msg)
+            clouds[stamp_to_ns(msg.header.stamp)] = b
         rows, n, seen = [], 0, set()
         for c, stamp, raw in tqdm(reader.messages(connections=images), desc=f"reading {Path(bag).name}",
                                   unit="frame", disable=not progress):
             msg = reader.deserialize(raw, c.msgtype)
-            ns = cv.stamp_to_ns(msg.header.stamp)
-            rgb = cv.compressed_to_rgb(msg) if c.msgtype.endswith("CompressedImage") else cv.image_to_rgb(msg)
+            ns = stamp_to_ns(msg.header.stamp)
+            rgb = compressed_to_rgb(msg) if c.msgtype.endswith("CompressedImage") else image_to_rgb(msg)
             number = first + int(round((ns * 1e-9 - start) * fps))
             if number in seen:
                 raise XenError(f"{bag}: two images map to frame {number} at {fps:g} fps")
             seen.add(number)
             cv2.imwrite(str(frames_dir / f"{number:06d}.png"), cv2.cvtColor(rgb, cv2.COLOR_RGB2BGR))
-            for tid, (x, y, w, h), sc in zip(*(getattr(clouds.get(ns, cv.Boxes()), k)
+            for tid, (x, y, w, h), sc in zip(*(getattr(clouds.get(ns, Boxes()), k)
                                                for k in ("track_id", "xywh", "score"))):
                 rows.append(f"{number},{int(tid)},object,{x - w / 2:.3f},{y - h / 2:.3f},{x + w / 2:.3f},"
                             f"{y + h / 2:.3f},{sc:.4f}")

@@ -27,11 +27,12 @@ class _Converter:
     def __call__(self, raw: bytes, msgtype: str):
         from rclpy.serialization import serialize_message
 
-        from xen_ros import conversions as cv
+        from xen_ros.messages.boxes import boxes_to_cloud, detections_to_boxes
+        from xen_ros.messages.common import stamp_to_ns
 
         msg = self.reader.deserialize(raw, msgtype)
-        boxes = cv.detections_to_boxes(msg)
-        return serialize_message(cv.boxes_to_cloud(boxes, cv.stamp_to_ns(msg.header.stamp), msg.header.frame_id))
+        boxes = detections_to_boxes(msg)
+        return serialize_message(boxes_to_cloud(boxes, stamp_to_ns(msg.header.stamp), msg.header.frame_id))
 
 
 def play(bag: str | Path, rate: float = 1.0, clock: bool = False, loop: bool = False,
@@ -183,12 +184,13 @@ def _lockstep_gate(node: Any, state_topic: str, timeout: float, experts: str | N
     import rclpy
 
     from xen_core.experts import parse_expert_names
-    from xen_ros import conversions as cv
+    from xen_ros.messages.common import ConversionError
+    from xen_ros.messages.diagnostics import msg_to_fusion_state
 
     def fused_stamp(msg: Any) -> int | None:
         try:
-            stamp, state = cv.msg_to_fusion_state(msg)
-        except cv.ConversionError:
+            stamp, state = msg_to_fusion_state(msg)
+        except ConversionError:
             return None
         return stamp if state.get("fused", True) else None
 
@@ -223,9 +225,9 @@ def _latched(conn: Any) -> bool:
 def _clock_msg(ns: int):
     from rosgraph_msgs.msg import Clock
 
-    from xen_ros import conversions as cv
+    from xen_ros.messages.common import ns_to_stamp
 
-    return Clock(clock=cv.ns_to_stamp(ns))
+    return Clock(clock=ns_to_stamp(ns))
 
 
 def _wait(node: Any, pubs: list, delay: float, wait_subscribers: float) -> None:

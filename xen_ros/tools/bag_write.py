@@ -1,7 +1,7 @@
 """``xen bag from-video``: a bag of a clip's images (+ CameraInfo) and, with tracks, its box clouds.
 
 Boxes are always written as the box cloud (``sensor_msgs/PointCloud2``, the layout of
-:data:`xen_ros.conversions.BOX_FIELDS`), the type every xen node and tool reads.
+:data:`xen_ros.messages.boxes.BOX_FIELDS`), the type every xen node and tool reads.
 
 Stamps are ``start + t`` with ``t = (number - first number) / fps`` the frame's stamp from
 :func:`xen_core.inputs.video.iter_frames`; the bag's metadata records ``xen.fps``,
@@ -43,7 +43,9 @@ def from_video(source: str, output: str | Path, tracks: str | None = None, track
     from tqdm import tqdm
 
     from xen_core.inputs.video import iter_frames, parse_source, source_fps
-    from xen_ros import conversions as cv
+    from xen_ros.messages.boxes import Boxes, boxes_to_cloud
+    from xen_ros.messages.common import sec_to_ns
+    from xen_ros.messages.images import camera_info, rgb_to_compressed, rgb_to_image
 
     src = parse_source(source, fps)
     in_fps = source_fps(src)
@@ -81,18 +83,18 @@ def from_video(source: str, output: str | Path, tracks: str | None = None, track
             yield from frames
 
         for fr in frames_all():
-            stamp = cv.sec_to_ns(start + fr.stamp)
+            stamp = sec_to_ns(start + fr.stamp)
             if transport == "compressed":
-                img = cv.rgb_to_compressed(fr.image, stamp, frame_id)
+                img = rgb_to_compressed(fr.image, stamp, frame_id)
             else:
-                img = cv.rgb_to_image(fr.image, stamp, frame_id, encoding)
+                img = rgb_to_image(fr.image, stamp, frame_id, encoding)
             writer.write(img_conn, stamp, serialize_message(img))
-            writer.write(info_conn, stamp, serialize_message(cv.camera_info(fr.image.shape[1], fr.image.shape[0],
+            writer.write(info_conn, stamp, serialize_message(camera_info(fr.image.shape[1], fr.image.shape[0],
                                                                             stamp, frame_id)))
             if box_conn is not None:
-                b = cv.Boxes.from_normalized(track_boxes.get(fr.index, {}), w, h)
+                b = Boxes.from_normalized(track_boxes.get(fr.index, {}), w, h)
                 nboxes += len(b)
-                writer.write(box_conn, stamp, serialize_message(cv.boxes_to_cloud(b, stamp, frame_id)))
+                writer.write(box_conn, stamp, serialize_message(boxes_to_cloud(b, stamp, frame_id)))
             n += 1
             bar.update()
         bar.close()

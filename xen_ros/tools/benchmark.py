@@ -212,8 +212,10 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
     from diagnostic_msgs.msg import DiagnosticArray
     from std_msgs.msg import Float32
 
-    from xen_ros import conversions as cv
-    from xen_ros.conversions import Boxes
+    from xen_ros.messages.boxes import boxes_to_cloud
+    from xen_ros.messages.diagnostics import msg_to_fusion_state
+    from xen_ros.messages.images import camera_info, rgb_to_image
+    from xen_ros.messages.boxes import Boxes
 
     log = tempfile.NamedTemporaryFile("w", prefix="xen-bench-graph-", suffix=".log", delete=False)
     graph = subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "run", "--params", str(params), "--no-restart",
@@ -229,7 +231,7 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
     diag: dict[str, dict[str, str]] = {}
     node.create_subscription(Float32, "anomaly_score", lambda m: arrivals.append(time.time()), 1000)
     def on_state(msg):
-        stamp, st = cv.msg_to_fusion_state(msg)
+        stamp, st = msg_to_fusion_state(msg)
         if not st.get("fused", True):  # a watchdog heartbeat (fusion blind), not a frame
             return
         states.append(stamp)
@@ -278,12 +280,12 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
                 rclpy.spin_once(node, timeout_sec=max(0.0, min(0.005, due - time.monotonic())))
             ns = time.time_ns()
             i = k % len(frames)
-            pub_info.publish(cv.camera_info(w, h, ns))
+            pub_info.publish(camera_info(w, h, ns))
             if not tracker:
                 b = Boxes.from_pixels([(tid, x * w, y * h, bw * w, bh * h)
                                        for tid, (x, y, bw, bh) in boxes[i].items()])
-                pub_box.publish(cv.boxes_to_cloud(b, ns))
-            pub_img.publish(cv.rgb_to_image(frames[i], ns))
+                pub_box.publish(boxes_to_cloud(b, ns))
+            pub_img.publish(rgb_to_image(frames[i], ns))
             stamps.append(ns)
             published += 1
             k += 1
