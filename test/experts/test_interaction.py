@@ -172,7 +172,7 @@ def test_train_options_object_equals_keywords_and_defaults():
     opts = TrainOptions.resolve(TrainOptions(lr=1.0, seed=5), {"lr": 0.5}, epochs=10, batch_size=BATCH_SIZE,
                                 lr=LEARNING_RATE)
     assert (opts.lr, opts.seed, opts.epochs, opts.batch_size) == (0.5, 5, 10, BATCH_SIZE)
-    with pytest.raises(TypeError, match="unknown training option.*epoch\b"):
+    with pytest.raises(TypeError, match=r"unknown training option\(s\) epoch \(known: epochs"):
         train_interaction(clips, cfg, epoch=1)
 
 

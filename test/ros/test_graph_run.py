@@ -23,7 +23,7 @@ import pytest
 pytest.importorskip("rclpy", reason="rclpy (ros-jazzy-rclpy) not importable")
 
 from ros_harness import gone_within as _gone_within  # noqa: E402
-from test_ros_e2e import _env, _xen, read_fused_csv  # noqa: E402
+from test_ros_e2e import _env, _xen, offline_reference  # noqa: E402
 
 pytestmark = [pytest.mark.slow, pytest.mark.ros]
 
@@ -45,27 +45,13 @@ def _pids(text: str) -> list[int]:
 
 
 def test_box_experts_only_lockstep_dad_no_image_size_equals_offline(tmp_path, shared_data):
-    from xen_core.checkpoint import WEIGHTS_DIR
-    from xen_core.eval.datasets import EvalClip
-    from xen_core.eval.evaluate import score_clip
-    from xen_core.experts.offline import load_scorers
-    from xen_core.scores.io import ClipScores, write_scores_csv
     from xen_ros.tools.bag import read_outputs
 
     clip = shared_data / "dad" / "000493"
-    tracks = clip / "tracks.csv"
     env = _env(tmp_path, 61)
-    raw = score_clip(EvalClip("000493", clip, 20.0, None, tracks), load_scorers(["interaction", "behavior"],
-                                                                                 threads=1))
+    raw, off, bag = offline_reference(tmp_path, clip, clip / "tracks.csv", ("interaction", "behavior"), "int,beh",
+                                      env)
     cols = dict(raw.columns)
-    write_scores_csv(tmp_path / "offline_scores.csv", {"clip": ClipScores(raw.frames, cols)})
-    _xen("calibration", "show", *(WEIGHTS_DIR / f"{e}.pt" for e in ("interaction", "behavior")),
-         "-o", tmp_path / "cal.json", env=env)
-    _xen("fuse", tmp_path / "offline_scores.csv", "--calibration", tmp_path / "cal.json", "--experts", "int,beh",
-         "-o", tmp_path / "offline_fused.csv", env=env)
-    off = read_fused_csv(tmp_path / "offline_fused.csv")
-    bag = tmp_path / "bag"
-    _xen("bag", "from-video", clip, "--fps", 20, "--tracks", tracks, "-o", bag, env=env)
 
     log = tmp_path / "run.log"
     with open(log, "w") as lf:

@@ -77,6 +77,30 @@ def make_clip(tmp: Path, n: int, seed: int = 0) -> tuple[Path, Path]:
     return frames, tracks
 
 
+def offline_reference(tmp_path: Path, clip: Path, tracks: Path, experts, variant: str, env: dict):
+    """The offline reference of a 20 fps clip and its bag: ``(raw ClipScores, fused rows, bag path)``.
+
+    Offline, the clip's frames drive the clock and each frame's boxes go to the box experts, exactly as
+    ``xen evaluate`` and ``xen calibrate --clips`` score a clip (a tracks-only ``xen score`` cannot know that the
+    video goes on after its last box); ``xen fuse`` with the checkpoints' calibrations (``variant``) fuses them;
+    ``xen bag from-video`` makes the bag the graph replays.
+    """
+    from xen_core.checkpoint import WEIGHTS_DIR
+    from xen_core.eval.datasets import EvalClip
+    from xen_core.eval.evaluate import score_clip
+    from xen_core.experts.offline import load_scorers
+    from xen_core.scores.io import ClipScores, write_scores_csv
+
+    raw = score_clip(EvalClip(clip.name, clip, 20.0, None, tracks), load_scorers(list(experts), threads=1))
+    write_scores_csv(tmp_path / "offline_scores.csv", {"clip": ClipScores(raw.frames, dict(raw.columns))})
+    _xen("calibration", "show", *(WEIGHTS_DIR / f"{e}.pt" for e in experts), "-o", tmp_path / "cal.json", env=env)
+    _xen("fuse", tmp_path / "offline_scores.csv", "--calibration", tmp_path / "cal.json", "--experts", variant,
+         "-o", tmp_path / "offline_fused.csv", env=env)
+    bag = tmp_path / "bag"
+    _xen("bag", "from-video", clip, "--fps", 20, "--tracks", tracks, "-o", bag, env=env)
+    return raw, read_fused_csv(tmp_path / "offline_fused.csv"), bag
+
+
 def write_params(path: Path, node_params: dict) -> Path:
     """:func:`ros_harness.write_params` with a deep queue (a whole clip may wait for a slow expert)."""
     return harness_params(path, node_params, qos_depth=200)
@@ -390,30 +414,13 @@ def test_e2e_lockstep_real_dad_clip_equals_offline(tmp_path, shared_data):
     runtime), replayed in lockstep at full speed: every fused frame equals the offline scoring of the clip
     (``xen evaluate``'s, :func:`score_clip`) + ``xen fuse``, and
     every expert contributes to every frame on which it has a score offline (all four once warmed up)."""
-    from xen_core.checkpoint import WEIGHTS_DIR
-    from xen_core.scores.io import ClipScores, read_scores_csv, write_scores_csv
+    from xen_core.scores.io import read_scores_csv
 
     clip = shared_data / "dad" / "000493"
     env = _env(tmp_path, 10 + os.getpid() % 20)
-    tracks = clip / "tracks.csv"
-    # offline: the clip's frames drive the clock and each frame's boxes go to the box experts, exactly as
-    # `xen evaluate` and `xen calibrate --clips` score a clip (a tracks-only `xen score` cannot know that the
-    # video goes on after its last box)
-    from xen_core.eval.datasets import EvalClip
-    from xen_core.eval.evaluate import score_clip
-    from xen_core.experts.offline import load_scorers
-
-    raw = score_clip(EvalClip("000493", clip, 20.0, None, tracks),
-                     load_scorers(["scene", "interaction", "behavior"], threads=1))
+    raw, off, bag = offline_reference(tmp_path, clip, clip / "tracks.csv", ("scene", "interaction", "behavior"),
+                                      "SIB", env)
     frames_idx, cols = raw.frames, dict(raw.columns)
-    write_scores_csv(tmp_path / "offline_scores.csv", {"clip": ClipScores(frames_idx, cols)})
-    _xen("calibration", "show", *(WEIGHTS_DIR / f"{e}.pt" for e in ("scene", "interaction", "behavior")),
-         "-o", tmp_path / "cal.json", env=env)
-    _xen("fuse", tmp_path / "offline_scores.csv", "--calibration", tmp_path / "cal.json", "--experts", "SIB",
-         "-o", tmp_path / "offline_fused.csv", env=env)
-    off = read_fused_csv(tmp_path / "offline_fused.csv")
-    bag = tmp_path / "bag"
-    _xen("bag", "from-video", clip, "--fps", 20, "--tracks", tracks, "-o", bag, env=env)
     box = {"image_width": 640, "image_height": 360}
     # The fusion takes the calibrations the experts publish (no calibration_file); max_wait is the default:
     # in lockstep no frame waits for it.
