@@ -37,9 +37,13 @@ END = "<!-- END architecture.py -->"
 #: What ``xen_core.scores`` may import of xen (besides itself).
 SCORES_ALLOWED = ("xen_core.inputs", "xen_core.errors", "xen_core.config")
 
+#: Units every layer may import (the package root's constants, ``XenError``): their arrows are left out of the
+#: picture (they would point from every box) and counted in its text.
+UBIQUITOUS = ("xen_core", "xen_core.errors")
+
 #: The layers of the picture, bottom-up (a unit not listed lands in the "other" row).
 LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
-    ("foundation", ("xen_core", "xen_core.errors", "xen_core.config", "xen_core.nn", "xen_core.runtime",
+    ("foundation", ("xen_core.config", "xen_core.nn", "xen_core.runtime",
                     "xen_core.complexity", "xen_core.checkpoint")),
     ("inputs and score maths", ("xen_core.inputs", "xen_core.scores")),
     ("models", ("xen_core.experts", "xen_core.baselines", "xen_core.fusion", "xen_core.training",
@@ -189,7 +193,8 @@ def _label(u: str) -> str:
 
 
 def mermaid(ug: dict[str, set[str]]) -> str:
-    """The unit graph as a Mermaid ``flowchart`` (bottom-up layers as subgraphs)."""
+    """The unit graph as a Mermaid ``flowchart`` (bottom-up layers as subgraphs), without :data:`UBIQUITOUS`."""
+    ug = {u: {d for d in ds if d not in UBIQUITOUS} for u, ds in ug.items() if u not in UBIQUITOUS}
     placed = set()
     lines = ["flowchart BT"]
     for title, units in LAYERS:
@@ -215,6 +220,7 @@ def section(graph: dict[str, set[str]] | None = None) -> str:
     graph = module_graph() if graph is None else graph
     ug = unit_graph(graph)
     n_edges = sum(len(v) for v in ug.values())
+    n_hidden = sum(len(v & set(UBIQUITOUS)) for u, v in ug.items() if u not in UBIQUITOUS)
     broken = violations(graph)
     rules = ("all three layering rules hold" if not broken
              else f"{len(broken)} break(s) of the layering rules: " + "; ".join(broken))
@@ -222,7 +228,9 @@ def section(graph: dict[str, set[str]] | None = None) -> str:
         BEGIN,
         "",
         f"{len(graph)} modules in {len(ug)} units, {n_edges} import arrows between units ({rules}).",
-        "An arrow `a --> b`: a module of `a` imports one of `b` (function-local imports included).",
+        "An arrow `a --> b`: a module of `a` imports one of `b` (function-local imports included). The "
+        f"{n_hidden} arrows to {' and '.join(f'`{u}`' for u in UBIQUITOUS)} (constants, `XenError`), which any "
+        "unit may import, are left out.",
         "",
         "```mermaid",
         mermaid(ug),

@@ -10,7 +10,7 @@ A checkpoint is one ``torch.save`` file holding a plain dict::
      "meta": {...}}            # data, command, validation loss, licence, ...
 
 Calibration keys of ``meta`` (written by ``scripts/recalibrate_shipped.py``, read by
-:mod:`xen_core.scores.recalibrate`): ``calibration_data`` (the normal data the calibration is fitted
+:mod:`xen_core.eval.recalibrate`): ``calibration_data`` (the normal data the calibration is fitted
 on: ``[{"frames": .., "fps": .., "tracks": .., "tracks_format": ..}]``, paths relative to the shared
 data folder, never ``dad/``), ``calibration_scores`` (the raw scores fitted, ``{clip: {"frames": [..],
 <column>: [..]}}``), ``calibration_frames`` and ``calibration_fraction_above`` (per column).
