@@ -107,8 +107,8 @@ class InProcess:
                 convert: Callable[[Any], Any] | None = None) -> list:
         """A list that fills with the messages of ``topic`` (``convert(msg)`` of each when given)."""
         out: list = []
-        self.io.create_subscription(msg_type, topic, out.append if convert is None else (lambda m: out.append(convert(m))),
-                                    qos if qos is not None else reliable())
+        take = out.append if convert is None else (lambda m: out.append(convert(m)))
+        self.io.create_subscription(msg_type, topic, take, qos if qos is not None else reliable())
         return out
 
     def spin_until(self, cond: Callable[[], Any], timeout: float = 20.0) -> bool:
@@ -150,15 +150,16 @@ def ros_env(tmp: Path, domain: int | str | None = None, **extra: str) -> dict[st
     """The environment of a child process (``xen run``, a node module, a bag tool).
 
     Localhost-only discovery; the domain ``XEN_TEST_DOMAIN_ID`` if set, else ``domain``, else this run's
-    ``ROS_DOMAIN_ID``; ``ROS_LOG_DIR`` under ``tmp``; the repository and ``test/ros`` on ``PYTHONPATH``
-    (children import the test fakes); unbuffered output; xen's own Fast DDS profile (a user's is dropped).
+    ``ROS_DOMAIN_ID``; ``ROS_LOG_DIR`` under ``tmp``; the repository, ``test`` and ``test/ros`` on ``PYTHONPATH``
+    (children import the test fakes, which import this module); unbuffered output; xen's own Fast DDS profile (a user's is dropped).
     ``extra`` variables are set last.
     """
     env = dict(os.environ)
     dom = os.environ.get("XEN_TEST_DOMAIN_ID") or domain or os.environ.get("ROS_DOMAIN_ID") \
         or str(1 + os.getpid() % 100)
     env.update(ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST", ROS_DOMAIN_ID=str(dom), ROS_LOG_DIR=str(Path(tmp) / "roslog"),
-               PYTHONPATH=os.pathsep.join([str(REPO / "test" / "ros"), str(REPO), env.get("PYTHONPATH", "")]),
+               PYTHONPATH=os.pathsep.join([str(REPO / "test" / "ros"), str(REPO / "test"), str(REPO),
+                                           env.get("PYTHONPATH", "")]),
                PYTHONUNBUFFERED="1", **extra)
     env.pop("FASTRTPS_DEFAULT_PROFILES_FILE", None)
     if Path(sys.executable).resolve().parents[1] != Path(sys.prefix).resolve():  # another venv's python

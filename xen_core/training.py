@@ -32,7 +32,8 @@ class FitResult:
 
 @dataclass
 class TrainOptions:
-    """The options every trainer shares (``train_interaction``, ``train_behavior``), one place for their meaning.
+    """The options every trainer shares (``train_interaction``, ``train_behavior``, ``train_fol``), one place for
+    their meaning.
 
     A trainer takes ``options`` and/or the same names as keywords (``train_interaction(clips, epochs=3)``);
     a field left None gets the trainer's default (its Table 8 batch size and learning rate, its epochs).

@@ -231,7 +231,7 @@ def run_train_fol(args: argparse.Namespace) -> int:
             + [str(f) for f in (args.frames or [])], "licence": args.licence}
     ckpt, hist = train_fol(tracks, frames, args.profile, config.inputs, epochs=args.epochs, max_steps=args.max_steps,
                            batch_size=args.batch, lr=args.lr, val_fraction=args.val_fraction, seed=args.seed,
-                           rate_hz=args.rate, sources=sources, progress=not args.quiet, meta=meta)
+                           model_rate_hz=args.rate, sources=sources, progress=not args.quiet, meta=meta)
     ckpt.save(args.output)
     m = ckpt.meta
     print(f"wrote {args.output}: fol profile {args.profile}, inputs {'+'.join(config.inputs)}, {len(tracks)} clip(s), "

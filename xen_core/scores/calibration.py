@@ -288,7 +288,8 @@ class Calibration:
         return {
             "alpha": self.alpha,
             "fs": self.fs,
-            "lowpass": {"experts": list(self.lowpass_columns), "order": self.lowpass_order, "cutoff_hz": self.lowpass_cutoff,
+            "lowpass": {"experts": list(self.lowpass_columns), "order": self.lowpass_order,
+                        "cutoff_hz": self.lowpass_cutoff,
                         "start": self.lowpass_start},
             "experts": {k: v.to_dict() for k, v in self.experts.items()},
         }

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Mapping, Sequence
+from typing import Any, Mapping, Sequence
 
 import numpy as np
 import torch
@@ -30,7 +30,7 @@ from xen_core.inputs.frames import FrameSource
 from xen_core.experts.offline import score_track_clips
 from xen_core.inputs.tracks import TrackClip
 from xen_core.scores.calibration import calibrate_clips
-from xen_core.training import fit, shuffled_batches
+from xen_core.training import TrainOptions, fit, shuffled_batches
 
 
 def zero_motion_mse(runs, wins, delta: int) -> float:
@@ -55,16 +55,10 @@ def train_fol(
     frames: Mapping[str, Path] | None = None,
     profile: str = "edge",
     inputs: str | Sequence[str] = ("box", "flow"),
-    epochs: int = 5,
-    max_steps: int | None = None,
-    batch_size: int = BATCH_SIZE,
-    lr: float = LEARNING_RATE,
-    val_fraction: float = 0.15,
-    seed: int = 0,
-    rate_hz: float = MODEL_RATE_HZ,
+    options: TrainOptions | None = None,
+    *,
     sources: Mapping[str, object] | None = None,
-    progress: bool = True,
-    meta: dict | None = None,
+    **train_options: Any,
 ) -> tuple[Checkpoint, dict]:
     """Train FOL on normal tracks and calibrate its ``fol`` score.
 
@@ -73,20 +67,19 @@ def train_fol(
         frames: ``{clip: frames folder or video}`` (frame numbers as in the tracks; needed for flow).
         profile: ``edge`` or ``paper`` widths.
         inputs: ``box,flow`` (FOL) or ``box`` (when no frames exist, e.g. KITTI labels).
-        epochs, max_steps, batch_size, lr, seed: optimisation.
-        val_fraction: Fraction of the clips held out (seeded, whole clips; with fewer than 3 clips,
-            a fraction of the windows).
-        rate_hz: Model rate.
+        options: :class:`~xen_core.training.TrainOptions` (defaults here: 5 epochs, the behavior expert's batch
+            size and learning rate, ``model_rate_hz`` :data:`xen_core.MODEL_RATE_HZ`; ``fps`` is unused: each
+            clip's own); ``train_options``: the same fields as keywords, which win.
         sources: ``{clip: video.Source}``; when given with a box+flow model, the calibration streams the
             frames with :func:`~xen_core.baselines.common.score_source` (frame-driven, as ``xen score fol``
             and ``xen evaluate`` do); otherwise it is track-driven.
-        progress: tqdm bars.
-        meta: Extra checkpoint meta (command, data, licence).
 
     Returns:
         ``(checkpoint, history)``; ``history["train_loss"]`` has every step's MSE.
     """
     config = fol_config(profile, inputs)
+    o = TrainOptions.resolve(options, train_options, epochs=5, batch_size=BATCH_SIZE, lr=LEARNING_RATE,
+                             model_rate_hz=MODEL_RATE_HZ)
     frame_sources = None
     if "flow" in config.inputs:
         if not frames:
@@ -96,22 +89,22 @@ def train_fol(
         if missing:
             raise XenError(f"no frames for tracks clip(s) {','.join(missing[:3])}")
         frame_sources = {c: FrameSource(frames[c], frame_base=1) for c in tracks}
-    torch.manual_seed(seed)
-    rng = np.random.default_rng(seed)
-    runs, trunk = prepare_runs(dict(tracks), config, rate_hz, None, frame_sources, None, progress)
+    torch.manual_seed(o.seed)
+    rng = np.random.default_rng(o.seed)
+    runs, trunk = prepare_runs(dict(tracks), config, o.model_rate_hz, None, frame_sources, None, o.progress)
     if not runs:
         raise XenError("no track of the training clips is seen on two consecutive model-rate frames")
-    train_names, val_names, w_train, w_val = split_windows(runs, val_fraction, seed, rng)
+    train_names, val_names, w_train, w_val = split_windows(runs, o.val_fraction, o.seed, rng)
     if not w_train:
         raise XenError("no training window left after the validation split")
     model = BehaviorModel(config)
     hist: dict = {"train_loss": [], "val_loss": [], "train_clips": train_names, "val_clips": val_names,
                   "n_train": len(w_train), "n_val": len(w_val)}
-    steps_per_epoch = math.ceil(len(w_train) / batch_size)
+    steps_per_epoch = math.ceil(len(w_train) / o.batch_size)
     reference = zero_motion_mse(runs, w_val, config.delta) if w_val else None
 
     def batches(_epoch: int):
-        return shuffled_batches(w_train, batch_size, rng)
+        return shuffled_batches(w_train, o.batch_size, rng)
 
     def loss_fn(wins) -> torch.Tensor:
         sq, n = batch_loss(model, runs, wins, trunk, POSITIONS, rng)
@@ -128,17 +121,18 @@ def train_fol(
             tot, n = tot + float(sq), n + k
         return tot / max(1, n)
 
-    res = fit(model, loss_fn, batches, validate, epochs=epochs, lr=lr, steps_per_epoch=steps_per_epoch,
-              max_steps=max_steps, desc="train fol", progress=progress,
+    res = fit(model, loss_fn, batches, validate, epochs=o.epochs, lr=o.lr, steps_per_epoch=steps_per_epoch,
+              max_steps=o.max_steps, desc="train fol", progress=o.progress,
               on_epoch=lambda ep, rec: hist["val_loss"].append(rec["loss"]))
     hist.update(best_val_loss=res.best_val, steps=res.steps)
 
     scorer = FOLScorer(model_from_config(config.to_dict(), model.state_dict()))
     if sources is not None and "flow" in config.inputs:
-        clips = {c: score_source(scorer, sources[c], tracks[c].boxes, rate_hz, progress=progress) for c in tracks}
+        clips = {c: score_source(scorer, sources[c], tracks[c].boxes, o.model_rate_hz, progress=o.progress)
+                 for c in tracks}
     else:
-        clips = score_track_clips("fol", scorer, dict(tracks), rate_hz, progress=progress)
-    cal = calibrate_clips(clips, fs=rate_hz, experts=["fol"])
+        clips = score_track_clips("fol", scorer, dict(tracks), o.model_rate_hz, progress=o.progress)
+    cal = calibrate_clips(clips, fs=o.model_rate_hz, experts=["fol"])
     m = {"validation_loss": res.best_val,
          "validation_loss_kind": ("MSE of normalised boxes over the delta=10 horizon" if w_val
                                   else "train loss (no validation window)"),
@@ -147,11 +141,12 @@ def train_fol(
          "validation_split": "clips" if val_names else ("windows" if w_val else "none"),
          "train_clips": train_names, "val_clips": val_names, "n_train_windows": len(w_train),
          "n_val_windows": len(w_val), "steps": res.steps, "epochs": len(res.history),
-         "best_epoch": res.best_epoch + 1, "batch_size": batch_size, "lr": lr, "optimizer": "Adam (no weight decay)",
-         "trainer": "xen_core.training.fit", "seed": seed, "rate_hz": rate_hz, "inputs": list(config.inputs),
+         "best_epoch": res.best_epoch + 1, "batch_size": o.batch_size, "lr": o.lr,
+         "optimizer": "Adam (no weight decay)",
+         "trainer": "xen_core.training.fit", "seed": o.seed, "rate_hz": o.model_rate_hz, "inputs": list(config.inputs),
          "profile": profile, "calibration_clips": sorted(clips),
          "train_loss_first10": float(np.mean(hist["train_loss"][:10])),
          "train_loss_last10": float(np.mean(hist["train_loss"][-10:])),
-         "val_loss_per_epoch": list(hist["val_loss"]), "train_seconds": res.seconds, **(meta or {})}
+         "val_loss_per_epoch": list(hist["val_loss"]), "train_seconds": res.seconds, **(o.meta or {})}
     cfg = {**config.to_dict(), "profile": profile}
     return Checkpoint("fol", cfg, model.state_dict(), cal, m), hist

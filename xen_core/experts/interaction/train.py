@@ -208,7 +208,8 @@ def train_interaction(
          "train_clips": train_names, "val_clips": val_names, "n_train_windows": hist["n_train"],
          "n_val_windows": hist["n_val"], "epochs": len(res.history), "best_epoch": res.best_epoch + 1,
          "val_loss_per_epoch": hist["val_loss"], "latent_var_per_epoch": [r["latent_var"] for r in res.history],
-         "steps": res.steps, "seed": o.seed, "batch_size": o.batch_size, "lr": o.lr, "optimizer": "Adam (no weight decay)",
+         "steps": res.steps, "seed": o.seed, "batch_size": o.batch_size, "lr": o.lr,
+         "optimizer": "Adam (no weight decay)",
          "model_rate_hz": rate, "bad_boxes_in_calibration": scorer.bad_boxes, **(o.meta or {})}
     ck = Checkpoint("interaction", config.to_dict(), model.state_dict(), calibration, m)
     return ck, hist
