@@ -7,8 +7,8 @@ import math
 from pathlib import Path
 from typing import Any, Iterable
 
-from xen_core import EXPERTS
 from xen_core.errors import XenError
+from xen_core.experts import fused_experts
 from xen_ros.tools.bag_common import (DEFAULT_TOPICS, SCORE_TOPICS, STATE_TOPIC, VISION_DETECTIONS, abs_topic,
                                       open_reader, read_custom_data)
 
@@ -138,13 +138,15 @@ def to_csv(bag: str | Path, output: str | Path | None, fused: str | Path | None 
                 for stamp, vals in (p[k] if k < len(p) else {}).items():
                     seg.setdefault(stamp, {}).update(vals)
             segs.append(seg)
-        columns = [e for e in EXPERTS if any(e in v for seg in segs for v in seg.values())]
+        fused_columns = [c for s in fused_experts() for c in s.columns]
+        columns = [e for e in fused_columns if any(e in v for seg in segs for v in seg.values())]
         clips = clips_of(segs, columns)
         write_scores_csv(output, clips, columns)
         result["score_frames"] = sum(len(c) for c in clips.values())
     if fused is not None and states:
         segs = _merge(states)
-        experts = [e for e in EXPERTS if any(f"x_{e}" in v for seg in segs for v in seg.values())]
+        experts = [e for s in fused_experts() for e in s.columns
+                   if any(f"x_{e}" in v for seg in segs for v in seg.values())]
         columns = ["score", "threshold", "alarm"] + [f"x_{e}" for e in experts]
         # the alarm column of `xen fuse` is the paper's rule: alarm_raw
         for seg in segs:
