@@ -178,7 +178,7 @@ def main(argv=None) -> int:
     clips = read_tracks(args.tracks, "kitti") if args.tracks else {}
     if args.jaad:
         from xen_core.inputs.tracks.jaad import read_jaad
-        from xen_core.scores.recalibrate import shared_data_root
+        from xen_core.eval.recalibrate import shared_data_root
 
         clips.update(read_jaad(shared_data_root() / "jaad_tracks", args.jaad))
     if not clips:

@@ -26,6 +26,8 @@ sys.path.insert(0, str(ROOT / "scripts"))
 
 from fit_operating_point import joined_scores  # noqa: E402
 
+from xen_core.experts import DEFAULT_SUPPORT
+
 from xen_core.checkpoint import WEIGHTS_DIR, load_checkpoint  # noqa: E402
 from xen_core.eval.datasets import load_clips  # noqa: E402
 from xen_core.eval.events import event_metrics  # noqa: E402
@@ -33,7 +35,7 @@ from xen_core.experts import fused_experts  # noqa: E402
 from xen_core.fusion.kalman import VARIANTS, XenFusion, fit_fused_threshold, fuse_clip  # noqa: E402
 from xen_core.scores.calibration import Calibration, calibrate_clips  # noqa: E402
 from xen_core.scores.io import read_scores_csv  # noqa: E402
-from xen_core.scores.recalibrate import scores_from_meta  # noqa: E402
+from xen_core.scores.io import scores_from_meta  # noqa: E402
 
 
 def warmup(fused, labels, experts, fps, first_s=3.0) -> dict[str, float]:
@@ -81,8 +83,9 @@ def main(argv=None) -> int:
                                            [float(a) for a in args.alphas.split(",")]):
         cal = Calibration()
         for name, (sc, cols, old) in stored.items():
-            cal = cal.merged(calibrate_clips(sc, alpha=old.alpha, fs=old.fs, experts=cols, cutoff=cutoff,
-                                             order=old.lowpass_order, start=old.lowpass_start))
+            cal = cal.merged(calibrate_clips(sc, support=DEFAULT_SUPPORT, alpha=old.alpha, fs=old.fs, experts=cols, cutoff=cutoff,
+                                             order=old.lowpass_order, start=old.lowpass_start,
+                                             lowpass=old.lowpass_columns))
         paper = XenFusion(cal, experts, args.start)
         tau = fit_fused_threshold(paper, calib_clips, alpha)
         fusion = XenFusion(cal, experts, args.start, tau)

@@ -28,8 +28,8 @@ ALLOWED = {
 #: Modules of issue 19's other half (the pure ``scores/`` and the ``conversions.py`` split) that still list
 #: columns by hand: each is to read the registry there, and then leave this set.
 PENDING = {
-    "xen_core.scores.recalibrate": {"conv_ae", "anopred", "fol", "fol_ensemble"},
-    "xen_ros.conversions": {"int", "beh"},
+    # the calibration data of checkpoints shipped before meta["calibration_data"], keyed by expert
+    "xen_core.eval.recalibrate": {"conv_ae", "anopred", "fol", "fol_ensemble"},
 }
 
 

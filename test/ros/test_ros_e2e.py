@@ -31,6 +31,8 @@ import pytest
 
 pytest.importorskip("rclpy", reason="rclpy (ros-jazzy-rclpy) not importable")
 
+from ros_harness import ros_env, write_params as harness_params  # noqa: E402
+
 pytestmark = [pytest.mark.slow, pytest.mark.ros]
 
 REPO = Path(__file__).resolve().parents[2]
@@ -38,14 +40,9 @@ W, H, FPS = 320, 180, 10.0
 
 
 def _env(tmp: Path, domain: int) -> dict:
-    env = {k: v for k, v in os.environ.items()}
-    # XEN_TEST_DOMAIN_ID pins the domain (a shared machine hands each engineer one).
-    domain = int(os.environ.get("XEN_TEST_DOMAIN_ID", domain))
-    env.update(ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST", ROS_DOMAIN_ID=str(domain), ROS_LOG_DIR=str(tmp / "roslog"),
-               PYTHONPATH=os.pathsep.join([str(REPO / "test" / "ros"), str(REPO), env.get("PYTHONPATH", "")]),
-               PYTHONUNBUFFERED="1")
-    env.pop("FASTRTPS_DEFAULT_PROFILES_FILE", None)  # xen uses its shipped profile
-    return env
+    """:func:`ros_harness.ros_env` on ``domain`` (``XEN_TEST_DOMAIN_ID`` pins it: a shared machine hands each
+    engineer one)."""
+    return ros_env(tmp, domain)
 
 
 def _xen(*args, env, timeout=300, check=True) -> subprocess.CompletedProcess:
@@ -80,15 +77,33 @@ def make_clip(tmp: Path, n: int, seed: int = 0) -> tuple[Path, Path]:
     return frames, tracks
 
 
-def write_params(path: Path, node_params: dict) -> Path:
-    import yaml
+def offline_reference(tmp_path: Path, clip: Path, tracks: Path, experts, variant: str, env: dict):
+    """The offline reference of a 20 fps clip and its bag: ``(raw ClipScores, fused rows, bag path)``.
 
-    d = yaml.safe_load((REPO / "config" / "xen.yaml").read_text())
-    d["/**"]["ros__parameters"].update(qos_depth=200)
-    for node, p in node_params.items():
-        d[node]["ros__parameters"].update(p)
-    path.write_text(yaml.safe_dump(d))
-    return path
+    Offline, the clip's frames drive the clock and each frame's boxes go to the box experts, exactly as
+    ``xen evaluate`` and ``xen calibrate --clips`` score a clip (a tracks-only ``xen score`` cannot know that the
+    video goes on after its last box); ``xen fuse`` with the checkpoints' calibrations (``variant``) fuses them;
+    ``xen bag from-video`` makes the bag the graph replays.
+    """
+    from xen_core.checkpoint import WEIGHTS_DIR
+    from xen_core.eval.datasets import EvalClip
+    from xen_core.eval.evaluate import score_clip
+    from xen_core.experts.offline import load_scorers
+    from xen_core.scores.io import ClipScores, write_scores_csv
+
+    raw = score_clip(EvalClip(clip.name, clip, 20.0, None, tracks), load_scorers(list(experts), threads=1))
+    write_scores_csv(tmp_path / "offline_scores.csv", {"clip": ClipScores(raw.frames, dict(raw.columns))})
+    _xen("calibration", "show", *(WEIGHTS_DIR / f"{e}.pt" for e in experts), "-o", tmp_path / "cal.json", env=env)
+    _xen("fuse", tmp_path / "offline_scores.csv", "--calibration", tmp_path / "cal.json", "--experts", variant,
+         "-o", tmp_path / "offline_fused.csv", env=env)
+    bag = tmp_path / "bag"
+    _xen("bag", "from-video", clip, "--fps", 20, "--tracks", tracks, "-o", bag, env=env)
+    return raw, read_fused_csv(tmp_path / "offline_fused.csv"), bag
+
+
+def write_params(path: Path, node_params: dict) -> Path:
+    """:func:`ros_harness.write_params` with a deep queue (a whole clip may wait for a slow expert)."""
+    return harness_params(path, node_params, qos_depth=200)
 
 
 def fake_graph_on_clip(tmp: Path, n: int, domain: int, max_wait: float, stale_after: float,
@@ -399,30 +414,13 @@ def test_e2e_lockstep_real_dad_clip_equals_offline(tmp_path, shared_data):
     runtime), replayed in lockstep at full speed: every fused frame equals the offline scoring of the clip
     (``xen evaluate``'s, :func:`score_clip`) + ``xen fuse``, and
     every expert contributes to every frame on which it has a score offline (all four once warmed up)."""
-    from xen_core.checkpoint import WEIGHTS_DIR
-    from xen_core.scores.io import ClipScores, read_scores_csv, write_scores_csv
+    from xen_core.scores.io import read_scores_csv
 
     clip = shared_data / "dad" / "000493"
     env = _env(tmp_path, 10 + os.getpid() % 20)
-    tracks = clip / "tracks.csv"
-    # offline: the clip's frames drive the clock and each frame's boxes go to the box experts, exactly as
-    # `xen evaluate` and `xen calibrate --clips` score a clip (a tracks-only `xen score` cannot know that the
-    # video goes on after its last box)
-    from xen_core.eval.datasets import EvalClip
-    from xen_core.eval.evaluate import score_clip
-    from xen_core.experts.offline import load_scorers
-
-    raw = score_clip(EvalClip("000493", clip, 20.0, None, tracks),
-                     load_scorers(["scene", "interaction", "behavior"], threads=1))
+    raw, off, bag = offline_reference(tmp_path, clip, clip / "tracks.csv", ("scene", "interaction", "behavior"),
+                                      "SIB", env)
     frames_idx, cols = raw.frames, dict(raw.columns)
-    write_scores_csv(tmp_path / "offline_scores.csv", {"clip": ClipScores(frames_idx, cols)})
-    _xen("calibration", "show", *(WEIGHTS_DIR / f"{e}.pt" for e in ("scene", "interaction", "behavior")),
-         "-o", tmp_path / "cal.json", env=env)
-    _xen("fuse", tmp_path / "offline_scores.csv", "--calibration", tmp_path / "cal.json", "--experts", "SIB",
-         "-o", tmp_path / "offline_fused.csv", env=env)
-    off = read_fused_csv(tmp_path / "offline_fused.csv")
-    bag = tmp_path / "bag"
-    _xen("bag", "from-video", clip, "--fps", 20, "--tracks", tracks, "-o", bag, env=env)
     box = {"image_width": 640, "image_height": 360}
     # The fusion takes the calibrations the experts publish (no calibration_file); max_wait is the default:
     # in lockstep no frame waits for it.
@@ -452,7 +450,7 @@ def test_fault_kill_interaction_expert(tmp_path):
     expert is up (its /diagnostics is the signal: the restart takes 10-30 s on a loaded machine, longer than
     the rest of a replay), has ``int`` again. Issue 11: the fusion used to drop every later ``int`` score.
     """
-    from xen_ros.tools.bag import _any_reader, read_outputs
+    from xen_ros.tools.bag import open_reader, read_outputs
 
     n = 100
     env, frames, tracks, bag, params = fake_graph_on_clip(tmp_path, n, 90 + os.getpid() % 9, max_wait=0.3,
@@ -513,7 +511,7 @@ def test_fault_kill_interaction_expert(tmp_path):
     assert all(set(st["contributed"]) >= {"ffp", "str", "beh"} for _, st in states[5:n] + states[n + 5:]), \
         "nothing lost for the other experts"
     # /diagnostics names the stale expert, then clears it
-    r = _any_reader(tmp_path / "out_bag")
+    r = open_reader(tmp_path / "out_bag")
     msgs = []
     try:
         for c, _, raw in r.messages():

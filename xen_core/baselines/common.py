@@ -39,6 +39,8 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
+from xen_core.experts import DEFAULT_SUPPORT
+
 from xen_core import MODEL_RATE_HZ
 from xen_core.checkpoint import Checkpoint, resolve_checkpoint
 from xen_core.complexity import count_macs_both, count_params
@@ -468,7 +470,7 @@ def train_image(
         warnings.warn(why + f" (a max_steps={max_steps} smoke run: written anyway)", stacklevel=2)
     t0 = time.time()
     scores = stream_scores(task.scorer(model), train)
-    cal = calibrate_clips(scores, fs=rate, experts=[task.kind])
+    cal = calibrate_clips(scores, support=DEFAULT_SUPPORT, fs=rate, experts=[task.kind])
     m = {"validation_loss": res.best_val,
          "validation_loss_kind": task.loss_kind if va_items else "train loss (no validation clip)",
          "validation_reference_loss": best.get("reference"), "validation_reference_kind": task.reference_kind,

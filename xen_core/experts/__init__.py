@@ -15,13 +15,11 @@ from dataclasses import dataclass
 from types import MappingProxyType
 from typing import Any, Mapping
 
+from xen_core import SUPPORTS
 from xen_core.errors import XenError
 
 #: Inputs a scorer can take from a :class:`xen_core.inputs.frame.Frame`.
 INPUTS = ("image", "boxes")
-#: Supports of the KDE of a score (``xen_core.scores.calibration``): the score's range, whose boundary is
-#: reflected (Sec. 5.1).
-SUPPORTS = ("real", "positive", "nonnegative")
 
 
 @dataclass(frozen=True)

@@ -14,7 +14,6 @@ import argparse
 import os
 import subprocess
 import sys
-import tempfile
 import time
 from pathlib import Path
 
@@ -22,9 +21,8 @@ from xen_core import MODEL_RATE_HZ
 from xen_core.errors import XenError
 from xen_core.experts import FUSED_COLUMNS, FUSED_EXPERTS, colours, parse_expert_names
 
-DEMO_DIR = Path(__file__).resolve().parents[2] / "xen_core" / "data" / "demo"
-DEMO_CLIP = DEMO_DIR / "solidWhiteRight.mp4"
-DEMO_TRACKS = DEMO_DIR / "solidWhiteRight.tracks.csv"
+from xen_core.inputs.bundled import DEMO_CLIP, DEMO_TRACKS
+from xen_ros.tools.install import ros_env
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -67,18 +65,6 @@ def _tracks_for(clip: Path, tracks: str | None) -> Path | None:
         return Path(tracks)
     cands = [clip / "tracks.csv"] if clip.is_dir() else [clip.with_suffix(".tracks.csv"), clip.parent / "tracks.csv"]
     return next((c for c in cands if c.is_file()), None)
-
-
-def ros_env() -> dict[str, str]:
-    """The environment for the graph: localhost-only discovery, a private domain, a temp log dir."""
-    env = dict(os.environ)
-    env.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
-    env.setdefault("ROS_DOMAIN_ID", str(50 + os.getpid() % 50))
-    env.setdefault("ROS_LOG_DIR", tempfile.mkdtemp(prefix="xen-demo-roslog-"))
-    from xen_ros.tools.install import ensure_fastdds_profile
-
-    ensure_fastdds_profile(env)
-    return env
 
 
 def _xen(*args: str) -> list[str]:
@@ -161,7 +147,7 @@ class OverlayVideo:
     def add(self, msg) -> None:
         import cv2
 
-        from xen_ros.conversions import image_to_rgb
+        from xen_ros.messages.images import image_to_rgb
 
         rgb = image_to_rgb(msg)
         if self.writer is None:
@@ -191,7 +177,7 @@ def _watch_and_play(bag: Path, env: dict[str, str], graph: subprocess.Popen, sta
     from rclpy.qos import QoSDurabilityPolicy, QoSProfile, QoSReliabilityPolicy
     from std_msgs.msg import Bool, Float32
 
-    from xen_ros.conversions import msg_to_fusion_state
+    from xen_ros.messages.diagnostics import msg_to_fusion_state
 
     rclpy.init()
     node = rclpy.create_node("xen_demo_monitor", parameter_overrides=[Parameter("use_sim_time", value=True)])

@@ -93,7 +93,7 @@ def demo_frames(n: int = 60) -> tuple[list[np.ndarray], list[dict[int, np.ndarra
 
     from xen_core.inputs.tracks import read_tracks
     from xen_core.inputs.video import iter_frames
-    from xen_ros.commands.demo import DEMO_CLIP, DEMO_TRACKS
+    from xen_core.inputs.bundled import DEMO_CLIP, DEMO_TRACKS
 
     tracks = next(iter(read_tracks(DEMO_TRACKS, "csv", (640, 360), 25.0).values())).boxes
     frames, boxes = [], []
@@ -214,8 +214,10 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
     from diagnostic_msgs.msg import DiagnosticArray
     from std_msgs.msg import Float32
 
-    from xen_ros import conversions as cv
-    from xen_ros.conversions import Boxes
+    from xen_ros.messages.boxes import boxes_to_cloud
+    from xen_ros.messages.diagnostics import msg_to_fusion_state
+    from xen_ros.messages.images import camera_info, rgb_to_image
+    from xen_ros.messages.boxes import Boxes
 
     log = tempfile.NamedTemporaryFile("w", prefix="xen-bench-graph-", suffix=".log", delete=False)
     graph = subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "run", "--params", str(params), "--no-restart",
@@ -231,7 +233,7 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
     diag: dict[str, dict[str, str]] = {}
     node.create_subscription(Float32, "anomaly_score", lambda m: arrivals.append(time.time()), 1000)
     def on_state(msg):
-        stamp, st = cv.msg_to_fusion_state(msg)
+        stamp, st = msg_to_fusion_state(msg)
         if not st.get("fused", True):  # a watchdog heartbeat (fusion blind), not a frame
             return
         states.append(stamp)
@@ -280,12 +282,12 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
                 rclpy.spin_once(node, timeout_sec=max(0.0, min(0.005, due - time.monotonic())))
             ns = time.time_ns()
             i = k % len(frames)
-            pub_info.publish(cv.camera_info(w, h, ns))
+            pub_info.publish(camera_info(w, h, ns))
             if not tracker:
                 b = Boxes.from_pixels([(tid, x * w, y * h, bw * w, bh * h)
                                        for tid, (x, y, bw, bh) in boxes[i].items()])
-                pub_box.publish(cv.boxes_to_cloud(b, ns))
-            pub_img.publish(cv.rgb_to_image(frames[i], ns))
+                pub_box.publish(boxes_to_cloud(b, ns))
+            pub_img.publish(rgb_to_image(frames[i], ns))
             stamps.append(ns)
             published += 1
             k += 1
@@ -396,7 +398,7 @@ def run_bench(profiles=("edge", "paper"), rates=(10.0, 30.0), duration: float = 
         offline: Also time every scorer offline.
     """
     from xen_core.cli.info import collect
-    from xen_ros.commands.demo import ros_env
+    from xen_ros.tools.install import ros_env
 
     load = check_load(allow_load)
     env = ros_env()
@@ -462,7 +464,7 @@ def markdown(report: dict[str, Any]) -> str:
                 f"{' '.join(f'{v:.2f}' for v in le.get('loadavg', []))}.")
     lines += [f"Machine: {m['cpu']}, {m['cores']} cores, Python {m['python']}; {report['time']}.{load}", ""]
     lines += ["| model | profile | params | paper params | FLOPs | paper FLOPs |", "|---|---|---|---|---|---|"]
-    from xen_core.cli.info import _fmt
+    from xen_core.complexity import format_count as _fmt
 
     for r in report["models"]:
         lines.append(f"| {r['model']} | {r.get('profile') or '-'} | {_fmt(r['params'])} | {_fmt(r.get('paper_params'))} "

@@ -8,6 +8,8 @@ from typing import Mapping
 import numpy as np
 from tqdm import tqdm
 
+from xen_core.experts import DEFAULT_SUPPORT
+
 from xen_core import MODEL_RATE_HZ
 from xen_core.baselines.anopred.scorer import AnoPredScorer
 from xen_core.baselines.common import score_source
@@ -82,7 +84,7 @@ def build_fol_ensemble(anopred_ck: Checkpoint, fol_ck: Checkpoint, sources: Mapp
              **{f"fol.{k}": v for k, v in fol_ck.state_dict.items()}}
     scorer = FOLEnsembleScorer.from_parts(config, state)
     clips = {c: score_source(scorer, src, tracks.get(c), rate_hz, progress=progress) for c, src in sources.items()}
-    cal = calibrate_clips(clips, fs=rate_hz, experts=["fol_ensemble"])
+    cal = calibrate_clips(clips, support=DEFAULT_SUPPORT, fs=rate_hz, experts=["fol_ensemble"])
     m = {"anopred_checkpoint": str(anopred_ck.path) if anopred_ck.path else None,
          "fol_checkpoint": str(fol_ck.path) if fol_ck.path else None,
          "anopred_meta": anopred_ck.meta, "fol_meta": fol_ck.meta,

@@ -37,6 +37,8 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
+from xen_core.experts import DEFAULT_SUPPORT
+
 from xen_core import MODEL_RATE_HZ
 from xen_core.scores.calibration import calibrate_clips
 from xen_core.checkpoint import Checkpoint
@@ -516,7 +518,7 @@ def train_scene(sources: Sequence[Any], profile: SceneProfile, *, val: Sequence[
     scorer = SceneScorer(nets, config, None, flow, depth)
     train_names = [c.name for c in clips if c.name not in val] or [c.name for c in clips]
     scores = {c.name: calibration_scores(scorer, c) for c in clips if c.name in train_names}
-    calibration = calibrate_clips(scores, fs=rate, experts=["ffp", "str"])
+    calibration = calibrate_clips(scores, support=DEFAULT_SUPPORT, fs=rate, experts=["ffp", "str"])
     info = {
         "clips": {c.name: {"source": str(s), "frames": len(c), "first": int(c.numbers[0]), "last": int(c.numbers[-1]),
                            "role": "validation" if c.name in val else "train"} for s, c in zip(srcs, clips)},
