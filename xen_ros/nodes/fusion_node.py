@@ -164,8 +164,11 @@ class FusionNode(XenNode):
         self.state_pub = self.create_publisher(DiagnosticArray, state_topic, rel)
         self.now()  # the watchdog's reference before the first frame
         self._build_fusion()
-        # max_wait needs polling between messages; steady so that it also runs while the clock is paused
+        # max_wait needs polling between messages; steady so that it also runs while the clock is paused. It
+        # runs only while a frame is pending (a score came, the frame waits for others): an idle 100 Hz timer
+        # cost the node ~10 % of a core on the 2-core target (issue 18); staleness is also polled by the watchdog.
         self.poll_timer = self.create_timer(0.01, self.guarded(self.step), clock=steady_clock())
+        self.poll_timer.cancel()
         # the watchdog runs on the node clock (use_sim_time honoured)
         rate = self.model_rate_hz if self.model_rate_hz > 0 else MODEL_RATE_HZ
         self.watchdog = self.create_timer(1.0 / rate, self.guarded(self.on_watchdog))
@@ -332,6 +335,12 @@ class FusionNode(XenNode):
         now = self.now()
         for cell in self.aligner.poll(now):
             self.fuse(cell, now)
+        timer = getattr(self, "poll_timer", None)
+        if timer is not None and bool(self.aligner.pending) == timer.is_canceled():
+            if self.aligner.pending:  # a frame waits for a late score: poll its wait out
+                timer.reset()
+            else:  # nothing waits: the next score (on_scores -> step) wakes the timer
+                timer.cancel()
         stale = set(self.stale_sources())
         for s in sorted(stale - self._stale):  # throttled: a lagging expert may flap around stale_after
             self.get_logger().warning(f"{s} expert is stale (nothing, or lagging, for {self.stale_after:g} s)",

@@ -216,8 +216,8 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
     from xen_ros.conversions import Boxes
 
     log = tempfile.NamedTemporaryFile("w", prefix="xen-bench-graph-", suffix=".log", delete=False)
-    graph = subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "run", "--params", str(params), "--no-restart",
-                              *(["--single-process"] if single else []),
+    graph = subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "run", "--params", str(params),
+                              *(["--single-process"] if single else ["--no-restart"]),
                               *(["--profile", run_profile] if run_profile else []), *(["--tracker"] if tracker else [])],
                              env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
     rclpy.init()
@@ -302,13 +302,20 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
     sub = RateSubsampler(10.0)
     expected = sum(sub.update(s / 1e9) for s in stamps)
     lat = [1e3 * (a - s / 1e9) for a, s in zip(arrivals, states)]
+    # warm-up: the fused frames before the first one with a fresh score from every expert (an expert needs a
+    # history before its first score: the scene T_ffp - 1 flows, the behavior expert a whole horizon; in
+    # lockstep, where speed plays no part, 10 frames: README). Reported, never dropped from the totals.
+    warm = fresh.index(True) if any(fresh) else len(fresh)
     result.update({
+        "warmup_frames": warm, "fused_after_warmup": len(fresh) - warm,
+        "fused_with_all_fresh_after_warmup": int(sum(fresh[warm:])),
+        "all_fresh_fraction_after_warmup": float(sum(fresh[warm:])) / max(len(fresh) - warm, 1),
         "published": published, "expected_model_frames": expected, "fused": len(states),
         "fused_with_all_experts": int(sum(complete)), "fused_with_all_fresh": int(sum(fresh)),
         "all_fresh_fraction": float(sum(fresh)) / max(len(states), 1),
         "dropped": max(expected - len(states), 0), "drop_ratio": max(expected - len(states), 0) / max(expected, 1),
         "latency_p50_ms": pct(lat, 50), "latency_p99_ms": pct(lat, 99), "latency_max_ms": pct(lat, 100),
-        "nodes": {}, "log": log.name,
+        "latency_ms": [round(v, 1) for v in lat], "nodes": {}, "log": log.name,
         "all_experts_fraction": float(sum(complete)) / max(len(states), 1),
         "total_peak_rss_mb": sum(peak for _, peak in stats.values()) / 2**20,
     })
@@ -472,12 +479,14 @@ def markdown(report: dict[str, Any]) -> str:
             lines.append(f"| {k} | {v.get('runtime', '-')} | {v.get('threads', '-')} | {_f(v['p50_ms'])} | "
                          f"{_f(v['p99_ms'])} | {_f(v['fps'])} |")
         lines += ["", "Graph (live 640x480 input, model rate 10 Hz; 'fresh' = every fused column has a fresh score,"
-                      " a slow expert's stays fresh for its period; fusion: compute / wait for the slowest expert):",
+                      " a slow expert's stays fresh for its period; warm-up = the fused frames before the first with"
+                      " every expert fresh (history the experts need, 10 frames in lockstep), counted in every"
+                      " total; fusion: compute / wait for the slowest expert):",
                   "",
                   "| mode | profile | input | rate | runtime/threads/period | e2e p50 ms | e2e p99 ms | fused / expected "
-                  "| all 4 this frame | all 4 fresh | dropped | total peak RSS MB "
-                  "| node: compute p50/p99 ms, CPU %, peak RSS MB |",
-                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+                  "| all 4 this frame | all 4 fresh | warm-up frames | all 4 fresh after warm-up | dropped "
+                  "| total peak RSS MB | node: compute p50/p99 ms, CPU %, peak RSS MB |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for g in e["graph"]:
             nodes = "; ".join(f"{n}: {_f(v['compute_p50_ms'])}/{_f(v['compute_p99_ms'])}"
                               + (f" (wait {_f(v['wait_p50_ms'])}/{_f(v['wait_p99_ms'])})" if "wait_p50_ms" in v else "")
@@ -487,6 +496,9 @@ def markdown(report: dict[str, Any]) -> str:
                          f"| {g['rate_hz']:g} Hz | {_config(g)} | {_f(g['latency_p50_ms'])} | {_f(g['latency_p99_ms'])} | "
                          f"{g['fused']}/{g['expected_model_frames']} | {g['fused_with_all_experts']} "
                          f"({100 * g.get('all_experts_fraction', 0):.0f}%) | {g.get('fused_with_all_fresh', '-')} "
-                         f"({100 * g.get('all_fresh_fraction', 0):.0f}%) | {g['dropped']} ({100 * g['drop_ratio']:.0f}%) | "
+                         f"({100 * g.get('all_fresh_fraction', 0):.0f}%) | {g.get('warmup_frames', '-')} | "
+                         f"{g.get('fused_with_all_fresh_after_warmup', '-')}/{g.get('fused_after_warmup', '-')} "
+                         f"({100 * g.get('all_fresh_fraction_after_warmup', 0):.0f}%) | "
+                         f"{g['dropped']} ({100 * g['drop_ratio']:.0f}%) | "
                          f"{_f(g.get('total_peak_rss_mb'), 0)} | {nodes} |")
     return "\n".join(lines) + "\n"
