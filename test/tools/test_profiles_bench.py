@@ -59,7 +59,9 @@ def test_bench_rows_name_runtime_threads_period_and_profile():
     g = {"mode": "one process per node", "run_profile": "edge2", "input": "video only (tracker node)",
          "rate_hz": 10.0, "latency_p50_ms": 50.0, "latency_p99_ms": 90.0, "fused": 99, "expected_model_frames": 100,
          "fused_with_all_experts": 50, "all_experts_fraction": 0.5, "fused_with_all_fresh": 97,
-         "all_fresh_fraction": 0.97, "dropped": 1, "drop_ratio": 0.01, "total_peak_rss_mb": 900.0,
+         "all_fresh_fraction": 0.97, "warmup_frames": 2, "fused_after_warmup": 97,
+         "fused_with_all_fresh_after_warmup": 95, "all_fresh_fraction_after_warmup": 95 / 97,
+         "not_fresh_after_warmup": {"ffp": 0, "str": 0, "int": 2, "beh": 1}, "dropped": 1, "drop_ratio": 0.01, "total_peak_rss_mb": 900.0,
          "config": {"scene_expert": {"runtime": "openvino", "threads": "1", "period": "2"},
                     "fusion": {"period_wait": "1"}},
          "nodes": {"fusion": {"cpu_percent": 3.0, "peak_rss_mb": 80.0, **b._node_timing(
@@ -71,4 +73,5 @@ def test_bench_rows_name_runtime_threads_period_and_profile():
     row = next(line for line in md.splitlines() if line.startswith("| one process"))
     assert "| edge2 | video only (tracker node) | 10 Hz | fusion: period_wait 1; scene: openvino/threads 1/period 2 |" in row
     assert "97 (97%)" in row and "fusion: 0.4/0.9 (wait 105.0/900.0)" in row
+    assert "| 2 | 95/97 (98%; not fresh: int 2, beh 1) |" in row  # warm-up counted, and shown apart
     assert "| scene | openvino | 1 |" in md

@@ -226,6 +226,7 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
     states: list[int] = []
     complete: list[bool] = []
     fresh: list[bool] = []
+    stale_cols: list[tuple[str, ...]] = []  # per fused frame: the columns without a fresh score
     diag: dict[str, dict[str, str]] = {}
     node.create_subscription(Float32, "anomaly_score", lambda m: arrivals.append(time.time()), 1000)
     def on_state(msg):
@@ -234,7 +235,9 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
             return
         states.append(stamp)
         complete.append(len(st.get("contributed", ())) == len(ALL_COLUMNS))
-        fresh.append(set(st.get("fresh", st.get("contributed", ()))) >= set(ALL_COLUMNS))
+        now_fresh = set(st.get("fresh", st.get("contributed", ())))
+        fresh.append(now_fresh >= set(ALL_COLUMNS))
+        stale_cols.append(tuple(c for c in ALL_COLUMNS if c not in now_fresh))
 
     node.create_subscription(DiagnosticArray, "xen/fusion/state", on_state, 1000)
 
@@ -309,6 +312,7 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
     result.update({
         "warmup_frames": warm, "fused_after_warmup": len(fresh) - warm,
         "fused_with_all_fresh_after_warmup": int(sum(fresh[warm:])),
+        "not_fresh_after_warmup": {c: sum(c in m for m in stale_cols[warm:]) for c in ALL_COLUMNS},
         "all_fresh_fraction_after_warmup": float(sum(fresh[warm:])) / max(len(fresh) - warm, 1),
         "published": published, "expected_model_frames": expected, "fused": len(states),
         "fused_with_all_experts": int(sum(complete)), "fused_with_all_fresh": int(sum(fresh)),
@@ -498,7 +502,10 @@ def markdown(report: dict[str, Any]) -> str:
                          f"({100 * g.get('all_experts_fraction', 0):.0f}%) | {g.get('fused_with_all_fresh', '-')} "
                          f"({100 * g.get('all_fresh_fraction', 0):.0f}%) | {g.get('warmup_frames', '-')} | "
                          f"{g.get('fused_with_all_fresh_after_warmup', '-')}/{g.get('fused_after_warmup', '-')} "
-                         f"({100 * g.get('all_fresh_fraction_after_warmup', 0):.0f}%) | "
+                         f"({100 * g.get('all_fresh_fraction_after_warmup', 0):.0f}%"
+                         + "".join(f"; not fresh: {', '.join(f'{c} {n}' for c, n in nf.items() if n)}"
+                                   for nf in [g.get("not_fresh_after_warmup") or {}] if any(nf.values()))
+                         + ") | "
                          f"{g['dropped']} ({100 * g['drop_ratio']:.0f}%) | "
                          f"{_f(g.get('total_peak_rss_mb'), 0)} | {nodes} |")
     return "\n".join(lines) + "\n"

@@ -10,9 +10,7 @@ cores. One intra-op thread per node (``threads: 1``: torch, OpenVINO / ONNX Runt
 compiled runtime runs its pool with spinning off), the OpenMP / BLAS pools of the native libraries at one
 thread that sleeps when idle (``OMP_WAIT_POLICY=PASSIVE``, ``KMP_BLOCKTIME=0``: a waiting node must not
 burn the core of a computing one), and a fusion that waits for an expert at most its declared period
-(``period_wait: 1``), so the fused stream keeps the model rate with bounded latency. With
-``--single-process``, a two-thread executor (one per core): the scene expert and the box experts (or the tracker)
-run side by side instead of one after the other on one core.
+(``period_wait: 1``), so the fused stream keeps the model rate with bounded latency.
 """
 from __future__ import annotations
 
@@ -33,14 +31,12 @@ class Profile:
         description: One line for ``--help`` and the bench rows.
         env: Environment variables of every node (the user's own values win).
         params: ``{node: {parameter: value}}`` merged over the params file.
-        executor_threads: Threads of the executor of ``xen run --single-process`` (1: single-threaded).
     """
 
     name: str
     description: str
     env: dict[str, str] = field(default_factory=dict)
     params: dict[str, dict[str, Any]] = field(default_factory=dict)
-    executor_threads: int = 1
 
 
 _ONE_THREAD = {"OMP_NUM_THREADS": "1", "OMP_WAIT_POLICY": "PASSIVE", "KMP_BLOCKTIME": "0", "MKL_NUM_THREADS": "1",
@@ -50,8 +46,7 @@ PROFILES: dict[str, Profile] = {p.name: p for p in (
     Profile("edge2", "2-core CPU: one sleeping intra-op thread per node, fusion waits at most an expert's period",
             dict(_ONE_THREAD),
             {"scene_expert": {"threads": 1, "runtime": "auto"}, "interaction_expert": {"threads": 1},
-             "behavior_expert": {"threads": 1}, "tracker": {"threads": 1}, "fusion": {"period_wait": 1.0}},
-            executor_threads=1),
+             "behavior_expert": {"threads": 1}, "tracker": {"threads": 1}, "fusion": {"period_wait": 1.0}}),
 )}
 
 
