@@ -23,6 +23,12 @@ of :mod:`xen_ros.tools.profiles`). A frame counts as "fresh from every expert" w
 ``compute`` is its own work per frame (filter, alarm, publishing); its ``wait`` is the time from a frame's
 first score to its fused output (the alignment waiting for the slowest expert).
 
+The live input starts once every node reports lifecycle state ``active`` in ``/diagnostics`` (weights
+loaded, the scene's runtime compiled and checked, spinning), plus 3 s; ``ready_after_s`` is that wait. The
+first fused frames are still a warm-up of the experts themselves (the scene needs T_ffp - 1 flows, the behavior
+expert a whole horizon): ``warmup_frames`` counts the fused frames before the first with every expert fresh,
+and "after warm-up" columns stand beside the totals, which include them.
+
 **A quiet machine**: the numbers mean something only when nothing else runs. :func:`check_load` refuses to
 start when the 1-minute load average is above :data:`LOAD_LIMIT_PER_CORE` per core, or, with
 ``allow_load``, writes a loud warning at the top of the results; the load at the start and at the end is in
@@ -268,7 +274,20 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
             rclpy.spin_once(node, timeout_sec=0.2)
         else:
             raise XenError(f"the graph did not come up in {startup:.0f} s; see {log.name}")
-        time.sleep(3.0)  # let the models load and warm up
+        # Ready = every node reports lifecycle state active in /diagnostics: configured (weights loaded, the
+        # scene's runtime compiled and checked) and spinning. The clock starts after that, not at a guess.
+        def active() -> set[str]:
+            return {n for n in wanted if diag.get(f"xen: {n}", {}).get("lifecycle_state") == "active"}
+
+        while active() != wanted:
+            if graph.poll() is not None:
+                raise XenError(f"the graph exited during start-up; see {log.name}")
+            if time.monotonic() - t0 > startup:
+                raise XenError(f"not every node became active in {startup:.0f} s (active: "
+                               f"{', '.join(sorted(active())) or 'none'}); see {log.name}")
+            rclpy.spin_once(node, timeout_sec=0.2)
+        result["ready_after_s"] = time.monotonic() - t0
+        time.sleep(3.0)  # and let the first periodic work (diagnostics, discovery of the driver) settle
         pids = {"graph (one process)": graph.pid} if single else _children(graph.pid)
         cpu0 = {n: _proc_stats(p)[0] for n, p in pids.items()}
         h, w = FRAME_SIZE
