@@ -23,6 +23,12 @@ of :mod:`xen_ros.tools.profiles`). A frame counts as "fresh from every expert" w
 ``compute`` is its own work per frame (filter, alarm, publishing); its ``wait`` is the time from a frame's
 first score to its fused output (the alignment waiting for the slowest expert).
 
+The live input starts once every node reports lifecycle state ``active`` in ``/diagnostics`` (weights
+loaded, the scene's runtime compiled and checked, spinning), plus 3 s; ``ready_after_s`` is that wait. The
+first fused frames are still a warm-up of the experts themselves (the scene needs T_ffp - 1 flows, the behavior
+expert a whole horizon): ``warmup_frames`` counts the fused frames before the first with every expert fresh,
+and "after warm-up" columns stand beside the totals, which include them.
+
 **A quiet machine**: the numbers mean something only when nothing else runs. :func:`check_load` refuses to
 start when the 1-minute load average is above :data:`LOAD_LIMIT_PER_CORE` per core, or, with
 ``allow_load``, writes a loud warning at the top of the results; the load at the start and at the end is in
@@ -220,8 +226,8 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
     from xen_ros.messages.boxes import Boxes
 
     log = tempfile.NamedTemporaryFile("w", prefix="xen-bench-graph-", suffix=".log", delete=False)
-    graph = subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "run", "--params", str(params), "--no-restart",
-                              *(["--single-process"] if single else []),
+    graph = subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "run", "--params", str(params),
+                              *(["--single-process"] if single else ["--no-restart"]),
                               *(["--profile", run_profile] if run_profile else []), *(["--tracker"] if tracker else [])],
                              env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
     rclpy.init()
@@ -230,6 +236,7 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
     states: list[int] = []
     complete: list[bool] = []
     fresh: list[bool] = []
+    stale_cols: list[tuple[str, ...]] = []  # per fused frame: the columns without a fresh score
     diag: dict[str, dict[str, str]] = {}
     node.create_subscription(Float32, "anomaly_score", lambda m: arrivals.append(time.time()), 1000)
     def on_state(msg):
@@ -238,7 +245,9 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
             return
         states.append(stamp)
         complete.append(len(st.get("contributed", ())) == len(ALL_COLUMNS))
-        fresh.append(set(st.get("fresh", st.get("contributed", ()))) >= set(ALL_COLUMNS))
+        now_fresh = set(st.get("fresh", st.get("contributed", ())))
+        fresh.append(now_fresh >= set(ALL_COLUMNS))
+        stale_cols.append(tuple(c for c in ALL_COLUMNS if c not in now_fresh))
 
     node.create_subscription(DiagnosticArray, "xen/fusion/state", on_state, 1000)
 
@@ -269,7 +278,20 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
             rclpy.spin_once(node, timeout_sec=0.2)
         else:
             raise XenError(f"the graph did not come up in {startup:.0f} s; see {log.name}")
-        time.sleep(3.0)  # let the models load and warm up
+        # Ready = every node reports lifecycle state active in /diagnostics: configured (weights loaded, the
+        # scene's runtime compiled and checked) and spinning. The clock starts after that, not at a guess.
+        def active() -> set[str]:
+            return {n for n in wanted if diag.get(f"xen: {n}", {}).get("lifecycle_state") == "active"}
+
+        while active() != wanted:
+            if graph.poll() is not None:
+                raise XenError(f"the graph exited during start-up; see {log.name}")
+            if time.monotonic() - t0 > startup:
+                raise XenError(f"not every node became active in {startup:.0f} s (active: "
+                               f"{', '.join(sorted(active())) or 'none'}); see {log.name}")
+            rclpy.spin_once(node, timeout_sec=0.2)
+        result["ready_after_s"] = time.monotonic() - t0
+        time.sleep(3.0)  # and let the first periodic work (diagnostics, discovery of the driver) settle
         pids = {"graph (one process)": graph.pid} if single else _children(graph.pid)
         cpu0 = {n: _proc_stats(p)[0] for n, p in pids.items()}
         h, w = FRAME_SIZE
@@ -306,13 +328,21 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
     sub = RateSubsampler(MODEL_RATE_HZ)
     expected = sum(sub.update(s / 1e9) for s in stamps)
     lat = [1e3 * (a - s / 1e9) for a, s in zip(arrivals, states)]
+    # warm-up: the fused frames before the first one with a fresh score from every expert (an expert needs a
+    # history before its first score: the scene T_ffp - 1 flows, the behavior expert a whole horizon; in
+    # lockstep, where speed plays no part, 10 frames: README). Reported, never dropped from the totals.
+    warm = fresh.index(True) if any(fresh) else len(fresh)
     result.update({
+        "warmup_frames": warm, "fused_after_warmup": len(fresh) - warm,
+        "fused_with_all_fresh_after_warmup": int(sum(fresh[warm:])),
+        "not_fresh_after_warmup": {c: sum(c in m for m in stale_cols[warm:]) for c in ALL_COLUMNS},
+        "all_fresh_fraction_after_warmup": float(sum(fresh[warm:])) / max(len(fresh) - warm, 1),
         "published": published, "expected_model_frames": expected, "fused": len(states),
         "fused_with_all_experts": int(sum(complete)), "fused_with_all_fresh": int(sum(fresh)),
         "all_fresh_fraction": float(sum(fresh)) / max(len(states), 1),
         "dropped": max(expected - len(states), 0), "drop_ratio": max(expected - len(states), 0) / max(expected, 1),
         "latency_p50_ms": pct(lat, 50), "latency_p99_ms": pct(lat, 99), "latency_max_ms": pct(lat, 100),
-        "nodes": {}, "log": log.name,
+        "latency_ms": [round(v, 1) for v in lat], "nodes": {}, "log": log.name,
         "all_experts_fraction": float(sum(complete)) / max(len(states), 1),
         "total_peak_rss_mb": sum(peak for _, peak in stats.values()) / 2**20,
     })
@@ -476,12 +506,14 @@ def markdown(report: dict[str, Any]) -> str:
             lines.append(f"| {k} | {v.get('runtime', '-')} | {v.get('threads', '-')} | {_f(v['p50_ms'])} | "
                          f"{_f(v['p99_ms'])} | {_f(v['fps'])} |")
         lines += ["", "Graph (live 640x480 input, model rate 10 Hz; 'fresh' = every fused column has a fresh score,"
-                      " a slow expert's stays fresh for its period; fusion: compute / wait for the slowest expert):",
+                      " a slow expert's stays fresh for its period; warm-up = the fused frames before the first with"
+                      " every expert fresh (history the experts need, 10 frames in lockstep), counted in every"
+                      " total; fusion: compute / wait for the slowest expert):",
                   "",
                   "| mode | profile | input | rate | runtime/threads/period | e2e p50 ms | e2e p99 ms | fused / expected "
-                  "| all 4 this frame | all 4 fresh | dropped | total peak RSS MB "
-                  "| node: compute p50/p99 ms, CPU %, peak RSS MB |",
-                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+                  "| all 4 this frame | all 4 fresh | warm-up frames | all 4 fresh after warm-up | dropped "
+                  "| total peak RSS MB | node: compute p50/p99 ms, CPU %, peak RSS MB |",
+                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for g in e["graph"]:
             nodes = "; ".join(f"{n}: {_f(v['compute_p50_ms'])}/{_f(v['compute_p99_ms'])}"
                               + (f" (wait {_f(v['wait_p50_ms'])}/{_f(v['wait_p99_ms'])})" if "wait_p50_ms" in v else "")
@@ -491,6 +523,12 @@ def markdown(report: dict[str, Any]) -> str:
                          f"| {g['rate_hz']:g} Hz | {_config(g)} | {_f(g['latency_p50_ms'])} | {_f(g['latency_p99_ms'])} | "
                          f"{g['fused']}/{g['expected_model_frames']} | {g['fused_with_all_experts']} "
                          f"({100 * g.get('all_experts_fraction', 0):.0f}%) | {g.get('fused_with_all_fresh', '-')} "
-                         f"({100 * g.get('all_fresh_fraction', 0):.0f}%) | {g['dropped']} ({100 * g['drop_ratio']:.0f}%) | "
+                         f"({100 * g.get('all_fresh_fraction', 0):.0f}%) | {g.get('warmup_frames', '-')} | "
+                         f"{g.get('fused_with_all_fresh_after_warmup', '-')}/{g.get('fused_after_warmup', '-')} "
+                         f"({100 * g.get('all_fresh_fraction_after_warmup', 0):.0f}%"
+                         + "".join(f"; not fresh: {', '.join(f'{c} {n}' for c, n in nf.items() if n)}"
+                                   for nf in [g.get("not_fresh_after_warmup") or {}] if any(nf.values()))
+                         + ") | "
+                         f"{g['dropped']} ({100 * g['drop_ratio']:.0f}%) | "
                          f"{_f(g.get('total_peak_rss_mb'), 0)} | {nodes} |")
     return "\n".join(lines) + "\n"
