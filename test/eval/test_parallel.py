@@ -20,6 +20,7 @@ import cv2
 import numpy as np
 import pytest
 
+from xen_core.errors import XenError
 from xen_core.eval.datasets import load_clips
 from xen_core.eval.evaluate import write_report
 from xen_core.eval.parallel import OBJECT_STORE_BYTES, ClipStore, read_clip_csv, score_clips, write_clip_csv
@@ -231,6 +232,8 @@ def test_evaluate_cli_workers_and_resume_equal_serial(ray_cluster, tmp_path, mon
     assert _without_timing(tmp_path / "par" / "report.json") == ref
     assert (tmp_path / "par" / "scores.csv").read_bytes() == (tmp_path / "serial" / "scores.csv").read_bytes()
     assert sorted(p.name for p in (tmp_path / "par" / "clips").iterdir()) == [f"c{i:02d}.csv" for i in range(4)]
+    # the per-clip plots were drawn on the workers, into this run's folder
+    assert sorted(p.name for p in (tmp_path / "par" / "plots").iterdir()) == [f"c{i:02d}.png" for i in range(4)]
     (tmp_path / "par" / "clips" / "c02.csv").unlink()
     assert _evaluate(root, tmp_path / "par", "--workers", "2", "--resume") == 0
     rep = json.loads((tmp_path / "par" / "report.json").read_text())
@@ -287,3 +290,18 @@ def test_calibrate_clips_workers_equal_serial(ray_cluster, tmp_path, monkeypatch
     assert main([*base, "-o", str(tmp_path / "c.json"), "--workers", "2"]) == 2
     assert "1 clip(s) failed, not calibrated: c02: " in capsys.readouterr().err
     assert not (tmp_path / "c.json").exists()
+
+
+def test_worker_pool_map_keeps_order_and_reports_errors(ray_cluster):
+    """``WorkerPool.map`` runs on the actors, returns in the items' order, and a failing call is one XenError."""
+    from xen_core.eval.parallel import WorkerPool
+
+    with WorkerPool(lambda: fake_load(["interaction"]), 2, threads=1) as pool:
+        assert pool.map(_square, list(range(7))) == [i * i for i in range(7)]
+        with pytest.raises(XenError, match="1 of 3 worker call"):
+            pool.map(_square, [1, "x", 2])
+    assert ray_cluster.is_initialized()  # a pool inside a running Ray instance leaves it running
+
+
+def _square(v):
+    return v * v

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 from pathlib import Path
 
 from xen_core.errors import XenError
@@ -98,14 +99,16 @@ def run(args: argparse.Namespace) -> int:
 
         add_auto_tracks(clips, Path(args.output) / "tracks", say=lambda m: print(f"xen evaluate: {m}"))
     names = [s.name for s in fused_experts()] + base + [s.name for s in references()]
-    run = score_dataset(clips, names, args, Path(args.output) / "clips", desc="evaluate")
-    raw, dt, n_frames, cal = run.scores, run.seconds, run.frames_scored, run.calibration
-    if not raw:
-        raise XenError(f"no clip could be scored ({len(run.failed)} failed)")
-    labels = {c.name: c.labels for c in clips if c.name in raw}
-    report = write_report(Path(args.output), raw, labels, cal, variants, starts, operating_point=op,
-                          title=f"xen evaluation: {Path(args.dataset).name} ({args.format})",
-                          fps={c.name: c.fps for c in clips})
+    # with --workers, one pool of actors scores the clips and then draws the per-clip plots of the report
+    with (worker_pool(names, args) if args.workers else contextlib.nullcontext()) as pool:
+        run = score_dataset(clips, names, args, Path(args.output) / "clips", desc="evaluate", pool=pool)
+        raw, dt, n_frames, cal = run.scores, run.seconds, run.frames_scored, run.calibration
+        if not raw:
+            raise XenError(f"no clip could be scored ({len(run.failed)} failed)")
+        labels = {c.name: c.labels for c in clips if c.name in raw}
+        report = write_report(Path(args.output), raw, labels, cal, variants, starts, operating_point=op,
+                              title=f"xen evaluation: {Path(args.dataset).name} ({args.format})",
+                              fps={c.name: c.fps for c in clips}, map_fn=pool.map if pool else None)
     report["timing"] = {"frames_scored": n_frames, "seconds": dt, "seconds_per_1000_frames": 1000 * dt / max(n_frames, 1),
                         "workers": args.workers or 0,
                         "worker_threads": run.worker_threads, "clips_scored": len(run.scored), "clips_read_back": len(run.cached)}
@@ -122,8 +125,31 @@ def run(args: argparse.Namespace) -> int:
     return 1 if run.failed else 0
 
 
+def worker_pool(names, args: argparse.Namespace):
+    """The :class:`xen_core.eval.parallel.WorkerPool` of ``--workers`` (not started): actors loading the
+    scorers ``names`` from ``--checkpoints`` with ``--worker-threads`` each, on ``--ray-address`` or locally."""
+    import functools
+
+    from xen_core.eval.parallel import WorkerPool, default_worker_threads
+    from xen_core.experts.offline import load_scorers
+
+    check_workers(args)
+    threads = args.worker_threads or default_worker_threads(args.workers, args.ray_address)
+    ckpts = str(Path(args.checkpoints).resolve()) if args.checkpoints is not None else None
+    return WorkerPool(functools.partial(load_scorers, names, ckpts, threads=threads), args.workers,
+                      args.ray_address, threads)
+
+
+def check_workers(args: argparse.Namespace) -> None:
+    """``--workers`` >= 1, and ``--ray-address`` / ``--worker-threads`` only with it."""
+    if args.workers is not None and args.workers < 1:
+        raise XenError(f"--workers must be >= 1, got {args.workers}")
+    if (args.ray_address or args.worker_threads) and not args.workers:
+        raise XenError("--ray-address and --worker-threads go with --workers N")
+
+
 def score_dataset(clips, names, args: argparse.Namespace, store_dir: Path | None, desc: str,
-                  experts_of=None, progress: bool = True):
+                  experts_of=None, progress: bool = True, pool=None):
     """Score ``clips`` with the scorers ``names`` serially (as before) or on ``args.workers`` Ray actors
     (:func:`xen_core.eval.parallel.score_clips`); each clip's scores go to ``store_dir/<clip>.csv``."""
     import functools
@@ -131,10 +157,7 @@ def score_dataset(clips, names, args: argparse.Namespace, store_dir: Path | None
     from xen_core.eval.parallel import ClipStore, checkpoint_stamp, score_clips
     from xen_core.experts.offline import load_scorers
 
-    if args.workers is not None and args.workers < 1:
-        raise XenError(f"--workers must be >= 1, got {args.workers}")
-    if (args.ray_address or args.worker_threads) and not args.workers:
-        raise XenError("--ray-address and --worker-threads go with --workers N")
+    check_workers(args)
     store = ClipStore(store_dir, checkpoint_stamp(names, args.checkpoints)) if store_dir is not None else None
     ckpts = str(Path(args.checkpoints).resolve()) if args.checkpoints is not None else None
     common = dict(store=store, resume=getattr(args, "resume", False), experts_of=experts_of, progress=progress,
@@ -147,6 +170,8 @@ def score_dataset(clips, names, args: argparse.Namespace, store_dir: Path | None
             set_threads(threads)
         scorers = load_scorers(names, args.checkpoints, **({"threads": threads} if threads else {}))
         return score_clips(clips, scorers=scorers, **common)
+    if pool is not None:
+        return score_clips(clips, pool=pool, **common)
     from xen_core.eval.parallel import default_worker_threads
 
     threads = args.worker_threads or default_worker_threads(args.workers, args.ray_address)

@@ -23,7 +23,7 @@ import json
 import math
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Iterable, Mapping, Sequence
+from typing import Callable, Iterable, Mapping, Sequence
 
 
 from xen_core import MODEL_RATE_HZ
@@ -234,13 +234,16 @@ def plot_clip(path: Path, clip: str, fused: ClipScores, labels: ClipLabels | Non
 def write_report(out_dir: Path, raw: Mapping[str, ClipScores], labels: Mapping[str, ClipLabels],
                  calibration: Calibration, variants: Sequence[str], starts: Sequence[str],
                  plot_method: str | None = None, title: str = "xen evaluation",
-                 fps: Mapping[str, float] | None = None, operating_point=None) -> dict:
+                 fps: Mapping[str, float] | None = None, operating_point=None,
+                 map_fn: Callable[[Callable, list], Iterable] | None = None) -> dict:
     """Fuse, measure and write ``report.json``, ``report.md``, ``scores.csv``, one PNG per clip and
     ``detection.png`` (detection rate against false alarms per hour as τ moves, every row).
 
     Args:
         fps: Source frame rate of each clip (frame numbers to seconds); default the model rate.
         operating_point: Fused thresholds (:func:`fuse_variants`); None: the paper's rule everywhere.
+        map_fn: ``map``-like ``(fn, items)`` that draws the per-clip plots (``WorkerPool.map``: on the Ray
+            workers); default here, one after the other.
     """
     from xen_core.eval.events import detection_curve, plot_detection_curves
     from xen_core.scores.io import write_scores_csv
@@ -273,9 +276,16 @@ def write_report(out_dir: Path, raw: Mapping[str, ClipScores], labels: Mapping[s
     # plot the shipped configuration (the fusion node's start mode) when it was evaluated
     name = plot_method or method_name(variants[-1], "immediate" if "immediate" in starts else starts[0])
     experts = VARIANTS[variants[-1]]
-    for clip, f in fused[name].items():
-        plot_clip(out_dir / "plots" / f"{clip}.png", clip, f, labels.get(clip), experts, f"{clip}: {name}")
+    plots = out_dir.resolve() / "plots"  # absolute: a worker's working directory is not ours
+    jobs = [(plots / f"{clip}.png", clip, f, labels.get(clip), experts, f"{clip}: {name}")
+            for clip, f in fused[name].items()]
+    list((map_fn or map)(plot_clip_job, jobs))
     return report
+
+
+def plot_clip_job(job: tuple) -> None:
+    """:func:`plot_clip` of one ``(path, clip, fused, labels, experts, title)`` tuple (picklable, for workers)."""
+    plot_clip(*job)
 
 
 def score_clip(clip: EvalClip, scorers: Mapping[str, object], model_rate_hz: float = MODEL_RATE_HZ) -> ClipScores:

@@ -8,6 +8,10 @@
 * **parallel** (``workers=N``): N Ray actors, each loading the checkpoints once (``factory()``) with an
   intra-op thread budget of ``worker_threads``, each scoring one clip at a time; ``ray_address`` joins an
   existing cluster (``ray start --head``), else a local one is started for the run and shut down after.
+  The actors are a :class:`WorkerPool`; ``xen evaluate`` keeps its pool up after the scoring and draws the
+  report's per-clip plots on it too (:meth:`WorkerPool.map`), so that at data-set scale the driver's per-clip
+  work does not serialise the run. Clips go to the workers longest first (their duration), so that no worker
+  is left alone with a long clip at the end.
 
 Clips are independent and every scorer is reset at the start of a clip (``score_frames``), so a clip's scores
 do not depend on which worker scored it, or after which clip: the result is the serial one, bit for bit, and
@@ -233,6 +237,10 @@ class ClipWorker:
     def score(self, clip, names: Sequence[str] | None, rate: float):
         return _score_one(self.scorers, clip, names, rate)
 
+    def call(self, fn: Callable[[Any], Any], item: Any) -> Any:
+        """``fn(item)`` in this worker (other per-clip work of a run, e.g. a plot: :meth:`WorkerPool.map`)."""
+        return fn(item)
+
 
 class _Progress:
     """One bar over clips: done (stored or scored), with running and failed in its postfix."""
@@ -303,7 +311,7 @@ def score_clips(clips: Sequence[Any], *, scorers: Mapping[str, Any] | None = Non
                 ray_address: str | None = None, worker_threads: int | None = None,
                 store: ClipStore | None = None, resume: bool = False,
                 experts_of: Mapping[str, Sequence[str]] | None = None, rate: float = MODEL_RATE_HZ,
-                progress: bool = True, desc: str = "score") -> ScoringRun:
+                progress: bool = True, desc: str = "score", pool: "WorkerPool | None" = None) -> ScoringRun:
     """Score ``clips`` (``EvalClip``) serially or on ``workers`` Ray actors; see the module docstring.
 
     Args:
@@ -319,6 +327,9 @@ def score_clips(clips: Sequence[Any], *, scorers: Mapping[str, Any] | None = Non
         rate: Model rate in Hz.
         progress: The bar over clips (on stderr).
         desc: Its label.
+        pool: A started :class:`WorkerPool` to score on (its actors stay up for other work of the caller,
+            :meth:`WorkerPool.map`); implies parallel scoring, ``workers`` / ``ray_address`` / ``worker_threads``
+            are the pool's.
 
     Raises:
         XenError: Duplicate clip names, a bad ``workers`` / ``worker_threads``, Ray missing.
@@ -331,7 +342,7 @@ def score_clips(clips: Sequence[Any], *, scorers: Mapping[str, Any] | None = Non
         raise XenError(f"--workers must be >= 1, got {workers}")
     if worker_threads is not None and worker_threads < 1:
         raise XenError(f"--worker-threads must be >= 1, got {worker_threads}")
-    if scorers is None and factory is None:
+    if scorers is None and factory is None and pool is None:
         raise ValueError("score_clips needs scorers or a factory")
     t0 = time.perf_counter()
     got: dict[str, ClipScores] = {}
@@ -349,8 +360,8 @@ def score_clips(clips: Sequence[Any], *, scorers: Mapping[str, Any] | None = Non
     bar = _Progress(len(todo) + len(got), len(got), desc, progress)
     try:
         with _SigtermAsInterrupt():
-            if workers:
-                _run_ray(todo, factory, workers, ray_address, worker_threads, rate, store, got, run, bar)
+            if workers or pool is not None:
+                _run_ray(todo, factory, workers or 0, ray_address, worker_threads, rate, store, got, run, bar, pool)
             elif todo or scorers is not None:
                 loaded = dict(scorers) if scorers is not None else dict(factory())
                 run.calibration = merged_calibration(loaded)
@@ -397,63 +408,150 @@ def _absolute(clip):
     return dataclasses.replace(clip, **change) if change else clip
 
 
-def _run_ray(todo, factory, workers: int, address: str | None, threads: int | None, rate: float,
-             store: ClipStore | None, got: dict, run: ScoringRun, bar: _Progress) -> None:
-    if factory is None:
-        raise ValueError("--workers needs a scorer factory (the actors load their own scorers)")
-    ray = import_ray()
-    threads = threads or default_worker_threads(workers, address)
-    run.worker_threads = threads
-    started, tmp = False, None
-    if not ray.is_initialized():
-        if address:
-            ray.init(address=address, log_to_driver=False)
-        else:
-            tmp = tempfile.mkdtemp(prefix="xen-ray-")
-            ray.init(num_cpus=workers * threads, include_dashboard=False, log_to_driver=False, _temp_dir=tmp,
-                     object_store_memory=OBJECT_STORE_BYTES)
-        started = True
-    actors: list = []
-    try:
-        remote = ray.remote(num_cpus=threads, max_restarts=1, max_task_retries=0)(ClipWorker)
-        n = min(workers, max(1, len(todo)))
-        actors = [remote.remote(factory, threads) for _ in range(n)]
-        calibration = actors[0].calibration.remote()
-        # longest clips first (their duration is the cost estimate), so that no worker is left with a long
-        # clip at the end while the others idle; the results are put back in the clips' order
-        queue: Iterator = iter([(_absolute(c), use) for c, use in sorted(todo, key=_cost, reverse=True)])
+class WorkerPool:
+    """N Ray actors (:class:`ClipWorker`) that load the scorers once and serve one run: the clips' scoring
+    (:meth:`score`), then any other per-clip work of the report (:meth:`map`, e.g. the per-clip plots), so that
+    the driver's own per-clip work does not become the bottleneck of a large data set.
+
+    A context manager: entering starts a local Ray instance (or joins ``address``) and the actors; leaving
+    kills the actors and shuts down the Ray instance it started.
+
+    Args:
+        factory: A picklable callable returning ``{name: scorer}`` (each actor calls it once).
+        workers: Number of actors.
+        address: An existing Ray cluster (``HOST:PORT`` or ``auto``); None: a local one.
+        threads: Intra-op threads per actor (default :func:`default_worker_threads`).
+    """
+
+    def __init__(self, factory: Callable[[], Mapping[str, Any]], workers: int, address: str | None = None,
+                 threads: int | None = None) -> None:
+        if workers < 1:
+            raise XenError(f"--workers must be >= 1, got {workers}")
+        self.factory, self.workers, self.address = factory, int(workers), address
+        self.threads = threads or default_worker_threads(workers, address)
+        self.actors: list = []
+        self._started = False
+        self._tmp: str | None = None
+        self._calibration_ref = None
+
+    def __enter__(self) -> "WorkerPool":
+        ray = self.ray = import_ray()
+        if not ray.is_initialized():
+            if self.address:
+                ray.init(address=self.address, log_to_driver=False)
+            else:
+                self._tmp = tempfile.mkdtemp(prefix="xen-ray-")
+                ray.init(num_cpus=self.workers * self.threads, include_dashboard=False, log_to_driver=False,
+                         _temp_dir=self._tmp, object_store_memory=OBJECT_STORE_BYTES)
+            self._started = True
+        try:
+            remote = ray.remote(num_cpus=self.threads, max_restarts=1, max_task_retries=0)(ClipWorker)
+            self.actors = [remote.remote(self.factory, self.threads) for _ in range(self.workers)]
+            self._calibration_ref = self.actors[0].calibration.remote()
+        except BaseException:
+            self.__exit__(None, None, None)
+            raise
+        return self
+
+    def __exit__(self, *exc) -> bool:
+        for a in self.actors:
+            try:
+                self.ray.kill(a)
+            except Exception:  # noqa: BLE001 - already gone
+                pass
+        self.actors = []
+        if self._started:
+            self.ray.shutdown()
+            self._started = False
+        if self._tmp is not None:
+            shutil.rmtree(self._tmp, ignore_errors=True)
+            self._tmp = None
+        return False
+
+    def calibration(self):
+        """The scorers' merged calibration (waits for the first actor to load them).
+
+        Raises:
+            XenError: The workers could not load the scorers.
+        """
+        try:
+            return self.ray.get(self._calibration_ref)
+        except self.ray.exceptions.RayError as e:
+            raise XenError(f"the workers could not load the scorers: {_last_line(e)}") from None
+
+    def _dispatch(self, items: Sequence[Any], call: Callable, done: Callable) -> None:
+        """Run ``call(actor, item) -> ObjectRef`` for every item, one per idle actor, in the order given;
+        ``done(index, result_or_RayError)`` as each finishes."""
+        queue = iter(enumerate(items))
         inflight: dict = {}
 
         def submit(actor) -> None:
-            item = next(queue, None)
-            if item is None:
-                return
-            c, use = item
-            inflight[actor.score.remote(c, use, rate)] = (actor, c)
-            bar.started()
+            nxt = next(queue, None)
+            if nxt is not None:
+                inflight[call(actor, nxt[1])] = (actor, nxt[0])
 
-        for a in actors:  # queued behind the loading: scoring starts the moment a worker is ready
+        for a in self.actors:
             submit(a)
-        try:
-            run.calibration = ray.get(calibration)
-        except ray.exceptions.RayError as e:
-            raise XenError(f"the workers could not load the scorers: {_last_line(e)}") from None
         while inflight:
-            ready, _ = ray.wait(list(inflight), num_returns=1)
-            actor, clip = inflight.pop(ready[0])
+            ready, _ = self.ray.wait(list(inflight), num_returns=1)
+            actor, i = inflight.pop(ready[0])
             try:
-                result = ray.get(ready[0])
-            except ray.exceptions.RayError as e:  # the actor died (it is restarted once) or the task was lost
-                result = ("error", _error_line(e), "")
-            _arrived(clip, result, store, got, run, bar)
+                result = self.ray.get(ready[0])
+            except self.ray.exceptions.RayError as e:  # the actor died (it is restarted once) or the task was lost
+                result = e
+            done(i, result)
             submit(actor)
-    finally:
-        for a in actors:
-            try:
-                ray.kill(a)
-            except Exception:  # noqa: BLE001 - already gone
-                pass
-        if started:
-            ray.shutdown()
-        if tmp is not None:
-            shutil.rmtree(tmp, ignore_errors=True)
+
+    def score(self, todo, rate: float, store: ClipStore | None, got: dict, run: ScoringRun, bar: _Progress) -> None:
+        """Score ``todo`` (``(clip, names)`` items) into ``got`` / ``run``, the longest clips first, so that no
+        worker is left with a long clip at the end while the others idle (the caller restores the clips' order).
+
+        Raises:
+            XenError: The workers could not load the scorers.
+        """
+        run.worker_threads = self.threads
+        run.calibration = self.calibration()
+        items = [(_absolute(c), use) for c, use in sorted(todo, key=_cost, reverse=True)]
+
+        def call(actor, item):
+            bar.started()
+            return actor.score.remote(item[0], item[1], rate)
+
+        def done(i, result):
+            if isinstance(result, Exception):
+                result = ("error", _error_line(result), "")
+            _arrived(items[i][0], result, store, got, run, bar)
+
+        self._dispatch(items, call, done)
+
+    def map(self, fn: Callable[[Any], Any], items: Sequence[Any]) -> list:
+        """``[fn(item) for item in items]`` on the actors (``fn`` picklable), in the order of ``items``.
+
+        Raises:
+            XenError: ``fn`` failed on an item (its error, one line).
+        """
+        items = list(items)
+        out: list = [None] * len(items)
+        errors: list[str] = []
+
+        def done(i, result):
+            if isinstance(result, Exception):
+                errors.append(_last_line(result))
+            else:
+                out[i] = result
+
+        self._dispatch(items, lambda actor, item: actor.call.remote(fn, item), done)
+        if errors:
+            raise XenError(f"{len(errors)} of {len(items)} worker call(s) failed: {errors[0]}")
+        return out
+
+
+def _run_ray(todo, factory, workers: int, address: str | None, threads: int | None, rate: float,
+             store: ClipStore | None, got: dict, run: ScoringRun, bar: _Progress, pool: WorkerPool | None = None) -> None:
+    if pool is not None:
+        pool.score(todo, rate, store, got, run, bar)
+        return
+    if factory is None:
+        raise ValueError("--workers needs a scorer factory (the actors load their own scorers)")
+    with WorkerPool(factory, min(workers, max(1, len(todo))), address, threads) as own:
+        own.score(todo, rate, store, got, run, bar)
