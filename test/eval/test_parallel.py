@@ -305,3 +305,38 @@ def test_worker_pool_map_keeps_order_and_reports_errors(ray_cluster):
 
 def _square(v):
     return v * v
+
+
+def test_evaluate_killed_half_way_resumes_to_the_same_report(tmp_path):
+    """``xen evaluate --workers 2`` (the shipped checkpoints) stopped by SIGTERM part way, then rerun with
+    ``--resume``, scores only the clips without a file and gives the report of one uninterrupted run."""
+    pytest.importorskip("ray", reason="Ray is the optional extra xen[scale] (scripts/setup.sh installs it)")
+    import signal
+
+    root = make_clips(tmp_path / "clips", n=12)
+    env = {k: v for k, v in os.environ.items() if k not in ("_ROS_WHEELS_BOOTSTRAP_COMPLETE", "LD_LIBRARY_PATH")}
+    env["PYTHONPATH"] = str(REPO)
+    base = [sys.executable, "-m", "xen_ros.cli", "evaluate", "--dataset", str(root), "--format", "clips",
+            "--tracks", "given", "--variants", "S,SIB", "--no-progress"]
+    par = tmp_path / "par"
+    p = subprocess.Popen([*base, "-o", str(par), "--workers", "2"], env=env, cwd=tmp_path,
+                         stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    t = time.monotonic()
+    while len(list((par / "clips").glob("*.csv"))) < 2:
+        assert p.poll() is None, f"evaluate ended before the kill: {p.stderr.read()[-2000:]}"
+        assert time.monotonic() - t < 600, "no clip scored in 10 min"
+        time.sleep(0.05)
+    p.send_signal(signal.SIGTERM)
+    assert p.wait(timeout=120) != 0
+    done = sorted(x.name for x in (par / "clips").glob("*.csv"))
+    assert 2 <= len(done) < 12 and not list((par / "clips").glob("*.tmp")), done
+    r = subprocess.run([*base, "-o", str(par), "--workers", "2", "--resume"], env=env, cwd=tmp_path,
+                       capture_output=True, text=True, timeout=900)
+    assert r.returncode == 0, r.stderr[-2000:]
+    timing = json.loads((par / "report.json").read_text())["timing"]
+    assert timing["clips_read_back"] == len(done) and timing["clips_scored"] == 12 - len(done)
+    # the uninterrupted reference at the workers' thread budget (1 thread each on 2 cores): the same bits
+    ref = subprocess.run([*base, "-o", str(tmp_path / "serial"), "--threads", "1"], env=env, cwd=tmp_path,
+                         capture_output=True, text=True, timeout=900)
+    assert ref.returncode == 0, ref.stderr[-2000:]
+    assert _without_timing(par / "report.json") == _without_timing(tmp_path / "serial" / "report.json")

@@ -43,6 +43,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
     p.add_argument("--operating-point", default="shipped", metavar="PATH|shipped|paper", help=OPTION_HELP)
     p.add_argument("-o", "--output", required=True, help="report folder")
+    from xen_core.cli.options import add_progress
+
+    add_progress(p)
     p.add_argument("--threads", type=int, default=None,
                    help="intra-op threads of the serial scoring (default: the process default); scores depend on "
                         "it in the last float32 bits, so --threads K equals --workers N --worker-threads K bit for bit")
@@ -101,7 +104,8 @@ def run(args: argparse.Namespace) -> int:
     names = [s.name for s in fused_experts()] + base + [s.name for s in references()]
     # with --workers, one pool of actors scores the clips and then draws the per-clip plots of the report
     with (worker_pool(names, args) if args.workers else contextlib.nullcontext()) as pool:
-        run = score_dataset(clips, names, args, Path(args.output) / "clips", desc="evaluate", pool=pool)
+        run = score_dataset(clips, names, args, Path(args.output) / "clips", desc="evaluate", pool=pool,
+                            progress=not args.no_progress)
         raw, dt, n_frames, cal = run.scores, run.seconds, run.frames_scored, run.calibration
         if not raw:
             raise XenError(f"no clip could be scored ({len(run.failed)} failed)")
