@@ -7,7 +7,8 @@ their tracks where the repository has them (``xen_core/data/tracks``; DAD's own 
 ``--tracks given``. The scores are only timed here (several normal clips are training clips of the scene expert);
 the AUC of this report means nothing. Each command is one fresh process (``python -m xen_ros.cli evaluate``),
 loading of the checkpoints and Ray's start-up included. Then ``report.json`` (without ``timing``) and
-``scores.csv`` of the two runs are compared byte for byte.
+``scores.csv`` of the default serial run (one intra-op thread) and of the workers (one each) are compared byte
+for byte; a third run, serial with every core's thread, is timed too.
 
 Takes the quiet lock (``/tmp/xen-quiet.lock``), waits (at most 3 min) for a 1-min load under 1.0, records the
 load averages, and frees the lock at the end:
@@ -164,26 +165,25 @@ def main() -> int:
             take_lock()
             locked = True
         load_before = loadavg()
-        serial = evaluate(dataset, tmp / "serial", [], env, tmp)
+        serial = evaluate(dataset, tmp / "serial", [], env, tmp)  # the default: one intra-op thread
         par = evaluate(dataset, tmp / "par", ["--workers", str(args.workers)], env, tmp)
-        threads = par["timing"].get("worker_threads") or max(1, (os.cpu_count() or 1) // args.workers)
-        serial_k = evaluate(dataset, tmp / "serial_k", ["--threads", str(threads)], env, tmp)
+        threads = par["timing"].get("worker_threads") or 1
+        cores = os.cpu_count() or 1
+        serial_all = evaluate(dataset, tmp / "serial_all", ["--threads", str(cores)], env, tmp)
         if locked:
             shutil.rmtree(LOCK, ignore_errors=True)
             locked = False
-        same_report, same_scores = compare(tmp / "serial_k", tmp / "par")
-        same_default, _ = compare(tmp / "serial", tmp / "par")
-        diff = score_diff(tmp / "serial", tmp / "par")
+        same_report, same_scores = compare(tmp / "serial", tmp / "par")
+        diff = score_diff(tmp / "serial_all", tmp / "par")
         frames = serial["timing"]["frames_scored"]
-        cores = os.cpu_count() or 1
         result = {
             "date": time.strftime("%Y-%m-%d %H:%M:%S"), "clips": names, "n_clips": len(names), "frames": frames,
             "cores": cores, "workers": args.workers, "load_before": load_before,
             "serial": serial, "parallel": par, "speedup": serial["wall_s"] / par["wall_s"],
-            "serial_same_threads": serial_k, "worker_threads": threads,
+            "serial_all_cores": serial_all, "speedup_vs_serial_all_cores": serial_all["wall_s"] / par["wall_s"],
+            "worker_threads": threads,
             "report_identical": same_report, "scores_csv_identical": same_scores,
-            "report_identical_to_default_threads_serial": same_default,
-            "max_abs_score_diff_vs_default_threads_serial": diff,
+            "max_abs_score_diff_vs_serial_all_cores": diff,
             "fps_per_core": {"serial": frames / serial["wall_s"] / cores, "parallel": frames / par["wall_s"] / cores},
         }
     finally:
@@ -197,16 +197,15 @@ def main() -> int:
           f"{len(names)} clips ({', '.join(names)}), {frames} model-rate frames, {cores} cores; "
           f"load average before {load_before}.", "",
           "| run | wall s | scoring s | frames/s | frames/s per core | load after |", "|---|---|---|---|---|---|"]
-    for k, r in (("serial", serial), (f"--workers {args.workers}", par)):
+    for k, r in (("serial (default: --threads 1)", serial), (f"--workers {args.workers}", par),
+                 (f"serial --threads {cores}", serial_all)):
         md.append(f"| {k} | {r['wall_s']:.1f} | {r['timing']['seconds']:.1f} | {frames / r['wall_s']:.2f} | "
                   f"{frames / r['wall_s'] / cores:.2f} | {r['load_after']} |")
-    md.append(f"| serial --threads {threads} | {serial_k['wall_s']:.1f} | {serial_k['timing']['seconds']:.1f} | "
-              f"{frames / serial_k['wall_s']:.2f} | {frames / serial_k['wall_s'] / cores:.2f} | {serial_k['load_after']} |")
-    md += ["", f"Speed-up (wall, serial default threads / --workers {args.workers}): {result['speedup']:.2f}x.", "",
-           f"--workers {args.workers} ({threads} thread(s) each) vs serial --threads {threads}: report.json identical "
-           f"(less timing): {same_report}; scores.csv identical: {same_scores}. Vs serial with the default threads: "
-           f"report identical {same_default}, largest score difference per column {diff} (float32 reductions "
-           "split over another number of threads).", ""]
+    md += ["", f"Speed-up (wall) of --workers {args.workers}: {result['speedup']:.2f}x the default serial run, "
+               f"{result['speedup_vs_serial_all_cores']:.2f}x serial --threads {cores}.", "",
+           f"--workers {args.workers} ({threads} thread(s) each) vs the default serial run: report.json identical "
+           f"(less timing): {same_report}; scores.csv identical: {same_scores}. Vs serial --threads {cores}: largest "
+           f"score difference per column {diff} (float32 reductions split over another number of threads).", ""]
     out.with_suffix(".md").write_text("\n".join(md))
     print("\n".join(md))
     return 0 if same_report and same_scores else 1

@@ -46,9 +46,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     from xen_core.cli.options import add_progress
 
     add_progress(p)
-    p.add_argument("--threads", type=int, default=None,
-                   help="intra-op threads of the serial scoring (default: the process default); scores depend on "
-                        "it in the last float32 bits, so --threads K equals --workers N --worker-threads K bit for bit")
+    p.add_argument("--threads", type=int, default=1,
+                   help="intra-op threads of the serial scoring; scores depend on it in the last float32 bits, so "
+                        "--threads K equals --workers N --worker-threads K bit for bit (both default to 1: the same "
+                        "report whatever N; on 2 cores one thread is also the fastest serial setting)")
     add_scale_arguments(p, resume=True)
     p.set_defaults(func=run)
 
@@ -59,7 +60,7 @@ def add_scale_arguments(p: argparse.ArgumentParser, resume: bool) -> None:
                    help="score clips in parallel on N Ray actors, each loading the checkpoints once (needs the "
                         "'xen[scale]' extra); default: one after another in this process")
     p.add_argument("--worker-threads", type=int, default=None,
-                   help="intra-op threads per worker (default: this machine's cores / N; 1 on a cluster)")
+                   help="intra-op threads per worker (default 1: give one worker per core, --workers $(nproc))")
     p.add_argument("--ray-address", default=None,
                    help="join this Ray cluster (HOST:PORT of 'ray start --head', or auto) instead of starting "
                         "a local one")

@@ -300,10 +300,13 @@ def import_ray():
 
 
 def default_worker_threads(workers: int, ray_address: str | None) -> int:
-    """Intra-op threads per worker: this machine's cores shared out (local), else 1 per worker (a cluster)."""
-    if ray_address:
-        return 1
-    return max(1, (os.cpu_count() or 1) // max(1, workers))
+    """Intra-op threads per worker: 1, locally and on a cluster (one single-threaded worker per core).
+
+    The scores depend on the thread budget in their last float32 bits (reductions split over threads), and the
+    serial ``xen evaluate`` defaults to one thread too, so a report is the same bit for bit whatever the number
+    of workers. On the 2-core target one thread per process is also the fastest setting (docs/scale.md).
+    """
+    return 1
 
 
 def score_clips(clips: Sequence[Any], *, scorers: Mapping[str, Any] | None = None,
