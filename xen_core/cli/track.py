@@ -19,7 +19,11 @@ def add_tracker_args(p: argparse.ArgumentParser) -> None:
     g.add_argument("--tiles", type=int, default=0, choices=(0, 2),
                    help="0: detect on the whole frame; 2: also on two strips (3x the time, more small objects)")
     g.add_argument("--score-threshold", type=float, default=0.3, help="detections below this score are dropped")
-    g.add_argument("--detector-threads", type=int, default=1, help="onnxruntime intra-op threads")
+    g.add_argument("--detector-threads", type=int, default=1, help="detector intra-op threads")
+    g.add_argument("--detector-runtime", default="auto", choices=("auto", "onnxruntime", "openvino"),
+                   help="auto: INT8 on OpenVINO where detector.int8.xml is valid, else f32 on ONNX Runtime")
+    g.add_argument("--detector-precision", default="auto", choices=("auto", "f32", "int8"),
+                   help="auto: the INT8 IR next to the detector when valid; f32; int8 (required)")
 
 
 def build_tracker(args: argparse.Namespace, rate: float | None):
@@ -28,7 +32,8 @@ def build_tracker(args: argparse.Namespace, rate: float | None):
     from xen_core.inputs.track import Tracker
 
     det = Detector(args.detector, threads=args.detector_threads, score_threshold=args.score_threshold,
-                   tiles=args.tiles)
+                   tiles=args.tiles, runtime=getattr(args, "detector_runtime", "auto"),
+                   precision=getattr(args, "detector_precision", "auto"))
     return Tracker(det, method=args.tracker, rate_hz=rate or MODEL_RATE_HZ)
 
 
@@ -37,7 +42,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
     p = sub.add_parser(
         "track", help="detect and track road users in a video, writing tracks.csv", formatter_class=HelpFormatter,
-        description="Run the shipped COCO detector (CenterNet-MobileNetV3, onnxruntime, CPU) and a tracker of the\n"
+        description="Run the shipped COCO detector (CenterNet-MobileNetV3, CPU: INT8 OpenVINO or f32 ONNX Runtime) and a tracker of the\n"
                     "'trackers' library (ByteTrack by default) on a video or a\n"
                     "frame folder, at the model rate, and write the tracks CSV\n"
                     "frame,track_id,label,x1,y1,x2,y2,score (1-based input frame numbers, pixels) that\n"

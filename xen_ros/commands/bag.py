@@ -46,7 +46,12 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     pl.add_argument("--topics", nargs="+", default=None, help="only these topics")
     pl.add_argument("--delay", type=float, default=0.5, help="seconds to wait before the first message (discovery)")
     pl.add_argument("--wait-for-subscribers", type=float, default=0.0, metavar="SEC",
-                    help="wait up to SEC seconds until every topic has a subscriber")
+                    help="wait up to SEC seconds until every topic has all its subscribers (at least one, at "
+                         "least --subscribers, at least those the ROS graph knows; with --lockstep after every "
+                         "expert is up)")
+    pl.add_argument("--subscribers", nargs="+", default=[], metavar="TOPIC=N",
+                    help="with --wait-for-subscribers: subscribers expected on TOPIC (e.g. tracks=2: the "
+                         "interaction and behavior experts)")
     pl.add_argument("--qos-depth", type=int, default=100, help="history depth of the reliable publishers")
     pl.add_argument("--boxes-type", choices=BOX_TYPES, default="pointcloud2",
                     help="publish box topics as the box cloud (vision_msgs detections are converted) or keep "
@@ -112,12 +117,30 @@ def run_from_video(args: argparse.Namespace) -> int:
     return 0
 
 
+def parse_subscribers(items: list[str]) -> dict[str, int]:
+    """``["tracks=2", ...]`` -> ``{"tracks": 2}``; a clear error on a malformed item."""
+    from xen_core.errors import XenError
+
+    out: dict[str, int] = {}
+    for item in items:
+        topic, sep, n = item.rpartition("=")
+        try:
+            count = int(n)
+        except ValueError:
+            count = -1
+        if not sep or not topic or count < 1:
+            raise XenError(f"--subscribers: expected TOPIC=N with N >= 1, got {item!r}")
+        out[topic] = count
+    return out
+
+
 def run_play(args: argparse.Namespace) -> int:
     from xen_ros.tools.bag import play
 
     n = play(args.bag, args.rate, args.clock, args.loop, args.topics, args.delay, args.wait_for_subscribers,
              qos_depth=args.qos_depth, progress=not args.no_progress, loops=args.loops, boxes_type=args.boxes_type,
-             lockstep=args.lockstep, lockstep_timeout=args.lockstep_timeout, lockstep_experts=args.lockstep_experts)
+             lockstep=args.lockstep, lockstep_timeout=args.lockstep_timeout, lockstep_experts=args.lockstep_experts,
+             subscribers=parse_subscribers(args.subscribers))
     print(f"published {n} messages", file=sys.stderr)
     return 0
 

@@ -53,16 +53,24 @@ class TrackerNode(XenNode):
                                    "xen_core/weights/detector.onnx", read_only=True)
         tiles = int(self.declare_param("tiles", 0, "0: detect on the whole frame; 2: also on two strips (3x the "
                                        "time)", read_only=True))
-        threads = int(self.declare_param("threads", 1, "onnxruntime intra-op threads of the detector",
+        threads = int(self.declare_param("threads", 1, "intra-op threads of the detector (ONNX Runtime / OpenVINO)",
                                          read_only=True))
+        runtime = self.declare_param("runtime", "auto", "detector runtime: auto (INT8 on OpenVINO where its IR is "
+                                     "valid, else f32 on ONNX Runtime), onnxruntime, openvino", read_only=True,
+                                     choices=("auto", "onnxruntime", "openvino"))
+        precision = self.declare_param("precision", "auto", "detector precision: auto (the INT8 IR next to the "
+                                       "model when valid), f32, int8", read_only=True,
+                                       choices=("auto", "f32", "int8"))
         score = float(self.declare_param("score_threshold", 0.3, "detections below this score are dropped",
                                          read_only=True))
         if tracker is None:
             from xen_core.inputs.detect import Detector
             from xen_core.inputs.track import Tracker
 
-            tracker = Tracker(Detector(model or None, threads=threads, score_threshold=score, tiles=tiles),
+            tracker = Tracker(Detector(model or None, threads=threads, score_threshold=score, tiles=tiles,
+                                       runtime=runtime, precision=precision),
                               method=method, rate_hz=self.model_rate_hz or MODEL_RATE_HZ)
+        self.threads = threads
         self.tracker = tracker
         self.order = StampOrder(self.jump_threshold)
         self.subsampler = RateSubsampler(self.model_rate_hz or None, grid=True)
@@ -115,6 +123,8 @@ class TrackerNode(XenNode):
         level, msg, values = super().diagnostics_values()
         values["skipped_by_rate"] = self.skipped
         values["boxes_total"] = self.n_boxes
+        values["threads"] = self.threads
+        values["runtime"] = str(getattr(getattr(self.tracker, "detector", None), "runtime", "-"))
         return level, msg, values
 
 

@@ -39,7 +39,8 @@ def play(bag: str | Path, rate: float = 1.0, clock: bool = False, loop: bool = F
          topics: Sequence[str] | None = None, delay: float = 0.5, wait_subscribers: float = 0.0,
          clock_hz: float = 50.0, qos_depth: int = 100, progress: bool = True, loops: int | None = None,
          boxes_type: str = "pointcloud2", lockstep: bool = False, lockstep_timeout: float = 10.0,
-         lockstep_experts: str | None = None, state_topic: str = "/xen/fusion/state") -> int:
+         lockstep_experts: str | None = None, state_topic: str = "/xen/fusion/state",
+         subscribers: dict[str, int] | None = None) -> int:
     """Publish a bag at its timing. Returns the number of messages published.
 
     Args:
@@ -48,7 +49,11 @@ def play(bag: str | Path, rate: float = 1.0, clock: bool = False, loop: bool = F
         loop: Start again at the end (until interrupted or ``loops`` passes).
         topics: Only these topics (default: all).
         delay: Seconds to wait after creating the publishers (discovery).
-        wait_subscribers: Up to this many seconds, wait until every data topic has a subscriber.
+        wait_subscribers: Up to this many seconds, wait until every data topic has all its subscribers:
+            at least ``subscribers[topic]`` (default 1) and at least as many as the ROS graph knows of
+            (``count_subscribers``: a topic read by two experts, ``tracks``, waits for both, not the
+            first). With ``lockstep`` the wait comes after every expert is up (its calibration received),
+            so that the graph knows all their subscriptions.
         clock_hz: ``/clock`` rate between messages.
         qos_depth: History depth of the (reliable) publishers.
         boxes_type: ``pointcloud2`` (default): ``vision_msgs/Detection2DArray`` topics of the bag are
@@ -60,6 +65,7 @@ def play(bag: str | Path, rate: float = 1.0, clock: bool = False, loop: bool = F
         lockstep_experts: Registry names of the experts to wait for before the first frame (default: the
             ensemble's experts).
         state_topic: The fusion-state topic the lockstep waits on.
+        subscribers: ``{topic: n}``: subscribers expected per topic (relative or absolute names).
     """
     import rclpy
     from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
@@ -121,10 +127,20 @@ def play(bag: str | Path, rate: float = 1.0, clock: bool = False, loop: bool = F
             from rclpy.qos import QoSProfile as Q
 
             clock_pub = node.create_publisher(Clock, "/clock", Q(depth=10, reliability=ReliabilityPolicy.RELIABLE))
-        _wait(node, list(by_topic.values()), delay, wait_subscribers)
+        expected = {abs_topic(t): int(n) for t, n in (subscribers or {}).items()}
+        unknown = sorted(set(expected) - set(by_topic))
+        if unknown:
+            raise XenError(f"--subscribers: topic(s) {','.join(unknown)} not played from {bag}")
         gate = None
-        if lockstep:
+        if lockstep:  # the experts first: once each is up, the graph knows all its subscriptions
             gate = _lockstep_gate(node, state_topic, lockstep_timeout, lockstep_experts)
+        short = wait_for_subscribers(node, by_topic, wait_subscribers, expected)
+        if short:
+            print("xen bag play: still waiting for subscribers after the wait: "
+                  + ", ".join(f"{t} {have}/{need}" for t, (have, need) in sorted(short.items()))
+                  + "; playing anyway", file=sys.stderr, flush=True)
+        if delay > 0:
+            time.sleep(delay)
         total = sum(1 for _ in reader.messages(connections=conns))
         print(f"xen bag play: playing {bag}: {total} messages on {len(by_topic)} topic(s) at {rate:g}x"
               + (" with /clock" if clock else "") + (" in lockstep" if lockstep else ""), file=sys.stderr,
@@ -230,14 +246,37 @@ def _clock_msg(ns: int):
     return Clock(clock=ns_to_stamp(ns))
 
 
-def _wait(node: Any, pubs: list, delay: float, wait_subscribers: float) -> None:
-    t_end = time.monotonic() + max(wait_subscribers, 0.0)
-    while wait_subscribers > 0 and time.monotonic() < t_end:
-        if all(p.get_subscription_count() > 0 for p in pubs):
-            break
-        time.sleep(0.05)
-    if delay > 0:
-        time.sleep(delay)
+def wait_for_subscribers(node: Any, pubs: dict[str, Any], timeout: float,
+                         expected: dict[str, int] | None = None, poll: float = 0.05) -> dict[str, tuple[int, int]]:
+    """Wait up to ``timeout`` seconds until each publisher has matched all the subscribers of its topic.
+
+    A topic needs ``max(expected.get(topic, 1), node.count_subscribers(topic))`` matched subscriptions
+    (``pub.get_subscription_count()``): the graph's count makes a topic with two readers wait for the second
+    one too, which may be matched later than the first (a reliable message published before the match is
+    lost to it). ``timeout <= 0`` does not wait.
+
+    Returns:
+        ``{topic: (matched, needed)}`` of the topics still short (empty when all are matched).
+    """
+    expected = expected or {}
+
+    def short() -> dict[str, tuple[int, int]]:
+        out = {}
+        for topic, pub in pubs.items():
+            need = max(int(expected.get(topic, 1)), int(node.count_subscribers(topic)))
+            have = int(pub.get_subscription_count())
+            if have < need:
+                out[topic] = (have, need)
+        return out
+
+    if timeout <= 0:
+        return {}
+    t_end = time.monotonic() + timeout
+    while True:
+        missing = short()
+        if not missing or time.monotonic() >= t_end:
+            return missing
+        time.sleep(poll)
 
 
 def _sleep_until(target: float, clock_pub: Any, t0_bag: int, t0_wall: float, rate: float, clock_hz: float) -> None:

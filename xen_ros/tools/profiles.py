@@ -46,7 +46,7 @@ PROFILES: dict[str, Profile] = {p.name: p for p in (
     Profile("edge2", "2-core CPU: one sleeping intra-op thread per node, fusion waits at most an expert's period",
             dict(_ONE_THREAD),
             {"scene_expert": {"threads": 1, "runtime": "auto"}, "interaction_expert": {"threads": 1},
-             "behavior_expert": {"threads": 1}, "tracker": {"threads": 1}, "fusion": {"period_wait": 1.0}}),
+             "behavior_expert": {"threads": 1}, "tracker": {"threads": 1, "runtime": "auto"}, "fusion": {"period_wait": 1.0}}),
 )}
 
 

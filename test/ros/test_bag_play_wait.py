@@ -1,0 +1,90 @@
+"""``xen bag play --wait-for-subscribers``: every subscriber of a topic, not the first (issue 18 flake).
+
+The ``tracks`` topic is read by two experts (interaction and behavior). Waiting for "a subscriber" let the
+replay start when only one of them was matched: the other lost the first box message (reliable QoS delivers
+only to matched readers). :func:`xen_ros.tools.bag_play.wait_for_subscribers` waits for as many as expected
+and as many as the ROS graph knows.
+"""
+from __future__ import annotations
+
+import time
+
+import pytest
+
+pytest.importorskip("rclpy")
+
+from xen_core.errors import XenError
+from xen_ros.commands.bag import parse_subscribers
+from xen_ros.tools.bag_play import wait_for_subscribers
+
+
+class FakePub:
+    """A publisher whose matched count grows by one every ``step`` polls, up to ``final``."""
+
+    def __init__(self, final: int, step: int = 3) -> None:
+        self.final, self.step, self.calls = final, step, 0
+
+    def get_subscription_count(self) -> int:
+        self.calls += 1
+        return min(self.final, self.calls // self.step)
+
+
+class FakeNode:
+    def __init__(self, graph: dict[str, int]) -> None:
+        self.graph = graph
+
+    def count_subscribers(self, topic: str) -> int:
+        return self.graph.get(topic, 0)
+
+
+def test_waits_for_every_subscriber_the_graph_knows():
+    pub = FakePub(final=2)
+    short = wait_for_subscribers(FakeNode({"/tracks": 2}), {"/tracks": pub}, timeout=10.0, poll=0.001)
+    assert short == {}
+    assert pub.calls >= 6  # the first matched subscriber (call 3) was not enough: it went on to the second
+
+
+def test_old_behaviour_would_have_stopped_at_one():
+    """Same fake with one expected subscriber: returns at the first match (what the flake did with two)."""
+    pub = FakePub(final=2)
+    assert wait_for_subscribers(FakeNode({"/tracks": 1}), {"/tracks": pub}, timeout=10.0, poll=0.001) == {}
+    assert pub.calls == 3
+
+
+def test_expected_count_beyond_the_graph_and_timeout_reports_short():
+    pub = FakePub(final=1, step=1)
+    t0 = time.monotonic()
+    short = wait_for_subscribers(FakeNode({"/tracks": 1}), {"/tracks": pub}, timeout=0.2,
+                                 expected={"/tracks": 2}, poll=0.01)
+    assert short == {"/tracks": (1, 2)}
+    assert 0.15 <= time.monotonic() - t0 < 5.0
+    assert wait_for_subscribers(FakeNode({}), {"/tracks": FakePub(0)}, timeout=0.0) == {}  # no wait asked
+
+
+def test_parse_subscribers():
+    assert parse_subscribers(["tracks=2", "/camera/image_raw=3"]) == {"tracks": 2, "/camera/image_raw": 3}
+    for bad in ("tracks", "tracks=0", "=2", "tracks=x"):
+        with pytest.raises(XenError, match="TOPIC=N"):
+            parse_subscribers([bad])
+
+
+def test_real_graph_two_subscriptions():
+    """rclpy: the publisher's wait ends only once both subscriptions of the topic are matched."""
+    import rclpy
+    from sensor_msgs.msg import PointCloud2
+
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx)
+    try:
+        node = rclpy.create_node("xen_test_wait_pub", context=ctx)
+        reader = rclpy.create_node("xen_test_wait_sub", context=ctx)
+        pub = node.create_publisher(PointCloud2, "/tracks", 10)
+        reader.create_subscription(PointCloud2, "/tracks", lambda m: None, 10)
+        assert wait_for_subscribers(node, {"/tracks": pub}, timeout=20.0) == {}
+        assert wait_for_subscribers(node, {"/tracks": pub}, timeout=0.3, expected={"/tracks": 2}) == {
+            "/tracks": (1, 2)}
+        reader.create_subscription(PointCloud2, "/tracks", lambda m: None, 10)
+        assert wait_for_subscribers(node, {"/tracks": pub}, timeout=20.0) == {}
+        assert pub.get_subscription_count() == 2
+    finally:
+        rclpy.shutdown(context=ctx)
