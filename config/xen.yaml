@@ -112,6 +112,8 @@ tracker:
     detector_model: ""         # "" = the shipped xen_core/weights/detector.onnx
     tiles: 0                   # 0 = whole frame; 2 = also two strips (3x the time)
     threads: 1
+    runtime: auto              # auto (INT8 on OpenVINO where a valid detector.int8.xml exists, else f32 on ONNX Runtime) | onnxruntime | openvino
+    precision: auto            # auto | f32 | int8 (docs/runtime.md, detector)
     score_threshold: 0.3
 
 # The overlay (xen run --overlay; off by default): what xen sees, on xen/overlay (sensor_msgs/Image rgb8).
