@@ -14,7 +14,6 @@ step on them (``xen_core.runtime.quantize_openvino``). Writes the IR next to the
 from __future__ import annotations
 
 import argparse
-import sys
 import time
 from pathlib import Path
 
@@ -22,6 +21,7 @@ import numpy as np
 import torch
 
 from xen_core.checkpoint import resolve_checkpoint
+from xen_core.cli import run_script
 from xen_core.errors import XenError
 from xen_core.experts.scene.scorer import SceneScorer, SceneStep, int8_path, step_inputs
 from xen_core.inputs.video import iter_frames, parse_source
@@ -78,8 +78,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    try:
-        sys.exit(main())
-    except XenError as e:
-        print(f"error: {e}", file=sys.stderr)
-        sys.exit(2)
+    run_script(main)

@@ -17,13 +17,13 @@ Run from the repository root after new checkpoints land::
 from __future__ import annotations
 
 import argparse
-import sys
 import time
 from pathlib import Path
 
 import torch
 
 from xen_core.checkpoint import WEIGHTS_DIR, load_checkpoint
+from xen_core.cli import run_script
 from xen_core.errors import XenError
 from xen_core.experts import REGISTRY
 from xen_core.scores.io import write_scores_csv
@@ -91,8 +91,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    try:
-        sys.exit(main())
-    except XenError as e:
-        print(f"error: {e}", file=sys.stderr)
-        sys.exit(2)
+    run_script(main)

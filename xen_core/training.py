@@ -12,6 +12,7 @@ from __future__ import annotations
 import copy
 import math
 import time
+import warnings
 from dataclasses import dataclass, field, fields, replace
 from typing import Any, Callable, Iterable, Mapping, Sequence
 
@@ -78,6 +79,25 @@ class TrainOptions:
             raise TypeError(f"unknown training option(s) {', '.join(bad)} (known: {', '.join(names)})")
         opts = replace(options or cls(), **overrides)
         return replace(opts, **{k: v for k, v in defaults.items() if getattr(opts, k) is None})
+
+
+def not_learned(why: str, max_steps: int | None, require_reference: bool | None = None) -> None:
+    """A kept model that does not beat its trivial reference (``why`` says which and by how much): raise, or
+    warn on a smoke run.
+
+    Args:
+        why: One line naming the model, its loss and the reference it does not beat.
+        max_steps: The run's step cap; a capped run is a smoke run.
+        require_reference: True: always raise; False: always warn; None: raise unless ``max_steps`` caps the run.
+
+    Raises:
+        XenError: The model is not to be written.
+    """
+    from xen_core.errors import XenError
+
+    if require_reference if require_reference is not None else max_steps is None:
+        raise XenError(why + "; train longer or check the data (nothing written)")
+    warnings.warn(why + f" (a max_steps={max_steps} smoke run: written anyway)", stacklevel=3)
 
 
 def shuffled_batches(items: Sequence[Any], batch_size: int, rng: Any) -> Iterable[list[Any]]:

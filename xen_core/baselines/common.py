@@ -29,7 +29,6 @@ from __future__ import annotations
 
 import math
 import time
-import warnings
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Mapping, Sequence
@@ -51,7 +50,7 @@ from xen_core.inputs.tracks import TrackClip
 from xen_core.inputs.video import iter_frames
 from xen_core.scores.calibration import Calibration, calibrate_clips
 from xen_core.scores.io import ClipScores
-from xen_core.training import fit
+from xen_core.training import fit, not_learned
 
 #: Image baselines: batch 4 and lr 2e-4 by default (Table 8's FFP values; AnoPred's original lr too).
 BATCH_SIZE = 4
@@ -465,9 +464,7 @@ def train_image(
     if beats is False:
         why = (f"{task.kind} did not learn: its best validation loss {res.best_val:.5f} (epoch {res.best_epoch + 1}) "
                f"does not beat the trivial reference, {task.reference_kind}, {best['reference']:.5f}")
-        if require_reference if require_reference is not None else max_steps is None:
-            raise XenError(why + "; train longer or check the data (nothing written)")
-        warnings.warn(why + f" (a max_steps={max_steps} smoke run: written anyway)", stacklevel=2)
+        not_learned(why, max_steps, require_reference)
     t0 = time.time()
     scores = stream_scores(task.scorer(model), train)
     cal = calibrate_clips(scores, support=DEFAULT_SUPPORT, fs=rate, experts=[task.kind])

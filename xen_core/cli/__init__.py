@@ -18,7 +18,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import sys
-from typing import Callable, Sequence
+from typing import Callable, NoReturn, Sequence
 
 from xen_core.errors import XenError
 
@@ -96,6 +96,17 @@ def run(argv: Sequence[str] | None = None,
     except KeyboardInterrupt:
         print(f"xen {args.command}: interrupted", file=sys.stderr)
         return 130
+
+
+def run_script(main: Callable[[], int | None]) -> NoReturn:
+    """Exit with the status of a script's ``main`` (``scripts/*.py``); a :class:`XenError` becomes the one line
+    ``error: REASON`` on stderr and status 2, as in :func:`run`."""
+    try:
+        status = main()
+    except XenError as e:
+        print(f"error: {e}", file=sys.stderr)
+        sys.exit(2)
+    sys.exit(status)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -4,8 +4,7 @@ from __future__ import annotations
 import argparse
 
 from xen_core.cli import HelpFormatter, set_threads
-from xen_core.cli.interaction import add_train_common, train_meta
-from xen_core.cli.options import TRAIN_TRACKS_HELP, add_tracks_args, load_clips
+from xen_core.cli.options import TRAIN_TRACKS_HELP, add_box_train_args, box_train_options, load_clips
 from xen_core.errors import XenError
 
 FRAMES_HELP = """\
@@ -39,9 +38,7 @@ def _train(args: argparse.Namespace) -> int:
     if len(inputs) > 1 and not frames:
         raise XenError(f"--inputs {','.join(inputs)} needs --frames (KITTI labels have no frames: use --inputs box)")
     cfg = BehaviorConfig(inputs=inputs, score=args.score, velocity_prior=args.velocity_prior)
-    ck, hist = train_behavior(clips, cfg, frames, epochs=args.epochs, max_steps=args.max_steps,
-                              batch_size=args.batch_size, lr=args.lr, val_fraction=args.val_fraction,
-                              seed=args.seed, progress=not args.no_progress, meta=train_meta(args, clips))
+    ck, hist = train_behavior(clips, cfg, frames, box_train_options(args, clips))
     ck.save(args.output)
     cal = ck.calibration["beh"]
     best = hist["best"]
@@ -60,8 +57,7 @@ def add_train(sub: argparse._SubParsersAction) -> None:
                        formatter_class=HelpFormatter,
                        description="Train the behavior expert's future-object-localisation network on normal "
                                    "tracks and store its calibration.\n\n" + TRAIN_TRACKS_HELP + "\n\n" + FRAMES_HELP)
-    add_tracks_args(p)
-    add_train_common(p, epochs=5, batch=BATCH_SIZE, lr=LEARNING_RATE)
+    add_box_train_args(p, epochs=5, batch=BATCH_SIZE, lr=LEARNING_RATE)
     p.add_argument("--inputs", default="box", help="modalities: box | box,flow | box,flow,image (Table 6)")
     p.add_argument("--frames", nargs="+", default=None, metavar="PATH", help="frames per tracks file (flow/image)")
     p.add_argument("--score", choices=["scaled", "unscaled"], default="scaled",

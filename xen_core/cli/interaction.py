@@ -1,35 +1,13 @@
-"""``xen train interaction`` (Sec. 4.2), plus the training options shared with ``xen_core.cli.behavior``.
+"""``xen train interaction`` (Sec. 4.2); its flags are the box trainers' :func:`~xen_core.cli.options.add_box_train_args`.
 
 ``xen score interaction`` is the generic :mod:`xen_core.cli.score` (tracks alone, or frames with tracks).
 """
 from __future__ import annotations
 
 import argparse
-import shlex
-import sys
 
 from xen_core.cli import HelpFormatter, set_threads
-from xen_core.cli.options import TRAIN_TRACKS_HELP, add_tracks_args, load_clips
-
-
-def add_train_common(p: argparse.ArgumentParser, epochs: int, batch: int, lr: float) -> None:
-    p.add_argument("-o", "--output", required=True, metavar="CHECKPOINT", help="checkpoint file to write (.pt)")
-    p.add_argument("--epochs", type=int, default=epochs, help="passes over the training samples")
-    p.add_argument("--max-steps", type=int, default=None, help="stop after this many optimiser steps")
-    p.add_argument("--batch-size", type=int, default=batch, help="batch size (Table 8)")
-    p.add_argument("--lr", type=float, default=lr, help="Adam learning rate, constant, no weight decay (Table 8)")
-    p.add_argument("--val-fraction", type=float, default=0.15,
-                   help="fraction of the clips held out for validation (of the windows with < 3 clips)")
-    p.add_argument("--seed", type=int, default=0, help="seed of the split, the init and the shuffling")
-    p.add_argument("--data", default=None, help="description of the training data, stored in the checkpoint meta")
-    p.add_argument("--licence", default=None, help="licence of the training data, stored in the checkpoint meta")
-
-
-def train_meta(args: argparse.Namespace, clips) -> dict:
-    return {"command": shlex.join(["xen", *sys.argv[1:]]) if sys.argv and sys.argv[0].endswith("xen") else None,
-            "data": args.data or f"{args.format} tracks: {', '.join(sorted(clips))}",
-            "licence": args.licence or "that of the training data (not given)",
-            "tracks_format": args.format, "normal_data_only": True}
+from xen_core.cli.options import TRAIN_TRACKS_HELP, add_box_train_args, box_train_options, load_clips
 
 
 def _train(args: argparse.Namespace) -> int:
@@ -40,9 +18,7 @@ def _train(args: argparse.Namespace) -> int:
     clips = load_clips(args, allow_mixed=True)
     cfg = InteractionConfig(tau_std=args.tau_std, latent_relu=args.latent_relu, input_norm=args.input_norm,
                             input_gain=args.input_gain)
-    ck, hist = train_interaction(clips, cfg, epochs=args.epochs, max_steps=args.max_steps,
-                                 batch_size=args.batch_size, lr=args.lr, val_fraction=args.val_fraction,
-                                 seed=args.seed, progress=not args.no_progress, meta=train_meta(args, clips))
+    ck, hist = train_interaction(clips, cfg, box_train_options(args, clips))
     ck.save(args.output)
     cal = ck.calibration["int"]
     refs = hist["references"]
@@ -64,8 +40,7 @@ def add_train(sub: argparse._SubParsersAction) -> None:
                        description="Train the GRU-AE of the interaction expert on normal-traffic tracks and store "
                                    "its calibration (KDE of its low-passed scores on the training clips).\n\n"
                                    + TRAIN_TRACKS_HELP)
-    add_tracks_args(p)
-    add_train_common(p, epochs=10, batch=BATCH_SIZE, lr=LEARNING_RATE)
+    add_box_train_args(p, epochs=10, batch=BATCH_SIZE, lr=LEARNING_RATE)
     p.add_argument("--tau-std", type=float, default=TAU_STD, help="lower bound of lambda_std in eq. (im-loss)")
     p.add_argument("--latent-relu", action="store_true",
                    help="ReLU after phi_z as Sec. 6 reads (it collapses on KITTI: training then stops with an error)")

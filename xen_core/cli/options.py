@@ -86,6 +86,36 @@ def add_tracks_args(p: argparse.ArgumentParser) -> None:
     add_progress(p)
 
 
+def add_box_train_args(p: argparse.ArgumentParser, epochs: int, batch: int, lr: float) -> None:
+    """The flags of the box-expert trainers (``xen train interaction|behavior``): :func:`add_tracks_args`, then
+    ``-o``, the :class:`~xen_core.training.TrainOptions` fields and the meta's ``--data`` / ``--licence``, with
+    the trainer's defaults."""
+    add_tracks_args(p)
+    p.add_argument("-o", "--output", required=True, metavar="CHECKPOINT", help="checkpoint file to write (.pt)")
+    p.add_argument("--epochs", type=int, default=epochs, help="passes over the training samples")
+    p.add_argument("--max-steps", type=int, default=None, help="stop after this many optimiser steps")
+    p.add_argument("--batch-size", type=int, default=batch, help="batch size (Table 8)")
+    p.add_argument("--lr", type=float, default=lr, help="Adam learning rate, constant, no weight decay (Table 8)")
+    p.add_argument("--val-fraction", type=float, default=0.15,
+                   help="fraction of the clips held out for validation (of the windows with < 3 clips)")
+    p.add_argument("--seed", type=int, default=0, help="seed of the split, the init and the shuffling")
+    p.add_argument("--data", default=None, help="description of the training data, stored in the checkpoint meta")
+    p.add_argument("--licence", default=None, help="licence of the training data, stored in the checkpoint meta")
+
+
+def box_train_options(args: argparse.Namespace, clips: dict) -> Any:
+    """The :class:`~xen_core.training.TrainOptions` of :func:`add_box_train_args`, with the checkpoint meta
+    (command, data, licence, tracks format) of the training ``clips``."""
+    from xen_core.training import TrainOptions
+
+    meta = {"command": command_line(),
+            "data": args.data or f"{args.format} tracks: {', '.join(sorted(clips))}",
+            "licence": args.licence or "that of the training data (not given)",
+            "tracks_format": args.format, "normal_data_only": True}
+    return TrainOptions(epochs=args.epochs, max_steps=args.max_steps, batch_size=args.batch_size, lr=args.lr,
+                        val_fraction=args.val_fraction, seed=args.seed, progress=not args.no_progress, meta=meta)
+
+
 def command_line() -> str | None:
     """The ``xen ...`` command being run, for a checkpoint's meta (None when not run as ``xen``)."""
     if sys.argv[1:2] in (["train"], ["score"]):

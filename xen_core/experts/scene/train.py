@@ -28,7 +28,6 @@ import hashlib
 import json
 import math
 import time
-import warnings
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Iterable, Sequence
@@ -50,7 +49,7 @@ from xen_core.experts.scene.model import SCENE_SIZE, T_FFP, SceneNets, SceneProf
 from xen_core.experts.scene.scorer import SceneFeatures, SceneScorer, flow_tensor, image_tensor
 from xen_core.scores.io import ClipScores
 from xen_core.inputs.frame import Frame
-from xen_core.training import FitResult, fit
+from xen_core.training import FitResult, fit, not_learned
 
 #: Table 8.
 BATCH_SIZE = 4
@@ -459,7 +458,7 @@ def train_scene(sources: Sequence[Any], profile: SceneProfile, *, val: Sequence[
         residual: D-residual networks (``model.py``); False: the paper's outputs.
         require_reference: Raise :class:`XenError` when the kept FFP epoch does not predict the validation
             frames better (lower mean -PSNR) than copying the last frame. None (default): raise unless
-            ``max_steps`` caps the run (a smoke run: then one warning line, and ``meta["beats_copy"]`` False).
+            ``max_steps`` caps the run (:func:`~xen_core.training.not_learned`; a smoke run: then one warning line, and ``meta["beats_copy"]`` False).
     """
     from xen_core.inputs.video import Source, parse_source
 
@@ -507,9 +506,7 @@ def train_scene(sources: Sequence[Any], profile: SceneProfile, *, val: Sequence[
     if beats_copy is False:
         why = (f"FFP did not learn: validation PSNR {-best['neg_psnr']:.2f} dB (epoch {r_ffp.best_epoch + 1}) does "
                f"not beat copying the last frame, {-best['copy_neg_psnr']:.2f} dB")
-        if require_reference if require_reference is not None else max_steps is None:
-            raise XenError(why + "; train longer or check the data (nothing written)")
-        warnings.warn(why + f" (a --max-steps {max_steps} smoke run: written anyway)", stacklevel=2)
+        not_learned(why, max_steps, require_reference)
     r_str = train_str(nets, clips, tr_s, va_s, epochs_str, batch, lr, rng=rng, hflip=hflip, max_steps=max_steps,
                       progress=progress, log=log, crop=crop)
     config = scene_config(profile, flow, depth, size, rate, residual)
