@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Re-fit the calibration stored in every shipped checkpoint (``xen_core/weights/*.pt``), without retraining.
 
-For each checkpoint: stream its own scorer over its calibration data (``meta["calibration_data"]``, else the
-fallback list of :mod:`xen_core.eval.recalibrate`; never a ``dad/`` clip), fit the calibration with the current
+For each checkpoint: stream its own scorer over its calibration data (``meta["calibration_data"]``, which
+every shipped checkpoint carries; never a ``dad/`` clip), fit the calibration with the current
 method of :mod:`xen_core.scores.calibration` (point mass at 0 + KDE, Sec. 5.1), print the fraction of calibration
 frames above each threshold, and write the checkpoint back with the new ``calibration`` and, in ``meta``,
 ``calibration_data``, ``calibration_scores`` (the raw scores it was fitted on, per clip, so that the fit can be

@@ -10,8 +10,6 @@ from __future__ import annotations
 import ast
 from pathlib import Path
 
-import pytest
-
 from xen_core.experts import REGISTRY, ExpertSpec
 
 REPO = Path(__file__).resolve().parents[2]
@@ -24,12 +22,6 @@ ALLOWED = {
     # the synthetic score generator draws each fused column from its own distribution (test data).
     ("xen_core.examples", "ffp"), ("xen_core.examples", "str"), ("xen_core.examples", "int"),
     ("xen_core.examples", "beh"),
-}
-#: Modules of issue 19's other half (the pure ``scores/`` and the ``conversions.py`` split) that still list
-#: columns by hand: each is to read the registry there, and then leave this set.
-PENDING = {
-    # the calibration data of checkpoints shipped before meta["calibration_data"], keyed by expert
-    "xen_core.eval.recalibrate": {"conv_ae", "anopred", "fol", "fol_ensemble"},
 }
 
 
@@ -81,8 +73,6 @@ def stray_columns() -> list[str]:
                     continue
                 if any(_inside(module, m) and c == col for m, c in ALLOWED):
                     continue
-                if col in PENDING.get(module, ()):
-                    continue
                 out.append(f"{path.relative_to(REPO)}:{line}: {col!r}")
     return out
 
@@ -99,16 +89,6 @@ def test_the_check_finds_a_hand_written_list(tmp_path):
     p.write_text('"""ffp and str."""\nA = ("ffp", "str")\nB = {"int": 1}\ndef f(m):\n    """beh"""\n'
                  '    return m["beh"]\n')
     assert column_constants(p) == [(2, "ffp"), (2, "str"), (3, "int"), (6, "beh")]
-
-
-@pytest.mark.parametrize("module,columns", sorted(PENDING.items()))
-def test_pending_modules_still_need_their_exemption(module, columns):
-    """A pending exemption is dropped once its module reads the registry (the set only shrinks)."""
-    path = REPO / Path(*module.split(".")).with_suffix(".py")
-    if not path.is_file():
-        pytest.skip(f"{module} was moved (issue 19 split): drop it from PENDING")
-    found = {c for _, c in column_constants(path)}
-    assert columns <= found, f"{module} no longer names {sorted(columns - found)}: drop them from PENDING"
 
 
 def test_every_column_has_its_support_and_colour():

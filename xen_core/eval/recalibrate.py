@@ -14,8 +14,9 @@ a list of entries ::
     {"tracks": "kitti_tracking/label_02/0000.txt", "tracks_format": "kitti"}  # boxes only
 
 Relative paths are relative to the shared data folder (``../shared/data`` next to the repository, or
-``$XEN_SHARED_DATA``). Checkpoints shipped before this key existed get :data:`FALLBACK_CALIBRATION_DATA`.
-No entry may point into ``dad/``: those clips are the only real-crash evaluation and are never fitted on.
+``$XEN_SHARED_DATA``). Every shipped checkpoint carries it (``scripts/recalibrate_shipped.py`` and
+``scripts/train_box_experts.py`` write it); a checkpoint without it cannot be recalibrated here (``xen calibrate
+--clips`` fits a calibration on normal clips given by hand). No entry may point into ``dad/``: those clips are the only real-crash evaluation and are never fitted on.
 
 :func:`score_calibration_data` streams the checkpoint's own scorer (its public ``reset()`` /
 ``update(...)``) over that data frame by frame at the model rate, exactly as online;
@@ -38,48 +39,6 @@ from xen_core.scores.io import ClipScores
 
 REPO = Path(__file__).resolve().parents[2]
 
-_KITTI = [{"tracks": f"kitti_tracking/label_02/{i:04d}.txt", "tracks_format": "kitti"} for i in range(13)]
-_KITTI_ALL = [{"tracks": f"kitti_tracking/label_02/{i:04d}.txt", "tracks_format": "kitti"} for i in range(16)]
-
-#: Tracker boxes of the normal clips: the track front-end's output (``scripts/make_normal_tracks.sh``), kept in the
-#: repository (``xen_core/data/tracks``; made by xen's own detector + tracker from the shared videos).
-_FRONT_END_TRACKS = [
-    {"tracks": f"repo:xen_core/data/tracks/{name}.tracks.csv", "tracks_format": "csv", "image_size": list(size),
-     "fps": fps}
-    for name, size, fps in (
-        # road_highway: no track (docs/tracking.md); driving_highway is reserved for the mixed evaluation set
-        ("kitti_raw_2011_09_26_10fps", (1242, 375), 10.0), ("camvid_0016E5_15fps", (480, 360), 15.0),
-        ("project_video_cut_1280x720_25fps", (1280, 720), 25.0), ("test_small1_1280x720_25fps", (1280, 720), 25.0),
-        ("test_small2_1280x720_25fps", (1280, 720), 25.0))
-]
-
-#: The training clips of the image models (scene, conv_ae, anopred) since issue 17: held out for the evaluation are
-#: udacity/solidWhiteRight, normal_driving/driving_highway_640x360_24fps and udacity_extra/night_rural_1080p_30fps
-#: (never trained, validated or calibrated on); udacity_extra/test_small2 is the validation clip (not calibrated on).
-_IMAGE_TRAIN = [
-    {"frames": "normal_driving/road_highway_640x360_30fps.mp4"},
-    {"frames": "normal_driving/kitti_raw_2011_09_26_10fps", "fps": 10.0},
-    {"frames": "normal_driving/camvid_0016E5_15fps", "fps": 15.0},
-    {"frames": "normal_driving/udacity_extra/project_video_cut_1280x720_25fps.mp4"},
-    {"frames": "normal_driving/udacity_extra/test_small1_1280x720_25fps.mp4"},
-]
-
-#: Calibration data of shipped checkpoints without ``meta["calibration_data"]``: their training clips (never a
-#: ``dad/`` clip: the DAD clips are the evaluation set).
-FALLBACK_CALIBRATION_DATA: dict[str, list[dict[str, Any]]] = {
-    "scene": _IMAGE_TRAIN,
-    # the box experts run on tracker boxes (ours or a vehicle's), not on KITTI's ground truth: calibrated on them
-    "interaction": list(_FRONT_END_TRACKS),
-    "behavior": list(_FRONT_END_TRACKS),
-    "conv_ae": _IMAGE_TRAIN,
-    "anopred": _IMAGE_TRAIN,
-    "fol": [*_KITTI_ALL, *_FRONT_END_TRACKS],
-    # the image training clips with the front-end's tracks (road_highway has none); never a reserved clip
-    "fol_ensemble": [{**_IMAGE_TRAIN[i], "tracks": f"repo:xen_core/data/tracks/{name}.tracks.csv"}
-                     for i, name in ((1, "kitti_raw_2011_09_26_10fps"), (2, "camvid_0016E5_15fps"),
-                                     (3, "project_video_cut_1280x720_25fps"), (4, "test_small1_1280x720_25fps"))],
-}
-
 
 def shared_data_root() -> Path:
     """``$XEN_SHARED_DATA`` or ``../shared/data`` next to the repository."""
@@ -95,15 +54,15 @@ def _resolve(path: str, root: Path) -> Path:
 
 
 def calibration_data(ck, root: Path | None = None) -> list[dict[str, Any]]:
-    """The calibration data entries of a checkpoint (its meta, else the fallback of its expert).
+    """The calibration data entries of a checkpoint (``meta["calibration_data"]``).
 
     Raises:
-        XenError: When none is recorded or known, an entry is malformed or points into ``dad/``.
+        XenError: When none is recorded, an entry is malformed or points into ``dad/``.
     """
-    data = ck.meta.get("calibration_data") or FALLBACK_CALIBRATION_DATA.get(ck.expert)
+    data = ck.meta.get("calibration_data")
     if not data:
-        raise XenError(f"{ck.path or ck.expert}: no calibration_data in the checkpoint meta and no fallback "
-                       f"for expert {ck.expert!r}")
+        raise XenError(f"{ck.path or ck.expert}: no calibration_data in the checkpoint meta (the normal data its "
+                       f"calibration is fitted on); calibrate it on normal clips with xen calibrate --clips")
     for e in data:
         if not isinstance(e, Mapping) or not (e.get("frames") or e.get("tracks")):
             raise XenError(f"{ck.path or ck.expert}: calibration_data entry {e!r} needs 'frames' or 'tracks'")
