@@ -35,8 +35,21 @@ def set_threads(n: int) -> None:
     torch.set_num_threads(n)
 
 
+def save_trained(ckpt, path: str, summary: str) -> None:
+    """Write a trained checkpoint (:meth:`xen_core.checkpoint.Checkpoint.save`) and print ``wrote PATH: SUMMARY``:
+    the one line every ``xen train`` command ends with."""
+    ckpt.save(path)
+    print(f"wrote {path}: {summary}")
+
+
 class HelpFormatter(argparse.RawDescriptionHelpFormatter, argparse.ArgumentDefaultsHelpFormatter):
     """Keep the hand-written layout of descriptions and show defaults."""
+
+
+def add_command(sub: argparse._SubParsersAction, name: str, **kwargs) -> argparse.ArgumentParser:
+    """Register the (sub)command ``name`` with the xen help layout (:class:`HelpFormatter`): every ``xen``
+    command and subcommand is added through here. ``kwargs`` go to ``add_parser`` (``help``, ``description``)."""
+    return sub.add_parser(name, formatter_class=HelpFormatter, **kwargs)
 
 
 def _import(name: str):
@@ -57,9 +70,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     from xen_core.cli import score
     from xen_core.experts import REGISTRY
 
-    train = sub.add_parser("train", help="train an expert on normal data", formatter_class=HelpFormatter,
-                           description="Train an expert on normal data only. The checkpoint carries the "
-                                       "weights, the model config and the calibration of its scores.")
+    train = add_command(sub, "train", help="train an expert on normal data",
+                        description="Train an expert on normal data only. The checkpoint carries the "
+                                    "weights, the model config and the calibration of its scores.")
     tsub = train.add_subparsers(dest="expert", metavar="EXPERT", required=True)
     for module in dict.fromkeys(s.cli for s in REGISTRY.values() if s.cli):  # each module once, registry order
         add_train = getattr(importlib.import_module(module), "add_train", None)

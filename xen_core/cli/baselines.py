@@ -9,7 +9,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from xen_core.cli import HelpFormatter, set_threads
+from xen_core.cli import add_command, save_trained, set_threads
 from xen_core.cli.options import SOURCE_HELP, add_frames, add_train_tail
 from xen_core.cli.options import command_line as _command
 from xen_core.cli.options import paired_tracks as _paired_tracks
@@ -28,8 +28,8 @@ DATA_NOTE = ("Train on normal driving only, e.g. ../shared/data/normal_driving/*
 
 # ----------------------------------------------------------------------------------------------- train
 def _add_image_train(sub, name: str, what: str, extra: str) -> None:
-    p = sub.add_parser(
-        name, help=f"train the {what} baseline on normal frames", formatter_class=HelpFormatter,
+    p = add_command(
+        sub, name, help=f"train the {what} baseline on normal frames",
         description=f"Train the {what} baseline (paper Sec. 6.1) on normal frames, read at the model rate. {extra} "
                     "Adam (no weight decay), batch 4, lr 2e-4; one clip is held out for validation (default: the "
                     "last source) and the epoch with the lowest validation loss is kept. The checkpoint carries "
@@ -85,17 +85,16 @@ def run_train_image(args: argparse.Namespace) -> int:
                                       batch=args.batch, lr=args.lr, max_steps=args.max_steps, seed=args.seed,
                                       rate=args.rate, hflip=not args.no_hflip, progress=not args.no_progress,
                                       log=None if args.no_progress else print, meta=meta)
-    ckpt.save(args.output)
     m = ckpt.meta
-    print(f"wrote {args.output}: {args.baseline} profile {args.profile}, {m['frames_train']} train / "
-          f"{m['frames_val']} val frames, {m['steps']} steps, val loss {m['validation_loss']:.5f}, "
-          f"{m['train_seconds']:.0f} s")
+    save_trained(ckpt, args.output, f"{args.baseline} profile {args.profile}, {m['frames_train']} train / "
+                 f"{m['frames_val']} val frames, {m['steps']} steps, val loss {m['validation_loss']:.5f}, "
+                 f"{m['train_seconds']:.0f} s")
     return 0
 
 
 def _add_fol_train(sub) -> None:
-    p = sub.add_parser(
-        "fol", help="train the FOL baseline on normal tracks (+ DIS flow)", formatter_class=HelpFormatter,
+    p = add_command(
+        sub, "fol", help="train the FOL baseline on normal tracks (+ DIS flow)",
         description="Train FOL (Yao et al. 2019; paper Sec. 6.1) with the behavior expert's network and samples, through the one training loop: "
                     "box and flow GRU encoders, delta=10 decoder, MSE on future boxes, Adam, batch 16, lr 5e-4; no "
                     "ego motion. Its score is the unscaled prediction-consistency STD (eq. fol-anomaly-score). "
@@ -181,17 +180,16 @@ def run_train_fol(args: argparse.Namespace) -> int:
     ckpt, hist = train_fol(tracks, frames, args.profile, config.inputs, epochs=args.epochs, max_steps=args.max_steps,
                            batch_size=args.batch, lr=args.lr, val_fraction=args.val_fraction, seed=args.seed,
                            model_rate_hz=args.rate, sources=sources, progress=not args.no_progress, meta=meta)
-    ckpt.save(args.output)
     m = ckpt.meta
-    print(f"wrote {args.output}: fol profile {args.profile}, inputs {'+'.join(config.inputs)}, {len(tracks)} clip(s), "
-          f"{m['steps']} steps, val MSE {m['validation_loss']:.6f}, {m['train_seconds']:.0f} s")
+    save_trained(ckpt, args.output, f"fol profile {args.profile}, inputs {'+'.join(config.inputs)}, "
+                 f"{len(tracks)} clip(s), {m['steps']} steps, val MSE {m['validation_loss']:.6f}, "
+                 f"{m['train_seconds']:.0f} s")
     return 0
 
 
 def _add_ensemble_train(sub) -> None:
-    p = sub.add_parser(
-        "fol-ensemble", help="bundle AnoPred + FOL into FOL-Ensemble and calibrate it on normal clips",
-        formatter_class=HelpFormatter,
+    p = add_command(
+        sub, "fol-ensemble", help="bundle AnoPred + FOL into FOL-Ensemble and calibrate it on normal clips",
         description="FOL-Ensemble (Yao et al. 2022; paper Sec. 6.1) has no weights of its own: it averages "
                     "AnoPred's per-pixel error map with a map of FOL's object scores (a Gaussian at each box "
                     "centre); the score is the fused map's mean. This command bundles an AnoPred and a FOL "
@@ -228,10 +226,9 @@ def run_train_ensemble(args: argparse.Namespace) -> int:
             "rate_hz": args.rate, "licence": args.licence}
     ckpt = build_fol_ensemble(ap, fol, {s.clip: s for s in srcs}, tracks, args.rate, args.sigma_scale,
                               progress=not args.no_progress, meta=meta)
-    ckpt.save(args.output)
     sc = ckpt.meta["scales"]
-    print(f"wrote {args.output}: fol_ensemble, kappa_E {sc['kappa_err']:.5g} over {sc['frames']} frames, "
-          f"kappa_M {sc['kappa_obj']:.5g} over {sc['objects']} object scores, {len(srcs)} clip(s)")
+    save_trained(ckpt, args.output, f"fol_ensemble, kappa_E {sc['kappa_err']:.5g} over {sc['frames']} frames, "
+                 f"kappa_M {sc['kappa_obj']:.5g} over {sc['objects']} object scores, {len(srcs)} clip(s)")
     return 0
 
 

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import argparse
 
-from xen_core.cli import HelpFormatter, set_threads
+from xen_core.cli import add_command, save_trained, set_threads
 from xen_core.cli.options import TRAIN_TRACKS_HELP, add_box_train_args, box_train_options, load_clips
 from xen_core.errors import XenError
 
@@ -39,13 +39,12 @@ def _train(args: argparse.Namespace) -> int:
         raise XenError(f"--inputs {','.join(inputs)} needs --frames (KITTI labels have no frames: use --inputs box)")
     cfg = BehaviorConfig(inputs=inputs, score=args.score, velocity_prior=args.velocity_prior)
     ck, hist = train_behavior(clips, cfg, frames, box_train_options(args, clips))
-    ck.save(args.output)
     cal = ck.calibration["beh"]
     best = hist["best"]
-    print(f"wrote {args.output}: inputs {'+'.join(inputs)}, {hist['n_train']} train / {hist['n_val']} val windows, "
-          f"{hist['steps']} steps, best validation MSE {hist['best_val_loss']:.3g} (constant velocity "
-          f"{best['cv']:.3g}, copy last box {best['copy']:.3g}), "
-          f"calibrated tau_beh = {cal.threshold:.4g} ({args.score})")
+    save_trained(ck, args.output, f"inputs {'+'.join(inputs)}, {hist['n_train']} train / {hist['n_val']} val "
+                 f"windows, {hist['steps']} steps, best validation MSE {hist['best_val_loss']:.3g} (constant "
+                 f"velocity {best['cv']:.3g}, copy last box {best['copy']:.3g}), "
+                 f"calibrated tau_beh = {cal.threshold:.4g} ({args.score})")
     return 0
 
 
@@ -53,10 +52,9 @@ def add_train(sub: argparse._SubParsersAction) -> None:
     from xen_core.cli.defaults import BEHAVIOR_BATCH_SIZE as BATCH_SIZE
     from xen_core.cli.defaults import BEHAVIOR_LEARNING_RATE as LEARNING_RATE
 
-    p = sub.add_parser("behavior", help="train the behavior expert (FOL-style, Sec. 4.3) on normal tracks",
-                       formatter_class=HelpFormatter,
-                       description="Train the behavior expert's future-object-localisation network on normal "
-                                   "tracks and store its calibration.\n\n" + TRAIN_TRACKS_HELP + "\n\n" + FRAMES_HELP)
+    p = add_command(sub, "behavior", help="train the behavior expert (FOL-style, Sec. 4.3) on normal tracks",
+                    description="Train the behavior expert's future-object-localisation network on normal "
+                                "tracks and store its calibration.\n\n" + TRAIN_TRACKS_HELP + "\n\n" + FRAMES_HELP)
     add_box_train_args(p, epochs=5, batch=BATCH_SIZE, lr=LEARNING_RATE)
     p.add_argument("--inputs", default="box", help="modalities: box | box,flow | box,flow,image (Table 6)")
     p.add_argument("--frames", nargs="+", default=None, metavar="PATH", help="frames per tracks file (flow/image)")

@@ -53,11 +53,10 @@ def parse_support(text: str | None) -> dict[str, str]:
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    from xen_core.cli import HelpFormatter
+    from xen_core.cli import add_command
 
-    p = sub.add_parser(
-        "calibrate", help="fit score normalisation and thresholds to normal driving (scores, clips or a bag)",
-        formatter_class=HelpFormatter,
+    p = add_command(
+        sub, "calibrate", help="fit score normalisation and thresholds to normal driving (scores, clips or a bag)",
         description="Fit each expert's score distribution on normal driving (paper Sec. 5.1): a point mass at 0\n"
                     "plus a Gaussian KDE (Scott's rule) of the positive scores; write its mean, std and threshold\n"
                     "(the alpha-quantile) as a calibration JSON, the file the fusion takes. All input is taken as\n"

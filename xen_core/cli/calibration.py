@@ -12,15 +12,13 @@ if TYPE_CHECKING:
     from xen_core.scores.calibration import Calibration
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    from xen_core.cli import HelpFormatter
+    from xen_core.cli import add_command
 
-    p = sub.add_parser("calibration", help="show the calibration carried by checkpoints",
-                       formatter_class=HelpFormatter,
-                       description="Work with the calibration that travels inside each checkpoint.")
+    p = add_command(sub, "calibration", help="show the calibration carried by checkpoints",
+                    description="Work with the calibration that travels inside each checkpoint.")
     s = p.add_subparsers(dest="action", metavar="ACTION", required=True)
-    show = s.add_parser(
-        "show", help="print (and optionally write) the merged calibration of checkpoints",
-        formatter_class=HelpFormatter,
+    show = add_command(
+        s, "show", help="print (and optionally write) the merged calibration of checkpoints",
         description="Print the calibration (mean, std, threshold per expert score) carried by the named\n"
                     "checkpoints, or by the shipped defaults when none is named, and optionally write it as\n"
                     "calibration.json for 'xen fuse'.\n\nexample:\n  xen calibration show -o calibration.json")

@@ -7,11 +7,10 @@ import json
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    from xen_core.cli import HelpFormatter
+    from xen_core.cli import add_command
 
-    p = sub.add_parser(
-        "classify", help="ego / non-ego anomaly type per clip from fused states",
-        formatter_class=HelpFormatter,
+    p = add_command(
+        sub, "classify", help="ego / non-ego anomaly type per clip from fused states",
         description="For each clip, take the mean of the top 10% of each Kalman state and decide\n"
                     "'ego' when m_ffp + m_str > m_int + m_beh, else 'non-ego' (eq. classifier-decision).\n"
                     "Needs a fused CSV of all four experts (xen fuse --experts SIB).\n\n"

@@ -7,11 +7,10 @@ from pathlib import Path
 from xen_core.errors import XenError
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    from xen_core.cli import HelpFormatter
+    from xen_core.cli import add_command
 
-    p = sub.add_parser(
-        "evaluate", help="score a data set with every expert, fuse each variant, write the report",
-        formatter_class=HelpFormatter,
+    p = add_command(
+        sub, "evaluate", help="score a data set with every expert, fuse each variant, write the report",
         description="Score every clip with the scene, interaction and behavior experts (at the model rate, as the\n"
                     "ROS nodes do), fuse each variant (S, SI, SIB) with each start mode, and write report.md and\n"
                     "report.json (paper Tables 2, 3 and 4: overall, ego / non-ego, per category; AUC and F1 under\n"

@@ -7,18 +7,23 @@ from xen_core.experts import FUSED_COLUMNS
 from xen_core.cli.defaults import FUSION_START_MODES as START_MODES
 
 
-def add_parser(sub: argparse._SubParsersAction) -> None:
-    from xen_core.cli import HelpFormatter
+DESCRIPTION = """\
+Low-pass int/beh (the calibration's cut-off: 1 Hz shipped, 0.2 Hz in the paper), normalise every expert
+with the calibration, and fuse them with the Kalman filter of paper Sec. 5.2, clip by clip. Writes
+clip,frame,score,threshold,alarm,x_<expert>... (alarm = score > threshold).
+Empty cells (an expert not ready, or nothing to score) are not observed: that component's
+update is skipped.
 
-    p = sub.add_parser(
-        "fuse", help="fuse expert scores into the final anomaly score",
-        formatter_class=HelpFormatter,
-        description="Low-pass int/beh (the calibration's cut-off: 1 Hz shipped, 0.2 Hz in the paper), normalise every expert\nwith the calibration, and fuse them with "
-                    "the Kalman filter of paper Sec. 5.2, clip by clip. Writes\n"
-                    "clip,frame,score,threshold,alarm,x_<expert>... (alarm = score > threshold).\n"
-                    "Empty cells (an expert not ready, or nothing to score) are not observed: that component's\n"
-                    "update is skipped.\n\n"
-                    "example:\n  xen fuse scores.csv --calibration calibration.json --experts SIB -o fused.csv")
+example:
+  xen fuse scores.csv --calibration calibration.json --experts SIB -o fused.csv"""
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    from xen_core.cli import add_command
+
+    p = add_command(
+        sub, "fuse", help="fuse expert scores into the final anomaly score",
+        description=DESCRIPTION)
     p.add_argument("scores", help="scores CSV with columns clip,frame and any of ffp,str,int,beh")
     p.add_argument("--calibration", required=True, help="calibration JSON (xen calibrate / xen calibration show)")
     p.add_argument("--experts", default=None,

@@ -10,12 +10,11 @@ MODEL_PACKAGES = ["xen_core.experts.scene", "xen_core.experts.interaction", "xen
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    from xen_core.cli import HelpFormatter
+    from xen_core.cli import add_command
 
-    p = sub.add_parser("info", help="parameter counts and FLOPs of the models vs the paper's Table 7",
-                       formatter_class=HelpFormatter,
-                       description="Build every model (no weights needed) and print its parameter count and\n"
-                                   "FLOPs per forward pass next to the paper's Table 7.")
+    p = add_command(sub, "info", help="parameter counts and FLOPs of the models vs the paper's Table 7",
+                    description="Build every model (no weights needed) and print its parameter count and\n"
+                                "FLOPs per forward pass next to the paper's Table 7.")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=run)
 

@@ -8,17 +8,22 @@ from xen_core.cli.defaults import METRIC_PROTOCOLS as PROTOCOLS
 from xen_core.errors import XenError
 
 
-def add_parser(sub: argparse._SubParsersAction) -> None:
-    from xen_core.cli import HelpFormatter
+DESCRIPTION = """\
+Concatenate every clip and compute frame-level AUC and F1. The default 'realistic'
+protocol uses the scores as they are; 'minmax' first min-max normalises each clip, as older
+papers did (optimistic, impossible online). F1 uses score > threshold, with the threshold
+from --threshold, else the fused CSV's threshold column, else the best-F1 cut.
 
-    p = sub.add_parser(
-        "metrics", help="AUC and F1 of fused or expert scores against labels",
-        formatter_class=HelpFormatter,
-        description="Concatenate every clip and compute frame-level AUC and F1. The default 'realistic'\n"
-                    "protocol uses the scores as they are; 'minmax' first min-max normalises each clip, as older\n"
-                    "papers did (optimistic, impossible online). F1 uses score > threshold, with the threshold\n"
-                    "from --threshold, else the fused CSV's threshold column, else the best-F1 cut.\n\n"
-                    "example:\n  xen metrics fused.csv --labels labels.csv")
+example:
+  xen metrics fused.csv --labels labels.csv"""
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    from xen_core.cli import add_command
+
+    p = add_command(
+        sub, "metrics", help="AUC and F1 of fused or expert scores against labels",
+        description=DESCRIPTION)
     p.add_argument("scores", help="fused CSV (xen fuse) or scores CSV (xen score)")
     p.add_argument("--labels", required=True, help="labels CSV: clip,frame,label[,category][,ego]")
     p.add_argument("--column", default="score", help="score column to evaluate (score, ffp, str, int or beh)")

@@ -6,16 +6,15 @@ import argparse
 from pathlib import Path
 
 from xen_core import MODEL_RATE_HZ
-from xen_core.cli import HelpFormatter, set_threads
+from xen_core.cli import add_command, save_trained, set_threads
 from xen_core.cli.options import add_frames, add_progress, add_threads, command_line, parse_sources
 from xen_core.errors import XenError
 
 
 def add_train(sub: argparse._SubParsersAction) -> None:
     """Register ``xen train scene``."""
-    p = sub.add_parser(
-        "scene", help="train the scene expert (OFP+FFP, then STR) on normal driving",
-        formatter_class=HelpFormatter,
+    p = add_command(
+        sub, "scene", help="train the scene expert (OFP+FFP, then STR) on normal driving",
         description="Train the scene expert of Sec. 4.1 on normal driving: OFP and FFP jointly "
                     "(L2 + gradient + smooth-L1 flow loss), then STR with OFP frozen (eq. str-objective, "
                     "lambda_d=100, lambda_tv=0.1); Adam, batch 4, lr 2e-4. Frames are resampled to the model "
@@ -86,11 +85,10 @@ def run_train(args: argparse.Namespace) -> int:
                        size=tuple(args.size), rate=args.rate, hflip=not args.no_hflip, max_steps=args.max_steps,
                        progress=not args.no_progress, log=lambda s: print(s, flush=True), meta={"command": command},
                        cache_dir=args.cache, crop=args.crop, residual=not args.no_residual)
-    ckpt.save(args.output)
     m = ckpt.meta
-    print(f"wrote {args.output}: profile {args.profile}, {m['frames_train']} train / {m['frames_val']} val frames, "
-          f"val L_ffp {min(m['ffp']['val_loss']):.4f}, val L_str {min(m['str']['val_loss']):.4f}, "
-          f"{m['train_seconds']:.0f} s")
+    save_trained(ckpt, args.output, f"profile {args.profile}, {m['frames_train']} train / {m['frames_val']} val "
+                 f"frames, val L_ffp {min(m['ffp']['val_loss']):.4f}, val L_str {min(m['str']['val_loss']):.4f}, "
+                 f"{m['train_seconds']:.0f} s")
     return 0
 
 

@@ -24,7 +24,7 @@ from xen_core.experts import REGISTRY, ExpertSpec, get
 
 
 def _add_one(sub: argparse._SubParsersAction, spec: ExpertSpec) -> None:
-    from xen_core.cli import HelpFormatter
+    from xen_core.cli import add_command
     from xen_core.cli.options import SOURCE_HELP, TRACKS_HELP, add_frames, add_progress, add_threads, \
         add_tracks_format
 
@@ -42,9 +42,8 @@ def _add_one(sub: argparse._SubParsersAction, spec: ExpertSpec) -> None:
                 "alone when the checkpoint reads no image.\n\n" + TRACKS_HELP)
     elif boxes:
         ways = "\n\n" + TRACKS_HELP
-    p = sub.add_parser(
-        spec.cli_name, help=f"score with the {spec.cli_name} {'expert' if spec.fused else 'baseline' if not spec.reference else 'reference'} ({cols})",
-        formatter_class=HelpFormatter,
+    p = add_command(
+        sub, spec.cli_name, help=f"score with the {spec.cli_name} {'expert' if spec.fused else 'baseline' if not spec.reference else 'reference'} ({cols})",
         description=f"Stream clips frame by frame at the model rate through the {spec.cli_name} scorer, exactly as "
                     f"its ROS node and 'xen evaluate' do, and write the scores CSV (clip,frame,{cols}): "
                     f"{spec.about} 'frame' keeps the input's frame numbers (file numbers for folders, 1-based "
@@ -75,13 +74,12 @@ def _add_one(sub: argparse._SubParsersAction, spec: ExpertSpec) -> None:
 
 def register(sub: argparse._SubParsersAction) -> None:
     """Add ``xen score`` with one sub-command per registry entry."""
-    from xen_core.cli import HelpFormatter
+    from xen_core.cli import add_command
 
-    score = sub.add_parser("score", help="score clips with an expert, writing the scores CSV",
-                           formatter_class=HelpFormatter,
-                           description="Score clips with an expert (or a baseline, or a reference) and write the "
-                                       "per-frame scores CSV (clip,frame,<its columns>) that 'xen fuse' and "
-                                       "'xen calibrate' read.")
+    score = add_command(sub, "score", help="score clips with an expert, writing the scores CSV",
+                        description="Score clips with an expert (or a baseline, or a reference) and write the "
+                                    "per-frame scores CSV (clip,frame,<its columns>) that 'xen fuse' and "
+                                    "'xen calibrate' read.")
     ssub = score.add_subparsers(dest="expert", metavar="EXPERT", required=True)
     for spec in REGISTRY.values():
         _add_one(ssub, spec)

@@ -32,19 +32,24 @@ def build_tracker(args: argparse.Namespace, rate: float | None):
     return Tracker(det, method=args.tracker, rate_hz=rate or MODEL_RATE_HZ)
 
 
-def add_parser(sub: argparse._SubParsersAction) -> None:
-    from xen_core.cli import HelpFormatter
+DESCRIPTION = """\
+Run the shipped COCO detector (CenterNet-MobileNetV3, onnxruntime, CPU) and a tracker of the
+'trackers' library (ByteTrack by default) on a video or a
+frame folder, at the model rate, and write the tracks CSV
+frame,track_id,label,x1,y1,x2,y2,score (1-based input frame numbers, pixels) that
+'xen score', 'xen evaluate', 'xen bag from-video' and 'xen demo' read.
 
-    p = sub.add_parser(
-        "track", help="detect and track road users in a video, writing tracks.csv", formatter_class=HelpFormatter,
-        description="Run the shipped COCO detector (CenterNet-MobileNetV3, onnxruntime, CPU) and a tracker of the\n"
-                    "'trackers' library (ByteTrack by default) on a video or a\n"
-                    "frame folder, at the model rate, and write the tracks CSV\n"
-                    "frame,track_id,label,x1,y1,x2,y2,score (1-based input frame numbers, pixels) that\n"
-                    "'xen score', 'xen evaluate', 'xen bag from-video' and 'xen demo' read.\n\n"
-                    "examples:\n"
-                    "  xen track dashcam.mp4 -o dashcam.tracks.csv\n"
-                    "  xen track ../shared/data/dad/000478 --fps 20 -o 000478.tracks.csv --tiles 2")
+examples:
+  xen track dashcam.mp4 -o dashcam.tracks.csv
+  xen track ../shared/data/dad/000478 --fps 20 -o 000478.tracks.csv --tiles 2"""
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    from xen_core.cli import add_command
+
+    p = add_command(
+        sub, "track", help="detect and track road users in a video, writing tracks.csv",
+        description=DESCRIPTION)
     p.add_argument("source", help="video file or frame folder: PATH[@FPS][:FIRST-LAST]")
     p.add_argument("--fps", type=float, default=None, help="frame rate of a frame folder (a video's own rate wins)")
     p.add_argument("--rate", type=float, default=MODEL_RATE_HZ,

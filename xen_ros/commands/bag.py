@@ -5,19 +5,40 @@ import argparse
 import sys
 
 
+RECORD_DESCRIPTION = """\
+Record raw messages of the topics until Ctrl-C or SIGTERM (or --duration);
+the bag is closed cleanly, the message count printed, and the exit status is 0.
+
+example:
+  xen bag record -o out_bag /anomaly_score /anomaly_alarm /xen/fusion/state \\
+      /xen/scene/scores /xen/interaction/scores /xen/behavior/scores"""
+
+
+TO_CSV_DESCRIPTION = """\
+Write the expert scores recorded in a bag as the scores CSV
+(clip,frame,ffp,str,int,beh) and the fusion states as the fused CSV of
+'xen fuse' (clip,frame,score,threshold,alarm,x_<expert>...). Each CSV is
+written when the bag holds its topics; a note names what was missing.
+frame = first_frame + round((stamp - start) * fps), from the options, else the
+metadata of --like (the from-video bag), else 10 Hz, 1, 0 s.
+
+example:
+  xen bag to-csv out_bag --like clip_bag -o scores.csv --fused fused.csv"""
+
+
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    from xen_core.cli import HelpFormatter
+    from xen_core.cli import add_command
     from xen_ros.tools.bag_common import BOX_TYPES, DEFAULT_TOPICS, STORAGES
 
-    p = sub.add_parser("bag", help="make, play, record and convert ROS 2 bags", formatter_class=HelpFormatter,
-                       description="ROS 2 bags without rosbag2: the pure-Python rosbags library (sqlite3, mcap).")
+    p = add_command(sub, "bag", help="make, play, record and convert ROS 2 bags",
+                    description="ROS 2 bags without rosbag2: the pure-Python rosbags library (sqlite3, mcap).")
     bsub = p.add_subparsers(dest="bag_command", metavar="SUBCOMMAND", required=True)
 
-    v = bsub.add_parser("from-video", formatter_class=HelpFormatter, help="write a bag from a video or frame folder",
-                        description="Turn a dashcam clip (video or frame folder) and optional tracks into a bag of\n"
-                                    "sensor_msgs/Image (+ CameraInfo) and box clouds (sensor_msgs/PointCloud2).\n"
-                                    "Stamps are START + (frame - first frame) / fps.\n\n"
-                                    "example:\n  xen bag from-video clip.mp4 --tracks tracks.csv -o clip_bag")
+    v = add_command(bsub, "from-video", help="write a bag from a video or frame folder",
+                     description="Turn a dashcam clip (video or frame folder) and optional tracks into a bag of\n"
+                                 "sensor_msgs/Image (+ CameraInfo) and box clouds (sensor_msgs/PointCloud2).\n"
+                                 "Stamps are START + (frame - first frame) / fps.\n\n"
+                                 "example:\n  xen bag from-video clip.mp4 --tracks tracks.csv -o clip_bag")
     v.add_argument("source", metavar="VIDEO|FRAMES_DIR", help="video file or frame folder (PATH[@FPS][:FIRST-LAST])")
     v.add_argument("--tracks", default=None, help="tracks file of the clip (MOT-style csv, kitti or dota)")
     v.add_argument("--tracks-format", default="csv", choices=["csv", "kitti", "dota"], help="format of --tracks")
@@ -33,11 +54,11 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     v.add_argument("-o", "--output", required=True, help="bag folder to create (any name, e.g. run or run.bag)")
     v.set_defaults(func=run_from_video)
 
-    pl = bsub.add_parser("play", formatter_class=HelpFormatter, help="publish a bag at its timing",
-                         description="Publish a bag at its recorded timing (scaled by --rate), optionally with\n"
-                                     "/clock. Types come from the bag's own definitions: vision_msgs detections are\n"
-                                     "published as the box cloud when vision_msgs is not installed.\n\n"
-                                     "example:\n  xen bag play clip_bag --clock --rate 0.5")
+    pl = add_command(bsub, "play", help="publish a bag at its timing",
+                      description="Publish a bag at its recorded timing (scaled by --rate), optionally with\n"
+                                  "/clock. Types come from the bag's own definitions: vision_msgs detections are\n"
+                                  "published as the box cloud when vision_msgs is not installed.\n\n"
+                                  "example:\n  xen bag play clip_bag --clock --rate 0.5")
     pl.add_argument("bag", help="bag folder (or .mcap / .db3 file)")
     pl.add_argument("--rate", type=float, default=1.0, help="speed factor")
     pl.add_argument("--clock", action="store_true", help="publish /clock from the bag time (for use_sim_time)")
@@ -61,12 +82,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     pl.add_argument("--no-progress", action="store_true", help="no progress bar")
     pl.set_defaults(func=run_play)
 
-    r = bsub.add_parser("record", formatter_class=HelpFormatter, help="record topics until Ctrl-C",
-                        description="Record raw messages of the topics until Ctrl-C or SIGTERM (or --duration);\n"
-                                    "the bag is closed cleanly, the message count printed, and the exit status is 0.\n"
-                                    "\nexample:\n"
-                                    "  xen bag record -o out_bag /anomaly_score /anomaly_alarm /xen/fusion/state \\\n"
-                                    "      /xen/scene/scores /xen/interaction/scores /xen/behavior/scores")
+    r = add_command(bsub, "record", help="record topics until Ctrl-C",
+                     description=RECORD_DESCRIPTION)
     r.add_argument("topics", nargs="+", metavar="TOPIC", help="topics to record")
     r.add_argument("-o", "--output", required=True, help="bag folder to create")
     r.add_argument("--storage", default="mcap", choices=STORAGES, help="bag storage format")
@@ -74,22 +91,16 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     r.add_argument("--use-sim-time", action="store_true", help="log times from /clock instead of the system clock")
     r.set_defaults(func=run_record)
 
-    i = bsub.add_parser("info", formatter_class=HelpFormatter, help="what a bag holds: topics, counts, time span",
-                        description="Print a bag's storage, time span, message count and rate per topic, the\n"
-                                    "camera size (first CameraInfo) and the metadata 'xen bag from-video' wrote.\n\n"
-                                    "example:\n  xen bag info clip_bag")
+    i = add_command(bsub, "info", help="what a bag holds: topics, counts, time span",
+                     description="Print a bag's storage, time span, message count and rate per topic, the\n"
+                                 "camera size (first CameraInfo) and the metadata 'xen bag from-video' wrote.\n\n"
+                                 "example:\n  xen bag info clip_bag")
     i.add_argument("bag", help="bag folder (or .mcap / .db3 file)")
     i.add_argument("--json", action="store_true", help="print it as JSON")
     i.set_defaults(func=run_info)
 
-    c = bsub.add_parser("to-csv", formatter_class=HelpFormatter, help="recorded scores -> scores / fused CSV",
-                        description="Write the expert scores recorded in a bag as the scores CSV\n"
-                                    "(clip,frame,ffp,str,int,beh) and the fusion states as the fused CSV of\n"
-                                    "'xen fuse' (clip,frame,score,threshold,alarm,x_<expert>...). Each CSV is\n"
-                                    "written when the bag holds its topics; a note names what was missing.\n"
-                                    "frame = first_frame + round((stamp - start) * fps), from the options, else the\n"
-                                    "metadata of --like (the from-video bag), else 10 Hz, 1, 0 s.\n\n"
-                                    "example:\n  xen bag to-csv out_bag --like clip_bag -o scores.csv --fused fused.csv")
+    c = add_command(bsub, "to-csv", help="recorded scores -> scores / fused CSV",
+                     description=TO_CSV_DESCRIPTION)
     c.add_argument("bag", help="recorded bag")
     c.add_argument("-o", "--output", default=None, help="scores CSV to write")
     c.add_argument("--fused", default=None, help="fused CSV to write")

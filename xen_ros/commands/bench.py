@@ -6,11 +6,10 @@ from pathlib import Path
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    from xen_core.cli import HelpFormatter
+    from xen_core.cli import add_command
 
-    p = sub.add_parser(
-        "bench", help="measure per-node compute, end-to-end latency, drops, CPU and memory",
-        formatter_class=HelpFormatter,
+    p = add_command(
+        sub, "bench", help="measure per-node compute, end-to-end latency, drops, CPU and memory",
         description="Measure, for the edge and paper scene profiles: offline scoring throughput per expert; the\n"
                     "four-node graph fed live at 10 Hz and 30 Hz (640x480): end-to-end latency image stamp ->\n"
                     "/anomaly_score (p50/p99), frames dropped, per-node compute p50/p99, CPU % and peak RSS; and the\n"

@@ -26,11 +26,10 @@ from xen_ros.tools.install import ros_env
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
-    from xen_core.cli import HelpFormatter
+    from xen_core.cli import add_command
 
-    p = sub.add_parser(
-        "demo", help="replay a real clip through the ROS graph, live, then plot and summarise",
-        formatter_class=HelpFormatter,
+    p = add_command(
+        sub, "demo", help="replay a real clip through the ROS graph, live, then plot and summarise",
         description="Build a bag from a clip, start the scene, interaction, behavior and fusion nodes, replay the\n"
                     "bag with /clock, print the live score and alarm, and finish with a PNG plot and a summary.\n"
                     "Without --clip it uses the bundled Udacity clip (MIT, normal highway driving).\n\n"

@@ -4,20 +4,27 @@ from __future__ import annotations
 import argparse
 
 
-def add_parser(sub: argparse._SubParsersAction) -> None:
-    from xen_core.cli import HelpFormatter
+DESCRIPTION = """\
+Start the expert nodes and the fusion node as separate processes with one params file.
+Ctrl-C stops every node cleanly. A node that crashes is restarted after 1, 2, 4, ... s
+(--restart-delay doubled each time) and given up after --max-restarts restarts in a row;
+a node that ran --healthy-after seconds starts afresh. Exit status 2 (a configuration
+error: bad checkpoint, bad parameter) is reported once and never restarted.
+Sets FASTRTPS_DEFAULT_PROFILES_FILE to config/fastdds_shm.xml (32 MB shared memory for
+camera images) unless you set it.
 
-    p = sub.add_parser(
-        "run", help="run the xen ROS 2 graph (one process per node)", formatter_class=HelpFormatter,
-        description="Start the expert nodes and the fusion node as separate processes with one params file.\n"
-                    "Ctrl-C stops every node cleanly. A node that crashes is restarted after 1, 2, 4, ... s\n"
-                    "(--restart-delay doubled each time) and given up after --max-restarts restarts in a row;\n"
-                    "a node that ran --healthy-after seconds starts afresh. Exit status 2 (a configuration\n"
-                    "error: bad checkpoint, bad parameter) is reported once and never restarted.\n"
-                    "Sets FASTRTPS_DEFAULT_PROFILES_FILE to config/fastdds_shm.xml (32 MB shared memory for\n"
-                    "camera images) unless you set it.\n\n"
-                    "examples:\n  xen run\n  xen run --params my.yaml --experts scene,interaction --use-sim-time\n"
-                    "  xen bag play my_bag --clock   # in another terminal")
+examples:
+  xen run
+  xen run --params my.yaml --experts scene,interaction --use-sim-time
+  xen bag play my_bag --clock   # in another terminal"""
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    from xen_core.cli import add_command
+
+    p = add_command(
+        sub, "run", help="run the xen ROS 2 graph (one process per node)",
+        description=DESCRIPTION)
     p.add_argument("--params", default=None, help="params YAML (default: the shipped config/xen.yaml)")
     p.add_argument("--experts", default="scene,interaction,behavior",
                    help="expert nodes to start (comma-separated: scene, interaction, behavior)")
