@@ -36,10 +36,13 @@ def set_threads(n: int) -> None:
 
 
 def save_trained(ckpt, path: str, summary: str) -> None:
-    """Write a trained checkpoint (:meth:`xen_core.checkpoint.Checkpoint.save`) and print ``wrote PATH: SUMMARY``:
-    the one line every ``xen train`` command ends with."""
+    """Write a trained checkpoint (:meth:`xen_core.checkpoint.Checkpoint.save`) and print the one line every
+    ``xen train`` command ends with: ``wrote PATH: SUMMARY``, then the calibrated threshold (and mean, std) of
+    each of its score columns."""
     ckpt.save(path)
-    print(f"wrote {path}: {summary}")
+    cal = ", ".join(f"tau_{c} = {e.threshold:.4g} (mean {e.mean:.4g}, std {e.std:.4g})"
+                    for c, e in ckpt.calibration.experts.items())
+    print(f"wrote {path}: {summary}" + (f", calibrated {cal}" if cal else ""))
 
 
 class HelpFormatter(argparse.RawDescriptionHelpFormatter, argparse.ArgumentDefaultsHelpFormatter):

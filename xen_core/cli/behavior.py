@@ -3,8 +3,8 @@ from __future__ import annotations
 
 import argparse
 
-from xen_core.cli import add_command, save_trained, set_threads
-from xen_core.cli.options import TRAIN_TRACKS_HELP, add_box_train_args, box_train_options, load_clips
+from xen_core.cli import save_trained, set_threads
+from xen_core.cli.options import add_box_trainer, box_train_options, load_clips
 from xen_core.errors import XenError
 
 FRAMES_HELP = """\
@@ -39,12 +39,10 @@ def _train(args: argparse.Namespace) -> int:
         raise XenError(f"--inputs {','.join(inputs)} needs --frames (KITTI labels have no frames: use --inputs box)")
     cfg = BehaviorConfig(inputs=inputs, score=args.score, velocity_prior=args.velocity_prior)
     ck, hist = train_behavior(clips, cfg, frames, box_train_options(args, clips))
-    cal = ck.calibration["beh"]
     best = hist["best"]
-    save_trained(ck, args.output, f"inputs {'+'.join(inputs)}, {hist['n_train']} train / {hist['n_val']} val "
-                 f"windows, {hist['steps']} steps, best validation MSE {hist['best_val_loss']:.3g} (constant "
-                 f"velocity {best['cv']:.3g}, copy last box {best['copy']:.3g}), "
-                 f"calibrated tau_beh = {cal.threshold:.4g} ({args.score})")
+    save_trained(ck, args.output, f"inputs {'+'.join(inputs)}, {args.score} score, {hist['n_train']} train / "
+                 f"{hist['n_val']} val windows, {hist['steps']} steps, best validation MSE {hist['best_val_loss']:.3g} "
+                 f"(constant velocity {best['cv']:.3g}, copy last box {best['copy']:.3g})")
     return 0
 
 
@@ -52,10 +50,9 @@ def add_train(sub: argparse._SubParsersAction) -> None:
     from xen_core.cli.defaults import BEHAVIOR_BATCH_SIZE as BATCH_SIZE
     from xen_core.cli.defaults import BEHAVIOR_LEARNING_RATE as LEARNING_RATE
 
-    p = add_command(sub, "behavior", help="train the behavior expert (FOL-style, Sec. 4.3) on normal tracks",
-                    description="Train the behavior expert's future-object-localisation network on normal "
-                                "tracks and store its calibration.\n\n" + TRAIN_TRACKS_HELP + "\n\n" + FRAMES_HELP)
-    add_box_train_args(p, epochs=5, batch=BATCH_SIZE, lr=LEARNING_RATE)
+    p = add_box_trainer(sub, "behavior", "train the behavior expert (FOL-style, Sec. 4.3) on normal tracks",
+                        "Train the behavior expert's future-object-localisation network on normal tracks and store "
+                        "its calibration.", epochs=5, batch=BATCH_SIZE, lr=LEARNING_RATE, notes=(FRAMES_HELP,))
     p.add_argument("--inputs", default="box", help="modalities: box | box,flow | box,flow,image (Table 6)")
     p.add_argument("--frames", nargs="+", default=None, metavar="PATH", help="frames per tracks file (flow/image)")
     p.add_argument("--score", choices=["scaled", "unscaled"], default="scaled",

@@ -21,9 +21,7 @@ example:
 def add_parser(sub: argparse._SubParsersAction) -> None:
     from xen_core.cli import add_command
 
-    p = add_command(
-        sub, "fuse", help="fuse expert scores into the final anomaly score",
-        description=DESCRIPTION)
+    p = add_command(sub, "fuse", help="fuse expert scores into the final anomaly score", description=DESCRIPTION)
     p.add_argument("scores", help="scores CSV with columns clip,frame and any of ffp,str,int,beh")
     p.add_argument("--calibration", required=True, help="calibration JSON (xen calibrate / xen calibration show)")
     p.add_argument("--experts", default=None,

@@ -6,8 +6,8 @@ from __future__ import annotations
 
 import argparse
 
-from xen_core.cli import add_command, save_trained, set_threads
-from xen_core.cli.options import TRAIN_TRACKS_HELP, add_box_train_args, box_train_options, load_clips
+from xen_core.cli import save_trained, set_threads
+from xen_core.cli.options import add_box_trainer, box_train_options, load_clips
 
 
 def _train(args: argparse.Namespace) -> int:
@@ -19,13 +19,11 @@ def _train(args: argparse.Namespace) -> int:
     cfg = InteractionConfig(tau_std=args.tau_std, latent_relu=args.latent_relu, input_norm=args.input_norm,
                             input_gain=args.input_gain)
     ck, hist = train_interaction(clips, cfg, box_train_options(args, clips))
-    cal = ck.calibration["int"]
     refs = hist["references"]
     save_trained(ck, args.output, f"{hist['n_train']} train / {hist['n_val']} val pair windows, {hist['steps']} "
                  f"steps, best validation loss {hist['best_val_loss']:.4f} (eq. im-loss; copy anchor "
                  f"{refs['copy_anchor']:.4f}, linear extrapolation {refs['linear_extrapolation']:.4f}), latent "
-                 f"variance {hist['best']['latent_var']:.3g}, "
-                 f"calibrated tau_int = {cal.threshold:.4g} (mean {cal.mean:.4g}, std {cal.std:.4g})")
+                 f"variance {hist['best']['latent_var']:.3g}")
     return 0
 
 
@@ -34,11 +32,10 @@ def add_train(sub: argparse._SubParsersAction) -> None:
     from xen_core.cli.defaults import INTERACTION_LEARNING_RATE as LEARNING_RATE
     from xen_core.cli.defaults import INTERACTION_TAU_STD as TAU_STD
 
-    p = add_command(sub, "interaction", help="train the interaction expert (GRU-AE, Sec. 4.2) on normal tracks",
-                    description="Train the GRU-AE of the interaction expert on normal-traffic tracks and store "
-                                "its calibration (KDE of its low-passed scores on the training clips).\n\n"
-                                + TRAIN_TRACKS_HELP)
-    add_box_train_args(p, epochs=10, batch=BATCH_SIZE, lr=LEARNING_RATE)
+    p = add_box_trainer(sub, "interaction", "train the interaction expert (GRU-AE, Sec. 4.2) on normal tracks",
+                        "Train the GRU-AE of the interaction expert on normal-traffic tracks and store its "
+                        "calibration (KDE of its low-passed scores on the training clips).",
+                        epochs=10, batch=BATCH_SIZE, lr=LEARNING_RATE)
     p.add_argument("--tau-std", type=float, default=TAU_STD, help="lower bound of lambda_std in eq. (im-loss)")
     p.add_argument("--latent-relu", action="store_true",
                    help="ReLU after phi_z as Sec. 6 reads (it collapses on KITTI: training then stops with an error)")

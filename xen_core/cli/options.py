@@ -103,6 +103,17 @@ def add_box_train_args(p: argparse.ArgumentParser, epochs: int, batch: int, lr: 
     p.add_argument("--licence", default=None, help="licence of the training data, stored in the checkpoint meta")
 
 
+def add_box_trainer(sub: argparse._SubParsersAction, name: str, help: str, description: str, epochs: int,
+                    batch: int, lr: float, notes: tuple[str, ...] = ()) -> argparse.ArgumentParser:
+    """``xen train NAME`` of a box expert: its ``description``, then :data:`TRAIN_TRACKS_HELP` and ``notes``,
+    and the flags of :func:`add_box_train_args` with the trainer's defaults."""
+    from xen_core.cli import add_command
+
+    p = add_command(sub, name, help=help, description="\n\n".join((description, TRAIN_TRACKS_HELP, *notes)))
+    add_box_train_args(p, epochs=epochs, batch=batch, lr=lr)
+    return p
+
+
 def box_train_options(args: argparse.Namespace, clips: dict) -> Any:
     """The :class:`~xen_core.training.TrainOptions` of :func:`add_box_train_args`, with the checkpoint meta
     (command, data, licence, tracks format) of the training ``clips``."""

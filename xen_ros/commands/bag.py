@@ -82,8 +82,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     pl.add_argument("--no-progress", action="store_true", help="no progress bar")
     pl.set_defaults(func=run_play)
 
-    r = add_command(bsub, "record", help="record topics until Ctrl-C",
-                     description=RECORD_DESCRIPTION)
+    r = add_command(bsub, "record", help="record topics until Ctrl-C", description=RECORD_DESCRIPTION)
     r.add_argument("topics", nargs="+", metavar="TOPIC", help="topics to record")
     r.add_argument("-o", "--output", required=True, help="bag folder to create")
     r.add_argument("--storage", default="mcap", choices=STORAGES, help="bag storage format")
@@ -99,8 +98,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     i.add_argument("--json", action="store_true", help="print it as JSON")
     i.set_defaults(func=run_info)
 
-    c = add_command(bsub, "to-csv", help="recorded scores -> scores / fused CSV",
-                     description=TO_CSV_DESCRIPTION)
+    c = add_command(bsub, "to-csv", help="recorded scores -> scores / fused CSV", description=TO_CSV_DESCRIPTION)
     c.add_argument("bag", help="recorded bag")
     c.add_argument("-o", "--output", default=None, help="scores CSV to write")
     c.add_argument("--fused", default=None, help="fused CSV to write")

@@ -22,9 +22,7 @@ examples:
 def add_parser(sub: argparse._SubParsersAction) -> None:
     from xen_core.cli import add_command
 
-    p = add_command(
-        sub, "run", help="run the xen ROS 2 graph (one process per node)",
-        description=DESCRIPTION)
+    p = add_command(sub, "run", help="run the xen ROS 2 graph (one process per node)", description=DESCRIPTION)
     p.add_argument("--params", default=None, help="params YAML (default: the shipped config/xen.yaml)")
     p.add_argument("--experts", default="scene,interaction,behavior",
                    help="expert nodes to start (comma-separated: scene, interaction, behavior)")
