@@ -84,3 +84,48 @@ def test_every_command_has_help(capsys):
             main([*cmd, "--help"])
         assert e.value.code == 0
         assert "example" in capsys.readouterr().out or cmd == ["info"]
+
+
+def test_box_trainer_flags_are_train_options():
+    """``xen train interaction|behavior`` flags become the trainers' one TrainOptions (with the meta)."""
+    from xen_core.cli import build_parser
+    from xen_core.cli.options import box_train_options
+    from xen_core.training import TrainOptions
+
+    for expert, epochs in (("interaction", 10), ("behavior", 5)):
+        args = build_parser().parse_args(["train", expert, "--tracks", "a.csv", "-o", "x.pt", "--max-steps", "7",
+                                          "--lr", "0.01", "--val-fraction", "0.3", "--seed", "4", "--no-progress"])
+        args.format = "csv"
+        o = box_train_options(args, {"b": None, "a": None})
+        assert isinstance(o, TrainOptions)
+        assert (o.epochs, o.max_steps, o.lr, o.val_fraction, o.seed, o.progress) == (epochs, 7, 0.01, 0.3, 4, False)
+        assert o.batch_size == args.batch_size and o.batch_size > 0
+        assert o.meta["data"] == "csv tracks: a, b" and o.meta["tracks_format"] == "csv"
+        assert o.meta["normal_data_only"] is True
+
+
+def test_run_script_turns_a_xen_error_into_one_line_and_status_2(capsys):
+    from xen_core.cli import run_script
+    from xen_core.errors import XenError
+
+    def bad() -> int:
+        raise XenError("no such clip")
+
+    with pytest.raises(SystemExit) as e:
+        run_script(bad)
+    assert e.value.code == 2 and capsys.readouterr().err == "error: no such clip\n"
+    with pytest.raises(SystemExit) as e:
+        run_script(lambda: 0)
+    assert e.value.code == 0
+
+
+def test_save_trained_prints_the_summary_and_the_calibration(tmp_path, capsys):
+    from xen_core.checkpoint import Checkpoint, load_checkpoint
+    from xen_core.cli import save_trained
+    from xen_core.scores.calibration import Calibration, ExpertCalibration
+
+    cal = Calibration({"int": ExpertCalibration(mean=0.5, std=0.25, threshold=1.25, support="nonnegative")})
+    save_trained(Checkpoint("interaction", {"a": 1}, {}, cal), str(tmp_path / "x.pt"), "3 steps")
+    assert capsys.readouterr().out == (f"wrote {tmp_path / 'x.pt'}: 3 steps, calibrated tau_int = 1.25 "
+                                       "(mean 0.5, std 0.25)\n")
+    assert load_checkpoint(tmp_path / "x.pt").calibration["int"].threshold == 1.25

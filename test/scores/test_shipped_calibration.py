@@ -67,3 +67,26 @@ def test_shipped_threshold_fraction(name, shared_data):
         assert ec.threshold == pytest.approx(ck.calibration[col].threshold)
         assert ec.mean == pytest.approx(ck.calibration[col].mean)
         assert ec.std == pytest.approx(ck.calibration[col].std)
+
+
+def test_calibration_data_is_the_checkpoints_own():
+    """The data a checkpoint is recalibrated on is its own meta["calibration_data"]: there is no per-expert
+    fallback, a checkpoint without it is refused in one line, and no entry may point into dad/."""
+    from xen_core.checkpoint import Checkpoint
+    from xen_core.errors import XenError
+
+    entry = {"tracks": "kitti_tracking/label_02/0000.txt", "tracks_format": "kitti"}
+    assert calibration_data(Checkpoint("interaction", {}, {}, meta={"calibration_data": [entry]})) == [entry]
+    with pytest.raises(XenError, match="no calibration_data in the checkpoint meta"):
+        calibration_data(Checkpoint("interaction", {}, {}, meta={}))
+    with pytest.raises(XenError, match="DAD clip"):
+        calibration_data(Checkpoint("scene", {}, {}, meta={"calibration_data": [{"frames": "dad/000478"}]}))
+    with pytest.raises(XenError, match="needs 'frames' or 'tracks'"):
+        calibration_data(Checkpoint("scene", {}, {}, meta={"calibration_data": [{"fps": 10.0}]}))
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_every_shipped_checkpoint_records_its_calibration_data(name):
+    """What replaced the hand-keyed fallback list: each shipped checkpoint names its calibration data."""
+    ck = load_checkpoint(WEIGHTS_DIR / REGISTRY[name].checkpoint, name)
+    assert calibration_data(ck), name

@@ -41,8 +41,8 @@ def _train(args: argparse.Namespace) -> int:
     ck, hist = train_behavior(clips, cfg, frames, box_train_options(args, clips))
     best = hist["best"]
     save_trained(ck, args.output, f"inputs {'+'.join(inputs)}, {args.score} score, {hist['n_train']} train / "
-                 f"{hist['n_val']} val windows, {hist['steps']} steps, best validation MSE {hist['best_val_loss']:.3g} "
-                 f"(constant velocity {best['cv']:.3g}, copy last box {best['copy']:.3g})")
+                 f"{hist['n_val']} val windows, {hist['steps']} steps, best validation MSE "
+                 f"{hist['best_val_loss']:.3g} (constant velocity {best['cv']:.3g}, copy last box {best['copy']:.3g})")
     return 0
 
 

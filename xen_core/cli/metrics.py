@@ -21,7 +21,8 @@ example:
 def add_parser(sub: argparse._SubParsersAction) -> None:
     from xen_core.cli import add_command
 
-    p = add_command(sub, "metrics", help="AUC and F1 of fused or expert scores against labels", description=DESCRIPTION)
+    p = add_command(sub, "metrics", help="AUC and F1 of fused or expert scores against labels",
+                    description=DESCRIPTION)
     p.add_argument("scores", help="fused CSV (xen fuse) or scores CSV (xen score)")
     p.add_argument("--labels", required=True, help="labels CSV: clip,frame,label[,category][,ego]")
     p.add_argument("--column", default="score", help="score column to evaluate (score, ffp, str, int or beh)")
