@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Re-fit the calibration stored in every shipped checkpoint (``xen_core/weights/*.pt``), without retraining.
 
-For each checkpoint: stream its own scorer over its calibration data (``meta["calibration_data"]``, else the
-fallback list of :mod:`xen_core.eval.recalibrate`; never a ``dad/`` clip), fit the calibration with the current
+For each checkpoint: stream its own scorer over its calibration data (``meta["calibration_data"]``, which
+every shipped checkpoint carries; never a ``dad/`` clip), fit the calibration with the current
 method of :mod:`xen_core.scores.calibration` (point mass at 0 + KDE, Sec. 5.1), print the fraction of calibration
 frames above each threshold, and write the checkpoint back with the new ``calibration`` and, in ``meta``,
 ``calibration_data``, ``calibration_scores`` (the raw scores it was fitted on, per clip, so that the fit can be
@@ -17,13 +17,13 @@ Run from the repository root after new checkpoints land::
 from __future__ import annotations
 
 import argparse
-import sys
 import time
 from pathlib import Path
 
 import torch
 
 from xen_core.checkpoint import WEIGHTS_DIR, load_checkpoint
+from xen_core.cli import run_script
 from xen_core.errors import XenError
 from xen_core.experts import REGISTRY
 from xen_core.scores.io import write_scores_csv
@@ -91,8 +91,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    try:
-        sys.exit(main())
-    except XenError as e:
-        print(f"error: {e}", file=sys.stderr)
-        sys.exit(2)
+    run_script(main)

@@ -18,7 +18,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import sys
-from typing import Callable, Sequence
+from typing import Callable, NoReturn, Sequence
 
 from xen_core.errors import XenError
 
@@ -35,8 +35,24 @@ def set_threads(n: int) -> None:
     torch.set_num_threads(n)
 
 
+def save_trained(ckpt, path: str, summary: str) -> None:
+    """Write a trained checkpoint (:meth:`xen_core.checkpoint.Checkpoint.save`) and print the one line every
+    ``xen train`` command ends with: ``wrote PATH: SUMMARY``, then the calibrated threshold (and mean, std) of
+    each of its score columns."""
+    ckpt.save(path)
+    cal = ", ".join(f"tau_{c} = {e.threshold:.4g} (mean {e.mean:.4g}, std {e.std:.4g})"
+                    for c, e in ckpt.calibration.experts.items())
+    print(f"wrote {path}: {summary}" + (f", calibrated {cal}" if cal else ""))
+
+
 class HelpFormatter(argparse.RawDescriptionHelpFormatter, argparse.ArgumentDefaultsHelpFormatter):
     """Keep the hand-written layout of descriptions and show defaults."""
+
+
+def add_command(sub: argparse._SubParsersAction, name: str, **kwargs) -> argparse.ArgumentParser:
+    """Register the (sub)command ``name`` with the xen help layout (:class:`HelpFormatter`): every ``xen``
+    command and subcommand is added through here. ``kwargs`` go to ``add_parser`` (``help``, ``description``)."""
+    return sub.add_parser(name, formatter_class=HelpFormatter, **kwargs)
 
 
 def _import(name: str):
@@ -57,9 +73,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     from xen_core.cli import score
     from xen_core.experts import REGISTRY
 
-    train = sub.add_parser("train", help="train an expert on normal data", formatter_class=HelpFormatter,
-                           description="Train an expert on normal data only. The checkpoint carries the "
-                                       "weights, the model config and the calibration of its scores.")
+    train = add_command(sub, "train", help="train an expert on normal data",
+                        description="Train an expert on normal data only. The checkpoint carries the "
+                                    "weights, the model config and the calibration of its scores.")
     tsub = train.add_subparsers(dest="expert", metavar="EXPERT", required=True)
     for module in dict.fromkeys(s.cli for s in REGISTRY.values() if s.cli):  # each module once, registry order
         add_train = getattr(importlib.import_module(module), "add_train", None)
@@ -96,6 +112,17 @@ def run(argv: Sequence[str] | None = None,
     except KeyboardInterrupt:
         print(f"xen {args.command}: interrupted", file=sys.stderr)
         return 130
+
+
+def run_script(main: Callable[[], int | None]) -> NoReturn:
+    """Exit with the status of a script's ``main`` (``scripts/*.py``); a :class:`XenError` becomes the one line
+    ``error: REASON`` on stderr and status 2, as in :func:`run`."""
+    try:
+        status = main()
+    except XenError as e:
+        print(f"error: {e}", file=sys.stderr)
+        sys.exit(2)
+    sys.exit(status)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
