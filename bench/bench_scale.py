@@ -7,8 +7,9 @@ their tracks where the repository has them (``xen_core/data/tracks``; DAD's own 
 ``--tracks given``. The scores are only timed here (several normal clips are training clips of the scene expert);
 the AUC of this report means nothing. Each command is one fresh process (``python -m xen_ros.cli evaluate``),
 loading of the checkpoints and Ray's start-up included. Then ``report.json`` (without ``timing``) and
-``scores.csv`` of the default serial run (one intra-op thread) and of the workers (one each) are compared byte
-for byte; a third run, serial with every core's thread, is timed too.
+``scores.csv`` of the default serial run (one intra-op thread per core) and of the workers (one each) are
+compared byte for byte; a third run, serial with one thread, is timed and compared too. After an untimed
+warm-up, each configuration runs ``--repeat`` times, interleaved, and the fastest of each is compared.
 
 Takes the quiet lock (``/tmp/xen-quiet.lock``), waits (at most 3 min) for a 1-min load under 1.0, records the
 load averages, and frees the lock at the end:
@@ -131,6 +132,16 @@ def take_lock() -> None:
         time.sleep(10)
 
 
+def warm_up(dataset: Path, tmp: Path, env: dict) -> None:
+    """Untimed: read every input file once (the page cache) and run one short evaluation (Python's bytecode
+    cache, the checkpoints in the page cache), so that the first timed run is not the cold one."""
+    for p in dataset.rglob("*"):
+        if p.is_file():
+            p.read_bytes()
+    evaluate(dataset, tmp / "warm", ["--limit", "1"], env, tmp)
+    shutil.rmtree(tmp / "warm", ignore_errors=True)
+
+
 def evaluate(dataset: Path, out: Path, extra: list[str], env: dict, cwd: Path) -> dict:
     cmd = [sys.executable, "-m", "xen_ros.cli", "evaluate", "--dataset", str(dataset), "--format", "clips",
            "--tracks", "given", "--variants", "S,SI,SIB", "-o", str(out), *extra]
@@ -149,6 +160,8 @@ def main() -> int:
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--no-lock", action="store_true", help="do not take the quiet lock")
     ap.add_argument("--keep", action="store_true", help="keep the temporary folder")
+    ap.add_argument("--repeat", type=int, default=2,
+                    help="runs of each configuration, interleaved; the fastest of each is compared (default 2)")
     args = ap.parse_args()
     if not (DATA / "dad").is_dir():
         raise SystemExit(f"shared data not found at {DATA}")
@@ -165,25 +178,32 @@ def main() -> int:
             take_lock()
             locked = True
         load_before = loadavg()
-        serial = evaluate(dataset, tmp / "serial", [], env, tmp)  # the default: one intra-op thread
-        par = evaluate(dataset, tmp / "par", ["--workers", str(args.workers)], env, tmp)
-        threads = par["timing"].get("worker_threads") or 1
         cores = os.cpu_count() or 1
-        serial_all = evaluate(dataset, tmp / "serial_all", ["--threads", str(cores)], env, tmp)
+        warm_up(dataset, tmp, env)
+        configs = {"serial": [], "par": ["--workers", str(args.workers)], "serial_one": ["--threads", "1"]}
+        runs: dict[str, list[dict]] = {k: [] for k in configs}
+        for i in range(max(1, args.repeat)):  # interleaved, so that a slow phase of the machine hits every one
+            for k, extra in configs.items():
+                runs[k].append(evaluate(dataset, tmp / k, extra, env, tmp))
+        serial, par, serial_one = (min(runs[k], key=lambda r: r["wall_s"]) for k in configs)
+        threads = par["timing"].get("worker_threads") or 1
         if locked:
             shutil.rmtree(LOCK, ignore_errors=True)
             locked = False
         same_report, same_scores = compare(tmp / "serial", tmp / "par")
-        diff = score_diff(tmp / "serial_all", tmp / "par")
+        diff = score_diff(tmp / "serial", tmp / "par")
+        same_one, _ = compare(tmp / "serial_one", tmp / "par")
         frames = serial["timing"]["frames_scored"]
         result = {
             "date": time.strftime("%Y-%m-%d %H:%M:%S"), "clips": names, "n_clips": len(names), "frames": frames,
             "cores": cores, "workers": args.workers, "load_before": load_before,
             "serial": serial, "parallel": par, "speedup": serial["wall_s"] / par["wall_s"],
-            "serial_all_cores": serial_all, "speedup_vs_serial_all_cores": serial_all["wall_s"] / par["wall_s"],
-            "worker_threads": threads,
+            "serial_one_thread": serial_one, "speedup_vs_serial_one_thread": serial_one["wall_s"] / par["wall_s"],
+            "report_identical_to_serial_one_thread": same_one,
+            "worker_threads": threads, "repeat": args.repeat,
+            "all_walls_s": {k: [r["wall_s"] for r in v] for k, v in runs.items()},
             "report_identical": same_report, "scores_csv_identical": same_scores,
-            "max_abs_score_diff_vs_serial_all_cores": diff,
+            "max_abs_score_diff_vs_serial": diff,
             "fps_per_core": {"serial": frames / serial["wall_s"] / cores, "parallel": frames / par["wall_s"] / cores},
         }
     finally:
@@ -195,17 +215,18 @@ def main() -> int:
     out.with_suffix(".json").write_text(json.dumps(result, indent=2) + "\n")
     md = [f"# xen evaluate: serial vs --workers {args.workers} ({result['date']})", "",
           f"{len(names)} clips ({', '.join(names)}), {frames} model-rate frames, {cores} cores; "
-          f"load average before {load_before}.", "",
+          f"load average before {load_before}. After a warm-up, each configuration ran {result['repeat']} times, "
+          f"interleaved; the fastest of each is shown (all wall times: {result['all_walls_s']}).", "",
           "| run | wall s | scoring s | frames/s | frames/s per core | load after |", "|---|---|---|---|---|---|"]
-    for k, r in (("serial (default: --threads 1)", serial), (f"--workers {args.workers}", par),
-                 (f"serial --threads {cores}", serial_all)):
+    for k, r in ((f"serial (default: --threads {cores})", serial), (f"--workers {args.workers}", par),
+                 ("serial --threads 1", serial_one)):
         md.append(f"| {k} | {r['wall_s']:.1f} | {r['timing']['seconds']:.1f} | {frames / r['wall_s']:.2f} | "
                   f"{frames / r['wall_s'] / cores:.2f} | {r['load_after']} |")
     md += ["", f"Speed-up (wall) of --workers {args.workers}: {result['speedup']:.2f}x the default serial run, "
-               f"{result['speedup_vs_serial_all_cores']:.2f}x serial --threads {cores}.", "",
+               f"{result['speedup_vs_serial_one_thread']:.2f}x serial --threads 1.", "",
            f"--workers {args.workers} ({threads} thread(s) each) vs the default serial run: report.json identical "
-           f"(less timing): {same_report}; scores.csv identical: {same_scores}. Vs serial --threads {cores}: largest "
-           f"score difference per column {diff} (float32 reductions split over another number of threads).", ""]
+           f"(less timing): {same_report}; scores.csv identical: {same_scores}; largest score difference per column "
+           f"{diff}. Vs serial --threads 1: report.json identical {same_one}.", ""]
     out.with_suffix(".md").write_text("\n".join(md))
     print("\n".join(md))
     return 0 if same_report and same_scores else 1

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import os
 from pathlib import Path
 
 from xen_core.errors import XenError
@@ -45,10 +46,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     from xen_core.cli.options import add_progress
 
     add_progress(p)
-    p.add_argument("--threads", type=int, default=1,
-                   help="intra-op threads of the serial scoring; scores depend on it in the last float32 bits, so "
-                        "--threads K equals --workers N --worker-threads K bit for bit (both default to 1: the same "
-                        "report whatever N; on 2 cores one thread is also the fastest serial setting)")
+    p.add_argument("--threads", type=int, default=None,
+                   help="intra-op threads of the serial scoring (default: one per core). Scores may depend on it in "
+                        "their last float32 bits; --threads K equals --workers N --worker-threads K bit for bit, and "
+                        "on the 2-core target --threads 2 equals --threads 1 (docs/scale.md)")
     add_scale_arguments(p, resume=True)
     p.set_defaults(func=run)
 
@@ -167,7 +168,7 @@ def score_dataset(clips, names, args: argparse.Namespace, store_dir: Path | None
     common = dict(store=store, resume=getattr(args, "resume", False), experts_of=experts_of, progress=progress,
                   desc=desc)
     if not args.workers:
-        threads = getattr(args, "threads", None) if args.command == "evaluate" else None
+        threads = (getattr(args, "threads", None) or os.cpu_count() or 1) if args.command == "evaluate" else None
         if threads:
             from xen_core.cli import set_threads
 
