@@ -179,7 +179,7 @@ def violations(graph: dict[str, set[str]] | None = None) -> list[str]:
                     if d.startswith("xen_ros")]
         if unit(m) == "xen_core.scores":
             out += [f"{m} imports {d} (xen_core.scores may import only {', '.join(SCORES_ALLOWED)})"
-                    for d in sorted(deps) if unit(d) not in ("xen_core.scores", "xen_core", *SCORES_ALLOWED)]
+                    for d in sorted(deps) if unit(d) not in ("xen_core.scores", *SCORES_ALLOWED)]
     out += [f"import cycle between {' , '.join(c)}" for c in cycles(unit_graph(graph))]
     return out
 

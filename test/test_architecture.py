@@ -1,7 +1,7 @@
 """The layering rules of the code (an AST scan of every module) and the picture of docs/architecture.md.
 
 Rules (``scripts/architecture.py``): no ``xen_core`` module imports ``xen_ros``; ``xen_core.scores`` imports only
-``inputs``, ``errors``, ``config`` (and the package root's constants); no import cycle between the top-level
+``inputs``, ``errors``, ``config`` (where the constants are); no import cycle between the top-level
 subpackages.
 """
 from __future__ import annotations
@@ -58,7 +58,8 @@ def test_rules_catch_each_kind_of_break(arch):
         "xen_core.cli.calibrate": {"xen_ros.tools.bag"},
         "xen_core.scores.recalibrate": {"xen_core.experts.offline", "xen_core.inputs.video", "xen_core.errors"},
         "xen_core.eval.evaluate": {"xen_core.scores.io"},
-        "xen_core.scores.io": {"xen_core"},
+        "xen_core.scores.io": {"xen_core.config"},
+        "xen_core.scores.lowpass": {"xen_core"},
         "xen_ros.tools.bag": {"xen_core.cli.info"},
         "xen_core.experts.offline": {"xen_core.scores.io"},
     }
@@ -66,6 +67,7 @@ def test_rules_catch_each_kind_of_break(arch):
     assert "xen_core.cli.calibrate imports xen_ros.tools.bag (xen_core must not import xen_ros)" in v
     assert [x for x in v if x.startswith("xen_core.scores.recalibrate imports xen_core.experts.offline")]
     assert not [x for x in v if "inputs.video" in x or "imports xen_core.errors" in x or "scores.io imports" in x]
+    assert [x for x in v if x.startswith("xen_core.scores.lowpass imports xen_core ")]  # the root: not allowed
     assert [x for x in v if x.startswith("import cycle") and "xen_core.experts" in x and "xen_core.scores" in x]
     assert [x for x in v if x.startswith("import cycle") and "xen_core.cli" in x and "xen_ros.tools" in x]
     assert arch.cycles({"a": {"b"}, "b": {"c"}, "c": set()}) == []
@@ -79,7 +81,7 @@ def test_xen_core_never_imports_xen_ros(graph):
 
 
 def test_scores_imports_only_inputs_errors_config(arch, graph):
-    allowed = ("xen_core.scores", "xen_core", *arch.SCORES_ALLOWED)
+    allowed = ("xen_core.scores", *arch.SCORES_ALLOWED)
     bad = sorted(f"{m} -> {d}" for m, deps in graph.items() if arch.unit(m) == "xen_core.scores" for d in deps
                  if arch.unit(d) not in allowed)
     assert not bad, bad

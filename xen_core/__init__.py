@@ -9,8 +9,6 @@ offline by ``xen score`` / ``xen fuse`` on the same data.
 __version__ = "0.1.0"
 
 # The experts, their score columns and which are low-passed: the registry, xen_core/experts/__init__.py.
-#: The model rate of the experts (DoTA is 10 fps).
-MODEL_RATE_HZ = 10.0
-#: Supports of the KDE of a score (``xen_core.scores.calibration``, Sec. 5.1): the score's range, whose
-#: boundary is reflected. Each registry entry names one per column (``ExpertSpec.support``).
-SUPPORTS = ("real", "positive", "nonnegative")
+# The model rate (MODEL_RATE_HZ) and the KDE supports (SUPPORTS) live in xen_core.config, with the other
+# constants every layer may read; re-exported here.
+from xen_core.config import MODEL_RATE_HZ, SUPPORTS  # noqa: E402,F401

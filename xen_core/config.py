@@ -1,4 +1,5 @@
-"""One (de)serialiser for the model configs that travel inside checkpoints.
+"""The constants every layer may read (the model rate, the KDE supports), and one (de)serialiser for the model
+configs that travel inside checkpoints.
 
 Every model config is a dataclass that inherits :class:`ModelConfig`. ``to_dict`` gives plain JSON types
 (tuples become lists, nested configs become dicts); ``from_dict`` turns them back, ignoring keys the
@@ -11,6 +12,12 @@ import typing
 from typing import Any, Mapping, TypeVar
 
 C = TypeVar("C", bound="ModelConfig")
+
+#: The model rate of the experts in Hz (DoTA is 10 fps); also ``xen_core.MODEL_RATE_HZ``.
+MODEL_RATE_HZ = 10.0
+#: Supports of the KDE of a score (``xen_core.scores.calibration``, Sec. 5.1): the score's range, whose
+#: boundary is reflected. Each registry entry names one per column (``ExpertSpec.support``).
+SUPPORTS = ("real", "positive", "nonnegative")
 
 
 def _plain(v: Any) -> Any:

@@ -77,7 +77,7 @@ from typing import TYPE_CHECKING, Iterable, Mapping
 import numpy as np
 from scipy import integrate, stats
 
-from xen_core import MODEL_RATE_HZ, SUPPORTS
+from xen_core.config import MODEL_RATE_HZ, SUPPORTS
 from xen_core.errors import XenError
 from xen_core.scores.lowpass import LOWPASS_STARTS, smooth_clip
 
