@@ -507,9 +507,12 @@ def test_fault_kill_interaction_expert(tmp_path):
     first_gap = contrib.index(False, 5)
     assert first_gap < n, "int missing after the kill"
     assert all(contrib[n + 5:]), f"int contributes again after the restart: {contrib[n:]}"
-    # (the fakes are not ready on the first frames after a reset)
-    assert all(set(st["contributed"]) >= {"ffp", "str", "beh"} for _, st in states[5:n] + states[n + 5:]), \
-        "nothing lost for the other experts"
+    # (the fakes are not ready on the first frames after a reset.) The other experts are never dropped for the
+    # kill; a frame whose score came later than max_wait (0.3 s) is published without it, which a loaded
+    # 2-core machine can cause while the restarted node imports torch: at most a few such frames.
+    short = [i for i, (_, st) in enumerate(states)
+             if (5 <= i < n or i >= n + 5) and not set(st["contributed"]) >= {"ffp", "str", "beh"}]
+    assert len(short) <= 3, f"other experts lost on frames {short}: {[states[i][1]['contributed'] for i in short]}"
     # /diagnostics names the stale expert, then clears it
     r = open_reader(tmp_path / "out_bag")
     msgs = []
