@@ -130,19 +130,21 @@ def run(args: argparse.Namespace) -> int:
     return 1 if run.failed else 0
 
 
-def worker_pool(names, args: argparse.Namespace):
-    """The :class:`xen_core.eval.parallel.WorkerPool` of ``--workers`` (not started): actors loading the
-    scorers ``names`` from ``--checkpoints`` with ``--worker-threads`` each, on ``--ray-address`` or locally."""
+def worker_pool(names, args: argparse.Namespace, most: int | None = None):
+    """The :class:`xen_core.eval.parallel.WorkerPool` of ``--workers`` (not started; at most ``most`` actors):
+    actors loading the scorers ``names`` from ``--checkpoints`` with ``--worker-threads`` each, on
+    ``--ray-address`` or locally."""
     import functools
 
-    from xen_core.eval.parallel import WorkerPool, default_worker_threads
+    from xen_core.eval.parallel import DEFAULT_WORKER_THREADS, WorkerPool
     from xen_core.experts.offline import load_scorers
 
     check_workers(args)
-    threads = args.worker_threads or default_worker_threads(args.workers, args.ray_address)
+    threads = args.worker_threads or DEFAULT_WORKER_THREADS
     ckpts = str(Path(args.checkpoints).resolve()) if args.checkpoints is not None else None
-    return WorkerPool(functools.partial(load_scorers, names, ckpts, threads=threads), args.workers,
-                      args.ray_address, threads)
+    workers = args.workers if most is None else min(args.workers, max(1, most))
+    return WorkerPool(functools.partial(load_scorers, names, ckpts, threads=threads), workers, args.ray_address,
+                      threads)
 
 
 def check_workers(args: argparse.Namespace) -> None:
@@ -157,14 +159,11 @@ def score_dataset(clips, names, args: argparse.Namespace, store_dir: Path | None
                   experts_of=None, progress: bool = True, pool=None):
     """Score ``clips`` with the scorers ``names`` serially (as before) or on ``args.workers`` Ray actors
     (:func:`xen_core.eval.parallel.score_clips`); each clip's scores go to ``store_dir/<clip>.csv``."""
-    import functools
-
     from xen_core.eval.parallel import ClipStore, checkpoint_stamp, score_clips
     from xen_core.experts.offline import load_scorers
 
     check_workers(args)
     store = ClipStore(store_dir, checkpoint_stamp(names, args.checkpoints)) if store_dir is not None else None
-    ckpts = str(Path(args.checkpoints).resolve()) if args.checkpoints is not None else None
     common = dict(store=store, resume=getattr(args, "resume", False), experts_of=experts_of, progress=progress,
                   desc=desc)
     if not args.workers:
@@ -177,8 +176,5 @@ def score_dataset(clips, names, args: argparse.Namespace, store_dir: Path | None
         return score_clips(clips, scorers=scorers, **common)
     if pool is not None:
         return score_clips(clips, pool=pool, **common)
-    from xen_core.eval.parallel import default_worker_threads
-
-    threads = args.worker_threads or default_worker_threads(args.workers, args.ray_address)
-    return score_clips(clips, factory=functools.partial(load_scorers, names, ckpts, threads=threads),
-                       workers=args.workers, ray_address=args.ray_address, worker_threads=threads, **common)
+    with worker_pool(names, args, most=len(clips)) as own:  # no more actors than clips
+        return score_clips(clips, pool=own, **common)

@@ -299,14 +299,10 @@ def import_ray():
     return ray
 
 
-def default_worker_threads(workers: int, ray_address: str | None) -> int:
-    """Intra-op threads per worker: 1, locally and on a cluster (one single-threaded worker per core).
-
-    The scores depend on the thread budget in their last float32 bits (reductions split over threads), and the
-    serial ``xen evaluate`` defaults to one thread too, so a report is the same bit for bit whatever the number
-    of workers. On the 2-core target one thread per process is also the fastest setting (docs/scale.md).
-    """
-    return 1
+#: Intra-op threads per worker, locally and on a cluster: give one single-threaded worker per core. The scores
+#: may depend on the thread budget in their last float32 bits (reductions split over threads), so one fixed
+#: budget keeps a report the same bit for bit whatever the number of workers (docs/scale.md).
+DEFAULT_WORKER_THREADS = 1
 
 
 def score_clips(clips: Sequence[Any], *, scorers: Mapping[str, Any] | None = None,
@@ -323,7 +319,7 @@ def score_clips(clips: Sequence[Any], *, scorers: Mapping[str, Any] | None = Non
         factory: A picklable callable returning ``{name: scorer}``; each Ray actor calls it once.
         workers: Number of Ray actors; None or 0: serial, in this process, without importing Ray.
         ray_address: An existing Ray cluster (``HOST:PORT`` or ``auto``); None: a local one for this run.
-        worker_threads: Intra-op thread budget per actor (default :func:`default_worker_threads`).
+        worker_threads: Intra-op thread budget per actor (default :data:`DEFAULT_WORKER_THREADS`).
         store: Where each clip's scores are written as they arrive (None: nowhere).
         resume: Read the clips whose stored file is present and current instead of scoring them.
         experts_of: ``{clip: scorer names}`` to run on that clip (default: all); a clip with none is skipped.
@@ -423,7 +419,7 @@ class WorkerPool:
         factory: A picklable callable returning ``{name: scorer}`` (each actor calls it once).
         workers: Number of actors.
         address: An existing Ray cluster (``HOST:PORT`` or ``auto``); None: a local one.
-        threads: Intra-op threads per actor (default :func:`default_worker_threads`).
+        threads: Intra-op threads per actor (default :data:`DEFAULT_WORKER_THREADS`).
     """
 
     def __init__(self, factory: Callable[[], Mapping[str, Any]], workers: int, address: str | None = None,
@@ -431,7 +427,7 @@ class WorkerPool:
         if workers < 1:
             raise XenError(f"--workers must be >= 1, got {workers}")
         self.factory, self.workers, self.address = factory, int(workers), address
-        self.threads = threads or default_worker_threads(workers, address)
+        self.threads = threads or DEFAULT_WORKER_THREADS
         self.actors: list = []
         self._started = False
         self._tmp: str | None = None
