@@ -8,8 +8,10 @@ their tracks where the repository has them (``xen_core/data/tracks``; DAD's own 
 the AUC of this report means nothing. Each command is one fresh process (``python -m xen_ros.cli evaluate``),
 loading of the checkpoints and Ray's start-up included. Then ``report.json`` (without ``timing``) and
 ``scores.csv`` of the default serial run (one intra-op thread per core) and of the workers (one each) are
-compared byte for byte; a third run, serial with one thread, is timed and compared too. After an untimed
-warm-up, each configuration runs ``--repeat`` times, interleaved, and the fastest of each is compared.
+compared byte for byte; a third run, serial with one thread, and a fourth, the workers with the serial run's
+thread budget each (oversubscribed), are timed and compared too; ``timing.phases_s`` says where the time went.
+After an untimed warm-up, each configuration runs ``--repeat`` times, interleaved, and the fastest of each is
+compared.
 
 Takes the quiet lock (``/tmp/xen-quiet.lock``), waits (at most 3 min) for a 1-min load under 1.0, records the
 load averages, and frees the lock at the end:
@@ -180,12 +182,14 @@ def main() -> int:
         load_before = loadavg()
         cores = os.cpu_count() or 1
         warm_up(dataset, tmp, env)
-        configs = {"serial": [], "par": ["--workers", str(args.workers)], "serial_one": ["--threads", "1"]}
+        configs = {"serial": [], "par": ["--workers", str(args.workers)], "serial_one": ["--threads", "1"],
+                   # the serial run's thread budget in every worker: the same bits as the default serial run
+                   "par_cores": ["--workers", str(args.workers), "--worker-threads", str(os.cpu_count() or 1)]}
         runs: dict[str, list[dict]] = {k: [] for k in configs}
         for i in range(max(1, args.repeat)):  # interleaved, so that a slow phase of the machine hits every one
             for k, extra in configs.items():
                 runs[k].append(evaluate(dataset, tmp / k, extra, env, tmp))
-        serial, par, serial_one = (min(runs[k], key=lambda r: r["wall_s"]) for k in configs)
+        serial, par, serial_one, par_cores = (min(runs[k], key=lambda r: r["wall_s"]) for k in configs)
         threads = par["timing"].get("worker_threads") or 1
         if locked:
             shutil.rmtree(LOCK, ignore_errors=True)
@@ -193,6 +197,7 @@ def main() -> int:
         same_report, same_scores = compare(tmp / "serial", tmp / "par")
         diff = score_diff(tmp / "serial", tmp / "par")
         same_one, _ = compare(tmp / "serial_one", tmp / "par")
+        same_cores, _ = compare(tmp / "serial", tmp / "par_cores")
         frames = serial["timing"]["frames_scored"]
         result = {
             "date": time.strftime("%Y-%m-%d %H:%M:%S"), "clips": names, "n_clips": len(names), "frames": frames,
@@ -200,6 +205,8 @@ def main() -> int:
             "serial": serial, "parallel": par, "speedup": serial["wall_s"] / par["wall_s"],
             "serial_one_thread": serial_one, "speedup_vs_serial_one_thread": serial_one["wall_s"] / par["wall_s"],
             "report_identical_to_serial_one_thread": same_one,
+            "parallel_cores_threads": par_cores, "speedup_parallel_cores_threads": serial["wall_s"] / par_cores["wall_s"],
+            "report_identical_parallel_cores_threads": same_cores,
             "worker_threads": threads, "repeat": args.repeat,
             "all_walls_s": {k: [r["wall_s"] for r in v] for k, v in runs.items()},
             "report_identical": same_report, "scores_csv_identical": same_scores,
@@ -218,15 +225,26 @@ def main() -> int:
           f"load average before {load_before}. After a warm-up, each configuration ran {result['repeat']} times, "
           f"interleaved; the fastest of each is shown (all wall times: {result['all_walls_s']}).", "",
           "| run | wall s | scoring s | frames/s | frames/s per core | load after |", "|---|---|---|---|---|---|"]
-    for k, r in ((f"serial (default: --threads {cores})", serial), (f"--workers {args.workers}", par),
-                 ("serial --threads 1", serial_one)):
+    rows = ((f"serial (default: --threads {cores})", serial), (f"--workers {args.workers}", par),
+            ("serial --threads 1", serial_one), (f"--workers {args.workers} --worker-threads {cores}", par_cores))
+    for k, r in rows:
         md.append(f"| {k} | {r['wall_s']:.1f} | {r['timing']['seconds']:.1f} | {frames / r['wall_s']:.2f} | "
                   f"{frames / r['wall_s'] / cores:.2f} | {r['load_after']} |")
+    md += ["", "Where the wall time went (s; `timing.phases_s` of report.json; start-up = the rest: Python, imports, "
+               "reading the clip list, exit):", "",
+           "| run | start-up | Ray start | load scorers | scoring | report | Ray stop |", "|---|---|---|---|---|---|---|"]
+    for k, r in rows:
+        ph = r["timing"]["phases_s"]
+        rest = r["wall_s"] - sum(ph.values())
+        md.append(f"| {k} | {rest:.1f} | {ph['workers_start']:.1f} | {ph['load_scorers']:.1f} | {ph['scoring']:.1f} | "
+                  f"{ph['report']:.1f} | {ph['workers_stop']:.1f} |")
     md += ["", f"Speed-up (wall) of --workers {args.workers}: {result['speedup']:.2f}x the default serial run, "
                f"{result['speedup_vs_serial_one_thread']:.2f}x serial --threads 1.", "",
            f"--workers {args.workers} ({threads} thread(s) each) vs the default serial run: report.json identical "
            f"(less timing): {same_report}; scores.csv identical: {same_scores}; largest score difference per column "
-           f"{diff}. Vs serial --threads 1: report.json identical {same_one}.", ""]
+           f"{diff}. Vs serial --threads 1: report.json identical {same_one}. --workers {args.workers} --worker-threads "
+           f"{cores} ({result['speedup_parallel_cores_threads']:.2f}x) vs the default serial run: report.json "
+           f"identical {same_cores}.", ""]
     out.with_suffix(".md").write_text("\n".join(md))
     print("\n".join(md))
     return 0 if same_report and same_scores else 1

@@ -129,3 +129,18 @@ def test_save_trained_prints_the_summary_and_the_calibration(tmp_path, capsys):
     assert capsys.readouterr().out == (f"wrote {tmp_path / 'x.pt'}: 3 steps, calibrated tau_int = 1.25 "
                                        "(mean 0.5, std 0.25)\n")
     assert load_checkpoint(tmp_path / "x.pt").calibration["int"].threshold == 1.25
+
+
+def test_fuse_refuses_a_calibration_with_a_column_the_registry_does_not_know(example, capsys):
+    """A user's calibration file is checked against the registry's score columns, in one line."""
+    paths, d = example
+    cal = d / "cal.json"
+    assert main(["calibrate", str(paths["normal"]), "-o", str(cal)]) == 0
+    doc = json.loads(cal.read_text())
+    doc["experts"]["xyz"] = doc["experts"]["ffp"]
+    cal.write_text(json.dumps(doc))
+    capsys.readouterr()
+    assert main(["fuse", str(paths["test"]), "--calibration", str(cal), "-o", str(d / "f.csv")]) == 2
+    err = capsys.readouterr().err
+    assert "unknown score(s) xyz" in err and "ffp" in err, err
+    assert not (d / "f.csv").exists()

@@ -231,6 +231,10 @@ def test_evaluate_cli_workers_and_resume_equal_serial(ray_cluster, tmp_path, mon
     ref = _without_timing(tmp_path / "serial" / "report.json")
     assert _without_timing(tmp_path / "par" / "report.json") == ref
     assert (tmp_path / "par" / "scores.csv").read_bytes() == (tmp_path / "serial" / "scores.csv").read_bytes()
+    # where the time went: Ray's start and stop only with --workers, every phase a duration
+    phases = {k: json.loads((tmp_path / k / "report.json").read_text())["timing"]["phases_s"] for k in ("serial", "par")}
+    assert phases["serial"]["workers_start"] == 0.0 and phases["par"]["workers_start"] > 0.0
+    assert all(v >= 0.0 for ph in phases.values() for v in ph.values()) and phases["par"]["scoring"] > 0.0
     assert sorted(p.name for p in (tmp_path / "par" / "clips").iterdir()) == [f"c{i:02d}.csv" for i in range(4)]
     # the per-clip plots were drawn on the workers, into this run's folder
     assert sorted(p.name for p in (tmp_path / "par" / "plots").iterdir()) == [f"c{i:02d}.png" for i in range(4)]

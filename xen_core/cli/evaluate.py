@@ -4,6 +4,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import os
+import time
 from pathlib import Path
 
 from xen_core.errors import XenError
@@ -104,9 +105,12 @@ def run(args: argparse.Namespace) -> int:
         add_auto_tracks(clips, Path(args.output) / "tracks", say=lambda m: print(f"xen evaluate: {m}"))
     names = [s.name for s in fused_experts()] + base + [s.name for s in references()]
     # with --workers, one pool of actors scores the clips and then draws the per-clip plots of the report
+    t0 = time.perf_counter()
     with (worker_pool(names, args) if args.workers else contextlib.nullcontext()) as pool:
+        t1 = time.perf_counter()
         run = score_dataset(clips, names, args, Path(args.output) / "clips", desc="evaluate", pool=pool,
                             progress=not args.no_progress)
+        t2 = time.perf_counter()
         raw, dt, n_frames, cal = run.scores, run.seconds, run.frames_scored, run.calibration
         if not raw:
             raise XenError(f"no clip could be scored ({len(run.failed)} failed)")
@@ -114,9 +118,15 @@ def run(args: argparse.Namespace) -> int:
         report = write_report(Path(args.output), raw, labels, cal, variants, starts, operating_point=op,
                               title=f"xen evaluation: {Path(args.dataset).name} ({args.format})",
                               fps={c.name: c.fps for c in clips}, map_fn=pool.map if pool else None)
+        t3 = time.perf_counter()
+    t4 = time.perf_counter()
     report["timing"] = {"frames_scored": n_frames, "seconds": dt, "seconds_per_1000_frames": 1000 * dt / max(n_frames, 1),
                         "workers": args.workers or 0,
-                        "worker_threads": run.worker_threads, "clips_scored": len(run.scored), "clips_read_back": len(run.cached)}
+                        "worker_threads": run.worker_threads, "clips_scored": len(run.scored), "clips_read_back": len(run.cached),
+                        # where the wall time went (docs/scale.md): Ray's start and stop are 0 without --workers
+                        "phases_s": {"workers_start": t1 - t0 if pool else 0.0, "load_scorers": run.load_seconds,
+                                     "scoring": t2 - t1 - run.load_seconds, "report": t3 - t2,
+                                     "workers_stop": t4 - t3 if pool else 0.0}}
     report["failed_clips"] = run.failed
     import json
 
@@ -167,13 +177,17 @@ def score_dataset(clips, names, args: argparse.Namespace, store_dir: Path | None
     common = dict(store=store, resume=getattr(args, "resume", False), experts_of=experts_of, progress=progress,
                   desc=desc)
     if not args.workers:
+        t = time.perf_counter()  # torch's import (set_threads) and the checkpoints
         threads = (getattr(args, "threads", None) or os.cpu_count() or 1) if args.command == "evaluate" else None
         if threads:
             from xen_core.cli import set_threads
 
             set_threads(threads)
         scorers = load_scorers(names, args.checkpoints, **({"threads": threads} if threads else {}))
-        return score_clips(clips, scorers=scorers, **common)
+        loading = time.perf_counter() - t
+        run = score_clips(clips, scorers=scorers, **common)
+        run.load_seconds += loading
+        return run
     if pool is not None:
         return score_clips(clips, pool=pool, **common)
     with worker_pool(names, args, most=len(clips)) as own:  # no more actors than clips

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import argparse
 
-from xen_core.experts import FUSED_COLUMNS
+from xen_core.experts import FUSED_COLUMNS, SCORE_COLUMNS
 from xen_core.cli.defaults import FUSION_START_MODES as START_MODES
 
 
@@ -42,7 +42,7 @@ def run(args: argparse.Namespace) -> int:
     from xen_core.scores.calibration import Calibration
     from xen_core.scores.io import read_scores_csv, write_scores_csv
 
-    cal = Calibration.load(args.calibration)
+    cal = Calibration.load(args.calibration, known=SCORE_COLUMNS)
     experts = parse_experts(args.experts) if args.experts else None
     clips = read_scores_csv(args.scores, experts)
     if experts is None:

@@ -171,6 +171,8 @@ class ScoringRun:
         scored: Clips scored in this run (the rest of ``scores`` came from the store).
         calibration: The scorers' calibrations merged (None when no scorer was loaded: all clips stored).
         seconds: Wall time of the scoring (loading the scorers of the workers included).
+        load_seconds: Of ``seconds``, the wait for the scorers (serial: loading them here, when not given;
+            workers: until the first actor has loaded them).
         frames_scored: Model-rate frames scored in this run.
         worker_threads: The intra-op thread budget of each Ray worker (None: serial).
     """
@@ -180,6 +182,7 @@ class ScoringRun:
     scored: list[str] = field(default_factory=list)
     calibration: Any = None
     seconds: float = 0.0
+    load_seconds: float = 0.0
     frames_scored: int = 0
     worker_threads: int | None = None
 
@@ -364,6 +367,7 @@ def score_clips(clips: Sequence[Any], *, scorers: Mapping[str, Any] | None = Non
             elif todo or scorers is not None:
                 loaded = dict(scorers) if scorers is not None else dict(factory())
                 run.calibration = merged_calibration(loaded)
+                run.load_seconds = time.perf_counter() - t0
                 for c, use in todo:
                     bar.started()
                     _arrived(c, _score_one(loaded, c, use, rate), store, got, run, bar)
@@ -509,7 +513,9 @@ class WorkerPool:
             XenError: The workers could not load the scorers.
         """
         run.worker_threads = self.threads
+        t = time.perf_counter()
         run.calibration = self.calibration()
+        run.load_seconds = time.perf_counter() - t
         items = [(_absolute(c), use) for c, use in sorted(todo, key=_cost, reverse=True)]
 
         def call(actor, item):

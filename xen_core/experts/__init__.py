@@ -201,6 +201,8 @@ FUSED_COLUMNS: tuple[str, ...] = tuple(c for s in fused_experts() for c in s.col
 BASELINE_COLUMNS: tuple[str, ...] = tuple(c for s in baselines() for c in s.columns)
 #: Every calibrated score column: the fused ones, then the baselines'.
 CALIBRATED_COLUMNS: tuple[str, ...] = FUSED_COLUMNS + BASELINE_COLUMNS
+#: Every score column of the registry (experts, baselines, references): what a calibration file may hold.
+SCORE_COLUMNS: tuple[str, ...] = tuple(c for s in REGISTRY.values() for c in s.columns)
 #: Columns that go through the causal Butterworth low-pass before normalisation (Sec. 4.2, 4.3).
 LOWPASS_COLUMNS: tuple[str, ...] = tuple(c for s in REGISTRY.values() for c in s.lowpass)
 

@@ -37,7 +37,7 @@ def msg_to_calibration(msg: Any):
     Raises:
         ConversionError: ``calibration`` when the text is not JSON or not a xen calibration.
     """
-    from xen_core.experts import REGISTRY
+    from xen_core.experts import SCORE_COLUMNS
     from xen_core.scores.calibration import Calibration
 
     try:
@@ -45,7 +45,7 @@ def msg_to_calibration(msg: Any):
     except (json.JSONDecodeError, TypeError) as e:
         raise ConversionError("calibration", f"calibration message is not JSON ({e})") from None
     try:
-        return Calibration.from_dict(d, "calibration message", known=[c for s in REGISTRY.values() for c in s.columns])
+        return Calibration.from_dict(d, "calibration message", known=SCORE_COLUMNS)
     except ConversionError:
         raise
     except (XenError, KeyError, TypeError, ValueError) as e:

@@ -27,7 +27,7 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
 from xen_core import MODEL_RATE_HZ
 from xen_core.errors import XenError
-from xen_core.experts import fused_experts
+from xen_core.experts import SCORE_COLUMNS, fused_experts
 from xen_core.fusion.alarm import ALARM_MODES, AlarmGate
 from xen_core.fusion.align import DROP_REASONS, FusedCell, StampAligner
 from xen_core.fusion.freshness import Freshness
@@ -124,7 +124,7 @@ class FusionNode(XenNode):
                                    self.model_rate_hz)
         self.last_fresh: tuple[str, ...] = ()
         self.compute = Latency()  # fuse(): filter + alarm + publishing, per frame (latency = wait + this)
-        self.override = calibration if calibration is not None else (Calibration.load(cal_file) if cal_file
+        self.override = calibration if calibration is not None else (Calibration.load(cal_file, SCORE_COLUMNS) if cal_file
                                                                      else None)
         self.received: dict[str, Calibration] = {}
         self.fusion: XenFusion | None = None
