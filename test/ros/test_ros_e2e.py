@@ -8,6 +8,8 @@
   of ``test_ros_nodes`` (``scorer_class`` parameter), compared with XenFusion
   stepped offline over the same fakes. Exercises the process/bag machinery
   even when an expert package cannot train here.
+* ``[single-2]``: the fake-scorer lockstep tests also run the graph as ``xen run --single-process
+  --executor-threads 2`` (every node in one process, two callbacks at once, one per node): still equal offline.
 * ``test_fault_kill_interaction_expert``: the interaction expert is killed
   during the replay; fusion keeps publishing every frame, /diagnostics names
   the stale expert, the launcher restarts it and ``int`` contributes again
@@ -138,13 +140,16 @@ class Graph:
     TOPICS = ["/anomaly_score", "/anomaly_alarm", "/xen/fusion/state", "/xen/scene/scores",
               "/xen/interaction/scores", "/xen/behavior/scores", "/diagnostics"]
 
-    def __init__(self, tmp: Path, env: dict, params: Path) -> None:
+    def __init__(self, tmp: Path, env: dict, params: Path, executor_threads: int | None = None) -> None:
+        """``executor_threads``: run ``xen run --single-process --executor-threads N`` instead of one process
+        per node."""
         self.tmp, self.env = tmp, env
         self.log = open(tmp / "run.log", "w+")
+        mode = (["--single-process", "--executor-threads", str(executor_threads)] if executor_threads else
+                # a node takes ~5.5 s to stop on SIGINT at load 20 (2 cores, 8 users)
+                ["--restart-delay", "0.5", "--shutdown-timeout", "30"])
         self.run = subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "run", "--params", str(params),
-                                     "--use-sim-time", "--restart-delay", "0.5",
-                                     # a node takes ~5.5 s to stop on SIGINT at load 20 (2 cores, 8 users)
-                                     "--shutdown-timeout", "30"], env=env, stdout=self.log,
+                                     "--use-sim-time", *mode], env=env, stdout=self.log,
                                     stderr=subprocess.STDOUT, text=True)
         self.out = tmp / "out_bag"
         self.rec_log = open(tmp / "record.log", "w+")
@@ -244,8 +249,9 @@ def _wait_fused(env: dict, n: int, start, timeout: float) -> int:
 
 
 def run_graph_on_bag(tmp: Path, env: dict, params: Path, bag: Path, settle: float = 3.0, during=None,
-                     rate: float = 1.0, n: int | None = None, lockstep: bool = False):
-    g = Graph(tmp, env, params)
+                     rate: float = 1.0, n: int | None = None, lockstep: bool = False,
+                     executor_threads: int | None = None):
+    g = Graph(tmp, env, params, executor_threads)
     try:
         g.wait_ready()
         if lockstep:  # full speed: each frame once the previous one is fused (xen bag play --lockstep)
@@ -283,7 +289,12 @@ def compare(tmp: Path, env: dict, bag: Path, offline_frames, offline_score, n: i
 
 
 # ----------------------------------------------------------------------------------------------- fakes
-def test_e2e_fake_scorers_match_offline(tmp_path):
+#: How the graph runs: one process per node (``xen run``), or one process on two executor threads.
+GRAPH_MODES = pytest.mark.parametrize("executor_threads", [None, 2], ids=["processes", "single-2"])
+
+
+@GRAPH_MODES
+def test_e2e_fake_scorers_match_offline(tmp_path, executor_threads):
     from test_ros_nodes import offline_fused
 
     from xen_core.inputs.video import read_clip
@@ -291,7 +302,8 @@ def test_e2e_fake_scorers_match_offline(tmp_path):
     n = 30
     env, frames, tracks, bag, params = fake_graph_on_clip(tmp_path, n, 60 + os.getpid() % 30, max_wait=3.0,
                                                           stale_after=5.0)
-    run_graph_on_bag(tmp_path, env, params, bag, lockstep=True)  # deterministic on a loaded machine
+    # deterministic on a loaded machine
+    run_graph_on_bag(tmp_path, env, params, bag, lockstep=True, executor_threads=executor_threads)
     # offline: the same fakes over the same frames and tracks
     from xen_core.inputs.tracks import read_tracks
 
@@ -302,7 +314,8 @@ def test_e2e_fake_scorers_match_offline(tmp_path):
     compare(tmp_path, env, bag, np.arange(1, n + 1), [e.score for e in expect], n)
 
 
-def test_e2e_multi_rate_fake_scorers_match_offline(tmp_path):
+@GRAPH_MODES
+def test_e2e_multi_rate_fake_scorers_match_offline(tmp_path, executor_threads):
     """Issue 18: slow experts (scene every 2nd frame, behavior every 3rd; the scene fake advances its state on
     the others through the ``score=False`` hook, the behavior fake has none) replayed in lockstep: every fused
     frame equals ``score_frames`` with the same periods + ``fuse_clip``, frame by frame; the slow experts
@@ -320,7 +333,7 @@ def test_e2e_multi_rate_fake_scorers_match_offline(tmp_path):
     n, periods = 30, {"scene": 2, "behavior": 3}
     env, frames, tracks, bag, params = fake_graph_on_clip(tmp_path, n, 60 + (os.getpid() + 7) % 30, max_wait=3.0,
                                                           stale_after=5.0, periods=periods)
-    run_graph_on_bag(tmp_path, env, params, bag, lockstep=True)
+    run_graph_on_bag(tmp_path, env, params, bag, lockstep=True, executor_threads=executor_threads)
     clip = read_clip(frames, FPS, None)
     tb = next(iter(read_tracks(tracks, "csv", (W, H), FPS).values())).boxes
     # the boxes as the nodes get them: pixels (the bag), normalised again (as offline_fused does)

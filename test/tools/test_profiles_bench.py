@@ -64,14 +64,54 @@ def test_bench_rows_name_runtime_threads_period_and_profile():
          "not_fresh_after_warmup": {"ffp": 0, "str": 0, "int": 2, "beh": 1}, "dropped": 1, "drop_ratio": 0.01, "total_peak_rss_mb": 900.0,
          "config": {"scene_expert": {"runtime": "openvino", "threads": "1", "period": "2"},
                     "fusion": {"period_wait": "1"}},
-         "nodes": {"fusion": {"cpu_percent": 3.0, "peak_rss_mb": 80.0, **b._node_timing(
-             {"compute_p50_ms": "0.4", "compute_p99_ms": "0.9", "latency_p50_ms": "105", "latency_p99_ms": "900"})}}}
+         "nodes": {"fusion": {"cpu_percent": 3.0, "peak_rss_mb": 80.0, "threads": 12,
+                              "busy_threads_cpu_percent": [2.5], **b._node_timing(
+             {"compute_p50_ms": "0.4", "compute_p99_ms": "0.9", "latency_p50_ms": "105", "latency_p99_ms": "900",
+              "cpu_p50_ms": "0.3", "cpu_p99_ms": "0.8"})},
+                   "tracker": {"cpu_percent": 35.0, "peak_rss_mb": 300.0, **b._node_timing(
+                       {"latency_p50_ms": "47.5", "latency_p99_ms": "59.4", "cpu_p50_ms": "35.1"})}}}
     md = b.markdown({"machine": {"cpu": "x", "cores": 2, "python": "3"}, "time": "t", "models": [],
                      "profiles": {"edge": {"offline": {"scene": {"p50_ms": 1.0, "p99_ms": 2.0, "fps": 3.0,
                                                                  "runtime": "openvino", "threads": 1}},
                                            "graph": [g]}}})
     row = next(line for line in md.splitlines() if line.startswith("| one process"))
     assert "| edge2 | video only (tracker node) | 10 Hz | fusion: period_wait 1; scene: openvino/threads 1/period 2 |" in row
-    assert "97 (97%)" in row and "fusion: 0.4/0.9 (wait 105.0/900.0)" in row
+    assert "97 (97%)" in row and "fusion: 0.4/0.9, CPU 0.3 (wait 105.0/900.0), 3%, 80, busy threads 2 of 12" in row
+    # wall time (latency_*) beside the thread CPU time of the same work (cpu_*): cost apart from contention
+    assert "tracker: 47.5/59.4, CPU 35.1, 35%, 300" in row
     assert "| 2 | 95/97 (98%; not fresh: int 2, beh 1) |" in row  # warm-up counted, and shown apart
     assert "| scene | openvino | 1 |" in md
+    single = dict(g, mode="single process", executor_threads=2)
+    md = b.markdown({"machine": {"cpu": "x", "cores": 2, "python": "3"}, "time": "t", "models": [],
+                     "profiles": {"edge": {"offline": {}, "graph": [single]}}})
+    row = next(line for line in md.splitlines() if line.startswith("| single process"))
+    assert "scene: openvino/threads 1/period 2; executor: 2 threads |" in row
+
+
+def test_busy_threads_counts_the_threads_that_used_a_core_share():
+    from xen_ros.tools.benchmark import busy_threads
+
+    before = {1: 10.0, 2: 5.0, 3: 1.0}
+    after = {1: 14.0, 2: 5.1, 3: 1.0, 4: 2.0}  # 10 s: 40 %, 1 %, 0 %, and a new thread at 20 %
+    assert busy_threads(before, after, 10.0) == pytest.approx([40.0, 20.0])
+    assert busy_threads(before, after, 10.0, min_share=0.005) == pytest.approx([40.0, 20.0, 1.0])
+
+
+def test_edge2_sets_two_executor_threads_and_xen_run_checks_the_option():
+    import argparse
+
+    from xen_ros.commands.run import check_options
+    from xen_ros.tools.profiles import get_profile
+
+    assert get_profile("edge2").executor_threads == 2
+
+    def ns(**kw):
+        base = dict(single_process=True, no_restart=False, executor_threads=None, restart_delay=1.0,
+                    max_restarts=5, max_backoff=60.0, healthy_after=30.0, shutdown_timeout=20.0)
+        return argparse.Namespace(**{**base, **kw})
+
+    check_options(ns(executor_threads=2))
+    with pytest.raises(XenError, match="--executor-threads: only with --single-process"):
+        check_options(ns(single_process=False, executor_threads=2))
+    with pytest.raises(XenError, match=r"--executor-threads must be 1\.\.16, got 0"):
+        check_options(ns(executor_threads=0))

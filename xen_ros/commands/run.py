@@ -43,6 +43,10 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--single-process", action="store_true",
                    help="every node in this one process on one executor (same node names and topics; torch and "
                         "the runtime are loaded once; no restarts)")
+    p.add_argument("--executor-threads", type=int, default=None, metavar="N",
+                   help="with --single-process: callbacks running at once, at most one per node (each node's "
+                        "frames stay in order; the networks release the GIL). 1: one single-threaded executor. "
+                        "Default: the profile's (edge2: 2), else 1")
     p.add_argument("--managed", action="store_true",
                    help="leave the lifecycle nodes unconfigured (autostart:=false) for an external lifecycle "
                         "manager; by default every node configures and activates itself")
@@ -72,7 +76,8 @@ def check_options(args: argparse.Namespace) -> dict:
     """The launcher options (defaults filled in), each checked: one line naming the option when it is refused.
 
     Raises:
-        XenError: A negative time, or a launcher option given with ``--single-process``.
+        XenError: A negative time, a launcher option given with ``--single-process``, or ``--executor-threads``
+            out of range or without it.
     """
     from xen_core.errors import XenError
 
@@ -82,6 +87,15 @@ def check_options(args: argparse.Namespace) -> dict:
         bad = [f"--{k.replace('_', '-')}" for k in given] + (["--no-restart"] if args.no_restart else [])
         if bad:
             raise XenError(f"{', '.join(bad)}: no effect with --single-process (one process, no restarts)")
+    threads = getattr(args, "executor_threads", None)
+    if threads is not None:
+        from xen_ros.tools.profiles import MAX_EXECUTOR_THREADS
+
+        if not args.single_process:
+            raise XenError("--executor-threads: only with --single-process (one process per node has no shared "
+                           "executor)")
+        if not 1 <= threads <= MAX_EXECUTOR_THREADS:
+            raise XenError(f"--executor-threads must be 1..{MAX_EXECUTOR_THREADS}, got {threads}")
     opts = {**LAUNCHER_OPTIONS, **given}
     for k in ("restart_delay", "max_backoff", "healthy_after", "shutdown_timeout"):
         if not opts[k] >= 0:
@@ -101,6 +115,7 @@ def run(args: argparse.Namespace) -> int:
         ros_args += ["-p", "autostart:=false"]
     params = args.params or config_file("xen.yaml")
     env = None
+    executor_threads = args.executor_threads
     if args.profile:
         import os
 
@@ -108,6 +123,10 @@ def run(args: argparse.Namespace) -> int:
 
         env = dict(os.environ)
         params = apply_profile(params, args.profile, env)
+        if executor_threads is None:
+            from xen_ros.tools.profiles import get_profile
+
+            executor_threads = get_profile(args.profile).executor_threads
         if args.single_process:  # this process runs the nodes: its pools are sized from here on
             for k, v in env.items():
                 os.environ.setdefault(k, v)
@@ -122,7 +141,8 @@ def run(args: argparse.Namespace) -> int:
         cmd = cmds["fusion"]
         scores = cmd[-1].split(":=", 1)[1]  # the checked fused experts (graph_commands puts them last)
         node_args = cmd[cmd.index("--ros-args") + 3:-2]  # without --params-file PARAMS and that -p
-        return run_single_process(params, experts, node_args, scores, tracker=args.tracker, overlay=args.overlay)
+        return run_single_process(params, experts, node_args, scores, tracker=args.tracker, overlay=args.overlay,
+                                  executor_threads=executor_threads or 1)
     launcher = Launcher(params, experts, ros_args,
                         restart=not args.no_restart, restart_delay=opts["restart_delay"],
                         max_restarts=opts["max_restarts"], shutdown_timeout=opts["shutdown_timeout"],

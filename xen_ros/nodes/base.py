@@ -255,6 +255,9 @@ class XenNode(LifecycleNode, metaclass=_AutoStart):
         self.recent_bad: deque[tuple[float, str]] = deque(maxlen=10000)  # (steady time, reason)
         self.meters: dict[str, RateMeter] = {}
         self.latency = Latency()
+        #: Thread CPU time (``time.thread_time``) of each frame's work, beside its wall time (``latency``, the
+        #: fusion's ``compute``): wall minus CPU is the time the work waited for a core or the GIL.
+        self.cpu = Latency()
         self.resets = 0
         self._diag_pub = self.create_publisher(_diag_type(), self.diag_topic, 10)
         self._diag_timer = self.create_timer(period, self._publish_diagnostics, clock=steady_clock())
@@ -495,6 +498,7 @@ class XenNode(LifecycleNode, metaclass=_AutoStart):
         values: dict[str, Any] = {f"rate_{k}_hz": m.rate() for k, m in self.meters.items()}
         values.update({f"count_{k}": m.total for k, m in self.meters.items()})
         values.update(self.latency.report("latency"))
+        values.update(self.cpu.report("cpu"))
         values["bad_total"] = sum(self.bad_counts.values())
         values.update({f"bad_{k}": v for k, v in sorted(self.bad_counts.items())})
         values["resets"] = self.resets
@@ -791,7 +795,9 @@ class ExpertNode(XenNode):
 
     def score_frame(self, stamp_ns: int, frame_id: str, t_in: float, fn: Callable[[], Mapping[str, Any]]) -> None:
         """Run ``fn`` (the scorer update, which reads :attr:`due`: the schedule's verdict on this frame) and
-        publish; a failure publishes an invalid score and is counted."""
+        publish; a failure publishes an invalid score and is counted. The thread CPU time of it all (decode,
+        update, publish) goes to :attr:`cpu`."""
+        cpu0 = time.thread_time()
         self.due = self.schedule.due()
         try:
             raw = fn()
@@ -806,6 +812,7 @@ class ExpertNode(XenNode):
             self.bad("internal_error", f"{type(e).__name__}: {e}")
             raw, msg = {}, "internal error"
         self.publish_scores(stamp_ns, frame_id, raw, t_in, msg)
+        self.cpu.add((time.thread_time() - cpu0) * 1e3)
         bb = getattr(self.scorer, "bad_boxes", None)
         if bb is not None:  # the scorer's lifetime counter -> the recent window
             if int(bb) > self._bad_boxes_seen:

@@ -352,7 +352,7 @@ class FusionNode(XenNode):
         self._stale = stale
 
     def fuse(self, cell: FusedCell, now: float) -> None:
-        t_compute = time.perf_counter()
+        t_compute, cpu0 = time.perf_counter(), time.thread_time()
         if cell.reset:
             self.freshness.reset()
         if cell.reset and self.fused:
@@ -387,6 +387,7 @@ class FusionNode(XenNode):
         if t0 is not None:  # steady time: a simulated clock would quantise the latency
             self.latency.add((time.monotonic() - t0) * 1e3)
         self.compute.add((time.perf_counter() - t_compute) * 1e3)
+        self.cpu.add((time.thread_time() - cpu0) * 1e3)
         self._set_health(health)
 
     def stale_sources(self) -> list[str]:

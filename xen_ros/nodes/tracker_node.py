@@ -96,7 +96,7 @@ class TrackerNode(XenNode):
             raise XenError(f"image_transport must be raw or compressed, got {self.transport!r}")
 
     def on_image(self, msg: Any) -> None:
-        t_in = time.monotonic()
+        t_in, cpu0 = time.monotonic(), time.thread_time()
         self.meter("in").tick()
         stamp = stamp_to_ns(msg.header.stamp)
         kind = self.order.classify(stamp)
@@ -118,6 +118,7 @@ class TrackerNode(XenNode):
         self.n_boxes += len(rows)
         self.meter("out").tick()
         self.latency.add((time.monotonic() - t_in) * 1e3)
+        self.cpu.add((time.thread_time() - cpu0) * 1e3)  # this thread's CPU: detect + track + publish
 
     def diagnostics_values(self) -> tuple[str, str, dict[str, Any]]:
         level, msg, values = super().diagnostics_values()

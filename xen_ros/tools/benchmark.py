@@ -43,6 +43,7 @@ import json
 import math
 import os
 import platform
+import re
 import subprocess
 import sys
 import tempfile
@@ -187,6 +188,26 @@ def _proc_stats(pid: int) -> tuple[float, int]:
     return cpu, peak
 
 
+def _thread_cpu(pid: int) -> dict[int, float]:
+    """CPU seconds of each thread of a process (``/proc/PID/task``; a thread that ended is absent)."""
+    out = {}
+    for t in Path(f"/proc/{pid}/task").iterdir():
+        try:
+            fields = (t / "stat").read_text().rsplit(")", 1)[1].split()
+        except (OSError, IndexError):
+            continue
+        out[int(t.name)] = (int(fields[11]) + int(fields[12])) / TICKS
+    return out
+
+
+def busy_threads(before: dict[int, float], after: dict[int, float], wall: float,
+                 min_share: float = 0.02) -> list[float]:
+    """CPU percent of each thread that used more than ``min_share`` of a core between two
+    :func:`_thread_cpu` readings ``wall`` seconds apart, highest first (the thread budget, measured)."""
+    shares = [100 * (c - before.get(t, 0.0)) / max(wall, 1e-9) for t, c in after.items()]
+    return sorted((v for v in shares if v > 100 * min_share), reverse=True)
+
+
 def _children(pid: int) -> dict[str, int]:
     """Node name -> pid of the launcher's children (by the module in their command line)."""
     out = {}
@@ -294,6 +315,7 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
         time.sleep(3.0)  # and let the first periodic work (diagnostics, discovery of the driver) settle
         pids = {"graph (one process)": graph.pid} if single else _children(graph.pid)
         cpu0 = {n: _proc_stats(p)[0] for n, p in pids.items()}
+        threads0 = {n: _thread_cpu(p) for n, p in pids.items()}
         h, w = FRAME_SIZE
         period, k, published, stamps = 1.0 / rate_hz, 0, 0, []
         t_start = time.monotonic()
@@ -318,6 +340,7 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
             rclpy.spin_once(node, timeout_sec=0.05)
         wall = time.time() - wall0
         stats = {n: _proc_stats(p) for n, p in pids.items()}
+        threads1 = {n: _thread_cpu(p) for n, p in pids.items()}
     finally:
         node.destroy_node()
         rclpy.try_shutdown()
@@ -350,8 +373,13 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
         d = diag.get(f"xen: {name}", {})
         result["nodes"][name] = {
             "cpu_percent": 100 * (cpu - cpu0.get(name, 0.0)) / max(wall, 1e-9), "peak_rss_mb": peak / 2**20,
+            "threads": len(threads1[name]),
+            "busy_threads_cpu_percent": busy_threads(threads0.get(name, {}), threads1[name], wall),
             **_node_timing(d),
         }
+    m = re.search(r"single process \((?:one thread|(\d+) threads)", Path(log.name).read_text(errors="replace"))
+    if single:
+        result["executor_threads"] = (int(m.group(1)) if m.group(1) else 1) if m else None
     # what each node ran with (single process: one diagnostics status per node all the same)
     result["config"] = {n.removeprefix("xen: "): {k: d[k] for k in ("runtime", "threads", "period") if k in d}
                         for n, d in sorted(diag.items()) if n.startswith("xen: ")}
@@ -367,14 +395,16 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
 
 def _node_timing(d: dict[str, str]) -> dict[str, float]:
     """A node's compute p50/p99 from its /diagnostics: the fusion's own ``compute_*`` (its ``latency_*`` is the
-    wait for the slowest expert, reported as ``wait_*``), every other node's ``latency_*``."""
+    wait for the slowest expert, reported as ``wait_*``), every other node's ``latency_*``: wall time; beside it
+    ``cpu_*``, the thread CPU time of the same work (wall minus CPU: waiting for a core or the GIL)."""
     def f(k: str) -> float:
         return float(d.get(k, "nan"))
 
+    cpu = {"cpu_p50_ms": f("cpu_p50_ms"), "cpu_p99_ms": f("cpu_p99_ms")}
     if "compute_p50_ms" in d:
-        return {"compute_p50_ms": f("compute_p50_ms"), "compute_p99_ms": f("compute_p99_ms"),
+        return {"compute_p50_ms": f("compute_p50_ms"), "compute_p99_ms": f("compute_p99_ms"), **cpu,
                 "wait_p50_ms": f("latency_p50_ms"), "wait_p99_ms": f("latency_p99_ms")}
-    return {"compute_p50_ms": f("latency_p50_ms"), "compute_p99_ms": f("latency_p99_ms")}
+    return {"compute_p50_ms": f("latency_p50_ms"), "compute_p99_ms": f("latency_p99_ms"), **cpu}
 
 
 def machine() -> dict[str, Any]:
@@ -476,6 +506,8 @@ def _config(g: dict[str, Any]) -> str:
                                                                      "max_wait") if k in c]
         if bits:
             parts.append(f"{n.removesuffix('_expert')}: {'/'.join(bits)}")
+    if g.get("executor_threads"):
+        parts.append(f"executor: {g['executor_threads']} thread{'s' if g['executor_threads'] > 1 else ''}")
     return "; ".join(parts) or "-"
 
 
@@ -512,12 +544,15 @@ def markdown(report: dict[str, Any]) -> str:
                   "",
                   "| mode | profile | input | rate | runtime/threads/period | e2e p50 ms | e2e p99 ms | fused / expected "
                   "| all 4 this frame | all 4 fresh | warm-up frames | all 4 fresh after warm-up | dropped "
-                  "| total peak RSS MB | node: compute p50/p99 ms, CPU %, peak RSS MB |",
+                  "| total peak RSS MB | node: compute wall p50/p99 ms, CPU p50 ms; process: CPU %, peak RSS MB, busy "
+                  "threads (% of a core each) |",
                   "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for g in e["graph"]:
-            nodes = "; ".join(f"{n}: {_f(v['compute_p50_ms'])}/{_f(v['compute_p99_ms'])}"
+            nodes = "; ".join(f"{n}: {_f(v['compute_p50_ms'])}/{_f(v['compute_p99_ms'])}, CPU {_f(v.get('cpu_p50_ms'))}"
                               + (f" (wait {_f(v['wait_p50_ms'])}/{_f(v['wait_p99_ms'])})" if "wait_p50_ms" in v else "")
                               + f", {_f(v['cpu_percent'], 0)}%, {_f(v['peak_rss_mb'], 0)}"
+                              + (f", busy threads {'/'.join(f'{c:.0f}' for c in v['busy_threads_cpu_percent'])} of "
+                                 f"{v['threads']}" if v.get("threads") else "")
                               for n, v in sorted(g["nodes"].items()))
             lines.append(f"| {g.get('mode', '')} | {g.get('run_profile', 'none')} | {g.get('input', 'video + boxes')} "
                          f"| {g['rate_hz']:g} Hz | {_config(g)} | {_f(g['latency_p50_ms'])} | {_f(g['latency_p99_ms'])} | "

@@ -10,7 +10,9 @@ cores. One intra-op thread per node (``threads: 1``: torch, OpenVINO / ONNX Runt
 compiled runtime runs its pool with spinning off), the OpenMP / BLAS pools of the native libraries at one
 thread that sleeps when idle (``OMP_WAIT_POLICY=PASSIVE``, ``KMP_BLOCKTIME=0``: a waiting node must not
 burn the core of a computing one), and a fusion that waits for an expert at most its declared period
-(``period_wait: 1``), so the fused stream keeps the model rate with bounded latency.
+(``period_wait: 1``), so the fused stream keeps the model rate with bounded latency. With ``xen run
+--single-process`` it runs the nodes on 2 executor threads (``executor_threads``), one callback per node at a
+time: two nodes compute at once, each on its one intra-op thread, which is the two cores.
 """
 from __future__ import annotations
 
@@ -20,6 +22,9 @@ from pathlib import Path
 from typing import Any, MutableMapping
 
 from xen_core.errors import XenError
+
+#: Most executor threads of ``xen run --single-process`` (:mod:`xen_ros.tools.single_process`).
+MAX_EXECUTOR_THREADS = 16
 
 
 @dataclass(frozen=True)
@@ -31,22 +36,27 @@ class Profile:
         description: One line for ``--help`` and the bench rows.
         env: Environment variables of every node (the user's own values win).
         params: ``{node: {parameter: value}}`` merged over the params file.
+        executor_threads: Callbacks running at once in ``xen run --single-process`` (one per node at most);
+            ``--executor-threads`` overrides it.
     """
 
     name: str
     description: str
     env: dict[str, str] = field(default_factory=dict)
     params: dict[str, dict[str, Any]] = field(default_factory=dict)
+    executor_threads: int = 1
 
 
 _ONE_THREAD = {"OMP_NUM_THREADS": "1", "OMP_WAIT_POLICY": "PASSIVE", "KMP_BLOCKTIME": "0", "MKL_NUM_THREADS": "1",
                "OPENBLAS_NUM_THREADS": "1", "OPENCV_FOR_THREADS_NUM": "1"}
 
 PROFILES: dict[str, Profile] = {p.name: p for p in (
-    Profile("edge2", "2-core CPU: one sleeping intra-op thread per node, fusion waits at most an expert's period",
+    Profile("edge2", "2-core CPU: one sleeping intra-op thread per node, fusion waits at most an expert's period, "
+                     "single process on 2 executor threads",
             dict(_ONE_THREAD),
             {"scene_expert": {"threads": 1, "runtime": "auto"}, "interaction_expert": {"threads": 1},
-             "behavior_expert": {"threads": 1}, "tracker": {"threads": 1, "runtime": "auto"}, "fusion": {"period_wait": 1.0}}),
+             "behavior_expert": {"threads": 1}, "tracker": {"threads": 1, "runtime": "auto"}, "fusion": {"period_wait": 1.0}},
+            executor_threads=2),
 )}
 
 

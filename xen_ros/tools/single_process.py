@@ -2,21 +2,144 @@
 
 The nodes, their names, topics and parameters are exactly those of the multi-process graph (``xen run``), so
 outside tools (a planner, ``xen bag record``, ``ros2 topic``) see the same graph; only the process layout
-differs. One process loads torch and the inference runtime once, and a single-threaded executor runs one
-callback at a time, so the nodes never compete for the cores.
+differs. One process loads torch and the inference runtime once.
+
+``executor_threads`` (``xen run --executor-threads``, set by a profile: ``edge2`` 2) chooses the executor:
+
+* 1: rclpy's ``SingleThreadedExecutor``: one callback at a time, so the nodes never compete for the cores,
+  and a frame's work (scene + tracker + box experts) runs one node after the other on one core.
+* N >= 2: :class:`NodeParallelExecutor`: up to N callbacks at once, **one per node**. Every entity of a xen node
+  is in the node's own (default, mutually exclusive) callback group (checked by :func:`check_one_group_per_node`),
+  so one node never runs two callbacks at once: each expert's stream is processed in order, exactly as on one
+  thread, and lockstep replay still equals offline; different nodes run side by side, while the networks
+  (OpenVINO, ONNX Runtime, torch, OpenCV) compute with the GIL released.
 """
 from __future__ import annotations
 
 import signal
 import sys
+import threading
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
-from typing import Sequence
+from typing import Any, Sequence
+
+from rclpy.executors import (ConditionReachedException, Executor, ExternalShutdownException, ShutdownException,
+                             TimeoutException)
 
 from xen_core.errors import XenError
+from xen_ros.tools.profiles import MAX_EXECUTOR_THREADS
+
+
+class NodeParallelExecutor(Executor):
+    """Runs ready callbacks on ``threads`` worker threads; a node's callbacks stay mutually exclusive.
+
+    The waiting thread (the one that calls :meth:`spin_once`) takes a free worker slot before it waits, so it
+    blocks, without spinning, while every worker is busy; the middleware keeps the messages that come
+    meanwhile (each subscription's ``qos_depth``) and they are taken in order when a node is free. rclpy's own
+    ``MultiThreadedExecutor`` (Jazzy 7.1) yields a task again, without waiting, for as long as it is queued in
+    its pool and not started, and submits it again (ros2/rclpy#1452, fixed upstream by #1547): a loop that
+    holds the GIL while the workers want it. Here a task is submitted once; a task yielded again before it
+    started is waited for.
+
+    Worker threads are created by :meth:`spin_once` in the thread that spins (after the nodes are built), so
+    they inherit its floating-point environment (``torch.set_flush_denormal`` of the scene expert: the MXCSR
+    flags are per thread and copied to a new thread).
+
+    Args:
+        threads: Worker threads (callbacks running at once), >= 1.
+        context: The rclpy context.
+    """
+
+    def __init__(self, threads: int, *, context: Any = None) -> None:
+        super().__init__(context=context)
+        if int(threads) < 1:
+            raise XenError(f"executor threads must be >= 1, got {threads}")
+        self.threads = int(threads)
+        self._slots = threading.BoundedSemaphore(self.threads)
+        self._pool = ThreadPoolExecutor(self.threads, thread_name_prefix="xen-executor")
+        self._queued: dict[Any, threading.Event] = {}  # submitted task -> set once a worker started it
+        self._queued_lock = threading.Lock()
+        self._errors: list[BaseException] = []
+
+    def spin_once(self, timeout_sec: float | None = None) -> None:
+        """Wait (at most ``timeout_sec``) for a free worker and a ready callback, and hand it to the worker.
+
+        Raises:
+            Exception: What a callback raised (in the worker), on the next call, as rclpy's executors do.
+        """
+        if self._errors:
+            raise self._errors.pop(0)
+        wait = None if timeout_sec is None or timeout_sec < 0 else float(timeout_sec)
+        if not self._slots.acquire(timeout=wait):
+            return  # every worker stayed busy
+        submitted = False
+        try:
+            try:
+                handler, _, _ = self.wait_for_ready_callbacks(timeout_sec=timeout_sec)
+            except (ShutdownException, TimeoutException, ConditionReachedException):
+                return
+            with self._queued_lock:
+                started = self._queued.get(handler)
+                new = started is None
+                if new:
+                    started = self._queued[handler] = threading.Event()
+            if not new:  # yielded again before a worker took it: wait for its start, never submit it twice
+                started.wait(wait)
+                return
+            self._pool.submit(self._run, handler, started)
+            submitted = True
+        finally:
+            if not submitted:
+                self._slots.release()
+
+    def _run(self, handler: Any, started: threading.Event) -> None:
+        started.set()
+        try:
+            handler()
+            exc = handler.exception()
+            if exc is not None:
+                self._errors.append(exc)
+        except BaseException as e:  # noqa: BLE001 - reported in the spinning thread
+            self._errors.append(e)
+        finally:
+            with self._queued_lock:
+                self._queued.pop(handler, None)
+            self._slots.release()
+
+    def shutdown(self, timeout_sec: float | None = None) -> bool:
+        """Let the running callbacks finish (the workers joined), then shut the executor down."""
+        self._pool.shutdown(wait=True, cancel_futures=True)
+        return super().shutdown(timeout_sec)
+
+
+def check_one_group_per_node(node: Any) -> None:
+    """Raise :class:`XenError` unless every entity of ``node`` is in its default, mutually exclusive callback
+    group: the guarantee :class:`NodeParallelExecutor` gives (one callback of a node at a time) rests on it."""
+    from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
+
+    group = node.default_callback_group
+    if not isinstance(group, MutuallyExclusiveCallbackGroup):
+        raise XenError(f"{node.get_name()}: its default callback group is not mutually exclusive")
+    for kind in ("subscriptions", "timers", "services", "clients", "guards", "waitables"):
+        for e in getattr(node, kind):
+            if getattr(e, "callback_group", group) is not group:
+                raise XenError(f"{node.get_name()}: a {kind[:-1]} outside the node's callback group: its callbacks "
+                               "could run at once on a multi-threaded executor")
+
+
+def make_executor(threads: int) -> Executor:
+    """The executor of ``threads`` threads: rclpy's ``SingleThreadedExecutor`` for 1, else
+    :class:`NodeParallelExecutor`."""
+    from rclpy.executors import SingleThreadedExecutor
+
+    if not 1 <= int(threads) <= MAX_EXECUTOR_THREADS:
+        raise XenError(f"--executor-threads must be 1..{MAX_EXECUTOR_THREADS}, got {threads}")
+    return SingleThreadedExecutor() if int(threads) == 1 else NodeParallelExecutor(int(threads))
 
 
 def run_single_process(params: str | Path, experts: Sequence[str], ros_args: Sequence[str] = (),
-                       fusion_experts: str = "", tracker: bool = False, overlay: bool = False) -> int:
+                       fusion_experts: str = "", tracker: bool = False, overlay: bool = False,
+                       executor_threads: int = 1) -> int:
     """Build the expert nodes (and the tracker) and the fusion node in this process and spin them.
 
     Args:
@@ -26,12 +149,12 @@ def run_single_process(params: str | Path, experts: Sequence[str], ros_args: Seq
         fusion_experts: The fusion's ``experts`` parameter (default: the columns of ``experts``).
         tracker: Also start the tracker node (camera in, boxes out).
         overlay: Also start the overlay node (``xen/overlay``).
+        executor_threads: Callbacks running at once (:func:`make_executor`; one per node at most).
 
     Returns:
         The exit status: 0 after Ctrl-C / SIGTERM, 2 on a configuration error (one line on stderr).
     """
     import rclpy
-    from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
     from rclpy.parameter import Parameter
     from rclpy.signals import SignalHandlerOptions
 
@@ -50,7 +173,9 @@ def run_single_process(params: str | Path, experts: Sequence[str], ros_args: Seq
 
     old = {s: signal.signal(s, on_signal) for s in (signal.SIGINT, signal.SIGTERM)}
     nodes = []
+    ex = None
     try:
+        ex = make_executor(executor_threads)
         for s in specs:
             nodes.append(GenericExpertNode(s.name))
         if tracker:
@@ -62,10 +187,12 @@ def run_single_process(params: str | Path, experts: Sequence[str], ros_args: Seq
             from xen_ros.nodes.overlay_node import OverlayNode
 
             nodes.append(OverlayNode())
-        ex = SingleThreadedExecutor()
         for n in nodes:
+            if executor_threads > 1:
+                check_one_group_per_node(n)
             ex.add_node(n)
-        print(f"[xen run] single process: {', '.join(n.get_name() for n in nodes)}", flush=True)
+        kind = "one thread" if executor_threads == 1 else f"{executor_threads} threads, one callback per node"
+        print(f"[xen run] single process ({kind}): {', '.join(n.get_name() for n in nodes)}", flush=True)
         while not stopping and rclpy.ok():
             ex.spin_once(timeout_sec=0.1)
     except XenError as e:
@@ -76,6 +203,8 @@ def run_single_process(params: str | Path, experts: Sequence[str], ros_args: Seq
     finally:
         for s, h in old.items():
             signal.signal(s, h)
+        if ex is not None:
+            ex.shutdown()  # the running callbacks finish before their nodes go
         for n in nodes:
             n.destroy_node()
         if rclpy.ok():
