@@ -65,7 +65,7 @@ def test_bench_rows_name_runtime_threads_period_and_profile():
          "config": {"scene_expert": {"runtime": "openvino", "threads": "1", "period": "2"},
                     "fusion": {"period_wait": "1"}},
          "nodes": {"fusion": {"cpu_percent": 3.0, "peak_rss_mb": 80.0, "threads": 12,
-                              "busy_threads_cpu_percent": [2.5], **b._node_timing(
+                              "busy_threads": [("python3", 2.5)], **b._node_timing(
              {"compute_p50_ms": "0.4", "compute_p99_ms": "0.9", "latency_p50_ms": "105", "latency_p99_ms": "900",
               "cpu_p50_ms": "0.3", "cpu_p99_ms": "0.8"})},
                    "tracker": {"cpu_percent": 35.0, "peak_rss_mb": 300.0, **b._node_timing(
@@ -76,7 +76,7 @@ def test_bench_rows_name_runtime_threads_period_and_profile():
                                            "graph": [g]}}})
     row = next(line for line in md.splitlines() if line.startswith("| one process"))
     assert "| edge2 | video only (tracker node) | 10 Hz | fusion: period_wait 1; scene: openvino/threads 1/period 2 |" in row
-    assert "97 (97%)" in row and "fusion: 0.4/0.9, CPU 0.3 (wait 105.0/900.0), 3%, 80, busy threads 2 of 12" in row
+    assert "97 (97%)" in row and "fusion: 0.4/0.9, CPU 0.3 (wait 105.0/900.0), 3%, 80, 1 of 12 threads busy (python3 2%)" in row
     # wall time (latency_*) beside the thread CPU time of the same work (cpu_*): cost apart from contention
     assert "tracker: 47.5/59.4, CPU 35.1, 35%, 300" in row
     assert "| 2 | 95/97 (98%; not fresh: int 2, beh 1) |" in row  # warm-up counted, and shown apart
@@ -89,12 +89,17 @@ def test_bench_rows_name_runtime_threads_period_and_profile():
 
 
 def test_busy_threads_counts_the_threads_that_used_a_core_share():
-    from xen_ros.tools.benchmark import busy_threads
+    from xen_ros.tools.benchmark import _thread_cpu, busy_threads
 
-    before = {1: 10.0, 2: 5.0, 3: 1.0}
-    after = {1: 14.0, 2: 5.1, 3: 1.0, 4: 2.0}  # 10 s: 40 %, 1 %, 0 %, and a new thread at 20 %
-    assert busy_threads(before, after, 10.0) == pytest.approx([40.0, 20.0])
-    assert busy_threads(before, after, 10.0, min_share=0.005) == pytest.approx([40.0, 20.0, 1.0])
+    before = {1: ("python3", 10.0), 2: ("dds", 5.0), 3: ("x", 1.0)}
+    after = {1: ("python3", 14.0), 2: ("dds", 5.1), 3: ("x", 1.0), 4: ("xen-executor-1", 2.0)}
+    # 10 s: 40 %, 1 %, 0 %, and a thread started since at 20 %
+    assert busy_threads(before, after, 10.0) == [("python3", pytest.approx(40.0)), ("xen-executor-1", pytest.approx(20.0))]
+    assert [n for n, _ in busy_threads(before, after, 10.0, min_share=0.005)] == ["python3", "xen-executor-1", "dds"]
+    import os
+
+    me = _thread_cpu(os.getpid())
+    assert os.getpid() in me and me[os.getpid()][1] >= 0.0  # the main thread's tid is the pid
 
 
 def test_edge2_sets_two_executor_threads_and_xen_run_checks_the_option():

@@ -9,8 +9,10 @@ What it measures, for each scene profile (``edge`` = the shipped checkpoint,
   and 30 Hz (640x480 ``rgb8`` images + box clouds, wall-clock stamps): the
   end-to-end latency from the image stamp to ``/anomaly_score`` arriving at
   the driver (p50/p99), frames dropped (model-rate frames published minus
-  fused scores received), per-node compute time per frame (p50/p99 from each
-  node's ``/diagnostics``), CPU percent and peak RSS per node (``/proc``);
+  fused scores received), per-node compute time per frame (wall p50/p99 and thread CPU p50 from each
+  node's ``/diagnostics``: wall minus CPU is contention, not cost), CPU percent per second of input (the
+  CPU seconds of the feed and the drain after it over the feed's duration), peak RSS and the busy threads
+  (name, share of a core) per process (``/proc``);
 * the parameters and FLOPs of every model next to the paper's Table 7.
 
 * with ``tracker``: the graph with the tracker node (``xen run --tracker``), fed
@@ -188,24 +190,27 @@ def _proc_stats(pid: int) -> tuple[float, int]:
     return cpu, peak
 
 
-def _thread_cpu(pid: int) -> dict[int, float]:
-    """CPU seconds of each thread of a process (``/proc/PID/task``; a thread that ended is absent)."""
+def _thread_cpu(pid: int) -> dict[int, tuple[str, float]]:
+    """Name and CPU seconds of each thread of a process (``/proc/PID/task``; a thread that ended is absent)."""
     out = {}
     for t in Path(f"/proc/{pid}/task").iterdir():
         try:
-            fields = (t / "stat").read_text().rsplit(")", 1)[1].split()
-        except (OSError, IndexError):
+            stat = (t / "stat").read_text()
+        except OSError:
             continue
-        out[int(t.name)] = (int(fields[11]) + int(fields[12])) / TICKS
+        name = stat[stat.index("(") + 1:stat.rindex(")")]
+        fields = stat.rsplit(")", 1)[1].split()
+        out[int(t.name)] = (name, (int(fields[11]) + int(fields[12])) / TICKS)
     return out
 
 
-def busy_threads(before: dict[int, float], after: dict[int, float], wall: float,
-                 min_share: float = 0.02) -> list[float]:
-    """CPU percent of each thread that used more than ``min_share`` of a core between two
-    :func:`_thread_cpu` readings ``wall`` seconds apart, highest first (the thread budget, measured)."""
-    shares = [100 * (c - before.get(t, 0.0)) / max(wall, 1e-9) for t, c in after.items()]
-    return sorted((v for v in shares if v > 100 * min_share), reverse=True)
+def busy_threads(before: dict[int, tuple[str, float]], after: dict[int, tuple[str, float]], wall: float,
+                 min_share: float = 0.02) -> list[tuple[str, float]]:
+    """``(name, CPU percent)`` of each thread that used more than ``min_share`` of a core between two
+    :func:`_thread_cpu` readings ``wall`` seconds apart, busiest first: the thread budget, measured (the executor
+    threads of ``xen run --single-process`` are named ``xen-executor-K``)."""
+    shares = [(name, 100 * (c - before.get(t, ("", 0.0))[1]) / max(wall, 1e-9)) for t, (name, c) in after.items()]
+    return sorted(((n, v) for n, v in shares if v > 100 * min_share), key=lambda nv: -nv[1])
 
 
 def _children(pid: int) -> dict[str, int]:
@@ -335,10 +340,13 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
             stamps.append(ns)
             published += 1
             k += 1
+        # CPU % is per second of input: the CPU seconds of the whole run (the feed and the drain after it) over
+        # the feed's duration, the share of a core a node needs at this input rate (rows before 2026-12-18 01:20
+        # divided by the feed + the 5 s drain: 0.8x these for a 20 s feed)
+        wall = time.time() - wall0
         t_end = time.monotonic() + 5.0
         while time.monotonic() < t_end:
             rclpy.spin_once(node, timeout_sec=0.05)
-        wall = time.time() - wall0
         stats = {n: _proc_stats(p) for n, p in pids.items()}
         threads1 = {n: _thread_cpu(p) for n, p in pids.items()}
     finally:
@@ -374,7 +382,7 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
         result["nodes"][name] = {
             "cpu_percent": 100 * (cpu - cpu0.get(name, 0.0)) / max(wall, 1e-9), "peak_rss_mb": peak / 2**20,
             "threads": len(threads1[name]),
-            "busy_threads_cpu_percent": busy_threads(threads0.get(name, {}), threads1[name], wall),
+            "busy_threads": busy_threads(threads0.get(name, {}), threads1[name], wall),
             **_node_timing(d),
         }
     m = re.search(r"single process \((?:one thread|(\d+) threads)", Path(log.name).read_text(errors="replace"))
@@ -545,14 +553,15 @@ def markdown(report: dict[str, Any]) -> str:
                   "| mode | profile | input | rate | runtime/threads/period | e2e p50 ms | e2e p99 ms | fused / expected "
                   "| all 4 this frame | all 4 fresh | warm-up frames | all 4 fresh after warm-up | dropped "
                   "| total peak RSS MB | node: compute wall p50/p99 ms, CPU p50 ms; process: CPU %, peak RSS MB, busy "
-                  "threads (% of a core each) |",
+                  "threads (name, % of a core) |",
                   "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         for g in e["graph"]:
             nodes = "; ".join(f"{n}: {_f(v['compute_p50_ms'])}/{_f(v['compute_p99_ms'])}, CPU {_f(v.get('cpu_p50_ms'))}"
                               + (f" (wait {_f(v['wait_p50_ms'])}/{_f(v['wait_p99_ms'])})" if "wait_p50_ms" in v else "")
                               + f", {_f(v['cpu_percent'], 0)}%, {_f(v['peak_rss_mb'], 0)}"
-                              + (f", busy threads {'/'.join(f'{c:.0f}' for c in v['busy_threads_cpu_percent'])} of "
-                                 f"{v['threads']}" if v.get("threads") else "")
+                              + (f", {len(v['busy_threads'])} of {v['threads']} threads busy ("
+                                 + ", ".join(f"{n} {c:.0f}%" for n, c in v["busy_threads"]) + ")"
+                                 if v.get("threads") else "")
                               for n, v in sorted(g["nodes"].items()))
             lines.append(f"| {g.get('mode', '')} | {g.get('run_profile', 'none')} | {g.get('input', 'video + boxes')} "
                          f"| {g['rate_hz']:g} Hz | {_config(g)} | {_f(g['latency_p50_ms'])} | {_f(g['latency_p99_ms'])} | "

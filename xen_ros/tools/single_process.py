@@ -56,7 +56,8 @@ class NodeParallelExecutor(Executor):
             raise XenError(f"executor threads must be >= 1, got {threads}")
         self.threads = int(threads)
         self._slots = threading.BoundedSemaphore(self.threads)
-        self._pool = ThreadPoolExecutor(self.threads, thread_name_prefix="xen-executor")
+        self._pool = ThreadPoolExecutor(self.threads, thread_name_prefix="xen-executor",
+                                        initializer=_name_os_thread)
         self._queued: dict[Any, threading.Event] = {}  # submitted task -> set once a worker started it
         self._queued_lock = threading.Lock()
         self._errors: list[BaseException] = []
@@ -110,6 +111,18 @@ class NodeParallelExecutor(Executor):
         """Let the running callbacks finish (the workers joined), then shut the executor down."""
         self._pool.shutdown(wait=True, cancel_futures=True)
         return super().shutdown(timeout_sec)
+
+
+def _name_os_thread() -> None:
+    """Give a worker's OS thread the name ``xen-executor-K`` (``prctl(PR_SET_NAME)``, Linux; ``top -H``, ``xen
+    bench``'s busy threads; Python 3.11 names only its own thread objects)."""
+    try:
+        import ctypes
+
+        name = threading.current_thread().name.replace("_", "-")[:15].encode()
+        ctypes.CDLL(None).prctl(15, ctypes.c_char_p(name), 0, 0, 0)  # PR_SET_NAME = 15
+    except (OSError, AttributeError):
+        pass
 
 
 def check_one_group_per_node(node: Any) -> None:
