@@ -38,8 +38,8 @@ class NodeParallelExecutor(Executor):
     meanwhile (each subscription's ``qos_depth``) and they are taken in order when a node is free. rclpy's own
     ``MultiThreadedExecutor`` (Jazzy 7.1) yields a task again, without waiting, for as long as it is queued in
     its pool and not started, and submits it again (ros2/rclpy#1452, fixed upstream by #1547): a loop that
-    holds the GIL while the workers want it. Here a task is submitted once; a task yielded again before it
-    started is waited for.
+    holds the GIL while the workers want it. Here a task is submitted once, and the spinning thread waits until
+    a worker has started it before it waits again (a task yielded again before its start is waited for too).
 
     Worker threads are created by :meth:`spin_once` in the thread that spins (after the nodes are built), so
     they inherit its floating-point environment (``torch.set_flush_denormal`` of the scene expert: the MXCSR
@@ -61,6 +61,9 @@ class NodeParallelExecutor(Executor):
         self._queued: dict[Any, threading.Event] = {}  # submitted task -> set once a worker started it
         self._queued_lock = threading.Lock()
         self._errors: list[BaseException] = []
+        #: What the spinning thread did: ``waits`` (calls), ``submitted`` callbacks, ``yielded_again`` (a task
+        #: rclpy yielded again before its start), ``busy`` (every worker stayed busy for the timeout).
+        self.counts = {"waits": 0, "submitted": 0, "yielded_again": 0, "busy": 0}
 
     def spin_once(self, timeout_sec: float | None = None) -> None:
         """Wait (at most ``timeout_sec``) for a free worker and a ready callback, and hand it to the worker.
@@ -71,7 +74,9 @@ class NodeParallelExecutor(Executor):
         if self._errors:
             raise self._errors.pop(0)
         wait = None if timeout_sec is None or timeout_sec < 0 else float(timeout_sec)
+        self.counts["waits"] += 1
         if not self._slots.acquire(timeout=wait):
+            self.counts["busy"] += 1
             return  # every worker stayed busy
         submitted = False
         try:
@@ -85,10 +90,13 @@ class NodeParallelExecutor(Executor):
                 if new:
                     started = self._queued[handler] = threading.Event()
             if not new:  # yielded again before a worker took it: wait for its start, never submit it twice
+                self.counts["yielded_again"] += 1
                 started.wait(wait)
                 return
             self._pool.submit(self._run, handler, started)
+            self.counts["submitted"] += 1
             submitted = True
+            started.wait(wait)  # let the worker take it before the next wait (rclpy would yield it again)
         finally:
             if not submitted:
                 self._slots.release()
@@ -109,7 +117,7 @@ class NodeParallelExecutor(Executor):
 
     def shutdown(self, timeout_sec: float | None = None) -> bool:
         """Let the running callbacks finish (the workers joined), then shut the executor down."""
-        self._pool.shutdown(wait=True, cancel_futures=True)
+        self._pool.shutdown(wait=True)  # (a submitted task still runs: cancelled, its coroutine would leak)
         return super().shutdown(timeout_sec)
 
 
@@ -218,6 +226,8 @@ def run_single_process(params: str | Path, experts: Sequence[str], ros_args: Seq
             signal.signal(s, h)
         if ex is not None:
             ex.shutdown()  # the running callbacks finish before their nodes go
+            if isinstance(ex, NodeParallelExecutor):
+                print(f"[xen run] executor: {', '.join(f'{k} {v}' for k, v in ex.counts.items())}", flush=True)
         for n in nodes:
             n.destroy_node()
         if rclpy.ok():
