@@ -635,7 +635,10 @@ class ExpertNode(XenNode):
             self.get_logger().warning(f"the {spec.name} checkpoint has no calibration: scores are published "
                                       "without normalised value or WARN level")
         self._cal_to_publish = cal  # published on activate, once the subscriptions exist
+        # armed only while a jump back is held (admit), so an idle expert does not wake its executor 20 times a
+        # second (each wake-up of an rclpy executor rebuilds its wait set in Python)
         self.hold_timer = self.create_timer(0.05, self.guarded(self.release_held), clock=steady_clock())
+        self.hold_timer.cancel()
 
     def on_activated(self) -> None:
         """Publish the latched calibration (a lockstep player takes it as "ready")."""
@@ -717,6 +720,7 @@ class ExpertNode(XenNode):
                 self._run_on_grid(stamp_ns, work)
             else:
                 self._held = (stamp_ns, work, time.monotonic())
+                self.hold_timer.reset()
             return
         if kind != StampOrder.NEW:
             self.bad(kind, f"stamp {stamp_ns * 1e-9:.9f} s is not after the last one {self.order.last * 1e-9:.9f} s")
@@ -741,6 +745,8 @@ class ExpertNode(XenNode):
         """Timer: a held jump back with no further stamp for ``jump_hold`` seconds is confirmed."""
         if self._held is not None and time.monotonic() - self._held[2] >= self.jump_hold:
             self._confirm_held()
+        if self._held is None:
+            self.hold_timer.cancel()  # until the next held jump
 
     def gate(self, stamp_ns: int) -> bool:
         """Order and rate gate: True when the frame stamped ``stamp_ns`` is to be scored (no held jumps;

@@ -95,7 +95,9 @@ class BoxesInput:
 
             self.info_sub = node.create_subscription(CameraInfo, self.info_topic, node.guarded(self.on_info),
                                                      node.input_qos("camera_info"))
+            # armed only while box messages wait for a camera_info (no idle wake-ups of the executor)
             self.wait_timer = node.create_timer(0.05, node.guarded(self.expire_wait), clock=steady_clock())
+            self.wait_timer.cancel()
 
     def on_info(self, msg: Any) -> None:
         if int(msg.width) > 0 and int(msg.height) > 0:
@@ -116,6 +118,7 @@ class BoxesInput:
             self._release(1)
         self.waiting.append((stamp, msg, t_in, then))
         self.waited += 1
+        self.wait_timer.reset()
         return True
 
     def flush_waiting(self) -> None:
@@ -131,6 +134,8 @@ class BoxesInput:
         now = time.monotonic()
         while self.waiting and (self.size_known() or now - self.waiting[0][2] >= self.info_wait):
             self._release(1)
+        if not self.waiting:
+            self.wait_timer.cancel()  # until a message waits again
 
     def size(self, image_size: tuple[int, int] | None = None) -> tuple[int, int]:
         """The image size (W, H) for normalisation: parameters, else the image's, else camera_info."""
