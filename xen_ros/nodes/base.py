@@ -255,6 +255,9 @@ class XenNode(LifecycleNode, metaclass=_AutoStart):
         self.recent_bad: deque[tuple[float, str]] = deque(maxlen=10000)  # (steady time, reason)
         self.meters: dict[str, RateMeter] = {}
         self.latency = Latency()
+        #: Thread CPU time (``time.thread_time``) of each frame's work, beside its wall time (``latency``, the
+        #: fusion's ``compute``): wall minus CPU is the time the work waited for a core or the GIL.
+        self.cpu = Latency()
         self.resets = 0
         self._diag_pub = self.create_publisher(_diag_type(), self.diag_topic, 10)
         self._diag_timer = self.create_timer(period, self._publish_diagnostics, clock=steady_clock())
@@ -495,6 +498,7 @@ class XenNode(LifecycleNode, metaclass=_AutoStart):
         values: dict[str, Any] = {f"rate_{k}_hz": m.rate() for k, m in self.meters.items()}
         values.update({f"count_{k}": m.total for k, m in self.meters.items()})
         values.update(self.latency.report("latency"))
+        values.update(self.cpu.report("cpu"))
         values["bad_total"] = sum(self.bad_counts.values())
         values.update({f"bad_{k}": v for k, v in sorted(self.bad_counts.items())})
         values["resets"] = self.resets
@@ -631,7 +635,10 @@ class ExpertNode(XenNode):
             self.get_logger().warning(f"the {spec.name} checkpoint has no calibration: scores are published "
                                       "without normalised value or WARN level")
         self._cal_to_publish = cal  # published on activate, once the subscriptions exist
+        # armed only while a jump back is held (admit), so an idle expert does not wake its executor 20 times a
+        # second (each wake-up of an rclpy executor rebuilds its wait set in Python)
         self.hold_timer = self.create_timer(0.05, self.guarded(self.release_held), clock=steady_clock())
+        self.hold_timer.cancel()
 
     def on_activated(self) -> None:
         """Publish the latched calibration (a lockstep player takes it as "ready")."""
@@ -713,6 +720,7 @@ class ExpertNode(XenNode):
                 self._run_on_grid(stamp_ns, work)
             else:
                 self._held = (stamp_ns, work, time.monotonic())
+                self.hold_timer.reset()
             return
         if kind != StampOrder.NEW:
             self.bad(kind, f"stamp {stamp_ns * 1e-9:.9f} s is not after the last one {self.order.last * 1e-9:.9f} s")
@@ -737,6 +745,8 @@ class ExpertNode(XenNode):
         """Timer: a held jump back with no further stamp for ``jump_hold`` seconds is confirmed."""
         if self._held is not None and time.monotonic() - self._held[2] >= self.jump_hold:
             self._confirm_held()
+        if self._held is None:
+            self.hold_timer.cancel()  # until the next held jump
 
     def gate(self, stamp_ns: int) -> bool:
         """Order and rate gate: True when the frame stamped ``stamp_ns`` is to be scored (no held jumps;
@@ -791,7 +801,9 @@ class ExpertNode(XenNode):
 
     def score_frame(self, stamp_ns: int, frame_id: str, t_in: float, fn: Callable[[], Mapping[str, Any]]) -> None:
         """Run ``fn`` (the scorer update, which reads :attr:`due`: the schedule's verdict on this frame) and
-        publish; a failure publishes an invalid score and is counted."""
+        publish; a failure publishes an invalid score and is counted. The thread CPU time of it all (decode,
+        update, publish) goes to :attr:`cpu`."""
+        cpu0 = time.thread_time()
         self.due = self.schedule.due()
         try:
             raw = fn()
@@ -806,6 +818,7 @@ class ExpertNode(XenNode):
             self.bad("internal_error", f"{type(e).__name__}: {e}")
             raw, msg = {}, "internal error"
         self.publish_scores(stamp_ns, frame_id, raw, t_in, msg)
+        self.cpu.add((time.thread_time() - cpu0) * 1e3)
         bb = getattr(self.scorer, "bad_boxes", None)
         if bb is not None:  # the scorer's lifetime counter -> the recent window
             if int(bb) > self._bad_boxes_seen:
