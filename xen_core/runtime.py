@@ -35,7 +35,7 @@ import os
 import tempfile
 import warnings
 from pathlib import Path
-from typing import Protocol, Sequence, runtime_checkable
+from typing import Any, Callable, Protocol, Sequence, runtime_checkable
 
 import numpy as np
 import torch
@@ -191,16 +191,42 @@ class OpenVINORuntime:
 INT8_KEY = "xen_weights_key"
 
 
+#: rt_info keys of an INT8 IR listing its convolutions by precision (names as in the ONNX export).
+INT8_LAYERS_KEY, F32_LAYERS_KEY = "xen_int8_layers", "xen_f32_layers"
+
+
+def conv_precisions(model) -> tuple[list[str], list[str]]:
+    """``(int8, f32)``: the convolutions of an OpenVINO model whose activation input is quantized (a
+    ``FakeQuantize`` feeds it: run in INT8) and the others (f32)."""
+    int8, f32 = [], []
+    for op in model.get_ordered_ops():
+        if op.get_type_name() in ("Convolution", "ConvolutionBackpropData", "GroupConvolution"):
+            src = op.input_value(0).get_node()
+            (int8 if src.get_type_name() == "FakeQuantize" else f32).append(op.get_friendly_name())
+    return int8, f32
+
+
 def quantize_openvino(module: nn.Module, example_inputs: Sequence[np.ndarray],
                       calibration: Sequence[Sequence[np.ndarray]], path: str | Path, extra_key: str = "",
-                      ignored_patterns: Sequence[str] = ()) -> Path:
+                      ignored_patterns: Sequence[str] = (), validation: Sequence[tuple[Sequence[np.ndarray], Any]] = (),
+                      metric: Callable[[list[np.ndarray], Any], float] | None = None, max_drop: float = 0.0,
+                      preset: str | None = None, fast_bias_correction: bool = True,
+                      ranking_subset_size: int | None = None) -> Path:
     """Post-training INT8 quantisation of ``module`` with ``nncf`` (OpenVINO backend), saved as IR ``path`` (.xml).
 
     The module is exported to ONNX at the example shapes, read by OpenVINO and quantized by
     ``nncf.quantize`` on ``calibration`` (a list of input lists, real inputs of the model: the activation
     ranges come from them; ``ignored_patterns``: regular expressions of ONNX node names kept in f32, e.g.
-    ``".*/str/.*"``); the IR records :func:`weights_key` under :data:`INT8_KEY`, so that a loader
-    can check that it belongs to the weights at hand.
+    ``".*/str/.*"``). With ``validation`` and ``metric`` it is ``nncf.quantize_with_accuracy_control``
+    instead: ``validation`` is a list of ``(inputs, target)`` and ``metric(outputs, target)`` the score of one
+    item (higher is better); the model's metric is the **worst** item's, and nncf reverts the most sensitive
+    operations to f32 until it is within ``max_drop`` (absolute) of the f32 model's. ``preset``: nncf's
+    ``performance`` (default, symmetric) or ``mixed`` (asymmetric activations); ``ranking_subset_size``: the
+    validation items nncf ranks the operations on (its default when None).
+
+    The IR records :func:`weights_key` under :data:`INT8_KEY`, so that a loader can check that it belongs to
+    the weights at hand, and its INT8 and f32 convolutions (:func:`conv_precisions`) under
+    :data:`INT8_LAYERS_KEY` and :data:`F32_LAYERS_KEY`.
     """
     import nncf
     import openvino as ov
@@ -211,10 +237,31 @@ def quantize_openvino(module: nn.Module, example_inputs: Sequence[np.ndarray],
         onnx_path = export_onnx(module, example_inputs, Path(tmp) / "model.onnx")
         model = ov.Core().read_model(str(onnx_path))
         data = [[np.ascontiguousarray(x, dtype=np.float32) for x in inp] for inp in calibration]
-        ignored = nncf.IgnoredScope(patterns=list(ignored_patterns), validate=False) if ignored_patterns else None
-        q = nncf.quantize(model, nncf.Dataset(data), subset_size=len(data),
-                          **({"ignored_scope": ignored} if ignored is not None else {}))
+        kw: dict[str, Any] = {"subset_size": len(data), "fast_bias_correction": fast_bias_correction}
+        if ignored_patterns:
+            kw["ignored_scope"] = nncf.IgnoredScope(patterns=list(ignored_patterns), validate=False)
+        if preset is not None:
+            kw["preset"] = nncf.QuantizationPreset(preset)
+        if validation and metric is not None:
+            def validate(compiled, items):  # the worst item's metric, and every item's (nncf ranks on them)
+                vals = []
+                for inputs, target in items:
+                    res = compiled([np.ascontiguousarray(x, dtype=np.float32) for x in inputs])
+                    vals.append(float(metric([np.asarray(res[o]) for o in compiled.outputs], target)))
+                return min(vals), vals
+
+            from nncf.quantization.advanced_parameters import AdvancedAccuracyRestorerParameters
+
+            restorer = AdvancedAccuracyRestorerParameters(ranking_subset_size=ranking_subset_size)
+            q = nncf.quantize_with_accuracy_control(model, nncf.Dataset(data), nncf.Dataset(list(validation)),
+                                                    validate, max_drop=max_drop,
+                                                    advanced_accuracy_restorer_parameters=restorer, **kw)
+        else:
+            q = nncf.quantize(model, nncf.Dataset(data), **kw)
     q.set_rt_info(weights_key(module, example_inputs, extra_key), INT8_KEY)
+    int8, f32 = conv_precisions(q)
+    q.set_rt_info(",".join(int8), INT8_LAYERS_KEY)
+    q.set_rt_info(",".join(f32), F32_LAYERS_KEY)
     ov.save_model(q, str(path), compress_to_fp16=False)
     return path
 
@@ -335,7 +382,7 @@ def _build(name: str, path: Path, threads: int | None) -> Runtime:
 
 def compile_module(module: nn.Module, example_inputs: Sequence[np.ndarray], runtime: str = "auto",
                    threads: int | None = None, cache: str | Path | None = None, extra_key: str = "",
-                   check: Sequence[np.ndarray] | None = None) -> Runtime:
+                   check: Sequence[np.ndarray] | None = None, export: nn.Module | None = None) -> Runtime:
     """A :class:`Runtime` running ``module`` at the shapes of ``example_inputs``.
 
     Args:
@@ -346,6 +393,10 @@ def compile_module(module: nn.Module, example_inputs: Sequence[np.ndarray], runt
         cache: Cache directory of the ONNX export (default :func:`cache_dir`).
         extra_key: Mixed into the cache key (e.g. the profile name).
         check: Inputs of the load-time comparison with eager torch (default :func:`check_inputs`).
+        export: The module exported to ONNX for a compiled backend (default ``module``): the same inputs and
+            outputs as ``module`` and the same arithmetic up to float rounding, written for the compiled
+            runtimes (e.g. :class:`~xen_core.experts.scene.scorer.SceneStepExport`). Eager torch, the
+            fallback and the reference of the load-time check stay ``module``; the cache key is ``export``'s.
 
     Returns:
         The compiled backend; :class:`TorchRuntime` when ``runtime`` resolves to torch or the export
@@ -363,7 +414,8 @@ def compile_module(module: nn.Module, example_inputs: Sequence[np.ndarray], runt
     check = list(check) if check is not None else check_inputs(example_inputs)
     with torch.inference_mode():
         ref = [o.copy() for o in TorchRuntime(module).run(check)]
-    key = weights_key(module, example_inputs, extra_key)
+    export = (export if export is not None else module).eval()
+    key = weights_key(export, example_inputs, extra_key)
     folder = Path(cache) if cache is not None else cache_dir()
     tmpdir: tempfile.TemporaryDirectory | None = None
     try:
@@ -382,7 +434,7 @@ def compile_module(module: nn.Module, example_inputs: Sequence[np.ndarray], runt
                 if attempt:
                     log.warning("runtime cache %s unusable (%s): rebuilding it", path, why)
                 try:
-                    export_onnx(module, example_inputs, path)
+                    export_onnx(export, example_inputs, path)
                 except Exception as e:  # an op the exporter does not know
                     why = f"ONNX export failed: {type(e).__name__}: {str(e).splitlines()[0][:160] if str(e) else ''}"
                     break

@@ -311,7 +311,7 @@ def _step_samples(nets, cfg, rng, n=12):
 
 @pytest.mark.skipif(not HAS_NNCF, reason="needs openvino and nncf (pip install 'xen[fast]')")
 def test_int8_is_used_for_its_weights_only(tmp_path, rng, caplog):
-    from xen_core.experts.scene.scorer import SceneStep, int8_path, step_inputs
+    from xen_core.experts.scene.scorer import SceneStepExport, int8_path, step_inputs
 
     cfg = {**tiny_config(), "residual": True}  # the shipped networks' outputs (D-residual)
     torch.manual_seed(0)
@@ -322,7 +322,7 @@ def test_int8_is_used_for_its_weights_only(tmp_path, rng, caplog):
     size = tuple(cfg["size"])
     out = int8_path(tmp_path / "scene.pt")
     assert out.name == "scene.int8.xml"
-    rtm.quantize_openvino(SceneStep(nets), step_inputs(nets, size), _step_samples(nets, cfg, rng), out,
+    rtm.quantize_openvino(SceneStepExport(nets), step_inputs(nets, size), _step_samples(nets, cfg, rng), out,
                           extra_key=f"scene|{nets.profile.name}")
     frames = moving_frames(9, rng)
     q = SceneScorer(nets, cfg, runtime="openvino", threads=1, cache=tmp_path, int8=out)

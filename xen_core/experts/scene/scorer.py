@@ -33,6 +33,7 @@ import cv2
 import numpy as np
 import torch
 from torch import nn
+from torch.nn import functional as F
 
 from xen_core import MODEL_RATE_HZ
 from xen_core.scores.calibration import Calibration
@@ -118,10 +119,11 @@ class SceneFeatures:
 
 
 class SceneStep(nn.Module):
-    r"""One inference step of the scene networks as one graph (what the runtimes run).
+    r"""One inference step of the scene networks as one graph (what eager torch runs: the reference).
 
     ``(f_{t-3:t-1} (1, 2(T-1), H, W) px, I_t (1, 3, H, W) in [-1, 1], d_t (1, 1, H, W))``
-    -> ``(s = [\hat f_t, d_t], STR(s), FFP(I_t, \hat f_t) = \hat I_{t+1})``.
+    -> ``(\hat f_t, STR(s), FFP(I_t, \hat f_t) = \hat I_{t+1})`` with ``s = [\hat f_t, d_t]`` (the scorer
+    forms ``s`` for the loss).
     """
 
     def __init__(self, nets: SceneNets) -> None:
@@ -132,7 +134,105 @@ class SceneStep(nn.Module):
                 disp: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
         fhat = self.nets.ofp(flows)
         s = torch.cat([fhat, disp], dim=1)
-        return s, self.nets.str(s), self.nets.ffp(image, fhat)
+        return fhat, self.nets.str(s), self.nets.ffp(image, fhat)
+
+
+def conv_of_concat(conv: nn.Conv2d, parts: list[torch.Tensor]) -> torch.Tensor:
+    """``conv(torch.cat(parts, 1))`` as a sum of one convolution per part, each with its slice of the weights
+    along the input channels (the bias once): equal in exact arithmetic, float rounding apart."""
+    out, c0 = None, 0
+    for i, p in enumerate(parts):
+        c1 = c0 + p.shape[1]
+        y = F.conv2d(p, conv.weight[:, c0:c1], conv.bias if i == 0 else None, conv.stride, conv.padding,
+                     conv.dilation, conv.groups)
+        out = y if out is None else out + y
+        c0 = c1
+    return out
+
+
+def backward_warp_no_concat(image: torch.Tensor, flow: torch.Tensor) -> torch.Tensor:
+    """:func:`~xen_core.experts.scene.model.backward_warp` with the sampling grid built by a transpose and
+    broadcasts instead of ``stack`` (a last-axis Concat): the same values bit for bit."""
+    _, _, h, w = image.shape
+    dt = image.dtype
+    xs = torch.arange(w, dtype=dt).view(1, 1, w, 1) * torch.tensor([1.0, 0.0], dtype=dt).view(1, 1, 1, 2)
+    ys = torch.arange(h, dtype=dt).view(1, h, 1, 1) * torch.tensor([0.0, 1.0], dtype=dt).view(1, 1, 1, 2)
+    scale = torch.tensor([2.0 / max(w - 1, 1), 2.0 / max(h - 1, 1)], dtype=dt).view(1, 1, 1, 2)
+    grid = ((xs + ys) - flow.permute(0, 2, 3, 1)) * scale - 1.0
+    return F.grid_sample(image, grid, mode="bilinear", padding_mode="border", align_corners=True)
+
+
+class _OFPNoConcat(nn.Module):
+    """OFP's forward without Concat (the skip convolutions split); holds OFP's own layers under their names."""
+
+    def __init__(self, ofp: nn.Module) -> None:
+        super().__init__()
+        self.down, self.up, self.dec, self.out = ofp.down, ofp.up, ofp.dec, ofp.out
+        self.flow_scale, self.residual = ofp.flow_scale, ofp.residual
+
+    def forward(self, flows: torch.Tensor) -> torch.Tensor:
+        x = flows / self.flow_scale
+        skips = []
+        for i, block in enumerate(self.down):
+            if i:
+                x = F.max_pool2d(x, 2)
+            x = block(x)
+            skips.append(x)
+        for up, dec, skip in zip(self.up, self.dec, reversed(skips[:-1])):
+            x = dec[1](F.relu(conv_of_concat(dec[0][0], [skip, up(x)])))
+        out = self.out(x) * self.flow_scale
+        return flows[:, -2:] + out if self.residual else out
+
+
+class _STRNoConcat(nn.Module):
+    """STR on ``([fhat, d])`` given as its two parts (the first convolution split)."""
+
+    def __init__(self, st: nn.Module) -> None:
+        super().__init__()
+        self.enc, self.dec, self.out, self.flow_scale = st.enc, st.dec, st.out, st.flow_scale
+
+    def forward(self, fhat: torch.Tensor, disp: torch.Tensor) -> torch.Tensor:
+        h = F.max_pool2d(F.relu(conv_of_concat(self.enc[0][0], [fhat / self.flow_scale, disp])), 2)
+        for conv in self.enc[1:]:
+            h = F.max_pool2d(conv(h), 2)
+        for dec in self.dec:
+            h = dec(F.interpolate(h, scale_factor=2, mode="nearest"))
+        return self.out(h) * fhat.new_tensor([self.flow_scale, self.flow_scale, 1.0]).view(1, 3, 1, 1)
+
+
+class _FFPNoConcat(nn.Module):
+    """FFP on ``(I_t, fhat)`` with its input convolution split and the warp's grid built without ``stack``."""
+
+    def __init__(self, ffp: nn.Module) -> None:
+        super().__init__()
+        self.inp, self.res, self.out = ffp.inp, ffp.res, ffp.out
+        self.flow_scale, self.residual = ffp.flow_scale, ffp.residual
+
+    def forward(self, image: torch.Tensor, fhat: torch.Tensor) -> torch.Tensor:
+        g = self.out(self.res(F.relu(conv_of_concat(self.inp[0], [image, fhat / self.flow_scale]))))
+        return (backward_warp_no_concat(image, fhat) + g).clamp(-1.0, 1.0) if self.residual else torch.tanh(g)
+
+
+class SceneStepExport(nn.Module):
+    r""":class:`SceneStep` as exported to the compiled runtimes (ONNX Runtime, OpenVINO, the INT8 IR).
+
+    The same weights (the layers of ``nets``, under the same names: ``ofp/down.0/...``) and arithmetic,
+    written without channel ``Concat`` (OpenVINO runs those, at the channel counts of these narrow networks,
+    in its slow reference implementation; ``docs/runtime.md``): every convolution of a concatenation (OFP's
+    U-net skips, FFP's ``[I_t, \hat f_t]``, STR's ``[\hat f_t, d_t]``) is the sum of one convolution per part
+    (:func:`conv_of_concat`), and the warp's grid is built without ``stack`` (:func:`backward_warp_no_concat`).
+    Outputs equal :class:`SceneStep`'s within float32 rounding (~6e-6 of max |output| measured). Eager torch
+    keeps :class:`SceneStep`.
+    """
+
+    def __init__(self, nets: SceneNets) -> None:
+        super().__init__()
+        self.ofp, self.str, self.ffp = _OFPNoConcat(nets.ofp), _STRNoConcat(nets.str), _FFPNoConcat(nets.ffp)
+
+    def forward(self, flows: torch.Tensor, image: torch.Tensor,
+                disp: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        fhat = self.ofp(flows)
+        return fhat, self.str(fhat, disp), self.ffp(image, fhat)
 
 
 def step_inputs(nets: SceneNets, size: tuple[int, int]) -> list[np.ndarray]:
@@ -199,11 +299,12 @@ class SceneScorer:
         self.features = SceneFeatures(flow or make_flow_provider(config.get("flow")),
                                       depth or make_depth_provider(config.get("depth")), self.size)
         step, inputs, key = SceneStep(self.nets), step_inputs(self.nets, self.size), f"scene|{self.nets.profile.name}"
+        export = SceneStepExport(self.nets)  # what the compiled backends run (no channel Concat)
         rt: Runtime | None = None
         if int8 is not None and resolve_runtime(runtime) == "openvino":
-            rt = load_int8(int8, step, inputs, threads, key)
+            rt = load_int8(int8, export, inputs, threads, key)
         self.runtime: Runtime = rt or compile_module(step, inputs, runtime, threads, cache, extra_key=key,
-                                                     check=step_check_inputs(self.nets, self.size))
+                                                     check=step_check_inputs(self.nets, self.size), export=export)
         self.reset()
 
     @classmethod
@@ -307,8 +408,9 @@ class SceneScorer:
             flows = np.stack(self._flows)  # (T-1, H, W, 2) -> (1, 2(T-1), H, W), as flow_tensor
             k, h, w, _ = flows.shape
             flows = np.ascontiguousarray(flows.transpose(0, 3, 1, 2), np.float32).reshape(1, 2 * k, h, w)
-            s, rec, pred = self.runtime.run([flows, image.numpy(), np.asarray(disp, np.float32)[None, None]])
-            s, rec = torch.from_numpy(s), torch.from_numpy(rec)
+            d = np.asarray(disp, np.float32)[None, None]
+            fhat, rec, pred = self.runtime.run([flows, image.numpy(), d])
+            s, rec = torch.cat([torch.from_numpy(fhat), torch.from_numpy(d)], dim=1), torch.from_numpy(rec)
             out["str"] = float(str_loss(rec, s, self.lambda_d, self.lambda_tv, reduction=self.str_reduction).reshape(-1)[0])
             self._pending = torch.from_numpy(pred)
         return out
