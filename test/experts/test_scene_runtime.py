@@ -287,6 +287,32 @@ def test_divergence_equals_the_scipy_reference(sigma, rng):
     assert ExpansionDisparity(sigma).compute(None, lin, (70, 90)).shape == (70, 90)
 
 
+def test_export_step_equals_the_eager_step(rng):
+    """SceneStepExport (no channel Concat: split convolutions, concat-free warp grid) computes SceneStep's outputs
+    from the same weights, within float32 rounding; its warp equals backward_warp bit for bit."""
+    from xen_core.experts.scene.model import backward_warp
+    from xen_core.experts.scene.scorer import SceneStep, SceneStepExport, backward_warp_no_concat, step_check_inputs
+
+    for residual in (True, False):
+        cfg = {**tiny_config(), "residual": residual}
+        torch.manual_seed(1)
+        nets = build_nets(cfg).eval()
+        with torch.no_grad():
+            for p in nets.parameters():
+                p.add_(0.1 * torch.randn_like(p))  # D-residual's zero-initialised last convs: make them matter
+            x = [torch.from_numpy(a) for a in step_check_inputs(nets, tuple(cfg["size"]))]
+            want, got = SceneStep(nets)(*x), SceneStepExport(nets)(*x)
+        assert [w.shape for w in want] == [g.shape for g in got]
+        for w, g in zip(want, got):
+            # float32 rounding of the split sums, amplified by the warp of a random image (load-time check: rtm.RTOL)
+            assert float((w - g).abs().max()) <= rtm.RTOL * float(w.abs().max()) and not torch.equal(w, 0 * w)
+        # the same parameters, under the same names
+        assert list(SceneStepExport(nets).state_dict()) == [k.removeprefix("nets.") for k in SceneStep(nets).state_dict()]
+    image = torch.rand(1, 3, 40, 56) * 2 - 1
+    flow = 4 * torch.randn(1, 2, 40, 56)
+    assert torch.equal(backward_warp_no_concat(image, flow), backward_warp(image, flow))
+
+
 # --- INT8 (nncf post-training quantisation, OpenVINO) ------------------------------------------------------
 HAS_NNCF = rtm.available("openvino") and __import__("importlib").util.find_spec("nncf") is not None
 #: Score tolerance of the INT8 networks against f32 (docs/runtime.md): |ffp| in dB, str relative.
@@ -342,18 +368,24 @@ def test_int8_is_used_for_its_weights_only(tmp_path, rng, caplog):
 
 @pytest.mark.skipif(not HAS_NNCF, reason="needs openvino and nncf (pip install 'xen[fast]')")
 def test_shipped_int8_scores_stay_within_tolerance_of_f32(shared_data, tmp_path):
-    """The shipped INT8 networks on a held-out clip (solidWhiteRight, 10 Hz): ffp within 0.25 dB, str within 5 %."""
+    """The shipped INT8 networks on a held-out clip (solidWhiteRight, 10 Hz, 60 frames): ffp within 0.25 dB, str within
+    5 %; the IR records which convolutions are INT8 and which f32."""
     from xen_core.experts.scene.scorer import int8_path
     from xen_core.inputs.video import iter_frames
 
     path = default_checkpoint_path("scene")
     if not int8_path(path).is_file():
         pytest.skip(f"no shipped INT8 model at {int8_path(path)}")
-    frames = [f.image for _, f in zip(range(30), iter_frames(shared_data / "udacity" / "solidWhiteRight.mp4", fps=10))]
+    frames = [f.image for _, f in zip(range(60), iter_frames(shared_data / "udacity" / "solidWhiteRight.mp4", fps=10))]
     ckpt = load_checkpoint(path, "scene")
     q = SceneScorer.from_loaded(ckpt, runtime="openvino", threads=1, cache=tmp_path, precision="auto")
     f32 = SceneScorer.from_loaded(ckpt, runtime="openvino", threads=1, cache=tmp_path, precision="f32")
     assert q.runtime.name == "openvino-int8" and f32.runtime.name == "openvino"
+    import openvino as ov
+
+    ir = ov.Core().read_model(str(int8_path(path)))
+    int8, f32_layers = (str(ir.get_rt_info(k).astype(str)).split(",") for k in (rtm.INT8_LAYERS_KEY, rtm.F32_LAYERS_KEY))
+    assert (int8, f32_layers) == tuple(map(list, rtm.conv_precisions(ir))) and int8 and f32_layers
     for x, y in zip([q.update(Frame(0.0, f)) for f in frames], [f32.update(Frame(0.0, f)) for f in frames]):
         if y["ffp"] is not None:
             assert abs(x["ffp"] - y["ffp"]) <= INT8_FFP_DB, (x, y)

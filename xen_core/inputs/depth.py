@@ -90,17 +90,17 @@ def flow_divergence(flow: np.ndarray, sigma: float = 4.0) -> np.ndarray:
     """Divergence :math:`\\partial_x u + \\partial_y v` of a (H, W, 2) flow, smoothed at ``sigma`` pixels.
 
     Derivative-of-Gaussian filters (separable: derivative along one axis,
-    smoothing along the other), nearest-edge extension, in float64. OpenCV's
-    ``sepFilter2D`` (a correlation; ``BORDER_REPLICATE`` is scipy's
-    ``mode="nearest"``) computes what :func:`flow_divergence_scipy` does,
-    equal after the float32 cast, 3x faster.
+    smoothing along the other), nearest-edge extension, in float32 (issue 18: 5x quicker than the
+    float64 filtering before; they differ by float32 rounding, < 1e-6 absolute on divergences up to ~4 of
+    real DIS flows). OpenCV's ``sepFilter2D`` (a correlation; ``BORDER_REPLICATE`` is scipy's
+    ``mode="nearest"``) computes what :func:`flow_divergence_scipy` does.
     """
-    g, dg = _gaussian_kernels(float(sigma))
-    u = flow[..., 0].astype(np.float64)
-    v = flow[..., 1].astype(np.float64)
-    du_dx = cv2.sepFilter2D(u, cv2.CV_64F, dg, g, borderType=cv2.BORDER_REPLICATE)  # kernelX = d/dx, kernelY = smooth
-    dv_dy = cv2.sepFilter2D(v, cv2.CV_64F, g, dg, borderType=cv2.BORDER_REPLICATE)
-    return (du_dx + dv_dy).astype(np.float32)
+    g, dg = (k.astype(np.float32) for k in _gaussian_kernels(float(sigma)))
+    u = np.ascontiguousarray(flow[..., 0], dtype=np.float32)
+    v = np.ascontiguousarray(flow[..., 1], dtype=np.float32)
+    du_dx = cv2.sepFilter2D(u, cv2.CV_32F, dg, g, borderType=cv2.BORDER_REPLICATE)  # kernelX = d/dx, kernelY = smooth
+    dv_dy = cv2.sepFilter2D(v, cv2.CV_32F, g, dg, borderType=cv2.BORDER_REPLICATE)
+    return du_dx + dv_dy
 
 
 def flow_divergence_scipy(flow: np.ndarray, sigma: float = 4.0) -> np.ndarray:

@@ -158,7 +158,9 @@ def backward_warp_no_concat(image: torch.Tensor, flow: torch.Tensor) -> torch.Te
     xs = torch.arange(w, dtype=dt).view(1, 1, w, 1) * torch.tensor([1.0, 0.0], dtype=dt).view(1, 1, 1, 2)
     ys = torch.arange(h, dtype=dt).view(1, h, 1, 1) * torch.tensor([0.0, 1.0], dtype=dt).view(1, 1, 1, 2)
     scale = torch.tensor([2.0 / max(w - 1, 1), 2.0 / max(h - 1, 1)], dtype=dt).view(1, 1, 1, 2)
-    grid = ((xs + ys) - flow.permute(0, 2, 3, 1)) * scale - 1.0
+    # (x - u, 0 - v) + (0, y) = (x - u, y - v) exactly; the order keeps the grid from being folded into a
+    # (1, H, W, 2) constant by the exporter (two small ones instead)
+    grid = ((xs - flow.permute(0, 2, 3, 1)) + ys) * scale - 1.0
     return F.grid_sample(image, grid, mode="bilinear", padding_mode="border", align_corners=True)
 
 
@@ -401,13 +403,11 @@ class SceneScorer:
         if self._pending is not None and image is not None:
             # eq. (s_ffp): -PSNR on [0, 1] images
             out["ffp"] = float(neg_psnr((self._pending + 1) / 2, (image + 1) / 2)[0])
-        if flow is not None:
-            self._flows.append(flow)
+        if flow is not None:  # kept channels-first (2, H, W): each flow transposed once, not T-1 times
+            self._flows.append(np.ascontiguousarray(np.asarray(flow, np.float32).transpose(2, 0, 1)))
         self._pending = None
         if disp is not None and len(self._flows) == self.t_ffp - 1:
-            flows = np.stack(self._flows)  # (T-1, H, W, 2) -> (1, 2(T-1), H, W), as flow_tensor
-            k, h, w, _ = flows.shape
-            flows = np.ascontiguousarray(flows.transpose(0, 3, 1, 2), np.float32).reshape(1, 2 * k, h, w)
+            flows = np.concatenate(self._flows)[None]  # (1, 2(T-1), H, W), oldest first, as flow_tensor
             d = np.asarray(disp, np.float32)[None, None]
             fhat, rec, pred = self.runtime.run([flows, image.numpy(), d])
             s, rec = torch.cat([torch.from_numpy(fhat), torch.from_numpy(d)], dim=1), torch.from_numpy(rec)
