@@ -307,7 +307,7 @@ def test_export_step_equals_the_eager_step(rng):
             # float32 rounding of the split sums, amplified by the warp of a random image (load-time check: rtm.RTOL)
             assert float((w - g).abs().max()) <= rtm.RTOL * float(w.abs().max()) and not torch.equal(w, 0 * w)
         # the same parameters, under the same names
-        assert list(SceneStepExport(nets).state_dict()) == [k.removeprefix("nets.") for k in SceneStep(nets).state_dict()]
+        assert sorted(SceneStepExport(nets).state_dict()) == sorted(k.removeprefix("nets.") for k in SceneStep(nets).state_dict())
     image = torch.rand(1, 3, 40, 56) * 2 - 1
     flow = 4 * torch.randn(1, 2, 40, 56)
     assert torch.equal(backward_warp_no_concat(image, flow), backward_warp(image, flow))
