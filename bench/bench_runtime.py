@@ -34,7 +34,8 @@ from xen_core.inputs.frame import Frame
 from xen_core import runtime as rtm
 from xen_core.checkpoint import default_checkpoint_path, load_checkpoint
 from xen_core.experts.scene.model import PROFILES, SceneNets
-from xen_core.experts.scene.scorer import SceneScorer, SceneStep, int8_path, step_check_inputs, step_inputs
+from xen_core.experts.scene.scorer import (SceneScorer, SceneStep, SceneStepExport, int8_path, step_check_inputs,
+                                          step_inputs)
 from xen_core.experts.scene.train import scene_config
 from xen_core.inputs.depth import EXPANSION_BOUND, ExpansionDisparity, flow_divergence_scipy
 from xen_core.inputs.flow import DISFlow, resize_flow
@@ -106,9 +107,10 @@ def bench_profile(name: str, frames: list[np.ndarray], n: int, threads: list[int
         cv2.setNumThreads(th)
         # networks: OFP + FFP + STR as one step
         compiled = {r: rtm.compile_module(SceneStep(nets), step_inputs(nets, size), r, th, cache,
-                                          extra_key=f"scene|{name}", check=x) for r in runtimes if r != "openvino-int8"}
+                                          extra_key=f"scene|{name}", check=x, export=SceneStepExport(nets))
+                    for r in runtimes if r != "openvino-int8"}
         if "openvino-int8" in runtimes:
-            compiled["openvino-int8"] = rtm.load_int8(int8, SceneStep(nets), step_inputs(nets, size), th,
+            compiled["openvino-int8"] = rtm.load_int8(int8, SceneStepExport(nets), step_inputs(nets, size), th,
                                                       f"scene|{name}") or compiled["openvino"]
 
         def net_fn(r):
@@ -194,7 +196,7 @@ def bench_inputs(name: str, cfg: dict, frames: list[np.ndarray], n: int, th: int
     labels = {"flow old": ("flow: DIS + resize (both frames prepared per call)", "before"),
               "flow new": ("flow: DIS + resize (each frame prepared once)", "after"),
               "disp old": ("disparity: expansion, scipy.ndimage", "before"),
-              "disp new": ("disparity: expansion, cv2.sepFilter2D", "after"),
+              "disp new": ("disparity: expansion, cv2.sepFilter2D float32", "after"),
               "image": ("scene image resize + tensor", "-")}
     return [{"profile": name, "weights": "-", "threads": th, "stage": labels[k][0], "runtime": labels[k][1],
              **stat(v)} for k, v in t.items()]
