@@ -391,3 +391,43 @@ def test_shipped_int8_scores_stay_within_tolerance_of_f32(shared_data, tmp_path)
             assert abs(x["ffp"] - y["ffp"]) <= INT8_FFP_DB, (x, y)
         if y["str"] is not None:
             assert abs(x["str"] - y["str"]) <= INT8_STR_REL * abs(y["str"]), (x, y)
+
+
+@pytest.mark.skipif(not HAS_NNCF, reason="needs openvino and nncf (pip install 'xen[fast]')")
+def test_accuracy_control_keeps_the_worst_validation_item_within_max_drop(tmp_path, rng):
+    """quantize_openvino with validation + metric runs nncf's accuracy control: plain INT8 is far outside a strict
+    per-item tolerance on the prediction, the accuracy-controlled IR is within max_drop of it on every validation
+    item (some operations back in f32), and the IR records its INT8 and f32 convolutions."""
+    import openvino as ov
+
+    from xen_core.experts.scene.scorer import SceneStepExport, step_inputs
+
+    cfg = {**tiny_config(), "residual": True}
+    torch.manual_seed(0)
+    nets = build_nets(cfg).eval()
+    with torch.no_grad():
+        for p in nets.parameters():
+            p.add_(0.05 * torch.randn_like(p))
+    samples = _step_samples(nets, cfg, rng)
+    step = SceneStepExport(nets).eval()
+    with torch.no_grad():
+        refs = [step(*[torch.from_numpy(a) for a in x])[2].numpy() for x in samples]
+    tol = 2e-3  # of the prediction in [-1, 1]: plain INT8 is well outside it
+
+    def metric(outs, ref):
+        return -float(np.abs(outs[2] - ref).max()) / tol
+
+    validation = list(zip(samples, refs))
+    size = tuple(cfg["size"])
+
+    def worst(path):
+        c = ov.Core().compile_model(str(path), "CPU")
+        return min(metric([np.asarray(c(x)[o]) for o in c.outputs], r) for x, r in validation)
+
+    plain = rtm.quantize_openvino(step, step_inputs(nets, size), samples, tmp_path / "plain.xml")
+    ac = rtm.quantize_openvino(step, step_inputs(nets, size), samples, tmp_path / "ac.xml", validation=validation,
+                               metric=metric, max_drop=0.5, ranking_subset_size=4)
+    assert worst(plain) < -1.0 and worst(ac) >= -0.5 - 1e-6
+    ir = ov.Core().read_model(str(ac))
+    int8, f32 = (str(ir.get_rt_info(k).astype(str)) for k in (rtm.INT8_LAYERS_KEY, rtm.F32_LAYERS_KEY))
+    assert (int8.split(",") if int8 else [], f32.split(",")) == rtm.conv_precisions(ir) and f32
