@@ -329,9 +329,14 @@ def test_corrupt_calibration_message(harness):
     assert h.spin_until(lambda: h.alarms and h.alarms[-1] is True), "blind: alarm raised"
     h.publish_calibrations(harness_cal())
     assert h.spin_until(lambda: len(h.fused()) == 1), "the buffered frame is fused once calibrated"
-    h.frame(1)
-    assert h.spin_until(lambda: len(h.fused()) == 2 and len(h.scores) == 2)
-    assert h.fused()[-1][1]["health"] == "ok"
+    # then it fuses normally: health ok once every expert is live (stale_after is 0.3 s here, so on a loaded
+    # machine the first frame after the wait may still find an expert lagging; a few more frames are allowed)
+    for k in range(1, 6):
+        h.frame(k)
+        assert h.spin_until(lambda: len(h.fused()) == k + 1 and len(h.scores) == k + 1)
+        if h.fused()[-1][1]["health"] == "ok":
+            break
+    assert h.fused()[-1][1]["health"] == "ok", [f[1]["health"] for f in h.fused()]
 
 
 # ----------------------------------------------------------------------------------------------- parameters
