@@ -87,6 +87,11 @@ class OFP(nn.Module):
 
     def forward(self, flows: torch.Tensor) -> torch.Tensor:
         """``flows`` (B, 2(T-1), H, W) in pixels, oldest first -> :math:`\\hat f_t` (B, 2, H, W) in pixels."""
+        return self.unet(flows, lambda dec, skip, up: dec(torch.cat([skip, up], dim=1)))
+
+    def unet(self, flows: torch.Tensor, decode) -> torch.Tensor:
+        """:meth:`forward` with its decoder step ``decode(dec, skip, upsampled)`` given (the export runs one
+        without ``Concat``: ``xen_core.experts.scene.scorer``)."""
         x = flows / self.flow_scale
         skips = []
         for i, block in enumerate(self.down):
@@ -95,7 +100,7 @@ class OFP(nn.Module):
             x = block(x)
             skips.append(x)
         for up, dec, skip in zip(self.up, self.dec, reversed(skips[:-1])):
-            x = dec(torch.cat([skip, up(x)], dim=1))
+            x = decode(dec, skip, up(x))
         out = self.out(x) * self.flow_scale
         return flows[:, -2:] + out if self.residual else out
 

@@ -45,7 +45,7 @@ from xen_core.inputs.frame import Frame
 log = logging.getLogger("xen.scene")
 from xen_core.inputs.flow import FlowProvider, FlowStream, _check_rgb, make_flow_provider, resize_flow
 from xen_core.experts.scene.losses import LAMBDA_D, LAMBDA_TV, neg_psnr, str_loss
-from xen_core.experts.scene.model import SCENE_SIZE, T_FFP, SceneNets, profile_from_config
+from xen_core.experts.scene.model import OFP, SCENE_SIZE, T_FFP, SceneNets, profile_from_config
 from xen_core.runtime import Runtime, compile_module, load_int8, resolve_runtime
 
 #: Precisions of :meth:`SceneScorer.from_checkpoint`.
@@ -173,17 +173,7 @@ class _OFPNoConcat(nn.Module):
         self.flow_scale, self.residual = ofp.flow_scale, ofp.residual
 
     def forward(self, flows: torch.Tensor) -> torch.Tensor:
-        x = flows / self.flow_scale
-        skips = []
-        for i, block in enumerate(self.down):
-            if i:
-                x = F.max_pool2d(x, 2)
-            x = block(x)
-            skips.append(x)
-        for up, dec, skip in zip(self.up, self.dec, reversed(skips[:-1])):
-            x = dec[1](F.relu(conv_of_concat(dec[0][0], [skip, up(x)])))
-        out = self.out(x) * self.flow_scale
-        return flows[:, -2:] + out if self.residual else out
+        return OFP.unet(self, flows, lambda dec, skip, up: dec[1](F.relu(conv_of_concat(dec[0][0], [skip, up]))))
 
 
 class _STRNoConcat(nn.Module):
