@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
@@ -120,3 +121,44 @@ def test_edge2_sets_two_executor_threads_and_xen_run_checks_the_option():
         check_options(ns(single_process=False, executor_threads=2))
     with pytest.raises(XenError, match=r"--executor-threads must be 1\.\.16, got 0"):
         check_options(ns(executor_threads=0))
+
+
+def test_scorers_timed_in_turn_see_every_frame_in_order_and_alternate_who_goes_first():
+    """The scene-vs-eager comparison times two scorers frame by frame in turn (ABBA): each is reset per pass
+    and streams every frame in order (its causal state stays right), and neither always runs first."""
+    from xen_ros.tools import benchmark
+
+    calls: list[tuple[str, int]] = []
+
+    class Rec:
+        def __init__(self, name):
+            self.name = name
+
+        def reset(self):
+            calls.append((self.name, -1))
+
+        def update(self, frame):
+            calls.append((self.name, frame.index))
+
+    frames, boxes = [np.zeros((4, 4, 3), np.uint8)] * 5, [{}] * 5
+    ms = benchmark._timed_updates({"a": Rec("a"), "b": Rec("b")}, frames, boxes, passes=2)
+    for n in "ab":
+        seq = [k for m, k in calls if m == n]
+        assert seq == [-1, 0, 1, 2, 3, 4] * 2
+        assert len(ms[n]) == 2 * 3  # the first 2 calls of each pass dropped
+    first_pass = calls[: len(calls) // 2]
+    firsts = ["a" if first_pass.index(("a", f)) < first_pass.index(("b", f)) else "b" for f in range(5)]
+    assert firsts == ["a", "b", "a", "b", "a"]
+
+
+def test_fixed_malloc_thresholds_take_effect_on_glibc():
+    """``mallopt`` accepts both thresholds (in a child process: it lasts for the process)."""
+    import platform
+    import subprocess
+    import sys
+
+    if platform.libc_ver()[0] != "glibc":
+        pytest.skip("mallopt is glibc's")
+    r = subprocess.run([sys.executable, "-c", "from xen_ros.tools.benchmark import fix_malloc_thresholds as f; "
+                        "print(f(64 << 20))"], capture_output=True, text=True, timeout=120, cwd=REPO)
+    assert r.stdout.strip().splitlines()[-1] == "True", r.stderr[-2000:]

@@ -4,7 +4,10 @@ What it measures, for each scene profile (``edge`` = the shipped checkpoint,
 ``paper`` = the Table-7-sized widths with untrained weights, for timing only):
 
 * offline scoring throughput per expert and per baseline (frames per second,
-  and p50/p99 ms per ``update``) on 640x480 frames of the bundled clip;
+  and p50/p99 ms per ``update``) on 640x480 frames of the bundled clip; first the scene expert on its
+  shipped runtime against eager torch, frame by frame in turn, twice: as the process comes, then with
+  glibc's malloc thresholds fixed (eager torch's best case: :func:`scene_vs_eager`; the rows after it run so
+  too, and do not depend on it);
 * the graph, as ``xen run`` starts it, fed live by a driver process at 10 Hz
   and 30 Hz (640x480 ``rgb8`` images + box clouds, wall-clock stamps): the
   end-to-end latency from the image stamp to ``/anomaly_score`` arriving at
@@ -134,37 +137,97 @@ def paper_scene_checkpoint(path: Path) -> Path:
     return path
 
 
-def offline_throughput(scene_ckpt: Path | None, frames, boxes) -> dict[str, dict[str, float]]:
-    """Time each registry entry's streaming ``update(frame)`` (experts and baselines) on the same frames."""
-    from xen_core.experts import REGISTRY
+#: ``mallopt`` parameters of glibc (``<malloc.h>``): fixed thresholds switch off its dynamic mmap threshold.
+_M_TRIM_THRESHOLD, _M_MMAP_THRESHOLD = -1, -3
+
+
+def fix_malloc_thresholds(mmap_bytes: int = 64 << 20) -> bool:
+    """Fix glibc's mmap threshold (and the trim threshold at twice it) for the rest of this process.
+
+    By default glibc serves an allocation above its *dynamic* mmap threshold (128 KB at start, raised to the
+    size of the largest mmapped block freed so far) by a fresh ``mmap``, whose pages fault in on first touch;
+    eager torch allocates every activation of the scene networks (0.5-2 MB at 256x256) that way until something
+    large has been freed, so its speed depends on the process's history (measured: 73-83 ms per ``update`` in a
+    process that has run nothing else, 61-67 ms once fixed or after a large free). Fixed thresholds serve them
+    from the heap. Returns False where there is no glibc ``mallopt``.
+    """
+    import ctypes
+    import ctypes.util
+
+    try:
+        libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6")
+        return bool(libc.mallopt(_M_MMAP_THRESHOLD, int(mmap_bytes))) and bool(
+            libc.mallopt(_M_TRIM_THRESHOLD, 2 * int(mmap_bytes)))
+    except (OSError, AttributeError):
+        return False
+
+
+def _timed_updates(scorers: dict[str, Any], frames, boxes, passes: int = 1) -> dict[str, list[float]]:
+    """``update`` wall ms of each scorer on the same frames, frame by frame in turn (the order alternates each
+    frame, ABBA), so that every scorer meets the same minutes of a machine whose speed drifts. Each scorer is
+    reset at the start of a pass and sees every frame in order; the first 2 calls of a pass are dropped (lazy
+    initialisation)."""
     from xen_core.inputs.frame import Frame
 
-    out = {}
-    for name, spec in REGISTRY.items():
-        s = spec.build(str(scene_ckpt) if (name == "scene" and scene_ckpt) else None, threads=1)
-        runtime = str(getattr(getattr(s, "runtime", None), "name", "torch"))
-        s.reset()
-        ms = []
+    ms: dict[str, list[float]] = {n: [] for n in scorers}
+    order = list(scorers)
+    for _ in range(passes):
+        for s in scorers.values():
+            s.reset()
         for k, (rgb, b) in enumerate(zip(frames, boxes)):
-            t0 = time.perf_counter()
-            s.update(Frame(k / MODEL_RATE_HZ, rgb, b, k))
-            ms.append(1e3 * (time.perf_counter() - t0))
-        ms = ms[2:]  # first calls include lazy initialisation
-        out[name] = {"p50_ms": pct(ms, 50), "p99_ms": pct(ms, 99), "fps": 1e3 / max(np.mean(ms), 1e-9),
-                     "frames": len(ms), "runtime": runtime, "threads": 1}
-    eager = REGISTRY["scene"].build(str(scene_ckpt) if scene_ckpt else None, threads=1, runtime="torch")
-    eager.reset()
-    ms = []
-    for k, (rgb, b) in enumerate(zip(frames, boxes)):
-        t0 = time.perf_counter()
-        eager.update(Frame(k / MODEL_RATE_HZ, rgb, b, k))
-        ms.append(1e3 * (time.perf_counter() - t0))
-    ms = ms[2:]
-    out["scene (eager torch)"] = {"p50_ms": pct(ms, 50), "p99_ms": pct(ms, 99), "fps": 1e3 / max(np.mean(ms), 1e-9),
-                                  "frames": len(ms), "runtime": "torch", "threads": 1}
-    out["scene speed-up vs eager torch (p50 ratio)"] = {"p50_ms": out["scene (eager torch)"]["p50_ms"] /
-                                                        max(out["scene"]["p50_ms"], 1e-9), "p99_ms": float("nan"),
-                                                        "fps": float("nan"), "frames": len(ms)}
+            for n in (order if k % 2 == 0 else order[::-1]):
+                t0 = time.perf_counter()
+                scorers[n].update(Frame(k / MODEL_RATE_HZ, rgb, b, k))
+                if k >= 2:
+                    ms[n].append(1e3 * (time.perf_counter() - t0))
+    return ms
+
+
+def _row(ms: list[float], runtime: str, **extra: Any) -> dict[str, Any]:
+    return {"p50_ms": pct(ms, 50), "p99_ms": pct(ms, 99), "fps": 1e3 / max(float(np.mean(ms)), 1e-9) if ms else math.nan,
+            "frames": len(ms), "runtime": runtime, "threads": 1, **extra}
+
+
+def scene_vs_eager(scene_ckpt: Path | None, frames, boxes, passes: int = 2) -> dict[str, dict[str, Any]]:
+    """The scene expert on its shipped runtime against eager torch, in one process, frame by frame in turn.
+
+    Measured twice: first as the process comes (glibc's default, dynamic mmap threshold: eager torch pays a
+    page fault per touched page of each fresh activation), then with fixed malloc thresholds
+    (:func:`fix_malloc_thresholds`: eager torch's best case here; the shipped runtime barely changes). Both
+    ratios are reported; the second is the stricter. Run before any other scorer of the bench, so that the
+    first is the state of a process that scores the scene and nothing else.
+    """
+    from xen_core.experts import REGISTRY
+
+    ckpt = str(scene_ckpt) if scene_ckpt else None
+    pair = {"shipped": REGISTRY["scene"].build(ckpt, threads=1), "eager": REGISTRY["scene"].build(ckpt, threads=1,
+                                                                                                  runtime="torch")}
+    runtime = str(getattr(getattr(pair["shipped"], "runtime", None), "name", "torch"))
+    out: dict[str, dict[str, Any]] = {}
+    for label, fixed in (("", False), (", malloc thresholds fixed", True)):
+        if fixed and not fix_malloc_thresholds():
+            break
+        ms = _timed_updates(pair, frames, boxes, passes)
+        out[f"scene{label}"] = _row(ms["shipped"], runtime)
+        out[f"scene (eager torch){label}"] = _row(ms["eager"], "torch")
+        out[f"scene speed-up vs eager torch (p50 ratio){label}"] = {
+            "p50_ms": pct(ms["eager"], 50) / max(pct(ms["shipped"], 50), 1e-9), "p99_ms": math.nan, "fps": math.nan,
+            "frames": len(ms["eager"]), "runtime": f"{runtime} / torch, in turn"}
+    return out
+
+
+def offline_throughput(scene_ckpt: Path | None, frames, boxes) -> dict[str, dict[str, float]]:
+    """Time each registry entry's streaming ``update(frame)`` (experts and baselines) on the same frames; the
+    scene expert against eager torch first (:func:`scene_vs_eager`)."""
+    from xen_core.experts import REGISTRY
+
+    out = scene_vs_eager(scene_ckpt, frames, boxes)
+    for name, spec in REGISTRY.items():
+        if name == "scene":
+            continue
+        s = spec.build(None, threads=1)
+        runtime = str(getattr(getattr(s, "runtime", None), "name", "torch"))
+        out[name] = _row(_timed_updates({name: s}, frames, boxes)[name], runtime)
     from xen_core.inputs.flow import DISFlow
 
     flow, t = DISFlow(), []
@@ -172,8 +235,7 @@ def offline_throughput(scene_ckpt: Path | None, frames, boxes) -> dict[str, dict
         t0 = time.perf_counter()
         flow.compute(a, b)
         t.append(1e3 * (time.perf_counter() - t0))
-    out["dis_flow"] = {"p50_ms": pct(t, 50), "p99_ms": pct(t, 99), "fps": 1e3 / max(np.mean(t), 1e-9), "frames": len(t),
-                       "runtime": "opencv", "threads": 1}
+    out["dis_flow"] = _row(t, "opencv")
     return out
 
 
