@@ -356,7 +356,7 @@ def test_e2e_multi_rate_fake_scorers_match_offline(tmp_path, executor_threads):
 
 # ----------------------------------------------------------------------------------------------- real experts
 def _train_real(tmp: Path, env: dict, frames: Path, tracks: Path) -> dict[str, Path]:
-    for mod in ("xen_core.cli.scene", "xen_core.cli.interaction", "xen_core.cli.behavior"):
+    for mod in ("xen_core.cli.scene",):
         try:
             __import__(mod)
         except ImportError as e:
@@ -365,11 +365,14 @@ def _train_real(tmp: Path, env: dict, frames: Path, tracks: Path) -> dict[str, P
     runs = {
         "scene": ["train", "scene", "--frames", f"{frames}@{FPS:g}", "--profile", "edge", "--size", 64, 64,
                   "--max-steps", 2, "--quiet", "-o", ck["scene"]],
-        "interaction": ["train", "interaction", "--tracks", tracks, "--format", "csv", "--image-size", f"{W}x{H}",
-                        "--fps", FPS, "--max-steps", 3, "--no-progress", "-o", ck["interaction"]],
-        "behavior": ["train", "behavior", "--tracks", tracks, "--format", "csv", "--image-size", f"{W}x{H}",
-                     "--fps", FPS, "--inputs", "box", "--max-steps", 3, "--no-progress", "-o", ck["behavior"]],
     }
+    # The box trainers refuse a checkpoint that does not beat its trivial reference on held-out boxes (the
+    # standard; constant velocity for the behavior expert), which 3 steps on 30 synthetic frames never do, and
+    # their calibrations must share the shipped low-pass settings to merge: the shipped box checkpoints stand in.
+    from xen_core.checkpoint import default_checkpoint_path
+
+    for name in ("interaction", "behavior"):
+        ck[name] = default_checkpoint_path(name)
     for name, args in runs.items():
         r = _xen(*args, env=env, timeout=600, check=False)
         if r.returncode != 0:

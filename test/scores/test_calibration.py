@@ -214,3 +214,18 @@ def test_calibrate_clips_steady_start_is_stored_and_used(rng, tmp_path):
         back.merged(calibrate_clips(clips, support=DEFAULT_SUPPORT, lowpass=("beh",)))  # zero vs steady low-pass: not one filter
     with pytest.raises(XenError):
         calibrate_clips(clips, support=DEFAULT_SUPPORT, start="warm")
+
+
+def test_merge_checks_the_lowpass_only_between_lowpassed_sides():
+    """A scene calibration (no low-passed column, the trainer's default cutoff) merges with box calibrations of
+    another cutoff and the merged filter is theirs; two low-passed sides must agree; the rates always must."""
+    e = ExpertCalibration(0.0, 1.0, 2.0, "real", 0.95, 100, 0.1, None)
+    scene = Calibration({"ffp": e, "str": e}, lowpass_cutoff=0.2)
+    box = Calibration({"int": e}, lowpass_cutoff=1.0, lowpass_start="steady", lowpass_columns=("int",))
+    for m in (scene.merged(box), box.merged(scene)):
+        assert set(m.experts) == {"ffp", "str", "int"}
+        assert (m.lowpass_cutoff, m.lowpass_start, m.lowpass_columns) == (1.0, "steady", ("int",))
+    with pytest.raises(XenError, match="lowpass_cutoff"):
+        box.merged(Calibration({"beh": e}, lowpass_cutoff=0.2, lowpass_columns=("beh",)))
+    with pytest.raises(XenError, match="fs"):
+        scene.merged(Calibration({"int": e}, fs=20.0, lowpass_columns=("int",)))

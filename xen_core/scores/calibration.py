@@ -268,16 +268,25 @@ class Calibration:
         return float(np.mean([self[n].normalized_threshold for n in names]))
 
     def merged(self, other: "Calibration") -> "Calibration":
-        """A calibration holding both sets of experts (``other`` wins on a clash)."""
-        for attr in ("fs", "lowpass_order", "lowpass_cutoff", "lowpass_start"):
+        """A calibration holding both sets of experts (``other`` wins on a clash).
+
+        The rates must agree. The low-pass settings must agree only where both sides low-passed columns
+        (``lowpass_columns``): a calibration without any (the scene expert's) says nothing about the filter, so
+        it merges with any, and the merged settings are those of the side(s) that have them.
+
+        Raises:
+            XenError: On different rates, or different low-pass settings of two low-passed sides.
+        """
+        attrs = ("fs",) + (("lowpass_order", "lowpass_cutoff", "lowpass_start")
+                           if self.lowpass_columns and other.lowpass_columns else ())
+        for attr in attrs:
             if self.experts and other.experts and getattr(self, attr) != getattr(other, attr):
                 raise XenError(f"cannot merge calibrations with different {attr}: "
                                f"{getattr(self, attr)} vs {getattr(other, attr)}")
-        return Calibration({**self.experts, **other.experts}, other.alpha if other.experts else self.alpha,
-                           other.fs if other.experts else self.fs,
-                           other.lowpass_order if other.experts else self.lowpass_order,
-                           other.lowpass_cutoff if other.experts else self.lowpass_cutoff,
-                           other.lowpass_start if other.experts else self.lowpass_start,
+        rate = other if other.experts else self
+        lp = other if other.lowpass_columns or (not self.lowpass_columns and other.experts) else self
+        return Calibration({**self.experts, **other.experts}, rate.alpha, rate.fs,
+                           lp.lowpass_order, lp.lowpass_cutoff, lp.lowpass_start,
                            tuple(dict.fromkeys((*self.lowpass_columns, *other.lowpass_columns))))
 
     def to_dict(self) -> dict:
