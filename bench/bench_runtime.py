@@ -10,6 +10,9 @@ frame instead of twice; divergence by ``cv2.sepFilter2D`` instead of ``scipy.ndi
 
 Backends are timed round-robin (one call of each in turn), so that the load of this shared machine
 hits all of them alike: compare the ratios (speed-up vs eager torch, same run), not the absolute ms.
+glibc's malloc thresholds are fixed first (``xen_ros.tools.benchmark.fix_malloc_thresholds``; ``--default-malloc``
+keeps glibc's dynamic ones): otherwise eager torch pays a page fault per touched page of each fresh activation,
+depending on what the process freed before, which made it 15-25 % slower here (runs before 2026-12-18 03:40).
 Writes ``bench/results/runtime-<time>.json`` and ``.md``.
 
     python bench/bench_runtime.py                        # edge profile, 60 frames, 1 and 2 threads
@@ -224,7 +227,7 @@ def versions() -> dict[str, str]:
 
 def to_markdown(meta: dict, rows: list[dict]) -> str:
     lines = [f"Scene runtimes, {meta['when']}: {meta['cpu']}, {meta['cpus']} CPU(s), load average "
-             f"{meta['load']}; {meta['frames']}; versions {meta['versions']}.", "",
+             f"{meta['load']}; {meta['frames']}; malloc {meta.get('malloc', 'glibc default')}; versions {meta['versions']}.", "",
              "| profile | threads | stage | runtime | p50 ms | p99 ms | speed-up (p50) vs torch / vs before |",
              "|---|---|---|---|---|---|---|"]
     for r in rows:
@@ -246,7 +249,13 @@ def main() -> None:
     ap.add_argument("--frames", type=int, default=60, help="timed calls per stage and backend")
     ap.add_argument("--threads", nargs="+", type=int, default=[1, 2])
     ap.add_argument("--out", type=Path, default=REPO / "bench" / "results")
+    ap.add_argument("--default-malloc", action="store_true",
+                    help="keep glibc's dynamic malloc thresholds (eager torch then page-faults in its activations)")
     args = ap.parse_args()
+    if not args.default_malloc:
+        from xen_ros.tools.benchmark import fix_malloc_thresholds
+
+        fix_malloc_thresholds()
     torch.set_flush_denormal(True)
     frames, what = load_frames(args.frames + 5)
     rows: list[dict] = []
@@ -256,7 +265,9 @@ def main() -> None:
     meta = {"when": time.strftime("%Y-%m-%d %H:%M:%S UTC", time.gmtime()), "cpu": cpu_name(), "cpus": os.cpu_count(), "load": " ".join(f"{x:.1f}" for x in os.getloadavg()),
             "frames": what, "versions": versions(), "command": "python bench/bench_runtime.py " +
             " ".join(f"--{k} {' '.join(map(str, v)) if isinstance(v, list) else v}" for k, v in
-                     {"profiles": args.profiles, "frames": args.frames, "threads": args.threads}.items())}
+                     {"profiles": args.profiles, "frames": args.frames, "threads": args.threads}.items())
+            + (" --default-malloc" if args.default_malloc else ""),
+            "malloc": "glibc default (dynamic thresholds)" if args.default_malloc else "thresholds fixed"}
     md = to_markdown(meta, rows)
     print(md)
     args.out.mkdir(parents=True, exist_ok=True)
