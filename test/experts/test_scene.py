@@ -550,3 +550,28 @@ def test_scheduled_scores_are_the_full_rate_scores_of_their_frames(rng, period):
         want_ffp = f["ffp"] if t % period == 1 else None
         assert g.get("str") == want_str and g.get("ffp") == want_ffp, (t, g, f)
     assert sum(g.get("str") is not None for g in got) >= 2 and sum(g.get("ffp") is not None for g in got) >= 2
+
+
+def test_update_flushes_subnormals_on_the_thread_that_runs_it():
+    """The FTZ/DAZ flags are per thread: a scorer built on one thread and updated on another (a lifecycle node
+    configured in one executor worker, its frames on another) sets them on the updating thread too."""
+    import threading
+
+    sc = _scorer()
+    seen = {}
+
+    def subnormal_survives() -> float:
+        x = torch.full((4,), 2.0 ** -130, dtype=torch.float32)  # subnormal in float32 (made on this thread)
+        return float((x * 1.5)[0])
+
+    def worker():
+        torch.set_flush_denormal(False)
+        seen["before"] = subnormal_survives()
+        sc.update(Frame(0.0, np.zeros((64, 64, 3), np.uint8), None, 0))
+        seen["after"] = subnormal_survives()
+        torch.set_flush_denormal(False)
+
+    t = threading.Thread(target=worker)
+    t.start()
+    t.join(60)
+    assert seen["before"] > 0 and seen["after"] == 0.0, seen

@@ -44,8 +44,8 @@ class NodeParallelExecutor(Executor):
     Worker threads are created by :meth:`spin_once` in the thread that spins (after the nodes are built), so
     they inherit its floating-point environment (``torch.set_flush_denormal`` of the scene expert: the MXCSR
     flags are per thread and copied to a new thread). Under ``--managed`` the scene expert is configured later,
-    in a callback: the flag is then set on that worker only (subnormals are slow, not wrong: no score changes
-    measurably, ``docs/scene.md`` D-denormal).
+    in a callback on one worker; its ``update`` sets the flag on whichever worker runs it
+    (:func:`~xen_core.experts.scene.scorer.flush_denormals_in_this_thread`).
 
     Args:
         threads: Worker threads (callbacks running at once), >= 1.

@@ -25,6 +25,7 @@ rounding (checked at load and by ``test/test_scene_runtime.py``).
 from __future__ import annotations
 
 import logging
+import threading
 from collections import deque
 from pathlib import Path
 from typing import Any
@@ -43,6 +44,15 @@ from xen_core.errors import XenError
 from xen_core.inputs.frame import Frame
 
 log = logging.getLogger("xen.scene")
+_fp_env = threading.local()
+
+
+def flush_denormals_in_this_thread() -> None:
+    """``torch.set_flush_denormal(True)`` once per thread: the FTZ/DAZ flags (MXCSR) are per thread, and a scorer
+    may be built on one thread and updated on another (a lifecycle node configured in an executor worker)."""
+    if not getattr(_fp_env, "flushed", False):
+        torch.set_flush_denormal(True)
+        _fp_env.flushed = True
 from xen_core.inputs.flow import FlowProvider, FlowStream, _check_rgb, make_flow_provider, resize_flow
 from xen_core.experts.scene.losses import LAMBDA_D, LAMBDA_TV, neg_psnr, str_loss
 from xen_core.experts.scene.model import OFP, SCENE_SIZE, T_FFP, SceneNets, profile_from_config
@@ -271,8 +281,8 @@ class SceneScorer:
                  threads: int | None = None, cache: str | Path | None = None,
                  int8: str | Path | None = None) -> None:
         # Subnormal floats (activations/weights below 1e-38) make CPU convolutions 5-10x slower;
-        # flushing them to zero changes no score measurably. Process-wide torch setting.
-        torch.set_flush_denormal(True)
+        # flushing them to zero changes no score measurably. A per-thread flag: set here and in update().
+        flush_denormals_in_this_thread()
         if threads is not None:
             if int(threads) < 1:
                 raise XenError(f"threads must be >= 1, got {threads}")
@@ -374,6 +384,7 @@ class SceneScorer:
         """
         if frame.image is None:
             raise XenError("the scene expert needs the frame's image")
+        flush_denormals_in_this_thread()  # (also on the thread that updates, where it is not the one that built)
         if not score:
             img, flow = self.features.advance(frame.image, image=self._pending is not None)
             return self.step(img, flow, None)
