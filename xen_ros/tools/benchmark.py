@@ -5,9 +5,9 @@ What it measures, for each scene profile (``edge`` = the shipped checkpoint,
 
 * offline scoring throughput per expert and per baseline (frames per second,
   and p50/p99 ms per ``update``) on 640x480 frames of the bundled clip; first the scene expert on its
-  shipped runtime against eager torch, frame by frame in turn, twice: as the process comes, then with
-  glibc's malloc thresholds fixed (eager torch's best case: :func:`scene_vs_eager`; the rows after it run so
-  too, and do not depend on it);
+  shipped runtime against eager torch in a fresh process, frame by frame in turn, twice: with glibc's malloc
+  defaults (eager torch page-faults in its activations, as a process that runs only it does), then with the
+  malloc thresholds fixed (eager torch's best case: :func:`scene_vs_eager`);
 * the graph, as ``xen run`` starts it, fed live by a driver process at 10 Hz
   and 30 Hz (640x480 ``rgb8`` images + box clouds, wall-clock stamps): the
   end-to-end latency from the image stamp to ``/anomaly_score`` arriving at
@@ -191,11 +191,11 @@ def _row(ms: list[float], runtime: str, **extra: Any) -> dict[str, Any]:
 def scene_vs_eager(scene_ckpt: Path | None, frames, boxes, passes: int = 2) -> dict[str, dict[str, Any]]:
     """The scene expert on its shipped runtime against eager torch, in one process, frame by frame in turn.
 
-    Measured twice: first as the process comes (glibc's default, dynamic mmap threshold: eager torch pays a
-    page fault per touched page of each fresh activation), then with fixed malloc thresholds
-    (:func:`fix_malloc_thresholds`: eager torch's best case here; the shipped runtime barely changes). Both
-    ratios are reported; the second is the stricter. Run before any other scorer of the bench, so that the
-    first is the state of a process that scores the scene and nothing else.
+    Measured twice: first as the process comes (glibc's default, dynamic mmap threshold: in a process that has
+    freed nothing large yet, eager torch pays a page fault per touched page of each fresh activation, as a node
+    running ``runtime: torch`` does), then with fixed malloc thresholds (:func:`fix_malloc_thresholds`: eager
+    torch's best case; the shipped runtime barely changes). Both ratios are reported; the second is the stricter.
+    Call it in a fresh process (:func:`scene_vs_eager_fresh`): the first state depends on what the process did.
     """
     from xen_core.experts import REGISTRY
 
@@ -204,7 +204,7 @@ def scene_vs_eager(scene_ckpt: Path | None, frames, boxes, passes: int = 2) -> d
                                                                                                   runtime="torch")}
     runtime = str(getattr(getattr(pair["shipped"], "runtime", None), "name", "torch"))
     out: dict[str, dict[str, Any]] = {}
-    for label, fixed in (("", False), (", malloc thresholds fixed", True)):
+    for label, fixed in ((", glibc malloc defaults", False), (", malloc thresholds fixed", True)):
         if fixed and not fix_malloc_thresholds():
             break
         ms = _timed_updates(pair, frames, boxes, passes)
@@ -216,12 +216,27 @@ def scene_vs_eager(scene_ckpt: Path | None, frames, boxes, passes: int = 2) -> d
     return out
 
 
+def scene_vs_eager_fresh(scene_ckpt: Path | None, n_frames: int = 60, timeout: float = 1800.0) -> dict[str, Any]:
+    """:func:`scene_vs_eager` in a fresh Python process (the bench's own process has built and freed every model
+    for the parameter counts, which puts eager torch's allocator in its fast state), on :func:`demo_frames`."""
+    code = ("import json, sys\n"
+            "from xen_ros.tools.benchmark import demo_frames, scene_vs_eager\n"
+            "f, b = demo_frames(int(sys.argv[2]))\n"
+            "print('XEN-BENCH-JSON ' + json.dumps(scene_vs_eager(sys.argv[1] or None, f, b)))\n")
+    r = subprocess.run([sys.executable, "-c", code, str(scene_ckpt or ""), str(n_frames)], capture_output=True,
+                       text=True, timeout=timeout)
+    line = next((ln for ln in r.stdout.splitlines()[::-1] if ln.startswith("XEN-BENCH-JSON ")), None)
+    if r.returncode != 0 or line is None:
+        raise XenError(f"the scene-vs-eager timing process failed ({r.returncode}): {r.stderr.strip()[-800:]}")
+    return json.loads(line.split(" ", 1)[1])
+
+
 def offline_throughput(scene_ckpt: Path | None, frames, boxes) -> dict[str, dict[str, float]]:
     """Time each registry entry's streaming ``update(frame)`` (experts and baselines) on the same frames; the
-    scene expert against eager torch first (:func:`scene_vs_eager`)."""
+    scene expert against eager torch in a fresh process first (:func:`scene_vs_eager_fresh`)."""
     from xen_core.experts import REGISTRY
 
-    out = scene_vs_eager(scene_ckpt, frames, boxes)
+    out = scene_vs_eager_fresh(scene_ckpt, len(frames))
     for name, spec in REGISTRY.items():
         if name == "scene":
             continue
