@@ -620,7 +620,8 @@ def markdown(report: dict[str, Any]) -> str:
         lines += ["", f"### Profile `{prof}`", "", "Offline scoring (one process, 640x480):", "",
                   "| stage | runtime | threads | p50 ms | p99 ms | frames/s |", "|---|---|---|---|---|---|"]
         for k, v in e["offline"].items():
-            lines.append(f"| {k} | {v.get('runtime', '-')} | {v.get('threads', '-')} | {_f(v['p50_ms'])} | "
+            lines.append(f"| {k} | {v.get('runtime', '-')} | {v.get('threads', '-')} | "
+                         f"{_f(v['p50_ms'], 2 if 'speed-up' in k else 1)} | "
                          f"{_f(v['p99_ms'])} | {_f(v['fps'])} |")
         lines += ["", "Graph (live 640x480 input, model rate 10 Hz; 'fresh' = every fused column has a fresh score,"
                       " a slow expert's stays fresh for its period; warm-up = the fused frames before the first with"
