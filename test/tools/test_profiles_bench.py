@@ -162,3 +162,15 @@ def test_fixed_malloc_thresholds_take_effect_on_glibc():
     r = subprocess.run([sys.executable, "-c", "from xen_ros.tools.benchmark import fix_malloc_thresholds as f; "
                         "print(f(64 << 20))"], capture_output=True, text=True, timeout=120, cwd=REPO)
     assert r.stdout.strip().splitlines()[-1] == "True", r.stderr[-2000:]
+
+
+def test_bench_plots_the_latency_of_every_graph_row(tmp_path):
+    from xen_ros.tools import benchmark
+
+    g = {"mode": "one process per node", "input": "video + boxes", "rate_hz": 10.0, "latency_ms": [40.0, 50.0, 61.0],
+         "all_fresh_fraction": 0.975}
+    report = {"time": "now", "load_start": {"per_core": 0.3}, "profiles": {"edge": {"graph": [g]}}}
+    assert benchmark.plot_latency(report, tmp_path / "lat.png")
+    assert (tmp_path / "lat.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert not benchmark.plot_latency({"time": "now", "profiles": {"edge": {"graph": []}}}, tmp_path / "none.png")
+    assert not (tmp_path / "none.png").exists()

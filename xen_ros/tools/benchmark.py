@@ -40,7 +40,8 @@ start when the 1-minute load average is above :data:`LOAD_LIMIT_PER_CORE` per co
 every results file.
 
 Everything is reported as percentiles and ratios of one run; nothing here
-asserts a time. Results go to ``bench/results/<stamp>.json`` and ``.md``.
+asserts a time. Results go to ``bench/results/<stamp>.json`` and ``.md``, and the latency distribution of every graph
+row to ``<stamp>.png`` (:func:`plot_latency`).
 """
 from __future__ import annotations
 
@@ -576,7 +577,42 @@ def run_bench(profiles=("edge", "paper"), rates=(10.0, 30.0), duration: float = 
     md = markdown(report)
     (out_dir / f"{stamp}.md").write_text(md)
     report["files"] = [str(out_dir / f"{stamp}.json"), str(out_dir / f"{stamp}.md")]
+    if plot_latency(report, out_dir / f"{stamp}.png"):
+        report["files"].append(str(out_dir / f"{stamp}.png"))
     return report
+
+
+def plot_latency(report: dict[str, Any], path: Path, target_ms: float = 200.0) -> bool:
+    """The end-to-end latency of every graph row as a distribution (empirical CDF, image stamp ->
+    ``/anomaly_score``), with the issue-18 target and each row's share of fused frames fresh from every expert.
+    Returns False when there is no graph row."""
+    rows = [(prof, g) for prof, e in report["profiles"].items() for g in e["graph"] if g.get("latency_ms")]
+    if not rows:
+        return False
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for prof, g in rows:
+        lat = np.sort(np.asarray(g["latency_ms"], float))
+        ax.step(lat, np.arange(1, len(lat) + 1) / len(lat), where="post",
+                label=f"{prof}, {g['mode']}, {g['input']}, {g['rate_hz']:g} Hz: p99 {pct(lat, 99):.0f} ms, "
+                      f"{100 * g.get('all_fresh_fraction', 0):.1f} % fresh")
+    ax.axvline(target_ms, color="k", ls="--", lw=1, label=f"target p99 {target_ms:g} ms")
+    ax.set_xlabel("end-to-end latency, image stamp -> /anomaly_score (ms)")
+    ax.set_ylabel("fraction of fused frames")
+    ax.set_ylim(0, 1.01)
+    ax.grid(alpha=0.3)
+    ls = report.get("load_start") or {}
+    ax.set_title(f"xen bench {report['time']}, load {ls.get('per_core', float('nan')):.2f} per core at the start",
+                 fontsize=9)
+    ax.legend(fontsize=7, loc="lower right")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return True
 
 
 def _f(v: float, nd: int = 1) -> str:
