@@ -401,6 +401,10 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
         threads0 = {n: _thread_cpu(p) for n, p in pids.items()}
         h, w = FRAME_SIZE
         period, k, published, stamps = 1.0 / rate_hz, 0, 0, []
+        from tqdm import tqdm
+
+        bar = tqdm(total=int(round(duration * rate_hz)), desc="  live input", unit="frame", mininterval=1.0,
+                   leave=False, disable=not sys.stderr.isatty())
         t_start = time.monotonic()
         wall0 = time.time()
         while time.monotonic() - t_start < duration:
@@ -418,6 +422,8 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
             stamps.append(ns)
             published += 1
             k += 1
+            bar.update(1)
+        bar.close()
         # CPU % is per second of input: the CPU seconds of the whole run (the feed and the drain after it) over
         # the feed's duration, the share of a core a node needs at this input rate (rows before 2026-12-18 01:20
         # divided by the feed + the 5 s drain: 0.8x these for a 20 s feed)
