@@ -110,6 +110,7 @@ def test_edge2_sets_two_executor_threads_and_xen_run_checks_the_option():
     from xen_ros.tools.profiles import get_profile
 
     assert get_profile("edge2").executor_threads == 2
+    assert get_profile("edge2").threads_for(tracker=False) == 2 and get_profile("edge2").threads_for(tracker=True) == 3
 
     def ns(**kw):
         base = dict(single_process=True, no_restart=False, executor_threads=None, restart_delay=1.0,

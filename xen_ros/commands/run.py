@@ -46,7 +46,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--executor-threads", type=int, default=None, metavar="N",
                    help="with --single-process: callbacks running at once, at most one per node (each node's "
                         "frames stay in order; the networks release the GIL). 1: one single-threaded executor. "
-                        "Default: the profile's (edge2: 2), else 1")
+                        "Default: the profile's (edge2: 2, with --tracker 3), else 1")
     p.add_argument("--managed", action="store_true",
                    help="leave the lifecycle nodes unconfigured (autostart:=false) for an external lifecycle "
                         "manager; by default every node configures and activates itself")
@@ -126,7 +126,7 @@ def run(args: argparse.Namespace) -> int:
         if executor_threads is None:
             from xen_ros.tools.profiles import get_profile
 
-            executor_threads = get_profile(args.profile).executor_threads
+            executor_threads = get_profile(args.profile).threads_for(args.tracker)
         if args.single_process:  # this process runs the nodes: its pools are sized from here on
             for k, v in env.items():
                 os.environ.setdefault(k, v)

@@ -317,7 +317,7 @@ def _children(pid: int) -> dict[str, int]:
 
 def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env: dict[str, str],
               startup: float = 90.0, single: bool = False, run_profile: str | None = None,
-              tracker: bool = False) -> dict[str, Any]:
+              tracker: bool = False, executor_threads: int | None = None) -> dict[str, Any]:
     """Start the graph (``single``: ``xen run --single-process``; ``run_profile``: ``--profile``; ``tracker``:
     ``--tracker``, fed images only), feed it live at ``rate_hz`` for ``duration`` s, and measure."""
     import rclpy
@@ -332,6 +332,7 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
     log = tempfile.NamedTemporaryFile("w", prefix="xen-bench-graph-", suffix=".log", delete=False)
     graph = subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "run", "--params", str(params),
                               *(["--single-process"] if single else ["--no-restart"]),
+                              *(["--executor-threads", str(executor_threads)] if single and executor_threads else []),
                               *(["--profile", run_profile] if run_profile else []), *(["--tracker"] if tracker else [])],
                              env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
     rclpy.init()

@@ -12,7 +12,10 @@ thread that sleeps when idle (``OMP_WAIT_POLICY=PASSIVE``, ``KMP_BLOCKTIME=0``: 
 burn the core of a computing one), and a fusion that waits for an expert at most its declared period
 (``period_wait: 1``), so the fused stream keeps the model rate with bounded latency. With ``xen run
 --single-process`` it runs the nodes on 2 executor threads (``executor_threads``), one callback per node at a
-time: two nodes compute at once, each on its one intra-op thread, which is the two cores.
+time: two nodes compute at once, each on its one intra-op thread, which is the two cores. With ``--tracker``, 3
+(``executor_threads_tracker``): one per node that computes for tens of milliseconds a frame (the scene expert, the
+tracker) and one for the light ones (the box experts, the fusion), which otherwise wait for a heavy node to free
+a thread (measured: ``docs/runtime.md``, "three executor threads with the tracker").
 """
 from __future__ import annotations
 
@@ -38,6 +41,7 @@ class Profile:
         params: ``{node: {parameter: value}}`` merged over the params file.
         executor_threads: Callbacks running at once in ``xen run --single-process`` (one per node at most);
             ``--executor-threads`` overrides it.
+        executor_threads_tracker: The same with ``--tracker`` (None: ``executor_threads``).
     """
 
     name: str
@@ -45,6 +49,11 @@ class Profile:
     env: dict[str, str] = field(default_factory=dict)
     params: dict[str, dict[str, Any]] = field(default_factory=dict)
     executor_threads: int = 1
+    executor_threads_tracker: int | None = None
+
+    def threads_for(self, tracker: bool) -> int:
+        """The executor threads of a single-process graph with or without the tracker node."""
+        return self.executor_threads_tracker if tracker and self.executor_threads_tracker else self.executor_threads
 
 
 _ONE_THREAD = {"OMP_NUM_THREADS": "1", "OMP_WAIT_POLICY": "PASSIVE", "KMP_BLOCKTIME": "0", "MKL_NUM_THREADS": "1",
@@ -56,7 +65,7 @@ PROFILES: dict[str, Profile] = {p.name: p for p in (
             dict(_ONE_THREAD),
             {"scene_expert": {"threads": 1, "runtime": "auto"}, "interaction_expert": {"threads": 1},
              "behavior_expert": {"threads": 1}, "tracker": {"threads": 1, "runtime": "auto"}, "fusion": {"period_wait": 1.0}},
-            executor_threads=2),
+            executor_threads=2, executor_threads_tracker=3),
 )}
 
 
