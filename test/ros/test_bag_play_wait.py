@@ -3,7 +3,9 @@
 The ``tracks`` topic is read by two experts (interaction and behavior). Waiting for "a subscriber" let the
 replay start when only one of them was matched: the other lost the first box message (reliable QoS delivers
 only to matched readers). :func:`xen_ros.tools.bag_play.wait_for_subscribers` waits for as many as expected
-and as many as the ROS graph knows.
+and as many as the ROS graph knows. The graph itself may know only the first reader when the wait starts (a
+fresh-clone CI run, wave 3: the behavior expert's scores started one frame late), so a lockstep replay also
+expects one subscriber per expert that is up on each of its input topics (:func:`expert_subscribers`).
 """
 from __future__ import annotations
 
@@ -15,7 +17,7 @@ pytest.importorskip("rclpy")
 
 from xen_core.errors import XenError
 from xen_ros.commands.bag import parse_subscribers
-from xen_ros.tools.bag_play import wait_for_subscribers
+from xen_ros.tools.bag_play import expert_subscribers, wait_for_subscribers
 
 
 class FakePub:
@@ -88,3 +90,15 @@ def test_real_graph_two_subscriptions():
         assert pub.get_subscription_count() == 2
     finally:
         rclpy.shutdown(context=ctx)
+
+
+def test_lockstep_expects_one_subscriber_per_expert_on_its_inputs():
+    from xen_core.experts import fused_experts, get
+
+    assert expert_subscribers(fused_experts()) == {"/tracks": 2}
+    assert expert_subscribers([get("scene")]) == {}
+    # the graph knows one reader of /tracks, the experts say two: the wait goes on for the second
+    pub = FakePub(final=2, step=3)
+    assert wait_for_subscribers(FakeNode({"/tracks": 1}), {"/tracks": pub}, timeout=5.0,
+                                expected=expert_subscribers(fused_experts()), poll=0.001) == {}
+    assert pub.calls >= 6

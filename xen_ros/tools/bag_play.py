@@ -53,7 +53,9 @@ def play(bag: str | Path, rate: float = 1.0, clock: bool = False, loop: bool = F
             at least ``subscribers[topic]`` (default 1) and at least as many as the ROS graph knows of
             (``count_subscribers``: a topic read by two experts, ``tracks``, waits for both, not the
             first). With ``lockstep`` the wait comes after every expert is up (its calibration received),
-            so that the graph knows all their subscriptions.
+            so that the graph knows all their subscriptions, and each box expert that is up counts as one
+            subscriber of the tracks (:func:`expert_subscribers`); a lockstep replay always waits (10 s unless
+            given).
         clock_hz: ``/clock`` rate between messages.
         qos_depth: History depth of the (reliable) publishers.
         boxes_type: ``pointcloud2`` (default): ``vision_msgs/Detection2DArray`` topics of the bag are
@@ -133,8 +135,13 @@ def play(bag: str | Path, rate: float = 1.0, clock: bool = False, loop: bool = F
             raise XenError(f"--subscribers: topic(s) {','.join(unknown)} not played from {bag}")
         gate = None
         if lockstep:  # the experts first: once each is up, the graph knows all its subscriptions
-            gate = _lockstep_gate(node, state_topic, lockstep_timeout, lockstep_experts)
-        short = wait_for_subscribers(node, by_topic, wait_subscribers, expected)
+            gate, up = _lockstep_gate(node, state_topic, lockstep_timeout, lockstep_experts)
+            for topic, n in expert_subscribers(up).items():  # and each one's input subscriptions are waited for
+                if topic in by_topic:
+                    expected[topic] = max(expected.get(topic, 0), n)
+        # lockstep: a first frame lost to an expert shifts its history, so it always waits (10 s unless given)
+        short = wait_for_subscribers(node, by_topic, wait_subscribers if wait_subscribers > 0 or not lockstep
+                                     else LOCKSTEP_SUBSCRIBER_WAIT, expected)
         if short:
             print("xen bag play: still waiting for subscribers after the wait: "
                   + ", ".join(f"{t} {have}/{need}" for t, (have, need) in sorted(short.items()))
@@ -195,8 +202,27 @@ def play(bag: str | Path, rate: float = 1.0, clock: bool = False, loop: bool = F
     return published
 
 
-def _lockstep_gate(node: Any, state_topic: str, timeout: float, experts: str | None) -> LockstepGate:
-    """The lockstep gate, after every expected expert is up (its calibration published)."""
+#: Seconds a lockstep replay waits for the experts' input subscriptions when ``wait_subscribers`` is not given.
+LOCKSTEP_SUBSCRIBER_WAIT = 10.0
+
+
+def expert_subscribers(experts: Sequence[Any]) -> dict[str, int]:
+    """``{topic: n}``: the subscriptions the ``experts`` (registry entries) surely make on the default input
+    topics (:data:`xen_ros.tools.bag_common.DEFAULT_TOPICS`): one on the tracks per box expert (every box expert
+    reads them, whatever its checkpoint). A lockstep replay waits for them: ``tracks`` has two readers, the graph
+    may know only the first when the wait starts, and a first frame lost to the second shifts its history, and
+    then its scores. The camera's readers depend on the checkpoints (a behavior checkpoint may read images too):
+    it waits for the graph's count, at least one.
+    """
+    from xen_ros.tools.bag_common import DEFAULT_TOPICS
+
+    n = sum("boxes" in spec.inputs for spec in experts)
+    return {DEFAULT_TOPICS["boxes"]: n} if n else {}
+
+
+def _lockstep_gate(node: Any, state_topic: str, timeout: float, experts: str | None) -> tuple[LockstepGate, list]:
+    """The lockstep gate, after every expected expert is up (its calibration published), and the experts that
+    are up."""
     import rclpy
 
     from xen_core.experts import parse_expert_names
@@ -211,11 +237,12 @@ def _lockstep_gate(node: Any, state_topic: str, timeout: float, experts: str | N
         return stamp if state.get("fused", True) else None
 
     gate = LockstepGate(node, state_topic, fused_stamp, timeout=timeout)
-    late = gate.wait_ready(parse_expert_names(experts), lambda s: rclpy.spin_once(node, timeout_sec=s))
+    specs = parse_expert_names(experts)
+    late = gate.wait_ready(specs, lambda s: rclpy.spin_once(node, timeout_sec=s))
     if late:
         print(f"xen bag play: lockstep: no calibration from {', '.join(late)} yet; playing anyway",
               file=sys.stderr, flush=True)
-    return gate
+    return gate, [s for s in specs if s.name not in late]
 
 
 class _Stop(Exception):
