@@ -136,7 +136,7 @@ def play(bag: str | Path, rate: float = 1.0, clock: bool = False, loop: bool = F
         gate = None
         if lockstep:  # the experts first: once each is up, the graph knows all its subscriptions
             gate, up = _lockstep_gate(node, state_topic, lockstep_timeout, lockstep_experts)
-            for topic, n in expert_subscribers(up).items():  # and each one's input subscriptions are waited for
+            for topic, n in expert_subscribers(up).items():  # and the tracks readers of the box experts up
                 if topic in by_topic:
                     expected[topic] = max(expected.get(topic, 0), n)
         # lockstep: a first frame lost to an expert shifts its history, so it always waits (10 s unless given)

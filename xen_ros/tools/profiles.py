@@ -61,7 +61,7 @@ _ONE_THREAD = {"OMP_NUM_THREADS": "1", "OMP_WAIT_POLICY": "PASSIVE", "KMP_BLOCKT
 
 PROFILES: dict[str, Profile] = {p.name: p for p in (
     Profile("edge2", "2-core CPU: one sleeping intra-op thread per node, fusion waits at most an expert's period, "
-                     "single process on 2 executor threads",
+                     "single process on 2 executor threads (3 with the tracker)",
             dict(_ONE_THREAD),
             {"scene_expert": {"threads": 1, "runtime": "auto"}, "interaction_expert": {"threads": 1},
              "behavior_expert": {"threads": 1}, "tracker": {"threads": 1, "runtime": "auto"}, "fusion": {"period_wait": 1.0}},
