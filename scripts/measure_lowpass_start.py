@@ -17,7 +17,7 @@ import numpy as np
 from xen_core.experts import DEFAULT_SUPPORT
 
 from xen_core import MODEL_RATE_HZ
-from xen_core.eval.recalibrate import lowpass_columns
+from xen_core.experts import LOWPASS_COLUMNS
 from xen_core.scores.calibration import calibrate_clips
 from xen_core.scores.io import read_scores_csv
 from xen_core.scores.lowpass import LOWPASS_STARTS, smooth_clip
@@ -55,7 +55,7 @@ def main() -> int:
                 clips[k].columns.update(c.columns)
             else:
                 clips[k] = c
-    for column in lowpass_columns():
+    for column in LOWPASS_COLUMNS:
         if not any(column in c.columns for c in clips.values()):
             continue
         for start, m in measure(clips, column, args.head).items():

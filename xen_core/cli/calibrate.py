@@ -151,7 +151,7 @@ def scores_from_bags(bags: list[str], args: argparse.Namespace) -> dict:
 
 
 def run(args: argparse.Namespace) -> int:
-    from xen_core.eval.recalibrate import lowpass_columns, score_columns
+    from xen_core.experts import LOWPASS_COLUMNS, SCORE_COLUMNS
     from xen_core.scores.calibration import calibrate_clips, fraction_above
     from xen_core.scores.io import read_scores_csv
 
@@ -162,7 +162,7 @@ def run(args: argparse.Namespace) -> int:
     support = parse_support(args.support)
     clips: dict[str, Any]
     if args.scores:
-        clips = read_scores_csv(args.scores, any_of=score_columns())
+        clips = read_scores_csv(args.scores, any_of=SCORE_COLUMNS)
     elif args.clips:
         from xen_core.eval.recalibrate import normal_clips
 
@@ -174,11 +174,11 @@ def run(args: argparse.Namespace) -> int:
     if args.save_scores:
         from xen_core.scores.io import write_scores_csv
 
-        cols = [c for c in score_columns() if any(c in v.columns for v in clips.values())]
+        cols = [c for c in SCORE_COLUMNS if any(c in v.columns for v in clips.values())]
         write_scores_csv(args.save_scores, clips, cols)
     cal = calibrate_clips(clips, alpha=args.alpha, fs=args.fps, support={**DEFAULT_SUPPORT, **support},
                           start=args.lowpass_start,
-                          lowpass=lowpass_columns())
+                          lowpass=LOWPASS_COLUMNS)
     cal.save(args.output)
     frac = fraction_above(clips, cal)
     print(json.dumps({k: {"mean": round(v.mean, 6), "std": round(v.std, 6), "threshold": round(v.threshold, 6),

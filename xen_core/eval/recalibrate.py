@@ -33,7 +33,7 @@ from xen_core.experts import DEFAULT_SUPPORT
 
 from xen_core import MODEL_RATE_HZ
 from xen_core.errors import XenError
-from xen_core.experts import LOWPASS_COLUMNS, REGISTRY, get
+from xen_core.experts import LOWPASS_COLUMNS, get
 from xen_core.scores.calibration import DEFAULT_ALPHA, Calibration, calibrate_clips
 from xen_core.scores.io import ClipScores
 
@@ -72,19 +72,9 @@ def calibration_data(ck, root: Path | None = None) -> list[dict[str, Any]]:
     return [dict(e) for e in data]
 
 
-def score_columns() -> list[str]:
-    """Every score column of the registry (experts, baselines, references), in registry order."""
-    return [c for s in REGISTRY.values() for c in s.columns]
-
-
-def lowpass_columns() -> list[str]:
-    """The registry's low-passed score columns (``ExpertSpec.lowpass``: ``int``, ``beh``)."""
-    return list(LOWPASS_COLUMNS)
-
-
 def calibrate_scores(clips: Mapping[str, ClipScores], **kwargs: Any) -> Calibration:
     """:func:`~xen_core.scores.calibration.calibrate_clips` with the registry's low-pass columns."""
-    return calibrate_clips(clips, support=DEFAULT_SUPPORT, lowpass=lowpass_columns(), **kwargs)
+    return calibrate_clips(clips, support=DEFAULT_SUPPORT, lowpass=LOWPASS_COLUMNS, **kwargs)
 
 
 def _scorer(ck):

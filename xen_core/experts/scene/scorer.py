@@ -42,6 +42,10 @@ from xen_core.checkpoint import Checkpoint, resolve_checkpoint
 from xen_core.inputs.depth import DepthProvider, make_depth_provider
 from xen_core.errors import XenError
 from xen_core.inputs.frame import Frame
+from xen_core.inputs.flow import FlowProvider, FlowStream, _check_rgb, make_flow_provider, resize_flow
+from xen_core.experts.scene.losses import LAMBDA_D, LAMBDA_TV, neg_psnr, str_loss
+from xen_core.experts.scene.model import OFP, SCENE_SIZE, T_FFP, SceneNets, profile_from_config
+from xen_core.runtime import Runtime, compile_module, load_int8, resolve_runtime
 
 log = logging.getLogger("xen.scene")
 _fp_env = threading.local()
@@ -53,13 +57,12 @@ def flush_denormals_in_this_thread() -> None:
     if not getattr(_fp_env, "flushed", False):
         torch.set_flush_denormal(True)
         _fp_env.flushed = True
-from xen_core.inputs.flow import FlowProvider, FlowStream, _check_rgb, make_flow_provider, resize_flow
-from xen_core.experts.scene.losses import LAMBDA_D, LAMBDA_TV, neg_psnr, str_loss
-from xen_core.experts.scene.model import OFP, SCENE_SIZE, T_FFP, SceneNets, profile_from_config
-from xen_core.runtime import Runtime, compile_module, load_int8, resolve_runtime
+
 
 #: Precisions of :meth:`SceneScorer.from_checkpoint`.
 PRECISIONS = ("auto", "f32", "int8")
+
+
 def int8_path(checkpoint: str | Path) -> Path:
     """The INT8 OpenVINO IR that belongs to a scene checkpoint: ``scene.pt`` -> ``scene.int8.xml`` (same folder)."""
     p = Path(checkpoint)
