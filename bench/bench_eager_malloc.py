@@ -18,25 +18,15 @@ from __future__ import annotations
 import gc
 import subprocess
 import sys
-import time
 
 import numpy as np
 
 
 def passes(scorer, frames, boxes, n: int = 5) -> list[float]:
-    from xen_core import MODEL_RATE_HZ
-    from xen_core.inputs.frame import Frame
+    """p50 ms of ``n`` passes over the frames (``xen bench``'s timing loop, one scorer)."""
+    from xen_ros.tools.benchmark import _timed_updates
 
-    out = []
-    for _ in range(n):
-        scorer.reset()
-        ms = []
-        for k, (rgb, b) in enumerate(zip(frames, boxes)):
-            t0 = time.perf_counter()
-            scorer.update(Frame(k / MODEL_RATE_HZ, rgb, b, k))
-            ms.append(1e3 * (time.perf_counter() - t0))
-        out.append(round(float(np.median(ms[2:])), 1))
-    return out
+    return [round(float(np.median(_timed_updates({"s": scorer}, frames, boxes)["s"])), 1) for _ in range(n)]
 
 
 def minflt() -> int:
