@@ -32,11 +32,12 @@ def _launcher(tmp: Path, nodes, **kw) -> tuple[Launcher, io.StringIO, io.StringI
     return Launcher(params, nodes=nodes, out=out, err=err, **kw), out, err
 
 
-def _poll(cond, timeout: float = 60.0) -> None:
+def _poll(cond, timeout: float = 60.0, what=None) -> None:
+    """Wait for ``cond``; ``what()``: the state to show when it is not reached."""
     t_end = time.monotonic() + timeout
     while not cond():
         if time.monotonic() > t_end:
-            raise AssertionError("condition not reached")
+            raise AssertionError("condition not reached" + (f": {what()}" if what else ""))
         time.sleep(0.02)
 
 
@@ -316,7 +317,8 @@ def test_no_node_outlives_the_launcher(tmp_path, sig):
     t = threading.Thread(target=lambda: lines.extend(iter(proc.stdout.readline, "")), daemon=True)
     t.start()
     try:
-        _poll(lambda: sum("node up" in ln for ln in lines) == 3, 60.0)
+        _poll(lambda: sum("node up" in ln for ln in lines) == 3, 60.0,
+              what=lambda: f"launcher alive: {proc.poll() is None}; its output: {lines[-40:]}")
         pids = [int(m) for ln in lines for m in re.findall(r"started \w+ \(pid (\d+)\)", ln)]
         assert len(pids) == 3
         os.kill(proc.pid, getattr(signal, sig))
