@@ -23,7 +23,7 @@ from typing import Callable, NoReturn, Sequence
 from xen_core.errors import XenError
 
 #: Top-level commands of xen_core, in ``--help`` order.
-CORE_COMMANDS = ["calibrate", "calibration", "fuse", "metrics", "classify", "evaluate", "track", "info"]
+CORE_COMMANDS = ["calibrate", "calibration", "fuse", "metrics", "classify", "evaluate", "crossval", "track", "info"]
 
 
 def set_threads(n: int) -> None:

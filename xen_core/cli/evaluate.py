@@ -52,6 +52,13 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                         "their last float32 bits; --threads K equals --workers N --worker-threads K bit for bit, and "
                         "on the 2-core target --threads 2 equals --threads 1 (docs/scale.md)")
     add_scale_arguments(p, resume=True)
+    p.add_argument("--cross-validate", choices=("camera",), default=None,
+                   help="camera: also write the camera-grouped cross-validation (crossval.md: each clip scored "
+                        "with normalisation, cut-off and τ fitted on the other cameras' clips; needs each clip's "
+                        "meta.json 'camera'); the fold work runs on the --workers pool")
+    from xen_core.cli.crossval import add_crossval_arguments
+
+    add_crossval_arguments(p)
     p.set_defaults(func=run)
 
 
@@ -118,6 +125,11 @@ def run(args: argparse.Namespace) -> int:
         report = write_report(Path(args.output), raw, labels, cal, variants, starts, operating_point=op,
                               title=f"xen evaluation: {Path(args.dataset).name} ({args.format})",
                               fps={c.name: c.fps for c in clips}, map_fn=pool.map if pool else None)
+        if args.cross_validate:
+            from xen_core.cli.crossval import config_from_args, write
+
+            write(Path(args.output), raw, [c for c in clips if c.name in raw], config_from_args(args), args.headline,
+                  map_fn=pool.map if pool else None)
         t3 = time.perf_counter()
     t4 = time.perf_counter()
     report["timing"] = {"frames_scored": n_frames, "seconds": dt, "seconds_per_1000_frames": 1000 * dt / max(n_frames, 1),
@@ -132,6 +144,8 @@ def run(args: argparse.Namespace) -> int:
 
     (Path(args.output) / "report.json").write_text(json.dumps(report, indent=2) + "\n")
     print((Path(args.output) / "report.md").read_text())
+    if args.cross_validate:
+        print((Path(args.output) / "crossval.md").read_text())
     print(f"scored {n_frames} frames of {len(run.scored)} clip(s) in {dt:.1f} s "
           f"({1000 * dt / max(n_frames, 1):.0f} s per 1000 frames)"
           + (f", {len(run.cached)} read back" if run.cached else "") + f"; wrote {args.output}")

@@ -17,8 +17,8 @@ the paper's codes (Table 1) with ``-N`` for non-ego.
 file number is the frame number) or one video file, an optional
 ``tracks.csv`` (pixels of the stored frames), and either ``labels.csv``
 (``clip,frame,label[,category][,ego]``) or ``meta.json`` with
-``{"anomaly_start": A, "anomaly_end": B, "fps": F, "category": "VO"}`` (end
-exclusive). The DAD clips in ``../shared/data/dad`` follow this format
+``{"anomaly_start": A, "anomaly_end": B, "fps": F, "category": "VO", "camera": "dad_000478"}`` (end
+exclusive; ``camera`` groups clips for camera-grouped cross-validation, ``xen evaluate --cross-validate``). The DAD clips in ``../shared/data/dad`` follow this format
 (20 fps; the accident at frame 90).
 """
 from __future__ import annotations
@@ -59,6 +59,8 @@ class EvalClip:
     labels: ClipLabels
     tracks: Path | None = None
     annotation: Path | None = None
+    camera: str | None = None
+    source: str | None = None
 
 
 def dota_code(anomaly_class: str) -> str:
@@ -182,7 +184,8 @@ def load_clips(root: str | Path, fps: float | None = None) -> list[EvalClip]:
         else:
             raise XenError(f"{d}: needs labels.csv or meta.json with anomaly_start and anomaly_end")
         tracks = d / "tracks.csv"
-        clips.append(EvalClip(d.name, src, clip_fps, labels, tracks if tracks.is_file() else None))
+        clips.append(EvalClip(d.name, src, clip_fps, labels, tracks if tracks.is_file() else None,
+                              camera=meta.get("camera"), source=meta.get("source")))
     if not clips:
         raise XenError(f"{root}: no clip folders")
     return clips

@@ -170,6 +170,14 @@ REGISTRY: dict[str, ExpertSpec] = {
                    about="FOL-Ensemble: the mean of AnoPred's error map averaged with a Gaussian map of FOL's "
                          "object scores (empty for the first 4 frames). Give --tracks (without, no object is "
                          "scored)."),
+        ExpertSpec("looming", ("loom",), ("boxes",), "xen_core.experts.cues.looming:LoomingScorer", "looming.pt",
+                   fused=False, support=("nonnegative",), colours=("tab:red",),
+                   about="looming: 1/TTC (s^-1), the largest scale rate of the tracked boxes ahead (weight-free; "
+                         "0 without a box ahead)."),
+        ExpertSpec("egomotion", ("jolt",), ("image",), "xen_core.experts.cues.egomotion:EgoMotionScorer",
+                   "egomotion.pt", fused=False, support=("positive",), colours=("tab:gray",),
+                   about="ego motion: the jolt of the camera's global motion (similarity fit to the DIS flow), "
+                         "from the 3rd frame (weight-free)."),
         ExpertSpec("cv_box", ("cv_box",), ("boxes",), "xen_core.eval.events:ConstantVelocityScorer", "",
                    fused=False, reference=True, colours=("tab:gray",),
                    about="the constant-velocity box reference of the evaluation report (no weights, no "
@@ -184,7 +192,8 @@ def fused_experts() -> list[ExpertSpec]:
 
 
 def baselines() -> list[ExpertSpec]:
-    """The paper's baselines (Table 2): calibrated and scored like the experts, never fused."""
+    """The paper's baselines (Table 2) and the label-free cues (``xen_core.experts.cues``): calibrated and scored
+    like the experts, never fused."""
     return [s for s in REGISTRY.values() if not s.fused and not s.reference]
 
 

@@ -188,10 +188,11 @@ class FusionStep:
 class ScoreNormalizer:
     r"""One expert's raw score -> the signal that the fusion normalises, step by step.
 
-    ``int`` and ``beh`` go through the causal Butterworth low-pass first; then
-    eq. (score-normalization) :math:`\bar s = (s - \mu)/\sigma`. A missing score
-    (None/NaN) does not advance the filter. The fusion and each expert node's
-    per-expert output use this one class.
+    ``int`` and ``beh`` go through the causal Butterworth low-pass first; a column of the calibration's
+    ``novelty_columns`` then becomes its temporal novelty (:mod:`xen_core.scores.novelty`; its history frozen
+    while the signal is above the expert's own threshold); then eq. (score-normalization)
+    :math:`\bar s = (s - \mu)/\sigma`. A missing score (None/NaN) does not advance the filter. The fusion and
+    each expert node's per-expert output use this one class.
 
     Args:
         expert: ``ffp``, ``str``, ``int`` or ``beh``.
@@ -206,14 +207,22 @@ class ScoreNormalizer:
         self.lowpass = (ButterworthLowPass(calibration.fs, calibration.lowpass_cutoff, calibration.lowpass_order,
                                            calibration.lowpass_start)
                         if expert in LOWPASS_COLUMNS else None)
+        self.novelty = calibration.novelty() if expert in calibration.novelty_columns else None
 
     def reset(self) -> None:
         if self.lowpass is not None:
             self.lowpass.reset()
+        if self.novelty is not None:
+            self.novelty.reset()
 
     def update(self, raw: float | None) -> tuple[float | None, float | None]:
-        """Returns ``(signal, normalised)``: the (low-passed) score and its normalised value, or Nones."""
-        if raw is None or not np.isfinite(raw):
+        """Returns ``(signal, normalised)``: the (low-passed, novelty) score and its normalised value, or Nones."""
+        ok = raw is not None and np.isfinite(raw)
+        if self.novelty is not None:  # a step of its window on every frame, scored or not
+            v = self.lowpass.update(float(raw)) if (ok and self.lowpass is not None) else (float(raw) if ok else None)
+            d = self.novelty.update(v, None if self.cal is None else self.cal.threshold)
+            return (None, None) if d is None else (d, None if self.cal is None else float(self.cal.normalize(d)))
+        if not ok:
             return None, None
         v = self.lowpass.update(float(raw)) if self.lowpass is not None else float(raw)
         return v, (None if self.cal is None else float(self.cal.normalize(v)))
@@ -224,7 +233,7 @@ class ScoreNormalizer:
 
 
 class XenFusion:
-    """Raw expert scores in, fused score out: low-pass -> normalise -> Kalman (Sec. 5).
+    r"""Raw expert scores in, fused score out: low-pass -> normalise -> Kalman (Sec. 5).
 
     This is the one fusion pipeline: the ROS fusion node and ``xen fuse`` both
     step it frame by frame on raw expert scores.

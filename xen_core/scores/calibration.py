@@ -80,6 +80,7 @@ from scipy import integrate, stats
 from xen_core.config import MODEL_RATE_HZ, SUPPORTS
 from xen_core.errors import XenError
 from xen_core.scores.lowpass import LOWPASS_STARTS, smooth_clip
+from xen_core.scores.novelty import GAP_S, MIN_HISTORY_S, WINDOW_S, RunningMedianNovelty, novelty_clip
 
 if TYPE_CHECKING:
     from xen_core.scores.io import ClipScores
@@ -251,11 +252,27 @@ class Calibration:
     lowpass_cutoff: float = 0.2
     lowpass_start: str = "zero"
     lowpass_columns: tuple[str, ...] = ()
+    novelty_columns: tuple[str, ...] = ()
+    novelty_window_s: float = WINDOW_S
+    novelty_gap_s: float = GAP_S
+    novelty_min_history_s: float = MIN_HISTORY_S
 
     def __post_init__(self) -> None:
         if self.lowpass_start not in LOWPASS_STARTS:
             raise XenError(f"lowpass start must be one of {','.join(LOWPASS_STARTS)}, got {self.lowpass_start!r}")
         self.lowpass_columns = tuple(self.lowpass_columns)
+        self.novelty_columns = tuple(self.novelty_columns)
+        if self.novelty_columns:
+            self.novelty()  # a bad window fails here, not at the first score
+
+    @property
+    def novelty_settings(self) -> tuple[float, float, float]:
+        """``(window_s, gap_s, min_history_s)`` of the temporal novelty (:mod:`xen_core.scores.novelty`)."""
+        return (self.novelty_window_s, self.novelty_gap_s, self.novelty_min_history_s)
+
+    def novelty(self):
+        """A fresh :class:`~xen_core.scores.novelty.RunningMedianNovelty` with these settings at ``fs``."""
+        return RunningMedianNovelty.from_seconds(self.fs, *self.novelty_settings)
 
     def __getitem__(self, name: str) -> ExpertCalibration:
         try:
@@ -278,26 +295,34 @@ class Calibration:
             XenError: On different rates, or different low-pass settings of two low-passed sides.
         """
         attrs = ("fs",) + (("lowpass_order", "lowpass_cutoff", "lowpass_start")
-                           if self.lowpass_columns and other.lowpass_columns else ())
+                           if self.lowpass_columns and other.lowpass_columns else ()) + (
+            ("novelty_settings",) if self.novelty_columns and other.novelty_columns else ())
         for attr in attrs:
             if self.experts and other.experts and getattr(self, attr) != getattr(other, attr):
                 raise XenError(f"cannot merge calibrations with different {attr}: "
                                f"{getattr(self, attr)} vs {getattr(other, attr)}")
         rate = other if other.experts else self
         lp = other if other.lowpass_columns or (not self.lowpass_columns and other.experts) else self
+        nov = other if other.novelty_columns else self
         return Calibration({**self.experts, **other.experts}, rate.alpha, rate.fs,
                            lp.lowpass_order, lp.lowpass_cutoff, lp.lowpass_start,
-                           tuple(dict.fromkeys((*self.lowpass_columns, *other.lowpass_columns))))
+                           tuple(dict.fromkeys((*self.lowpass_columns, *other.lowpass_columns))),
+                           tuple(dict.fromkeys((*self.novelty_columns, *other.novelty_columns))),
+                           *nov.novelty_settings)
 
     def to_dict(self) -> dict:
-        return {
+        d = {
             "alpha": self.alpha,
             "fs": self.fs,
             "lowpass": {"experts": list(self.lowpass_columns), "order": self.lowpass_order,
                         "cutoff_hz": self.lowpass_cutoff,
                         "start": self.lowpass_start},
-            "experts": {k: v.to_dict() for k, v in self.experts.items()},
         }
+        if self.novelty_columns:
+            d["novelty"] = {"experts": list(self.novelty_columns), "window_s": self.novelty_window_s,
+                            "gap_s": self.novelty_gap_s, "min_history_s": self.novelty_min_history_s}
+        d["experts"] = {k: v.to_dict() for k, v in self.experts.items()}
+        return d
 
     @classmethod
     def from_dict(cls, d: Mapping, where: str = "calibration", known: Iterable[str] | None = None) -> "Calibration":
@@ -319,10 +344,13 @@ class Calibration:
             if unknown:
                 raise XenError(f"{where}: unknown score(s) {','.join(unknown)}; expected any of {','.join(known)}")
         lp = d.get("lowpass", {})
+        nv = d.get("novelty", {})
         return cls({k: ExpertCalibration.from_dict(v, f"{where}: expert {k}") for k, v in d["experts"].items()},
                    float(d.get("alpha", DEFAULT_ALPHA)), float(d.get("fs", MODEL_RATE_HZ)),
                    int(lp.get("order", 2)), float(lp.get("cutoff_hz", 0.2)), str(lp.get("start", "zero")),
-                   tuple(str(c) for c in lp.get("experts", ())))
+                   tuple(str(c) for c in lp.get("experts", ())), tuple(str(c) for c in nv.get("experts", ())),
+                   float(nv.get("window_s", WINDOW_S)), float(nv.get("gap_s", GAP_S)),
+                   float(nv.get("min_history_s", MIN_HISTORY_S)))
 
     def save(self, path: str | Path) -> None:
         path = Path(path)
@@ -353,6 +381,8 @@ def calibrate_clips(
     start: str = "zero",
     threshold_method: str = DEFAULT_THRESHOLD_METHOD,
     lowpass: Iterable[str] = (),
+    novelty: Iterable[str] = (),
+    novelty_settings: tuple[float, float, float] = (WINDOW_S, GAP_S, MIN_HISTORY_S),
 ) -> Calibration:
     """Calibrate every score column of normal-data clips.
 
@@ -372,6 +402,9 @@ def calibrate_clips(
             fusion runs the same filter.
         threshold_method: ``empirical`` (default) or ``kde`` (see the module docstring).
         lowpass: Columns low-passed before the fit (recorded as the calibration's ``lowpass_columns``).
+        novelty: Columns fitted (and then normalised) as their temporal novelty, after any low-pass
+            (:mod:`xen_core.scores.novelty`; recorded as ``novelty_columns``).
+        novelty_settings: Its ``(window_s, gap_s, min_history_s)``.
 
     Raises:
         XenError: A column without a score or without a known support.
@@ -379,8 +412,10 @@ def calibrate_clips(
     support = dict(support or {})
     names = list(experts) if experts else list(dict.fromkeys(k for c in clips.values() for k in c.columns))
     lowpass = tuple(c for c in dict.fromkeys(lowpass) if c in names)
+    novelty = tuple(c for c in dict.fromkeys(novelty) if c in names)
     cal = Calibration(alpha=alpha, fs=fs, lowpass_order=order, lowpass_cutoff=cutoff, lowpass_start=start,
-                      lowpass_columns=lowpass)
+                      lowpass_columns=lowpass, novelty_columns=novelty, novelty_window_s=novelty_settings[0],
+                      novelty_gap_s=novelty_settings[1], novelty_min_history_s=novelty_settings[2])
     for name in names:
         if name not in support:
             raise XenError(f"score column {name!r} has no KDE support; give one with support={{{name!r}: ...}} "
@@ -396,18 +431,22 @@ def calibrate_clips(
 
 
 def fitted_signal(clips: Mapping[str, "ClipScores"], column: str, cal: Calibration) -> np.ndarray:
-    """The pooled signal a calibration of ``column`` is fitted on: per clip low-passed when ``column`` is one of
-    ``cal.lowpass_columns`` (with ``cal``'s filter), NaN dropped."""
-    pooled = []
-    for c in clips.values():
-        if column not in c.columns:
-            continue
-        v = c.columns[column]
-        if column in cal.lowpass_columns:
-            v = smooth_clip(v, cal.fs, cal.lowpass_cutoff, cal.lowpass_order, cal.lowpass_start)
-        pooled.append(v)
+    """The pooled signal a calibration of ``column`` is fitted on (:func:`clip_signal` per clip), NaN dropped."""
+    pooled = [clip_signal(c.columns[column], column, cal) for c in clips.values() if column in c.columns]
     v = np.concatenate(pooled) if pooled else np.array([])
     return v[np.isfinite(v)]
+
+
+def clip_signal(raw: Iterable[float], column: str, cal: Calibration) -> np.ndarray:
+    """One clip's raw ``column`` as the calibration describes it: low-passed when ``column`` is one of
+    ``cal.lowpass_columns`` (with its filter), then its temporal novelty when one of ``cal.novelty_columns``
+    (not frozen: what it is fitted on)."""
+    v = np.asarray(list(raw) if not isinstance(raw, np.ndarray) else raw, dtype=float)
+    if column in cal.lowpass_columns:
+        v = smooth_clip(v, cal.fs, cal.lowpass_cutoff, cal.lowpass_order, cal.lowpass_start)
+    if column in cal.novelty_columns:
+        v = novelty_clip(v, cal.fs, *cal.novelty_settings)
+    return v
 
 
 def fraction_above(clips: Mapping[str, "ClipScores"], cal: Calibration) -> dict[str, float]:
