@@ -36,7 +36,9 @@ def _nodes(context):
     if LaunchConfiguration("tracker").perform(context).lower() in ("1", "true", "yes"):
         out.insert(0, Node(package="xen", executable="tracker", name="tracker", parameters=common, output="screen",
                            respawn=True, respawn_delay=1.0))
-    scores = ",".join(c for s in specs for c in s.columns)
+    from xen_core.experts import alarm_columns
+
+    scores = ",".join(alarm_columns(specs))
     out.append(Node(package="xen", executable="fusion", name="fusion", parameters=common + [{"experts": scores}],
                     output="screen", respawn=True, respawn_delay=1.0))
     return out

@@ -37,10 +37,12 @@ def add_crossval_arguments(p: argparse.ArgumentParser) -> None:
                    help="false alarms per hour of normal driving that set every row's τ on the training folds")
     p.add_argument("--cutoffs", default=",".join(f"{c:g}" for c in CUTOFFS),
                    help="candidate low-pass cut-offs of int/beh in Hz, chosen per fold on the training folds")
-    p.add_argument("--novelty", default="",
+    p.add_argument("--novelty", default="shipped",
                    help="score columns normalised as their temporal novelty (the score minus the median of its "
-                        "own last 2 s, ending 0.5 s ago: docs/fusion.md), e.g. int,beh; default none")
-    p.add_argument("--headline", default="Xen-SIB*", help="the row the cut-off is chosen for and compared to")
+                        "own last 2 s, ending 0.5 s ago: docs/fusion.md): shipped (the registry's), none, or a "
+                        "list such as int,beh")
+    p.add_argument("--headline", default=None,
+                   help="the row the cut-off is chosen for and compared to (default: the shipped alarm's)")
     p.add_argument("--boot", type=int, default=2000, help="bootstrap resamples")
 
 
@@ -48,8 +50,10 @@ def config_from_args(args: argparse.Namespace):
     """The :class:`xen_core.eval.crossval.CVConfig` of the arguments of :func:`add_crossval_arguments`."""
     from xen_core.eval.crossval import CVConfig
 
-    return CVConfig(cutoffs=parse_cutoffs(args.cutoffs), budget_per_hour=args.budget, select_on=args.headline,
-                    n_boot=args.boot, novelty=tuple(c.strip() for c in args.novelty.split(",") if c.strip()))
+    kw = {"select_on": args.headline} if args.headline else {}
+    if args.novelty != "shipped":
+        kw["novelty"] = () if args.novelty == "none" else tuple(c.strip() for c in args.novelty.split(",") if c.strip())
+    return CVConfig(cutoffs=parse_cutoffs(args.cutoffs), budget_per_hour=args.budget, n_boot=args.boot, **kw)
 
 
 def parse_cutoffs(text: str) -> tuple[float, ...]:
@@ -77,7 +81,8 @@ def run(args: argparse.Namespace) -> int:
                 raw[c].columns.update(s.columns)
             else:
                 raw[c] = s
-    write(Path(args.output), raw, clips, config_from_args(args), args.headline)
+    config = config_from_args(args)
+    write(Path(args.output), raw, clips, config, config.select_on)
     print((Path(args.output) / "crossval.md").read_text())
     return 0
 

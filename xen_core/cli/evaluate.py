@@ -128,7 +128,8 @@ def run(args: argparse.Namespace) -> int:
         if args.cross_validate:
             from xen_core.cli.crossval import config_from_args, write
 
-            write(Path(args.output), raw, [c for c in clips if c.name in raw], config_from_args(args), args.headline,
+            config = config_from_args(args)
+            write(Path(args.output), raw, [c for c in clips if c.name in raw], config, config.select_on,
                   map_fn=pool.map if pool else None)
         t3 = time.perf_counter()
     t4 = time.perf_counter()

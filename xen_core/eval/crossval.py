@@ -46,6 +46,20 @@ CUTOFFS = (0.2, 0.5, 1.0, 2.0)
 BUDGET_PER_HOUR = 10.0
 
 
+def _registry(name: str):
+    import xen_core.experts as registry
+
+    return tuple(getattr(registry, name))
+
+
+def alarm_row_name() -> str:
+    """The row of the shipped alarm (the registry's ``ALARM_COLUMNS``): ``Xen-IB*``."""
+    from xen_core.experts import ALARM_COLUMNS, expert_of_column
+
+    names = dict.fromkeys(expert_of_column(c).name for c in ALARM_COLUMNS)
+    return "Xen-" + "".join(n[0].upper() for n in names) + "*"
+
+
 @dataclass
 class CVConfig:
     """What the cross-validation fits and how it measures.
@@ -54,9 +68,11 @@ class CVConfig:
         cutoffs: Candidate low-pass cut-offs (Hz), chosen per fold on the training folds.
         budget_per_hour: False-alarm budget that sets every row's τ on the training normal footage.
         lowpass_start: Low-pass initial state (``steady``: the shipped pipeline's).
-        novelty: Columns normalised as their temporal novelty (:mod:`xen_core.scores.novelty`).
+        novelty: Columns normalised as their temporal novelty (:mod:`xen_core.scores.novelty`; default the
+            registry's, as shipped).
         novelty_settings: Its ``(window_s, gap_s, min_history_s)``.
-        select_on: The fused row whose training-fold detection picks the cut-off (``Xen-SIB*``).
+        select_on: The fused row whose training-fold detection picks the cut-off (default the shipped
+            alarm's, :func:`alarm_row_name`).
         n_boot: Bootstrap resamples.
         seed: Bootstrap seed.
         clip_window_s: The clip score is the maximum over this last part of the clip.
@@ -65,9 +81,9 @@ class CVConfig:
     cutoffs: tuple[float, ...] = CUTOFFS
     budget_per_hour: float = BUDGET_PER_HOUR
     lowpass_start: str = "steady"
-    novelty: tuple[str, ...] = ()
+    novelty: tuple[str, ...] = field(default_factory=lambda: _registry("NOVELTY_COLUMNS"))
     novelty_settings: tuple[float, float, float] = (WINDOW_S, GAP_S, MIN_HISTORY_S)
-    select_on: str = "Xen-SIB*"
+    select_on: str = field(default_factory=lambda: alarm_row_name())
     n_boot: int = 2000
     seed: int = 0
     clip_window_s: float = 1.0
@@ -258,37 +274,66 @@ def run_folds(raw: Mapping[str, ClipScores], labels: Mapping[str, ClipLabels], c
     return {n: {c: d[c] for c in order if c in d} for n, d in out.items()}, folds
 
 
-def _fold(camera: str, raw, labels, cameras, fps, config: CVConfig, rows: Sequence[Row]):
-    """One fold: fit on every camera but ``camera``, return its clips' margins (picklable for workers)."""
-    train = [c for c in raw if cameras[c] != camera]
-    test = [c for c in raw if cameras[c] == camera]
-    train_normal = {c: raw[c] for c in train if not labels[c].labels.any()}
-    if not train_normal:
-        raise XenError(f"fold {camera}: no normal clip of another camera to calibrate on")
-    hours = _hours(train_normal, raw, fps)
+@dataclass
+class Fitted:
+    """What the benchmark fits on a set of clips: the cut-off, the calibration, every row's τ."""
+
+    cutoff: float
+    calibration: object
+    thresholds: dict[str, float]
+    selection: dict[float, tuple[int, float]]
+    normal_clips: list[str]
+
+
+def fit(raw: Mapping[str, ClipScores], labels: Mapping[str, ClipLabels], fps: Mapping[str, float],
+        clips: Sequence[str], config: CVConfig, rows: Sequence[Row]) -> Fitted:
+    """Fit the pipeline on ``clips`` (the training folds, or every clip for the shipped calibration).
+
+    The calibration of every calibrated column is fitted on the normal ones among ``clips`` for each candidate
+    cut-off; the cut-off whose ``config.select_on`` row detects most crashes among ``clips`` at its budget τ
+    is kept (ties: the higher clip AUC, then the lower cut-off); then every row's τ is set at the budget.
+    """
+    normal = {c: raw[c] for c in clips if not labels[c].labels.any()}
+    if not normal:
+        raise XenError("no normal clip to calibrate on")
+    hours = _hours(normal, raw, fps)
     calibrated = sorted({c for r in rows if r.kind != "reference" for c in r.columns})
     select = next((r for r in rows if r.name == config.select_on), None)
     selection: dict[float, tuple[int, float]] = {}
     cals = {}
     for cutoff in config.cutoffs:
-        cal = _calibrate(train_normal, calibrated, cutoff, config)
+        cal = _calibrate(normal, calibrated, cutoff, config)
         cals[cutoff] = cal
         if select is None or len(config.cutoffs) == 1:
             continue
-        tr = row_scores(select, {c: raw[c] for c in train}, cal, fps)
-        tau = budget_threshold([tr[c] for c in train_normal], hours, config.budget_per_hour)
+        tr = row_scores(select, {c: raw[c] for c in clips}, cal, fps)
+        tau = budget_threshold([tr[c] for c in normal], hours, config.budget_per_hour)
         selection[cutoff] = (_detected(tr, raw, labels, tau),
-                             _clip_auc({c: tr[c] for c in train}, raw, labels, fps, config.clip_window_s))
+                             _clip_auc(tr, raw, labels, fps, config.clip_window_s))
     cutoff = (max(config.cutoffs, key=lambda k: (selection[k][0], np.nan_to_num(selection[k][1], nan=-1), -k))
               if selection else config.cutoffs[0])
     cal = cals[cutoff]
-    margins, taus = {}, {}
+    taus = {}
     for r in rows:
-        s = row_scores(r, {c: raw[c] for c in train_normal.keys() | set(test)}, cal, fps)
-        tau = budget_threshold([s[c] for c in train_normal], hours, config.budget_per_hour)
-        taus[r.name] = tau
-        margins[r.name] = {c: (np.asarray(s[c], float) - tau, np.asarray(s[c], float)) for c in test}
-    return Fold(camera, test, cutoff, taus, selection), margins
+        s = row_scores(r, normal, cal, fps)
+        taus[r.name] = budget_threshold([s[c] for c in normal], hours, config.budget_per_hour)
+    return Fitted(cutoff, cal, taus, selection, list(normal))
+
+
+def _fold(camera: str, raw, labels, cameras, fps, config: CVConfig, rows: Sequence[Row]):
+    """One fold: fit on every camera but ``camera``, return its clips' margins (picklable for workers)."""
+    train = [c for c in raw if cameras[c] != camera]
+    test = [c for c in raw if cameras[c] == camera]
+    try:
+        f = fit(raw, labels, fps, train, config, rows)
+    except XenError as e:
+        raise XenError(f"fold {camera}: {e}") from None
+    margins = {}
+    for r in rows:
+        s = row_scores(r, {c: raw[c] for c in test}, f.calibration, fps)
+        margins[r.name] = {c: (np.asarray(s[c], float) - f.thresholds[r.name], np.asarray(s[c], float))
+                           for c in test}
+    return Fold(camera, test, f.cutoff, f.thresholds, f.selection), margins
 
 
 @dataclass

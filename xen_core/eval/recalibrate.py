@@ -33,7 +33,7 @@ from xen_core.experts import DEFAULT_SUPPORT
 
 from xen_core import MODEL_RATE_HZ
 from xen_core.errors import XenError
-from xen_core.experts import LOWPASS_COLUMNS, get
+from xen_core.experts import LOWPASS_COLUMNS, NOVELTY_COLUMNS, get
 from xen_core.scores.calibration import DEFAULT_ALPHA, Calibration, calibrate_clips
 from xen_core.scores.io import ClipScores
 
@@ -73,7 +73,9 @@ def calibration_data(ck, root: Path | None = None) -> list[dict[str, Any]]:
 
 
 def calibrate_scores(clips: Mapping[str, ClipScores], **kwargs: Any) -> Calibration:
-    """:func:`~xen_core.scores.calibration.calibrate_clips` with the registry's low-pass columns."""
+    """:func:`~xen_core.scores.calibration.calibrate_clips` with the registry's low-pass and novelty columns
+    (``novelty=()`` in ``kwargs`` fits the plain scores)."""
+    kwargs.setdefault("novelty", NOVELTY_COLUMNS)
     return calibrate_clips(clips, support=DEFAULT_SUPPORT, lowpass=LOWPASS_COLUMNS, **kwargs)
 
 
@@ -120,7 +122,7 @@ def score_calibration_data(ck, data: Sequence[Mapping[str, Any]] | None = None, 
             if p is not None and not p.exists():
                 raise XenError(f"{p}: calibration data of {ck.expert} not found (set XEN_SHARED_DATA?)")
         if frames is None:  # boxes only (KITTI labels): the box experts stream the tracks
-            clips = read_tracks(tracks, e.get("tracks_format", "csv"), e.get("image_size"), e.get("fps"))
+            clips = _box_only_clips(e, tracks)
             if max_seconds is not None:
                 clips = {k: dataclasses.replace(c, boxes={f: b for f, b in c.boxes.items()
                                                           if f < c.start + max_seconds * (c.fps or rate)})
@@ -140,6 +142,27 @@ def score_calibration_data(ck, data: Sequence[Mapping[str, Any]] | None = None, 
     return out
 
 
+def _box_only_clips(entry: Mapping[str, Any], tracks: Path) -> dict:
+    """The ``TrackClip`` s of a box-only calibration entry. With ``n_frames`` (a clip of that many images,
+    numbered from 1) every image is a frame of the clip, also before the first box, after the last and in a
+    clip without any box: the frames its scores had when it was scored with its images."""
+    import dataclasses
+
+    from xen_core.inputs.tracks import read_tracks
+    from xen_core.inputs.tracks.types import TrackClip
+
+    n = entry.get("n_frames")
+    fmt, size, fps = entry.get("tracks_format", "csv"), entry.get("image_size"), entry.get("fps")
+    if n is None:
+        return read_tracks(tracks, fmt, size, fps)
+    rows = [line for line in tracks.read_text().splitlines()[1:] if line.strip()]
+    if not rows:  # no box at all
+        name = tracks.name.removesuffix(".tracks.csv").removesuffix(".csv")
+        return {name: TrackClip(name, {f: {} for f in range(1, int(n) + 1)}, tuple(size), fps, first_image=1)}
+    return {k: dataclasses.replace(c, boxes={f: c.boxes.get(f, {}) for f in range(1, int(n) + 1)}, first_image=1)
+            for k, c in read_tracks(tracks, fmt, size, fps).items()}
+
+
 def recalibrate_checkpoint(ck, scores: Mapping[str, ClipScores] | None = None, alpha: float | None = None,
                            lowpass_start: str | None = None, progress: bool = True,
                            lowpass_cutoff: float | None = None) -> Calibration:
@@ -153,7 +176,7 @@ def recalibrate_checkpoint(ck, scores: Mapping[str, ClipScores] | None = None, a
     return calibrate_clips(scores, support=DEFAULT_SUPPORT, alpha=alpha or old.alpha or DEFAULT_ALPHA, fs=old.fs,
                            experts=list(spec.columns), cutoff=lowpass_cutoff or old.lowpass_cutoff,
                            order=old.lowpass_order, start=lowpass_start or old.lowpass_start,
-                           lowpass=spec.lowpass)
+                           lowpass=spec.lowpass, novelty=spec.novelty)
 
 
 # ------------------------------------------------------------------ a user's own normal driving (xen calibrate)

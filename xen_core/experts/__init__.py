@@ -37,6 +37,10 @@ class ExpertSpec:
         reference: A trivial reference of the evaluation report (``xen_core.eval.events``): no weights, no
             calibration, never fused, not a baseline; ``xen evaluate`` scores it beside every method.
         lowpass: Columns that go through the causal Butterworth low-pass before normalisation (Sec. 4.2, 4.3).
+        novelty: Columns normalised as their temporal novelty, the score minus the median of its own recent
+            past (:mod:`xen_core.scores.novelty`; a deviation, measured on the camera benchmark).
+        alarm: Whether its columns are in the shipped alarm: fused by default (``xen run``, the fusion node's
+            ``experts``). An expert left out still runs and publishes its scores; ``--fusion-experts`` fuses it.
         support: KDE support of each column, in the order of ``columns`` (one of :data:`SUPPORTS`).
         colours: Matplotlib colour of each column in the plots (``xen evaluate --plot``, ``xen demo``).
         cli: Module of its command-line hooks (``xen_core.cli.<module>``), each optional:
@@ -61,6 +65,8 @@ class ExpertSpec:
     checkpoint: str
     fused: bool = True
     lowpass: tuple[str, ...] = ()
+    novelty: tuple[str, ...] = ()
+    alarm: bool = True
     reference: bool = False
     period: int = 1
     support: tuple[str, ...] = ()
@@ -71,9 +77,10 @@ class ExpertSpec:
     def __post_init__(self) -> None:
         if not isinstance(self.period, int) or isinstance(self.period, bool) or self.period < 1:
             raise XenError(f"expert {self.name}: period must be an integer >= 1, got {self.period!r}")
-        bad = [c for c in self.lowpass if c not in self.columns]
-        if bad:
-            raise XenError(f"expert {self.name}: low-pass columns {bad} are not among its columns {self.columns}")
+        for field, values in (("low-pass", self.lowpass), ("novelty", self.novelty)):
+            bad = [c for c in values if c not in self.columns]
+            if bad:
+                raise XenError(f"expert {self.name}: {field} columns {bad} are not among its columns {self.columns}")
         for field, values in (("support", self.support), ("colours", self.colours)):
             if values and len(values) != len(self.columns):
                 raise XenError(f"expert {self.name}: one {field} entry per column {self.columns}, got {values}")
@@ -134,21 +141,21 @@ class ExpertSpec:
 #: expert's ``update`` p50 is ~100 ms (issue 18), so a live 10 Hz graph there needs ``period=2`` for it until
 #: its own speed-up lands; changing a period changes ``xen evaluate``'s numbers too (same schedule offline).
 #: KDE supports: ffp and AnoPred are -PSNR (real); str, Conv-AE's MSE, FOL's STD and the FOL-Ensemble map mean are
-#: positive; the low-passed int / beh are nonnegative.
+#: positive; int / beh are normalised as their novelty, a difference (real); the looming rate is nonnegative.
 REGISTRY: dict[str, ExpertSpec] = {
     s.name: s
     for s in (
         ExpertSpec("scene", ("ffp", "str"), ("image",), "xen_core.experts.scene.scorer:SceneScorer", "scene.pt",
-                   support=("real", "positive"), colours=("tab:blue", "tab:cyan"), cli="xen_core.cli.scene",
+                   alarm=False, support=("real", "positive"), colours=("tab:blue", "tab:cyan"), cli="xen_core.cli.scene",
                    about="ffp (-PSNR of the predicted frame, eq. ffp-score) and str (the scene-reconstruction "
                          "error); str starts at the 4th frame at the model rate (T_ffp), ffp at the 5th."),
         ExpertSpec("interaction", ("int",), ("boxes",), "xen_core.experts.interaction.scorer:InteractionScorer",
-                   "interaction.pt", lowpass=("int",), support=("nonnegative",), colours=("tab:orange",),
+                   "interaction.pt", lowpass=("int",), novelty=("int",), support=("real",), colours=("tab:orange",),
                    cli="xen_core.cli.interaction",
                    about="the raw (unfiltered) s_int of the GRU-AE over object pairs (Sec. 4.2); frames before "
                          "the first full T_int window are empty cells."),
         ExpertSpec("behavior", ("beh",), ("image", "boxes"), "xen_core.experts.behavior.scorer:BehaviorScorer",
-                   "behavior.pt", lowpass=("beh",), support=("nonnegative",), colours=("tab:green",),
+                   "behavior.pt", lowpass=("beh",), novelty=("beh",), support=("real",), colours=("tab:green",),
                    cli="xen_core.cli.behavior",
                    about="the raw (unfiltered) s_beh of the future-object-localisation network (Sec. 4.3); the "
                          "first two frames of a clip are empty cells."),
@@ -214,11 +221,24 @@ CALIBRATED_COLUMNS: tuple[str, ...] = FUSED_COLUMNS + BASELINE_COLUMNS
 SCORE_COLUMNS: tuple[str, ...] = tuple(c for s in REGISTRY.values() for c in s.columns)
 #: Columns that go through the causal Butterworth low-pass before normalisation (Sec. 4.2, 4.3).
 LOWPASS_COLUMNS: tuple[str, ...] = tuple(c for s in REGISTRY.values() for c in s.lowpass)
+#: Columns normalised as their temporal novelty (:mod:`xen_core.scores.novelty`), after any low-pass.
+NOVELTY_COLUMNS: tuple[str, ...] = tuple(c for s in REGISTRY.values() for c in s.novelty)
+#: The shipped alarm's columns, in Kalman order: the fused experts whose ``alarm`` is set (docs/evaluation.md:
+#: each beats the constant-velocity reference on the camera benchmark; the scene expert does not).
+ALARM_COLUMNS: tuple[str, ...] = tuple(c for s in fused_experts() if s.alarm for c in s.columns)
 
 
 #: ``{column: KDE support}`` of every calibrated column (``xen calibrate --support`` overrides it), read-only.
 DEFAULT_SUPPORT: Mapping[str, str] = MappingProxyType(
     {c: sup for s in REGISTRY.values() for c, sup in zip(s.columns, s.support)})
+
+
+def alarm_columns(specs) -> tuple[str, ...]:
+    """The columns the fusion fuses by default when ``specs`` run: those of the experts in the shipped alarm
+    (``alarm``), or every column of ``specs`` when none of them is (the user asked for those experts alone)."""
+    specs = list(specs)
+    cols = tuple(c for s in specs if s.alarm for c in s.columns)
+    return cols or tuple(c for s in specs for c in s.columns)
 
 
 def colours() -> dict[str, str]:

@@ -19,7 +19,7 @@ from pathlib import Path
 
 from xen_core import MODEL_RATE_HZ
 from xen_core.errors import XenError
-from xen_core.experts import FUSED_COLUMNS, FUSED_EXPERTS, colours, parse_expert_names
+from xen_core.experts import FUSED_COLUMNS, FUSED_EXPERTS, alarm_columns, colours, parse_expert_names
 
 from xen_core.inputs.bundled import DEMO_CLIP, DEMO_TRACKS
 from xen_ros.tools.install import ros_env
@@ -279,7 +279,7 @@ def summarise(rows: list[dict], name: str, fps: float, png: Path, mark: int | No
     i = int(np.nanargmax(score))
     first = frames[np.argmax(alarm)] if alarm.any() else None
 
-    columns = {c for s in parse_expert_names(experts) for c in s.columns}
+    columns = set(alarm_columns(parse_expert_names(experts)))  # what the fusion fuses
     expected = len(columns)
     has_all = [columns <= set(r.get("contributed", ())) for r in rows]
     full = sum(has_all)

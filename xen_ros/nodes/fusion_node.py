@@ -27,7 +27,7 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
 from xen_core import MODEL_RATE_HZ
 from xen_core.errors import XenError
-from xen_core.experts import SCORE_COLUMNS, fused_experts
+from xen_core.experts import ALARM_COLUMNS, SCORE_COLUMNS, fused_experts
 from xen_core.fusion.alarm import ALARM_MODES, AlarmGate
 from xen_core.fusion.align import DROP_REASONS, FusedCell, StampAligner
 from xen_core.fusion.freshness import Freshness
@@ -55,8 +55,9 @@ class FusionNode(XenNode):
     def __init__(self, calibration: Calibration | None = None, **kwargs: Any) -> None:
         super().__init__("fusion", **kwargs)
         P = self.declare_param
-        self.experts = parse_experts(P("experts", "ffp,str,int,beh", "experts to fuse: a list like ffp,str,int or "
-                                       "a variant S, SI, SIB", read_only=True))
+        self.experts = parse_experts(P("experts", ",".join(ALARM_COLUMNS), "experts to fuse: a list like int,beh "
+                                       "or ffp,str,int or a variant S, SI, SIB (default: the shipped alarm's)",
+                                       read_only=True))
         self.start = P("start", "immediate", f"Kalman start mode: {', '.join(START_MODES)}", read_only=True,
                        choices=START_MODES)
         from xen_core.fusion.operating_point import OPTION_HELP, from_option

@@ -254,7 +254,9 @@ def graph_commands(params: str | Path, experts: Sequence[str], ros_args: Sequenc
     in_args = _fusion_experts_arg(ros_args)
     if fusion_experts and in_args is not None:
         raise XenError("give the fused experts once: --fusion-experts or --ros-args -p experts:=, not both")
-    scores = check_fusion_experts(fusion_experts or in_args or ",".join(c for s in specs for c in s.columns),
+    from xen_core.experts import alarm_columns
+
+    scores = check_fusion_experts(fusion_experts or in_args or ",".join(alarm_columns(specs)),
                                   [s.name for s in specs])
     base = ["--ros-args", "--params-file", str(params), *args]
     out = [(s.node, [*expert_command(s.name), *base]) for s in specs]
@@ -278,7 +280,8 @@ class Launcher:
         restart_delay: Seconds before the first restart; doubled for each further restart in a row.
         max_restarts: Give up on a node after this many restarts in a row (None: never).
         shutdown_timeout: Seconds to wait after SIGINT before SIGTERM (and again before SIGKILL).
-        fusion_experts: Override of the fusion's ``experts`` (default: the scores of ``experts``).
+        fusion_experts: Override of the fusion's ``experts`` (default: the scores of ``experts`` in the shipped
+            alarm, :func:`xen_core.experts.alarm_columns`).
         out: Where the launcher reports.
         env: Environment of the nodes (default: ``os.environ``).
         max_backoff: Upper bound of a restart delay (s).
