@@ -23,7 +23,9 @@ def test_calibrate_fuse_metrics_classify(example, capsys):
     assert main(["calibrate", str(paths["normal"]), "-o", str(cal)]) == 0
     c = json.loads(cal.read_text())
     assert set(c["experts"]) == {"ffp", "str", "int", "beh"}
-    assert c["experts"]["ffp"]["support"] == "real" and c["experts"]["int"]["support"] == "nonnegative"
+    # int is normalised as its novelty (a difference: real support), as the shipped pipeline does
+    assert c["experts"]["ffp"]["support"] == "real" and c["experts"]["int"]["support"] == "real"
+    assert c["novelty"]["experts"] == ["int", "beh"]
 
     fused = d / "fused.csv"
     assert main(["fuse", str(paths["test"]), "--calibration", str(cal), "--experts", "SIB", "-o", str(fused)]) == 0

@@ -57,11 +57,13 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
     p = add_command(
         sub, "calibrate", help="fit score normalisation and thresholds to normal driving (scores, clips or a bag)",
-        description="Fit each expert's score distribution on normal driving (paper Sec. 5.1): a point mass at 0\n"
-                    "plus a Gaussian KDE (Scott's rule) of the positive scores; write its mean, std and threshold\n"
+        description="Fit each expert's score distribution on normal driving (paper Sec. 5.1): a Gaussian KDE\n"
+                    "(Scott's rule; a point mass at 0 for nonnegative scores); write its mean, std and threshold\n"
                     "(the alpha-quantile) as a calibration JSON, the file the fusion takes. All input is taken as\n"
-                    "normal driving. int and beh are low-passed per clip first (0.2 Hz, order 2), exactly as the\n"
-                    "fusion sees them. Run it once per camera + tracker (docs/calibration.md).\n\n"
+                    "normal driving. By default it describes the shipped pipeline: int and beh low-passed per clip\n"
+                    "(order 2, the shipped cut-off and start) and normalised as their temporal novelty, exactly as\n"
+                    "the fusion sees them. Reference columns (cv_box of xen evaluate's scores.csv) are skipped. Run it\n"
+                    "once per camera + tracker, on minutes of driving, not seconds (docs/calibration.md).\n\n"
                     "examples:\n"
                     "  xen calibrate normal_scores.csv -o calibration.json\n"
                     "  xen calibrate --clips my_normal_drives/ -o calibration.json\n"
@@ -85,8 +87,14 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="folder of the front-end tracks (default: OUTPUT without .json + '.tracks/')")
     p.add_argument("--alpha", type=float, default=DEFAULT_ALPHA, help="confidence level of the thresholds")
     p.add_argument("--fps", type=float, default=MODEL_RATE_HZ, help="score rate in Hz (for the low-pass)")
-    p.add_argument("--lowpass-start", choices=LOWPASS_STARTS, default="zero",
-                   help="initial state of the int/beh low-pass: zero (paper) or steady (first score held)")
+    p.add_argument("--lowpass-start", choices=LOWPASS_STARTS, default=None,
+                   help="initial state of the int/beh low-pass: zero (paper) or steady (first score held); "
+                        "default: the shipped calibration's")
+    p.add_argument("--cutoff", type=float, default=None,
+                   help="low-pass cut-off of int/beh in Hz (the paper's 0.2); default: the shipped calibration's")
+    p.add_argument("--novelty", default="shipped",
+                   help="columns normalised as their temporal novelty (docs/fusion.md): shipped (the registry's: "
+                        "int,beh), none, or a list")
     p.add_argument("--support", default="",
                    help="override the KDE support per expert, e.g. 'str=real' (defaults: "
                         + ",".join(f"{k}={v}" for k, v in DEFAULT_SUPPORT.items()) + ")")
@@ -150,8 +158,21 @@ def scores_from_bags(bags: list[str], args: argparse.Namespace) -> dict:
     return _BAG_READER[0](bags, lambda clips: _score_clips(clips, args), progress=not args.no_progress)
 
 
+def shipped_lowpass() -> tuple[float, str]:
+    """``(cut-off Hz, start)`` of the shipped calibration of the low-passed experts (the paper's 0.2 Hz from a zero
+    state when none is shipped)."""
+    from xen_core.checkpoint import WEIGHTS_DIR, load_checkpoint
+    from xen_core.experts import REGISTRY
+
+    for s in REGISTRY.values():
+        if s.lowpass and s.checkpoint and (WEIGHTS_DIR / s.checkpoint).is_file():
+            cal = load_checkpoint(WEIGHTS_DIR / s.checkpoint, s.name).calibration
+            return cal.lowpass_cutoff, cal.lowpass_start
+    return 0.2, "zero"
+
+
 def run(args: argparse.Namespace) -> int:
-    from xen_core.experts import LOWPASS_COLUMNS, SCORE_COLUMNS
+    from xen_core.experts import CALIBRATED_COLUMNS, LOWPASS_COLUMNS, NOVELTY_COLUMNS, SCORE_COLUMNS
     from xen_core.scores.calibration import calibrate_clips, fraction_above
     from xen_core.scores.io import read_scores_csv
 
@@ -176,13 +197,32 @@ def run(args: argparse.Namespace) -> int:
 
         cols = [c for c in SCORE_COLUMNS if any(c in v.columns for v in clips.values())]
         write_scores_csv(args.save_scores, clips, cols)
+    present = [c for c in SCORE_COLUMNS if any(c in v.columns for v in clips.values())]
+    skipped = [c for c in present if c not in CALIBRATED_COLUMNS]
+    if skipped:
+        print(f"xen calibrate: skipping {','.join(skipped)} (a trivial reference of the evaluation report: "
+              "no calibration)")
+    experts = [c for c in present if c in CALIBRATED_COLUMNS]
+    if not experts:
+        raise XenError(f"no calibrated score column in the input; expected any of {','.join(CALIBRATED_COLUMNS)}")
+    cutoff, start = shipped_lowpass()
+    novelty = NOVELTY_COLUMNS if args.novelty == "shipped" else (
+        () if args.novelty == "none" else tuple(c.strip() for c in args.novelty.split(",") if c.strip()))
+    bad = [c for c in novelty if c not in CALIBRATED_COLUMNS]
+    if bad:
+        raise XenError(f"--novelty: unknown column(s) {','.join(bad)}; expected shipped, none or any of "
+                       f"{','.join(CALIBRATED_COLUMNS)}")
+    if args.cutoff is not None and not 0 < args.cutoff < args.fps / 2:
+        raise XenError(f"--cutoff must be in (0, {args.fps / 2:g}) Hz (below Nyquist at --fps {args.fps:g}), "
+                       f"got {args.cutoff:g}")
     cal = calibrate_clips(clips, alpha=args.alpha, fs=args.fps, support={**DEFAULT_SUPPORT, **support},
-                          start=args.lowpass_start,
-                          lowpass=LOWPASS_COLUMNS)
+                          experts=experts, cutoff=args.cutoff if args.cutoff is not None else cutoff,
+                          start=args.lowpass_start or start, lowpass=LOWPASS_COLUMNS, novelty=novelty)
     cal.save(args.output)
     frac = fraction_above(clips, cal)
     print(json.dumps({k: {"mean": round(v.mean, 6), "std": round(v.std, 6), "threshold": round(v.threshold, 6),
                           "support": v.support, "n": v.n, "p_zero": None if v.p_zero is None else round(v.p_zero, 4),
                           "frames_above_threshold": round(frac[k], 4)} for k, v in cal.experts.items()}, indent=1))
-    print(f"wrote {args.output} ({len(clips)} clip(s), low-pass start {cal.lowpass_start})")
+    print(f"wrote {args.output} ({len(clips)} clip(s), low-pass {cal.lowpass_cutoff:g} Hz from a {cal.lowpass_start} "
+          f"start, novelty {','.join(cal.novelty_columns) or 'none'})")
     return 0

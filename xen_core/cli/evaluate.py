@@ -34,7 +34,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="folder with the checkpoints named as in the expert registry (scene.pt, interaction.pt, ...; "
                         "missing ones: the shipped defaults)")
     p.add_argument("--variants", default="S,SI,SIB",
-                   help="rows to report: Xen variants S, SI, SIB and any baselines conv_ae, anopred, fol, fol_ensemble")
+                   help="rows to report: Xen variants S, SI, SIB and any baselines conv_ae, anopred, fol, fol_ensemble "
+                        "and cues looming, egomotion")
     p.add_argument("--start", default="all,immediate", help="start modes to report (all, immediate)")
     p.add_argument("--limit", type=int, default=None, help="evaluate only the first N clips")
     p.add_argument("--tracks", choices=("auto", "given"), default="auto",
@@ -83,13 +84,13 @@ def run(args: argparse.Namespace) -> int:
     from xen_core.eval.evaluate import write_report
     from xen_core.fusion.kalman import START_MODES
 
-    from xen_core.experts import baselines as registry_baselines, fused_experts, references
+    from xen_core.experts import baselines as registry_baselines, cues, fused_experts, references
     from xen_core.fusion.kalman import VARIANTS
 
     rows = [v.strip() for v in args.variants.split(",") if v.strip()]
     variants = [v.upper() for v in rows if v.upper() in VARIANTS]
     base = [v.lower().replace("-", "_") for v in rows if v.upper() not in VARIANTS]
-    baselines = [s.name for s in registry_baselines()]
+    baselines = [s.name for s in registry_baselines() + cues()]
     bad = [b for b in base if b not in baselines]
     if bad or not variants:
         raise XenError(f"--variants: unknown {','.join(bad) or '(no Xen variant)'}; give at least one of "

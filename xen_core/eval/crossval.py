@@ -95,7 +95,7 @@ class Row:
 
     Attributes:
         name: Row name (``ffp``, ``Xen-SIB*``, ``cv_box``).
-        kind: ``reference``, ``expert``, ``baseline`` or ``fused``.
+        kind: ``reference``, ``expert``, ``baseline``, ``cue`` or ``fused``.
         columns: Raw columns it reads (a fused row: its experts).
     """
 
@@ -149,7 +149,7 @@ def default_rows(columns: Iterable[str]) -> list[Row]:
     """The references, each calibrated column alone (experts, then baselines and cues), every fused variant
     whose experts are all in ``columns`` (the paper's S, SI, SIB, and the box experts without the scene, IB),
     from the registry."""
-    from xen_core.experts import BASELINE_COLUMNS, FUSED_COLUMNS, fused_experts
+    from xen_core.experts import BASELINE_COLUMNS, CUE_COLUMNS, FUSED_COLUMNS, fused_experts
     from xen_core.fusion.kalman import VARIANTS
 
     cols = set(columns)
@@ -157,6 +157,7 @@ def default_rows(columns: Iterable[str]) -> list[Row]:
     rows += [Row(r, "reference", (r,)) for r in REFERENCES if r in cols and r != "time"]
     rows += [Row(c, "expert", (c,)) for c in FUSED_COLUMNS if c in cols]
     rows += [Row(c, "baseline", (c,)) for c in BASELINE_COLUMNS if c in cols]
+    rows += [Row(c, "cue", (c,)) for c in CUE_COLUMNS if c in cols]
     rows += [Row(f"Xen-{v}*", "fused", e) for v, e in VARIANTS.items() if set(e) <= cols]
     box = [s for s in fused_experts() if "boxes" in s.inputs]  # the fusion without the scene: Xen-IB
     ib = tuple(c for s in box for c in s.columns)
@@ -478,11 +479,11 @@ def _ci(d: Mapping, pct: bool = False, digits: int = 2) -> str:
 
 
 def camera_dependence(result: Mapping, sources: Mapping[str, str], labels: Mapping[str, ClipLabels]) -> dict:
-    """``{expert or baseline row: {source video: mean normalised score}}`` on the normal clips, each under the
+    """``{expert, baseline or cue row: {source video: mean normalised score}}`` on the normal clips, each under the
     calibration of the fold that held its camera out."""
     out: dict[str, dict[str, float]] = {}
     for name, r in result["rows"].items():
-        if r["kind"] not in ("expert", "baseline"):
+        if r["kind"] not in ("expert", "baseline", "cue"):
             continue
         per: dict[str, list[float]] = {}
         for c, v in result["scores"][name].items():

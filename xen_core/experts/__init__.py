@@ -36,6 +36,8 @@ class ExpertSpec:
             calibrated and scored the same way but never fused.
         reference: A trivial reference of the evaluation report (``xen_core.eval.events``): no weights, no
             calibration, never fused, not a baseline; ``xen evaluate`` scores it beside every method.
+        cue: A label-free physical cue (``xen_core.experts.cues``): weight-free, calibrated and scored like a
+            baseline, not fused until it beats the references on the camera benchmark.
         lowpass: Columns that go through the causal Butterworth low-pass before normalisation (Sec. 4.2, 4.3).
         novelty: Columns normalised as their temporal novelty, the score minus the median of its own recent
             past (:mod:`xen_core.scores.novelty`; a deviation, measured on the camera benchmark).
@@ -68,6 +70,7 @@ class ExpertSpec:
     novelty: tuple[str, ...] = ()
     alarm: bool = True
     reference: bool = False
+    cue: bool = False
     period: int = 1
     support: tuple[str, ...] = ()
     colours: tuple[str, ...] = ()
@@ -178,11 +181,11 @@ REGISTRY: dict[str, ExpertSpec] = {
                          "object scores (empty for the first 4 frames). Give --tracks (without, no object is "
                          "scored)."),
         ExpertSpec("looming", ("loom",), ("boxes",), "xen_core.experts.cues.looming:LoomingScorer", "looming.pt",
-                   fused=False, support=("nonnegative",), colours=("tab:red",),
+                   fused=False, cue=True, support=("nonnegative",), colours=("tab:red",),
                    about="looming: 1/TTC (s^-1), the largest scale rate of the tracked boxes ahead (weight-free; "
                          "0 without a box ahead)."),
         ExpertSpec("egomotion", ("jolt",), ("image",), "xen_core.experts.cues.egomotion:EgoMotionScorer",
-                   "egomotion.pt", fused=False, support=("positive",), colours=("tab:gray",),
+                   "egomotion.pt", fused=False, cue=True, support=("positive",), colours=("tab:gray",),
                    about="ego motion: the jolt of the camera's global motion (similarity fit to the DIS flow), "
                          "from the 3rd frame (weight-free)."),
         ExpertSpec("cv_box", ("cv_box",), ("boxes",), "xen_core.eval.events:ConstantVelocityScorer", "",
@@ -199,9 +202,13 @@ def fused_experts() -> list[ExpertSpec]:
 
 
 def baselines() -> list[ExpertSpec]:
-    """The paper's baselines (Table 2) and the label-free cues (``xen_core.experts.cues``): calibrated and scored
-    like the experts, never fused."""
-    return [s for s in REGISTRY.values() if not s.fused and not s.reference]
+    """The paper's baselines (Table 2): calibrated and scored like the experts, never fused."""
+    return [s for s in REGISTRY.values() if not s.fused and not s.reference and not s.cue]
+
+
+def cues() -> list[ExpertSpec]:
+    """The label-free cues (``xen_core.experts.cues``): calibrated and scored like the baselines, not fused."""
+    return [s for s in REGISTRY.values() if s.cue]
 
 
 def references() -> list[ExpertSpec]:
@@ -215,8 +222,10 @@ FUSED_EXPERTS: tuple[str, ...] = tuple(s.name for s in fused_experts())
 FUSED_COLUMNS: tuple[str, ...] = tuple(c for s in fused_experts() for c in s.columns)
 #: The baselines' score columns (Table 2), calibrated like the experts but never fused.
 BASELINE_COLUMNS: tuple[str, ...] = tuple(c for s in baselines() for c in s.columns)
-#: Every calibrated score column: the fused ones, then the baselines'.
-CALIBRATED_COLUMNS: tuple[str, ...] = FUSED_COLUMNS + BASELINE_COLUMNS
+#: The label-free cues' score columns, calibrated like the baselines, not fused.
+CUE_COLUMNS: tuple[str, ...] = tuple(c for s in cues() for c in s.columns)
+#: Every calibrated score column: the fused ones, the baselines', the cues'.
+CALIBRATED_COLUMNS: tuple[str, ...] = FUSED_COLUMNS + BASELINE_COLUMNS + CUE_COLUMNS
 #: Every score column of the registry (experts, baselines, references): what a calibration file may hold.
 SCORE_COLUMNS: tuple[str, ...] = tuple(c for s in REGISTRY.values() for c in s.columns)
 #: Columns that go through the causal Butterworth low-pass before normalisation (Sec. 4.2, 4.3).

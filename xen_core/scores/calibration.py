@@ -418,8 +418,8 @@ def calibrate_clips(
                       novelty_gap_s=novelty_settings[1], novelty_min_history_s=novelty_settings[2])
     for name in names:
         if name not in support:
-            raise XenError(f"score column {name!r} has no KDE support; give one with support={{{name!r}: ...}} "
-                           f"(one of {', '.join(SUPPORTS)})")
+            raise XenError(f"score column {name!r} has no KDE support (one of {', '.join(SUPPORTS)}); give one, "
+                           f"e.g. xen calibrate --support {name}=real")
         values = fitted_signal(clips, name, cal)
         if len(values) == 0:
             raise XenError(f"expert {name!r} has no score to calibrate on")
