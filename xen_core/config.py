@@ -18,6 +18,11 @@ MODEL_RATE_HZ = 10.0
 #: Supports of the KDE of a score (``xen_core.scores.calibration``, Sec. 5.1): the score's range, whose
 #: boundary is reflected. Each registry entry names one per column (``ExpertSpec.support``).
 SUPPORTS = ("real", "positive", "nonnegative")
+#: The false-alarm budget that sets an alarm's τ (alarm onsets per hour of normal driving): the camera benchmark
+#: (:mod:`xen_core.eval.crossval`) and the shipped operating point.
+BUDGET_PER_HOUR = 10.0
+#: Candidate low-pass cut-offs of int / beh (Hz) that the camera benchmark chooses from: the paper's 0.2 Hz to 2 Hz.
+CUTOFFS_HZ = (0.2, 0.5, 1.0, 2.0)
 
 
 def _plain(v: Any) -> Any:

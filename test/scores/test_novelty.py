@@ -95,3 +95,15 @@ def test_the_normaliser_steps_the_novelty_and_freezes_above_tau(rng):
     d = clip_signal(x, "ffp", cal)  # unfrozen reference
     np.testing.assert_allclose([np.nan if s is None else s for s in sig[:30]], d[:30], equal_nan=True)
     assert min(sig[30:]) > 45 and d[-1] < 45
+
+
+def test_a_calibration_naming_lowpass_columns_it_lacks_merges_with_any_filter():
+    """A baseline's calibration listing int/beh as low-passed (it holds neither) says nothing about the filter."""
+    ec = calibrate_clips({"c": ClipScores(np.arange(5), {"v": np.arange(5.0)})}, support={"v": "real"})["v"]
+    baseline = Calibration({"fol": ec}, lowpass_cutoff=1.0, lowpass_columns=("int", "beh"))
+    box = Calibration({"int": ec}, lowpass_cutoff=0.2, lowpass_columns=("int",))
+    for m in (baseline.merged(box), box.merged(baseline)):
+        assert m.lowpass_cutoff == 0.2 and set(m.experts) == {"fol", "int"}
+    other = Calibration({"beh": ec}, lowpass_cutoff=1.0, lowpass_columns=("beh",))
+    with pytest.raises(XenError, match="lowpass_cutoff"):
+        box.merged(other)

@@ -31,7 +31,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 def add_crossval_arguments(p: argparse.ArgumentParser) -> None:
     """``--budget``, ``--cutoffs``, ``--novelty``, ``--headline``, ``--boot`` (``xen crossval``, ``xen evaluate``)."""
-    from xen_core.eval.crossval import BUDGET_PER_HOUR, CUTOFFS
+    from xen_core.config import BUDGET_PER_HOUR, CUTOFFS_HZ as CUTOFFS
 
     p.add_argument("--budget", type=float, default=BUDGET_PER_HOUR,
                    help="false alarms per hour of normal driving that set every row's τ on the training folds")

@@ -132,6 +132,9 @@ def run(args: argparse.Namespace) -> int:
             config = config_from_args(args)
             write(Path(args.output), raw, [c for c in clips if c.name in raw], config, config.select_on,
                   map_fn=pool.map if pool else None)
+            md = Path(args.output) / "report.md"  # the held-out rows first: they are the headline
+            md.write_text((Path(args.output) / "crossval.md").read_text() + "\n---\n\n## Under the shipped "
+                          "calibration and operating point (not cross-validated)\n\n" + md.read_text())
         t3 = time.perf_counter()
     t4 = time.perf_counter()
     report["timing"] = {"frames_scored": n_frames, "seconds": dt, "seconds_per_1000_frames": 1000 * dt / max(n_frames, 1),
@@ -146,8 +149,6 @@ def run(args: argparse.Namespace) -> int:
 
     (Path(args.output) / "report.json").write_text(json.dumps(report, indent=2) + "\n")
     print((Path(args.output) / "report.md").read_text())
-    if args.cross_validate:
-        print((Path(args.output) / "crossval.md").read_text())
     print(f"scored {n_frames} frames of {len(run.scored)} clip(s) in {dt:.1f} s "
           f"({1000 * dt / max(n_frames, 1):.0f} s per 1000 frames)"
           + (f", {len(run.cached)} read back" if run.cached else "") + f"; wrote {args.output}")

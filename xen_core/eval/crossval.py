@@ -34,16 +34,14 @@ from typing import Callable, Iterable, Mapping, Sequence
 import numpy as np
 
 from xen_core import MODEL_RATE_HZ
+from xen_core.config import BUDGET_PER_HOUR, CUTOFFS_HZ
 from xen_core.errors import XenError
 from xen_core.eval.events import REFERENCES, clip_events, time_since_start
 from xen_core.eval.metrics import roc_auc
 from xen_core.scores.io import ClipLabels, ClipScores
 from xen_core.scores.novelty import GAP_S, MIN_HISTORY_S, WINDOW_S
 
-#: Candidate low-pass cut-offs of int / beh (Hz): the paper's 0.2 Hz up to 2 Hz.
-CUTOFFS = (0.2, 0.5, 1.0, 2.0)
-#: Default false-alarm budget, alarm onsets per hour of normal driving.
-BUDGET_PER_HOUR = 10.0
+CUTOFFS = CUTOFFS_HZ
 
 
 def _registry(name: str):

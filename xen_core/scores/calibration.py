@@ -287,28 +287,34 @@ class Calibration:
     def merged(self, other: "Calibration") -> "Calibration":
         """A calibration holding both sets of experts (``other`` wins on a clash).
 
-        The rates must agree. The low-pass settings must agree only where both sides low-passed columns
-        (``lowpass_columns``): a calibration without any (the scene expert's) says nothing about the filter, so
-        it merges with any, and the merged settings are those of the side(s) that have them.
+        The rates must agree. The low-pass settings must agree only where both sides hold low-passed columns
+        (``lowpass_columns`` they have an entry for): a calibration without any (the scene expert's, a
+        baseline's) says nothing about the filter, so it merges with any, and the merged settings are those of
+        the side(s) that have them.
 
         Raises:
             XenError: On different rates, or different low-pass settings of two low-passed sides.
         """
-        attrs = ("fs",) + (("lowpass_order", "lowpass_cutoff", "lowpass_start")
-                           if self.lowpass_columns and other.lowpass_columns else ()) + (
+        lp_self, lp_other = self._lowpassed(), other._lowpassed()
+        attrs = ("fs",) + (("lowpass_order", "lowpass_cutoff", "lowpass_start") if lp_self and lp_other else ()) + (
             ("novelty_settings",) if self.novelty_columns and other.novelty_columns else ())
         for attr in attrs:
             if self.experts and other.experts and getattr(self, attr) != getattr(other, attr):
                 raise XenError(f"cannot merge calibrations with different {attr}: "
                                f"{getattr(self, attr)} vs {getattr(other, attr)}")
         rate = other if other.experts else self
-        lp = other if other.lowpass_columns or (not self.lowpass_columns and other.experts) else self
+        lp = other if lp_other or (not lp_self and other.experts) else self
         nov = other if other.novelty_columns else self
         return Calibration({**self.experts, **other.experts}, rate.alpha, rate.fs,
                            lp.lowpass_order, lp.lowpass_cutoff, lp.lowpass_start,
                            tuple(dict.fromkeys((*self.lowpass_columns, *other.lowpass_columns))),
                            tuple(dict.fromkeys((*self.novelty_columns, *other.novelty_columns))),
                            *nov.novelty_settings)
+
+    def _lowpassed(self) -> tuple[str, ...]:
+        """The low-passed columns this calibration holds (a list naming columns it has no entry for says
+        nothing about the filter)."""
+        return tuple(c for c in self.lowpass_columns if c in self.experts)
 
     def to_dict(self) -> dict:
         d = {

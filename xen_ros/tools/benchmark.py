@@ -330,7 +330,9 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
     from xen_ros.messages.boxes import Boxes
 
     log = tempfile.NamedTemporaryFile("w", prefix="xen-bench-graph-", suffix=".log", delete=False)
+    # every expert fused, the scene expert too (the shipped alarm leaves it out): each must keep up
     graph = subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "run", "--params", str(params),
+                              "--fusion-experts", ",".join(ALL_COLUMNS),
                               *(["--single-process"] if single else ["--no-restart"]),
                               *(["--executor-threads", str(executor_threads)] if single and executor_threads else []),
                               *(["--profile", run_profile] if run_profile else []), *(["--tracker"] if tracker else [])],
