@@ -344,3 +344,61 @@ def test_evaluate_killed_half_way_resumes_to_the_same_report(tmp_path):
                          capture_output=True, text=True, timeout=900)
     assert ref.returncode == 0, ref.stderr[-2000:]
     assert _without_timing(par / "report.json") == _without_timing(tmp_path / "serial" / "report.json")
+
+
+def dad_cut(shared: Path, root: Path, clips: tuple[str, ...] = ("000478", "000493"), first: int = 71,
+            last: int = 100) -> Path:
+    """``root/<clip>/``: frames ``first..last`` of DAD clips (links; the crash at frame 90 inside) with their
+    labels and without tracks, so that ``--tracks auto`` runs the front-end on them."""
+    for name in clips:
+        src, d = shared / "dad" / name, root / name
+        d.mkdir(parents=True)
+        for f in range(first, last + 1):
+            (d / f"{f:03d}.jpg").symlink_to(src / f"{f:03d}.jpg")
+        rows = [r for r in (src / "labels.csv").read_text().splitlines()[1:] if first <= int(r.split(",")[1]) <= last]
+        (d / "labels.csv").write_text("clip,frame,label\n" + "\n".join(rows) + "\n")
+    return root
+
+
+def folder_bytes(d: Path) -> dict[str, bytes]:
+    return {p.name: p.read_bytes() for p in sorted(d.iterdir())}
+
+
+def test_tracks_auto_on_the_workers_equal_serial(ray_cluster, shared_data, tmp_path, capsys):
+    """``--tracks auto --workers 2`` (the shipped detector and checkpoints, real DAD frames): each clip's
+    front-end tracks are made by the actor that scores it, and the cached tracks, ``report.json`` and
+    ``scores.csv`` are the serial run's byte for byte; ``xen calibrate --clips --workers 2`` likewise."""
+    from xen_core.cli import main
+
+    root = dad_cut(shared_data, tmp_path / "clips")
+    base = ["evaluate", "--dataset", str(root), "--format", "clips", "--fps", "20", "--tracks", "auto",
+            "--variants", "S,SIB", "--no-progress"]
+    assert main([*base, "-o", str(tmp_path / "serial"), "--threads", "1"]) == 0
+    assert main([*base, "-o", str(tmp_path / "par"), "--workers", "2"]) == 0
+    assert "runs on the worker that scores it" in capsys.readouterr().out
+    serial_tracks = folder_bytes(tmp_path / "serial" / "tracks")
+    assert list(serial_tracks) == ["000478.tracks.csv", "000493.tracks.csv"]
+    assert all(len(b.splitlines()) > 10 for b in serial_tracks.values())  # the detector found road users
+    assert folder_bytes(tmp_path / "par" / "tracks") == serial_tracks
+    assert _without_timing(tmp_path / "par" / "report.json") == _without_timing(tmp_path / "serial" / "report.json")
+    assert (tmp_path / "par" / "scores.csv").read_bytes() == (tmp_path / "serial" / "scores.csv").read_bytes()
+    timing = {k: json.loads((tmp_path / k / "report.json").read_text())["timing"] for k in ("serial", "par")}
+    assert timing["serial"]["phases_s"]["tracks"] > 0.0 and not any(
+        c["tracks_made"] for c in timing["serial"]["clips"].values())
+    par = timing["par"]["clips"]
+    assert sorted(par) == ["000478", "000493"] and all(c["tracks_made"] and c["tracks_s"] > 0.0 for c in par.values())
+    pids = {c["pid"] for c in par.values()}
+    assert len(pids) == 2 and os.getpid() not in pids  # one clip per actor, none in this process
+    assert all(c["node"] for c in par.values()) and timing["par"]["phases_s"]["tracks"] < 1.0
+    # a second run finds the cached tracks: nothing to make
+    assert main([*base, "-o", str(tmp_path / "par"), "--workers", "2"]) == 0
+    again = json.loads((tmp_path / "par" / "report.json").read_text())["timing"]["clips"]
+    assert not any(c["tracks_made"] for c in again.values())
+    assert folder_bytes(tmp_path / "par" / "tracks") == serial_tracks
+
+    cal = ["calibrate", "--clips", str(root), "--input-fps", "20", "--no-progress", "--tracks", "auto"]
+    assert main([*cal, "-o", str(tmp_path / "a.json"), "--threads", "1", "--save-scores", str(tmp_path / "a.csv")]) == 0
+    assert main([*cal, "-o", str(tmp_path / "b.json"), "--workers", "2", "--save-scores", str(tmp_path / "b.csv")]) == 0
+    assert folder_bytes(tmp_path / "a.tracks") == folder_bytes(tmp_path / "b.tracks") == serial_tracks
+    assert (tmp_path / "a.csv").read_bytes() == (tmp_path / "b.csv").read_bytes()
+    assert (tmp_path / "a.json").read_text() == (tmp_path / "b.json").read_text()

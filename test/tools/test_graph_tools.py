@@ -52,7 +52,7 @@ def test_calibrate_clips_runs_the_front_end_for_clips_without_tracks(tmp_path, m
                 c.tracks = Path(folder) / f"{c.name}.tracks.csv"
         return [c.name for c in clips]
 
-    def fake_score(clips, args):
+    def fake_score(clips, args, auto_tracks=None):
         raise _Stop([c.tracks for c in clips])
 
     monkeypatch.setattr(ds, "add_auto_tracks", fake_auto)

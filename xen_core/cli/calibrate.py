@@ -99,7 +99,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run)
 
 
-def _score_clips(clips, args: argparse.Namespace) -> dict:
+def _score_clips(clips, args: argparse.Namespace, auto_tracks: dict[str, float] | None = None) -> dict:
+    """Raw scores of ``clips``, serially or on ``--workers``; ``auto_tracks``: ``{clip: rate}`` whose front-end
+    tracks the workers make before scoring them (:func:`_auto_tracks`)."""
     from xen_core.eval.recalibrate import score_normal_clips
     from xen_core.experts import parse_expert_names
     from xen_core.experts.offline import load_scorers
@@ -114,7 +116,7 @@ def _score_clips(clips, args: argparse.Namespace) -> dict:
         from xen_core.eval.recalibrate import normal_clip_experts
 
         run = score_dataset(clips, names, args, None, "score normal clips", normal_clip_experts(clips, names),
-                            progress=not args.no_progress)
+                            progress=not args.no_progress, auto_tracks=auto_tracks)
         if run.failed:
             raise XenError(f"{len(run.failed)} clip(s) failed, not calibrated: "
                            + "; ".join(f"{k}: {v}" for k, v in run.failed.items()))
@@ -123,19 +125,32 @@ def _score_clips(clips, args: argparse.Namespace) -> dict:
     return score_normal_clips(clips, scorers, args.fps, progress=not args.no_progress)
 
 
-def _auto_tracks(clips: list, args: argparse.Namespace) -> list[str]:
-    """``--tracks auto``: front-end tracks for the clips without tracks, when a box expert is scored."""
+def _auto_tracks(clips: list, args: argparse.Namespace) -> dict[str, float]:
+    """``--tracks auto``: front-end tracks for the clips without tracks, when a box expert is scored.
+
+    Serially they are made here; with ``--workers`` each clip's are made on the worker that scores it.
+
+    Returns:
+        ``{clip: rate}`` of the clips whose tracks the workers are to make (empty without ``--workers``).
+    """
     from xen_core.experts import parse_expert_names
 
     if getattr(args, "tracks", "auto") != "auto":
-        return []
+        return {}
     if not any("boxes" in s.inputs for s in parse_expert_names(args.experts)):
-        return []
-    from xen_core.eval.datasets import add_auto_tracks
+        return {}
+    from xen_core.eval.datasets import add_auto_tracks, defer_auto_tracks
 
     out = Path(args.output)
     cache = Path(args.tracks_cache) if getattr(args, "tracks_cache", None) else out.with_name(out.stem + ".tracks")
-    return add_auto_tracks(clips, cache, rate=args.fps, say=lambda m: print(f"xen calibrate: {m}"))
+
+    def say(message: str) -> None:
+        print(f"xen calibrate: {message}")
+
+    if getattr(args, "workers", None):
+        return defer_auto_tracks(clips, cache, rate=args.fps, say=say)
+    add_auto_tracks(clips, cache, rate=args.fps, say=say)
+    return {}
 
 
 def scores_from_bags(bags: list[str], args: argparse.Namespace) -> dict:
@@ -167,8 +182,7 @@ def run(args: argparse.Namespace) -> int:
         from xen_core.eval.recalibrate import normal_clips
 
         found = normal_clips(args.clips, args.input_fps)
-        _auto_tracks(found, args)
-        clips = _score_clips(found, args)
+        clips = _score_clips(found, args, _auto_tracks(found, args))
     else:
         clips = scores_from_bags(args.bag, args)
     if args.save_scores:

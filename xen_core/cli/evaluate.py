@@ -99,17 +99,25 @@ def run(args: argparse.Namespace) -> int:
     clips = load_dota(args.dataset, args.split) if args.format == "dota" else load_clips(args.dataset, args.fps)
     if args.limit:
         clips = clips[: args.limit]
+    auto, t = None, time.perf_counter()
     if args.tracks == "auto":
-        from xen_core.eval.datasets import add_auto_tracks
+        from xen_core.eval.datasets import add_auto_tracks, defer_auto_tracks
 
-        add_auto_tracks(clips, Path(args.output) / "tracks", say=lambda m: print(f"xen evaluate: {m}"))
+        def say(message: str) -> None:
+            print(f"xen evaluate: {message}")
+
+        if args.workers:  # the front-end runs on the worker that scores the clip
+            auto = defer_auto_tracks(clips, Path(args.output) / "tracks", say=say)
+        else:
+            add_auto_tracks(clips, Path(args.output) / "tracks", say=say)
+    tracks_s = time.perf_counter() - t
     names = [s.name for s in fused_experts()] + base + [s.name for s in references()]
     # with --workers, one pool of actors scores the clips and then draws the per-clip plots of the report
     t0 = time.perf_counter()
     with (worker_pool(names, args) if args.workers else contextlib.nullcontext()) as pool:
         t1 = time.perf_counter()
         run = score_dataset(clips, names, args, Path(args.output) / "clips", desc="evaluate", pool=pool,
-                            progress=not args.no_progress)
+                            progress=not args.no_progress, auto_tracks=auto)
         t2 = time.perf_counter()
         raw, dt, n_frames, cal = run.scores, run.seconds, run.frames_scored, run.calibration
         if not raw:
@@ -123,10 +131,13 @@ def run(args: argparse.Namespace) -> int:
     report["timing"] = {"frames_scored": n_frames, "seconds": dt, "seconds_per_1000_frames": 1000 * dt / max(n_frames, 1),
                         "workers": args.workers or 0,
                         "worker_threads": run.worker_threads, "clips_scored": len(run.scored), "clips_read_back": len(run.cached),
-                        # where the wall time went (docs/scale.md): Ray's start and stop are 0 without --workers
-                        "phases_s": {"workers_start": t1 - t0 if pool else 0.0, "load_scorers": run.load_seconds,
-                                     "scoring": t2 - t1 - run.load_seconds, "report": t3 - t2,
-                                     "workers_stop": t4 - t3 if pool else 0.0}}
+                        # where the wall time went (docs/scale.md): Ray's start and stop are 0 without --workers;
+                        # "tracks": the front-end in this process before the scoring (with --workers it runs in
+                        # the scoring, per clip: "clips")
+                        "phases_s": {"tracks": tracks_s, "workers_start": t1 - t0 if pool else 0.0,
+                                     "load_scorers": run.load_seconds, "scoring": t2 - t1 - run.load_seconds,
+                                     "report": t3 - t2, "workers_stop": t4 - t3 if pool else 0.0},
+                        "clips_tracked": len(run.tracks_made), "nodes": run.nodes(), "clips": run.clips}
     report["failed_clips"] = run.failed
     import json
 
@@ -166,16 +177,18 @@ def check_workers(args: argparse.Namespace) -> None:
 
 
 def score_dataset(clips, names, args: argparse.Namespace, store_dir: Path | None, desc: str,
-                  experts_of=None, progress: bool = True, pool=None):
+                  experts_of=None, progress: bool = True, pool=None, auto_tracks=None):
     """Score ``clips`` with the scorers ``names`` serially (as before) or on ``args.workers`` Ray actors
-    (:func:`xen_core.eval.parallel.score_clips`); each clip's scores go to ``store_dir/<clip>.csv``."""
+    (:func:`xen_core.eval.parallel.score_clips`); each clip's scores go to ``store_dir/<clip>.csv``;
+    ``auto_tracks``: ``{clip: rate}`` whose front-end tracks the scoring process makes first
+    (:func:`xen_core.eval.datasets.defer_auto_tracks`)."""
     from xen_core.eval.parallel import ClipStore, checkpoint_stamp, score_clips
     from xen_core.experts.offline import load_scorers
 
     check_workers(args)
     store = ClipStore(store_dir, checkpoint_stamp(names, args.checkpoints)) if store_dir is not None else None
     common = dict(store=store, resume=getattr(args, "resume", False), experts_of=experts_of, progress=progress,
-                  desc=desc)
+                  desc=desc, auto_tracks=auto_tracks)
     if not args.workers:
         t = time.perf_counter()  # torch's import (set_threads) and the checkpoints
         threads = (getattr(args, "threads", None) or os.cpu_count() or 1) if args.command == "evaluate" else None

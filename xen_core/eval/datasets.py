@@ -24,6 +24,7 @@ exclusive). The DAD clips in ``../shared/data/dad`` follow this format
 from __future__ import annotations
 
 import json
+import os
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -188,6 +189,43 @@ def load_clips(root: str | Path, fps: float | None = None) -> list[EvalClip]:
     return clips
 
 
+def auto_tracks_path(folder: str | Path, clip: str) -> Path:
+    """Where the front-end tracks of ``clip`` are cached: ``folder/<clip>.tracks.csv``."""
+    return Path(folder) / f"{clip}.tracks.csv"
+
+
+def make_auto_tracks(clip: EvalClip, path: str | Path, rate: float, tracker=None, progress: bool = True) -> Path:
+    """Run the track front-end (detector + tracker) over ``clip.frames`` at ``rate`` into ``path``.
+
+    The file is written to a temporary name and renamed, so a killed run never leaves a partial cache file
+    that a later run would take for the clip's tracks.
+
+    Args:
+        clip: The clip (its ``frames`` and ``fps`` are read).
+        path: The tracks CSV to write.
+        rate: Model rate of the front-end, Hz.
+        tracker: A :class:`xen_core.inputs.track.Tracker` (reset here); None: a new one with the shipped detector.
+        progress: A bar over the clip's frames.
+
+    Returns:
+        ``path``.
+
+    Raises:
+        XenError: The clip's frames cannot be read.
+    """
+    from xen_core.inputs.track import track_source
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    try:
+        track_source(clip.frames, tmp, clip.fps, rate, tracker, progress=progress)
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
+    return path
+
+
 def add_auto_tracks(clips: list[EvalClip], folder: str | Path, rate: float = 10.0, tracker=None,
                     say=print) -> list[str]:
     """Give every clip without tracks the tracks of the front-end (``xen track``), cached in ``folder``.
@@ -195,21 +233,45 @@ def add_auto_tracks(clips: list[EvalClip], folder: str | Path, rate: float = 10.
     ``folder/<clip>.tracks.csv`` is made once (detector + tracker over the clip at ``rate``) and reused.
     Returns the names of the clips that got front-end tracks; ``say`` reports each one.
     """
-    from xen_core.inputs.track import Tracker, track_source
+    from xen_core.inputs.track import Tracker
 
-    folder = Path(folder)
     done = []
     for clip in clips:
         if clip.tracks is not None:
             continue
-        path = folder / f"{clip.name}.tracks.csv"
+        path = auto_tracks_path(folder, clip.name)
         if path.is_file():
             say(f"{clip.name}: no tracks given; using the front-end tracks {path}")
         else:
             tracker = tracker or Tracker(rate_hz=rate)
             say(f"{clip.name}: no tracks given; running the track front-end (detector + {tracker.method}) -> {path}")
-            track_source(clip.frames, path, clip.fps, rate, tracker, progress=True)
+            make_auto_tracks(clip, path, rate, tracker)
         clip.tracks = path
         done.append(clip.name)
     return done
 
+
+def defer_auto_tracks(clips: list[EvalClip], folder: str | Path, rate: float = 10.0, say=print) -> dict[str, float]:
+    """:func:`add_auto_tracks` for the workers: every clip without tracks gets its cache path
+    ``folder/<clip>.tracks.csv`` as ``tracks`` now, and the front-end is left to the process that scores the clip
+    (:func:`xen_core.eval.parallel.score_clips`, ``auto_tracks``), which makes the file when it is missing.
+
+    Returns:
+        ``{clip: rate}`` of the clips whose cache file is missing (the front-end runs on them); ``say`` reports
+        each clip without tracks.
+    """
+    from xen_core.inputs.track import DEFAULT_METHOD
+
+    todo = {}
+    for clip in clips:
+        if clip.tracks is not None:
+            continue
+        path = auto_tracks_path(folder, clip.name)
+        if path.is_file():
+            say(f"{clip.name}: no tracks given; using the front-end tracks {path}")
+        else:
+            say(f"{clip.name}: no tracks given; the track front-end (detector + {DEFAULT_METHOD}) runs on the "
+                f"worker that scores it -> {path}")
+            todo[clip.name] = float(rate)
+        clip.tracks = path
+    return todo

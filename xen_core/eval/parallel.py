@@ -175,6 +175,10 @@ class ScoringRun:
             workers: until the first actor has loaded them).
         frames_scored: Model-rate frames scored in this run.
         worker_threads: The intra-op thread budget of each Ray worker (None: serial).
+        clips: ``{clip: {"tracks_made", "tracks_s", "scoring_s", "frames", "node", "host", "pid"}}`` of every
+            clip scored in this run: whether its front-end tracks were made here and in how many seconds (0.0
+            when not), the seconds of its scoring, its model-rate frames, and the process that did both
+            (``node``: the Ray node id, None in the serial path).
     """
 
     scores: dict[str, ClipScores]
@@ -185,10 +189,24 @@ class ScoringRun:
     load_seconds: float = 0.0
     frames_scored: int = 0
     worker_threads: int | None = None
+    clips: dict[str, dict[str, Any]] = field(default_factory=dict)
 
     @property
     def cached(self) -> list[str]:
         return [c for c in self.scores if c not in set(self.scored)]
+
+    @property
+    def tracks_made(self) -> list[str]:
+        """Clips whose front-end tracks were made in this run (``auto_tracks`` of :func:`score_clips`)."""
+        return [c for c, d in self.clips.items() if d["tracks_made"]]
+
+    def nodes(self) -> dict[str, int]:
+        """``{Ray node id: clips it scored}`` (the serial path: ``{"local": n}``)."""
+        out: dict[str, int] = {}
+        for d in self.clips.values():
+            k = d["node"] or "local"
+            out[k] = out.get(k, 0) + 1
+        return out
 
 
 def merged_calibration(scorers: Mapping[str, Any]):
@@ -212,15 +230,58 @@ def _last_line(e: BaseException) -> str:
     return lines[-1] if lines else type(e).__name__
 
 
-def _score_one(scorers: Mapping[str, Any], clip, names: Sequence[str] | None, rate: float):
-    """``("ok", ClipScores)`` or ``("error", line, traceback)``: an error never escapes."""
+class FrontEnd:
+    """The track front-end of one process (detector + tracker, :class:`xen_core.inputs.track.Tracker`), its
+    detector loaded once, on the first clip that needs it; makes a clip's cached front-end tracks when missing
+    (:func:`xen_core.eval.datasets.make_auto_tracks`, as :func:`xen_core.eval.datasets.add_auto_tracks` does).
+    """
+
+    def __init__(self) -> None:
+        self.trackers: dict[float, Any] = {}
+
+    def ensure(self, clip, rate: float) -> float | None:
+        """Make ``clip.tracks`` at ``rate`` unless the file is there; returns the seconds it took (None: it was
+        there)."""
+        if Path(clip.tracks).is_file():
+            return None
+        from xen_core.eval.datasets import make_auto_tracks
+        from xen_core.inputs.track import Tracker
+
+        t = time.perf_counter()
+        tracker = self.trackers.get(rate)
+        if tracker is None:
+            tracker = self.trackers[rate] = Tracker(rate_hz=rate)
+        make_auto_tracks(clip, clip.tracks, rate, tracker, progress=False)
+        return time.perf_counter() - t
+
+
+def _score_one(scorers: Mapping[str, Any], clip, names: Sequence[str] | None, rate: float,
+               tracks_rate: float | None = None, front_end: FrontEnd | None = None,
+               where: Mapping[str, Any] | None = None):
+    """``("ok", ClipScores, costs)`` or ``("error", line, traceback)``: an error never escapes.
+
+    ``tracks_rate`` (with ``front_end``): first make the clip's missing front-end tracks at that rate. ``costs``:
+    ``{"tracks_made", "tracks_s", "scoring_s", "frames"}`` and ``where`` (the process: node, host, pid).
+    """
     from xen_core.eval.evaluate import score_clip
 
     try:
+        made = front_end.ensure(clip, tracks_rate) if tracks_rate is not None and front_end is not None else None
+        t = time.perf_counter()
         use = dict(scorers) if names is None else {n: scorers[n] for n in names}
-        return ("ok", score_clip(clip, use, rate))
+        scores = score_clip(clip, use, rate)
+        costs = {"tracks_made": made is not None, "tracks_s": made or 0.0, "scoring_s": time.perf_counter() - t,
+                 "frames": len(scores)}
+        return ("ok", scores, {**costs, **(where or process_info(None))})
     except Exception as e:  # noqa: BLE001 - a clip's failure is reported, the others go on
         return ("error", _error_line(e), traceback.format_exc())
+
+
+def process_info(node: str | None) -> dict[str, Any]:
+    """``{"node", "host", "pid"}`` of this process (``node``: its Ray node id, None outside Ray)."""
+    import socket
+
+    return {"node": node, "host": socket.gethostname(), "pid": os.getpid()}
 
 
 class ClipWorker:
@@ -233,12 +294,21 @@ class ClipWorker:
 
             torch.set_num_threads(threads)
         self.scorers = dict(factory())
+        self.front_end = FrontEnd()
+        try:
+            import ray
+
+            node = ray.get_runtime_context().get_node_id()
+        except Exception:  # noqa: BLE001 - not in a Ray worker (a unit test builds one directly)
+            node = None
+        self.where = process_info(node)
 
     def calibration(self):
         return merged_calibration(self.scorers)
 
-    def score(self, clip, names: Sequence[str] | None, rate: float):
-        return _score_one(self.scorers, clip, names, rate)
+    def score(self, clip, names: Sequence[str] | None, rate: float, tracks_rate: float | None = None):
+        """Score one clip (first its front-end tracks at ``tracks_rate`` when given and missing)."""
+        return _score_one(self.scorers, clip, names, rate, tracks_rate, self.front_end, self.where)
 
     def call(self, fn: Callable[[Any], Any], item: Any) -> Any:
         """``fn(item)`` in this worker (other per-clip work of a run, e.g. a plot: :meth:`WorkerPool.map`)."""
@@ -313,7 +383,8 @@ def score_clips(clips: Sequence[Any], *, scorers: Mapping[str, Any] | None = Non
                 ray_address: str | None = None, worker_threads: int | None = None,
                 store: ClipStore | None = None, resume: bool = False,
                 experts_of: Mapping[str, Sequence[str]] | None = None, rate: float = MODEL_RATE_HZ,
-                progress: bool = True, desc: str = "score", pool: "WorkerPool | None" = None) -> ScoringRun:
+                progress: bool = True, desc: str = "score", pool: "WorkerPool | None" = None,
+                auto_tracks: Mapping[str, float] | None = None) -> ScoringRun:
     """Score ``clips`` (``EvalClip``) serially or on ``workers`` Ray actors; see the module docstring.
 
     Args:
@@ -332,6 +403,10 @@ def score_clips(clips: Sequence[Any], *, scorers: Mapping[str, Any] | None = Non
         pool: A started :class:`WorkerPool` to score on (its actors stay up for other work of the caller,
             :meth:`WorkerPool.map`); implies parallel scoring, ``workers`` / ``ray_address`` / ``worker_threads``
             are the pool's.
+        auto_tracks: ``{clip: rate}`` of clips whose ``tracks`` file (the front-end's cache,
+            :func:`xen_core.eval.datasets.defer_auto_tracks`) is made by the track front-end at that rate, when
+            missing, by the process that scores the clip, just before scoring it (on a worker: its detector
+            loaded once per actor).
 
     Raises:
         XenError: Duplicate clip names, a bad ``workers`` / ``worker_threads``, Ray missing.
@@ -357,7 +432,7 @@ def score_clips(clips: Sequence[Any], *, scorers: Mapping[str, Any] | None = Non
         if old is not None:
             got[c.name] = old
         else:
-            todo.append((c, use))
+            todo.append((c, use, None if auto_tracks is None else auto_tracks.get(c.name)))
     run = ScoringRun({})
     bar = _Progress(len(todo) + len(got), len(got), desc, progress)
     try:
@@ -368,9 +443,10 @@ def score_clips(clips: Sequence[Any], *, scorers: Mapping[str, Any] | None = Non
                 loaded = dict(scorers) if scorers is not None else dict(factory())
                 run.calibration = merged_calibration(loaded)
                 run.load_seconds = time.perf_counter() - t0
-                for c, use in todo:
+                front_end, where = FrontEnd(), process_info(None)
+                for c, use, tracks_rate in todo:
                     bar.started()
-                    _arrived(c, _score_one(loaded, c, use, rate), store, got, run, bar)
+                    _arrived(c, _score_one(loaded, c, use, rate, tracks_rate, front_end, where), store, got, run, bar)
     finally:
         bar.close()
     run.scores = {n: got[n] for n in names if n in got}
@@ -386,6 +462,7 @@ def _arrived(clip, result, store: ClipStore | None, got: dict, run: ScoringRun, 
         got[clip.name] = scores
         run.scored.append(clip.name)
         run.frames_scored += len(scores)
+        run.clips[clip.name] = dict(result[2])
     else:
         run.failed[clip.name] = result[1]
         bar.bar.write(f"clip {clip.name} failed: {result[1]}")
@@ -393,8 +470,8 @@ def _arrived(clip, result, store: ClipStore | None, got: dict, run: ScoringRun, 
 
 
 def _cost(item) -> float:
-    """Estimated scoring cost of a ``(clip, names)`` item: the clip's duration in seconds (its labelled frames
-    over its rate; 0 when unknown)."""
+    """Estimated scoring cost of a ``(clip, names, tracks_rate)`` item: the clip's duration in seconds (its
+    labelled frames over its rate; 0 when unknown)."""
     clip = item[0]
     try:
         return len(clip.labels.frames) / float(clip.fps)
@@ -506,7 +583,7 @@ class WorkerPool:
             submit(actor)
 
     def score(self, todo, rate: float, store: ClipStore | None, got: dict, run: ScoringRun, bar: _Progress) -> None:
-        """Score ``todo`` (``(clip, names)`` items) into ``got`` / ``run``, the longest clips first, so that no
+        """Score ``todo`` (``(clip, names, tracks_rate)`` items) into ``got`` / ``run``, the longest clips first, so that no
         worker is left with a long clip at the end while the others idle (the caller restores the clips' order).
 
         Raises:
@@ -516,11 +593,11 @@ class WorkerPool:
         t = time.perf_counter()
         run.calibration = self.calibration()
         run.load_seconds = time.perf_counter() - t
-        items = [(_absolute(c), use) for c, use in sorted(todo, key=_cost, reverse=True)]
+        items = [(_absolute(c), use, tracks_rate) for c, use, tracks_rate in sorted(todo, key=_cost, reverse=True)]
 
         def call(actor, item):
             bar.started()
-            return actor.score.remote(item[0], item[1], rate)
+            return actor.score.remote(item[0], item[1], rate, item[2])
 
         def done(i, result):
             if isinstance(result, Exception):
