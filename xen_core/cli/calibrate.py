@@ -120,6 +120,8 @@ def _score_clips(clips, args: argparse.Namespace, auto_tracks: dict[str, float] 
         if run.failed:
             raise XenError(f"{len(run.failed)} clip(s) failed, not calibrated: "
                            + "; ".join(f"{k}: {v}" for k, v in run.failed.items()))
+        print(f"xen calibrate: scored {len(run.scored)} clip(s) on {len(run.nodes())} Ray node(s)"
+              + (f", front-end tracks made for {len(run.tracks_made)}" if run.tracks_made else ""))
         return run.scores
     scorers = load_scorers(names, args.checkpoints)
     return score_normal_clips(clips, scorers, args.fps, progress=not args.no_progress)
