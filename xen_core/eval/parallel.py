@@ -13,6 +13,12 @@
   work does not serialise the run. Clips go to the workers longest first (their duration), so that no worker
   is left alone with a long clip at the end.
 
+**Tracks.** ``auto_tracks`` names the clips whose front-end tracks (detector + tracker, cached as
+``xen_core.eval.datasets.add_auto_tracks`` caches them) are still to be made: the process that scores such a
+clip makes them first (:class:`FrontEnd`, its detector loaded once per process), so that with workers the
+front-end runs on them too instead of serially in the driver. The tracks are the serial front-end's, byte for
+byte.
+
 Clips are independent and every scorer is reset at the start of a clip (``score_frames``), so a clip's scores
 do not depend on which worker scored it, or after which clip: the result is the serial one, bit for bit, and
 is returned in the order of ``clips`` whatever order the workers finish in.
