@@ -27,6 +27,7 @@ import json
 import os
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Iterator
 
 import numpy as np
 
@@ -226,6 +227,20 @@ def make_auto_tracks(clip: EvalClip, path: str | Path, rate: float, tracker=None
     return path
 
 
+def _without_tracks(clips: list[EvalClip], folder: str | Path, say) -> Iterator[tuple[EvalClip, Path, bool]]:
+    """``(clip, cache path, cached)`` of each clip without tracks (``say`` reports a cached one); once the
+    caller's turn for a clip is over, the clip's ``tracks`` is its cache path."""
+    for clip in clips:
+        if clip.tracks is not None:
+            continue
+        path = auto_tracks_path(folder, clip.name)
+        cached = path.is_file()
+        if cached:
+            say(f"{clip.name}: no tracks given; using the front-end tracks {path}")
+        yield clip, path, cached
+        clip.tracks = path
+
+
 def add_auto_tracks(clips: list[EvalClip], folder: str | Path, rate: float = 10.0, tracker=None,
                     say=print) -> list[str]:
     """Give every clip without tracks the tracks of the front-end (``xen track``), cached in ``folder``.
@@ -236,17 +251,11 @@ def add_auto_tracks(clips: list[EvalClip], folder: str | Path, rate: float = 10.
     from xen_core.inputs.track import Tracker
 
     done = []
-    for clip in clips:
-        if clip.tracks is not None:
-            continue
-        path = auto_tracks_path(folder, clip.name)
-        if path.is_file():
-            say(f"{clip.name}: no tracks given; using the front-end tracks {path}")
-        else:
+    for clip, path, cached in _without_tracks(clips, folder, say):
+        if not cached:
             tracker = tracker or Tracker(rate_hz=rate)
             say(f"{clip.name}: no tracks given; running the track front-end (detector + {tracker.method}) -> {path}")
             make_auto_tracks(clip, path, rate, tracker)
-        clip.tracks = path
         done.append(clip.name)
     return done
 
@@ -263,15 +272,9 @@ def defer_auto_tracks(clips: list[EvalClip], folder: str | Path, rate: float = 1
     from xen_core.inputs.track import DEFAULT_METHOD
 
     todo = {}
-    for clip in clips:
-        if clip.tracks is not None:
-            continue
-        path = auto_tracks_path(folder, clip.name)
-        if path.is_file():
-            say(f"{clip.name}: no tracks given; using the front-end tracks {path}")
-        else:
+    for clip, path, cached in _without_tracks(clips, folder, say):
+        if not cached:
             say(f"{clip.name}: no tracks given; the track front-end (detector + {DEFAULT_METHOD}) runs on the "
                 f"worker that scores it -> {path}")
             todo[clip.name] = float(rate)
-        clip.tracks = path
     return todo
