@@ -401,7 +401,8 @@ def scaling(args: argparse.Namespace) -> int:
               "report_identical_w1_w2": same_w, "scores_csv_identical_w1_w2": scores_w,
               "report_identical_serial_w2": same_s, "scores_csv_identical_serial_w2": scores_s,
               "tracks_identical": same_tracks, "max_abs_score_diff_serial_w2": diff,
-              "model": model, "model_check_s": {k: {"model": v, "measured": best[k]["wall_s"]} for k, v in check.items()},
+              "model": model,
+              "model_check_s": {k: {"model": v, "measured": best[k]["wall_s"]} for k, v in check.items()},
               "projection": {"clips": len(dota), "frames": sum(dota), "frames_from": dota_src, "by_cores": projection}}
     out = Path(args.out or REPO / "bench" / "results") / f"scaling-{time.strftime('%Y%m%d-%H%M%S')}"
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -448,9 +449,10 @@ def scaling(args: argparse.Namespace) -> int:
         md.append(f"| {p['cores']} | {p['fixed_s']:.1f} | {p['clips_s']:.1f} | {p['report_s']:.1f} | "
                   f"{p['wall_s']:.0f} | {p['wall_s'] / 3600:.2f} |")
     md += ["", "It assumes: a clip costs a * frames + b seconds as fitted here (DoTA's image sizes and "
-               "scenes differ from this set's, and the front-end's cost grows with the road users in view); from 2 cores on, each worker is as slow as each of the "
-               "two here (the memory bandwidth per core of this VM: a machine with more cores and more "
-               "bandwidth does better, a shared cluster worse); clips go to the workers longest first; the fixed "
+               "scenes differ from this set's, and the front-end's cost grows with the road users in view); "
+               "from 2 cores on, each worker is as slow as each of the two here (the memory bandwidth per core "
+               "of this VM: a machine with more cores and more bandwidth does better, a shared cluster worse); "
+               "clips go to the workers longest first; the fixed "
                "costs (Ray's start and stop, loading the scorers in parallel) do not grow with N; the report's "
                "driver part is linear in frames as timed at 1x and 4x this set, its plots are shared by the "
                "N workers; no node or network costs (a cluster adds the shared filesystem).", ""]

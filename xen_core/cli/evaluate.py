@@ -137,7 +137,7 @@ def run(args: argparse.Namespace) -> int:
                         "phases_s": {"tracks": tracks_s, "workers_start": t1 - t0 if pool else 0.0,
                                      "load_scorers": run.load_seconds, "scoring": t2 - t1 - run.load_seconds,
                                      "report": t3 - t2, "workers_stop": t4 - t3 if pool else 0.0},
-                        "clips_tracked": len(run.tracks_made), "nodes": run.nodes(), "clips": run.clips}
+                        "nodes": run.nodes(), "clips": run.clips}
     report["failed_clips"] = run.failed
     import json
 

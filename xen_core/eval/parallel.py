@@ -305,7 +305,7 @@ class ClipWorker:
             import ray
 
             node = ray.get_runtime_context().get_node_id()
-        except Exception:  # noqa: BLE001 - not in a Ray worker (a unit test builds one directly)
+        except Exception:  # noqa: BLE001 - built outside a Ray worker
             node = None
         self.where = process_info(node)
 
@@ -589,8 +589,9 @@ class WorkerPool:
             submit(actor)
 
     def score(self, todo, rate: float, store: ClipStore | None, got: dict, run: ScoringRun, bar: _Progress) -> None:
-        """Score ``todo`` (``(clip, names, tracks_rate)`` items) into ``got`` / ``run``, the longest clips first, so that no
-        worker is left with a long clip at the end while the others idle (the caller restores the clips' order).
+        """Score ``todo`` (``(clip, names, tracks_rate)`` items) into ``got`` / ``run``, the longest clips first, so
+        that no worker is left with a long clip at the end while the others idle (the caller restores the clips'
+        order).
 
         Raises:
             XenError: The workers could not load the scorers.
