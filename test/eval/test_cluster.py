@@ -29,8 +29,10 @@ REPO = Path(__file__).resolve().parents[2]
 RAY = Path(sys.executable).with_name("ray")
 #: Environment variables of this process that must not reach a child started from another environment.
 DROP = ("_ROS_WHEELS_BOOTSTRAP_COMPLETE", "LD_LIBRARY_PATH", "RAY_ADDRESS")
-#: Seconds for a node to start, a command to finish, the cluster to stop (a loaded 2-core machine).
-START_S, RUN_S, STOP_S = 300, 900, 60
+#: Seconds for a node to start and for a command to finish (a loaded 2-core machine); the grace a process of the
+#: cluster gets after SIGTERM before SIGKILL (``ray stop`` gives 16 s; the GCS and the autoscaler's monitor do not
+#: exit on SIGTERM at all once their raylets are gone, so ``ray stop --force`` kills at once).
+START_S, RUN_S, STOP_S = 300, 900, 10
 
 
 def child_env() -> dict[str, str]:
@@ -165,9 +167,10 @@ def cluster():
         c.start()
         yield c
     finally:
-        c.stop()
+        left = c.stop()
         for d in folders:
             shutil.rmtree(d, ignore_errors=True)
+    assert not left, f"processes of the test's Ray cluster left running: {left}"
 
 
 def xen(*args: str, cwd: Path) -> subprocess.CompletedProcess:
