@@ -23,7 +23,7 @@ from pathlib import Path
 import cv2
 import pytest
 
-from test_parallel import make_clips
+from test_parallel import _without_timing as without_timing, folder_bytes, make_clips
 
 REPO = Path(__file__).resolve().parents[2]
 RAY = Path(sys.executable).with_name("ray")
@@ -192,16 +192,7 @@ def demo_frames(d: Path) -> None:
     cap.release()
 
 
-def without_timing(p: Path) -> dict:
-    rep = json.loads(p.read_text())
-    rep.pop("timing")
-    return rep
-
-
-def folder_bytes(d: Path) -> dict[str, bytes]:
-    return {p.name: p.read_bytes() for p in sorted(d.iterdir())}
-
-
+@pytest.mark.slow
 def test_two_node_cluster_evaluate_and_calibrate_equal_serial(cluster, tmp_path):
     """The shipped checkpoints and detector on four tiny clips, one of road frames without tracks (``--tracks
     auto``: its front-end tracks are made on a worker of the cluster)."""

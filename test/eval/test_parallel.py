@@ -364,6 +364,7 @@ def folder_bytes(d: Path) -> dict[str, bytes]:
     return {p.name: p.read_bytes() for p in sorted(d.iterdir())}
 
 
+@pytest.mark.slow
 def test_tracks_auto_on_the_workers_equal_serial(ray_cluster, shared_data, tmp_path, capsys):
     """``--tracks auto --workers 2`` (the shipped detector and checkpoints, real DAD frames): each clip's
     front-end tracks are made by the actor that scores it, and the cached tracks, ``report.json`` and
