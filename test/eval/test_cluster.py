@@ -20,10 +20,9 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import cv2
 import pytest
 
-from test_parallel import _without_timing as without_timing, folder_bytes, make_clips
+from test_parallel import _without_timing as without_timing, demo_frames, folder_bytes, make_clips
 
 REPO = Path(__file__).resolve().parents[2]
 RAY = Path(sys.executable).with_name("ray")
@@ -178,18 +177,6 @@ def xen(*args: str, cwd: Path) -> subprocess.CompletedProcess:
                        text=True, timeout=RUN_S)
     assert p.returncode == 0, f"xen {' '.join(args)}: {p.returncode}\n{p.stdout[-2000:]}\n{p.stderr[-3000:]}"
     return p
-
-
-def demo_frames(d: Path) -> None:
-    """Replace the frames of clip folder ``d`` by as many frames of the bundled road video (cars in view, so
-    that the front-end tracks something)."""
-    frames = sorted(d.glob("*.png"))
-    cap = cv2.VideoCapture(str(REPO / "xen_core" / "data" / "demo" / "solidWhiteRight.mp4"))
-    for p in frames:
-        ok, img = cap.read()
-        assert ok, "the bundled demo video is unreadable"
-        cv2.imwrite(str(p), img)
-    cap.release()
 
 
 @pytest.mark.slow

@@ -364,6 +364,53 @@ def folder_bytes(d: Path) -> dict[str, bytes]:
     return {p.name: p.read_bytes() for p in sorted(d.iterdir())}
 
 
+def demo_frames(d: Path) -> None:
+    """Replace the frames of clip folder ``d`` by as many frames of the bundled road video (cars in view, so
+    that the front-end tracks something)."""
+    frames = sorted(d.glob("*.png"))
+    cap = cv2.VideoCapture(str(REPO / "xen_core" / "data" / "demo" / "solidWhiteRight.mp4"))
+    for p in frames:
+        ok, img = cap.read()
+        assert ok, "the bundled demo video is unreadable"
+        cv2.imwrite(str(p), img)
+    cap.release()
+
+
+def test_front_end_on_the_workers_loads_the_detector_once_per_actor(ray_cluster, tmp_path):
+    """``auto_tracks``: the process that scores a clip makes its missing front-end tracks first, each actor
+    loading the detector once for all its clips; the tracks and the scores are the serial path's."""
+    from xen_core.eval.datasets import defer_auto_tracks
+
+    root = make_clips(tmp_path / "clips", n=5)
+    for i in range(1, 5):  # four clips of road frames without tracks; c00 (the long one) keeps its own
+        (root / f"c0{i}" / "tracks.csv").unlink()
+        demo_frames(root / f"c0{i}")
+    runs, said = {}, []
+    for key, workers in (("serial", None), ("par", 2)):
+        clips = load_clips(root)
+        todo = defer_auto_tracks(clips, tmp_path / key, say=said.append)
+        assert todo == {f"c0{i}": 10.0 for i in range(1, 5)}
+        runs[key] = score_clips(clips, scorers=None if workers else fake_load(NAMES),
+                                factory=functools.partial(fake_load, NAMES), workers=workers, auto_tracks=todo,
+                                progress=False)
+    assert sum("runs on the worker that scores it" in m for m in said) == 8
+    serial, par = runs["serial"], runs["par"]
+    assert not serial.failed and not par.failed
+    assert folder_bytes(tmp_path / "par") == folder_bytes(tmp_path / "serial")
+    assert all(len(b.splitlines()) > 10 for b in folder_bytes(tmp_path / "serial").values())
+    assert all(bits(par.scores[k]) == bits(serial.scores[k]) for k in serial.scores)
+    assert sorted(serial.tracks_made) == sorted(par.tracks_made) == [f"c0{i}" for i in range(1, 5)]
+    assert [c["detector_loaded"] for c in serial.clips.values() if c["tracks_made"]].count(True) == 1
+    loads: dict[int, int] = {}
+    for name in par.tracks_made:
+        c = par.clips[name]
+        assert c["pid"] != os.getpid() and c["node"]
+        loads[c["pid"]] = loads.get(c["pid"], 0) + c["detector_loaded"]
+    assert set(loads.values()) == {1}, loads  # every actor that made tracks loaded the detector once
+    # four clips on at most two actors: one of them made the tracks of two or more with its one detector
+    assert max(sum(par.clips[n]["pid"] == pid for n in par.tracks_made) for pid in loads) >= 2
+
+
 @pytest.mark.slow
 def test_tracks_auto_on_the_workers_equal_serial(ray_cluster, shared_data, tmp_path, capsys):
     """``--tracks auto --workers 2`` (the shipped detector and checkpoints, real DAD frames): each clip's

@@ -181,10 +181,11 @@ class ScoringRun:
             workers: until the first actor has loaded them).
         frames_scored: Model-rate frames scored in this run.
         worker_threads: The intra-op thread budget of each Ray worker (None: serial).
-        clips: ``{clip: {"tracks_made", "tracks_s", "scoring_s", "frames", "node", "host", "pid"}}`` of every
-            clip scored in this run: whether its front-end tracks were made here and in how many seconds (0.0
-            when not), the seconds of its scoring, its model-rate frames, and the process that did both
-            (``node``: the Ray node id, None in the serial path).
+        clips: ``{clip: {"tracks_made", "tracks_s", "detector_loaded", "scoring_s", "frames", "node", "host",
+            "pid"}}`` of every clip scored in this run: whether its front-end tracks were made here, in how many
+            seconds (0.0 when not; the detector's loading included when it was loaded for this clip), the seconds
+            of its scoring, its model-rate frames, and the process that did both (``node``: the Ray node id, None
+            in the serial path).
     """
 
     scores: dict[str, ClipScores]
@@ -245,9 +246,13 @@ class FrontEnd:
     def __init__(self) -> None:
         self.trackers: dict[float, Any] = {}
 
-    def ensure(self, clip, rate: float) -> float | None:
-        """Make ``clip.tracks`` at ``rate`` unless the file is there; returns the seconds it took (None: it was
-        there)."""
+    def ensure(self, clip, rate: float) -> tuple[float, bool] | None:
+        """Make ``clip.tracks`` at ``rate`` unless the file is there.
+
+        Returns:
+            ``(seconds, loaded)``: the time it took and whether the detector was loaded for it (this process's
+            first clip at that rate); None when the file was there.
+        """
         if Path(clip.tracks).is_file():
             return None
         from xen_core.eval.datasets import make_auto_tracks
@@ -255,10 +260,11 @@ class FrontEnd:
 
         t = time.perf_counter()
         tracker = self.trackers.get(rate)
-        if tracker is None:
+        loaded = tracker is None
+        if loaded:
             tracker = self.trackers[rate] = Tracker(rate_hz=rate)
         make_auto_tracks(clip, clip.tracks, rate, tracker, progress=False)
-        return time.perf_counter() - t
+        return time.perf_counter() - t, loaded
 
 
 def _score_one(scorers: Mapping[str, Any], clip, names: Sequence[str] | None, rate: float,
@@ -267,7 +273,8 @@ def _score_one(scorers: Mapping[str, Any], clip, names: Sequence[str] | None, ra
     """``("ok", ClipScores, costs)`` or ``("error", line, traceback)``: an error never escapes.
 
     ``tracks_rate`` (with ``front_end``): first make the clip's missing front-end tracks at that rate. ``costs``:
-    ``{"tracks_made", "tracks_s", "scoring_s", "frames"}`` and ``where`` (the process: node, host, pid).
+    ``{"tracks_made", "tracks_s", "detector_loaded", "scoring_s", "frames"}`` and ``where`` (the process: node,
+    host, pid).
     """
     from xen_core.eval.evaluate import score_clip
 
@@ -276,7 +283,8 @@ def _score_one(scorers: Mapping[str, Any], clip, names: Sequence[str] | None, ra
         t = time.perf_counter()
         use = dict(scorers) if names is None else {n: scorers[n] for n in names}
         scores = score_clip(clip, use, rate)
-        costs = {"tracks_made": made is not None, "tracks_s": made or 0.0, "scoring_s": time.perf_counter() - t,
+        costs = {"tracks_made": made is not None, "tracks_s": made[0] if made else 0.0,
+                 "detector_loaded": bool(made and made[1]), "scoring_s": time.perf_counter() - t,
                  "frames": len(scores)}
         return ("ok", scores, {**costs, **(where or process_info(None))})
     except Exception as e:  # noqa: BLE001 - a clip's failure is reported, the others go on
