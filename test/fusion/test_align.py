@@ -450,3 +450,74 @@ def test_freshness_per_column():
     assert f.update(8, ["ffp"], {"ffp": 7}) == ("ffp",) and f.fresh(9) == ()  # a carried score: from its own cell
     exact = Freshness({"ffp": 2}, 0.0)
     assert exact.update(100, ["ffp"]) == ("ffp",) and exact.fresh(101) == ()
+
+
+# ----------------------------------------------------------------------------------------------- deadlines
+def test_next_deadline_is_the_end_of_the_wait_or_the_silence():
+    al = aligner(max_wait=0.5, stale_after=1.0)
+    assert al.next_deadline(0.0) is None  # nothing pending
+    al.add("behavior", 0, part("behavior", 0), 9.8)
+    al.poll(9.8)
+    al.add("scene", FRAME, part("scene", 1), 10.0)
+    al.add("interaction", FRAME, part("interaction", 1), 10.1)
+    al.poll(10.1)
+    # cell 1 waits for behavior: its max_wait ends at 10.5, its silence makes it stale at 10.8
+    assert al.next_deadline(10.1) == pytest.approx(10.5)
+    al.max_wait = 5.0
+    assert al.next_deadline(10.1) == pytest.approx(10.8)  # stale first: not waited for any more
+    assert al.poll(10.79) == [] and len(al.poll(10.81)) == 1
+    assert al.next_deadline(10.81) is None
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_polling_at_the_deadlines_equals_a_periodic_poll(seed):
+    """Arrivals plus a poll at each ``next_deadline`` emit the same cells as a 1 ms periodic poll that also
+    polls at each arrival before taking it (sources that lag, die and come back, two periods), never later."""
+    rng = np.random.default_rng(300 + seed)
+    n = 60
+    periods = {"scene": int(rng.integers(1, 3)), "interaction": 1, "behavior": 1}
+    dead = {s: (int(rng.integers(10, 30)), int(rng.integers(30, 50))) for s in SOURCES if rng.random() < 0.5}
+    ev = []
+    for s in SOURCES:
+        t = 0.0
+        for k in range(n):
+            if s in dead and dead[s][0] <= k < dead[s][1]:
+                continue
+            t = max(t, k * 0.1 + rng.uniform(0.0, 0.35))  # a source's stream is FIFO
+            ev.append((round(t, 4), s, k * FRAME, part(s, k)))
+    ev.sort(key=lambda e: e[0])
+    kw = {"max_wait": float(rng.uniform(0.15, 0.6)), "stale_after": float(rng.uniform(0.3, 1.0)),
+          "periods": periods, "period_wait": float(rng.choice([0.0, 1.0]))}
+
+    def periodic():
+        al, out, i = aligner(**kw), [], 0
+        for ms in range(int(n * 100 + 3000)):
+            now = ms * 1e-3
+            while i < len(ev) and ev[i][0] <= now:  # the rule at the arrival time, then with the arrival
+                out += [(now, c) for c in al.poll(ev[i][0])]
+                al.add(*ev[i][1:], ev[i][0])
+                out += [(now, c) for c in al.poll(ev[i][0])]
+                i += 1
+            out += [(now, c) for c in al.poll(now)]
+        return out
+
+    def on_deadlines():
+        al, out, i, deadline = aligner(**kw), [], 0, None
+        while i < len(ev) or deadline is not None:
+            if deadline is not None and (i == len(ev) or deadline < ev[i][0]):
+                now = deadline
+            else:
+                now = ev[i][0]
+                al.add(*ev[i][1:], now)
+                i += 1
+            out += [(now, c) for c in al.poll(now)]
+            deadline = al.next_deadline(now)
+            if deadline is not None:  # a wait that ends at this very time (rounding): just after it
+                deadline = max(deadline, now + 1e-6)
+        return out
+
+    a, b = periodic(), on_deadlines()
+    key = [(c.cell, c.contributed, c.missing, c.scores) for _, c in a]
+    assert key == [(c.cell, c.contributed, c.missing, c.scores) for _, c in b]
+    assert any(c.missing for _, c in a)  # some cell was emitted on a deadline, not on an arrival
+    assert all(tb <= ta + 1e-9 for (ta, _), (tb, _) in zip(a, b))

@@ -353,11 +353,13 @@ def test_slow_expert_never_holds_the_others_back_beyond_its_period(harness):
     boxes(0)
     assert h.spin_until(lambda: len(h.fused()) == 1)
     assert h.fusion.aligner.periods["scene"] == 2 and h.fusion.freshness.fresh_for("ffp") == pytest.approx(0.2)
-    assert h.fusion.poll_timer.is_canceled()  # nothing waits: no 100 Hz polling
+    assert h.fusion.wait_timer.is_canceled()  # nothing waits: no timer
     # frame 1: the scene is busy (no message); the others are not held beyond its period
     h.set_clock(t0 + 0.1)
     boxes(1)
-    assert not h.fusion.poll_timer.is_canceled()  # a frame waits: its wait is polled out
+    # a frame waits: one wake-up at the end of its wait for the scene (0.2 s from its first score), no polling
+    assert not h.fusion.wait_timer.is_canceled()
+    assert h.fusion.wait_timer.timer_period_ns == pytest.approx(200_000_000, abs=1_000)
     h.set_clock(t0 + 0.25)
     assert not h.spin_until(lambda: len(h.fused()) == 2, 0.5), "waited less than the scene's period (0.2 s)"
     h.set_clock(t0 + 0.31)

@@ -409,6 +409,32 @@ class StampAligner:
             out.append(self._emit(key))
         return out
 
+    def next_deadline(self, now: float) -> float | None:
+        """The earliest time after ``now`` at which :meth:`poll` may emit the oldest pending cell without a
+        new message, None when no cell is pending.
+
+        Right after :meth:`poll` the oldest pending cell waits for at least one source. A waited-for source
+        stops holding it back when its wait runs out (``t_first + wait_of(source)``, rules 2 and 6) or when it
+        goes stale for silence (``stale_after`` after its last message, rule 5); the first of these times
+        is when polling again can change the outcome. Staleness is strict (silent for *more* than
+        ``stale_after``), so a deadline equal to ``now`` means "just after now". A caller that polls at these
+        times (a one-shot timer) emits the same cells as a periodic poll, up to the poll's period earlier.
+        """
+        if not self._pending:
+            return None
+        key = min(self._pending)
+        p = self._pending[key]
+        times = []
+        for s in self.sources:
+            if s in p.got or not self._may_report(s, key) or now - p.t_first >= self.wait_of(s):
+                continue
+            times.append(p.t_first + self.wait_of(s))
+            st = self.status[s]
+            silent_since = st.last_rx if st.last_rx is not None else self._t0
+            if silent_since is not None and silent_since + self.stale_after >= now:
+                times.append(silent_since + self.stale_after)
+        return min(times) if times else now
+
     def _may_report(self, source: str, key: tuple[int, int]) -> bool:
         """``source`` is live and has not passed the cell ``key = (epoch, cell)`` yet (its stream is in
         order, so a source that reported a later cell, or followed a later time jump, never reports it)."""

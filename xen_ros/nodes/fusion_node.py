@@ -36,12 +36,15 @@ from xen_core.scores.calibration import Calibration
 from xen_ros.messages.calibration import msg_to_calibration
 from xen_ros.messages.common import ConversionError
 from xen_ros.messages.diagnostics import diagnostic_to_scores, fusion_state_to_msg, score_period
-from xen_ros.nodes.base import Latency, XenNode, die_with_parent, spin_node, steady_clock
+from xen_ros.nodes.base import Latency, XenNode, die_with_parent, spin_node
 
 #: What the alarm topic carries while the fusion is blind.
 BLIND_POLICIES = ("raise", "hold", "clear")
 #: Score messages kept while a calibration is missing (per source).
 CALIBRATION_WAIT_BUFFER = 200
+#: Shortest delay of the wait timer (ns): a wait that ends now (a strict comparison, rounding) is polled
+#: again just after, never in a busy loop.
+MIN_WAIT_NS = 1_000_000
 
 
 class FusionNode(XenNode):
@@ -166,11 +169,10 @@ class FusionNode(XenNode):
         self.state_pub = self.create_publisher(DiagnosticArray, state_topic, rel)
         self.now()  # the watchdog's reference before the first frame
         self._build_fusion()
-        # max_wait needs polling between messages; steady so that it also runs while the clock is paused. It
-        # runs only while a frame is pending (a score came, the frame waits for others): an idle 100 Hz timer
-        # cost the node ~10 % of a core on the 2-core target (issue 18); staleness is also polled by the watchdog.
-        self.poll_timer = self.create_timer(0.01, self.guarded(self.step), clock=steady_clock())
-        self.poll_timer.cancel()
+        # a frame waiting for a late score is fused by a message, or by this one-shot timer at the end of its
+        # wait (StampAligner.next_deadline), on the node clock like the wait itself; armed only while a frame
+        # is pending, so an idle or a complete stream never wakes the executor for it
+        self.wait_timer = self.create_timer(1.0, self.guarded(self.step), autostart=False)
         # the watchdog runs on the node clock (use_sim_time honoured)
         rate = self.model_rate_hz if self.model_rate_hz > 0 else MODEL_RATE_HZ
         self.watchdog = self.create_timer(1.0 / rate, self.guarded(self.on_watchdog))
@@ -337,12 +339,7 @@ class FusionNode(XenNode):
         now = self.now()
         for cell in self.aligner.poll(now):
             self.fuse(cell, now)
-        timer = getattr(self, "poll_timer", None)
-        if timer is not None and bool(self.aligner.pending) == timer.is_canceled():
-            if self.aligner.pending:  # a frame waits for a late score: poll its wait out
-                timer.reset()
-            else:  # nothing waits: the next score (on_scores -> step) wakes the timer
-                timer.cancel()
+        self._arm_wait_timer(now)
         stale = set(self.stale_sources())
         for s in sorted(stale - self._stale):  # throttled: a lagging expert may flap around stale_after
             self.get_logger().warning(f"{s} expert is stale (nothing, or lagging, for {self.stale_after:g} s)",
@@ -350,6 +347,19 @@ class FusionNode(XenNode):
         for s in sorted(self._stale - stale):
             self.get_logger().info(f"{s} expert recovered", throttle_duration_sec=5.0)
         self._stale = stale
+
+    def _arm_wait_timer(self, now: float) -> None:
+        """Fire :meth:`step` once, when the oldest pending frame's wait can end without a message; cancel it
+        while nothing is pending."""
+        timer = getattr(self, "wait_timer", None)
+        if timer is None:
+            return
+        deadline = self.aligner.next_deadline(now)
+        if deadline is None:
+            timer.cancel()
+            return
+        timer.timer_period_ns = max(int(round((deadline - now) * 1e9)), MIN_WAIT_NS)
+        timer.reset()
 
     def fuse(self, cell: FusedCell, now: float) -> None:
         t_compute, cpu0 = time.perf_counter(), time.thread_time()
