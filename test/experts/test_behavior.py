@@ -95,6 +95,26 @@ def test_min_predictions_counts_an_object_only_with_the_whole_horizon():
     assert s.last_counts == {1: 10} and out[10] is not None and out[10] > 0
 
 
+def test_warm_up_is_not_ready_and_no_long_track_is_nothing_to_score():
+    """The first min_predictions steps after reset are the warm-up (no track can be long enough yet); then a
+    None means no object in view with enough predictions: nothing to score."""
+    s = BehaviorScorer(_ConstantVelocityDecoder(BehaviorConfig(min_predictions=4)))
+    box = [0.5, 0.5, 0.1, 0.2]
+    frames = [{1: box}] * 6 + [{}] * 12 + [{2: box}] * 6
+    out, nothing = [], []
+    for b in frames:
+        out.append(s.score(b))
+        nothing.append(s.nothing_to_score)
+    assert [v is None for v in out[:4]] == [True] * 4 and nothing[:4] == [False] * 4  # warm-up
+    assert all(n == (v is None) for v, n in zip(out[4:], nothing[4:]))  # after it, a None is nothing to score
+    # track 1 (steps 0-5) is scored while the step has 4 of its predictions (up to step 12), then nothing
+    assert all(v is not None for v in out[4:13]) and all(nothing[13:18])
+    # track 2 (from step 18) is scored once it has 4 predictions for the step: step 22
+    assert nothing[18:22] == [True] * 4 and out[22] is not None
+    s.reset()
+    assert s.score({1: box}) is None and not s.nothing_to_score
+
+
 def test_hidden_state_carried_since_first_appearance_and_through_gaps():
     torch.manual_seed(0)
     model = BehaviorModel(BehaviorConfig())

@@ -100,6 +100,22 @@ def test_scorer_window_readiness_and_zero():
     assert s.score({1: b, 2: b}) is None
 
 
+def test_scorer_tells_not_ready_from_nothing_to_score():
+    """A None of the first T_int - 1 frames is the warm-up; a None with a whole window but no pair is
+    "nothing to score"; a score clears it."""
+    torch.manual_seed(0)
+    s = InteractionScorer(GRUAE())
+    pair = {1: [0.5, 0.5, 0.1, 0.1], 2: [0.7, 0.5, 0.1, 0.1]}
+    seen = []
+    for boxes in (pair, pair, pair, {1: pair[1]}, {}, pair, pair, pair):
+        v = s.score(boxes)
+        seen.append((v is None, s.nothing_to_score))
+    assert seen == [(True, False), (True, False), (False, False), (True, True), (True, True),
+                    (True, True), (True, True), (False, False)]  # 2 absent at t-1, t-2: no pair in the window
+    s.reset()
+    assert s.score({}) is None and not s.nothing_to_score
+
+
 def test_scorer_is_mean_over_queued_pairs_in_one_batch(monkeypatch):
     torch.manual_seed(0)
     model = GRUAE(InteractionConfig(n_max=2))

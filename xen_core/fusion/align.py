@@ -83,6 +83,8 @@ class FusedCell:
         t_first: ``now`` when its first score arrived.
         carried: ``{source: its own cell}`` of the sources whose score in ``scores`` is a late, still fresh
             score of an earlier cell (rule 6).
+        nothing_to_score: Columns (without a score) whose expert reported that it looked at the frame and
+            found nothing to score (:meth:`StampAligner.add`), in the order of the sources.
     """
 
     stamp: int
@@ -94,6 +96,7 @@ class FusedCell:
     reset: bool
     t_first: float
     carried: dict[str, int] = field(default_factory=dict)
+    nothing_to_score: tuple[str, ...] = ()
 
 
 @dataclass
@@ -101,6 +104,7 @@ class _Pending:
     stamp: int
     t_first: float
     got: dict[str, dict[str, float | None]] = field(default_factory=dict)
+    nothing: dict[str, tuple[str, ...]] = field(default_factory=dict)
 
 
 @dataclass
@@ -108,6 +112,7 @@ class _Held:
     stamp: int
     scores: dict[str, float | None]
     t: float
+    nothing: tuple[str, ...] = ()
 
 
 @dataclass
@@ -189,7 +194,8 @@ class StampAligner:
         self.time_jumps = 0
         self.emitted = 0
         self.carried = 0
-        self._carry: dict[str, tuple[tuple[int, int], dict[str, float | None]]] = {}  # source -> (key, scores)
+        # source -> (key, scores, nothing-to-score columns)
+        self._carry: dict[str, tuple[tuple[int, int], dict[str, float | None], tuple[str, ...]]] = {}
         self._pending: dict[tuple[int, int], _Pending] = {}  # (epoch, cell) ->
         self._cells: dict[tuple[int, int], int] = {}  # (epoch, cell) -> the stamp standing for it
         self._last_key: tuple[int, int] | None = None  # last emitted (epoch, cell)
@@ -226,7 +232,8 @@ class StampAligner:
         return int(round(stamp * 1e-9 * self.model_rate_hz)) if self.model_rate_hz > 0 else int(stamp)
 
     # -- input
-    def add(self, source: str, stamp: int, scores: Mapping[str, float | None], now: float) -> str:
+    def add(self, source: str, stamp: int, scores: Mapping[str, float | None], now: float,
+            nothing_to_score: Sequence[str] = ()) -> str:
         """One score message of ``source`` stamped ``stamp`` (ns), arrived at ``now`` (s).
 
         Args:
@@ -234,6 +241,9 @@ class StampAligner:
             stamp: Source image stamp in integer nanoseconds.
             scores: ``{column: raw or None}``; columns not of this source are ignored.
             now: Arrival time (s).
+            nothing_to_score: Columns of this message without a score because the expert found nothing to
+                score in the frame (no pair, no track long enough); they travel to
+                :attr:`FusedCell.nothing_to_score` with the scores. Alignment does not depend on them.
 
         Returns:
             ``"ok"``, ``"held"`` (a discontinuity waiting for confirmation) or a drop reason of
@@ -258,6 +268,7 @@ class StampAligner:
         st.messages += 1
         st.last_rx = now
         vals = {c: scores.get(c) for c in self.columns[source] if c in scores}
+        nothing = tuple(c for c in self.columns[source] if c in nothing_to_score and vals.get(c) is None)
         j = self._jump_ns
         if st.epoch < self.epoch:  # this source has not followed the last time jump yet
             near = self._newest is not None and abs(stamp - self._newest) <= j
@@ -265,7 +276,7 @@ class StampAligner:
                 st.epoch, st.last_stamp, st.held = self.epoch, None, None
         last = st.last_stamp
         if last is None:
-            return self._accept(source, stamp, vals, now)
+            return self._accept(source, stamp, vals, now, nothing)
         if stamp == last:
             return self._drop("duplicate")
         if last - j <= stamp < last:
@@ -274,20 +285,20 @@ class StampAligner:
             if st.held is not None:
                 st.held = None
                 self._drop("stray")
-            return self._accept(source, stamp, vals, now)
+            return self._accept(source, stamp, vals, now, nothing)
         # a discontinuity: act on it only once confirmed
         held, st.held = st.held, None
         if held is not None and abs(held.stamp - stamp) > j:  # the held one led nowhere: it was stray
             self._drop("stray")
             held = None
         if held is not None or self._corroborated(source, stamp, back=stamp < last):
-            msgs = [_Held(stamp, vals, now)] + ([held] if held is not None else [])
+            msgs = [_Held(stamp, vals, now, nothing)] + ([held] if held is not None else [])
             msgs.sort(key=lambda m: m.stamp)
             if len(msgs) == 2 and msgs[0].stamp == msgs[1].stamp:
                 self._drop("duplicate")
                 msgs = msgs[:1]
             return self._discontinuity(source, msgs)
-        st.held = _Held(stamp, vals, now)
+        st.held = _Held(stamp, vals, now, nothing)
         return "held"
 
     def _corroborated(self, source: str, stamp: int, back: bool) -> bool:
@@ -318,7 +329,7 @@ class StampAligner:
                 if o != source and ost.held is not None and abs(ost.held.stamp - msgs[0].stamp) <= j:
                     h, ost.held = ost.held, None
                     ost.epoch, ost.last_stamp = self.epoch, None
-                    self._accept(o, h.stamp, h.scores, h.t)
+                    self._accept(o, h.stamp, h.scores, h.t, h.nothing)
         else:  # a confirmed forward gap: the stamp lag of the others counts from it (they are not stale
             # because the stream jumped), and the sources holding the same gap are confirmed by it too
             # (else their first score after the gap would be lost as late)
@@ -329,10 +340,10 @@ class StampAligner:
                 if (o != source and h is not None and ost.epoch == self.epoch and abs(h.stamp - msgs[0].stamp) <= j
                         and (ost.last_stamp is None or h.stamp > ost.last_stamp)):
                     ost.held = None
-                    self._accept(o, h.stamp, h.scores, h.t)
+                    self._accept(o, h.stamp, h.scores, h.t, h.nothing)
         r = "ok"
         for m in msgs:
-            r = self._accept(source, m.stamp, m.scores, m.t)
+            r = self._accept(source, m.stamp, m.scores, m.t, m.nothing)
         return r
 
     def _time_jump(self) -> None:
@@ -341,7 +352,8 @@ class StampAligner:
         self.time_jumps += 1
         self._newest = self._epoch_first = self._lag_floor = None
 
-    def _accept(self, source: str, stamp: int, vals: dict[str, float | None], t: float) -> str:
+    def _accept(self, source: str, stamp: int, vals: dict[str, float | None], t: float,
+                nothing: tuple[str, ...] = ()) -> str:
         st = self.status[source]
         st.last_stamp = stamp
         key = (st.epoch, self.cell_of(stamp))
@@ -355,7 +367,7 @@ class StampAligner:
                 # rule 6: late but still fresh for the next cell: carried into it (a newer one replaces it)
                 if source in self._carry:
                     self._drop("late")
-                self._carry[source] = (key, vals)
+                self._carry[source] = (key, vals, nothing)
                 return "carried"
             return self._drop("late" if st.epoch == self.epoch else "old_epoch")
         p = self._pending.get(key)
@@ -368,6 +380,8 @@ class StampAligner:
         if source in p.got:
             return self._drop("duplicate")
         p.got[source] = vals
+        if nothing:
+            p.nothing[source] = nothing
         return "ok"
 
     def _drop(self, reason: str) -> str:
@@ -446,10 +460,12 @@ class StampAligner:
     def _emit(self, key: tuple[int, int]) -> FusedCell:
         p = self._pending.pop(key)
         carried: dict[str, int] = {}
-        for src, (ckey, vals) in list(self._carry.items()):
+        for src, (ckey, vals, nothing) in list(self._carry.items()):
             del self._carry[src]
             if ckey[0] == key[0] and src not in p.got and key[1] < ckey[1] + self.periods[src]:
                 p.got[src] = vals  # rule 6: still fresh
+                if nothing:
+                    p.nothing[src] = nothing
                 carried[src] = ckey[1]
                 self.carried += 1
             else:
@@ -460,7 +476,8 @@ class StampAligner:
         reset = self._last_key is None or self._last_key[0] != key[0]
         cell = FusedCell(p.stamp, key[1], key[0], scores, tuple(s for s in self.sources if s in p.got),
                          tuple(s for s in self.sources if s not in p.got), reset, p.t_first,
-                         {s: carried[s] for s in self.sources if s in carried})
+                         {s: carried[s] for s in self.sources if s in carried},
+                         tuple(c for s in self.sources for c in p.nothing.get(s, ())))
         self._last_key = key
         self.emitted += 1
         return cell

@@ -29,7 +29,10 @@ the height, and Fig. (height-scaling) says a small object must score *higher* th
 STD. Only a division does both, so we divide (the text is the authority where the two disagree).
 
 Return value: None for the first two steps after ``reset()`` (no object can have two predictions yet) and
-whenever no object has two predictions for the step, else a float.
+whenever no object has two predictions for the step, else a float. A None has one of two causes, told apart
+by :attr:`BehaviorScorer.nothing_to_score`: the first ``min_predictions`` steps after ``reset()`` (the
+expert is not ready: no track can be long enough yet), or no object in view with enough predictions (it
+looked and found nothing to score: no track long enough, a fact about the scene, not a fault).
 """
 from __future__ import annotations
 
@@ -162,6 +165,7 @@ class BehaviorScorer:
         self.last_box: dict[int, tuple[int, np.ndarray]] = {}  # tid -> (step, box) for the velocity prior
         self.last_scores = {"scaled": None, "unscaled": None}
         self.last_objects = 0
+        self.nothing_to_score = False  # the last None was "no object to score", not the warm-up
         self.last_counts: dict[int, int] = {}
         self.last_object_scores: dict[int, float] = {}
 
@@ -262,6 +266,7 @@ class BehaviorScorer:
                 if hf is not None:
                     self.h_flow[i] = hf[n:n + 1]
                 self.preds.setdefault(i, {})[t] = pred[n]
+        self.nothing_to_score = t >= self.min_predictions and self.last_scores[self.score_mode] is None
         if t < 2:
             return None
         return self.last_scores[self.score_mode]

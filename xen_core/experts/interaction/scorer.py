@@ -12,6 +12,10 @@ Per step (one frame at the model rate):
    Deviation (issue 17): it used to be 0, which the calibration's point mass turned into a strongly
    "normal" observation (about -1.6σ) whenever the road was empty, biasing the fused score low.
 
+A None has one of two causes, told apart by :attr:`InteractionScorer.nothing_to_score`: the first
+:math:`T_{int} - 1` frames after ``reset()`` (the expert is not ready: no window yet) or a window without a
+pair of tracks (it looked and found nothing to score: a fact about the scene, not a fault).
+
 The raw score is returned; the 0.2 Hz Butterworth low-pass is applied by the fusion
 (and by the calibration), not here.
 """
@@ -119,6 +123,8 @@ class InteractionScorer:
     Attributes:
         bad_boxes: Cumulative count of dropped bad boxes (never reset).
         last_pairs: ``[(i, j, ds, L_int)]`` scored at the last step.
+        nothing_to_score: True when the last step had a whole window but no pair of tracks in it (its None
+            means "nothing to score"); False when it scored or was not ready (fewer than T_int frames).
     """
 
     expert = "interaction"
@@ -131,6 +137,7 @@ class InteractionScorer:
         self.meta = meta or {}
         self.windows = PairWindows(self.config.t_int, self.config.n_max)
         self.last_pairs: list[tuple[int, int, float, float]] = []
+        self.nothing_to_score = False
 
     @classmethod
     def from_checkpoint(cls, path: str | Path | None = None) -> "InteractionScorer":
@@ -150,6 +157,7 @@ class InteractionScorer:
         """Start a new clip: forget all tracks."""
         self.windows.reset()
         self.last_pairs = []
+        self.nothing_to_score = False
 
     def update(self, frame: Frame) -> dict[str, float | None]:
         """Score one model-rate frame from its boxes: ``{"int": s_int or None}`` (see :meth:`score`)."""
@@ -164,13 +172,11 @@ class InteractionScorer:
             present for the whole window (nothing to score: not observed); else :math:`s^{int}_t`.
         """
         out = self.windows.update(boxes)
-        if out is None:
+        self.nothing_to_score = out is not None and not out[0]
+        if out is None or self.nothing_to_score:
             self.last_pairs = []
             return None
         pairs, x = out
-        if not pairs:
-            self.last_pairs = []
-            return None
         losses = self.model.pair_loss(torch.from_numpy(x)).numpy().astype(float)  # one batch for all pairs
         self.last_pairs = [(i, j, d, float(v)) for (d, i, j), v in zip(pairs, losses)]
         return float(losses.mean())
