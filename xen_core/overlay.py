@@ -53,7 +53,8 @@ def contribution_color(c: float | None) -> tuple[int, int, int]:
 
 def render_overlay(rgb: np.ndarray, boxes_px: Mapping[int, Sequence[float]], contributions: Mapping[int, float],
                    trace: Sequence[float], tau: float | None, alarm: bool, health: str = "ok",
-                   stamp_s: float | None = None, trace_len: int = 100) -> np.ndarray:
+                   stamp_s: float | None = None, trace_len: int = 100,
+                   nothing_to_score: Sequence[str] = ()) -> np.ndarray:
     """The overlay image (RGB uint8, the camera's size).
 
     Args:
@@ -65,6 +66,9 @@ def render_overlay(rgb: np.ndarray, boxes_px: Mapping[int, Sequence[float]], con
         alarm: The alarm of the frame.
         health: ``ok`` | ``degraded`` | ``blind``.
         stamp_s: Stamp shown in the corner.
+        trace_len: Fused scores drawn in the trace.
+        nothing_to_score: Columns whose expert found nothing to score in the frame (named in the banner,
+            which stays green: not a fault).
     """
     import cv2
 
@@ -107,7 +111,9 @@ def render_overlay(rgb: np.ndarray, boxes_px: Mapping[int, Sequence[float]], con
     # the alarm and health banner
     score = finite[-1] if finite else None
     text = ("ALARM" if alarm else "ok") + (f"  s={score:+.2f}" if score is not None else "") + \
-        (f"  health {health}" if health != "ok" else "") + (f"  t={stamp_s:.2f}s" if stamp_s is not None else "")
+        (f"  health {health}" if health != "ok" else "") + \
+        (f"  nothing to score: {','.join(nothing_to_score)}" if nothing_to_score else "") + \
+        (f"  t={stamp_s:.2f}s" if stamp_s is not None else "")
     col = (255, 40, 40) if alarm else ((255, 170, 0) if health != "ok" else (60, 220, 60))
     (tw, th), _ = cv2.getTextSize(text, cv2.FONT_HERSHEY_SIMPLEX, font, thick)
     cv2.rectangle(img, (0, 0), (tw + 8, th + 10), (0, 0, 0), -1)

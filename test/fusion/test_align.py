@@ -452,6 +452,33 @@ def test_freshness_per_column():
     assert exact.update(100, ["ffp"]) == ("ffp",) and exact.fresh(101) == ()
 
 
+def test_nothing_to_score_travels_with_its_cell_and_stands_for_a_period():
+    from xen_core.fusion.freshness import Freshness
+
+    al = aligner(max_wait=0.5)
+    for src, nothing in (("scene", ("ffp",)), ("interaction", ("int",)), ("behavior", ())):
+        sc = {**part(src, 0), "int": None} if src == "interaction" else part(src, 0)
+        al.add(src, 0, sc, 0.0, nothing_to_score=nothing)
+    (c,) = al.poll(0.0)
+    # only a column without a score can be "nothing to score"; the scores are untouched
+    assert c.nothing_to_score == ("int",) and c.scores == {**row(0), "int": None}
+    al.add("scene", FRAME, part("scene", 1), 0.1)
+    al.add("interaction", FRAME, {"int": None}, 0.1)
+    al.add("behavior", FRAME, {"beh": None}, 0.1, nothing_to_score=("beh",))
+    (c,) = al.poll(0.1)
+    assert c.nothing_to_score == ("beh",)
+    f = Freshness({"ffp": 1, "int": 1, "beh": 3}, 10.0)
+    assert f.update(0, ["ffp", "beh"], nothing=["int"]) == ("ffp", "beh") and f.nothing_to_score(0) == ("int",)
+    assert f.update(1, ["ffp"]) == ("ffp", "beh") and f.nothing_to_score(1) == ()  # int: not a report of 1
+    f.update(3, ["ffp", "int"], nothing=["beh"])
+    # beh (period 3): its "nothing" of cell 3 stands on cells 3-5, a newer score replaces it
+    assert [f.nothing_to_score(k) for k in (3, 4, 5, 6)] == [("beh",), ("beh",), ("beh",), ()]
+    f.update(4, ["beh"])
+    assert f.nothing_to_score(4) == () and "beh" in f.fresh(5)
+    f.reset()
+    assert f.nothing_to_score(4) == ()
+
+
 # ----------------------------------------------------------------------------------------------- deadlines
 def test_next_deadline_is_the_end_of_the_wait_or_the_silence():
     al = aligner(max_wait=0.5, stale_after=1.0)

@@ -10,7 +10,8 @@ pytest.importorskip("rclpy", reason="rclpy (ros-jazzy-rclpy) not importable")
 
 from xen_ros.messages.boxes import _track_int, Boxes, boxes_to_cloud, cloud_to_boxes, detections_to_boxes  # noqa: E402
 from xen_ros.messages.common import ConversionError  # noqa: E402
-from xen_ros.messages.diagnostics import diagnostic_to_scores, fusion_state_to_msg, msg_to_fusion_state, scores_to_diagnostic, ScoreValue  # noqa: E402
+from xen_ros.messages.diagnostics import (diagnostic_to_scores, fusion_state_to_msg, msg_to_fusion_state,  # noqa: E402
+                                          nothing_to_score, scores_to_diagnostic, ScoreValue)
 from xen_ros.messages.images import compressed_to_rgb, image_to_rgb, rgb_to_compressed, rgb_to_image  # noqa: E402
 from xen_core.fusion.alarm import AlarmGate  # noqa: E402
 
@@ -115,6 +116,16 @@ def test_scores_round_trip_exact():
     assert vals["valid"] == "false"
     stamp, scores = diagnostic_to_scores(msg)
     assert stamp == 1_500_000_000 and scores == {"ffp": v, "str": None}
+    assert nothing_to_score(msg) == () and msg.status[1].message == "no score"
+
+
+def test_nothing_to_score_only_on_a_column_without_a_score():
+    msg = scores_to_diagnostic(0, "cam", {"int": ScoreValue(None, nothing_to_score=True),
+                                          "beh": ScoreValue(0.5, nothing_to_score=True)})
+    vals = [{kv.key: kv.value for kv in s.values} for s in msg.status]
+    assert vals[0]["nothing_to_score"] == "true" and "nothing_to_score" not in vals[1]
+    assert msg.status[0].message == "nothing to score" and nothing_to_score(msg) == ("int",)
+    assert diagnostic_to_scores(msg)[1] == {"int": None, "beh": 0.5}
 
 
 def test_fusion_state_round_trip():
@@ -124,7 +135,9 @@ def test_fusion_state_round_trip():
     stamp, st = msg_to_fusion_state(fusion_state_to_msg(7, "cam", step, False, ["interaction"]))
     assert stamp == 7 and st["score"] == 0.5 and st["alarm"] is False and st["alarm_raw"] is True
     assert st["x_int"] == -0.5 and math.isnan(st["norm_int"]) and st["contributed"] == ("ffp",)
-    assert st["missing"] == ("interaction",)
+    assert st["missing"] == ("interaction",) and st["nothing_to_score"] == ()
+    _, st = msg_to_fusion_state(fusion_state_to_msg(7, "cam", step, False, nothing_to_score=("int", "beh")))
+    assert st["nothing_to_score"] == ("int", "beh") and st["health"] == "ok"
 
 
 def test_alarm_gate_modes():

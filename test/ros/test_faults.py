@@ -45,8 +45,8 @@ COLUMNS = ("ffp", "str", "int", "beh")
 class PlannerGraph(Graph):
     """:class:`test_ros_nodes.Graph` plus the alarm topic, and the planner's view of every fused frame."""
 
-    def __init__(self, overrides=None, cal=None):
-        super().__init__(overrides, cal)
+    def __init__(self, overrides=None, cal=None, interaction=None):
+        super().__init__(overrides, cal, interaction)
         from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
         from std_msgs.msg import Bool
 
@@ -253,6 +253,54 @@ def test_box_faults(pgraph, case):
     if case != "1000_boxes":  # the bad boxes never reach the model: the scores are those without them
         expect, _ = offline_fused(frames, boxes, W, H)
         assert [st["score"] for st in fused] == pytest.approx([e.score for e in expect], rel=1e-12, abs=1e-12)
+
+
+class PairInteraction(FakeInteraction):
+    """The interaction fake with the real expert's "nothing to score": a frame without a pair of boxes has no
+    score, and the scorer says why (``nothing_to_score``)."""
+
+    def _int(self, boxes):
+        v = super()._int(boxes)
+        self.nothing_to_score = v is not None and len(self.prev) < 2
+        return None if self.nothing_to_score else v
+
+
+def test_nothing_to_score_is_not_a_fault():
+    """Frames with one box: the interaction expert reports "nothing to score". The planner sees ``ok`` with
+    the expert named in ``nothing_to_score`` (fusion state and /diagnostics, level OK), the score fused
+    without it as offline; its warm-up before (not ready) is still ``degraded``."""
+    n = 12
+    frames, boxes = make_clip(n)
+    alone = range(5, 9)
+    boxes = [{1: b[1]} if k in alone else b for k, b in enumerate(boxes)]
+    g = PlannerGraph(interaction=PairInteraction())
+    try:
+        g.run(frames, boxes)
+        fused = planner_ok_but(g, n, "int", alone)
+        expect, _ = offline_fused(frames, boxes, W, H, interaction=PairInteraction())
+        assert [st["score"] for st in fused] == pytest.approx([e.score for e in expect], rel=1e-12, abs=1e-12)
+        assert fused[0]["health"] == fused[1]["health"] == "degraded"  # the fakes' warm-up: not ready
+        assert fused[0]["nothing_to_score"] == fused[1]["nothing_to_score"] == ()
+        g.run(frames[5:6], boxes[5:6], first=n)  # the last fused frame had nothing to score: /diagnostics
+        level, msg, values = g.diag("fusion")
+        assert LEVEL[level] == "OK" and values["health"] == "ok" and values["nothing_to_score"] == "int", msg
+        level, msg, values = g.diag("interaction")
+        assert LEVEL[level] == "OK" and int(values["frames_nothing_to_score"]) == len(alone) + 1, values
+        assert int(values["frames_not_ready"]) == 2, values
+    finally:
+        g.close()
+
+
+def planner_ok_but(g: PlannerGraph, n: int, column: str, frames) -> list[dict]:
+    """:func:`planner_ok`, except that ``column`` is out of the fused ``frames``, named in their
+    ``nothing_to_score``, with health ``ok``."""
+    fused = [st for _, st in g.fused()]
+    assert len(fused) == n and len(g.scores) == n and all(math.isfinite(s) for s in g.scores)
+    for k, st in enumerate(fused[3:], start=3):
+        gone = k in frames
+        assert st["health"] == "ok", _health(fused)
+        assert (column not in st["contributed"]) == gone and st["nothing_to_score"] == ((column,) if gone else ())
+    return fused
 
 
 # ----------------------------------------------------------------------------------------------- blind

@@ -42,6 +42,23 @@ def test_colours_and_drawing():
     assert tuple(quiet[90, 319]) == (0, 0, 0)
 
 
+def test_banner_names_nothing_to_score_and_stays_green():
+    """An expert that found nothing to score is named in the banner, which keeps the colour of ``ok``."""
+    rgb = np.full((360, 640, 3), 255, np.uint8)  # white: the banner's black box is measurable
+
+    def banner(**kw):
+        img = render_overlay(rgb, {}, {}, [0.1], tau=1.0, alarm=False, **kw)
+        box = img[:30]
+        colours = {tuple(int(v) for v in px) for px in box.reshape(-1, 3)}
+        return int((img[1].sum(axis=1) == 0).sum()), colours
+
+    w_ok, c_ok = banner()
+    w_named, c_named = banner(nothing_to_score=("int", "beh"))
+    w_degraded, c_degraded = banner(health="degraded")
+    assert w_named > w_ok and (60, 220, 60) in c_named and (255, 170, 0) not in c_named
+    assert (255, 170, 0) in c_degraded and (60, 220, 60) in c_ok
+
+
 def test_overlay_node_publishes_one_image_per_fused_frame():
     rclpy = pytest.importorskip("rclpy")
     from rclpy.qos import QoSProfile, ReliabilityPolicy

@@ -132,9 +132,10 @@ def make_clip(n: int, w: int = 32, h: int = 18, seed: int = 0):
     return frames, boxes
 
 
-def offline_fused(frames, boxes, w, h, experts=("ffp", "str", "int", "beh")):
-    """What `xen score` + `xen fuse` compute with the fakes: every frame scored, then XenFusion."""
-    sc, it, bh = FakeScene(), FakeInteraction(), FakeBehavior()
+def offline_fused(frames, boxes, w, h, experts=("ffp", "str", "int", "beh"), interaction=None):
+    """What `xen score` + `xen fuse` compute with the fakes (``interaction``: another interaction fake):
+    every frame scored, then XenFusion."""
+    sc, it, bh = FakeScene(), interaction or FakeInteraction(), FakeBehavior()
     cal = sc.calibration.merged(it.calibration).merged(bh.calibration)
     fusion = XenFusion(cal, experts)
     out = []
@@ -148,7 +149,7 @@ def offline_fused(frames, boxes, w, h, experts=("ffp", "str", "int", "beh")):
 class Graph(InProcess):
     """The four nodes plus a test node in one executor."""
 
-    def __init__(self, overrides=None, cal=None):
+    def __init__(self, overrides=None, cal=None, interaction=None):
         from rclpy.parameter import Parameter
 
         from xen_ros.nodes.expert_node import GenericExpertNode
@@ -165,7 +166,7 @@ class Graph(InProcess):
         box = common + ("image_width", "image_height", "max_boxes", "boxes_type")
         self.scene = GenericExpertNode("scene", scorer=FakeScene(), context=self.ctx,
                                        parameter_overrides=params(*common))
-        self.inter = GenericExpertNode("interaction", scorer=FakeInteraction(), context=self.ctx,
+        self.inter = GenericExpertNode("interaction", scorer=interaction or FakeInteraction(), context=self.ctx,
                                        parameter_overrides=params(*box))
         self.beh = GenericExpertNode("behavior", scorer=FakeBehavior(), context=self.ctx,
                                      parameter_overrides=params(*box))

@@ -39,7 +39,9 @@ it can be imported):
   the low-passed raw score the fusion normalises); ``level`` is WARN when the
   expert alone is above its threshold tau (Sec. 5.1). Floats are written with
   ``repr`` so that they round-trip exactly; an invalid score (expert not
-  ready, bad input, not scheduled) has ``valid = false`` and ``raw = nan``.
+  ready, bad input, not scheduled) has ``valid = false``, ``raw = nan`` and
+  ``nothing_to_score`` (``true`` when the expert looked and found nothing to
+  score: no pair, no track long enough; :func:`nothing_to_score`).
   Every status also carries ``period``, the expert's model-rate frames per
   scored frame (:func:`score_period`).
 * **Fusion state** (``xen/fusion/state``): a ``DiagnosticArray`` with one
@@ -51,11 +53,14 @@ it can be imported):
   missing), ``contributed`` (comma-separated experts whose score arrived),
   ``missing`` (experts waited for that did not arrive), ``reset`` (``true``
   on the first frame after a reset), then ``health`` (``ok``, ``degraded``:
-  an expert missing or stale, ``blind``: no usable input for ``stale_after``),
+  an expert missing, stale, or without a score for bad input or its warm-up,
+  ``blind``: no usable input for ``stale_after``),
   ``fused`` (``false`` for a watchdog heartbeat: no frame was fused, the
   stamp is the node clock, score and states are ``nan``) and ``stale``
   (comma-separated stale score sources), ``fresh`` (comma-separated columns
-  whose last score is fresh: scored within its expert's period, issue 18)
+  whose last score is fresh: scored within its expert's period, issue 18),
+  ``nothing_to_score`` (comma-separated columns whose expert found nothing
+  to score: not a fault, ``health`` stays ``ok``)
   and one ``fresh_for_<expert>`` per column (seconds a score of it stays
   fresh, declared: its expert's period). ``level``: ERROR when blind, WARN
   while the alarm is on, else OK.

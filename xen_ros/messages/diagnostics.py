@@ -13,6 +13,8 @@ from xen_ros.messages.common import ConversionError, header, stamp_to_ns
 #: Score status names.
 SCORE_PREFIX = "xen/"
 FUSION_STATUS = "xen/fusion"
+#: Message of a score status whose expert looked at the frame and found nothing to score.
+NOTHING_TO_SCORE = "nothing to score"
 
 
 def fmt_float(v: float | None) -> str:
@@ -31,13 +33,15 @@ def parse_float(text: str) -> float | None:
 
 @dataclass
 class ScoreValue:
-    """One expert score as published: ``raw`` (None = no score), its normalised value and WARN flag."""
+    """One expert score as published: ``raw`` (None = no score), its normalised value and WARN flag;
+    ``nothing_to_score``: no score because the expert found nothing to score in the frame (not a fault)."""
 
     raw: float | None
     normalized: float | None = None
     warn: bool = False
     smoothed: float | None = None
     message: str = ""
+    nothing_to_score: bool = False
 
 
 def scores_to_diagnostic(stamp_ns: int, frame_id: str, scores: Mapping[str, ScoreValue], hardware_id: str = "",
@@ -52,12 +56,16 @@ def scores_to_diagnostic(stamp_ns: int, frame_id: str, scores: Mapping[str, Scor
               KeyValue(key="valid", value="true" if valid else "false")]
         if s.smoothed is not None or name in LOWPASS_COLUMNS:
             kv.append(KeyValue(key="smoothed", value=fmt_float(s.smoothed)))
+        nothing = not valid and s.nothing_to_score
+        if not valid:
+            kv.append(KeyValue(key="nothing_to_score", value="true" if nothing else "false"))
         for k, v in (extra or {}).items():
             kv.append(KeyValue(key=k, value=str(v)))
         arr.status.append(DiagnosticStatus(
             level=DiagnosticStatus.WARN if (valid and s.warn) else DiagnosticStatus.OK,
             name=SCORE_PREFIX + name, message=s.message or ("above threshold" if valid and s.warn else
-                                                              ("" if valid else "no score")),
+                                                              "" if valid else
+                                                              NOTHING_TO_SCORE if nothing else "no score"),
             hardware_id=hardware_id, values=kv))
     return arr
 
@@ -86,6 +94,18 @@ def diagnostic_to_scores(msg: Any) -> tuple[int, dict[str, float | None]]:
     return stamp_to_ns(msg.header.stamp), out
 
 
+def nothing_to_score(msg: Any) -> tuple[str, ...]:
+    """The columns of an expert's score message without a score because it found nothing to score (their
+    status says ``nothing_to_score = true``), in message order."""
+    out = []
+    for st in msg.status:
+        name = str(st.name)
+        if name.startswith(SCORE_PREFIX) and any(kv.key == "nothing_to_score" and kv.value == "true"
+                                                 for kv in st.values):
+            out.append(name[len(SCORE_PREFIX):])
+    return tuple(out)
+
+
 def score_period(msg: Any) -> int | None:
     """The ``period`` (model-rate frames per score) an expert's score message declares, None without one."""
     for st in msg.status:
@@ -111,13 +131,16 @@ HEALTH = ("ok", "degraded", "blind")
 def fusion_state_to_msg(stamp_ns: int, frame_id: str, step: Any, alarm: bool, missing: Sequence[str] = (),
                         reset: bool = False, hardware_id: str = "fusion", health: str = "ok",
                         stale: Sequence[str] = (), experts: Sequence[str] = (), threshold: float | None = None,
-                        fresh: Sequence[str] | None = None, fresh_for: Mapping[str, float] | None = None):
+                        fresh: Sequence[str] | None = None, fresh_for: Mapping[str, float] | None = None,
+                        nothing_to_score: Sequence[str] = ()):
     """A :class:`xen_core.fusion.kalman.FusionStep` -> the fusion-state ``DiagnosticArray`` (layout in the module doc).
 
     ``step = None`` is a watchdog heartbeat (``fused = false``): ``experts`` names the ``x_``/``norm_``
     keys (all ``nan``) and ``threshold`` the ensemble threshold. ``fresh``: the columns with a fresh score
     (key ``fresh``; default: those that contributed); ``fresh_for``: ``{column: seconds a score stays fresh}``
-    (keys ``fresh_for_<column>``, the declared period of its expert).
+    (keys ``fresh_for_<column>``, the declared period of its expert); ``nothing_to_score``: the columns
+    without a fresh score because their expert found nothing to score (key ``nothing_to_score``; they leave
+    ``health`` at ``ok``).
     """
     from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 
@@ -141,7 +164,7 @@ def fusion_state_to_msg(stamp_ns: int, frame_id: str, step: Any, alarm: bool, mi
     if fresh is None:
         fresh = () if step is None else step.contributed
     kv += [("health", health), ("fused", "false" if step is None else "true"), ("stale", ",".join(stale)),
-           ("fresh", ",".join(fresh))]
+           ("fresh", ",".join(fresh)), ("nothing_to_score", ",".join(nothing_to_score))]
     kv += [(f"fresh_for_{e}", fmt_float(v)) for e, v in (fresh_for or {}).items()]
     level = (DiagnosticStatus.ERROR if health == "blind" else DiagnosticStatus.WARN if alarm
              else DiagnosticStatus.OK)
@@ -163,7 +186,7 @@ def msg_to_fusion_state(msg: Any) -> tuple[int, dict[str, Any]]:
             for kv in st.values:
                 if kv.value in ("true", "false"):
                     out[kv.key] = kv.value == "true"
-                elif kv.key in ("contributed", "missing", "stale", "fresh"):
+                elif kv.key in ("contributed", "missing", "stale", "fresh", "nothing_to_score"):
                     out[kv.key] = tuple(x for x in kv.value.split(",") if x)
                 elif kv.key == "health":
                     out[kv.key] = kv.value

@@ -57,7 +57,7 @@ from xen_core.fusion.kalman import ScoreNormalizer
 from xen_core.inputs.timing import RateSubsampler
 from xen_ros.messages.calibration import calibration_to_msg
 from xen_ros.messages.common import ConversionError
-from xen_ros.messages.diagnostics import diagnostic_status, scores_to_diagnostic, ScoreValue
+from xen_ros.messages.diagnostics import NOTHING_TO_SCORE, diagnostic_status, scores_to_diagnostic, ScoreValue
 from xen_ros.messages.qos import QOS_KINDS, subscription_qos
 
 
@@ -630,6 +630,7 @@ class ExpertNode(XenNode):
         self.pub = self.create_publisher(_diag_type(), self.scores_topic, self.qos_depth)
         self.skipped = 0
         self.not_ready = 0
+        self.nothing_frames = 0  # frames the scorer looked at and found nothing to score in
         self._held = None
         if not self.cal:
             self.get_logger().warning(f"the {spec.name} checkpoint has no calibration: scores are published "
@@ -763,24 +764,27 @@ class ExpertNode(XenNode):
         return True
 
     def publish_scores(self, stamp_ns: int, frame_id: str, raw: Mapping[str, float | None], t_in: float,
-                       message: str = "") -> None:
+                       message: str = "", nothing_to_score: bool = False) -> None:
         """Publish one frame's raw scores (None = no score) with normalised value and WARN level.
 
-        ``message`` goes with the columns without a score; every status carries the expert's ``period``
-        (the fusion takes its schedule from it)."""
+        ``message`` goes with the columns without a score, and ``nothing_to_score`` (the scorer looked and
+        found nothing to score) marks them; every status carries the expert's ``period`` (the fusion takes its
+        schedule from it)."""
         values = {}
         for e in self.spec.columns:
             v = raw.get(e)
             v = None if v is None or not math.isfinite(v) else float(v)
             norm = self.normalizers[e]
             signal, z = norm.update(v)
-            values[e] = ScoreValue(v, z, norm.above_threshold(signal),
-                                      signal if norm.lowpass is not None else None, message if v is None else "")
+            values[e] = ScoreValue(v, z, norm.above_threshold(signal), signal if norm.lowpass is not None else None,
+                                   message if v is None else "", nothing_to_score and v is None)
         if all(s.raw is None for s in values.values()):
-            if self.due:
-                self.not_ready += 1
-            else:
+            if not self.due:
                 self.unscheduled += 1
+            elif nothing_to_score:
+                self.nothing_frames += 1
+            else:
+                self.not_ready += 1
         self.pub.publish(scores_to_diagnostic(stamp_ns, frame_id, values, self.get_name(),
                                                  {"period": self.schedule.period, **(self.box_scores_extra(raw) or {})}))
         self.meter("out").tick()
@@ -805,9 +809,12 @@ class ExpertNode(XenNode):
         update, publish) goes to :attr:`cpu`."""
         cpu0 = time.thread_time()
         self.due = self.schedule.due()
+        nothing = False
         try:
             raw = fn()
-            msg = "" if self.due else "not scheduled"
+            # the scorer's own verdict on its None (no pair, no track long enough), read right after its update
+            nothing = self.due and bool(getattr(self.scorer, "nothing_to_score", False))
+            msg = (NOTHING_TO_SCORE if nothing else "") if self.due else "not scheduled"
         except ConversionError as e:
             self.bad(e.reason, str(e))
             raw, msg = {}, f"bad input: {e.reason}"
@@ -817,7 +824,7 @@ class ExpertNode(XenNode):
         except Exception as e:
             self.bad("internal_error", f"{type(e).__name__}: {e}")
             raw, msg = {}, "internal error"
-        self.publish_scores(stamp_ns, frame_id, raw, t_in, msg)
+        self.publish_scores(stamp_ns, frame_id, raw, t_in, msg, nothing)
         self.cpu.add((time.thread_time() - cpu0) * 1e3)
         bb = getattr(self.scorer, "bad_boxes", None)
         if bb is not None:  # the scorer's lifetime counter -> the recent window
@@ -829,6 +836,7 @@ class ExpertNode(XenNode):
         level, msg, values = super().diagnostics_values()
         values["skipped_by_rate"] = self.skipped
         values["frames_not_ready"] = self.not_ready
+        values["frames_nothing_to_score"] = self.nothing_frames
         values["period"] = self.schedule.period
         values["threads"] = self.threads
         values["runtime"] = str(getattr(getattr(self.scorer, "runtime", None), "name", "torch"))

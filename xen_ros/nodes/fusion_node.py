@@ -35,7 +35,7 @@ from xen_core.fusion.kalman import START_MODES, XenFusion, parse_experts
 from xen_core.scores.calibration import Calibration
 from xen_ros.messages.calibration import msg_to_calibration
 from xen_ros.messages.common import ConversionError
-from xen_ros.messages.diagnostics import diagnostic_to_scores, fusion_state_to_msg, score_period
+from xen_ros.messages.diagnostics import diagnostic_to_scores, fusion_state_to_msg, nothing_to_score, score_period
 from xen_ros.nodes.base import Latency, XenNode, die_with_parent, spin_node
 
 #: What the alarm topic carries while the fusion is blind.
@@ -131,14 +131,15 @@ class FusionNode(XenNode):
                                                                      else None)
         self.received: dict[str, Calibration] = {}
         self.fusion: XenFusion | None = None
-        self.waiting: deque[tuple[str, int, dict, float, str]] = deque(maxlen=CALIBRATION_WAIT_BUFFER
-                                                                       * len(self.sources))
+        self.waiting: deque[tuple[str, int, dict, float, str, tuple[str, ...]]] = deque(
+            maxlen=CALIBRATION_WAIT_BUFFER * len(self.sources))
         self.waiting_calibration = 0
         self.fused = self.incomplete = self.alarms = self.heartbeats = 0
         self.frame_id = ""
         self.last_alarm = False
         self.last_missing: tuple[str, ...] = ()
-        self.last_no_score: tuple[str, ...] = ()  # fused columns without a score in the last fused frame
+        self.last_no_score: tuple[str, ...] = ()  # fused columns without a fresh score in the last fused frame
+        self.last_nothing: tuple[str, ...] = ()  # ... of which their expert found nothing to score (not a fault)
         self.last_fused_at: float | None = None
         self.last_stamp: int | None = None
         self.t_start: float | None = None
@@ -283,14 +284,15 @@ class FusionNode(XenNode):
             self.get_logger().warning("calibration changed: fusion restarted")
         self.get_logger().info(f"fusion ready, tau={self.fusion.threshold:.4f} ({self.threshold_rule})")
         backlog, self.waiting = list(self.waiting), deque(maxlen=self.waiting.maxlen)
-        for src, stamp, values, t, frame_id in backlog:
-            self._add(src, stamp, values, t, frame_id)
+        for src, stamp, values, t, frame_id, nothing in backlog:
+            self._add(src, stamp, values, t, frame_id, nothing)
         self.step()
 
     # -- input
     def on_scores(self, src: str, msg: Any) -> None:
         self.meter(f"{src}_in").tick()
         stamp, values = diagnostic_to_scores(msg)
+        nothing = nothing_to_score(msg)
         period = score_period(msg)
         if period is not None and period != self.aligner.periods[src]:
             self.aligner.set_period(src, period)
@@ -304,14 +306,15 @@ class FusionNode(XenNode):
             self.waiting_calibration += 1
             if len(self.waiting) == self.waiting.maxlen:
                 self.bad("calibration_wait_overflow", "scores waited too long for a calibration")
-            self.waiting.append((src, stamp, values, now, msg.header.frame_id))
+            self.waiting.append((src, stamp, values, now, msg.header.frame_id, nothing))
             return
-        self._add(src, stamp, values, now, msg.header.frame_id)
+        self._add(src, stamp, values, now, msg.header.frame_id, nothing)
         self.step()
 
-    def _add(self, src: str, stamp: int, values: dict, now: float, frame_id: str) -> None:
+    def _add(self, src: str, stamp: int, values: dict, now: float, frame_id: str,
+             nothing: tuple[str, ...] = ()) -> None:
         before = sum(self.aligner.dropped.values())
-        r = self.aligner.add(src, stamp, values, now)
+        r = self.aligner.add(src, stamp, values, now, nothing)
         if sum(self.aligner.dropped.values()) != before:
             self._count_drops(src, stamp)
         if r == "ok":
@@ -374,21 +377,26 @@ class FusionNode(XenNode):
         alarm = self.gate.update(step.score, step.threshold)
         stale = self.stale_sources()
         fresh = self.freshness.update(cell.cell, step.contributed,
-                                      {c: at for src, at in cell.carried.items() for c in self.specs[src].columns})
+                                      {c: at for src, at in cell.carried.items() for c in self.specs[src].columns},
+                                      cell.nothing_to_score)
         # a column without a fresh score (a source missing, or reporting without a score: not ready, bad
         # input) is out of the score: the planner sees degraded, not ok. A slow expert (period k) between its
-        # scored frames is fresh: its score of the last k frames stands (issue 18).
-        no_score = tuple(e for e in self.experts if e not in fresh)
+        # scored frames is fresh: its score of the last k frames stands. An expert that looked and found
+        # nothing to score (no pair, no track long enough) is out of the score too, but that is the scene,
+        # not a fault: named in nothing_to_score, health stays ok.
+        nothing = self.freshness.nothing_to_score(cell.cell)
+        no_score = tuple(e for e in self.experts if e not in fresh and e not in nothing)
         health = "ok" if not no_score and not stale else "degraded"
         self.score_pub.publish(self.Float32(data=float(step.score)))
         self.alarm_pub.publish(self.Bool(data=bool(alarm)))
         self.state_pub.publish(fusion_state_to_msg(cell.stamp, self.frame_id, step, alarm, cell.missing,
                                                       cell.reset, self.get_name(), health, stale,
                                                       fresh=fresh, fresh_for={e: self.freshness.fresh_for(e)
-                                                                              for e in self.experts}))
+                                                                              for e in self.experts},
+                                                      nothing_to_score=nothing))
         self.last_fresh = fresh
         self.last_alarm, self.last_missing, self.last_fused_at, self.last_stamp = alarm, cell.missing, now, cell.stamp
-        self.last_no_score = no_score
+        self.last_no_score, self.last_nothing = no_score, nothing
         self.fused += 1
         self.incomplete += bool(cell.missing)
         self.alarms += bool(alarm)
@@ -456,7 +464,8 @@ class FusionNode(XenNode):
                        "calibration_missing": ",".join(cal_missing),
                        "calibration_source": "override" if self.override is not None else "experts",
                        "time_jumps": self.aligner.time_jumps, "alarm_when_blind": self.alarm_when_blind,
-                       "fresh": ",".join(self.last_fresh), "carried": self.aligner.carried,
+                       "fresh": ",".join(self.last_fresh), "nothing_to_score": ",".join(self.last_nothing),
+                       "carried": self.aligner.carried,
                        "max_wait": self.aligner.max_wait, "period_wait": self.aligner.period_wait,
                        **{f"period_{s}": self.aligner.periods[s] for s in self.sources},
                        **self.compute.report("compute"),

@@ -101,7 +101,7 @@ class OverlayNode(XenNode):
             boxes_px = {int(t): (x - w / 2, y - h / 2, w, h) for t, (x, y, w, h) in zip(b.track_id, b.xywh)}
         out = render_overlay(rgb, boxes_px, self.contrib.get(stamp, {}), list(self.trace)[-self.trace_len:],
                              st.get("threshold"), bool(st.get("alarm")), str(st.get("health", "ok")), stamp * 1e-9,
-                             self.trace_len)
+                             self.trace_len, tuple(st.get("nothing_to_score", ())))
         self.pub.publish(rgb_to_image(out, stamp, img[0].header.frame_id or "camera"))
         self.published += 1
         self.meter("out").tick()
