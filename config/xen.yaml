@@ -97,6 +97,8 @@ fusion:
     alarm_k: 3                 # (live) k_of_n: frames above tau needed (1 <= k <= n, checked in every mode)
     alarm_n: 5                 # (live) k_of_n: window in frames
     alarm_transient_local: true
+    output_deadline: 0.3       # s (3 model periods) score/alarm/state offer as DDS deadline QoS; 0 = none (docs/ros.md)
+    liveliness_lease: 1.0      # s lease of the AUTOMATIC liveliness they offer; 0 = the middleware's (infinite)
     score_topic: anomaly_score
     alarm_topic: anomaly_alarm
     state_topic: xen/fusion/state

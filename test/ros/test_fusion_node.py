@@ -10,7 +10,7 @@ import pytest
 
 rclpy = pytest.importorskip("rclpy", reason="rclpy (ros-jazzy-rclpy) not importable")
 
-from ros_harness import closing, InProcess, latched, reliable, ros_context  # noqa: E402
+from ros_harness import closing, InProcess, latched, reliable, ros_context, spin_until  # noqa: E402
 from xen_core.errors import XenError  # noqa: E402
 from xen_core.fusion.kalman import XenFusion  # noqa: E402
 from xen_core.scores.calibration import Calibration, ExpertCalibration  # noqa: E402
@@ -384,3 +384,62 @@ def test_slow_expert_never_holds_the_others_back_beyond_its_period(harness):
     assert h.spin_until(lambda: len(h.fused()) == 4)
     _, st = h.fused()[3]
     assert set(st["fresh"]) == {"int", "beh"} and st["health"] == "degraded"
+
+
+# ----------------------------------------------------------------------------------------------- planner QoS
+def ros_md_example(marker: str) -> str:
+    """The python code block of ``docs/ros.md`` that contains ``marker``, as it stands in the doc."""
+    import re
+    from pathlib import Path
+
+    text = (Path(__file__).resolve().parents[2] / "docs" / "ros.md").read_text()
+    blocks = [b for b in re.findall(r"```python\n(.*?)```", text, re.S) if marker in b]
+    assert len(blocks) == 1, f"{len(blocks)} python blocks of docs/ros.md contain {marker!r}"
+    return blocks[0]
+
+
+def test_ros_md_fusion_watch_example():
+    """The planner example of docs/ros.md, run as written against a fusion node in another participant: it
+    hears the alarm, gets a deadline-missed event when the fusion stops publishing (its executor stalls), hears
+    it again when it resumes, and a liveliness change to no publisher when the fusion's participant is gone."""
+    from rclpy.executors import SingleThreadedExecutor
+
+    scope = {"__name__": "ros_md_example"}  # not __main__: the example's rclpy.spin does not run
+    exec(compile(ros_md_example("class FusionWatch"), "docs/ros.md", "exec"), scope)
+    events = {"deadline": [], "liveliness": []}
+
+    class Watch(scope["FusionWatch"]):
+        def on_deadline(self, info):
+            events["deadline"].append(int(info.total_count_change))
+            super().on_deadline(info)
+
+        def on_liveliness(self, info):
+            events["liveliness"].append(int(info.alive_count))
+            super().on_liveliness(info)
+
+    h = Harness(calibration=cal(), overrides={"stale_after": 0.1})  # blind at once: the alarm every 0.1 s
+    rclpy.init()
+    watch = Watch()
+    ex = SingleThreadedExecutor()
+    ex.add_node(watch)
+
+    def both(cond, timeout=20.0):  # spin the fusion (its own executor) and the planner in turn
+        return h.spin_until(lambda: ex.spin_once(timeout_sec=0.01) or cond(), timeout)
+
+    try:
+        assert both(lambda: watch.alive and watch.alarm), "the planner hears the alarm (raised: blind)"
+        assert watch.fall_back() and events["deadline"] == []
+        n = len(events["liveliness"])
+        assert spin_until(ex, lambda: events["deadline"] and not watch.alive), "deadline missed: a stalled fusion"
+        assert watch.fall_back()
+        assert both(lambda: watch.alive), "the alarm again once the fusion runs"
+        h.close()  # the fusion's participant leaves
+        h = None
+        assert spin_until(ex, lambda: events["liveliness"][n:] and events["liveliness"][-1] == 0), events
+        assert not watch.alive and watch.fall_back()
+    finally:
+        ex.shutdown()
+        watch.destroy_node()
+        rclpy.shutdown()
+        if h is not None:
+            h.close()

@@ -48,3 +48,57 @@ def test_bad_kind_is_one_line():
         subscription_qos("best_effort")
     with pytest.raises(XenError, match="depth"):
         subscription_qos("reliable", 0)
+
+
+def _timed(deadline_s: float, lease_s: float, liveliness=None, **kw) -> QoSProfile:
+    from rclpy.duration import Duration
+    from rclpy.qos import LivelinessPolicy
+
+    q = QoSProfile(depth=10, **kw)
+    if deadline_s:
+        q.deadline = Duration(nanoseconds=int(deadline_s * 1e9))
+    if lease_s:
+        q.liveliness_lease_duration = Duration(nanoseconds=int(lease_s * 1e9))
+    q.liveliness = liveliness or LivelinessPolicy.AUTOMATIC
+    return q
+
+
+def test_deadline_and_liveliness_rule_matches_rclpy():
+    """Requested deadline and lease at least the offered ones (0 = unset: infinite), MANUAL_BY_TOPIC only from
+    a publisher that offers it: the rule agrees with rclpy's on every pair of the grid."""
+    from rclpy.qos import LivelinessPolicy
+
+    L = LivelinessPolicy
+    grid = [(d, s, lv) for d in (0.0, 0.3, 0.5) for s in (0.0, 1.0, 2.0) for lv in (L.AUTOMATIC, L.MANUAL_BY_TOPIC)]
+    pairs = 0
+    for (pd, ps, plv), (sd, ss, slv) in itertools.product(grid, grid):
+        pub, sub = _timed(pd, ps, plv), _timed(sd, ss, slv)
+        ok = qos_check_compatible(pub, sub)[0] != QoSCompatibility.ERROR
+        assert qos_compatible(pub, sub) == ok, ((pd, ps, plv), (sd, ss, slv), qos_check_compatible(pub, sub))
+        pairs += not ok
+    assert pairs > 0  # the grid has incompatible pairs: the rule is exercised both ways
+
+
+def test_fusion_outputs_match_subscribers_with_and_without_deadline_and_liveliness():
+    from rclpy.duration import Duration
+    from rclpy.qos import LivelinessPolicy
+
+    from xen_ros.messages.qos import output_qos
+
+    offered = output_qos(10, 0.3, 1.0)
+    alarm = output_qos(1, 0.3, 1.0, latched=True)
+    assert (alarm.durability, alarm.reliability, alarm.depth) == (D.TRANSIENT_LOCAL, R.RELIABLE, 1)
+    assert offered.deadline == Duration(seconds=0.3) and offered.liveliness == LivelinessPolicy.AUTOMATIC
+    assert offered.liveliness_lease_duration == Duration(seconds=1)
+    plain = [QoSProfile(depth=10), subscription_qos("reliable"), subscription_qos("sensor_data")]
+    latched = QoSProfile(depth=1, reliability=R.RELIABLE, durability=D.TRANSIENT_LOCAL)
+    watch = _timed(0.5, 2.0, reliability=R.RELIABLE)  # the planner of docs/ros.md: longer deadline and lease
+    latched_watch = _timed(0.5, 2.0, durability=D.TRANSIENT_LOCAL, reliability=R.RELIABLE)
+    for sub in plain + [watch]:
+        assert qos_compatible(offered, sub) and qos_check_compatible(offered, sub)[0] != QoSCompatibility.ERROR
+    for sub in plain + [latched, watch, latched_watch]:  # the alarm stays transient local
+        assert qos_compatible(alarm, sub) and qos_check_compatible(alarm, sub)[0] != QoSCompatibility.ERROR
+    assert not qos_compatible(offered, latched_watch)
+    assert not qos_compatible(offered, _timed(0.2, 2.0)) and not qos_compatible(offered, _timed(0.5, 0.5))
+    none = output_qos(10)  # deadline and lease 0: nothing offered, as before
+    assert none.deadline.nanoseconds == 0 and none.liveliness_lease_duration.nanoseconds == 0

@@ -14,7 +14,9 @@ output) overrides the received calibrations. Until every fused column has a cali
 Outputs: ``score_topic`` (``std_msgs/Float32``, one per fused frame), ``alarm_topic`` (``std_msgs/Bool``,
 per fused frame and, while blind, per watchdog tick with the ``alarm_when_blind`` policy; transient-local
 depth 1 by default), ``state_topic`` (the fusion-state ``DiagnosticArray`` of :mod:`xen_ros.messages.diagnostics`,
-per fused frame and per watchdog tick while blind, always with ``health``), ``/diagnostics``.
+per fused frame and per watchdog tick while blind, always with ``health``), ``/diagnostics``. The three outputs
+offer a deadline (``output_deadline``) and AUTOMATIC liveliness (``liveliness_lease``):
+:func:`xen_ros.messages.qos.output_qos`.
 """
 from __future__ import annotations
 
@@ -35,6 +37,7 @@ from xen_core.fusion.kalman import START_MODES, XenFusion, parse_experts
 from xen_core.scores.calibration import Calibration
 from xen_ros.messages.calibration import msg_to_calibration
 from xen_ros.messages.common import ConversionError
+from xen_ros.messages.qos import output_qos
 from xen_ros.messages.diagnostics import diagnostic_to_scores, fusion_state_to_msg, nothing_to_score, score_period
 from xen_ros.nodes.base import Latency, XenNode, die_with_parent, spin_node
 
@@ -103,17 +106,27 @@ class FusionNode(XenNode):
                                   choices=BLIND_POLICIES, on_set=lambda v: setattr(self, "alarm_when_blind", v))
         latched = P("alarm_transient_local", True, "alarm publisher is transient-local (late joiners get the "
                                                    "latest alarm)", read_only=True)
+        deadline = P("output_deadline", 0.3, "deadline (s) the score, alarm and state publishers offer (DDS "
+                                            "deadline QoS: at most this long between two messages; a few model "
+                                            "periods): a subscriber that requests a deadline >= this one gets a "
+                                            "deadline-missed event when the fusion stalls or dies; 0: none",
+                     read_only=True, min_value=0.0, max_value=3600.0)
+        lease = P("liveliness_lease", 1.0, "lease (s) of the AUTOMATIC liveliness the score, alarm and state "
+                                           "publishers offer: a subscriber that requests a lease >= this one gets "
+                                           "a liveliness-changed event this long after the fusion process is gone; "
+                                           "0: the middleware's default (infinite)",
+                  read_only=True, min_value=0.0, max_value=3600.0)
         score_topic = P("score_topic", "anomaly_score", "final anomaly score (std_msgs/Float32)", read_only=True)
         alarm_topic = P("alarm_topic", "anomaly_alarm", "alarm flag (std_msgs/Bool)", read_only=True)
         state_topic = P("state_topic", "xen/fusion/state", "stamped fusion state (DiagnosticArray)", read_only=True)
         self.gate = AlarmGate(**self.alarm_cfg)
         self._alarm_dirty: list[str] = []
-        self._topics = (cal_file, latched, score_topic, alarm_topic, state_topic, calibration)
+        self._topics = (cal_file, latched, score_topic, alarm_topic, state_topic, calibration, deadline, lease)
         self.fusion: XenFusion | None = None
 
     def configure_node(self) -> None:
         """Load the calibration override, create the aligner, the subscriptions, the publishers and timers."""
-        cal_file, latched, score_topic, alarm_topic, state_topic, calibration = self._topics
+        cal_file, latched, score_topic, alarm_topic, state_topic, calibration, deadline, lease = self._topics
         max_wait = float(self.get_parameter("max_wait").value)
         period_wait = float(self.get_parameter("period_wait").value)
 
@@ -162,11 +175,12 @@ class FusionNode(XenNode):
             self.subs.append(self.create_subscription(  # latched, sent once: taken also while inactive
                 String, spec.calibration_topic, self.guarded(self._cb(name, self.on_calibration), always=True),
                 cal_qos))
-        rel = QoSProfile(depth=self.qos_depth, reliability=ReliabilityPolicy.RELIABLE)
+        # reliable; deadline and liveliness offered, so that a planner can ask the middleware whether the fusion
+        # still publishes (docs/ros.md); a subscriber that asks for neither matches as before
+        rel = output_qos(self.qos_depth, deadline, lease)
         self.score_pub = self.create_publisher(Float32, score_topic, rel)
-        self.alarm_pub = self.create_publisher(Bool, alarm_topic, QoSProfile(
-            depth=1 if latched else self.qos_depth, reliability=ReliabilityPolicy.RELIABLE,
-            durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE))
+        self.alarm_pub = self.create_publisher(Bool, alarm_topic, output_qos(
+            1 if latched else self.qos_depth, deadline, lease, latched=latched))
         self.state_pub = self.create_publisher(DiagnosticArray, state_topic, rel)
         self.now()  # the watchdog's reference before the first frame
         self._build_fusion()
