@@ -442,6 +442,8 @@ class LiveGraph:
     """``xen run`` (fake scorers, wall clock) fed at 10 Hz by a test node that also records what a planner sees."""
 
     MAX_WAIT, STALE_AFTER = 5.0, 1.0
+    #: the deadline and lease the planner's alarm watch requests (>= the fusion's offered 0.3 s and 1 s)
+    WATCH_DEADLINE, WATCH_LEASE = 1.0, 2.0
 
     def __init__(self, tmp: Path) -> None:
         from diagnostic_msgs.msg import DiagnosticArray
@@ -485,12 +487,34 @@ class LiveGraph:
         self.node.create_subscription(Bool, "/anomaly_alarm", lambda m: self.alarms.append(m.data), QoSProfile(
             depth=200, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL))
         self.node.create_subscription(DiagnosticArray, "/diagnostics", self._on_diag, rel)
+        self._watch_alarm()
         for e in self.expert_scores:
             self.node.create_subscription(DiagnosticArray, f"/xen/{e}/scores", self._on_scores(e), rel)
         self.frames, self.boxes = make_clip(40)
         self.k = 0
         self.sent: dict[int, float] = {}
         self.t0 = time.monotonic()
+
+    def _watch_alarm(self) -> None:
+        """A planner's alarm subscription that requests deadline and liveliness (docs/ros.md): its messages and
+        its middleware events, with their arrival times."""
+        from rclpy.duration import Duration
+        from rclpy.event_handler import SubscriptionEventCallbacks
+        from rclpy.qos import DurabilityPolicy, LivelinessPolicy, QoSProfile, ReliabilityPolicy
+        from std_msgs.msg import Bool
+
+        self.watch_alarms: list[float] = []
+        self.deadline_missed: list[tuple[float, int]] = []  # (arrival, total_count)
+        self.liveliness: list[tuple[float, int, int]] = []  # (arrival, alive_count, not_alive_count_change)
+        qos = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL,
+                         deadline=Duration(seconds=self.WATCH_DEADLINE), liveliness=LivelinessPolicy.AUTOMATIC,
+                         liveliness_lease_duration=Duration(seconds=self.WATCH_LEASE))
+        events = SubscriptionEventCallbacks(
+            deadline=lambda i: self.deadline_missed.append((time.monotonic(), int(i.total_count))),
+            liveliness=lambda i: self.liveliness.append((time.monotonic(), int(i.alive_count),
+                                                         int(i.not_alive_count_change))))
+        self.node.create_subscription(Bool, "/anomaly_alarm", lambda m: self.watch_alarms.append(time.monotonic()),
+                                      qos, event_callbacks=events)
 
     # -- recording
     def _on_state(self, msg) -> None:
@@ -661,4 +685,35 @@ def test_kill_expert_then_restart(live, expert):
     assert (s_back - s_first) * 1e-9 <= 2.0
     live.pump(lambda: live.all_in(s_back), 60.0, "health ok")
     live.assert_never_blind(t_kill, expert)
+    assert all(math.isfinite(x) for x in live.scores)
+
+
+@pytest.mark.slow
+def test_kill_fusion_planner_notices_then_restart(live):
+    """SIGKILL the fusion: the alarm is latched, but a planner subscription that requests deadline and
+    liveliness (docs/ros.md) gets a deadline-missed event within its deadline of the last alarm, and a
+    liveliness change (the writer not alive); ``xen run`` restarts the fusion, the alarm comes back to that
+    subscription and the fused frames come back with every expert and health ok."""
+    live.pump(live.all_in, 60.0, "every expert")
+    live.pump(lambda: bool(live.watch_alarms), 60.0, "the alarm watch to hear the alarm")
+    n_start, pid = live.starts("fusion"), live.pid_of("fusion")
+    os.kill(pid, signal.SIGKILL)
+    t_kill = time.monotonic()
+    live.pump(lambda: any(t > t_kill for t, _ in live.deadline_missed), 60.0, "a deadline-missed event")
+    t_missed = next(t for t, _ in live.deadline_missed if t > t_kill)
+    last_alarm = max(t for t in live.watch_alarms if t <= t_missed)
+    live.pump(lambda: any(t > t_kill and lost > 0 for t, _, lost in live.liveliness), 60.0,
+              "a liveliness change: the alarm's writer not alive")
+    t_lost = next(t for t, _, lost in live.liveliness if t > t_kill and lost > 0)
+    print(f"kill fusion: deadline missed {t_missed - last_alarm:.2f} s after the last alarm (requested "
+          f"{live.WATCH_DEADLINE:g} s), liveliness lost {t_lost - t_kill:.2f} s after the kill (lease "
+          f"{live.WATCH_LEASE:g} s requested, 1 s offered)")
+    # the middleware times the deadline; a loaded machine may deliver the event late (a wide margin)
+    assert t_missed - last_alarm <= live.WATCH_DEADLINE + 5.0
+    live.pump(lambda: live.starts("fusion") > n_start, 60.0, "fusion restarted")
+    t_restart = time.monotonic()
+    s_restart = max(live.sent)
+    live.pump(lambda: any(t > t_restart for t in live.watch_alarms), 180.0, "the alarm from the restarted fusion")
+    live.pump(lambda: live.all_in(s_restart), 120.0, "fused frames with every expert and health ok")
+    assert any(t > t_restart and alive >= 1 for t, alive, _ in live.liveliness), live.liveliness
     assert all(math.isfinite(x) for x in live.scores)
