@@ -503,7 +503,9 @@ def test_polling_at_the_deadlines_equals_a_periodic_poll(seed):
     rng = np.random.default_rng(300 + seed)
     n = 60
     periods = {"scene": int(rng.integers(1, 3)), "interaction": 1, "behavior": 1}
-    dead = {s: (int(rng.integers(10, 30)), int(rng.integers(30, 50))) for s in SOURCES if rng.random() < 0.5}
+    first_dead = str(rng.choice(list(SOURCES)))  # at least one source dies for a while, then comes back
+    dead = {s: (int(rng.integers(10, 30)), int(rng.integers(30, 50))) for s in SOURCES
+            if s == first_dead or rng.random() < 0.5}
     ev = []
     for s in SOURCES:
         t = 0.0
@@ -513,7 +515,8 @@ def test_polling_at_the_deadlines_equals_a_periodic_poll(seed):
             t = max(t, k * 0.1 + rng.uniform(0.0, 0.35))  # a source's stream is FIFO
             ev.append((round(t, 4), s, k * FRAME, part(s, k)))
     ev.sort(key=lambda e: e[0])
-    kw = {"max_wait": float(rng.uniform(0.15, 0.6)), "stale_after": float(rng.uniform(0.3, 1.0)),
+    # max_wait below stale_after: the first frames after a death wait their max_wait out (deadlines)
+    kw = {"max_wait": float(rng.uniform(0.1, 0.35)), "stale_after": float(rng.uniform(0.4, 1.0)),
           "periods": periods, "period_wait": float(rng.choice([0.0, 1.0]))}
 
     def periodic():
@@ -546,5 +549,6 @@ def test_polling_at_the_deadlines_equals_a_periodic_poll(seed):
     a, b = periodic(), on_deadlines()
     key = [(c.cell, c.contributed, c.missing, c.scores) for _, c in a]
     assert key == [(c.cell, c.contributed, c.missing, c.scores) for _, c in b]
-    assert any(c.missing for _, c in a)  # some cell was emitted on a deadline, not on an arrival
+    arrivals = {e[0] for e in ev}
+    assert any(t not in arrivals for t, _ in b)  # some cells were emitted on a deadline, not on an arrival
     assert all(tb <= ta + 1e-9 for (ta, _), (tb, _) in zip(a, b))

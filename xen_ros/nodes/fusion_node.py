@@ -37,8 +37,8 @@ from xen_core.fusion.kalman import START_MODES, XenFusion, parse_experts
 from xen_core.scores.calibration import Calibration
 from xen_ros.messages.calibration import msg_to_calibration
 from xen_ros.messages.common import ConversionError
-from xen_ros.messages.qos import output_qos
 from xen_ros.messages.diagnostics import diagnostic_to_scores, fusion_state_to_msg, nothing_to_score, score_period
+from xen_ros.messages.qos import output_qos
 from xen_ros.nodes.base import Latency, XenNode, die_with_parent, spin_node
 
 #: What the alarm topic carries while the fusion is blind.
