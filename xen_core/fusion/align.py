@@ -424,15 +424,16 @@ class StampAligner:
         return out
 
     def next_deadline(self, now: float) -> float | None:
-        """The earliest time after ``now`` at which :meth:`poll` may emit the oldest pending cell without a
-        new message, None when no cell is pending.
+        """The earliest time, not before ``now``, at which :meth:`poll` may emit the oldest pending cell
+        without a new message; None when no cell is pending.
 
         Right after :meth:`poll` the oldest pending cell waits for at least one source. A waited-for source
         stops holding it back when its wait runs out (``t_first + wait_of(source)``, rules 2 and 6) or when it
         goes stale for silence (``stale_after`` after its last message, rule 5); the first of these times
         is when polling again can change the outcome. Staleness is strict (silent for *more* than
         ``stale_after``), so a deadline equal to ``now`` means "just after now". A caller that polls at these
-        times (a one-shot timer) emits the same cells as a periodic poll, up to the poll's period earlier.
+        times (a one-shot timer) and on each arrival emits the same cells as a periodic poll that also polls
+        before taking each arrival, each up to the poll's period earlier.
         """
         if not self._pending:
             return None
