@@ -429,6 +429,7 @@ def test_ros_md_fusion_watch_example():
     try:
         assert both(lambda: watch.alive and watch.alarm), "the planner hears the alarm (raised: blind)"
         assert watch.fall_back() and events["deadline"] == []
+        assert h.alarms and h.states, "subscribers that request no deadline or liveliness match too"
         n = len(events["liveliness"])
         assert spin_until(ex, lambda: events["deadline"] and not watch.alive), "deadline missed: a stalled fusion"
         assert watch.fall_back()
