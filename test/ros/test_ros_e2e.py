@@ -452,6 +452,16 @@ def test_e2e_lockstep_real_dad_clip_equals_offline(tmp_path, shared_data):
     # every expert contributes on most frames (the sets equal the offline ones frame by frame, checked above;
     # near the crash the behavior expert loses its objects)
     assert sum(len(st["contributed"]) == 4 for _, st in states) >= 0.5 * len(states)
+    # once every expert has scored (their warm-up over), a missing score is an expert that found nothing to
+    # score (no pair, no track long enough): named, and health ok; on this clip it happens to int and beh
+    warm = next(k for k in range(len(states)) if all(np.isfinite(cols[c][k]) for c in ("ffp", "str", "int", "beh")))
+    nothing = []
+    for k, (_, st) in enumerate(states[warm:], start=warm):
+        gone = {c for c in ("ffp", "str", "int", "beh") if not np.isfinite(cols[c][k])}
+        assert st["health"] == "ok" and set(st["nothing_to_score"]) == gone, (frames_idx[k], st)
+        nothing += sorted(gone)
+    assert {"int", "beh"} <= set(nothing), nothing
+    assert all(st["health"] == "degraded" for _, st in states[:warm])  # not ready: the experts' warm-up
     on_s = next(iter(read_scores_csv(tmp_path / "online_scores.csv").values()))
     for c in ("ffp", "str", "int", "beh"):
         # float32 rounding of the networks in another process, other thread counts (the fused score is checked above)
