@@ -386,6 +386,27 @@ def test_slow_expert_never_holds_the_others_back_beyond_its_period(harness):
     assert set(st["fresh"]) == {"int", "beh"} and st["health"] == "degraded"
 
 
+def test_wait_timer_is_armed_only_while_active_and_a_frame_waits(harness):
+    """A frame waiting for two experts arms the one-shot at the end of its max_wait; deactivate disarms it (no
+    callback of an inactive node), a message after activate arms it again, the frame is fused at its wait."""
+    from rclpy.lifecycle import TransitionCallbackReturn
+
+    h = harness(calibration=cal(), overrides={"max_wait": 0.4})
+    timer = h.fusion.wait_timer
+    assert timer.is_canceled()
+    h.publish("scene", 0, row(0))
+    assert h.spin_until(lambda: h.fusion.aligner.pending == 1 and not timer.is_canceled())
+    assert timer.timer_period_ns <= 400_000_000
+    assert h.fusion.trigger_deactivate() == TransitionCallbackReturn.SUCCESS
+    assert timer.is_canceled() and h.fusion.aligner.pending == 1
+    assert h.fusion.trigger_activate() == TransitionCallbackReturn.SUCCESS
+    h.publish("interaction", 0, row(0))
+    assert h.spin_until(lambda: h.fusion.aligner.status["interaction"].messages == 1 and not timer.is_canceled())
+    assert h.spin_until(lambda: len(h.fused()) == 1), "fused when its wait for behavior ran out"
+    _, st = h.fused()[0]
+    assert st["missing"] == ("behavior",) and timer.is_canceled()
+
+
 # ----------------------------------------------------------------------------------------------- planner QoS
 def ros_md_example(marker: str) -> str:
     """The python code block of ``docs/ros.md`` that contains ``marker``, as it stands in the doc."""

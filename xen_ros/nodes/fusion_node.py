@@ -365,6 +365,15 @@ class FusionNode(XenNode):
             self.get_logger().info(f"{s} expert recovered", throttle_duration_sec=5.0)
         self._stale = stale
 
+    def on_deactivate(self, state: Any) -> Any:
+        """Also disarm the wait timer (an inactive node runs no callback; the next message after activate
+        arms it again for a frame still pending)."""
+        result = super().on_deactivate(state)
+        timer = getattr(self, "wait_timer", None)
+        if timer is not None:
+            timer.cancel()
+        return result
+
     def _arm_wait_timer(self, now: float) -> None:
         """Fire :meth:`step` once, when the oldest pending frame's wait can end without a message; cancel it
         while nothing is pending."""
