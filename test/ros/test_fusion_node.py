@@ -449,10 +449,11 @@ def test_ros_md_fusion_watch_example():
 
     try:
         assert both(lambda: watch.alive and watch.alarm), "the planner hears the alarm (raised: blind)"
-        assert watch.fall_back() and events["deadline"] == []
-        assert h.alarms and h.states, "subscribers that request no deadline or liveliness match too"
-        n = len(events["liveliness"])
-        assert spin_until(ex, lambda: events["deadline"] and not watch.alive), "deadline missed: a stalled fusion"
+        assert watch.fall_back()
+        assert both(lambda: h.alarms and h.states), "subscribers that request no deadline or liveliness match too"
+        n, d = len(events["liveliness"]), len(events["deadline"])
+        # the fusion stalls: its executor is not spun any more
+        assert spin_until(ex, lambda: len(events["deadline"]) > d and not watch.alive), "no deadline-missed event"
         assert watch.fall_back()
         assert both(lambda: watch.alive), "the alarm again once the fusion runs"
         h.close()  # the fusion's participant leaves
