@@ -450,3 +450,105 @@ def test_freshness_per_column():
     assert f.update(8, ["ffp"], {"ffp": 7}) == ("ffp",) and f.fresh(9) == ()  # a carried score: from its own cell
     exact = Freshness({"ffp": 2}, 0.0)
     assert exact.update(100, ["ffp"]) == ("ffp",) and exact.fresh(101) == ()
+
+
+def test_nothing_to_score_travels_with_its_cell_and_stands_for_a_period():
+    from xen_core.fusion.freshness import Freshness
+
+    al = aligner(max_wait=0.5)
+    for src, nothing in (("scene", ("ffp",)), ("interaction", ("int",)), ("behavior", ())):
+        sc = {**part(src, 0), "int": None} if src == "interaction" else part(src, 0)
+        al.add(src, 0, sc, 0.0, nothing_to_score=nothing)
+    (c,) = al.poll(0.0)
+    # only a column without a score can be "nothing to score"; the scores are untouched
+    assert c.nothing_to_score == ("int",) and c.scores == {**row(0), "int": None}
+    al.add("scene", FRAME, part("scene", 1), 0.1)
+    al.add("interaction", FRAME, {"int": None}, 0.1)
+    al.add("behavior", FRAME, {"beh": None}, 0.1, nothing_to_score=("beh",))
+    (c,) = al.poll(0.1)
+    assert c.nothing_to_score == ("beh",)
+    f = Freshness({"ffp": 1, "int": 1, "beh": 3}, 10.0)
+    assert f.update(0, ["ffp", "beh"], nothing=["int"]) == ("ffp", "beh") and f.nothing_to_score(0) == ("int",)
+    assert f.update(1, ["ffp"]) == ("ffp", "beh") and f.nothing_to_score(1) == ()  # int: not a report of 1
+    f.update(3, ["ffp", "int"], nothing=["beh"])
+    # beh (period 3): its "nothing" of cell 3 stands on cells 3-5, a newer score replaces it
+    assert [f.nothing_to_score(k) for k in (3, 4, 5, 6)] == [("beh",), ("beh",), ("beh",), ()]
+    f.update(4, ["beh"])
+    assert f.nothing_to_score(4) == () and "beh" in f.fresh(5)
+    f.reset()
+    assert f.nothing_to_score(4) == ()
+
+
+# ----------------------------------------------------------------------------------------------- deadlines
+def test_next_deadline_is_the_end_of_the_wait_or_the_silence():
+    al = aligner(max_wait=0.5, stale_after=1.0)
+    assert al.next_deadline(0.0) is None  # nothing pending
+    al.add("behavior", 0, part("behavior", 0), 9.8)
+    al.poll(9.8)
+    al.add("scene", FRAME, part("scene", 1), 10.0)
+    al.add("interaction", FRAME, part("interaction", 1), 10.1)
+    al.poll(10.1)
+    # cell 1 waits for behavior: its max_wait ends at 10.5, its silence makes it stale at 10.8
+    assert al.next_deadline(10.1) == pytest.approx(10.5)
+    al.max_wait = 5.0
+    assert al.next_deadline(10.1) == pytest.approx(10.8)  # stale first: not waited for any more
+    assert al.poll(10.79) == [] and len(al.poll(10.81)) == 1
+    assert al.next_deadline(10.81) is None
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_polling_at_the_deadlines_equals_a_periodic_poll(seed):
+    """Arrivals plus a poll at each ``next_deadline`` emit the same cells as a 1 ms periodic poll that also
+    polls at each arrival before taking it (sources that lag, die and come back, two periods), never later."""
+    rng = np.random.default_rng(300 + seed)
+    n = 60
+    periods = {"scene": int(rng.integers(1, 3)), "interaction": 1, "behavior": 1}
+    first_dead = str(rng.choice(list(SOURCES)))  # at least one source dies for a while, then comes back
+    dead = {s: (int(rng.integers(10, 30)), int(rng.integers(30, 50))) for s in SOURCES
+            if s == first_dead or rng.random() < 0.5}
+    ev = []
+    for s in SOURCES:
+        t = 0.0
+        for k in range(n):
+            if s in dead and dead[s][0] <= k < dead[s][1]:
+                continue
+            t = max(t, k * 0.1 + rng.uniform(0.0, 0.35))  # a source's stream is FIFO
+            ev.append((round(t, 4), s, k * FRAME, part(s, k)))
+    ev.sort(key=lambda e: e[0])
+    # max_wait below stale_after: the first frames after a death wait their max_wait out (deadlines)
+    kw = {"max_wait": float(rng.uniform(0.1, 0.35)), "stale_after": float(rng.uniform(0.4, 1.0)),
+          "periods": periods, "period_wait": float(rng.choice([0.0, 1.0]))}
+
+    def periodic():
+        al, out, i = aligner(**kw), [], 0
+        for ms in range(int(n * 100 + 3000)):
+            now = ms * 1e-3
+            while i < len(ev) and ev[i][0] <= now:  # the rule at the arrival time, then with the arrival
+                out += [(now, c) for c in al.poll(ev[i][0])]
+                al.add(*ev[i][1:], ev[i][0])
+                out += [(now, c) for c in al.poll(ev[i][0])]
+                i += 1
+            out += [(now, c) for c in al.poll(now)]
+        return out
+
+    def on_deadlines():
+        al, out, i, deadline = aligner(**kw), [], 0, None
+        while i < len(ev) or deadline is not None:
+            if deadline is not None and (i == len(ev) or deadline < ev[i][0]):
+                now = deadline
+            else:
+                now = ev[i][0]
+                al.add(*ev[i][1:], now)
+                i += 1
+            out += [(now, c) for c in al.poll(now)]
+            deadline = al.next_deadline(now)
+            if deadline is not None:  # a wait that ends at this very time (rounding): just after it
+                deadline = max(deadline, now + 1e-6)
+        return out
+
+    a, b = periodic(), on_deadlines()
+    key = [(c.cell, c.contributed, c.missing, c.scores) for _, c in a]
+    assert key == [(c.cell, c.contributed, c.missing, c.scores) for _, c in b]
+    arrivals = {e[0] for e in ev}
+    assert any(t not in arrivals for t, _ in b)  # some cells were emitted on a deadline, not on an arrival
+    assert all(tb <= ta + 1e-9 for (ta, _), (tb, _) in zip(a, b))

@@ -14,7 +14,9 @@ output) overrides the received calibrations. Until every fused column has a cali
 Outputs: ``score_topic`` (``std_msgs/Float32``, one per fused frame), ``alarm_topic`` (``std_msgs/Bool``,
 per fused frame and, while blind, per watchdog tick with the ``alarm_when_blind`` policy; transient-local
 depth 1 by default), ``state_topic`` (the fusion-state ``DiagnosticArray`` of :mod:`xen_ros.messages.diagnostics`,
-per fused frame and per watchdog tick while blind, always with ``health``), ``/diagnostics``.
+per fused frame and per watchdog tick while blind, always with ``health``), ``/diagnostics``. The three outputs
+offer a deadline (``output_deadline``) and AUTOMATIC liveliness (``liveliness_lease``):
+:func:`xen_ros.messages.qos.output_qos`.
 """
 from __future__ import annotations
 
@@ -35,13 +37,17 @@ from xen_core.fusion.kalman import START_MODES, XenFusion, parse_experts
 from xen_core.scores.calibration import Calibration
 from xen_ros.messages.calibration import msg_to_calibration
 from xen_ros.messages.common import ConversionError
-from xen_ros.messages.diagnostics import diagnostic_to_scores, fusion_state_to_msg, score_period
-from xen_ros.nodes.base import Latency, XenNode, die_with_parent, spin_node, steady_clock
+from xen_ros.messages.diagnostics import diagnostic_to_scores, fusion_state_to_msg, nothing_to_score, score_period
+from xen_ros.messages.qos import output_qos
+from xen_ros.nodes.base import Latency, XenNode, die_with_parent, spin_node
 
 #: What the alarm topic carries while the fusion is blind.
 BLIND_POLICIES = ("raise", "hold", "clear")
 #: Score messages kept while a calibration is missing (per source).
 CALIBRATION_WAIT_BUFFER = 200
+#: Shortest delay of the wait timer (ns): a wait that ends now (a strict comparison, rounding) is polled
+#: again just after, never in a busy loop.
+MIN_WAIT_NS = 1_000_000
 
 
 class FusionNode(XenNode):
@@ -101,17 +107,27 @@ class FusionNode(XenNode):
                                   choices=BLIND_POLICIES, on_set=lambda v: setattr(self, "alarm_when_blind", v))
         latched = P("alarm_transient_local", True, "alarm publisher is transient-local (late joiners get the "
                                                    "latest alarm)", read_only=True)
+        deadline = P("output_deadline", 0.3, "deadline (s) the score, alarm and state publishers offer (DDS "
+                                            "deadline QoS: at most this long between two messages; a few model "
+                                            "periods): a subscriber that requests a deadline >= this one gets a "
+                                            "deadline-missed event when the fusion stalls or dies; 0: none",
+                     read_only=True, min_value=0.0, max_value=3600.0)
+        lease = P("liveliness_lease", 1.0, "lease (s) of the AUTOMATIC liveliness the score, alarm and state "
+                                           "publishers offer: a subscriber that requests a lease >= this one gets "
+                                           "a liveliness-changed event this long after the fusion process is gone; "
+                                           "0: the middleware's default (infinite)",
+                  read_only=True, min_value=0.0, max_value=3600.0)
         score_topic = P("score_topic", "anomaly_score", "final anomaly score (std_msgs/Float32)", read_only=True)
         alarm_topic = P("alarm_topic", "anomaly_alarm", "alarm flag (std_msgs/Bool)", read_only=True)
         state_topic = P("state_topic", "xen/fusion/state", "stamped fusion state (DiagnosticArray)", read_only=True)
         self.gate = AlarmGate(**self.alarm_cfg)
         self._alarm_dirty: list[str] = []
-        self._topics = (cal_file, latched, score_topic, alarm_topic, state_topic, calibration)
+        self._topics = (cal_file, latched, score_topic, alarm_topic, state_topic, calibration, deadline, lease)
         self.fusion: XenFusion | None = None
 
     def configure_node(self) -> None:
         """Load the calibration override, create the aligner, the subscriptions, the publishers and timers."""
-        cal_file, latched, score_topic, alarm_topic, state_topic, calibration = self._topics
+        cal_file, latched, score_topic, alarm_topic, state_topic, calibration, deadline, lease = self._topics
         max_wait = float(self.get_parameter("max_wait").value)
         period_wait = float(self.get_parameter("period_wait").value)
 
@@ -129,14 +145,15 @@ class FusionNode(XenNode):
                                                                      else None)
         self.received: dict[str, Calibration] = {}
         self.fusion: XenFusion | None = None
-        self.waiting: deque[tuple[str, int, dict, float, str]] = deque(maxlen=CALIBRATION_WAIT_BUFFER
-                                                                       * len(self.sources))
+        self.waiting: deque[tuple[str, int, dict, float, str, tuple[str, ...]]] = deque(
+            maxlen=CALIBRATION_WAIT_BUFFER * len(self.sources))
         self.waiting_calibration = 0
         self.fused = self.incomplete = self.alarms = self.heartbeats = 0
         self.frame_id = ""
         self.last_alarm = False
         self.last_missing: tuple[str, ...] = ()
-        self.last_no_score: tuple[str, ...] = ()  # fused columns without a score in the last fused frame
+        self.last_no_score: tuple[str, ...] = ()  # fused columns without a fresh score in the last fused frame
+        self.last_nothing: tuple[str, ...] = ()  # ... of which their expert found nothing to score (not a fault)
         self.last_fused_at: float | None = None
         self.last_stamp: int | None = None
         self.t_start: float | None = None
@@ -159,19 +176,19 @@ class FusionNode(XenNode):
             self.subs.append(self.create_subscription(  # latched, sent once: taken also while inactive
                 String, spec.calibration_topic, self.guarded(self._cb(name, self.on_calibration), always=True),
                 cal_qos))
-        rel = QoSProfile(depth=self.qos_depth, reliability=ReliabilityPolicy.RELIABLE)
+        # reliable; deadline and liveliness offered, so that a planner can ask the middleware whether the fusion
+        # still publishes (docs/ros.md); a subscriber that asks for neither matches as before
+        rel = output_qos(self.qos_depth, deadline, lease)
         self.score_pub = self.create_publisher(Float32, score_topic, rel)
-        self.alarm_pub = self.create_publisher(Bool, alarm_topic, QoSProfile(
-            depth=1 if latched else self.qos_depth, reliability=ReliabilityPolicy.RELIABLE,
-            durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE))
+        self.alarm_pub = self.create_publisher(Bool, alarm_topic, output_qos(
+            1 if latched else self.qos_depth, deadline, lease, latched=latched))
         self.state_pub = self.create_publisher(DiagnosticArray, state_topic, rel)
         self.now()  # the watchdog's reference before the first frame
         self._build_fusion()
-        # max_wait needs polling between messages; steady so that it also runs while the clock is paused. It
-        # runs only while a frame is pending (a score came, the frame waits for others): an idle 100 Hz timer
-        # cost the node ~10 % of a core on the 2-core target (issue 18); staleness is also polled by the watchdog.
-        self.poll_timer = self.create_timer(0.01, self.guarded(self.step), clock=steady_clock())
-        self.poll_timer.cancel()
+        # a frame waiting for a late score is fused by a message, or by this one-shot timer at the end of its
+        # wait (StampAligner.next_deadline), on the node clock like the wait itself; armed only while a frame
+        # is pending, so an idle or a complete stream never wakes the executor for it
+        self.wait_timer = self.create_timer(1.0, self.guarded(self.step), autostart=False)
         # the watchdog runs on the node clock (use_sim_time honoured)
         rate = self.model_rate_hz if self.model_rate_hz > 0 else MODEL_RATE_HZ
         self.watchdog = self.create_timer(1.0 / rate, self.guarded(self.on_watchdog))
@@ -282,14 +299,15 @@ class FusionNode(XenNode):
             self.get_logger().warning("calibration changed: fusion restarted")
         self.get_logger().info(f"fusion ready, tau={self.fusion.threshold:.4f} ({self.threshold_rule})")
         backlog, self.waiting = list(self.waiting), deque(maxlen=self.waiting.maxlen)
-        for src, stamp, values, t, frame_id in backlog:
-            self._add(src, stamp, values, t, frame_id)
+        for src, stamp, values, t, frame_id, nothing in backlog:
+            self._add(src, stamp, values, t, frame_id, nothing)
         self.step()
 
     # -- input
     def on_scores(self, src: str, msg: Any) -> None:
         self.meter(f"{src}_in").tick()
         stamp, values = diagnostic_to_scores(msg)
+        nothing = nothing_to_score(msg)
         period = score_period(msg)
         if period is not None and period != self.aligner.periods[src]:
             self.aligner.set_period(src, period)
@@ -303,14 +321,15 @@ class FusionNode(XenNode):
             self.waiting_calibration += 1
             if len(self.waiting) == self.waiting.maxlen:
                 self.bad("calibration_wait_overflow", "scores waited too long for a calibration")
-            self.waiting.append((src, stamp, values, now, msg.header.frame_id))
+            self.waiting.append((src, stamp, values, now, msg.header.frame_id, nothing))
             return
-        self._add(src, stamp, values, now, msg.header.frame_id)
+        self._add(src, stamp, values, now, msg.header.frame_id, nothing)
         self.step()
 
-    def _add(self, src: str, stamp: int, values: dict, now: float, frame_id: str) -> None:
+    def _add(self, src: str, stamp: int, values: dict, now: float, frame_id: str,
+             nothing: tuple[str, ...] = ()) -> None:
         before = sum(self.aligner.dropped.values())
-        r = self.aligner.add(src, stamp, values, now)
+        r = self.aligner.add(src, stamp, values, now, nothing)
         if sum(self.aligner.dropped.values()) != before:
             self._count_drops(src, stamp)
         if r == "ok":
@@ -338,12 +357,7 @@ class FusionNode(XenNode):
         now = self.now()
         for cell in self.aligner.poll(now):
             self.fuse(cell, now)
-        timer = getattr(self, "poll_timer", None)
-        if timer is not None and bool(self.aligner.pending) == timer.is_canceled():
-            if self.aligner.pending:  # a frame waits for a late score: poll its wait out
-                timer.reset()
-            else:  # nothing waits: the next score (on_scores -> step) wakes the timer
-                timer.cancel()
+        self._arm_wait_timer(now)
         stale = set(self.stale_sources())
         for s in sorted(stale - self._stale):  # throttled: a lagging expert may flap around stale_after
             self.get_logger().warning(f"{s} expert is stale (nothing, or lagging, for {self.stale_after:g} s)",
@@ -351,6 +365,28 @@ class FusionNode(XenNode):
         for s in sorted(self._stale - stale):
             self.get_logger().info(f"{s} expert recovered", throttle_duration_sec=5.0)
         self._stale = stale
+
+    def on_deactivate(self, state: Any) -> Any:
+        """Also disarm the wait timer (an inactive node runs no callback; the next message after activate
+        arms it again for a frame still pending)."""
+        result = super().on_deactivate(state)
+        timer = getattr(self, "wait_timer", None)
+        if timer is not None:
+            timer.cancel()
+        return result
+
+    def _arm_wait_timer(self, now: float) -> None:
+        """Fire :meth:`step` once, when the oldest pending frame's wait can end without a message; cancel it
+        while nothing is pending."""
+        timer = getattr(self, "wait_timer", None)
+        if timer is None:
+            return
+        deadline = self.aligner.next_deadline(now)
+        if deadline is None:
+            timer.cancel()
+            return
+        timer.timer_period_ns = max(int(round((deadline - now) * 1e9)), MIN_WAIT_NS)
+        timer.reset()
 
     def fuse(self, cell: FusedCell, now: float) -> None:
         t_compute, cpu0 = time.perf_counter(), time.thread_time()
@@ -365,21 +401,26 @@ class FusionNode(XenNode):
         alarm = self.gate.update(step.score, step.threshold)
         stale = self.stale_sources()
         fresh = self.freshness.update(cell.cell, step.contributed,
-                                      {c: at for src, at in cell.carried.items() for c in self.specs[src].columns})
+                                      {c: at for src, at in cell.carried.items() for c in self.specs[src].columns},
+                                      cell.nothing_to_score)
         # a column without a fresh score (a source missing, or reporting without a score: not ready, bad
         # input) is out of the score: the planner sees degraded, not ok. A slow expert (period k) between its
-        # scored frames is fresh: its score of the last k frames stands (issue 18).
-        no_score = tuple(e for e in self.experts if e not in fresh)
+        # scored frames is fresh: its score of the last k frames stands. An expert that looked and found
+        # nothing to score (no pair, no track long enough) is out of the score too, but that is the scene,
+        # not a fault: named in nothing_to_score, health stays ok.
+        nothing = self.freshness.nothing_to_score(cell.cell)
+        no_score = tuple(e for e in self.experts if e not in fresh and e not in nothing)
         health = "ok" if not no_score and not stale else "degraded"
         self.score_pub.publish(self.Float32(data=float(step.score)))
         self.alarm_pub.publish(self.Bool(data=bool(alarm)))
         self.state_pub.publish(fusion_state_to_msg(cell.stamp, self.frame_id, step, alarm, cell.missing,
                                                       cell.reset, self.get_name(), health, stale,
                                                       fresh=fresh, fresh_for={e: self.freshness.fresh_for(e)
-                                                                              for e in self.experts}))
+                                                                              for e in self.experts},
+                                                      nothing_to_score=nothing))
         self.last_fresh = fresh
         self.last_alarm, self.last_missing, self.last_fused_at, self.last_stamp = alarm, cell.missing, now, cell.stamp
-        self.last_no_score = no_score
+        self.last_no_score, self.last_nothing = no_score, nothing
         self.fused += 1
         self.incomplete += bool(cell.missing)
         self.alarms += bool(alarm)
@@ -447,7 +488,8 @@ class FusionNode(XenNode):
                        "calibration_missing": ",".join(cal_missing),
                        "calibration_source": "override" if self.override is not None else "experts",
                        "time_jumps": self.aligner.time_jumps, "alarm_when_blind": self.alarm_when_blind,
-                       "fresh": ",".join(self.last_fresh), "carried": self.aligner.carried,
+                       "fresh": ",".join(self.last_fresh), "nothing_to_score": ",".join(self.last_nothing),
+                       "carried": self.aligner.carried,
                        "max_wait": self.aligner.max_wait, "period_wait": self.aligner.period_wait,
                        **{f"period_{s}": self.aligner.periods[s] for s in self.sources},
                        **self.compute.report("compute"),
