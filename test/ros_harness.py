@@ -195,3 +195,15 @@ def gone_within(pids: list[int], seconds: float = 5.0) -> list[int]:
     while any(alive(p) for p in pids) and time.monotonic() < t_end:
         time.sleep(0.05)
     return [p for p in pids if alive(p)]
+
+
+def offline_contributed(raw: Any, calibration_json: Path, experts: tuple[str, ...]) -> list[set[str]]:
+    """Per frame, the experts the offline fusion observes (its ``contributed``): a raw score, normalised under
+    the calibration (not before its temporal novelty is ready), as the fusion node's state says."""
+    import numpy as np
+
+    from xen_core.fusion.kalman import XenFusion, fuse_clip
+    from xen_core.scores.calibration import Calibration
+
+    z = fuse_clip(XenFusion(Calibration.load(calibration_json), experts), raw, normalized=True).columns
+    return [{c for c in experts if np.isfinite(z[f"z_{c}"][k])} for k in range(len(raw))]

@@ -152,3 +152,21 @@ def test_xen_crossval_writes_the_report(tmp_path, rng):
     md = (out / "crossval.md").read_text()
     assert "| *cv_box* (reference)" in md and "## Folds" in md
     assert (out / "crossval_detection.png").stat().st_size > 0
+
+
+def test_the_folds_give_the_same_result_when_pickled_to_workers(rng, monkeypatch):
+    """The fold work is what ``xen evaluate --workers`` sends to the Ray actors (``map_fn``): with the job, each
+    camera and each result pickled as Ray does, the result equals the one made in turn here."""
+    import pickle
+
+    _support(monkeypatch)
+    raw, labels, cams, fps = _synthetic(rng)
+    cfg = CVConfig(cutoffs=(0.5, 1.0), n_boot=50)
+    here = cross_validate(raw, labels, cams, fps, cfg, headline="a", rows=ROWS)
+
+    def remote_map(fn, items):
+        return [pickle.loads(pickle.dumps(fn(pickle.loads(pickle.dumps(i))))) for i in items]
+
+    there = cross_validate(raw, labels, cams, fps, cfg, headline="a", rows=ROWS,
+                           map_fn=lambda fn, items: remote_map(pickle.loads(pickle.dumps(fn)), items))
+    assert json.dumps(here, sort_keys=True) == json.dumps(there, sort_keys=True)

@@ -463,6 +463,7 @@ class LiveGraph:
                        "stale_after": self.STALE_AFTER}})
         self.log = open(tmp / "run.log", "w+")
         self.proc = subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "run", "--params", str(params),
+                                      "--fusion-experts", ",".join(COLUMNS),  # all four, not only the alarm's
                                       "--restart-delay", "0.5", "--shutdown-timeout", "30"], env=self.env,
                                      stdout=self.log, stderr=subprocess.STDOUT, text=True)
         os.environ["ROS_DOMAIN_ID"] = self.env["ROS_DOMAIN_ID"]

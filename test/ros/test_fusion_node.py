@@ -45,7 +45,8 @@ class Harness(InProcess):
         from xen_ros.nodes.fusion_node import FusionNode
 
         super().__init__("xen_fusion_test_io")
-        ov = {"max_wait": 2.0, "stale_after": 100.0, **(overrides or {})}
+        # every expert fused (the shipped alarm leaves the scene out): the node's mechanics on all four columns
+        ov = {"max_wait": 2.0, "stale_after": 100.0, "experts": "ffp,str,int,beh", **(overrides or {})}
         if sim_time:
             ov["use_sim_time"] = True
         self.clock_pub = self.io.create_publisher(Clock, "/clock", 10)
@@ -108,7 +109,7 @@ def harness():
 
 
 def offline(n: int, c: Calibration):
-    f = XenFusion(c)
+    f = XenFusion(c, ("ffp", "str", "int", "beh"))  # the harness fuses all four
     return [f.update(row(k)) for k in range(n)]
 
 

@@ -22,7 +22,7 @@ import pytest
 
 pytest.importorskip("rclpy", reason="rclpy (ros-jazzy-rclpy) not importable")
 
-from ros_harness import gone_within as _gone_within  # noqa: E402
+from ros_harness import gone_within as _gone_within, offline_contributed  # noqa: E402
 from test_ros_e2e import _env, _xen, offline_reference  # noqa: E402
 
 pytestmark = [pytest.mark.slow, pytest.mark.ros]
@@ -86,8 +86,9 @@ def test_box_experts_only_lockstep_dad_no_image_size_equals_offline(tmp_path, sh
     # float32 rounding of the networks' raw scores in another process (~1e-6), times 1/σ of the normalisation
     # (σ_int ≈ 0.23): a few 1e-6 on the fused score
     np.testing.assert_allclose(np.float32(anomaly), np.float32(off.columns["score"]), rtol=1e-5, atol=1e-5)
+    expected = offline_contributed(raw, tmp_path / "cal.json", ("int", "beh"))
     for k, (_, st) in enumerate(states):
-        have = {c for c in ("int", "beh") if np.isfinite(cols[c][k])}
+        have = expected[k]
         assert set(st["contributed"]) == have, f"frame {raw.frames[k]}: online {st['contributed']} offline {have}"
     both = [set(st["contributed"]) == {"int", "beh"} for _, st in states]
     # int,beh fused together on many frames (the behavior expert counts an object after its 1 s horizon and

@@ -33,7 +33,7 @@ import pytest
 
 pytest.importorskip("rclpy", reason="rclpy (ros-jazzy-rclpy) not importable")
 
-from ros_harness import ros_env, write_params as harness_params  # noqa: E402
+from ros_harness import offline_contributed, ros_env, write_params as harness_params  # noqa: E402
 
 pytestmark = [pytest.mark.slow, pytest.mark.ros]
 
@@ -149,7 +149,8 @@ class Graph:
                 # a node takes ~5.5 s to stop on SIGINT at load 20 (2 cores, 8 users)
                 ["--restart-delay", "0.5", "--shutdown-timeout", "30"])
         self.run = subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "run", "--params", str(params),
-                                     "--use-sim-time", *mode], env=env, stdout=self.log,
+                                     "--use-sim-time", "--fusion-experts", "ffp,str,int,beh",  # every expert fused
+                                     *mode], env=env, stdout=self.log,
                                     stderr=subprocess.STDOUT, text=True)
         self.out = tmp / "out_bag"
         self.rec_log = open(tmp / "record.log", "w+")
@@ -446,12 +447,14 @@ def test_e2e_lockstep_real_dad_clip_equals_offline(tmp_path, shared_data):
     from xen_ros.tools.bag import read_outputs
 
     _, states, _ = read_outputs(tmp_path / "out_bag")
+    expected = offline_contributed(raw, tmp_path / "cal.json", ("ffp", "str", "int", "beh"))
     for k, (_, st) in enumerate(states):
-        have = {c for c in ("ffp", "str", "int", "beh") if np.isfinite(cols[c][k])}
+        have = expected[k]
         assert set(st["contributed"]) == have, f"frame {frames_idx[k]}: online {st['contributed']} offline {have}"
-    # every expert contributes on most frames (the sets equal the offline ones frame by frame, checked above;
-    # near the crash the behavior expert loses its objects)
-    assert sum(len(st["contributed"]) == 4 for _, st in states) >= 0.5 * len(states)
+    # every expert contributes on many frames (the sets equal the offline ones frame by frame, checked above;
+    # int and beh count once their temporal novelty has 1 s of history, and near the crash the behavior expert
+    # loses its objects: 19 of 50 frames)
+    assert sum(len(st["contributed"]) == 4 for _, st in states) >= len(states) // 3
     # once every expert has scored (their warm-up over), a missing score is an expert that found nothing to
     # score (no pair, no track long enough): named, and health ok; on this clip it happens to int and beh
     warm = next(k for k in range(len(states)) if all(np.isfinite(cols[c][k]) for c in ("ffp", "str", "int", "beh")))

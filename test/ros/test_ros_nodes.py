@@ -156,8 +156,9 @@ class Graph(InProcess):
         from xen_ros.nodes.fusion_node import FusionNode
 
         super().__init__("xen_test_io")
+        # every expert fused (the shipped alarm leaves the scene out): the graph's mechanics on all four columns
         ov = {"image_width": 32, "image_height": 18, "qos_depth": 50, "max_wait": 2.0, "stale_after": 100.0,
-              **(overrides or {})}
+              "experts": "ffp,str,int,beh", **(overrides or {})}
 
         def params(*names):
             return [Parameter(k, value=v) for k, v in ov.items() if k in names]

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import argparse
 
-from xen_core.experts import FUSED_COLUMNS, SCORE_COLUMNS
+from xen_core.experts import ALARM_COLUMNS, FUSED_COLUMNS, SCORE_COLUMNS
 from xen_core.cli.defaults import FUSION_START_MODES as START_MODES
 
 
@@ -26,7 +26,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--calibration", required=True, help="calibration JSON (xen calibrate / xen calibration show)")
     p.add_argument("--experts", default=None,
                    help="experts to fuse: a list like ffp,str,int or a variant S, SI, SIB "
-                        "(default: every expert column in the CSV)")
+                        "(default: those of the shipped alarm, int,beh, that the CSV has, as the fusion node; "
+                        "else every expert column in it)")
     p.add_argument("--start", choices=START_MODES, default="immediate",
                    help="'all': initialise until every expert has scored (Table 2); 'immediate': filter from the first "
                         "score (the paper's starred variants; the fusion node's default)")
@@ -45,8 +46,9 @@ def run(args: argparse.Namespace) -> int:
     cal = Calibration.load(args.calibration, known=SCORE_COLUMNS)
     experts = parse_experts(args.experts) if args.experts else None
     clips = read_scores_csv(args.scores, experts)
-    if experts is None:
-        experts = tuple(e for e in FUSED_COLUMNS if any(e in c.columns for c in clips.values()))
+    if experts is None:  # the shipped alarm's columns that the file has (the fusion node's default), else all
+        present = [e for e in FUSED_COLUMNS if any(e in c.columns for c in clips.values())]
+        experts = tuple(e for e in ALARM_COLUMNS if e in present) or tuple(present)
     from xen_core.fusion.operating_point import from_option
 
     op = from_option(args.operating_point)

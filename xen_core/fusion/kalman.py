@@ -52,7 +52,7 @@ from typing import TYPE_CHECKING, Mapping, Sequence
 import numpy as np
 from filterpy.kalman import KalmanFilter
 
-from xen_core.experts import FUSED_COLUMNS, LOWPASS_COLUMNS, fused_experts
+from xen_core.experts import ALARM_COLUMNS, FUSED_COLUMNS, LOWPASS_COLUMNS, fused_experts
 from xen_core.scores.calibration import Calibration
 from xen_core.errors import XenError
 from xen_core.scores.lowpass import ButterworthLowPass
@@ -240,13 +240,14 @@ class XenFusion:
 
     Args:
         calibration: Per-expert mean, std and threshold (and the low-pass settings).
-        experts: Expert names (default: all four). Each needs a calibration.
+        experts: Score columns to fuse (default: the shipped alarm's, ``ALARM_COLUMNS``, as the fusion node).
+            Each needs a calibration.
         start: ``"immediate"`` (default, the fusion node's: the paper's starred variants) or ``"all"``.
         threshold: The alarm threshold τ of the fused score; None: Sec. 5.2's
             :math:`\tau = \frac1n\sum\bar\tau^{exp}` (:meth:`Calibration.ensemble_threshold`).
     """
 
-    def __init__(self, calibration: Calibration, experts: Sequence[str] = FUSED_COLUMNS, start: str = "immediate",
+    def __init__(self, calibration: Calibration, experts: Sequence[str] = ALARM_COLUMNS, start: str = "immediate",
                  threshold: float | None = None) -> None:
         self.experts = parse_experts(list(experts))
         self.calibration = calibration
