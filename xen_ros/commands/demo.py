@@ -284,8 +284,10 @@ def summarise(rows: list[dict], name: str, fps: float, png: Path, mark: int | No
     has_all = [columns <= set(r.get("contributed", ())) for r in rows]
     full = sum(has_all)
     warm = has_all.index(True) if any(has_all) else len(rows)  # frames before every expert is ready
+    fused = ",".join(c for c in alarm_columns(parse_expert_names(experts)))
     return (f"xen fused {len(rows)} frames of '{name}' at the 10 Hz model rate through the ROS graph; all "
-            f"{expected} expert scores contributed to {full} of {len(rows)} fused frames ({full - sum(has_all[:warm])}"
+            f"{expected} fused expert scores ({fused}) contributed to {full} of {len(rows)} fused frames "
+            f"({full - sum(has_all[:warm])}"
             f" of {len(rows) - warm} once every expert was ready, after {warm} warm-up frame(s)). The score "
             f"peaked at {score[i]:+.2f} at frame {frames[i]} (threshold τ = {tau:+.2f}); the alarm was on for "
             f"{int(alarm.sum())} frame(s) ({100 * alarm.mean():.0f}%)"
