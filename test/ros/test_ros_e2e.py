@@ -456,13 +456,17 @@ def test_e2e_lockstep_real_dad_clip_equals_offline(tmp_path, shared_data):
     # loses its objects: 19 of 50 frames)
     assert sum(len(st["contributed"]) == 4 for _, st in states) >= len(states) // 3
     # once every expert has scored (their warm-up over), a missing score is an expert that found nothing to
-    # score (no pair, no track long enough): named, and health ok; on this clip it happens to int and beh
+    # score (no pair, no track long enough): named, and health ok; on this clip it happens to int and beh. A
+    # score whose temporal novelty has less than 1 s of history yet is not ready: degraded, as offline says
     warm = next(k for k in range(len(states)) if all(np.isfinite(cols[c][k]) for c in ("ffp", "str", "int", "beh")))
     nothing = []
     for k, (_, st) in enumerate(states[warm:], start=warm):
         gone = {c for c in ("ffp", "str", "int", "beh") if not np.isfinite(cols[c][k])}
-        assert st["health"] == "ok" and set(st["nothing_to_score"]) == gone, (frames_idx[k], st)
+        ready = all(c in expected[k] or c in gone for c in ("ffp", "str", "int", "beh"))
+        assert st["health"] == ("ok" if ready else "degraded"), (frames_idx[k], st)
+        assert set(st["nothing_to_score"]) == gone, (frames_idx[k], st)
         nothing += sorted(gone)
+    assert sum(st["health"] == "ok" for _, st in states[warm:]) >= (len(states) - warm) // 2
     assert {"int", "beh"} <= set(nothing), nothing
     assert all(st["health"] == "degraded" for _, st in states[:warm])  # not ready: the experts' warm-up
     on_s = next(iter(read_scores_csv(tmp_path / "online_scores.csv").values()))

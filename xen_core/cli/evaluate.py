@@ -84,13 +84,13 @@ def run(args: argparse.Namespace) -> int:
     from xen_core.eval.evaluate import write_report
     from xen_core.fusion.kalman import START_MODES
 
-    from xen_core.experts import baselines as registry_baselines, cues, fused_experts, references
+    from xen_core.experts import baselines as registry_baselines, cue_experts, fused_experts, references
     from xen_core.fusion.kalman import VARIANTS
 
     rows = [v.strip() for v in args.variants.split(",") if v.strip()]
     variants = [v.upper() for v in rows if v.upper() in VARIANTS]
     base = [v.lower().replace("-", "_") for v in rows if v.upper() not in VARIANTS]
-    baselines = [s.name for s in registry_baselines() + cues()]
+    baselines = [s.name for s in registry_baselines() + cue_experts()]
     bad = [b for b in base if b not in baselines]
     if bad or not variants:
         raise XenError(f"--variants: unknown {','.join(bad) or '(no Xen variant)'}; give at least one of "

@@ -206,7 +206,7 @@ def baselines() -> list[ExpertSpec]:
     return [s for s in REGISTRY.values() if not s.fused and not s.reference and not s.cue]
 
 
-def cues() -> list[ExpertSpec]:
+def cue_experts() -> list[ExpertSpec]:
     """The label-free cues (``xen_core.experts.cues``): calibrated and scored like the baselines, not fused."""
     return [s for s in REGISTRY.values() if s.cue]
 
@@ -223,7 +223,7 @@ FUSED_COLUMNS: tuple[str, ...] = tuple(c for s in fused_experts() for c in s.col
 #: The baselines' score columns (Table 2), calibrated like the experts but never fused.
 BASELINE_COLUMNS: tuple[str, ...] = tuple(c for s in baselines() for c in s.columns)
 #: The label-free cues' score columns, calibrated like the baselines, not fused.
-CUE_COLUMNS: tuple[str, ...] = tuple(c for s in cues() for c in s.columns)
+CUE_COLUMNS: tuple[str, ...] = tuple(c for s in cue_experts() for c in s.columns)
 #: Every calibrated score column: the fused ones, the baselines', the cues'.
 CALIBRATED_COLUMNS: tuple[str, ...] = FUSED_COLUMNS + BASELINE_COLUMNS + CUE_COLUMNS
 #: Every score column of the registry (experts, baselines, references): what a calibration file may hold.
