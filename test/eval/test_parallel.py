@@ -444,7 +444,9 @@ def test_tracks_auto_on_the_workers_equal_serial(ray_cluster, shared_data, tmp_p
     assert not any(c["tracks_made"] for c in again.values())
     assert folder_bytes(tmp_path / "par" / "tracks") == serial_tracks
 
-    cal = ["calibrate", "--clips", str(root), "--input-fps", "20", "--no-progress", "--tracks", "auto"]
+    # 1.5 s clips: too short for the 1 s history of the temporal novelty, which this test is not about
+    cal = ["calibrate", "--clips", str(root), "--input-fps", "20", "--no-progress", "--tracks", "auto",
+           "--novelty", "none"]
     assert main([*cal, "-o", str(tmp_path / "a.json"), "--threads", "1", "--save-scores", str(tmp_path / "a.csv")]) == 0
     assert main([*cal, "-o", str(tmp_path / "b.json"), "--workers", "2", "--save-scores", str(tmp_path / "b.csv")]) == 0
     assert folder_bytes(tmp_path / "a.tracks") == folder_bytes(tmp_path / "b.tracks") == serial_tracks
