@@ -25,7 +25,8 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from xen_core.checkpoint import WEIGHTS_DIR, load_checkpoint  # noqa: E402
-from xen_core.eval.crossval import CVConfig, Row, alarm_row_name, fit, onsets, row_scores  # noqa: E402
+from xen_core.eval.crossval import CVConfig, Row, alarm_row_name, fit, row_scores  # noqa: E402
+from xen_core.eval.events import alarm_onsets  # noqa: E402
 from xen_core.errors import XenError  # noqa: E402
 from xen_core.eval.datasets import load_clips  # noqa: E402
 from xen_core.experts import ALARM_COLUMNS, expert_of_column  # noqa: E402
@@ -59,7 +60,7 @@ def shipped_dependence(raw, videos: dict[str, list[str]], cal) -> dict[str, dict
 
 
 def false_alarms(margins: dict[str, np.ndarray]) -> int:
-    return sum(onsets(np.where(np.isfinite(m), m, -np.inf) > 0) for m in margins.values())
+    return sum(alarm_onsets(np.where(np.isfinite(m), m, -np.inf) > 0) for m in margins.values())
 
 
 def main(argv: list[str] | None = None) -> int:

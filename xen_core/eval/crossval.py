@@ -36,7 +36,7 @@ import numpy as np
 from xen_core import MODEL_RATE_HZ
 from xen_core.config import BUDGET_PER_HOUR, CUTOFFS_HZ
 from xen_core.errors import XenError
-from xen_core.eval.events import REFERENCES, clip_events, time_since_start
+from xen_core.eval.events import REFERENCES, alarm_onsets, clip_events, time_since_start
 from xen_core.eval.metrics import roc_auc
 from xen_core.scores.io import ClipLabels, ClipScores
 from xen_core.scores.novelty import GAP_S, MIN_HISTORY_S, WINDOW_S
@@ -113,12 +113,6 @@ class Fold:
     selection: dict[float, tuple[int, float]] = field(default_factory=dict)
 
 
-def onsets(alarm: np.ndarray) -> int:
-    """Alarm onsets of one clip (an alarm on at the first frame counts as one)."""
-    a = np.asarray(alarm, bool)
-    return int(a[0]) + int((a[1:] & ~a[:-1]).sum()) if len(a) else 0
-
-
 def budget_threshold(normal: Sequence[np.ndarray], hours: float, budget_per_hour: float) -> float:
     r"""The lowest τ with at most :math:`\lfloor B h \rfloor` alarm onsets (alarm = s > τ) on ``normal``.
 
@@ -137,7 +131,7 @@ def budget_threshold(normal: Sequence[np.ndarray], hours: float, budget_per_hour
         return float("inf")
     tau = float(vals[-1])
     for cand in vals[::-1][1:]:  # descending: stop at the first τ over budget
-        if sum(onsets(v > cand) for v in clean) > allowed:
+        if sum(alarm_onsets(v > cand) for v in clean) > allowed:
             break
         tau = float(cand)
     return tau

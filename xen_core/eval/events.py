@@ -128,7 +128,8 @@ def _frame_labels(frames: np.ndarray, labels: ClipLabels) -> np.ndarray:
     return np.array([labels.labels[pos[int(fr)]] if int(fr) in pos else 0 for fr in frames], dtype=bool)
 
 
-def _alarm_onsets(alarm: np.ndarray) -> int:
+def alarm_onsets(alarm: np.ndarray) -> int:
+    """Alarm onsets of one clip: off-to-on switches, an alarm on at the first frame counting as one."""
     a = np.asarray(alarm, bool)
     return int(a[0]) + int((a[1:] & ~a[:-1]).sum()) if len(a) else 0
 
@@ -151,7 +152,7 @@ def clip_events(clip: str, scores: np.ndarray, frames: np.ndarray, labels: ClipL
     duration = float((f[-1] - f[0] + 1) / fps) if len(f) else 0.0
     last = f >= (f[-1] - clip_window_s * fps + 1e-9) if len(f) else np.zeros(0, bool)
     window = s[last & np.isfinite(s)]
-    return ClipEvent(clip, crash, detected, tta, _alarm_onsets(alarm), duration,
+    return ClipEvent(clip, crash, detected, tta, alarm_onsets(alarm), duration,
                      float(window.max()) if len(window) else float("nan"))
 
 
