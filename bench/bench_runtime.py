@@ -34,11 +34,12 @@ import numpy as np
 import torch
 
 from xen_core.inputs.frame import Frame
+from xen_core import quantize as qtm
 from xen_core import runtime as rtm
 from xen_core.checkpoint import default_checkpoint_path, load_checkpoint
 from xen_core.experts.scene.model import PROFILES, SceneNets
-from xen_core.experts.scene.scorer import (SceneScorer, SceneStep, SceneStepExport, int8_path, step_check_inputs,
-                                          step_inputs)
+from xen_core.experts.scene.export import SceneStepExport, step_check_inputs, step_inputs
+from xen_core.experts.scene.scorer import SceneScorer, SceneStep, int8_path
 from xen_core.experts.scene.train import scene_config
 from xen_core.inputs.depth import EXPANSION_BOUND, ExpansionDisparity, flow_divergence_scipy
 from xen_core.inputs.flow import DISFlow, resize_flow
@@ -113,7 +114,7 @@ def bench_profile(name: str, frames: list[np.ndarray], n: int, threads: list[int
                                           extra_key=f"scene|{name}", check=x, export=SceneStepExport(nets))
                     for r in runtimes if r != "openvino-int8"}
         if "openvino-int8" in runtimes:
-            compiled["openvino-int8"] = rtm.load_int8(int8, SceneStepExport(nets), step_inputs(nets, size), th,
+            compiled["openvino-int8"] = qtm.load_int8(int8, SceneStepExport(nets), step_inputs(nets, size), th,
                                                       f"scene|{name}") or compiled["openvino"]
 
         def net_fn(r):

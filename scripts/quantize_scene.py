@@ -4,8 +4,8 @@
 Streams the checkpoint's own scorer (eager torch) over its clips (``meta["clips"]``; never a held-out or
 ``dad/`` clip) and keeps the network steps (:class:`~xen_core.experts.scene.scorer.SceneStep`: past flows,
 image, disparity, with the eager f32 outputs). The step as the compiled runtimes run it
-(:class:`~xen_core.experts.scene.scorer.SceneStepExport`) is then quantized
-(``xen_core.runtime.quantize_openvino``):
+(:class:`~xen_core.experts.scene.export.SceneStepExport`) is then quantized
+(``xen_core.quantize.quantize_openvino``):
 
 * calibration (activation ranges): every ``--every``-th step of the **training** clips (role ``train``);
 * ``--accuracy-control`` (the default): ``nncf.quantize_with_accuracy_control`` on the steps of the
@@ -35,7 +35,8 @@ from xen_core.checkpoint import resolve_checkpoint
 from xen_core.cli import run_script
 from xen_core.errors import XenError
 from xen_core.experts.scene.losses import neg_psnr, str_loss
-from xen_core.experts.scene.scorer import SceneScorer, SceneStepExport, int8_path, step_inputs
+from xen_core.experts.scene.export import SceneStepExport, step_inputs
+from xen_core.experts.scene.scorer import SceneScorer, int8_path
 from xen_core.inputs.video import iter_frames, parse_source
 
 HELD_OUT = ("solidWhiteRight", "driving_highway_640x360_24fps", "night_rural_1080p_30fps")
@@ -117,7 +118,7 @@ def main(argv: list[str] | None = None) -> int:
             err = max(err, abs(_ffp(pred, nxt) - ref_ffp) / FFP_DB)
         return -err
 
-    from xen_core.runtime import quantize_openvino
+    from xen_core.quantize import quantize_openvino
 
     out = Path(args.out) if args.out else int8_path(ckpt.path)
     ac = args.accuracy_control
@@ -127,7 +128,7 @@ def main(argv: list[str] | None = None) -> int:
                       validation=validation if ac else (), metric=metric if ac else None, max_drop=args.max_drop,
                       preset=args.preset, ranking_subset_size=args.ranking_subset)
     import openvino as ov
-    from xen_core.runtime import F32_LAYERS_KEY, INT8_LAYERS_KEY
+    from xen_core.quantize import F32_LAYERS_KEY, INT8_LAYERS_KEY
 
     m = ov.Core().read_model(str(out))
     n8 = len(str(m.get_rt_info(INT8_LAYERS_KEY).astype(str)).split(",")) if m.has_rt_info(INT8_LAYERS_KEY) else 0

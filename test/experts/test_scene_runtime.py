@@ -10,6 +10,7 @@ import pytest
 import torch
 
 from xen_core.inputs.frame import Frame
+from xen_core import quantize as qtm
 from xen_core import runtime as rtm
 from xen_core.checkpoint import default_checkpoint_path, load_checkpoint
 from xen_core.errors import XenError
@@ -291,7 +292,8 @@ def test_export_step_equals_the_eager_step(rng):
     """SceneStepExport (no channel Concat: split convolutions, concat-free warp grid) computes SceneStep's outputs
     from the same weights, within float32 rounding; its warp equals backward_warp bit for bit."""
     from xen_core.experts.scene.model import backward_warp
-    from xen_core.experts.scene.scorer import SceneStep, SceneStepExport, backward_warp_no_concat, step_check_inputs
+    from xen_core.experts.scene.export import SceneStepExport, backward_warp_no_concat, step_check_inputs
+    from xen_core.experts.scene.scorer import SceneStep
 
     for residual in (True, False):
         cfg = {**tiny_config(), "residual": residual}
@@ -337,7 +339,8 @@ def _step_samples(nets, cfg, rng, n=12):
 
 @pytest.mark.skipif(not HAS_NNCF, reason="needs openvino and nncf (pip install 'xen[fast]')")
 def test_int8_is_used_for_its_weights_only(tmp_path, rng, caplog):
-    from xen_core.experts.scene.scorer import SceneStepExport, int8_path, step_inputs
+    from xen_core.experts.scene.export import SceneStepExport, step_inputs
+    from xen_core.experts.scene.scorer import int8_path
 
     cfg = {**tiny_config(), "residual": True}  # the shipped networks' outputs (D-residual)
     torch.manual_seed(0)
@@ -348,7 +351,7 @@ def test_int8_is_used_for_its_weights_only(tmp_path, rng, caplog):
     size = tuple(cfg["size"])
     out = int8_path(tmp_path / "scene.pt")
     assert out.name == "scene.int8.xml"
-    rtm.quantize_openvino(SceneStepExport(nets), step_inputs(nets, size), _step_samples(nets, cfg, rng), out,
+    qtm.quantize_openvino(SceneStepExport(nets), step_inputs(nets, size), _step_samples(nets, cfg, rng), out,
                           extra_key=f"scene|{nets.profile.name}")
     frames = moving_frames(9, rng)
     q = SceneScorer(nets, cfg, runtime="openvino", threads=1, cache=tmp_path, int8=out)
@@ -384,8 +387,8 @@ def test_shipped_int8_scores_stay_within_tolerance_of_f32(shared_data, tmp_path)
     import openvino as ov
 
     ir = ov.Core().read_model(str(int8_path(path)))
-    int8, f32_layers = (str(ir.get_rt_info(k).astype(str)).split(",") for k in (rtm.INT8_LAYERS_KEY, rtm.F32_LAYERS_KEY))
-    assert (int8, f32_layers) == tuple(map(list, rtm.conv_precisions(ir))) and int8 and f32_layers
+    int8, f32_layers = (str(ir.get_rt_info(k).astype(str)).split(",") for k in (qtm.INT8_LAYERS_KEY, qtm.F32_LAYERS_KEY))
+    assert (int8, f32_layers) == tuple(map(list, qtm.conv_precisions(ir))) and int8 and f32_layers
     for x, y in zip([q.update(Frame(0.0, f)) for f in frames], [f32.update(Frame(0.0, f)) for f in frames]):
         if y["ffp"] is not None:
             assert abs(x["ffp"] - y["ffp"]) <= INT8_FFP_DB, (x, y)
@@ -400,7 +403,7 @@ def test_accuracy_control_keeps_the_worst_validation_item_within_max_drop(tmp_pa
     item (some operations back in f32), and the IR records its INT8 and f32 convolutions."""
     import openvino as ov
 
-    from xen_core.experts.scene.scorer import SceneStepExport, step_inputs
+    from xen_core.experts.scene.export import SceneStepExport, step_inputs
 
     cfg = {**tiny_config(), "residual": True}
     torch.manual_seed(0)
@@ -424,10 +427,10 @@ def test_accuracy_control_keeps_the_worst_validation_item_within_max_drop(tmp_pa
         c = ov.Core().compile_model(str(path), "CPU")
         return min(metric([np.asarray(c(x)[o]) for o in c.outputs], r) for x, r in validation)
 
-    plain = rtm.quantize_openvino(step, step_inputs(nets, size), samples, tmp_path / "plain.xml")
-    ac = rtm.quantize_openvino(step, step_inputs(nets, size), samples, tmp_path / "ac.xml", validation=validation,
+    plain = qtm.quantize_openvino(step, step_inputs(nets, size), samples, tmp_path / "plain.xml")
+    ac = qtm.quantize_openvino(step, step_inputs(nets, size), samples, tmp_path / "ac.xml", validation=validation,
                                metric=metric, max_drop=0.5, ranking_subset_size=4)
     assert worst(plain) < -1.0 and worst(ac) >= -0.5 - 1e-6
     ir = ov.Core().read_model(str(ac))
-    int8, f32 = (str(ir.get_rt_info(k).astype(str)) for k in (rtm.INT8_LAYERS_KEY, rtm.F32_LAYERS_KEY))
-    assert (int8.split(",") if int8 else [], f32.split(",")) == rtm.conv_precisions(ir) and f32
+    int8, f32 = (str(ir.get_rt_info(k).astype(str)) for k in (qtm.INT8_LAYERS_KEY, qtm.F32_LAYERS_KEY))
+    assert (int8.split(",") if int8 else [], f32.split(",")) == qtm.conv_precisions(ir) and f32

@@ -15,7 +15,8 @@ Frame by frame at the model rate (:math:`I_1, I_2, \dots`):
 ``xen score scene`` and the ROS node both call :meth:`SceneScorer.update`, so
 online and offline scores are the same.
 
-Inference runs OFP -> (STR, FFP) as one fixed-shape graph (:class:`SceneStep`)
+Inference runs OFP -> (STR, FFP) as one fixed-shape graph (:class:`SceneStep`;
+the compiled backends run its form without channel ``Concat``, :mod:`xen_core.experts.scene.export`)
 on a :mod:`xen_core.runtime` backend: ``runtime="auto"`` (the default of
 :meth:`SceneScorer.from_checkpoint`) picks the fastest installed one
 (OpenVINO, then ONNX Runtime, then eager torch), ``threads`` is its intra-op
@@ -34,7 +35,6 @@ import cv2
 import numpy as np
 import torch
 from torch import nn
-from torch.nn import functional as F
 
 from xen_core import MODEL_RATE_HZ
 from xen_core.scores.calibration import Calibration
@@ -44,8 +44,10 @@ from xen_core.errors import XenError
 from xen_core.inputs.frame import Frame
 from xen_core.inputs.flow import FlowProvider, FlowStream, _check_rgb, make_flow_provider, resize_flow
 from xen_core.experts.scene.losses import LAMBDA_D, LAMBDA_TV, neg_psnr, str_loss
-from xen_core.experts.scene.model import OFP, SCENE_SIZE, T_FFP, SceneNets, profile_from_config
-from xen_core.runtime import Runtime, compile_module, load_int8, resolve_runtime
+from xen_core.experts.scene.export import SceneStepExport, step_check_inputs, step_inputs
+from xen_core.experts.scene.model import SCENE_SIZE, T_FFP, SceneNets, profile_from_config
+from xen_core.quantize import load_int8
+from xen_core.runtime import Runtime, compile_module, resolve_runtime
 
 log = logging.getLogger("xen.scene")
 _fp_env = threading.local()
@@ -150,112 +152,6 @@ class SceneStep(nn.Module):
         return fhat, self.nets.str(s), self.nets.ffp(image, fhat)
 
 
-def conv_of_concat(conv: nn.Conv2d, parts: list[torch.Tensor]) -> torch.Tensor:
-    """``conv(torch.cat(parts, 1))`` as a sum of one convolution per part, each with its slice of the weights
-    along the input channels (the bias once): equal in exact arithmetic, float rounding apart."""
-    out, c0 = None, 0
-    for i, p in enumerate(parts):
-        c1 = c0 + p.shape[1]
-        y = F.conv2d(p, conv.weight[:, c0:c1], conv.bias if i == 0 else None, conv.stride, conv.padding,
-                     conv.dilation, conv.groups)
-        out = y if out is None else out + y
-        c0 = c1
-    return out
-
-
-def backward_warp_no_concat(image: torch.Tensor, flow: torch.Tensor) -> torch.Tensor:
-    """:func:`~xen_core.experts.scene.model.backward_warp` with the sampling grid built by a transpose and
-    broadcasts instead of ``stack`` (a last-axis Concat): the same values bit for bit."""
-    _, _, h, w = image.shape
-    dt = image.dtype
-    xs = torch.arange(w, dtype=dt).view(1, 1, w, 1) * torch.tensor([1.0, 0.0], dtype=dt).view(1, 1, 1, 2)
-    ys = torch.arange(h, dtype=dt).view(1, h, 1, 1) * torch.tensor([0.0, 1.0], dtype=dt).view(1, 1, 1, 2)
-    scale = torch.tensor([2.0 / max(w - 1, 1), 2.0 / max(h - 1, 1)], dtype=dt).view(1, 1, 1, 2)
-    # (x - u, 0 - v) + (0, y) = (x - u, y - v) exactly; the order keeps the grid from being folded into a
-    # (1, H, W, 2) constant by the exporter (two small ones instead)
-    grid = ((xs - flow.permute(0, 2, 3, 1)) + ys) * scale - 1.0
-    return F.grid_sample(image, grid, mode="bilinear", padding_mode="border", align_corners=True)
-
-
-class _OFPNoConcat(nn.Module):
-    """OFP's forward without Concat (the skip convolutions split); holds OFP's own layers under their names."""
-
-    def __init__(self, ofp: nn.Module) -> None:
-        super().__init__()
-        self.down, self.up, self.dec, self.out = ofp.down, ofp.up, ofp.dec, ofp.out
-        self.flow_scale, self.residual = ofp.flow_scale, ofp.residual
-
-    def forward(self, flows: torch.Tensor) -> torch.Tensor:
-        return OFP.unet(self, flows, lambda dec, skip, up: dec[1](F.relu(conv_of_concat(dec[0][0], [skip, up]))))
-
-
-class _STRNoConcat(nn.Module):
-    """STR on ``([fhat, d])`` given as its two parts (the first convolution split)."""
-
-    def __init__(self, st: nn.Module) -> None:
-        super().__init__()
-        self.enc, self.dec, self.out, self.flow_scale = st.enc, st.dec, st.out, st.flow_scale
-
-    def forward(self, fhat: torch.Tensor, disp: torch.Tensor) -> torch.Tensor:
-        h = F.max_pool2d(F.relu(conv_of_concat(self.enc[0][0], [fhat / self.flow_scale, disp])), 2)
-        for conv in self.enc[1:]:
-            h = F.max_pool2d(conv(h), 2)
-        for dec in self.dec:
-            h = dec(F.interpolate(h, scale_factor=2, mode="nearest"))
-        return self.out(h) * fhat.new_tensor([self.flow_scale, self.flow_scale, 1.0]).view(1, 3, 1, 1)
-
-
-class _FFPNoConcat(nn.Module):
-    """FFP on ``(I_t, fhat)`` with its input convolution split and the warp's grid built without ``stack``."""
-
-    def __init__(self, ffp: nn.Module) -> None:
-        super().__init__()
-        self.inp, self.res, self.out = ffp.inp, ffp.res, ffp.out
-        self.flow_scale, self.residual = ffp.flow_scale, ffp.residual
-
-    def forward(self, image: torch.Tensor, fhat: torch.Tensor) -> torch.Tensor:
-        g = self.out(self.res(F.relu(conv_of_concat(self.inp[0], [image, fhat / self.flow_scale]))))
-        return (backward_warp_no_concat(image, fhat) + g).clamp(-1.0, 1.0) if self.residual else torch.tanh(g)
-
-
-class SceneStepExport(nn.Module):
-    r""":class:`SceneStep` as exported to the compiled runtimes (ONNX Runtime, OpenVINO, the INT8 IR).
-
-    The same weights (the layers of ``nets``, under the same names: ``ofp/down.0/...``) and arithmetic,
-    written without channel ``Concat`` (OpenVINO runs those, at the channel counts of these narrow networks,
-    in its slow reference implementation; ``docs/runtime.md``): every convolution of a concatenation (OFP's
-    U-net skips, FFP's ``[I_t, \hat f_t]``, STR's ``[\hat f_t, d_t]``) is the sum of one convolution per part
-    (:func:`conv_of_concat`), and the warp's grid is built without ``stack`` (:func:`backward_warp_no_concat`).
-    Outputs equal :class:`SceneStep`'s within float32 rounding (~6e-6 of max |output| measured). Eager torch
-    keeps :class:`SceneStep`.
-    """
-
-    def __init__(self, nets: SceneNets) -> None:
-        super().__init__()
-        self.ofp, self.str, self.ffp = _OFPNoConcat(nets.ofp), _STRNoConcat(nets.str), _FFPNoConcat(nets.ffp)
-
-    def forward(self, flows: torch.Tensor, image: torch.Tensor,
-                disp: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-        fhat = self.ofp(flows)
-        return fhat, self.str(fhat, disp), self.ffp(image, fhat)
-
-
-def step_inputs(nets: SceneNets, size: tuple[int, int]) -> list[np.ndarray]:
-    """Zero arrays of :class:`SceneStep`'s input shapes (batch 1 at ``size``)."""
-    h, w = size
-    return [np.zeros((1, 2 * (nets.t_ffp - 1), h, w), np.float32), np.zeros((1, 3, h, w), np.float32),
-            np.zeros((1, 1, h, w), np.float32)]
-
-
-def step_check_inputs(nets: SceneNets, size: tuple[int, int], seed: int = 0) -> list[np.ndarray]:
-    """Random inputs in the ranges :class:`SceneStep` sees (flows ~3 px, images and disparities in range),
-    for the load-time check of a compiled runtime against eager torch."""
-    rng = np.random.default_rng(seed)
-    flows, image, disp = step_inputs(nets, size)
-    return [(3.0 * rng.standard_normal(flows.shape)).astype(np.float32),
-            rng.uniform(-1, 1, image.shape).astype(np.float32), rng.uniform(0, 1, disp.shape).astype(np.float32)]
-
-
 class SceneScorer:
     """Streaming :math:`s^{ffp}` and :math:`s^{str}` of one clip at the model rate.
 
@@ -273,7 +169,7 @@ class SceneScorer:
             (process-wide settings). None keeps the process settings.
         cache: Cache directory of the ONNX export (default ``$XEN_CACHE_DIR`` or ``~/.cache/xen/runtime``).
         int8: An INT8 OpenVINO IR of these networks (``scripts/quantize_scene.py``), used when ``runtime``
-            resolves to ``openvino`` and the IR belongs to ``nets`` (:func:`xen_core.runtime.load_int8`);
+            resolves to ``openvino`` and the IR belongs to ``nets`` (:func:`xen_core.quantize.load_int8`);
             otherwise f32 (one log line). None: f32.
     """
 
