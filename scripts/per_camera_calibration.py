@@ -29,7 +29,7 @@ from xen_core.eval.crossval import CVConfig, Row, alarm_row_name, fit, row_score
 from xen_core.eval.events import alarm_onsets  # noqa: E402
 from xen_core.errors import XenError  # noqa: E402
 from xen_core.eval.datasets import load_clips  # noqa: E402
-from xen_core.experts import ALARM_COLUMNS, expert_of_column  # noqa: E402
+from xen_core.experts import ALARM_COLUMNS, LOWPASS_COLUMNS, expert_of_column  # noqa: E402
 from xen_core.fusion.operating_point import OperatingPoint  # noqa: E402
 from xen_core.scores.io import read_scores_csv  # noqa: E402
 
@@ -45,7 +45,7 @@ def shipped_calibration():
 
 def shipped_dependence(raw, videos: dict[str, list[str]], cal) -> dict[str, dict[str, float]]:
     """``{video: {column: mean normalised score over its clips}}`` under ``cal`` (what the expert nodes publish)."""
-    from xen_core.fusion.kalman import ScoreNormalizer
+    from xen_core.scores.normalizer import ScoreNormalizer
 
     out = {}
     for video, names in sorted(videos.items()):
@@ -53,7 +53,7 @@ def shipped_dependence(raw, videos: dict[str, list[str]], cal) -> dict[str, dict
         for col in ALARM_COLUMNS:
             zs = []
             for c in names:
-                n = ScoreNormalizer(col, cal)
+                n = ScoreNormalizer(col, cal, LOWPASS_COLUMNS)
                 zs += [z for z in (n.update(float(x))[1] for x in raw[c].columns[col]) if z is not None]
             out[video][col] = float(np.mean(zs)) if zs else float("nan")
     return out

@@ -74,13 +74,13 @@ def test_smooth_clip_steady_starts_at_first_score():
 
 
 def test_fusion_normalizer_uses_the_calibration_start(rng):
-    from xen_core.fusion.kalman import ScoreNormalizer
+    from xen_core.scores.normalizer import ScoreNormalizer
     from xen_core.scores.calibration import Calibration, ExpertCalibration
 
     x = rng.random(50) + 1.0
     for start in ("zero", "steady"):
         cal = Calibration({"int": ExpertCalibration(1.0, 0.5, 2.0, "nonnegative")}, lowpass_start=start)
-        norm = ScoreNormalizer("int", cal)
+        norm = ScoreNormalizer("int", cal, ("int",))
         online = [norm.update(v)[0] for v in x]
         np.testing.assert_allclose(online, smooth_clip(x, start=start), atol=1e-12)
 

@@ -84,11 +84,11 @@ def test_merging_keeps_the_novelty_and_refuses_other_settings():
 
 
 def test_the_normaliser_steps_the_novelty_and_freezes_above_tau(rng):
-    from xen_core.fusion.kalman import ScoreNormalizer
+    from xen_core.scores.normalizer import ScoreNormalizer
 
     clips = {f"c{k}": ClipScores(np.arange(60), {"ffp": -25 + rng.standard_normal(60)}) for k in range(3)}
     cal = calibrate_clips(clips, support={"ffp": "real"}, novelty=["ffp"], alpha=0.95)
-    n = ScoreNormalizer("ffp", cal)
+    n = ScoreNormalizer("ffp", cal, ())
     x = -25 + 0.01 * rng.standard_normal(80)  # below tau until the anomaly
     x[30:] += 50  # a long anomaly: far above tau, frozen, so it does not fade
     sig = [n.update(float(v))[0] for v in x]

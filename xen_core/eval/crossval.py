@@ -166,7 +166,8 @@ def row_scores(row: Row, clips: Mapping[str, ClipScores], cal, fps: Mapping[str,
     """
     from xen_core.fusion.kalman import XenFusion, fuse_clip
 
-    from xen_core.fusion.kalman import ScoreNormalizer
+    from xen_core.experts import LOWPASS_COLUMNS
+    from xen_core.scores.normalizer import ScoreNormalizer
 
     if row.kind == "fused":
         fusion = XenFusion(cal, row.columns, "immediate")
@@ -178,7 +179,7 @@ def row_scores(row: Row, clips: Mapping[str, ClipScores], cal, fps: Mapping[str,
         elif row.kind == "reference":
             out[c] = np.asarray(s.columns[row.name], float)
         else:  # what the expert node publishes as its normalised score
-            norm = ScoreNormalizer(row.columns[0], cal)
+            norm = ScoreNormalizer(row.columns[0], cal, LOWPASS_COLUMNS)
             z = [norm.update(float(x))[1] for x in s.columns[row.columns[0]]]
             out[c] = np.array([np.nan if v is None else v for v in z])
     return out

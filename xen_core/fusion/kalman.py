@@ -41,8 +41,9 @@ missing later in the stream (a dropped message, no object to score) is skipped t
 ``all`` initialisation phase a missing component keeps its previous state value (0 before its first score).
 
 The pipeline :class:`XenFusion` also owns the causal 0.2 Hz Butterworth
-low-pass of ``int`` and ``beh`` and the normalisation, so that the fusion node
-and ``xen fuse`` run the same code on raw expert scores.
+low-pass of ``int`` and ``beh`` and the normalisation (one
+:class:`~xen_core.scores.normalizer.ScoreNormalizer` per expert), so that the
+fusion node and ``xen fuse`` run the same code on raw expert scores.
 """
 from __future__ import annotations
 
@@ -55,7 +56,7 @@ from filterpy.kalman import KalmanFilter
 from xen_core.experts import ALARM_COLUMNS, FUSED_COLUMNS, LOWPASS_COLUMNS, fused_experts
 from xen_core.scores.calibration import Calibration
 from xen_core.errors import XenError
-from xen_core.scores.lowpass import ButterworthLowPass
+from xen_core.scores.normalizer import ScoreNormalizer
 
 if TYPE_CHECKING:
     from xen_core.scores.io import ClipScores
@@ -185,53 +186,6 @@ class FusionStep:
     contributed: tuple[str, ...]
 
 
-class ScoreNormalizer:
-    r"""One expert's raw score -> the signal that the fusion normalises, step by step.
-
-    ``int`` and ``beh`` go through the causal Butterworth low-pass first; a column of the calibration's
-    ``novelty_columns`` then becomes its temporal novelty (:mod:`xen_core.scores.novelty`; its history frozen
-    while the signal is above the expert's own threshold); then eq. (score-normalization)
-    :math:`\bar s = (s - \mu)/\sigma`. A missing score (None/NaN) does not advance the filter. The fusion and
-    each expert node's per-expert output use this one class.
-
-    Args:
-        expert: ``ffp``, ``str``, ``int`` or ``beh``.
-        calibration: Its ``fs`` and low-pass settings are used; without an entry for
-            ``expert`` the normalised value is None.
-    """
-
-    def __init__(self, expert: str, calibration: Calibration) -> None:
-        self.expert = expert
-        self.cal = calibration.experts.get(expert)
-        # The low-pass start (zero | steady) travels in the calibration, as used when it was fitted.
-        self.lowpass = (ButterworthLowPass(calibration.fs, calibration.lowpass_cutoff, calibration.lowpass_order,
-                                           calibration.lowpass_start)
-                        if expert in LOWPASS_COLUMNS else None)
-        self.novelty = calibration.novelty() if expert in calibration.novelty_columns else None
-
-    def reset(self) -> None:
-        if self.lowpass is not None:
-            self.lowpass.reset()
-        if self.novelty is not None:
-            self.novelty.reset()
-
-    def update(self, raw: float | None) -> tuple[float | None, float | None]:
-        """Returns ``(signal, normalised)``: the (low-passed, novelty) score and its normalised value, or Nones."""
-        ok = raw is not None and np.isfinite(raw)
-        if self.novelty is not None:  # a step of its window on every frame, scored or not
-            v = self.lowpass.update(float(raw)) if (ok and self.lowpass is not None) else (float(raw) if ok else None)
-            d = self.novelty.update(v, None if self.cal is None else self.cal.threshold)
-            return (None, None) if d is None else (d, None if self.cal is None else float(self.cal.normalize(d)))
-        if not ok:
-            return None, None
-        v = self.lowpass.update(float(raw)) if self.lowpass is not None else float(raw)
-        return v, (None if self.cal is None else float(self.cal.normalize(v)))
-
-    def above_threshold(self, signal: float | None) -> bool:
-        """The expert alone alarms: its signal is above its own threshold τ_exp."""
-        return bool(self.cal is not None and signal is not None and signal > self.cal.threshold)
-
-
 class XenFusion:
     r"""Raw expert scores in, fused score out: low-pass -> normalise -> Kalman (Sec. 5).
 
@@ -253,7 +207,7 @@ class XenFusion:
         self.calibration = calibration
         for e in self.experts:
             calibration[e]  # every expert in use needs a calibration (XenError otherwise)
-        self.normalizers = [ScoreNormalizer(e, calibration) for e in self.experts]
+        self.normalizers = [ScoreNormalizer(e, calibration, LOWPASS_COLUMNS) for e in self.experts]
         # Sec. 5.2's rule, unless a threshold fitted on the fused score is given (fit_fused_threshold)
         self.threshold = calibration.ensemble_threshold(self.experts) if threshold is None else float(threshold)
         self.kalman = KalmanFusion(self.experts, start)

@@ -53,7 +53,8 @@ from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy, qos_profi
 from xen_core import MODEL_RATE_HZ
 from xen_core.scores.calibration import Calibration
 from xen_core.errors import XenError
-from xen_core.fusion.kalman import ScoreNormalizer
+from xen_core.experts import LOWPASS_COLUMNS
+from xen_core.scores.normalizer import ScoreNormalizer
 from xen_core.inputs.timing import RateSubsampler
 from xen_ros.messages.calibration import calibration_to_msg
 from xen_ros.messages.common import ConversionError
@@ -624,7 +625,7 @@ class ExpertNode(XenNode):
         self.unscheduled = 0
         cal = getattr(scorer, "calibration", None) or Calibration()
         self.cal = {e: cal.experts[e] for e in spec.columns if e in cal.experts}
-        self.normalizers = {e: ScoreNormalizer(e, cal) for e in spec.columns}
+        self.normalizers = {e: ScoreNormalizer(e, cal, LOWPASS_COLUMNS) for e in spec.columns}
         self.order = StampOrder(self.jump_threshold)
         self.subsampler = RateSubsampler(self.model_rate_hz or None, grid=True)
         self.pub = self.create_publisher(_diag_type(), self.scores_topic, self.qos_depth)
