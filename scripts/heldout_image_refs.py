@@ -36,7 +36,7 @@ def neg_psnr(a: np.ndarray, b: np.ndarray) -> float:
 
 def eval_anopred(path, clip) -> dict:
     from xen_core.baselines.anopred import AnoPredScorer
-    from xen_core.baselines.common import resize_rgb
+    from xen_core.baselines.frames import resize_rgb
     from xen_core.inputs.video import iter_frames
 
     sc = AnoPredScorer.from_checkpoint(path)
@@ -53,8 +53,9 @@ def eval_anopred(path, clip) -> dict:
 
 
 def eval_conv_ae(path, clip) -> dict:
-    from xen_core.baselines.common import load_sources, mean_frame, resize_rgb
+    from xen_core.baselines.common import load_sources, mean_frame
     from xen_core.baselines.conv_ae import ConvAEScorer
+    from xen_core.baselines.frames import resize_rgb
     from xen_core.checkpoint import resolve_checkpoint
     from xen_core.inputs.video import iter_frames, parse_source
 

@@ -434,9 +434,10 @@ def test_baseline_imports_flow_one_way_without_local_imports():
     import xen_core
 
     root = Path(xen_core.__file__).parent / "baselines"
-    parts = ("common", "conv_ae", "anopred", "fol", "fol_ensemble")
-    allowed = {"common": set(), "conv_ae": {"common"}, "anopred": {"common"}, "fol": {"common"},
-               "fol_ensemble": {"common", "anopred", "fol"}}
+    shared = {"frames", "scorer", "profile", "common"}
+    parts = (*sorted(shared), "conv_ae", "anopred", "fol", "fol_ensemble")
+    allowed = {"frames": set(), "profile": set(), "scorer": {"frames"}, "common": {"frames"},
+               "conv_ae": shared, "anopred": shared, "fol": shared, "fol_ensemble": shared | {"anopred", "fol"}}
     seen = set()
     for path in sorted(root.rglob("*.py")):
         rel = path.relative_to(root).with_suffix("")
@@ -492,7 +493,7 @@ def test_image_training_fails_loudly_when_it_does_not_beat_its_reference():
 def test_shipped_anopred_beats_copying_the_last_frame_on_held_out_data(shared_data, clip):
     """Streamed -PSNR of the shipped AnoPred against copying the last frame (same size, same frames), on a
     normal clip that no shipped checkpoint trained, validated or calibrated on."""
-    from xen_core.baselines.common import resize_rgb
+    from xen_core.baselines.frames import resize_rgb
     from xen_core.checkpoint import default_checkpoint_path, load_checkpoint
     from xen_core.inputs.video import iter_frames
 

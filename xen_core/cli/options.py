@@ -207,7 +207,7 @@ def paired_tracks(sources: list[Any], tracks: list[str] | None, fmt: str | None,
     """``{clip: TrackClip restricted to the source's frame range, or None}``: ``tracks`` holds one file per
     source, in the same order (``none`` for a clip without tracks); ``fmt`` None reads each file in the format
     of its suffix; csv boxes are in pixels of the source's frames unless ``image_size`` is given."""
-    from xen_core.baselines.common import restrict_tracks
+    from xen_core.baselines.frames import restrict_tracks
     from xen_core.inputs.tracks import parse_image_size, read_tracks
     from xen_core.inputs.video import iter_frames, source_fps
 

@@ -35,7 +35,7 @@ import torch
 from torch import nn
 from torch.nn import functional as F
 
-from xen_core.baselines.common import profile_row
+from xen_core.baselines.profile import profile_row
 from xen_core.config import ModelConfig
 from xen_core.errors import XenError
 from xen_core.experts.scene.losses import gradient_loss, l2_loss
@@ -138,7 +138,7 @@ def neg_psnr_from_map(err: torch.Tensor) -> torch.Tensor:
 
 
 def describe_profile(name: str) -> dict:
-    """Params and MACs of a profile, next to Table 7 (:func:`xen_core.baselines.common.profile_row`)."""
+    """Params and MACs of a profile, next to Table 7 (:func:`xen_core.baselines.profile.profile_row`)."""
     cfg = get_profile(name)
     return profile_row("anopred", name, lambda: UNet(cfg), lambda: (torch.zeros(1, 3 * cfg.past, *cfg.size),),
                        (PAPER_PARAMS, PAPER_FLOPS), f"u-net, {cfg.past} RGB frames at {cfg.size[0]}x{cfg.size[1]}, "

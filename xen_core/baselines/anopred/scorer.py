@@ -7,7 +7,8 @@ import numpy as np
 import torch
 
 from xen_core.baselines.anopred.model import AnoPredConfig, UNet, error_map, neg_psnr_from_map
-from xen_core.baselines.common import ImageScorer, resize_rgb, to_tensor01
+from xen_core.baselines.frames import resize_rgb, to_tensor01
+from xen_core.baselines.scorer import ImageScorer
 
 
 class AnoPredScorer(ImageScorer):

@@ -31,7 +31,7 @@ import torch
 from torch import nn
 from torch.nn import functional as F
 
-from xen_core.baselines.common import profile_row
+from xen_core.baselines.profile import profile_row
 from xen_core.config import ModelConfig
 from xen_core.errors import XenError
 
@@ -112,7 +112,7 @@ def frame_scores(recon: torch.Tensor, stack: torch.Tensor) -> torch.Tensor:
 
 
 def describe_profile(name: str) -> dict:
-    """Params and MACs of a profile, next to Table 7 (:func:`xen_core.baselines.common.profile_row`)."""
+    """Params and MACs of a profile, next to Table 7 (:func:`xen_core.baselines.profile.profile_row`)."""
     cfg = get_profile(name)
     return profile_row("conv_ae", name, lambda: ConvAE(cfg), lambda: (torch.zeros(1, 3 * cfg.frames, *cfg.size),),
                        (PAPER_PARAMS, PAPER_FLOPS), f"{cfg.frames} RGB frames at {cfg.size[0]}x{cfg.size[1]}, widths "

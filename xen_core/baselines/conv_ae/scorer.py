@@ -6,8 +6,9 @@ from collections import deque
 import numpy as np
 import torch
 
-from xen_core.baselines.common import ImageScorer, resize_rgb, to_tensor01
 from xen_core.baselines.conv_ae.model import ConvAE, ConvAEConfig, frame_scores
+from xen_core.baselines.frames import resize_rgb, to_tensor01
+from xen_core.baselines.scorer import ImageScorer
 
 
 class ConvAEScorer(ImageScorer):

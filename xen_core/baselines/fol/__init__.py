@@ -1,7 +1,7 @@
 """FOL baseline (Yao et al. 2019): ``model`` (the behavior network, unscaled score), ``scorer``, ``train``."""
 from __future__ import annotations
 
-from xen_core.baselines.common import restrict_tracks
+from xen_core.baselines.frames import restrict_tracks
 from xen_core.baselines.fol.model import (PAPER_FLOPS, PAPER_PARAMS, PROFILES, describe_profile, fol_config,
                                           model_from_config)
 from xen_core.baselines.fol.scorer import FOLScorer

@@ -5,7 +5,7 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from xen_core.baselines.common import BaselineScorer
+from xen_core.baselines.scorer import BaselineScorer
 from xen_core.baselines.fol.model import model_from_config
 from xen_core.checkpoint import Checkpoint
 from xen_core.experts.behavior.scorer import BehaviorScorer, object_score

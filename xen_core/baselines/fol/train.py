@@ -20,7 +20,7 @@ import torch
 from xen_core.experts import DEFAULT_SUPPORT
 
 from xen_core import MODEL_RATE_HZ
-from xen_core.baselines.common import score_source
+from xen_core.baselines.scorer import score_source
 from xen_core.baselines.fol.model import fol_config, model_from_config
 from xen_core.baselines.fol.scorer import FOLScorer
 from xen_core.checkpoint import Checkpoint
@@ -73,7 +73,7 @@ def train_fol(
             size and learning rate, ``model_rate_hz`` :data:`xen_core.MODEL_RATE_HZ`; ``fps`` is unused: each
             clip's own); ``train_options``: the same fields as keywords, which win.
         sources: ``{clip: video.Source}``; when given with a box+flow model, the calibration streams the
-            frames with :func:`~xen_core.baselines.common.score_source` (frame-driven, as ``xen score fol``
+            frames with :func:`~xen_core.baselines.scorer.score_source` (frame-driven, as ``xen score fol``
             and ``xen evaluate`` do); otherwise it is track-driven.
 
     Returns:

@@ -7,7 +7,7 @@ import numpy as np
 
 from xen_core.baselines.anopred.model import UNet
 from xen_core.baselines.anopred.scorer import AnoPredScorer
-from xen_core.baselines.common import BaselineScorer, load_state
+from xen_core.baselines.scorer import BaselineScorer, load_state
 from xen_core.baselines.fol.model import model_from_config
 from xen_core.baselines.fol.scorer import FOLScorer
 from xen_core.baselines.fol_ensemble.model import SIGMA_SCALE, FOLEnsembleConfig, fuse_maps, object_map

@@ -12,7 +12,7 @@ from xen_core.experts import DEFAULT_SUPPORT
 
 from xen_core import MODEL_RATE_HZ
 from xen_core.baselines.anopred.scorer import AnoPredScorer
-from xen_core.baselines.common import score_source
+from xen_core.baselines.scorer import score_source
 from xen_core.baselines.fol.scorer import FOLScorer
 from xen_core.baselines.fol_ensemble.model import SIGMA_SCALE, FOLEnsembleConfig
 from xen_core.baselines.fol_ensemble.scorer import FOLEnsembleScorer
