@@ -43,7 +43,7 @@ UBIQUITOUS = ("xen_core", "xen_core.errors")
 
 #: The layers of the picture, bottom-up (a unit not listed lands in the "other" row).
 LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
-    ("foundation", ("xen_core.config", "xen_core.nn", "xen_core.runtime",
+    ("foundation", ("xen_core.config", "xen_core.nn", "xen_core.runtime", "xen_core.quantize",
                     "xen_core.complexity", "xen_core.checkpoint")),
     ("inputs and score maths", ("xen_core.inputs", "xen_core.scores")),
     ("models", ("xen_core.experts", "xen_core.baselines", "xen_core.fusion", "xen_core.training",
