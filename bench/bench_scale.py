@@ -153,7 +153,7 @@ def score_diff(a: Path, b: Path) -> dict[str, float]:
     import numpy as np
 
     sys.path.insert(0, str(REPO))
-    from xen_core.eval.parallel import read_clip_csv
+    from xen_core.eval.clip_cache import read_clip_csv
 
     out: dict[str, float] = {}
     for p in sorted((a / "clips").glob("*.csv")):
@@ -291,7 +291,7 @@ def report_costs(run_dir: Path, dataset: Path, copies: int = 4) -> dict[str, flo
     sys.path.insert(0, str(REPO))
     from xen_core.eval.datasets import load_clips
     from xen_core.eval.evaluate import write_report
-    from xen_core.eval.parallel import read_clip_csv
+    from xen_core.eval.clip_cache import read_clip_csv
     from xen_core.fusion.operating_point import from_option
     from xen_core.scores.calibration import Calibration
 

@@ -1,6 +1,6 @@
-"""Data-set scale scoring (xen_core/eval/parallel.py): serial vs 2 Ray workers give the same report bit for bit,
-whatever order the workers finish in; resume scores only the missing, stale or failed clips; a failed clip does
-not stop the others; without --workers Ray is never imported.
+"""Data-set scale scoring (xen_core/eval/parallel.py; the per-clip cache, xen_core/eval/clip_cache.py): serial
+vs 2 Ray workers give the same report bit for bit, whatever order the workers finish in; resume scores only the
+missing, stale or failed clips; a failed clip does not stop the others; without --workers Ray is never imported.
 
 Tiny generated clips and fake scorers (as test_evaluate.py); one local Ray cluster (2 CPUs) for the module.
 """
@@ -21,9 +21,10 @@ import numpy as np
 import pytest
 
 from xen_core.errors import XenError
+from xen_core.eval.clip_cache import ClipStore, read_clip_csv, write_clip_csv
 from xen_core.eval.datasets import load_clips
 from xen_core.eval.evaluate import write_report
-from xen_core.eval.parallel import OBJECT_STORE_BYTES, ClipStore, read_clip_csv, score_clips, write_clip_csv
+from xen_core.eval.parallel import OBJECT_STORE_BYTES, score_clips
 from xen_core.scores.calibration import Calibration, ExpertCalibration
 from xen_core.scores.io import ClipScores
 

@@ -90,7 +90,8 @@ def run(args: argparse.Namespace) -> int:
 def write(out: Path, raw: dict, clips: list, config, headline: str, map_fn=None) -> dict:
     """Cross-validate ``raw`` scores of ``clips`` (:class:`xen_core.eval.datasets.EvalClip`) and write
     ``crossval.json``, ``crossval.md`` and ``crossval_detection.png`` into ``out``."""
-    from xen_core.eval.crossval import camera_dependence, cross_validate, crossval_markdown
+    from xen_core.eval.crossval import cross_validate
+    from xen_core.eval.crossval_report import camera_dependence, crossval_markdown
     from xen_core.eval.events import detection_curve, plot_detection_curves
     from xen_core.scores.io import ClipScores
 

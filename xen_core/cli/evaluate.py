@@ -199,7 +199,8 @@ def score_dataset(clips, names, args: argparse.Namespace, store_dir: Path | None
     (:func:`xen_core.eval.parallel.score_clips`); each clip's scores go to ``store_dir/<clip>.csv``;
     ``auto_tracks``: ``{clip: rate}`` whose front-end tracks the scoring process makes first
     (:func:`xen_core.eval.datasets.defer_auto_tracks`)."""
-    from xen_core.eval.parallel import ClipStore, checkpoint_stamp, score_clips
+    from xen_core.eval.clip_cache import ClipStore, checkpoint_stamp
+    from xen_core.eval.parallel import score_clips
     from xen_core.experts.offline import load_scorers
 
     check_workers(args)

@@ -13,160 +13,48 @@
   work does not serialise the run. Clips go to the workers longest first (their duration), so that no worker
   is left alone with a long clip at the end.
 
+Either way a process scores one clip at a time with :func:`xen_core.eval.clip_job.score_one`.
+
 **Tracks.** ``auto_tracks`` names the clips whose front-end tracks (detector + tracker, cached as
 ``xen_core.eval.datasets.add_auto_tracks`` caches them) are still to be made: the process that scores such a
-clip makes them first (:class:`FrontEnd`, its detector loaded once per process), so that with workers the
-front-end runs on them too instead of serially in the driver. The tracks are the serial front-end's, byte for
-byte.
+clip makes them first (:class:`xen_core.eval.clip_job.FrontEnd`, its detector loaded once per process), so that
+with workers the front-end runs on them too instead of serially in the driver. The tracks are the serial
+front-end's, byte for byte.
 
 Clips are independent and every scorer is reset at the start of a clip (``score_frames``), so a clip's scores
 do not depend on which worker scored it, or after which clip: the result is the serial one, bit for bit, and
 is returned in the order of ``clips`` whatever order the workers finish in.
 
-**Resumable.** With a :class:`ClipStore`, each clip's raw scores are written the moment they arrive
-(``OUTPUT/clips/<clip>.csv``, written atomically; the first line records the stamp: the scorers and the
-SHA-256 of their checkpoints). With ``resume=True`` a clip whose file exists with the same stamp is read back
-instead of scored (floats are written with ``repr``, which round-trips exactly); a missing, unreadable or stale
-(other stamp) file is scored again. A clip that fails (bad frames, a scorer error, a worker that died) is
-reported with its error in :attr:`ScoringRun.failed` and does not stop the others.
+**Resumable.** With a :class:`xen_core.eval.clip_cache.ClipStore`, each clip's raw scores are written the
+moment they arrive, stamped with the scorers and the SHA-256 of their checkpoints (:mod:`xen_core.eval.clip_cache`).
+With ``resume=True`` a clip whose file exists with the same stamp is read back instead of scored; a missing,
+unreadable or stale (other stamp) file is scored again. A clip that fails (bad frames, a scorer error, a worker
+that died) is reported with its error in :attr:`ScoringRun.failed` and does not stop the others.
 """
 from __future__ import annotations
 
-import csv
-import hashlib
-import io
-import json
-import math
 import os
 import shutil
 import signal
 import tempfile
 import time
-import traceback
-import urllib.parse
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable, Iterator, Mapping, Sequence
-
-import numpy as np
+from typing import Any, Callable, Mapping, Sequence
 
 from xen_core import MODEL_RATE_HZ
 from xen_core.errors import XenError
+from xen_core.eval.clip_cache import ClipStore
+from xen_core.eval.clip_job import FrontEnd, error_line, process_info, score_one
 from xen_core.scores.io import ClipScores
 
 #: The optional extra that brings Ray (setup.py ``extras_require["scale"]``).
 RAY_REQUIREMENT = "ray==2.61.0"
 INSTALL_HINT = f"--workers needs Ray: pip install 'xen[scale]' (or pip install '{RAY_REQUIREMENT}')"
-#: First-line marker of a per-clip scores file.
-HEADER = "# xen clip scores "
 #: Object store of a local Ray instance: only clips (paths) and scores travel, so it stays small.
 OBJECT_STORE_BYTES = 256 * 1024 ** 2
 
 
-# ------------------------------------------------------------------------------------------- the per-clip files
-def file_sha256(path: str | Path) -> str:
-    """SHA-256 (hex) of a file's bytes."""
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
-
-
-def checkpoint_stamp(names: Sequence[str], checkpoints: str | Path | None = None,
-                     rate: float = MODEL_RATE_HZ) -> dict[str, Any]:
-    """What a clip's raw scores depend on besides the clip: the model rate and, per scorer, the SHA-256 of
-    the checkpoint it loads (``<checkpoints>/<file>`` when that exists, else the shipped default, as
-    :func:`xen_core.experts.offline.load_scorers` picks it)."""
-    from xen_core.checkpoint import WEIGHTS_DIR
-    from xen_core.experts import get
-
-    sums = {}
-    for n in names:
-        spec = get(n)
-        cand = Path(checkpoints) / spec.checkpoint if checkpoints is not None else None
-        path = cand if cand is not None and cand.is_file() else WEIGHTS_DIR / spec.checkpoint
-        sums[n] = file_sha256(path) if path.is_file() else "missing"
-    return {"rate_hz": float(rate), "checkpoints": sums}
-
-
-def _normal(stamp: Mapping[str, Any]) -> Any:
-    return json.loads(json.dumps(stamp, sort_keys=True))
-
-
-def write_clip_csv(path: str | Path, clip: str, scores: ClipScores, stamp: Mapping[str, Any]) -> None:
-    """One clip's raw scores: a ``# xen clip scores {json}`` line, then the scores CSV (``clip,frame,...``).
-
-    Floats are written with ``repr`` (shortest exact round trip), NaN as an empty cell. Written to a
-    temporary file and renamed, so a killed run leaves either the whole file or none.
-    """
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    buf = io.StringIO()
-    buf.write(HEADER + json.dumps({"clip": clip, "stamp": _normal(stamp)}, sort_keys=True) + "\n")
-    cols = list(scores.columns)
-    w = csv.writer(buf, lineterminator="\n")
-    w.writerow(["clip", "frame", *cols])
-    for i, fr in enumerate(scores.frames):
-        cells = []
-        for c in cols:
-            v = float(scores.columns[c][i])
-            cells.append("" if math.isnan(v) else repr(v))
-        w.writerow([clip, int(fr), *cells])
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(buf.getvalue())
-    os.replace(tmp, path)
-
-
-def read_clip_csv(path: str | Path) -> tuple[str, dict[str, Any], ClipScores]:
-    """``(clip, stamp, scores)`` of a file written by :func:`write_clip_csv`.
-
-    Raises:
-        XenError: When the file is not such a file (no header line, bad cells).
-    """
-    path = Path(path)
-    text = path.read_text()
-    first, _, body = text.partition("\n")
-    if not first.startswith(HEADER):
-        raise XenError(f"{path}: not a xen clip scores file (no '{HEADER.strip()}' line)")
-    try:
-        head = json.loads(first[len(HEADER):])
-        rows = list(csv.reader(io.StringIO(body)))
-        cols = rows[0][2:]
-        frames = np.array([int(r[1]) for r in rows[1:]], dtype=np.int64)
-        values = {c: np.array([float(r[2 + j]) if r[2 + j] != "" else np.nan for r in rows[1:]], dtype=float)
-                  for j, c in enumerate(cols)}
-        return str(head["clip"]), head["stamp"], ClipScores(frames, values)
-    except (ValueError, KeyError, IndexError, TypeError) as e:
-        raise XenError(f"{path}: unreadable clip scores file ({e})") from None
-
-
-class ClipStore:
-    """``folder/<clip>.csv`` per clip (the clip name URL-quoted), each with the run's ``stamp``."""
-
-    def __init__(self, folder: str | Path, stamp: Mapping[str, Any]) -> None:
-        self.folder = Path(folder)
-        self.stamp = _normal(stamp)
-
-    def path(self, clip: str) -> Path:
-        return self.folder / (urllib.parse.quote(clip, safe="") + ".csv")
-
-    def load(self, clip: str) -> ClipScores | None:
-        """The stored scores of ``clip`` when its file exists, reads and has this store's stamp; else None."""
-        p = self.path(clip)
-        if not p.is_file():
-            return None
-        try:
-            name, stamp, scores = read_clip_csv(p)
-        except (XenError, OSError):
-            return None
-        return scores if name == clip and stamp == self.stamp else None
-
-    def save(self, clip: str, scores: ClipScores) -> None:
-        write_clip_csv(self.path(clip), clip, scores, self.stamp)
-
-
-# --------------------------------------------------------------------------------------------------- scoring
 @dataclass
 class ScoringRun:
     """What :func:`score_clips` did.
@@ -226,76 +114,10 @@ def merged_calibration(scorers: Mapping[str, Any]):
     return cal
 
 
-def _error_line(e: BaseException) -> str:
-    msg = str(e).strip().splitlines()
-    return f"{type(e).__name__}: {msg[0] if msg else ''}".rstrip(": ")
-
-
 def _last_line(e: BaseException) -> str:
     """The last non-empty line of an error's text (for a Ray error: the original exception)."""
     lines = [ln.strip() for ln in str(e).splitlines() if ln.strip()]
     return lines[-1] if lines else type(e).__name__
-
-
-class FrontEnd:
-    """The track front-end of one process (detector + tracker, :class:`xen_core.inputs.track.Tracker`), its
-    detector loaded once, on the first clip that needs it; makes a clip's cached front-end tracks when missing
-    (:func:`xen_core.eval.datasets.make_auto_tracks`, as :func:`xen_core.eval.datasets.add_auto_tracks` does).
-    """
-
-    def __init__(self) -> None:
-        self.trackers: dict[float, Any] = {}
-
-    def ensure(self, clip, rate: float) -> tuple[float, bool] | None:
-        """Make ``clip.tracks`` at ``rate`` unless the file is there.
-
-        Returns:
-            ``(seconds, loaded)``: the time it took and whether the detector was loaded for it (this process's
-            first clip at that rate); None when the file was there.
-        """
-        if Path(clip.tracks).is_file():
-            return None
-        from xen_core.eval.datasets import make_auto_tracks
-        from xen_core.inputs.track import Tracker
-
-        t = time.perf_counter()
-        tracker = self.trackers.get(rate)
-        loaded = tracker is None
-        if loaded:
-            tracker = self.trackers[rate] = Tracker(rate_hz=rate)
-        make_auto_tracks(clip, clip.tracks, rate, tracker, progress=False)
-        return time.perf_counter() - t, loaded
-
-
-def _score_one(scorers: Mapping[str, Any], clip, names: Sequence[str] | None, rate: float,
-               tracks_rate: float | None = None, front_end: FrontEnd | None = None,
-               where: Mapping[str, Any] | None = None):
-    """``("ok", ClipScores, costs)`` or ``("error", line, traceback)``: an error never escapes.
-
-    ``tracks_rate`` (with ``front_end``): first make the clip's missing front-end tracks at that rate. ``costs``:
-    ``{"tracks_made", "tracks_s", "detector_loaded", "scoring_s", "frames"}`` and ``where`` (the process: node,
-    host, pid).
-    """
-    from xen_core.eval.evaluate import score_clip
-
-    try:
-        made = front_end.ensure(clip, tracks_rate) if tracks_rate is not None and front_end is not None else None
-        t = time.perf_counter()
-        use = dict(scorers) if names is None else {n: scorers[n] for n in names}
-        scores = score_clip(clip, use, rate)
-        costs = {"tracks_made": made is not None, "tracks_s": made[0] if made else 0.0,
-                 "detector_loaded": bool(made and made[1]), "scoring_s": time.perf_counter() - t,
-                 "frames": len(scores)}
-        return ("ok", scores, {**costs, **(where or process_info(None))})
-    except Exception as e:  # noqa: BLE001 - a clip's failure is reported, the others go on
-        return ("error", _error_line(e), traceback.format_exc())
-
-
-def process_info(node: str | None) -> dict[str, Any]:
-    """``{"node", "host", "pid"}`` of this process (``node``: its Ray node id, None outside Ray)."""
-    import socket
-
-    return {"node": node, "host": socket.gethostname(), "pid": os.getpid()}
 
 
 class ClipWorker:
@@ -322,7 +144,7 @@ class ClipWorker:
 
     def score(self, clip, names: Sequence[str] | None, rate: float, tracks_rate: float | None = None):
         """Score one clip (first its front-end tracks at ``tracks_rate`` when given and missing)."""
-        return _score_one(self.scorers, clip, names, rate, tracks_rate, self.front_end, self.where)
+        return score_one(self.scorers, clip, names, rate, tracks_rate, self.front_end, self.where)
 
     def call(self, fn: Callable[[Any], Any], item: Any) -> Any:
         """``fn(item)`` in this worker (other per-clip work of a run, e.g. a plot: :meth:`WorkerPool.map`)."""
@@ -460,7 +282,7 @@ def score_clips(clips: Sequence[Any], *, scorers: Mapping[str, Any] | None = Non
                 front_end, where = FrontEnd(), process_info(None)
                 for c, use, tracks_rate in todo:
                     bar.started()
-                    _arrived(c, _score_one(loaded, c, use, rate, tracks_rate, front_end, where), store, got, run, bar)
+                    _arrived(c, score_one(loaded, c, use, rate, tracks_rate, front_end, where), store, got, run, bar)
     finally:
         bar.close()
     run.scores = {n: got[n] for n in names if n in got}
@@ -616,7 +438,7 @@ class WorkerPool:
 
         def done(i, result):
             if isinstance(result, Exception):
-                result = ("error", _error_line(result), "")
+                result = ("error", error_line(result), "")
             _arrived(items[i][0], result, store, got, run, bar)
 
         self._dispatch(items, call, done)
