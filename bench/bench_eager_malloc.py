@@ -24,9 +24,9 @@ import numpy as np
 
 def passes(scorer, frames, boxes, n: int = 5) -> list[float]:
     """p50 ms of ``n`` passes over the frames (``xen bench``'s timing loop, one scorer)."""
-    from xen_ros.tools.benchmark import _timed_updates
+    from xen_ros.tools.benchmark import timed_updates
 
-    return [round(float(np.median(_timed_updates({"s": scorer}, frames, boxes)["s"])), 1) for _ in range(n)]
+    return [round(float(np.median(timed_updates({"s": scorer}, frames, boxes)["s"])), 1) for _ in range(n)]
 
 
 def minflt() -> int:

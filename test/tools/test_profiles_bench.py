@@ -39,10 +39,12 @@ def test_edge2_profile_merges_over_the_params_and_keeps_the_users_env(tmp_path):
 
 
 def test_bench_refuses_a_loaded_machine_or_warns_loudly(monkeypatch):
+    import os
+
     from xen_ros.tools import benchmark as b
 
-    cores = b.os.cpu_count() or 1
-    monkeypatch.setattr(b.os, "getloadavg", lambda: (1.6 * cores, 1.0, 1.0))
+    cores = os.cpu_count() or 1
+    monkeypatch.setattr(os, "getloadavg", lambda: (1.6 * cores, 1.0, 1.0))
     with pytest.raises(XenError, match=r"above 1\.5 per core.*--allow-load"):
         b.check_load()
     st = b.check_load(allow=True)
@@ -50,12 +52,13 @@ def test_bench_refuses_a_loaded_machine_or_warns_loudly(monkeypatch):
     md = b.markdown({"machine": {"cpu": "x", "cores": cores, "python": "3"}, "time": "t", "load_start": st,
                      "load_end": b.load_state(), "models": [], "profiles": {}})
     assert md.startswith("> **WARNING: NOT A QUIET MACHINE.**")
-    monkeypatch.setattr(b.os, "getloadavg", lambda: (1.4 * cores, 1.0, 1.0))
+    monkeypatch.setattr(os, "getloadavg", lambda: (1.4 * cores, 1.0, 1.0))
     assert "warning" not in b.check_load()
 
 
 def test_bench_rows_name_runtime_threads_period_and_profile():
     from xen_ros.tools import benchmark as b
+    from xen_ros.tools.benchmark.driver import _node_timing
 
     g = {"mode": "one process per node", "run_profile": "edge2", "input": "video only (tracker node)",
          "rate_hz": 10.0, "latency_p50_ms": 50.0, "latency_p99_ms": 90.0, "fused": 99, "expected_model_frames": 100,
@@ -66,10 +69,10 @@ def test_bench_rows_name_runtime_threads_period_and_profile():
          "config": {"scene_expert": {"runtime": "openvino", "threads": "1", "period": "2"},
                     "fusion": {"period_wait": "1"}},
          "nodes": {"fusion": {"cpu_percent": 3.0, "peak_rss_mb": 80.0, "threads": 12,
-                              "busy_threads": [("python3", 2.5)], **b._node_timing(
+                              "busy_threads": [("python3", 2.5)], **_node_timing(
              {"compute_p50_ms": "0.4", "compute_p99_ms": "0.9", "latency_p50_ms": "105", "latency_p99_ms": "900",
               "cpu_p50_ms": "0.3", "cpu_p99_ms": "0.8"})},
-                   "tracker": {"cpu_percent": 35.0, "peak_rss_mb": 300.0, **b._node_timing(
+                   "tracker": {"cpu_percent": 35.0, "peak_rss_mb": 300.0, **_node_timing(
                        {"latency_p50_ms": "47.5", "latency_p99_ms": "59.4", "cpu_p50_ms": "35.1"})}}}
     md = b.markdown({"machine": {"cpu": "x", "cores": 2, "python": "3"}, "time": "t", "models": [],
                      "profiles": {"edge": {"offline": {"scene": {"p50_ms": 1.0, "p99_ms": 2.0, "fps": 3.0,
@@ -90,7 +93,8 @@ def test_bench_rows_name_runtime_threads_period_and_profile():
 
 
 def test_busy_threads_counts_the_threads_that_used_a_core_share():
-    from xen_ros.tools.benchmark import _thread_cpu, busy_threads
+    from xen_ros.tools.benchmark import busy_threads
+    from xen_ros.tools.benchmark.system import thread_cpu
 
     before = {1: ("python3", 10.0), 2: ("dds", 5.0), 3: ("x", 1.0)}
     after = {1: ("python3", 14.0), 2: ("dds", 5.1), 3: ("x", 1.0), 4: ("xen-executor-1", 2.0)}
@@ -99,7 +103,7 @@ def test_busy_threads_counts_the_threads_that_used_a_core_share():
     assert [n for n, _ in busy_threads(before, after, 10.0, min_share=0.005)] == ["python3", "xen-executor-1", "dds"]
     import os
 
-    me = _thread_cpu(os.getpid())
+    me = thread_cpu(os.getpid())
     assert os.getpid() in me and me[os.getpid()][1] >= 0.0  # the main thread's tid is the pid
 
 
@@ -142,7 +146,7 @@ def test_scorers_timed_in_turn_see_every_frame_in_order_and_alternate_who_goes_f
             calls.append((self.name, frame.index))
 
     frames, boxes = [np.zeros((4, 4, 3), np.uint8)] * 5, [{}] * 5
-    ms = benchmark._timed_updates({"a": Rec("a"), "b": Rec("b")}, frames, boxes, passes=2)
+    ms = benchmark.timed_updates({"a": Rec("a"), "b": Rec("b")}, frames, boxes, passes=2)
     for n in "ab":
         seq = [k for m, k in calls if m == n]
         assert seq == [-1, 0, 1, 2, 3, 4] * 2
