@@ -4,8 +4,8 @@ Sec. 6 of the paper trains every network with Adam without weight decay. :func:`
 all trainers share: the optimiser, the tqdm bar over all optimiser steps, the per-epoch validation,
 keeping the best state (lowest validation loss), the ``max_steps`` cut (tests and short CPU runs),
 and an ``on_epoch`` hook, where a trainer checks that the model learns (for example a collapsed
-latent) and raises :class:`~xen_core.errors.XenError` when it does not. :class:`TrainOptions` is what every
-trainer takes besides its data and its model config.
+latent) and raises :class:`~xen_core.errors.XenError` when it does not. What every trainer takes besides its
+data and its model config is :class:`~xen_core.train_options.TrainOptions`.
 """
 from __future__ import annotations
 
@@ -13,8 +13,8 @@ import copy
 import math
 import time
 import warnings
-from dataclasses import dataclass, field, fields, replace
-from typing import Any, Callable, Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any, Callable, Iterable, Sequence
 
 import torch
 from tqdm import tqdm
@@ -29,56 +29,6 @@ class FitResult:
     steps: int = 0
     seconds: float = 0.0
     history: list[dict[str, Any]] = field(default_factory=list)
-
-
-@dataclass
-class TrainOptions:
-    """The options every trainer shares (``train_interaction``, ``train_behavior``, ``train_fol``), one place for
-    their meaning.
-
-    A trainer takes ``options`` and/or the same names as keywords (``train_interaction(clips, epochs=3)``);
-    a field left None gets the trainer's default (its Table 8 batch size and learning rate, its epochs).
-
-    Attributes:
-        epochs: Passes over the training samples.
-        max_steps: Stop after this many optimiser steps (tests, smoke runs), whatever ``epochs``.
-        batch_size: Samples per optimiser step.
-        lr: Adam learning rate (no weight decay, Sec. 6).
-        val_fraction: Fraction of the clips held out for validation (seeded, whole clips; a fraction of the
-            samples when there are fewer than 3 clips).
-        seed: Seeds the split, the initialisation and the shuffling.
-        model_rate_hz: Model rate in Hz (None: the model config's).
-        fps: Input frame rate of the clips (None: each clip's own).
-        progress: tqdm bars and one line per epoch.
-        meta: Extra checkpoint meta (command, data, licence).
-    """
-
-    epochs: int | None = None
-    max_steps: int | None = None
-    batch_size: int | None = None
-    lr: float | None = None
-    val_fraction: float = 0.15
-    seed: int = 0
-    model_rate_hz: float | None = None
-    fps: float | None = None
-    progress: bool = True
-    meta: dict | None = None
-
-    @classmethod
-    def resolve(cls, options: "TrainOptions | None", overrides: Mapping[str, Any],
-                **defaults: Any) -> "TrainOptions":
-        """``options`` (default: all defaults) with the keyword ``overrides``, and the trainer's ``defaults``
-        for the fields still None.
-
-        Raises:
-            TypeError: An override that is not an option (as for an unknown keyword argument).
-        """
-        names = [f.name for f in fields(cls)]
-        bad = sorted(set(overrides) - set(names))
-        if bad:
-            raise TypeError(f"unknown training option(s) {', '.join(bad)} (known: {', '.join(names)})")
-        opts = replace(options or cls(), **overrides)
-        return replace(opts, **{k: v for k, v in defaults.items() if getattr(opts, k) is None})
 
 
 def not_learned(why: str, max_steps: int | None, require_reference: bool | None = None) -> None:

@@ -16,6 +16,7 @@ from xen_core.cli.options import paired_tracks as _paired_tracks
 from xen_core.cli.options import parse_sources as _sources
 from xen_core.errors import XenError
 from xen_core.experts import REGISTRY
+from xen_core.train_options import FOL_DEFAULTS, IMAGE_DEFAULTS, TrainOptions
 
 TRACKS_HELP = ("tracks files, one per --frames source and in the same order ('none' for a clip without tracks); "
                "csv boxes are in pixels of that source's frames unless --image-size is given")
@@ -44,11 +45,12 @@ def _add_image_train(sub, name: str, what: str, extra: str) -> None:
     p.add_argument("-o", "--output", required=True, type=Path, metavar="CHECKPOINT", help="checkpoint to write")
     p.add_argument("--val", nargs="*", default=None, metavar="CLIP",
                    help="clip names held out for validation; default: the last source")
-    p.add_argument("--epochs", type=int, default=10, help="epochs")
-    p.add_argument("--batch", type=int, default=4, help="batch size")
-    p.add_argument("--lr", type=float, default=2e-4, help="Adam learning rate")
-    p.add_argument("--max-steps", type=int, default=None, help="cap the optimiser steps (smoke runs)")
-    p.add_argument("--seed", type=int, default=0, help="random seed")
+    p.add_argument("--epochs", type=int, default=IMAGE_DEFAULTS.epochs, help="epochs")
+    p.add_argument("--batch", type=int, default=IMAGE_DEFAULTS.batch_size, help="batch size")
+    p.add_argument("--lr", type=float, default=IMAGE_DEFAULTS.lr, help="Adam learning rate")
+    p.add_argument("--max-steps", type=int, default=IMAGE_DEFAULTS.max_steps,
+                   help="cap the optimiser steps (smoke runs)")
+    p.add_argument("--seed", type=int, default=IMAGE_DEFAULTS.seed, help="random seed")
     p.add_argument("--no-hflip", action="store_true", help="no horizontal-flip augmentation")
     add_train_tail(p)
     if name == "anopred":
@@ -81,10 +83,10 @@ def run_train_image(args: argparse.Namespace) -> int:
     sources = _sources(args.frames, args.fps)
     meta = {"command": _command(), "data": [str(s) for s in sources], "profile": args.profile,
             "licence": args.licence}
-    ckpt, hist = train_image_baseline(args.baseline, sources, config, val=args.val, epochs=args.epochs,
-                                      batch=args.batch, lr=args.lr, max_steps=args.max_steps, seed=args.seed,
-                                      rate=args.rate, hflip=not args.no_hflip, progress=not args.no_progress,
-                                      log=None if args.no_progress else print, meta=meta)
+    options = TrainOptions(epochs=args.epochs, max_steps=args.max_steps, batch_size=args.batch, lr=args.lr,
+                           seed=args.seed, model_rate_hz=args.rate, progress=not args.no_progress, meta=meta)
+    ckpt, hist = train_image_baseline(args.baseline, sources, config, options, val_clips=args.val,
+                                      hflip=not args.no_hflip, log=None if args.no_progress else print)
     m = ckpt.meta
     save_trained(ckpt, args.output, f"{args.baseline} profile {args.profile}, {m['frames_train']} train / "
                  f"{m['frames_val']} val frames, {m['steps']} steps, val loss {m['validation_loss']:.5f}, "
@@ -123,12 +125,13 @@ def _add_fol_train(sub) -> None:
     p.add_argument("--profile", choices=["edge", "paper"], default="edge",
                    help="edge: GRU/FC width 256 (shipped); paper: 512 (behavior expert sizes)")
     p.add_argument("-o", "--output", required=True, type=Path, metavar="CHECKPOINT", help="checkpoint to write")
-    p.add_argument("--epochs", type=int, default=5, help="epochs")
-    p.add_argument("--batch", type=int, default=16, help="batch size (Table 8, behavior expert)")
-    p.add_argument("--lr", type=float, default=5e-4, help="Adam learning rate (Table 8, behavior expert)")
-    p.add_argument("--val-fraction", type=float, default=0.15, help="fraction of clips held out for validation")
-    p.add_argument("--max-steps", type=int, default=None, help="cap the optimiser steps (smoke runs)")
-    p.add_argument("--seed", type=int, default=0, help="random seed")
+    p.add_argument("--epochs", type=int, default=FOL_DEFAULTS.epochs, help="epochs")
+    p.add_argument("--batch", type=int, default=FOL_DEFAULTS.batch_size, help="batch size (Table 8, behavior expert)")
+    p.add_argument("--lr", type=float, default=FOL_DEFAULTS.lr, help="Adam learning rate (Table 8, behavior expert)")
+    p.add_argument("--val-fraction", type=float, default=FOL_DEFAULTS.val_fraction,
+                   help="fraction of clips held out for validation")
+    p.add_argument("--max-steps", type=int, default=FOL_DEFAULTS.max_steps, help="cap the optimiser steps (smoke runs)")
+    p.add_argument("--seed", type=int, default=FOL_DEFAULTS.seed, help="random seed")
     add_train_tail(p)
     p.set_defaults(func=run_train_fol)
 
@@ -177,9 +180,10 @@ def run_train_fol(args: argparse.Namespace) -> int:
         raise XenError("no tracks to train on")
     meta = {"command": _command(), "data": [str(t) for t in [*args.tracks, *args.box_tracks]]
             + [str(f) for f in (args.frames or [])], "licence": args.licence}
-    ckpt, hist = train_fol(tracks, frames, args.profile, config.inputs, epochs=args.epochs, max_steps=args.max_steps,
-                           batch_size=args.batch, lr=args.lr, val_fraction=args.val_fraction, seed=args.seed,
-                           model_rate_hz=args.rate, sources=sources, progress=not args.no_progress, meta=meta)
+    options = TrainOptions(epochs=args.epochs, max_steps=args.max_steps, batch_size=args.batch, lr=args.lr,
+                           val_fraction=args.val_fraction, seed=args.seed, model_rate_hz=args.rate,
+                           progress=not args.no_progress, meta=meta)
+    ckpt, hist = train_fol(tracks, args.profile, options, inputs=config.inputs, frames=frames, sources=sources)
     m = ckpt.meta
     save_trained(ckpt, args.output, f"fol profile {args.profile}, inputs {'+'.join(config.inputs)}, "
                  f"{len(tracks)} clip(s), {m['steps']} steps, val MSE {m['validation_loss']:.6f}, "

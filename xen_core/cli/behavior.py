@@ -6,6 +6,7 @@ import argparse
 from xen_core.cli import save_trained, set_threads
 from xen_core.cli.options import add_box_trainer, box_train_options, load_clips
 from xen_core.errors import XenError
+from xen_core.train_options import BEHAVIOR_DEFAULTS
 
 FRAMES_HELP = """\
 Frames (--frames, one per --tracks file, same order): a folder of images whose stem is the
@@ -38,7 +39,7 @@ def _train(args: argparse.Namespace) -> int:
     if len(inputs) > 1 and not frames:
         raise XenError(f"--inputs {','.join(inputs)} needs --frames (KITTI labels have no frames: use --inputs box)")
     cfg = BehaviorConfig(inputs=inputs, score=args.score, velocity_prior=args.velocity_prior)
-    ck, hist = train_behavior(clips, cfg, frames, box_train_options(args, clips))
+    ck, hist = train_behavior(clips, cfg, box_train_options(args, clips), frames=frames)
     best = hist["best"]
     save_trained(ck, args.output, f"inputs {'+'.join(inputs)}, {args.score} score, {hist['n_train']} train / "
                  f"{hist['n_val']} val windows, {hist['steps']} steps, best validation MSE "
@@ -47,12 +48,9 @@ def _train(args: argparse.Namespace) -> int:
 
 
 def add_train(sub: argparse._SubParsersAction) -> None:
-    from xen_core.cli.defaults import BEHAVIOR_BATCH_SIZE as BATCH_SIZE
-    from xen_core.cli.defaults import BEHAVIOR_LEARNING_RATE as LEARNING_RATE
-
     p = add_box_trainer(sub, "behavior", "train the behavior expert (FOL-style, Sec. 4.3) on normal tracks",
                         "Train the behavior expert's future-object-localisation network on normal tracks and store "
-                        "its calibration.", epochs=5, batch=BATCH_SIZE, lr=LEARNING_RATE, notes=(FRAMES_HELP,))
+                        "its calibration.", BEHAVIOR_DEFAULTS, notes=(FRAMES_HELP,))
     p.add_argument("--inputs", default="box", help="modalities: box | box,flow | box,flow,image (Table 6)")
     p.add_argument("--frames", nargs="+", default=None, metavar="PATH", help="frames per tracks file (flow/image)")
     p.add_argument("--score", choices=["scaled", "unscaled"], default="scaled",

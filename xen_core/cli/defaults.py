@@ -2,7 +2,8 @@
 
 Building the ``xen`` parser must not import torch, scipy or numpy (``xen --help`` would take seconds):
 the modules that own these values import them at module level. Each value is a copy of the
-owner's constant; ``test/tools/test_cli_lazy.py`` checks every copy against its owner.
+owner's constant; ``test/tools/test_cli_lazy.py`` checks every copy against its owner. The trainers'
+defaults are not copied: ``xen train`` reads them from :mod:`xen_core.train_options`, which is light.
 """
 from __future__ import annotations
 
@@ -16,12 +17,6 @@ FUSION_START_MODES = ("all", "immediate")
 METRIC_PROTOCOLS = ("realistic", "minmax")
 #: = ``xen_core.experts.interaction.model.TAU_STD`` (lower bound of lambda_std, eq. (im-loss)).
 INTERACTION_TAU_STD = 1e-3
-#: = ``xen_core.experts.interaction.train.BATCH_SIZE`` / ``LEARNING_RATE`` (Table 8).
-INTERACTION_BATCH_SIZE = 64
-INTERACTION_LEARNING_RATE = 2e-4
-#: = ``xen_core.experts.behavior.train.BATCH_SIZE`` / ``LEARNING_RATE`` (Table 8).
-BEHAVIOR_BATCH_SIZE = 16
-BEHAVIOR_LEARNING_RATE = 5e-4
 
 #: = ``xen_core.inputs.track.METHODS`` / ``DEFAULT_METHOD`` (the trackers of the 'trackers' library).
 TRACKER_METHODS = ("sort", "bytetrack", "ocsort", "botsort")
@@ -36,8 +31,4 @@ MIRRORS = (
     ("xen_core.inputs.track", "DEFAULT_METHOD", "TRACKER_DEFAULT"),
     ("xen_core.eval.metrics", "PROTOCOLS", "METRIC_PROTOCOLS"),
     ("xen_core.experts.interaction.model", "TAU_STD", "INTERACTION_TAU_STD"),
-    ("xen_core.experts.interaction.train", "BATCH_SIZE", "INTERACTION_BATCH_SIZE"),
-    ("xen_core.experts.interaction.train", "LEARNING_RATE", "INTERACTION_LEARNING_RATE"),
-    ("xen_core.experts.behavior.train", "BATCH_SIZE", "BEHAVIOR_BATCH_SIZE"),
-    ("xen_core.experts.behavior.train", "LEARNING_RATE", "BEHAVIOR_LEARNING_RATE"),
 )

@@ -8,6 +8,7 @@ import argparse
 
 from xen_core.cli import save_trained, set_threads
 from xen_core.cli.options import add_box_trainer, box_train_options, load_clips
+from xen_core.train_options import INTERACTION_DEFAULTS
 
 
 def _train(args: argparse.Namespace) -> int:
@@ -28,14 +29,12 @@ def _train(args: argparse.Namespace) -> int:
 
 
 def add_train(sub: argparse._SubParsersAction) -> None:
-    from xen_core.cli.defaults import INTERACTION_BATCH_SIZE as BATCH_SIZE
-    from xen_core.cli.defaults import INTERACTION_LEARNING_RATE as LEARNING_RATE
     from xen_core.cli.defaults import INTERACTION_TAU_STD as TAU_STD
 
     p = add_box_trainer(sub, "interaction", "train the interaction expert (GRU-AE, Sec. 4.2) on normal tracks",
                         "Train the GRU-AE of the interaction expert on normal-traffic tracks and store its "
                         "calibration (KDE of its low-passed scores on the training clips).",
-                        epochs=10, batch=BATCH_SIZE, lr=LEARNING_RATE)
+                        INTERACTION_DEFAULTS)
     p.add_argument("--tau-std", type=float, default=TAU_STD, help="lower bound of lambda_std in eq. (im-loss)")
     p.add_argument("--latent-relu", action="store_true",
                    help="ReLU after phi_z as Sec. 6 reads (it collapses on KITTI: training then stops with an error)")

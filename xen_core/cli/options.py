@@ -15,6 +15,7 @@ from typing import Any
 
 from xen_core import MODEL_RATE_HZ
 from xen_core.errors import XenError
+from xen_core.train_options import TrainOptions
 
 SOURCE_HELP = ("frame folders or videos; PATH[@FPS][:FIRST-LAST] gives a folder's frame rate and keeps input "
                "frames FIRST..LAST (e.g. dad/000478@20:1-60)")
@@ -86,39 +87,38 @@ def add_tracks_args(p: argparse.ArgumentParser) -> None:
     add_progress(p)
 
 
-def add_box_train_args(p: argparse.ArgumentParser, epochs: int, batch: int, lr: float) -> None:
+def add_box_train_args(p: argparse.ArgumentParser, defaults: TrainOptions) -> None:
     """The flags of the box-expert trainers (``xen train interaction|behavior``): :func:`add_tracks_args`, then
-    ``-o``, the :class:`~xen_core.training.TrainOptions` fields and the meta's ``--data`` / ``--licence``, with
-    the trainer's defaults."""
+    ``-o``, the :class:`~xen_core.train_options.TrainOptions` fields and the meta's ``--data`` / ``--licence``,
+    with the trainer's ``defaults``."""
     add_tracks_args(p)
     p.add_argument("-o", "--output", required=True, metavar="CHECKPOINT", help="checkpoint file to write (.pt)")
-    p.add_argument("--epochs", type=int, default=epochs, help="passes over the training samples")
-    p.add_argument("--max-steps", type=int, default=None, help="stop after this many optimiser steps")
-    p.add_argument("--batch-size", type=int, default=batch, help="batch size (Table 8)")
-    p.add_argument("--lr", type=float, default=lr, help="Adam learning rate, constant, no weight decay (Table 8)")
-    p.add_argument("--val-fraction", type=float, default=0.15,
+    p.add_argument("--epochs", type=int, default=defaults.epochs, help="passes over the training samples")
+    p.add_argument("--max-steps", type=int, default=defaults.max_steps, help="stop after this many optimiser steps")
+    p.add_argument("--batch-size", type=int, default=defaults.batch_size, help="batch size (Table 8)")
+    p.add_argument("--lr", type=float, default=defaults.lr,
+                   help="Adam learning rate, constant, no weight decay (Table 8)")
+    p.add_argument("--val-fraction", type=float, default=defaults.val_fraction,
                    help="fraction of the clips held out for validation (of the windows with < 3 clips)")
-    p.add_argument("--seed", type=int, default=0, help="seed of the split, the init and the shuffling")
+    p.add_argument("--seed", type=int, default=defaults.seed, help="seed of the split, the init and the shuffling")
     p.add_argument("--data", default=None, help="description of the training data, stored in the checkpoint meta")
     p.add_argument("--licence", default=None, help="licence of the training data, stored in the checkpoint meta")
 
 
-def add_box_trainer(sub: argparse._SubParsersAction, name: str, help: str, description: str, epochs: int,
-                    batch: int, lr: float, notes: tuple[str, ...] = ()) -> argparse.ArgumentParser:
+def add_box_trainer(sub: argparse._SubParsersAction, name: str, help: str, description: str,
+                    defaults: TrainOptions, notes: tuple[str, ...] = ()) -> argparse.ArgumentParser:
     """``xen train NAME`` of a box expert: its ``description``, then :data:`TRAIN_TRACKS_HELP` and ``notes``,
-    and the flags of :func:`add_box_train_args` with the trainer's defaults."""
+    and the flags of :func:`add_box_train_args` with the trainer's ``defaults``."""
     from xen_core.cli import add_command
 
     p = add_command(sub, name, help=help, description="\n\n".join((description, TRAIN_TRACKS_HELP, *notes)))
-    add_box_train_args(p, epochs=epochs, batch=batch, lr=lr)
+    add_box_train_args(p, defaults)
     return p
 
 
-def box_train_options(args: argparse.Namespace, clips: dict) -> Any:
-    """The :class:`~xen_core.training.TrainOptions` of :func:`add_box_train_args`, with the checkpoint meta
+def box_train_options(args: argparse.Namespace, clips: dict) -> TrainOptions:
+    """The :class:`~xen_core.train_options.TrainOptions` of :func:`add_box_train_args`, with the checkpoint meta
     (command, data, licence, tracks format) of the training ``clips``."""
-    from xen_core.training import TrainOptions
-
     meta = {"command": command_line(),
             "data": args.data or f"{args.format} tracks: {', '.join(sorted(clips))}",
             "licence": args.licence or "that of the training data (not given)",

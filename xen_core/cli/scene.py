@@ -5,10 +5,10 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from xen_core import MODEL_RATE_HZ
 from xen_core.cli import add_command, save_trained, set_threads
 from xen_core.cli.options import add_frames, add_progress, add_threads, command_line, parse_sources
 from xen_core.errors import XenError
+from xen_core.train_options import SCENE_DEFAULTS, SCENE_EPOCHS_STR, TrainOptions
 
 
 def add_train(sub: argparse._SubParsersAction) -> None:
@@ -30,12 +30,12 @@ def add_train(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--val", nargs="*", default=None, metavar="CLIP",
                    help="clip names (folder name / video stem) held out for validation; default: the last "
                         "source, or the last 15%% of the only clip")
-    p.add_argument("--epochs-ffp", type=int, default=6, help="epochs of the OFP+FFP stage")
-    p.add_argument("--epochs-str", type=int, default=10, help="epochs of the STR stage")
-    p.add_argument("--batch", type=int, default=4, help="batch size (Table 8)")
-    p.add_argument("--lr", type=float, default=2e-4, help="Adam learning rate (Table 8)")
-    p.add_argument("--seed", type=int, default=0, help="random seed")
-    p.add_argument("--rate", type=float, default=MODEL_RATE_HZ, help="model rate in Hz")
+    p.add_argument("--epochs-ffp", type=int, default=SCENE_DEFAULTS.epochs, help="epochs of the OFP+FFP stage")
+    p.add_argument("--epochs-str", type=int, default=SCENE_EPOCHS_STR, help="epochs of the STR stage")
+    p.add_argument("--batch", type=int, default=SCENE_DEFAULTS.batch_size, help="batch size (Table 8)")
+    p.add_argument("--lr", type=float, default=SCENE_DEFAULTS.lr, help="Adam learning rate (Table 8)")
+    p.add_argument("--seed", type=int, default=SCENE_DEFAULTS.seed, help="random seed")
+    p.add_argument("--rate", type=float, default=SCENE_DEFAULTS.model_rate_hz, help="model rate in Hz")
     p.add_argument("--size", type=int, nargs=2, default=[256, 256], metavar=("H", "W"),
                    help="scene resolution (the paper: 256 256)")
     p.add_argument("--flow", choices=["dis", "raft"], default="dis", help="flow provider")
@@ -47,7 +47,8 @@ def add_train(sub: argparse._SubParsersAction) -> None:
                    help="disparity provider: the weight-free flow-expansion substitute, or MiDaS")
     p.add_argument("--midas-weights", type=Path, default=None, help="local TorchScript MiDaS file")
     p.add_argument("--no-hflip", action="store_true", help="no horizontal-flip augmentation")
-    p.add_argument("--max-steps", type=int, default=None, help="cap optimiser steps per stage (smoke runs)")
+    p.add_argument("--max-steps", type=int, default=SCENE_DEFAULTS.max_steps,
+                   help="cap optimiser steps per stage (smoke runs)")
     p.add_argument("--crop", type=int, default=None, metavar="PX",
                    help="train on random PXxPX windows (a multiple of 8; cheaper steps on a CPU); validation, "
                         "calibration and scoring use whole frames")
@@ -80,11 +81,13 @@ def run_train(args: argparse.Namespace) -> int:
     depth = make_depth_provider({"name": args.depth}, args.midas_weights)
     sources = parse_sources(args.frames, args.fps, check=False)
     command = command_line()
-    ckpt = train_scene(sources, profile, val=args.val, epochs_ffp=args.epochs_ffp, epochs_str=args.epochs_str,
-                       batch=args.batch, lr=args.lr, seed=args.seed, flow=flow, depth=depth,
-                       size=tuple(args.size), rate=args.rate, hflip=not args.no_hflip, max_steps=args.max_steps,
-                       progress=not args.no_progress, log=lambda s: print(s, flush=True), meta={"command": command},
-                       cache_dir=args.cache, crop=args.crop, residual=not args.no_residual)
+    options = TrainOptions(epochs=args.epochs_ffp, max_steps=args.max_steps, batch_size=args.batch, lr=args.lr,
+                           seed=args.seed, model_rate_hz=args.rate, progress=not args.no_progress,
+                           meta={"command": command})
+    ckpt, _ = train_scene(sources, profile, options, val_clips=args.val, epochs_str=args.epochs_str, flow=flow,
+                          depth=depth, size=tuple(args.size), hflip=not args.no_hflip,
+                          log=lambda s: print(s, flush=True), cache_dir=args.cache, crop=args.crop,
+                          residual=not args.no_residual)
     m = ckpt.meta
     save_trained(ckpt, args.output, f"profile {args.profile}, {m['frames_train']} train / {m['frames_val']} val "
                  f"frames, val L_ffp {min(m['ffp']['val_loss']):.4f}, val L_str {min(m['str']['val_loss']):.4f}, "

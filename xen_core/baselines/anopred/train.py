@@ -1,19 +1,20 @@
 r"""AnoPred training: :math:`I_{t-4:t-1} \to I_t` on [-1, 1] frames, loss :math:`L_{int} + L_{gd}`.
 
 The loop, the validation split, the best-epoch choice and the calibration are
-:func:`xen_core.baselines.common.train_image` (through :func:`xen_core.training.fit`). The trivial
+:func:`xen_core.baselines.image_training.train_image` (through :func:`xen_core.training.fit`). The trivial
 reference on the validation clips is the copy of the last past frame, :math:`\hat I_t = I_{t-1}`.
 """
 from __future__ import annotations
 
-from typing import Sequence
+from typing import Any, Sequence
 
 import torch
 
 from xen_core.baselines.anopred.model import AnoPredConfig, UNet, anopred_loss, error_map, neg_psnr_from_map
 from xen_core.baselines.anopred.scorer import AnoPredScorer
-from xen_core.baselines.common import ClipFrames, ImageTask, train_image, window_tensor
+from xen_core.baselines.image_training import ClipFrames, ImageTask, train_image, window_tensor
 from xen_core.checkpoint import Checkpoint
+from xen_core.train_options import TrainOptions
 
 
 def make_batch(config: AnoPredConfig, clips: Sequence[ClipFrames], items: Sequence[tuple[int, int]],
@@ -52,6 +53,7 @@ TASK = ImageTask(
     loss_kind="L_int + L_gd on [-1, 1] frames (mean-reduced)", score=_score, deviations=_deviations)
 
 
-def train_anopred(sources: Sequence, config: AnoPredConfig, **kw) -> tuple[Checkpoint, dict]:
-    """Train AnoPred on normal sources: :func:`xen_core.baselines.common.train_image` with :data:`TASK`."""
-    return train_image(TASK, sources, config, **kw)
+def train_anopred(sources: Sequence, config: AnoPredConfig, options: TrainOptions | None = None,
+                  **kw: Any) -> tuple[Checkpoint, dict]:
+    """Train AnoPred on normal sources: :func:`xen_core.baselines.image_training.train_image` with :data:`TASK`."""
+    return train_image(TASK, sources, config, options, **kw)

@@ -1,19 +1,20 @@
 r"""Conv-AE training: the stack :math:`I_{t-T+1:t}` (T = 10) on [0, 1] reconstructs itself (MSE of the stack).
 
 The loop, the validation split, the best-epoch choice and the calibration are
-:func:`xen_core.baselines.common.train_image` (through :func:`xen_core.training.fit`). The trivial
+:func:`xen_core.baselines.image_training.train_image` (through :func:`xen_core.training.fit`). The trivial
 reference on the validation clips is the mean training frame repeated over the stack.
 """
 from __future__ import annotations
 
-from typing import Sequence
+from typing import Any, Sequence
 
 import torch
 
-from xen_core.baselines.common import ClipFrames, ImageTask, train_image, window_tensor
+from xen_core.baselines.image_training import ClipFrames, ImageTask, train_image, window_tensor
 from xen_core.baselines.conv_ae.model import ConvAE, ConvAEConfig, conv_ae_loss, frame_scores
 from xen_core.baselines.conv_ae.scorer import ConvAEScorer
 from xen_core.checkpoint import Checkpoint
+from xen_core.train_options import TrainOptions
 
 
 def make_batch(config: ConvAEConfig, clips: Sequence[ClipFrames], items: Sequence[tuple[int, int]],
@@ -38,6 +39,7 @@ TASK = ImageTask(
     loss_kind="MSE of the 10-frame RGB stack on [0, 1]", score=frame_scores)
 
 
-def train_conv_ae(sources: Sequence, config: ConvAEConfig, **kw) -> tuple[Checkpoint, dict]:
-    """Train Conv-AE on normal sources: :func:`xen_core.baselines.common.train_image` with :data:`TASK`."""
-    return train_image(TASK, sources, config, **kw)
+def train_conv_ae(sources: Sequence, config: ConvAEConfig, options: TrainOptions | None = None,
+                  **kw: Any) -> tuple[Checkpoint, dict]:
+    """Train Conv-AE on normal sources: :func:`xen_core.baselines.image_training.train_image` with :data:`TASK`."""
+    return train_image(TASK, sources, config, options, **kw)

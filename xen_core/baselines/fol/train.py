@@ -19,20 +19,19 @@ import torch
 
 from xen_core.experts import DEFAULT_SUPPORT
 
-from xen_core import MODEL_RATE_HZ
 from xen_core.baselines.common import score_source
 from xen_core.baselines.fol.model import fol_config, model_from_config
 from xen_core.baselines.fol.scorer import FOLScorer
 from xen_core.checkpoint import Checkpoint
 from xen_core.errors import XenError
 from xen_core.experts.behavior.model import BehaviorModel
-from xen_core.experts.behavior.train import (BATCH_SIZE, LEARNING_RATE, POSITIONS, batch_loss, prepare_runs,
-                                             split_windows)
+from xen_core.experts.behavior.train import POSITIONS, batch_loss, prepare_runs, split_windows
 from xen_core.inputs.frames import FrameSource
 from xen_core.experts.offline import score_track_clips
 from xen_core.inputs.tracks import TrackClip
 from xen_core.scores.calibration import calibrate_clips
-from xen_core.training import TrainOptions, fit, shuffled_batches
+from xen_core.train_options import FOL_DEFAULTS, TrainOptions
+from xen_core.training import fit, shuffled_batches
 
 
 def zero_motion_mse(runs, wins, delta: int) -> float:
@@ -54,11 +53,11 @@ def zero_motion_mse(runs, wins, delta: int) -> float:
 
 def train_fol(
     tracks: Mapping[str, TrackClip],
-    frames: Mapping[str, Path] | None = None,
     profile: str = "edge",
-    inputs: str | Sequence[str] = ("box", "flow"),
     options: TrainOptions | None = None,
     *,
+    inputs: str | Sequence[str] = ("box", "flow"),
+    frames: Mapping[str, Path] | None = None,
     sources: Mapping[str, object] | None = None,
     **train_options: Any,
 ) -> tuple[Checkpoint, dict]:
@@ -66,12 +65,14 @@ def train_fol(
 
     Args:
         tracks: ``{clip: TrackClip}`` of normal traffic (fps set).
-        frames: ``{clip: frames folder or video}`` (frame numbers as in the tracks; needed for flow).
-        profile: ``edge`` or ``paper`` widths.
+        profile: Its config by name, ``edge`` or ``paper`` widths (the network is :func:`fol_config` of it and
+            ``inputs``).
+        options: :class:`~xen_core.train_options.TrainOptions` (defaults:
+            :data:`~xen_core.train_options.FOL_DEFAULTS`, 5 epochs, the behavior expert's batch size and learning
+            rate, ``model_rate_hz`` :data:`xen_core.MODEL_RATE_HZ`; ``fps`` is unused: each clip's own);
+            ``train_options``: the same fields as keywords, which win.
         inputs: ``box,flow`` (FOL) or ``box`` (when no frames exist, e.g. KITTI labels).
-        options: :class:`~xen_core.training.TrainOptions` (defaults here: 5 epochs, the behavior expert's batch
-            size and learning rate, ``model_rate_hz`` :data:`xen_core.MODEL_RATE_HZ`; ``fps`` is unused: each
-            clip's own); ``train_options``: the same fields as keywords, which win.
+        frames: ``{clip: frames folder or video}`` (frame numbers as in the tracks; needed for flow).
         sources: ``{clip: video.Source}``; when given with a box+flow model, the calibration streams the
             frames with :func:`~xen_core.baselines.common.score_source` (frame-driven, as ``xen score fol``
             and ``xen evaluate`` do); otherwise it is track-driven.
@@ -80,8 +81,7 @@ def train_fol(
         ``(checkpoint, history)``; ``history["train_loss"]`` has every step's MSE.
     """
     config = fol_config(profile, inputs)
-    o = TrainOptions.resolve(options, train_options, epochs=5, batch_size=BATCH_SIZE, lr=LEARNING_RATE,
-                             model_rate_hz=MODEL_RATE_HZ)
+    o = TrainOptions.resolve(options, train_options, FOL_DEFAULTS)
     frame_sources = None
     if "flow" in config.inputs:
         if not frames:

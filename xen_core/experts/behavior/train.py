@@ -7,7 +7,8 @@ appearance is approximated by the last ``BURN_IN`` steps; this keeps long parked
 affordable). At every loss step t the decoder predicts t+1 .. t+delta from the anchor X_t and
 the loss is the MSE against the future boxes of the track that exist (Sec. 4.3: "We train the
 behavior expert with the mean squared error"). Adam without weight decay, batch 16, learning
-rate 5e-4 (Table 8), constant; the weights with the lowest validation loss are kept.
+rate 5e-4 (Table 8, :data:`~xen_core.train_options.BEHAVIOR_DEFAULTS`), constant; the weights with the
+lowest validation loss are kept.
 
 Flow / image need frames (``frames`` maps a clip to a :class:`~xen_core.inputs.frames.FrameSource`).
 Flow features and MobileNetV2 trunk outputs are computed once per kept frame, exactly as the
@@ -35,10 +36,9 @@ from xen_core.scores.calibration import calibrate_clips
 from xen_core.checkpoint import Checkpoint
 from xen_core.errors import XenError
 from xen_core.inputs.tracks import TrackClip, sanitize_boxes, split_clips
-from xen_core.training import TrainOptions, fit, shuffled_batches
+from xen_core.train_options import BEHAVIOR_DEFAULTS, TrainOptions
+from xen_core.training import fit, shuffled_batches
 
-BATCH_SIZE = 16  # Table 8
-LEARNING_RATE = 5e-4  # Table 8
 WINDOW = 48
 BURN_IN = 16
 POSITIONS = 12  # decoded loss steps per training window (of up to WINDOW - BURN_IN = 32)
@@ -317,9 +317,9 @@ def cv_horizon_weights(runs: list[Run], wins: list, delta: int, batch: int = 256
 def train_behavior(
     clips: Mapping[str, TrackClip],
     config: BehaviorConfig | None = None,
-    frames: Mapping[str, FrameSource] | None = None,
     options: TrainOptions | None = None,
     *,
+    frames: Mapping[str, FrameSource] | None = None,
     backbone: torch.nn.Module | None = None,
     positions: int | None = POSITIONS,
     check: bool = True,
@@ -333,10 +333,11 @@ def train_behavior(
     Args:
         clips: Normal-traffic clips.
         config: Model config; ``config.inputs`` picks the modalities.
+        options: :class:`~xen_core.train_options.TrainOptions` (defaults:
+            :data:`~xen_core.train_options.BEHAVIOR_DEFAULTS`, 5 epochs, Table 8's batch size and learning rate;
+            ``model_rate_hz`` None: ``config.model_rate_hz``); ``train_options``: the same fields as keywords,
+            which win.
         frames: ``{clip: FrameSource}`` for flow / image.
-        options: :class:`~xen_core.training.TrainOptions` (defaults here: 5 epochs, Table 8's batch size and
-            learning rate; ``model_rate_hz`` None: ``config.model_rate_hz``); ``train_options``: the same
-            fields as keywords, which win.
         backbone: Frozen MobileNetV2 trunk (loaded from the local weights file when needed).
         positions: Loss steps decoded per training window (None: all); validation uses all.
         check: Raise :class:`XenError` when the kept model does not beat constant-velocity extrapolation
@@ -353,7 +354,7 @@ def train_behavior(
         constant velocity and copy-the-last-box, overall and per horizon.
     """
     config = config or BehaviorConfig()
-    o = TrainOptions.resolve(options, train_options, epochs=5, batch_size=BATCH_SIZE, lr=LEARNING_RATE)
+    o = TrainOptions.resolve(options, train_options, BEHAVIOR_DEFAULTS)
     if o.model_rate_hz is not None:
         config.model_rate_hz = float(o.model_rate_hz)
     o.model_rate_hz = config.model_rate_hz

@@ -4,8 +4,8 @@ Samples are exactly the pair windows the streaming scorer would queue: the same
 :class:`~xen_core.experts.interaction.scorer.PairWindows` runs over every training clip at
 the model rate, so the model is trained on the distribution it scores. The loss is
 the mean of eq. (im-loss) over a batch; Adam without weight decay, batch 64, learning
-rate 2e-4 (Table 8), constant, through :func:`xen_core.training.fit` (the weights with the
-lowest validation loss are kept). Every epoch reports the held-out loss next to two trivial
+rate 2e-4 (Table 8, :data:`~xen_core.train_options.INTERACTION_DEFAULTS`), constant, through
+:func:`xen_core.training.fit` (the weights with the lowest validation loss are kept). Every epoch reports the held-out loss next to two trivial
 references (copy the anchor box, linear extrapolation) and the variance of the latent z across
 the validation windows; a collapsed latent stops the training with a :class:`XenError`.
 """
@@ -29,10 +29,9 @@ from xen_core.experts.interaction.scorer import InteractionScorer, iter_pair_win
 from xen_core.experts import get
 from xen_core.experts.offline import score_track_clips
 from xen_core.inputs.tracks import TrackClip, split_clips
-from xen_core.training import TrainOptions, fit
+from xen_core.train_options import INTERACTION_DEFAULTS, TrainOptions
+from xen_core.training import fit
 
-BATCH_SIZE = 64  # Table 8
-LEARNING_RATE = 2e-4  # Table 8
 #: Below this total variance of z across validation windows the latent counts as collapsed. A dead ReLU
 #: bottleneck gives exactly 0; the linear bottleneck of a working model is O(0.1-1) (docs/interaction.md).
 MIN_LATENT_VAR = 1e-6
@@ -120,9 +119,10 @@ def train_interaction(
     Args:
         clips: Normal-traffic clips.
         config: Model config (Sec. 6 sizes, deviations of :class:`InteractionConfig`).
-        options: :class:`~xen_core.training.TrainOptions` (defaults here: 10 epochs, Table 8's batch size and
-            learning rate; ``model_rate_hz`` None: ``config.model_rate_hz``); ``train_options``: the same
-            fields as keywords, which win.
+        options: :class:`~xen_core.train_options.TrainOptions` (defaults:
+            :data:`~xen_core.train_options.INTERACTION_DEFAULTS`, 10 epochs, Table 8's batch size and learning
+            rate; ``model_rate_hz`` None: ``config.model_rate_hz``); ``train_options``: the same fields as
+            keywords, which win.
         check: Also raise :class:`XenError` when the kept model does not beat copy-the-anchor on the
             validation windows (off only for smoke runs of a few steps). The latent-collapse check
             (every epoch) is always on.
@@ -136,7 +136,7 @@ def train_interaction(
         variance and the two references of :func:`reference_losses`.
     """
     config = config or InteractionConfig()
-    o = TrainOptions.resolve(options, train_options, epochs=10, batch_size=BATCH_SIZE, lr=LEARNING_RATE)
+    o = TrainOptions.resolve(options, train_options, INTERACTION_DEFAULTS)
     if o.model_rate_hz is not None:
         config.model_rate_hz = float(o.model_rate_hz)
     rate = config.model_rate_hz

@@ -3,10 +3,11 @@ r"""Training the scene expert (Sec. 4.1, Sec. 6, Table 8) on normal driving clip
 1. Every clip is read at the model rate and its inputs are computed once
    (:class:`~xen_core.experts.scene.scorer.SceneFeatures`: scene image, DIS flow
    :math:`f_{t-1}` resized with scaling, disparity :math:`d_t`), optionally cached on disk
-   (:func:`load_clip`).
+   (:func:`xen_core.experts.scene.clips.load_clip`).
 2. **FFP stage**: OFP and FFP jointly, Adam (no weight decay), batch 4, lr 2e-4
-   (Table 8), loss :math:`L_2 + L_{grad} + L_{of}` with equal weights on the paper's sums
-   (eq. L_ffp; ``losses.py`` divides the whole sum by :math:`H W`, one constant).
+   (Table 8, :data:`~xen_core.train_options.SCENE_DEFAULTS`), loss :math:`L_2 + L_{grad} + L_{of}`
+   with equal weights on the paper's sums (eq. L_ffp; ``losses.py`` divides the whole sum by
+   :math:`H W`, one constant).
    A sample at time ``t`` is ``(f_{t-3:t-1}, I_t) -> (f_t, I_{t+1})``.
 3. **STR stage**: OFP frozen; :math:`\hat f_t` is computed once for every
    sample; STR is trained with eq. (str-objective), batch 4, lr 2e-4.
@@ -24,11 +25,8 @@ data here are ~600 frames.
 """
 from __future__ import annotations
 
-import hashlib
-import json
 import math
 import time
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Iterable, Sequence
 
@@ -39,6 +37,7 @@ from tqdm import tqdm
 from xen_core.experts import DEFAULT_SUPPORT
 
 from xen_core import MODEL_RATE_HZ
+from xen_core.experts.scene.clips import ClipData, load_clip
 from xen_core.scores.calibration import calibrate_clips
 from xen_core.checkpoint import Checkpoint
 from xen_core.inputs.depth import DepthProvider, make_depth_provider
@@ -48,87 +47,8 @@ from xen_core.experts.scene.losses import LAMBDA_D, LAMBDA_TV, ffp_loss, neg_psn
 from xen_core.experts.scene.model import SCENE_SIZE, T_FFP, SceneNets, SceneProfile
 from xen_core.experts.scene.scorer import SceneFeatures, SceneScorer, flow_tensor, image_tensor
 from xen_core.scores.io import ClipScores
-from xen_core.inputs.frame import Frame
+from xen_core.train_options import SCENE_DEFAULTS, SCENE_EPOCHS_STR, TrainOptions
 from xen_core.training import FitResult, fit, not_learned
-
-#: Table 8.
-BATCH_SIZE = 4
-LEARNING_RATE = 2e-4
-
-
-@dataclass
-class ClipData:
-    """One clip's precomputed inputs at the model rate.
-
-    ``flows[j]`` is the flow from frame ``j`` to ``j + 1``; ``disps[j]`` is
-    :math:`d_j`; ``numbers[j]`` the input frame number of frame ``j``.
-    """
-
-    name: str
-    numbers: np.ndarray
-    images: np.ndarray  # (N, H, W, 3) uint8
-    flows: np.ndarray  # (N-1, H, W, 2) float32, pixels
-    disps: np.ndarray  # (N, H, W) float32 in [0, 1]
-
-    def __len__(self) -> int:
-        return len(self.numbers)
-
-
-def extract_clip(name: str, frames: Iterable[Frame], features: SceneFeatures, progress: bool = False) -> ClipData:
-    """Run :class:`SceneFeatures` over a clip once and keep its outputs."""
-    features.reset()
-    numbers, images, flows, disps = [], [], [], []
-    for fr in tqdm(frames, desc=f"flow {name}", unit="frame", disable=not progress, leave=False):
-        img, flow, disp = features.update(fr.image)
-        numbers.append(fr.index)
-        images.append(img)
-        disps.append(disp)
-        if flow is not None:
-            flows.append(flow)
-    if not images:
-        raise XenError(f"clip {name}: no frames")
-    h, w = features.size
-    return ClipData(name, np.array(numbers, np.int64), np.stack(images),
-                    np.stack(flows) if flows else np.zeros((0, h, w, 2), np.float32), np.stack(disps))
-
-
-def _cache_key(source: Any, features: SceneFeatures, rate: float) -> str:
-    """A key that changes with the source (path, size, mtime, fps, range), the providers, size and rate."""
-    path = Path(source.path)
-    stat = path.stat()
-    files = sorted(path.iterdir()) if path.is_dir() else [path]
-    desc = {"source": str(source), "path": str(path.resolve()), "n": len(files),
-            "size": sum(f.stat().st_size for f in files), "mtime": stat.st_mtime_ns,
-            "flow": features.flow.config(), "depth": features.depth.config(), "scene_size": list(features.size),
-            "rate": float(rate), "version": 1}
-    return hashlib.sha1(json.dumps(desc, sort_keys=True, default=str).encode()).hexdigest()[:16]
-
-
-def load_clip(source: Any, features: SceneFeatures, rate: float, cache_dir: str | Path | None = None,
-              progress: bool = False) -> ClipData:
-    """:func:`extract_clip` of ``source`` at ``rate``, read from / written to ``cache_dir`` when given.
-
-    The cache file ``<clip>-<key>.npz`` is keyed by the source (path, file sizes, mtime, frame rate and
-    range), the flow and disparity providers' configs, the scene size and the rate, so a changed input
-    or provider never reuses a stale cache.
-    """
-    from xen_core.inputs.video import iter_frames
-
-    if cache_dir is None:
-        return extract_clip(source.clip, iter_frames(source, rate=rate), features, progress)
-    cache = Path(cache_dir) / f"{source.clip}-{_cache_key(source, features, rate)}.npz"
-    if cache.is_file():
-        try:
-            with np.load(cache) as z:
-                return ClipData(source.clip, z["numbers"], z["images"], z["flows"], z["disps"])
-        except (OSError, ValueError, KeyError) as e:
-            raise XenError(f"{cache}: unreadable feature cache ({e}); delete it") from None
-    clip = extract_clip(source.clip, iter_frames(source, rate=rate), features, progress)
-    cache.parent.mkdir(parents=True, exist_ok=True)
-    tmp = cache.with_suffix(".tmp.npz")
-    np.savez(tmp, numbers=clip.numbers, images=clip.images, flows=clip.flows, disps=clip.disps)
-    tmp.replace(cache)
-    return clip
 
 
 def ffp_indices(clip: ClipData, t_ffp: int = T_FFP) -> list[int]:
@@ -198,9 +118,10 @@ def _history(res: FitResult) -> dict[str, Any]:
 
 
 def train_ffp(nets: SceneNets, clips: Sequence[ClipData], train: Sequence[tuple[int, int]],
-              val: Sequence[tuple[int, int]], epochs: int, batch: int = BATCH_SIZE, lr: float = LEARNING_RATE,
-              rng: np.random.Generator | None = None, hflip: bool = True, max_steps: int | None = None,
-              progress: bool = True, log: Callable[[str], None] | None = None, crop: int | None = None) -> FitResult:
+              val: Sequence[tuple[int, int]], epochs: int, batch: int = SCENE_DEFAULTS.batch_size,
+              lr: float = SCENE_DEFAULTS.lr, rng: np.random.Generator | None = None, hflip: bool = True,
+              max_steps: int | None = None, progress: bool = True, log: Callable[[str], None] | None = None,
+              crop: int | None = None) -> FitResult:
     """Train OFP + FFP jointly with eq. (L_ffp) through :func:`xen_core.training.fit`; keep the best-validation weights.
 
     Args:
@@ -299,10 +220,10 @@ def predict_flows(nets: SceneNets, clips: Sequence[ClipData], items: Sequence[tu
 
 
 def train_str(nets: SceneNets, clips: Sequence[ClipData], train: Sequence[tuple[int, int]],
-              val: Sequence[tuple[int, int]], epochs: int, batch: int = BATCH_SIZE, lr: float = LEARNING_RATE,
-              lambda_d: float = LAMBDA_D, lambda_tv: float = LAMBDA_TV, rng: np.random.Generator | None = None,
-              hflip: bool = True, max_steps: int | None = None, progress: bool = True,
-              log: Callable[[str], None] | None = None, crop: int | None = None) -> FitResult:
+              val: Sequence[tuple[int, int]], epochs: int, batch: int = SCENE_DEFAULTS.batch_size,
+              lr: float = SCENE_DEFAULTS.lr, lambda_d: float = LAMBDA_D, lambda_tv: float = LAMBDA_TV,
+              rng: np.random.Generator | None = None, hflip: bool = True, max_steps: int | None = None,
+              progress: bool = True, log: Callable[[str], None] | None = None, crop: int | None = None) -> FitResult:
     """Train STR with eq. (str-objective) through :func:`xen_core.training.fit`, OFP frozen.
 
     :math:`[\\hat f_t, d_t]` is computed once per sample with the frozen OFP (and once more
@@ -380,8 +301,8 @@ def scene_config(profile: SceneProfile, flow: FlowProvider, depth: DepthProvider
 def training_deviations(lr: float, crop: int | None, hflip: bool) -> list[str]:
     """The named deviations of a training run from Sec. 6 / Table 8 (for the checkpoint config)."""
     out = []
-    if not math.isclose(lr, LEARNING_RATE):
-        out.append(f"D-lr: Adam lr {lr:g} instead of Table 8's {LEARNING_RATE:g} (more progress per CPU minute)")
+    if not math.isclose(lr, SCENE_DEFAULTS.lr):
+        out.append(f"D-lr: Adam lr {lr:g} instead of Table 8's {SCENE_DEFAULTS.lr:g} (more progress per CPU minute)")
     if crop is not None:
         out.append(f"D-crop: trained on random {crop}x{crop} windows (scored on whole frames)")
     if hflip:
@@ -424,48 +345,50 @@ def split_samples(clips: Sequence[ClipData], val_names: Sequence[str], indices: 
     return train, val
 
 
-def train_scene(sources: Sequence[Any], profile: SceneProfile, *, val: Sequence[str] | None = None,
-                epochs_ffp: int = 6, epochs_str: int = 10, batch: int = BATCH_SIZE, lr: float = LEARNING_RATE,
-                seed: int = 0, flow: FlowProvider | None = None, depth: DepthProvider | None = None,
-                size: tuple[int, int] = SCENE_SIZE, rate: float = MODEL_RATE_HZ, hflip: bool = True,
-                max_steps: int | None = None, progress: bool = True, log: Callable[[str], None] | None = print,
-                meta: dict[str, Any] | None = None, cache_dir: str | Path | None = None,
-                crop: int | None = None, residual: bool = True, require_reference: bool | None = None) -> Checkpoint:
-    """Train FFP+OFP, then STR, calibrate, and return the checkpoint (not yet saved).
+def train_scene(sources: Sequence[Any], profile: SceneProfile, options: TrainOptions | None = None, *,
+                val_clips: Sequence[str] | None = None, epochs_str: int = SCENE_EPOCHS_STR,
+                flow: FlowProvider | None = None, depth: DepthProvider | None = None,
+                size: tuple[int, int] = SCENE_SIZE, hflip: bool = True, log: Callable[[str], None] | None = print,
+                cache_dir: str | Path | None = None, crop: int | None = None, residual: bool = True,
+                require_reference: bool | None = None, **train_options: Any) -> tuple[Checkpoint, dict]:
+    """Train FFP+OFP, then STR, calibrate, and return the checkpoint (not yet saved) and its history.
 
     Args:
         sources: :class:`xen_core.inputs.video.Source` objects (or specs) of normal driving.
-        profile: Channel widths.
-        val: Clip names held out for validation. Default: the last source when
+        profile: The config: channel widths.
+        options: :class:`~xen_core.train_options.TrainOptions` (defaults:
+            :data:`~xen_core.train_options.SCENE_DEFAULTS`, Table 8's batch 4 and lr 2e-4, 6 epochs of the FFP
+            stage, the model rate :data:`xen_core.MODEL_RATE_HZ`; ``max_steps`` caps each stage; ``seed`` seeds
+            torch and the sample shuffling); ``train_options``: the same fields as keywords, which win.
+        val_clips: Clip names held out for validation. Default: the last source when
             there are two or more, else the last 15% of the only clip.
-        epochs_ffp: Epochs of the FFP stage.
         epochs_str: Epochs of the STR stage.
-        batch: Batch size (Table 8: 4).
-        lr: Adam learning rate (Table 8: 2e-4).
-        seed: Seeds torch and the sample shuffling.
         flow: Flow provider (default: DIS with the profile's preset).
         depth: Disparity provider (default: the flow-expansion substitute).
         size: Scene resolution.
-        rate: Model rate in Hz.
         hflip: Random horizontal-flip augmentation.
-        max_steps: Cap on optimiser steps per stage (smoke tests).
-        progress: tqdm bars.
         log: Line logger.
-        meta: Extra metadata for the checkpoint.
-        cache_dir: Folder for the per-clip flow/disparity cache (:func:`load_clip`); None: no cache.
+        cache_dir: Folder for the per-clip flow/disparity cache (:func:`~xen_core.experts.scene.clips.load_clip`);
+            None: no cache.
         crop: Train both stages on random ``crop`` x ``crop`` windows (a multiple of 8), ~(size/crop)^2
             times cheaper per step; validation, calibration and scoring use whole frames. None: whole frames.
         residual: D-residual networks (``model.py``); False: the paper's outputs.
         require_reference: Raise :class:`XenError` when the kept FFP epoch does not predict the validation
             frames better (lower mean -PSNR) than copying the last frame. None (default): raise unless
             ``max_steps`` caps the run (:func:`~xen_core.training.not_learned`; a smoke run: then one warning line, and ``meta["beats_copy"]`` False).
+
+    Returns:
+        ``(checkpoint, history)``; ``history["ffp"]`` and ``history["str"]`` hold each stage's per-epoch
+        records of :func:`~xen_core.training.fit`, ``history["train_clips"]`` / ``["val_clips"]`` the split.
     """
     from xen_core.inputs.video import Source, parse_source
 
+    o = TrainOptions.resolve(options, train_options, SCENE_DEFAULTS)
+    rate = o.model_rate_hz
     t0 = time.time()
     torch.set_flush_denormal(True)  # subnormals slow CPU convs 5-10x (see SceneScorer)
-    torch.manual_seed(seed)
-    rng = np.random.default_rng(seed)
+    torch.manual_seed(o.seed)
+    rng = np.random.default_rng(o.seed)
     flow = flow or make_flow_provider({"name": "dis", "preset": profile.flow_preset})
     depth = depth or make_depth_provider(None)
     srcs = [s if isinstance(s, Source) else parse_source(s) for s in sources]
@@ -477,11 +400,12 @@ def train_scene(sources: Sequence[Any], profile: SceneProfile, *, val: Sequence[
         raise XenError(f"clip names must be unique (folder name / video stem); repeated: {','.join(dup)}")
     features = SceneFeatures(flow, depth, size)
     clips = []
-    for s in tqdm(srcs, desc="clips", unit="clip", disable=not progress):
-        clip = load_clip(s, features, rate, cache_dir, progress)
+    for s in tqdm(srcs, desc="clips", unit="clip", disable=not o.progress):
+        clip = load_clip(s, features, rate, cache_dir, o.progress)
         if len(clip) < T_FFP + 1:
             raise XenError(f"{s}: {len(clip)} frame(s) at {rate:g} Hz; FFP needs at least {T_FFP + 1}")
         clips.append(clip)
+    val = val_clips
     if val is None:
         val = [names[-1]] if len(srcs) >= 2 else []
     unknown = [v for v in val if v not in names]
@@ -497,7 +421,8 @@ def train_scene(sources: Sequence[Any], profile: SceneProfile, *, val: Sequence[
         log(f"{len(clips)} clip(s), {sum(len(c) for c in clips)} frames at {rate:g} Hz; "
             f"FFP samples {len(tr_f)} train / {len(va_f)} val; validation: {','.join(val) or 'last 15% of the clip'}")
     nets = SceneNets(profile, residual=residual)
-    r_ffp = train_ffp(nets, clips, tr_f, va_f, epochs_ffp, batch, lr, rng, hflip, max_steps, progress, log, crop)
+    r_ffp = train_ffp(nets, clips, tr_f, va_f, o.epochs, o.batch_size, o.lr, rng, hflip, o.max_steps, o.progress, log,
+                      crop)
     best = r_ffp.history[r_ffp.best_epoch] if r_ffp.history else {}
     if log and "copy_neg_psnr" in best:
         log(f"ffp kept epoch {r_ffp.best_epoch + 1}: validation PSNR {-best['neg_psnr']:.2f} dB, copying the last "
@@ -506,11 +431,11 @@ def train_scene(sources: Sequence[Any], profile: SceneProfile, *, val: Sequence[
     if beats_copy is False:
         why = (f"FFP did not learn: validation PSNR {-best['neg_psnr']:.2f} dB (epoch {r_ffp.best_epoch + 1}) does "
                f"not beat copying the last frame, {-best['copy_neg_psnr']:.2f} dB")
-        not_learned(why, max_steps, require_reference)
-    r_str = train_str(nets, clips, tr_s, va_s, epochs_str, batch, lr, rng=rng, hflip=hflip, max_steps=max_steps,
-                      progress=progress, log=log, crop=crop)
+        not_learned(why, o.max_steps, require_reference)
+    r_str = train_str(nets, clips, tr_s, va_s, epochs_str, o.batch_size, o.lr, rng=rng, hflip=hflip,
+                      max_steps=o.max_steps, progress=o.progress, log=log, crop=crop)
     config = scene_config(profile, flow, depth, size, rate, residual)
-    config["deviations"] = [d for d in config["deviations"] if d] + training_deviations(lr, crop, hflip)
+    config["deviations"] = [d for d in config["deviations"] if d] + training_deviations(o.lr, crop, hflip)
     nets.eval()
     scorer = SceneScorer(nets, config, None, flow, depth)
     train_names = [c.name for c in clips if c.name not in val] or [c.name for c in clips]
@@ -522,11 +447,14 @@ def train_scene(sources: Sequence[Any], profile: SceneProfile, *, val: Sequence[
         "frames_train": int(sum(len(c) for c in clips if c.name not in val)),
         "frames_val": int(sum(len(c) for c in clips if c.name in val)),
         "samples": {"ffp_train": len(tr_f), "ffp_val": len(va_f), "str_train": len(tr_s), "str_val": len(va_s)},
-        "epochs": {"ffp": epochs_ffp, "str": epochs_str}, "beats_copy": beats_copy, "batch": batch, "lr": lr, "seed": seed, "hflip": hflip, "crop": crop,
+        "epochs": {"ffp": o.epochs, "str": epochs_str}, "beats_copy": beats_copy, "batch": o.batch_size, "lr": o.lr,
+        "seed": o.seed, "hflip": hflip, "crop": crop,
         "ffp": _history(r_ffp),
         "str": _history(r_str),
-        "max_steps": max_steps,
+        "max_steps": o.max_steps,
         "train_seconds": round(time.time() - t0, 1),
-        **(meta or {}),
+        **(o.meta or {}),
     }
-    return Checkpoint("scene", config, {k: v.detach().clone() for k, v in nets.state_dict().items()}, calibration, info)
+    state = {k: v.detach().clone() for k, v in nets.state_dict().items()}
+    hist = {"ffp": r_ffp.history, "str": r_str.history, "train_clips": train_names, "val_clips": list(val)}
+    return Checkpoint("scene", config, state, calibration, info), hist
