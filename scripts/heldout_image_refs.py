@@ -53,7 +53,8 @@ def eval_anopred(path, clip) -> dict:
 
 
 def eval_conv_ae(path, clip) -> dict:
-    from xen_core.baselines.common import load_sources, mean_frame, resize_rgb
+    from xen_core.baselines.common import resize_rgb
+    from xen_core.baselines.image_training import load_sources, mean_frame
     from xen_core.baselines.conv_ae import ConvAEScorer
     from xen_core.checkpoint import resolve_checkpoint
     from xen_core.inputs.video import iter_frames, parse_source
@@ -75,7 +76,8 @@ def eval_conv_ae(path, clip) -> dict:
 def eval_scene(path, clip, runtime: str = "torch") -> dict:
     from xen_core.experts.scene.losses import neg_psnr as t_neg_psnr, str_loss
     from xen_core.experts.scene.scorer import SceneScorer, flow_tensor, image_tensor
-    from xen_core.experts.scene.train import calibration_scores, extract_clip
+    from xen_core.experts.scene.clips import extract_clip
+    from xen_core.experts.scene.train import calibration_scores
     from xen_core.inputs.video import iter_frames
 
     sc = SceneScorer.from_checkpoint(path, runtime=runtime, threads=1)

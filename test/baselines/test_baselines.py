@@ -14,12 +14,13 @@ from xen_core.experts import BASELINE_COLUMNS as BASELINES
 from xen_core.baselines import AnoPredScorer, ConvAEScorer, FOLEnsembleScorer, FOLScorer, describe
 from xen_core.baselines.anopred import AnoPredConfig, UNet
 from xen_core.baselines.conv_ae import ConvAE, ConvAEConfig
-from xen_core.baselines.common import ClipFrames, sample_indices
+from xen_core.baselines.image_training import ClipFrames, sample_indices
 from xen_core.baselines.fol import model_from_config, train_fol
 from xen_core.baselines.fol_ensemble import build_fol_ensemble, fuse_maps, object_map
 from xen_core.baselines.train import train_image_baseline, train_steps
 from xen_core.checkpoint import Checkpoint
 from xen_core.errors import XenError
+from xen_core.train_options import TrainOptions
 
 torch.set_num_threads(1)
 
@@ -91,7 +92,7 @@ def fol_ck(tmp_path_factory):
     frames, boxes = scene(30)
     write_folder(d / "clip", frames)
     tracks = {"clip": TrackClip("clip", boxes, (W, H), 10.0)}
-    ck, hist = train_fol(tracks, {"clip": d / "clip"}, "edge", ("box", "flow"), epochs=12, max_steps=12,
+    ck, hist = train_fol(tracks, "edge", inputs=("box", "flow"), frames={"clip": d / "clip"}, epochs=12, max_steps=12,
                          val_fraction=0.0, sources={"clip": parse_source(d / "clip", 10.0)}, progress=False)
     return ck, hist, d
 
@@ -138,8 +139,9 @@ def test_fol_few_steps_loss_falls_and_calibrates(fol_ck):
 def test_train_image_baseline_keeps_best_and_calibrates():
     frames, _ = scene(30)
     clips = [clipframes(frames[:18], "a"), clipframes(frames[18:], "b")]
-    ck, hist = train_image_baseline("conv_ae", [], CAE, epochs=2, batch=2, lr=1e-3, max_steps=4, clips=clips,
-                                    require_reference=False, progress=False)
+    ck, hist = train_image_baseline("conv_ae", [], CAE, TrainOptions(epochs=2, batch_size=2, lr=1e-3, max_steps=4,
+                                                                     progress=False), clips=clips,
+                                    require_reference=False)
     assert hist["train_clips"] == ["a"] and hist["val_clips"] == ["b"]  # default: the last clip validates
     assert ck.meta["validation_loss"] == pytest.approx(min(hist["val_loss"]))
     cal = ck.calibration["conv_ae"]
@@ -434,8 +436,9 @@ def test_baseline_imports_flow_one_way_without_local_imports():
     import xen_core
 
     root = Path(xen_core.__file__).parent / "baselines"
-    parts = ("common", "conv_ae", "anopred", "fol", "fol_ensemble")
-    allowed = {"common": set(), "conv_ae": {"common"}, "anopred": {"common"}, "fol": {"common"},
+    parts = ("common", "image_training", "conv_ae", "anopred", "fol", "fol_ensemble")
+    allowed = {"common": set(), "image_training": {"common"}, "conv_ae": {"common", "image_training"},
+               "anopred": {"common", "image_training"}, "fol": {"common"},
                "fol_ensemble": {"common", "anopred", "fol"}}
     seen = set()
     for path in sorted(root.rglob("*.py")):
@@ -472,7 +475,7 @@ def test_residual_anopred_beats_copying_the_last_frame_on_a_fixture():
     frames, _ = scene(40, seed=1)
     val, _ = scene(20, seed=2, speed=2.0)
     torch.manual_seed(0)
-    ck, hist = train_image_baseline("anopred", [], APR, epochs=4, batch=4, lr=3e-3, clips=[
+    ck, hist = train_image_baseline("anopred", [], APR, epochs=4, batch_size=4, lr=3e-3, clips=[
         clipframes(frames[:20], "a"), clipframes(frames[20:], "b"), clipframes(val, "v")], progress=False)
     m = ck.meta  # train_image raises when the validation loss does not beat the copy
     assert m["validation_loss"] < m["validation_reference_loss"]

@@ -92,7 +92,7 @@ def test_box_trainer_flags_are_train_options():
     """``xen train interaction|behavior`` flags become the trainers' one TrainOptions (with the meta)."""
     from xen_core.cli import build_parser
     from xen_core.cli.options import box_train_options
-    from xen_core.training import TrainOptions
+    from xen_core.train_options import TrainOptions
 
     for expert, epochs in (("interaction", 10), ("behavior", 5)):
         args = build_parser().parse_args(["train", expert, "--tracks", "a.csv", "-o", "x.pt", "--max-steps", "7",

@@ -172,8 +172,8 @@ def test_training_loss_falls_and_checkpoint_roundtrip(tmp_path):
 
 def test_train_options_object_equals_keywords_and_defaults():
     """TrainOptions is the trainers' one option set: an options object trains exactly as the same keywords."""
-    from xen_core.experts.interaction.train import BATCH_SIZE, LEARNING_RATE, train_interaction
-    from xen_core.training import TrainOptions
+    from xen_core.experts.interaction.train import train_interaction
+    from xen_core.train_options import INTERACTION_DEFAULTS, TrainOptions
 
     torch.set_num_threads(1)
     clips = {f"c{k}": synthetic_clip(f"c{k}", n_frames=40, n_tracks=6, seed=k) for k in range(3)}
@@ -185,9 +185,9 @@ def test_train_options_object_equals_keywords_and_defaults():
     assert ha["train_loss"] == hb["train_loss"] and len(ha["train_loss"]) == 4
     assert (a.meta["batch_size"], a.meta["lr"], a.meta["seed"], a.meta["x"]) == (16, 2e-3, 3, 1)
     # keywords win over the object; fields left None get the trainer's defaults
-    opts = TrainOptions.resolve(TrainOptions(lr=1.0, seed=5), {"lr": 0.5}, epochs=10, batch_size=BATCH_SIZE,
-                                lr=LEARNING_RATE)
-    assert (opts.lr, opts.seed, opts.epochs, opts.batch_size) == (0.5, 5, 10, BATCH_SIZE)
+    opts = TrainOptions.resolve(TrainOptions(lr=1.0, seed=5), {"lr": 0.5}, INTERACTION_DEFAULTS)
+    assert (opts.lr, opts.seed, opts.epochs, opts.batch_size) == (0.5, 5, 10, 64)  # Table 8's batch
+    assert TrainOptions.resolve(None, {}, INTERACTION_DEFAULTS).lr == 2e-4  # Table 8
     with pytest.raises(TypeError, match=r"unknown training option\(s\) epoch \(known: epochs"):
         train_interaction(clips, cfg, epoch=1)
 

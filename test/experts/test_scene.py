@@ -29,9 +29,9 @@ from xen_core.experts.scene.losses import (
 )
 from xen_core.complexity import count_macs, count_params
 from xen_core.experts.scene.model import OFP, SceneNets, SceneProfile, backward_warp
+from xen_core.experts.scene.clips import extract_clip
 from xen_core.experts.scene.train import (
     calibration_scores,
-    extract_clip,
     ffp_indices,
     scene_config,
     str_indices,
@@ -40,6 +40,7 @@ from xen_core.experts.scene.train import (
     train_str,
 )
 from xen_core.experts.scene.scorer import SceneFeatures, flow_tensor
+from xen_core.train_options import TrainOptions
 
 torch.set_num_threads(2)
 TINY = SceneProfile("tiny", (4, 8), 4, (4, 2), "ultrafast")
@@ -290,9 +291,12 @@ def _write_folder(d: Path, frames, start=1):
 def test_train_checkpoint_score_roundtrip(tmp_path, rng):
     a = _write_folder(tmp_path / "clipA", _scene_frames(rng, 12, speed=(2.0, 0.5)))
     b = _write_folder(tmp_path / "clipB", _scene_frames(rng, 10, speed=(1.0, 1.0)), start=101)
-    ckpt = train_scene([f"{a}@10", f"{b}@10"], TINY, epochs_ffp=1, epochs_str=1, size=SIZE,
-                       flow=DISFlow("ultrafast"), progress=False, log=None, require_reference=False)
+    ckpt, hist = train_scene([f"{a}@10", f"{b}@10"], TINY, TrainOptions(epochs=1, progress=False), epochs_str=1,
+                             size=SIZE, flow=DISFlow("ultrafast"), log=None, require_reference=False)
     assert ckpt.meta["clips"]["clipB"]["role"] == "validation"
+    assert hist["train_clips"] == ["clipA"] and hist["val_clips"] == ["clipB"]
+    assert len(hist["ffp"]) == len(hist["str"]) == 1 and ckpt.meta["ffp"]["val_loss"] == [hist["ffp"][0]["loss"]]
+    assert (ckpt.meta["batch"], ckpt.meta["lr"], ckpt.meta["epochs"]) == (4, 2e-4, {"ffp": 1, "str": 1})  # Table 8
     cal = ckpt.calibration
     assert cal["ffp"].support == "real" and cal["str"].support == "positive"
     assert cal["ffp"].n == 12 - 4 and cal["str"].n == 12 - 3  # training clip only, its scored frames
@@ -363,7 +367,7 @@ def test_random_crop_takes_one_window_of_every_tensor(rng):
 
 
 def test_feature_cache_is_reused_and_keyed(tmp_path, rng):
-    from xen_core.experts.scene.train import load_clip
+    from xen_core.experts.scene.clips import load_clip
     from xen_core.inputs.video import parse_source
 
     folder = _write_folder(tmp_path / "clipC", _scene_frames(rng, 6))
@@ -501,8 +505,8 @@ def test_trained_ffp_beats_copying_the_last_frame_on_a_fixture(tmp_path, rng):
     b = _write_folder(tmp_path / "trainB", _scene_frames(rng, 14, speed=(-1.5, 1.0)), start=101)
     v = _write_folder(tmp_path / "val", _scene_frames(rng, 12, speed=(1.0, -1.0)), start=201)
     torch.manual_seed(0)
-    ckpt = train_scene([f"{a}@10", f"{b}@10", f"{v}@10"], TINY, epochs_ffp=3, epochs_str=1, size=SIZE,
-                       flow=DISFlow("ultrafast"), progress=False, log=None)  # raises if it does not beat the copy
+    ckpt, _ = train_scene([f"{a}@10", f"{b}@10", f"{v}@10"], TINY, epochs=3, epochs_str=1, size=SIZE,
+                          flow=DISFlow("ultrafast"), progress=False, log=None)  # raises if it does not beat the copy
     best = ckpt.meta["ffp"]["val_terms"]
     assert best["neg_psnr"] < best["copy_neg_psnr"]
     # and streamed by the scorer on a clip it never saw
@@ -523,12 +527,12 @@ def test_training_fails_loudly_when_ffp_does_not_beat_the_copy(tmp_path, rng):
     a = _write_folder(tmp_path / "clipA", _scene_frames(rng, 10, speed=(2.0, 0.5)))
     b = _write_folder(tmp_path / "clipB", _scene_frames(rng, 10, speed=(1.0, 1.0)), start=101)
     with pytest.raises(XenError, match="FFP did not learn"):  # the paper's tanh output, 1 step: far from the copy
-        train_scene([f"{a}@10", f"{b}@10"], TINY, epochs_ffp=1, epochs_str=1, size=SIZE, max_steps=1,
+        train_scene([f"{a}@10", f"{b}@10"], TINY, epochs=1, epochs_str=1, size=SIZE, max_steps=1,
                     flow=DISFlow("ultrafast"), progress=False, log=None, residual=False, require_reference=True)
     # a --max-steps smoke run warns instead, and records it
     with pytest.warns(UserWarning, match="FFP did not learn.*smoke run"):
-        ck = train_scene([f"{a}@10", f"{b}@10"], TINY, epochs_ffp=1, epochs_str=1, size=SIZE, max_steps=1,
-                         flow=DISFlow("ultrafast"), progress=False, log=None, residual=False)
+        ck, _ = train_scene([f"{a}@10", f"{b}@10"], TINY, epochs=1, epochs_str=1, size=SIZE, max_steps=1,
+                            flow=DISFlow("ultrafast"), progress=False, log=None, residual=False)
     assert ck.meta["beats_copy"] is False
 
 
