@@ -28,6 +28,21 @@ DATA_NOTE = ("Train on normal driving only, e.g. ../shared/data/normal_driving/*
 
 
 # ----------------------------------------------------------------------------------------------- train
+def _add_options(p: argparse.ArgumentParser, defaults: TrainOptions, source: str = "",
+                 val_fraction: bool = False) -> None:
+    """The :class:`~xen_core.train_options.TrainOptions` flags of a baseline trainer, with its ``defaults``:
+    ``--epochs``, ``--batch``, ``--lr`` (``source`` ends their help), ``--val-fraction`` when it reads one,
+    ``--max-steps``, ``--seed``."""
+    p.add_argument("--epochs", type=int, default=defaults.epochs, help="epochs")
+    p.add_argument("--batch", type=int, default=defaults.batch_size, help="batch size" + source)
+    p.add_argument("--lr", type=float, default=defaults.lr, help="Adam learning rate" + source)
+    if val_fraction:
+        p.add_argument("--val-fraction", type=float, default=defaults.val_fraction,
+                       help="fraction of clips held out for validation")
+    p.add_argument("--max-steps", type=int, default=defaults.max_steps, help="cap the optimiser steps (smoke runs)")
+    p.add_argument("--seed", type=int, default=defaults.seed, help="random seed")
+
+
 def _add_image_train(sub, name: str, what: str, extra: str) -> None:
     p = add_command(
         sub, name, help=f"train the {what} baseline on normal frames",
@@ -45,12 +60,7 @@ def _add_image_train(sub, name: str, what: str, extra: str) -> None:
     p.add_argument("-o", "--output", required=True, type=Path, metavar="CHECKPOINT", help="checkpoint to write")
     p.add_argument("--val", nargs="*", default=None, metavar="CLIP",
                    help="clip names held out for validation; default: the last source")
-    p.add_argument("--epochs", type=int, default=IMAGE_DEFAULTS.epochs, help="epochs")
-    p.add_argument("--batch", type=int, default=IMAGE_DEFAULTS.batch_size, help="batch size")
-    p.add_argument("--lr", type=float, default=IMAGE_DEFAULTS.lr, help="Adam learning rate")
-    p.add_argument("--max-steps", type=int, default=IMAGE_DEFAULTS.max_steps,
-                   help="cap the optimiser steps (smoke runs)")
-    p.add_argument("--seed", type=int, default=IMAGE_DEFAULTS.seed, help="random seed")
+    _add_options(p, IMAGE_DEFAULTS)
     p.add_argument("--no-hflip", action="store_true", help="no horizontal-flip augmentation")
     add_train_tail(p)
     if name == "anopred":
@@ -125,13 +135,7 @@ def _add_fol_train(sub) -> None:
     p.add_argument("--profile", choices=["edge", "paper"], default="edge",
                    help="edge: GRU/FC width 256 (shipped); paper: 512 (behavior expert sizes)")
     p.add_argument("-o", "--output", required=True, type=Path, metavar="CHECKPOINT", help="checkpoint to write")
-    p.add_argument("--epochs", type=int, default=FOL_DEFAULTS.epochs, help="epochs")
-    p.add_argument("--batch", type=int, default=FOL_DEFAULTS.batch_size, help="batch size (Table 8, behavior expert)")
-    p.add_argument("--lr", type=float, default=FOL_DEFAULTS.lr, help="Adam learning rate (Table 8, behavior expert)")
-    p.add_argument("--val-fraction", type=float, default=FOL_DEFAULTS.val_fraction,
-                   help="fraction of clips held out for validation")
-    p.add_argument("--max-steps", type=int, default=FOL_DEFAULTS.max_steps, help="cap the optimiser steps (smoke runs)")
-    p.add_argument("--seed", type=int, default=FOL_DEFAULTS.seed, help="random seed")
+    _add_options(p, FOL_DEFAULTS, " (Table 8, behavior expert)", val_fraction=True)
     add_train_tail(p)
     p.set_defaults(func=run_train_fol)
 
