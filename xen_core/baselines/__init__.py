@@ -3,7 +3,7 @@
 One sub-package each (``conv_ae/``, ``anopred/``, ``fol/``, ``fol_ensemble/``: ``model.py``,
 ``scorer.py``, ``train.py``); the shared pieces are :mod:`~xen_core.baselines.frames` (input helpers),
 :mod:`~xen_core.baselines.scorer` (the scorer bases, scoring a clip), :mod:`~xen_core.baselines.profile`
-(Table 7 rows) and :mod:`~xen_core.baselines.common` (image training). Imports flow one way:
+(Table 7 rows) and :mod:`~xen_core.baselines.image_training` (image training). Imports flow one way:
 ``fol_ensemble`` -> ``anopred``, ``fol``; ``fol`` -> ``experts.behavior``; all -> the shared pieces. Each is a
 streaming scorer (``reset()`` / ``update(frame) -> {column: score or None}``) with a checkpoint of its own
 and a calibration of its column (:data:`xen_core.experts.BASELINE_COLUMNS`), so that ``xen evaluate`` can score them

@@ -1,42 +1,36 @@
-r"""Image training of the baselines (Conv-AE, AnoPred): clips at the model rate, the task, the loop.
+r"""Image-baseline training (Conv-AE, AnoPred): clips at the model rate and resolution, samples, and the trainer.
 
-Every source (frame folder or video, ``PATH[@FPS][:FIRST-LAST]``)
-is read at the model rate with :func:`xen_core.inputs.video.iter_frames` and downscaled once to the
-model resolution (area interpolation, as the scorers do); an :class:`ImageTask` says how a model
-turns a window of frames into a batch and a loss, and :func:`train_image` trains it through the one
-loop :func:`xen_core.training.fit` (Adam without weight decay, Sec. 6), keeps the epoch with the
-lowest validation loss and calibrates the streaming scorer on the training clips.
-
-Imports flow one way: this module imports no baseline; ``conv_ae`` and ``anopred`` import it.
+Every source (frame folder or video, ``PATH[@FPS][:FIRST-LAST]``) is read at the model rate with
+:func:`xen_core.inputs.video.iter_frames` and downscaled once to the model resolution (area interpolation,
+as the scorers do); an :class:`ImageTask` says how a model turns a window of frames into a batch and a
+loss, and :func:`train_image` trains it through the one loop :func:`xen_core.training.fit` (Adam without
+weight decay, Sec. 6), keeps the epoch with the lowest validation loss and calibrates the streaming
+scorer on the training clips. Its options are :class:`~xen_core.train_options.TrainOptions`, defaults
+:data:`~xen_core.train_options.IMAGE_DEFAULTS`.
 """
 from __future__ import annotations
 
 import math
 import time
 from dataclasses import dataclass
-from typing import Callable, Sequence
+from typing import Any, Callable, Sequence
 
 import numpy as np
 import torch
 from tqdm import tqdm
 
-from xen_core.experts import DEFAULT_SUPPORT
-
 from xen_core import MODEL_RATE_HZ
 from xen_core.baselines.frames import resize_rgb, to_tensor01
 from xen_core.checkpoint import Checkpoint
 from xen_core.errors import XenError
+from xen_core.experts import DEFAULT_SUPPORT
 from xen_core.inputs.video import iter_frames
 from xen_core.scores.calibration import calibrate_clips
 from xen_core.scores.io import ClipScores
+from xen_core.train_options import IMAGE_DEFAULTS, TrainOptions
 from xen_core.training import fit, not_learned
 
-#: Image baselines: batch 4 and lr 2e-4 by default (Table 8's FFP values; AnoPred's original lr too).
-BATCH_SIZE = 4
-LEARNING_RATE = 2e-4
 
-
-# ------------------------------------------------------------------------------------------ image training
 @dataclass
 class ClipFrames:
     """One clip at the model rate and resolution: input frame ``numbers`` and ``images`` (N, H, W, 3) uint8."""
@@ -186,7 +180,8 @@ def mean_frame(clips: Sequence[ClipFrames]) -> torch.Tensor:
 
 
 def train_steps(task: ImageTask, model: torch.nn.Module, config, clips: Sequence[ClipFrames], items, steps: int,
-                batch: int = BATCH_SIZE, lr: float = LEARNING_RATE, seed: int = 0, hflip: bool = True) -> list[float]:
+                batch: int = IMAGE_DEFAULTS.batch_size, lr: float = IMAGE_DEFAULTS.lr, seed: int = 0,
+                hflip: bool = True) -> list[float]:
     """``steps`` random batches through :func:`~xen_core.training.fit` (tests, smoke runs): every step's loss."""
     rng = np.random.default_rng(seed)
     losses: list[float] = []
@@ -211,19 +206,14 @@ def train_image(
     task: ImageTask,
     sources: Sequence,
     config,
-    val: Sequence[str] | None = None,
-    epochs: int = 10,
-    batch: int = BATCH_SIZE,
-    lr: float = LEARNING_RATE,
-    max_steps: int | None = None,
-    seed: int = 0,
-    rate: float = MODEL_RATE_HZ,
+    options: TrainOptions | None = None,
+    *,
+    val_clips: Sequence[str] | None = None,
     hflip: bool = True,
-    progress: bool = True,
     log: Callable[[str], None] | None = None,
-    meta: dict | None = None,
     clips: list[ClipFrames] | None = None,
     require_reference: bool | None = None,
+    **train_options: Any,
 ) -> tuple[Checkpoint, dict]:
     """Train an image baseline on normal sources through :func:`~xen_core.training.fit` and calibrate it.
 
@@ -231,12 +221,13 @@ def train_image(
         task: The baseline (:data:`xen_core.baselines.conv_ae.train.TASK`, ...).
         sources: :class:`~xen_core.inputs.video.Source` list (ignored when ``clips`` is given).
         config: The model config (a profile, possibly with ``size`` changed).
-        val: Clip names held out for validation (default: the last source).
-        epochs, batch, lr, max_steps, seed: optimisation (``max_steps`` caps the total steps).
-        rate: Model rate in Hz.
+        options: :class:`~xen_core.train_options.TrainOptions` (defaults:
+            :data:`~xen_core.train_options.IMAGE_DEFAULTS`, 10 epochs, batch 4, lr 2e-4, the model rate
+            :data:`xen_core.MODEL_RATE_HZ`; ``max_steps`` caps the total steps); ``train_options``: the same
+            fields as keywords, which win.
+        val_clips: Clip names held out for validation (default: the last source).
         hflip: Random horizontal flips of the whole sample (the only augmentation).
-        progress, log: tqdm bars and a line logger.
-        meta: Extra checkpoint meta (command, data, licence).
+        log: A line logger.
         clips: Already loaded clips (tests).
         require_reference: Raise :class:`XenError` when the kept epoch's validation loss does not beat the
             task's trivial reference on the validation clips (a model that did not learn is not written).
@@ -248,14 +239,16 @@ def train_image(
         validation loss and the calibration of its column on the training clips (streamed by the
         scorer, the same code path as ``xen score``).
     """
-    if epochs < 1 or batch < 1 or not lr > 0:
+    o = TrainOptions.resolve(options, train_options, IMAGE_DEFAULTS)
+    batch, lr, rate = o.batch_size, o.lr, o.model_rate_hz
+    if o.epochs < 1 or batch < 1 or not lr > 0:
         raise XenError("epochs and batch must be >= 1 and lr > 0")
-    torch.manual_seed(seed)
-    rng = np.random.default_rng(seed)
+    torch.manual_seed(o.seed)
+    rng = np.random.default_rng(o.seed)
     model, first = task.build(config), task.first(config)
     if clips is None:
-        clips = load_sources(sources, tuple(config.size), rate, progress)
-    train, valc = split_val(clips, val, first)
+        clips = load_sources(sources, tuple(config.size), rate, o.progress)
+    train, valc = split_val(clips, val_clips, first)
     tr_items, va_items = sample_indices(train, first), sample_indices(valc, first)
     if not tr_items:
         raise XenError(f"{task.kind}: no training sample; every clip needs at least {first + 1} frames at the "
@@ -290,14 +283,15 @@ def train_image(
                                                          if "score_reference" in rec else "")
             log(f"{task.kind} epoch {ep + 1}: train {rec['train_loss']:.5f}, val {rec['loss']:.5f}{ref}")
 
-    res = fit(model, loss_fn, batches, validate, epochs=epochs, lr=lr, steps_per_epoch=math.ceil(len(tr_items) / batch),
-              max_steps=max_steps, desc=f"train {task.kind}", progress=progress, on_epoch=on_epoch)
+    res = fit(model, loss_fn, batches, validate, epochs=o.epochs, lr=lr,
+              steps_per_epoch=math.ceil(len(tr_items) / batch), max_steps=o.max_steps, desc=f"train {task.kind}",
+              progress=o.progress, on_epoch=on_epoch)
     best = res.history[res.best_epoch] if res.history else {}
     beats = res.best_val < best["reference"] if best.get("reference") is not None else None
     if beats is False:
         why = (f"{task.kind} did not learn: its best validation loss {res.best_val:.5f} (epoch {res.best_epoch + 1}) "
                f"does not beat the trivial reference, {task.reference_kind}, {best['reference']:.5f}")
-        not_learned(why, max_steps, require_reference)
+        not_learned(why, o.max_steps, require_reference)
     t0 = time.time()
     scores = stream_scores(task.scorer(model), train)
     cal = calibrate_clips(scores, support=DEFAULT_SUPPORT, fs=rate, experts=[task.kind])
@@ -307,16 +301,16 @@ def train_image(
          "beats_reference": beats, "validation_score": best.get("score"), "validation_reference_score": best.get("score_reference"),
          "val_score_per_epoch": [h.get("score") for h in res.history],
          "best_epoch": res.best_epoch + 1, "epochs": len(res.history), "steps": res.steps, "batch_size": batch,
-         "lr": lr, "optimizer": "Adam (no weight decay)", "trainer": "xen_core.training.fit", "seed": seed,
+         "lr": lr, "optimizer": "Adam (no weight decay)", "trainer": "xen_core.training.fit", "seed": o.seed,
          "rate_hz": rate, "hflip": hflip, "train_clips": hist["train_clips"], "val_clips": hist["val_clips"],
          "frames_train": int(sum(len(c) for c in train)), "frames_val": int(sum(len(c) for c in valc)),
          "train_loss_first10": float(np.mean(hist["train_loss"][:10])),
          "train_loss_last10": float(np.mean(hist["train_loss"][-10:])), "val_loss_per_epoch": hist["val_loss"],
-         "train_seconds": res.seconds, "calibration_seconds": time.time() - t0, **(meta or {})}
+         "train_seconds": res.seconds, "calibration_seconds": time.time() - t0, **(o.meta or {})}
     cfg = config.to_dict()
     devs = list(task.deviations(config))
-    if not math.isclose(lr, LEARNING_RATE):
-        devs.append(f"D-lr: Adam lr {lr:g} instead of {LEARNING_RATE:g}")
+    if not math.isclose(lr, IMAGE_DEFAULTS.lr):
+        devs.append(f"D-lr: Adam lr {lr:g} instead of {IMAGE_DEFAULTS.lr:g}")
     if devs:
         cfg["deviations"] = list(devs)
     return Checkpoint(task.kind, cfg, model.state_dict(), cal, m), hist
