@@ -1,5 +1,5 @@
 """The constants every layer may read (the model rate, the KDE supports), and one (de)serialiser for the model
-configs that travel inside checkpoints.
+configs that travel inside checkpoints, with the one reader of keys that older files wrote under another name.
 
 Every model config is a dataclass that inherits :class:`ModelConfig`. ``to_dict`` gives plain JSON types
 (tuples become lists, nested configs become dicts); ``from_dict`` turns them back, ignoring keys the
@@ -23,6 +23,36 @@ SUPPORTS = ("real", "positive", "nonnegative")
 BUDGET_PER_HOUR = 10.0
 #: Candidate low-pass cut-offs of int / beh (Hz) that the camera benchmark chooses from: the paper's 0.2 Hz to 2 Hz.
 CUTOFFS_HZ = (0.2, 0.5, 1.0, 2.0)
+
+
+#: Keys that older checkpoints, calibration files and messages wrote under another name: ``{part: {old: new}}``,
+#: where ``part`` names the dict that holds them (``config``, ``meta``, ``calibration``, ``calibration.lowpass``,
+#: ...). :func:`current_keys` is the one place that reads them; writers write the new names only.
+RENAMED_KEYS: dict[str, dict[str, str]] = {}
+
+
+def current_keys(d: Mapping[str, Any], part: str) -> dict[str, Any]:
+    """``d`` with every old key of ``RENAMED_KEYS[part]`` under its current name.
+
+    A key present under both names keeps the current one's value. Other keys and the order of the rest are
+    kept; ``d`` itself is not changed.
+
+    Args:
+        d: A dict read from a file or a message.
+        part: Which dict it is (a key of :data:`RENAMED_KEYS`; an unknown part has no renamed keys).
+
+    Returns:
+        A new dict with the current key names.
+    """
+    renames = RENAMED_KEYS.get(part, {})
+    out: dict[str, Any] = {}
+    for k, v in d.items():
+        new = renames.get(k)
+        if new is None:
+            out[k] = v
+        elif new not in d:
+            out[new] = v
+    return out
 
 
 def _plain(v: Any) -> Any:
