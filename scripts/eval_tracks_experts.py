@@ -198,7 +198,7 @@ def main(argv=None) -> int:
                     r[0].boxes = {f: b for f, b in r[0].boxes.items() if f <= r[1][-1]}
                     injected[kind].append(r)
 
-    experts = {}
+    columns = {}
     do_int, do_beh = args.only in (None, "int"), args.only in (None, "beh")
     int_s = InteractionScorer.from_checkpoint(args.interaction) if do_int else None
     beh_s = BehaviorScorer.from_checkpoint(args.behavior) if do_beh else None
@@ -217,14 +217,14 @@ def main(argv=None) -> int:
         int_rand = InteractionScorer(GRUAE(int_s.config), int_s.calibration)
         res_int = {"normal": run_int(int_s, clips), **{k: run_int(int_s, v) for k, v in variants.items()}}
         res_int_r = {"normal": run_int(int_rand, clips), **{k: run_int(int_rand, v) for k, v in variants.items()}}
-        experts["int"] = (int_s.calibration["int"], {"trained": res_int, "untrained": res_int_r}, None)
+        columns["int"] = (int_s.calibration["int"], {"trained": res_int, "untrained": res_int_r}, None)
     if do_beh:
         # an untrained model with the velocity prior is constant-velocity extrapolation (zero last layer)
         torch.manual_seed(0)
         beh_rand = BehaviorScorer(BehaviorModel(copy.deepcopy(beh_s.config)), beh_s.calibration)
         res_beh = {"normal": run_beh(beh_s, clips), **{k: run_beh(beh_s, v) for k, v in variants.items()}}
         res_beh_r = {"normal": run_beh(beh_rand, clips), **{k: run_beh(beh_rand, v) for k, v in variants.items()}}
-        experts["beh"] = (beh_s.calibration["beh"], {"trained": {k: v["scaled"] for k, v in res_beh.items()},
+        columns["beh"] = (beh_s.calibration["beh"], {"trained": {k: v["scaled"] for k, v in res_beh.items()},
                                                      "untrained": {k: v["scaled"] for k, v in res_beh_r.items()},
                                                      "trained_unscaled": {k: v["unscaled"] for k, v in res_beh.items()}},
                           cal_unscaled)
@@ -232,12 +232,12 @@ def main(argv=None) -> int:
     cal0 = (int_s or beh_s).calibration  # the fusion's low-pass settings (every fused checkpoint carries the same)
 
     def lp(x):
-        return smooth_clip(x, cal0.fs, cal0.lowpass_cutoff, cal0.lowpass_order, cal0.lowpass_start)
+        return smooth_clip(x, cal0.fs, cal0.cutoff_hz, cal0.lowpass_order, cal0.lowpass_start)
 
     report: dict = {"held_out": sorted(clips), "n_frames": {k: int(len(v.frame_range())) for k, v in clips.items()},
                     "variants": {k: len(v) for k, v in injected.items()}, "false_alarms": {}, "auc": {},
                     "command": " ".join(["python", *sys.argv]), "swerve_amplitude_widths": args.swerve_amplitude}
-    for ex, (cal, runs, _) in experts.items():
+    for ex, (cal, runs, _) in columns.items():
         normal = runs["trained"]["normal"]
         raw = np.concatenate(list(normal.values()))
         smooth = np.concatenate([lp(v) for v in normal.values()])
@@ -267,7 +267,7 @@ def main(argv=None) -> int:
         from xen_core.scores.calibration import Calibration
 
         cu = Calibration.from_dict(cal_unscaled)["beh"]
-        normal = experts["beh"][1]["trained_unscaled"]["normal"]
+        normal = columns["beh"][1]["trained_unscaled"]["normal"]
         smooth = np.concatenate([lp(v) for v in normal.values()])
         raw = np.concatenate(list(normal.values()))
         ok = np.isfinite(raw)

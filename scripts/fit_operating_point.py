@@ -71,17 +71,17 @@ def main(argv=None) -> int:
     if not clips:
         raise SystemExit("error: the fused experts share no calibration clip")
     thresholds, frames = {}, {}
-    for v, experts in VARIANTS.items():
-        fusion = XenFusion(cal, experts, args.start)
+    for v, columns in VARIANTS.items():
+        fusion = XenFusion(cal, columns, args.start)
         tau = fit_fused_threshold(fusion, clips, args.alpha)
-        thresholds[key(experts)] = tau
-        frames[key(experts)] = int(sum(len(c) for c in clips.values()))
-        print(f"Xen-{v}: tau = {tau:.4f} (paper rule {fusion.threshold:.4f}) on {frames[key(experts)]} frames of "
+        thresholds[key(columns)] = tau
+        frames[key(columns)] = int(sum(len(c) for c in clips.values()))
+        print(f"Xen-{v}: tau = {tau:.4f} (paper rule {fusion.threshold:.4f}) on {frames[key(columns)]} frames of "
               f"{len(clips)} clips")
-    experts = sorted({e for ex in VARIANTS.values() for e in ex}, key=lambda e: VARIANTS["SIB"].index(e))
-    op = OperatingPoint(args.alpha, args.start, thresholds, normalization_of(cal, experts),
+    columns = sorted({e for ex in VARIANTS.values() for e in ex}, key=lambda e: VARIANTS["SIB"].index(e))
+    op = OperatingPoint(args.alpha, args.start, thresholds, normalization_of(cal, columns),
                         {"clips": sorted(clips), "frames": frames,
-                         "checkpoints": {e: expert_of_column(e).checkpoint for e in experts},
+                         "checkpoints": {e: expert_of_column(e).checkpoint for e in columns},
                          "command": "python scripts/fit_operating_point.py " + " ".join(argv or sys.argv[1:])})
     op.save(args.output)
     print(f"wrote {args.output}")

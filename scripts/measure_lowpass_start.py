@@ -29,7 +29,7 @@ def measure(clips, column: str, head_s: float = 2.0, fs: float = MODEL_RATE_HZ) 
     n_head = int(round(head_s * fs))
     out = {}
     for start in LOWPASS_STARTS:
-        cal = calibrate_clips(clips, support=DEFAULT_SUPPORT, fs=fs, experts=[column], start=start, lowpass=[column])[column]
+        cal = calibrate_clips(clips, support=DEFAULT_SUPPORT, fs=fs, columns=[column], start=start, lowpass=[column])[column]
         heads, rests = [], []
         for c in clips.values():
             z = cal.normalize(smooth_clip(c.columns[column], fs, start=start))

@@ -81,7 +81,7 @@ def main(argv: list[str] | None = None) -> int:
         raise SystemExit(f"error: the shipped operating point does not apply: {why}")
     name = alarm_row_name()
     row = Row(name, "fused", ALARM_COLUMNS)
-    config = CVConfig(cutoffs=(shipped.lowpass_cutoff,), select_on=name)
+    config = CVConfig(cutoffs_hz=(shipped.cutoff_hz,), select_on=name)
     videos: dict[str, list[str]] = {}
     for c in raw:
         if not labels[c].labels.any():

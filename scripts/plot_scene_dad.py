@@ -42,7 +42,7 @@ def main() -> None:
     t = c.frames
     for ax, key, label in zip(axes, ("ffp", "str"), (r"$s^{ffp} = -$PSNR [dB]", r"$s^{str} = L_{str}$")):
         ax.plot(t, c.columns[key], "o-", ms=3, lw=1.2, label=key)
-        if key in cal.experts:
+        if key in cal.columns:
             th = cal[key].threshold
             ax.axhline(th, color="k", ls="--", lw=0.8, label=r"threshold $\tau$ ($\alpha$=0.95)")
             v = c.columns[key][np.isfinite(c.columns[key])]

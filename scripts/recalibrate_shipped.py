@@ -38,7 +38,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--weights", default=str(WEIGHTS_DIR), help="folder of the checkpoints")
     p.add_argument("--lowpass-start", choices=("zero", "steady"), default=None,
                    help="low-pass start for int/beh (default: keep the checkpoint's)")
-    p.add_argument("--lowpass-cutoff", type=float, default=None,
+    p.add_argument("--cutoff-hz", type=float, default=None,
                    help="low-pass cut-off in Hz for int/beh (default: keep the checkpoint's); every fused checkpoint "
                         "must carry the same low-pass settings")
     p.add_argument("--dry-run", action="store_true", help="print the new calibrations, write nothing")
@@ -63,14 +63,14 @@ def main(argv: list[str] | None = None) -> int:
             scores = scores_from_meta(ck.meta["calibration_scores"])
         else:
             scores = score_calibration_data(ck, data)
-        cal = recalibrate_checkpoint(ck, scores, lowpass_start=args.lowpass_start, lowpass_cutoff=args.lowpass_cutoff)
+        cal = recalibrate_checkpoint(ck, scores, lowpass_start=args.lowpass_start, cutoff_hz=args.cutoff_hz)
         frac = fraction_above(scores, cal)
         old = fraction_above(scores, ck.calibration)
         if args.save_scores:
             cols = list(REGISTRY[name].columns)
             write_scores_csv(Path(args.save_scores) / f"{name}.csv", scores, cols)
-        for col, ec in cal.experts.items():
-            oc = ck.calibration.experts.get(col)
+        for col, ec in cal.columns.items():
+            oc = ck.calibration.columns.get(col)
             print(f"{name}/{col}: n={ec.n} p0={ec.p_zero if ec.p_zero is not None else '-'} "
                   f"mean {oc.mean if oc else float('nan'):.5g} -> {ec.mean:.5g}, "
                   f"std {oc.std if oc else float('nan'):.5g} -> {ec.std:.5g}, "
@@ -81,7 +81,7 @@ def main(argv: list[str] | None = None) -> int:
             continue
         ck.calibration = cal
         ck.meta = {**ck.meta, "calibration_data": data, "calibration_scores": scores_to_meta(scores),
-                   "calibration_frames": {c: e.n for c, e in cal.experts.items()},
+                   "calibration_frames": {c: e.n for c, e in cal.columns.items()},
                    "calibration_fraction_above": frac,
                    "calibration_method": "point mass at 0 + Scott KDE (xen_core.scores.calibration), "
                                          "scripts/recalibrate_shipped.py"}

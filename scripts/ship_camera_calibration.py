@@ -53,7 +53,7 @@ def main(argv: list[str] | None = None) -> int:
     config = CVConfig(budget_per_hour=args.budget)
     rows = default_rows(set.intersection(*(set(s.columns) for s in raw.values())))
     fitted = fit(raw, labels, fps, list(raw), config, rows)
-    print(f"cut-off {fitted.cutoff:g} Hz (training detection per cut-off: {fitted.selection}); "
+    print(f"cut-off {fitted.cutoff_hz:g} Hz (training detection per cut-off: {fitted.selection}); "
           f"{len(fitted.normal_clips)} normal clips")
 
     TRACKS.mkdir(parents=True, exist_ok=True)
@@ -75,7 +75,7 @@ def main(argv: list[str] | None = None) -> int:
             for col in spec.columns:
                 np.testing.assert_allclose(s.columns[col], raw[c].columns[col], rtol=1e-5, atol=1e-7,
                                            err_msg=f"{name} {c} {col}: re-scored tracks differ from the benchmark")
-        new = recalibrate_checkpoint(ck, scores, lowpass_start=config.lowpass_start, lowpass_cutoff=fitted.cutoff)
+        new = recalibrate_checkpoint(ck, scores, lowpass_start=config.lowpass_start, cutoff_hz=fitted.cutoff_hz)
         for col in spec.columns:
             assert np.isclose(new[col].mean, fitted.calibration[col].mean) and \
                 np.isclose(new[col].std, fitted.calibration[col].std), col
@@ -84,7 +84,7 @@ def main(argv: list[str] | None = None) -> int:
                        calibration_frames=int(sum(np.isfinite(s.columns[spec.columns[0]]).sum()
                                                   for s in scores.values())),
                        calibration_fraction_above=fraction_above(scores, new),
-                       calibration_recipe=f"camera benchmark normal clips, front-end tracks; cut-off {fitted.cutoff:g} "
+                       calibration_recipe=f"camera benchmark normal clips, front-end tracks; cut-off {fitted.cutoff_hz:g} "
                                           f"Hz chosen by the crashes detected; python {Path(__file__).name}")
         ck.save(path)
         cal = new if cal is None else cal.merged(new)
@@ -105,7 +105,7 @@ def main(argv: list[str] | None = None) -> int:
         c for r in rows if r.kind == "fused" for c in r.columns))),
         {"rule": f"false-alarm budget: the lowest τ with at most {args.budget:g} alarm onsets per hour on the "
                  "normal clips", "budget_per_hour": args.budget, "clips": fitted.normal_clips,
-         "normal_seconds": hours * 3600, "cutoff_hz": fitted.cutoff,
+         "normal_seconds": hours * 3600, "cutoff_hz": fitted.cutoff_hz,
          "command": f"python scripts/camera_benchmark.py -o OUT && python scripts/{Path(__file__).name} "
                     f"--benchmark OUT --budget {args.budget:g}"})
     op.save(DEFAULT_PATH)

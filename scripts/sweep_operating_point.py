@@ -29,6 +29,7 @@ from fit_operating_point import joined_scores  # noqa: E402
 from xen_core.experts import DEFAULT_SUPPORT
 
 from xen_core.checkpoint import WEIGHTS_DIR, load_checkpoint  # noqa: E402
+from xen_core.config import CUTOFFS_HZ  # noqa: E402
 from xen_core.eval.datasets import load_clips  # noqa: E402
 from xen_core.eval.events import event_metrics  # noqa: E402
 from xen_core.experts import fused_experts  # noqa: E402
@@ -38,11 +39,11 @@ from xen_core.scores.io import read_scores_csv  # noqa: E402
 from xen_core.scores.io import scores_from_meta  # noqa: E402
 
 
-def warmup(fused, labels, experts, fps, first_s=3.0) -> dict[str, float]:
+def warmup(fused, labels, columns, fps, first_s=3.0) -> dict[str, float]:
     """Pooled over the normal clips: mean normalised score over the first ``first_s`` s minus the mean over the
-    rest, per expert (the ramp a zero-state filter or a warm-up bias gives; issue 17 asks for |Δ| <= 0.5σ)."""
+    rest, per column (the ramp a zero-state filter or a warm-up bias gives; issue 17 asks for |Δ| <= 0.5σ)."""
     out = {}
-    for e in experts:
+    for e in columns:
         a, b = [], []
         for c, f in fused.items():
             if labels[c].labels.any():
@@ -61,14 +62,14 @@ def main(argv=None) -> int:
     ap.add_argument("--scores", type=Path, required=True, help="scores.csv of xen evaluate on the evaluation set")
     ap.add_argument("--dataset", type=Path, required=True, help="the evaluation set (clips layout, for the labels)")
     ap.add_argument("--fps", type=float, default=20.0, help="frame rate of the evaluation clips")
-    ap.add_argument("--cutoffs", default="0.2,0.5,1,2", help="low-pass cut-offs in Hz")
+    ap.add_argument("--cutoffs-hz", default=",".join(f"{c:g}" for c in CUTOFFS_HZ), help="low-pass cut-offs in Hz")
     ap.add_argument("--alphas", default="0.95,0.99,0.995,0.999", help="confidence levels of the fused threshold")
     ap.add_argument("--variant", default="SIB")
     ap.add_argument("--start", default="immediate")
     ap.add_argument("--weights", type=Path, default=WEIGHTS_DIR)
     ap.add_argument("-o", "--output", type=Path, default=None, help="Markdown table to write")
     args = ap.parse_args(argv)
-    experts = VARIANTS[args.variant]
+    columns = VARIANTS[args.variant]
     raw = read_scores_csv(args.scores)
     labels = {c.name: c.labels for c in load_clips(args.dataset, args.fps)}
     calib_clips, _ = joined_scores(args.weights)
@@ -77,25 +78,25 @@ def main(argv=None) -> int:
         ck = load_checkpoint(args.weights / spec.checkpoint, spec.name)
         stored[spec.name] = (scores_from_meta(ck.meta["calibration_scores"]), list(spec.columns), ck.calibration)
     rows = ["| cut-off (Hz) | α fused | τ fused | τ paper | crashes detected | normal clips alarmed | "
-            "clip AUC | time to alarm (s) | warm-up Δz, first 3 s - rest (" + ", ".join(experts) + ") |",
+            "clip AUC | time to alarm (s) | warm-up Δz, first 3 s - rest (" + ", ".join(columns) + ") |",
             "|---|---|---|---|---|---|---|---|---|"]
-    for cutoff, alpha in itertools.product([float(c) for c in args.cutoffs.split(",")],
+    for cutoff_hz, alpha in itertools.product([float(c) for c in args.cutoffs_hz.split(",")],
                                            [float(a) for a in args.alphas.split(",")]):
         cal = Calibration()
         for name, (sc, cols, old) in stored.items():
-            cal = cal.merged(calibrate_clips(sc, support=DEFAULT_SUPPORT, alpha=old.alpha, fs=old.fs, experts=cols, cutoff=cutoff,
-                                             order=old.lowpass_order, start=old.lowpass_start,
+            cal = cal.merged(calibrate_clips(sc, support=DEFAULT_SUPPORT, alpha=old.alpha, fs=old.fs, columns=cols,
+                                             cutoff_hz=cutoff_hz, order=old.lowpass_order, start=old.lowpass_start,
                                              lowpass=old.lowpass_columns))
-        paper = XenFusion(cal, experts, args.start)
+        paper = XenFusion(cal, columns, args.start)
         tau = fit_fused_threshold(paper, calib_clips, alpha)
-        fusion = XenFusion(cal, experts, args.start, tau)
+        fusion = XenFusion(cal, columns, args.start, tau)
         fused = {c: fuse_clip(fusion, s, normalized=True) for c, s in raw.items()}
         m = event_metrics(fused, labels, "score", tau, args.fps)
-        w = warmup(fused, labels, experts, args.fps)
+        w = warmup(fused, labels, columns, args.fps)
         tta = m["time_to_alarm_s"]["median"]
-        rows.append(f"| {cutoff:g} | {alpha:g} | {tau:.3f} | {paper.threshold:.3f} | {m['crashes_detected']}/"
+        rows.append(f"| {cutoff_hz:g} | {alpha:g} | {tau:.3f} | {paper.threshold:.3f} | {m['crashes_detected']}/"
                     f"{m['n_crash']} | {m['normal_clips_alarmed']}/{m['n_normal']} | {m['clip_auc']:.3f} | "
-                    f"{'-' if tta is None else f'{tta:.2f}'} | " + ", ".join(f"{w[e]:+.2f}" for e in experts) + " |")
+                    f"{'-' if tta is None else f'{tta:.2f}'} | " + ", ".join(f"{w[e]:+.2f}" for e in columns) + " |")
         print(rows[-1], flush=True)
     text = "\n".join(rows) + "\n"
     if args.output:

@@ -21,14 +21,22 @@ SUPPORTS = ("real", "positive", "nonnegative")
 #: The false-alarm budget that sets an alarm's τ (alarm onsets per hour of normal driving): the camera benchmark
 #: (:mod:`xen_core.eval.crossval`) and the shipped operating point.
 BUDGET_PER_HOUR = 10.0
+#: The low-pass cut-off of int / beh (Hz) of the paper and of the shipped calibrations: the default of every
+#: low-pass (:mod:`xen_core.scores.lowpass`) and calibration (``Calibration.cutoff_hz``).
+LOWPASS_CUTOFF_HZ = 0.2
 #: Candidate low-pass cut-offs of int / beh (Hz) that the camera benchmark chooses from: the paper's 0.2 Hz to 2 Hz.
-CUTOFFS_HZ = (0.2, 0.5, 1.0, 2.0)
+CUTOFFS_HZ = (LOWPASS_CUTOFF_HZ, 0.5, 1.0, 2.0)
 
 
 #: Keys that older checkpoints, calibration files and messages wrote under another name: ``{part: {old: new}}``,
 #: where ``part`` names the dict that holds them (``config``, ``meta``, ``calibration``, ``calibration.lowpass``,
 #: ...). :func:`current_keys` is the one place that reads them; writers write the new names only.
-RENAMED_KEYS: dict[str, dict[str, str]] = {}
+RENAMED_KEYS: dict[str, dict[str, str]] = {
+    # A calibration's score columns (and its low-passed and novelty columns), once written as "experts".
+    "calibration": {"experts": "columns"},
+    "calibration.lowpass": {"experts": "columns"},
+    "calibration.novelty": {"experts": "columns"},
+}
 
 
 def current_keys(d: Mapping[str, Any], part: str) -> dict[str, Any]:

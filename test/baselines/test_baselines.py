@@ -226,7 +226,7 @@ def test_fol_ensemble_builds_and_scores_the_fused_map(fol_ck, anopred_ck):
     ens = build_fol_ensemble(anopred_ck, fck, {"clip": parse_source(d / "clip", 10.0)}, {"clip": boxes},
                              progress=False)
     assert ens.expert == "fol_ensemble" and ens.config["kappa_err"] > 0 and ens.config["kappa_obj"] > 0
-    assert "fol_ensemble" in ens.calibration.experts
+    assert "fol_ensemble" in ens.calibration.columns
     scorer = FOLEnsembleScorer.from_checkpoint_obj(ens)
     ap, fol = AnoPredScorer.from_checkpoint_obj(anopred_ck), FOLScorer.from_checkpoint_obj(fck)
     frames, bx = scene(16, seed=5)
@@ -384,7 +384,7 @@ def test_cli_train_fol_on_box_tracks_without_frames(tmp_path, capsys):
     assert run(base + ["--inputs", "box"]) == 0
     c = load_checkpoint(ck, "fol")
     assert c.config["inputs"] == ["box"] and sorted(c.meta["calibration_clips"]) == ["0000", "a"]
-    assert "fol" in c.calibration.experts
+    assert "fol" in c.calibration.columns
 
 # ------------------------------------------------------------------------------------------ shipped weights
 @pytest.mark.parametrize("kind", list(BASELINES))
@@ -399,7 +399,7 @@ def test_shipped_checkpoint_scores_a_dad_clip(kind, shared_data):
     from xen_core.experts import get
 
     scorer = get(kind).scorer_class().from_checkpoint(None)
-    assert kind in scorer.calibration.experts
+    assert kind in scorer.calibration.columns
     tracks = next(iter(read_tracks(clip / "tracks.csv", "csv", (640, 360), 20.0).values())).boxes
     sc = score_source(scorer, f"{clip}@20:1-40", tracks)
     v = sc.columns[kind]

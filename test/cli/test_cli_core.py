@@ -22,13 +22,13 @@ def test_calibrate_fuse_metrics_classify(example, capsys):
     cal = d / "cal.json"
     assert main(["calibrate", str(paths["normal"]), "-o", str(cal)]) == 0
     c = json.loads(cal.read_text())
-    assert set(c["experts"]) == {"ffp", "str", "int", "beh"}
+    assert set(c["columns"]) == {"ffp", "str", "int", "beh"}
     # int is normalised as its novelty (a difference: real support), as the shipped pipeline does
-    assert c["experts"]["ffp"]["support"] == "real" and c["experts"]["int"]["support"] == "real"
-    assert c["novelty"]["experts"] == ["int", "beh"]
+    assert c["columns"]["ffp"]["support"] == "real" and c["columns"]["int"]["support"] == "real"
+    assert c["novelty"]["columns"] == ["int", "beh"]
 
     fused = d / "fused.csv"
-    assert main(["fuse", str(paths["test"]), "--calibration", str(cal), "--experts", "SIB", "-o", str(fused)]) == 0
+    assert main(["fuse", str(paths["test"]), "--calibration", str(cal), "--columns", "SIB", "-o", str(fused)]) == 0
     out = read_scores_csv(fused, ["score", "threshold", "alarm", "x_ffp", "x_str", "x_int", "x_beh"])
     assert len(out) == 6 and all(len(v) == 100 for v in out.values())
 
@@ -55,7 +55,7 @@ def test_fuse_subset_and_immediate(example):
     main(["calibrate", str(paths["normal"]), "-o", str(cal)])
     for start in ("all", "immediate"):
         f = d / f"s_{start}.csv"
-        assert main(["fuse", str(paths["test"]), "--calibration", str(cal), "--experts", "S", "--start", start,
+        assert main(["fuse", str(paths["test"]), "--calibration", str(cal), "--columns", "S", "--start", start,
                      "-o", str(f)]) == 0
         cols = read_scores_csv(f, ["score", "x_ffp", "x_str"])["test_00"].columns
         assert np.isfinite(cols["score"]).all()
@@ -139,7 +139,7 @@ def test_fuse_refuses_a_calibration_with_a_column_the_registry_does_not_know(exa
     cal = d / "cal.json"
     assert main(["calibrate", str(paths["normal"]), "-o", str(cal)]) == 0
     doc = json.loads(cal.read_text())
-    doc["experts"]["xyz"] = doc["experts"]["ffp"]
+    doc["columns"]["xyz"] = doc["columns"]["ffp"]
     cal.write_text(json.dumps(doc))
     capsys.readouterr()
     assert main(["fuse", str(paths["test"]), "--calibration", str(cal), "-o", str(d / "f.csv")]) == 2

@@ -60,7 +60,7 @@ def _support(monkeypatch):
 def test_a_separating_column_detects_every_crash_and_noise_does_not(rng, monkeypatch):
     _support(monkeypatch)
     raw, labels, cams, fps = _synthetic(rng)
-    res = cross_validate(raw, labels, cams, fps, CVConfig(cutoffs=(1.0,), n_boot=200), headline="a", rows=ROWS)
+    res = cross_validate(raw, labels, cams, fps, CVConfig(cutoffs_hz=(1.0,), n_boot=200), headline="a", rows=ROWS)
     a, b = res["rows"]["a"], res["rows"]["b"]
     assert a["crashes_detected"] == 4 and a["clip_auc"]["value"] == 1.0
     assert b["crashes_detected"] <= 1 and b["clip_auc"]["value"] < 0.8
@@ -73,7 +73,7 @@ def test_a_separating_column_detects_every_crash_and_noise_does_not(rng, monkeyp
 def test_the_held_out_camera_never_fits_its_own_threshold(rng, monkeypatch):
     _support(monkeypatch)
     raw, labels, cams, fps = _synthetic(rng)
-    cfg = CVConfig(cutoffs=(1.0,), n_boot=10)
+    cfg = CVConfig(cutoffs_hz=(1.0,), n_boot=10)
     _, folds = run_folds(raw, labels, cams, fps, cfg, ROWS)
     # blow up the normal clips of cam0: its own fold must not change, every other fold must
     raw2 = {c: ClipScores(s.frames, {k: (v * 100 + 50 if cams[c] == "cam0" else v) for k, v in s.columns.items()})
@@ -90,7 +90,7 @@ def test_the_held_out_camera_never_fits_its_own_threshold(rng, monkeypatch):
 def test_every_clip_is_scored_once_by_the_fold_of_its_camera(rng, monkeypatch):
     _support(monkeypatch)
     raw, labels, cams, fps = _synthetic(rng)
-    margins, folds = run_folds(raw, labels, cams, fps, CVConfig(cutoffs=(1.0,)), ROWS)
+    margins, folds = run_folds(raw, labels, cams, fps, CVConfig(cutoffs_hz=(1.0,)), ROWS)
     tested = [c for f in folds for c in f.test_clips]
     assert sorted(tested) == sorted(raw) and len(tested) == len(set(tested))
     for f in folds:
@@ -101,7 +101,7 @@ def test_every_clip_is_scored_once_by_the_fold_of_its_camera(rng, monkeypatch):
 def test_bootstrap_point_and_interval_of_the_clip_auc_match_sklearn(rng, monkeypatch):
     _support(monkeypatch)
     raw, labels, cams, fps = _synthetic(rng, signal=0.5)
-    margins, _ = run_folds(raw, labels, cams, fps, CVConfig(cutoffs=(1.0,)), ROWS)
+    margins, _ = run_folds(raw, labels, cams, fps, CVConfig(cutoffs_hz=(1.0,)), ROWS)
     per = {n: summarise(m, labels, fps) for n, m in margins.items()}
     boot = bootstrap(per, n_boot=300, seed=1, compare_to=["b"])
     clips = list(per["a"])
@@ -145,7 +145,7 @@ def test_xen_crossval_writes_the_report(tmp_path, rng):
     write_scores_csv(tmp_path / "scores.csv", scores)
     out = tmp_path / "cv"
     assert main(["crossval", "--dataset", str(data), "--scores", str(tmp_path / "scores.csv"), "--boot", "50",
-                 "--headline", "int", "--cutoffs", "1", "-o", str(out)]) == 0
+                 "--headline", "int", "--cutoffs-hz", "1", "-o", str(out)]) == 0
     res = json.loads((out / "crossval.json").read_text())
     assert {"time", "cv_box", "int"} <= set(res["rows"])
     assert res["rows"]["int"]["crashes_detected"] >= 3
@@ -161,7 +161,7 @@ def test_the_folds_give_the_same_result_when_pickled_to_workers(rng, monkeypatch
 
     _support(monkeypatch)
     raw, labels, cams, fps = _synthetic(rng)
-    cfg = CVConfig(cutoffs=(0.5, 1.0), n_boot=50)
+    cfg = CVConfig(cutoffs_hz=(0.5, 1.0), n_boot=50)
     here = cross_validate(raw, labels, cams, fps, cfg, headline="a", rows=ROWS)
 
     def remote_map(fn, items):

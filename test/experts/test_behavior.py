@@ -192,7 +192,7 @@ def test_training_loss_falls_box_only(tmp_path):
                               check=False)
     tl = hist["train_loss"]
     assert np.mean(tl[-5:]) < 0.5 * np.mean(tl[:3])
-    assert "beh" in ck.calibration.experts and "calibration_unscaled" in ck.meta
+    assert "beh" in ck.calibration.columns and "calibration_unscaled" in ck.meta
     path = tmp_path / "beh.pt"
     ck.save(path)
     s = BehaviorScorer.from_checkpoint(path)

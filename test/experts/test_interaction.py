@@ -159,7 +159,7 @@ def test_training_loss_falls_and_checkpoint_roundtrip(tmp_path):
                                  lr=2e-3, seed=0, progress=False, check=False)
     tl = hist["train_loss"]
     assert np.mean(tl[-10:]) < 0.7 * np.mean(tl[:5])
-    assert "int" in ck.calibration.experts and ck.meta["validation_loss"] == hist["best_val_loss"]
+    assert "int" in ck.calibration.columns and ck.meta["validation_loss"] == hist["best_val_loss"]
     path = tmp_path / "int.pt"
     ck.save(path)
     s1 = InteractionScorer.from_checkpoint(path)

@@ -345,7 +345,7 @@ def test_shipped_checkpoint_scores_a_dad_clip(shared_data):
     from xen_core.inputs.video import iter_frames
 
     scorer = SceneScorer.from_checkpoint(None)
-    assert {"ffp", "str"} <= set(scorer.calibration.experts)
+    assert {"ffp", "str"} <= set(scorer.calibration.columns)
     clip = sorted((shared_data / "dad").iterdir())[0]
     out = [scorer.update(f) for f in iter_frames(clip, fps=20)]
     assert len(out) == 50 and out[3]["str"] is not None and out[4]["ffp"] is not None
@@ -367,25 +367,25 @@ def test_random_crop_takes_one_window_of_every_tensor(rng):
 
 
 def test_feature_cache_is_reused_and_keyed(tmp_path, rng):
-    from xen_core.experts.scene.clips import load_clip
+    from xen_core.experts.scene.clips import cached_clip
     from xen_core.inputs.video import parse_source
 
     folder = _write_folder(tmp_path / "clipC", _scene_frames(rng, 6))
     feats = SceneFeatures(DISFlow("ultrafast"), ExpansionDisparity(), SIZE)
     cache = tmp_path / "cache"
-    first = load_clip(parse_source(f"{folder}@10"), feats, 10.0, cache)
+    first = cached_clip(parse_source(f"{folder}@10"), feats, 10.0, cache)
     files = list(cache.glob("clipC-*.npz"))
     assert len(files) == 1
-    again = load_clip(parse_source(f"{folder}@10"), feats, 10.0, cache)
+    again = cached_clip(parse_source(f"{folder}@10"), feats, 10.0, cache)
     for k in ("numbers", "images", "flows", "disps"):
         np.testing.assert_array_equal(getattr(again, k), getattr(first, k))
     # another rate or another provider is another cache file
-    load_clip(parse_source(f"{folder}@20"), feats, 10.0, cache)
-    load_clip(parse_source(f"{folder}@10"), SceneFeatures(DISFlow("fast"), ExpansionDisparity(), SIZE), 10.0, cache)
+    cached_clip(parse_source(f"{folder}@20"), feats, 10.0, cache)
+    cached_clip(parse_source(f"{folder}@10"), SceneFeatures(DISFlow("fast"), ExpansionDisparity(), SIZE), 10.0, cache)
     assert len(list(cache.glob("clipC-*.npz"))) == 3
     files[0].write_bytes(b"not an npz")
     with pytest.raises(XenError, match="unreadable feature cache"):
-        load_clip(parse_source(f"{folder}@10"), feats, 10.0, cache)
+        cached_clip(parse_source(f"{folder}@10"), feats, 10.0, cache)
 
 
 def test_checkpoint_with_the_old_loss_reduction_keeps_its_scale(rng):

@@ -3,7 +3,7 @@ import pytest
 
 from xen_core.scores.calibration import Calibration, ExpertCalibration
 from xen_core.errors import XenError
-from xen_core.fusion.kalman import KalmanFusion, XenFusion, fuse_clip, parse_experts
+from xen_core.fusion.kalman import KalmanFusion, XenFusion, fuse_clip, parse_columns
 from xen_core.scores.lowpass import smooth_clip
 from xen_core.scores.io import ClipScores
 
@@ -129,12 +129,12 @@ def test_xenfusion_lowpasses_int_beh_then_normalises(rng):
     np.testing.assert_array_equal(out.columns["alarm"], (out.columns["score"] > tau).astype(int))
 
 
-def test_parse_experts_variants_and_errors():
-    assert parse_experts("SI") == ("ffp", "str", "int")
-    assert parse_experts("beh,ffp") == ("ffp", "beh")
+def test_parse_columns_variants_and_errors():
+    assert parse_columns("SI") == ("ffp", "str", "int")
+    assert parse_columns("beh,ffp") == ("ffp", "beh")
     for bad in ("", "xyz", "ffp,ffp"):
         with pytest.raises(XenError):
-            parse_experts(bad)
+            parse_columns(bad)
     with pytest.raises(XenError):
         XenFusion(Calibration({"ffp": _cal()["ffp"]}), ("ffp", "str"))
     with pytest.raises(XenError):

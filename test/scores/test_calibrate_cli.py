@@ -45,14 +45,14 @@ def test_calibrate_clips_end_to_end(normal_dir, tmp_path, capsys):
     from xen_core.cli.calibrate import shipped_lowpass
     from xen_core.experts import NOVELTY_COLUMNS
 
-    cutoff, start = shipped_lowpass()  # the pipeline the calibration will be used in
-    assert set(cal.experts) == {"ffp", "str", "int", "beh"} and cal.lowpass_start == start
+    cutoff_hz, start = shipped_lowpass()  # the pipeline the calibration will be used in
+    assert set(cal.columns) == {"ffp", "str", "int", "beh"} and cal.lowpass_start == start
     raw = read_scores_csv(scores)
     assert list(raw) == ["sWR"] and len(raw["sWR"]) == pytest.approx(SECONDS * 10, abs=1)
     # The file is exactly the fit of these scores (independent path: scores CSV -> calibrate_clips).
-    ref = calibrate_clips(raw, support=DEFAULT_SUPPORT, lowpass=("int", "beh"), cutoff=cutoff, start=start,
+    ref = calibrate_clips(raw, support=DEFAULT_SUPPORT, lowpass=("int", "beh"), cutoff_hz=cutoff_hz, start=start,
                           novelty=NOVELTY_COLUMNS)
-    for e in cal.experts:
+    for e in cal.columns:
         assert cal[e].mean == pytest.approx(ref[e].mean) and cal[e].threshold == pytest.approx(ref[e].threshold)
     # Thresholds mean what they say on the user's own data: alpha of the frames at or below (within one frame).
     for e, f in fraction_above(raw, cal).items():
@@ -112,7 +112,7 @@ def test_calibrate_errors(tmp_path, normal_dir, capsys, monkeypatch):
 
 def test_calibrate_takes_xen_evaluates_scores_and_describes_the_shipped_pipeline(tmp_path, capsys, rng):
     """The scores.csv of xen evaluate (with its cv_box reference column) calibrates; the low-pass defaults to the
-    shipped calibration's and the novelty to the registry's; --cutoff and --novelty none override them."""
+    shipped calibration's and the novelty to the registry's; --cutoff-hz and --novelty none override them."""
     import numpy as np
 
     from xen_core.cli.calibrate import shipped_lowpass
@@ -128,12 +128,12 @@ def test_calibrate_takes_xen_evaluates_scores_and_describes_the_shipped_pipeline
     out = capsys.readouterr().out
     assert "skipping cv_box" in out
     cal = Calibration.load(tmp_path / "cal.json")
-    assert set(cal.experts) == {"ffp", "int", "beh"}
-    assert (cal.lowpass_cutoff, cal.lowpass_start) == shipped_lowpass()
-    assert cal.novelty_columns == tuple(c for c in NOVELTY_COLUMNS if c in cal.experts) and cal.novelty_columns
-    assert main(["calibrate", str(tmp_path / "scores.csv"), "-o", str(tmp_path / "cal1.json"), "--cutoff", "1",
+    assert set(cal.columns) == {"ffp", "int", "beh"}
+    assert (cal.cutoff_hz, cal.lowpass_start) == shipped_lowpass()
+    assert cal.novelty_columns == tuple(c for c in NOVELTY_COLUMNS if c in cal.columns) and cal.novelty_columns
+    assert main(["calibrate", str(tmp_path / "scores.csv"), "-o", str(tmp_path / "cal1.json"), "--cutoff-hz", "1",
                  "--novelty", "none"]) == 0
     cal1 = Calibration.load(tmp_path / "cal1.json")
-    assert cal1.lowpass_cutoff == 1.0 and cal1.novelty_columns == ()
-    assert main(["calibrate", str(tmp_path / "scores.csv"), "-o", str(tmp_path / "x.json"), "--cutoff", "7"]) == 2
-    assert "--cutoff must be in" in capsys.readouterr().err
+    assert cal1.cutoff_hz == 1.0 and cal1.novelty_columns == ()
+    assert main(["calibrate", str(tmp_path / "scores.csv"), "-o", str(tmp_path / "x.json"), "--cutoff-hz", "7"]) == 2
+    assert "--cutoff-hz must be in" in capsys.readouterr().err

@@ -7,7 +7,7 @@ from scipy import stats
 
 from xen_core.experts import DEFAULT_SUPPORT
 from xen_core.scores.calibration import (Calibration, ExpertCalibration, calibrate_clips,
-                                        fit_expert, fitted_signal, fraction_above)
+                                        fit_expert, fitted_smoothed, fraction_above)
 from xen_core.errors import XenError
 from xen_core.scores.lowpass import smooth_clip
 from xen_core.scores.io import ClipScores
@@ -145,14 +145,29 @@ def test_json_roundtrip(tmp_path, rng):
     path = tmp_path / "cal.json"
     cal.save(path)
     d = json.loads(path.read_text())
-    assert d["alpha"] == 0.95 and set(d["experts"]) == {"ffp", "str"}
-    assert d["experts"]["str"]["support"] == "positive"
+    assert d["alpha"] == 0.95 and set(d["columns"]) == {"ffp", "str"}
+    assert d["columns"]["str"]["support"] == "positive"
     back = Calibration.load(path)
-    assert back.experts["ffp"].mean == cal.experts["ffp"].mean
+    assert back.columns["ffp"].mean == cal.columns["ffp"].mean
 
 
-@pytest.mark.parametrize("payload", ["{", '{"experts": {"zzz": {}}}', '{"experts": {"ffp": {"mean": 1}}}',
-                                     '{"experts": {"ffp": {"mean": 0, "std": 0, "threshold": 1, "support": "real"}}}'])
+def test_a_file_with_the_older_key_names_loads_to_the_same_calibration(rng):
+    """Older files named the score columns ``experts`` (top level, low-pass and novelty blocks): they load
+    through :func:`xen_core.config.current_keys` to what the current names give; writers write ``columns`` only."""
+    cal = Calibration({"int": fit_expert(rng.random(80) + 0.1, "nonnegative"), "ffp": fit_expert(rng.normal(size=50))},
+                      cutoff_hz=1.0, lowpass_start="steady", lowpass_columns=("int",), novelty_columns=("int",))
+    new = cal.to_dict()
+    assert "experts" not in new and "experts" not in new["lowpass"] and "experts" not in new["novelty"]
+    old = {("experts" if k == "columns" else k): v for k, v in new.items()}
+    for block in ("lowpass", "novelty"):
+        old[block] = {("experts" if k == "columns" else k): v for k, v in new[block].items()}
+    assert "columns" not in json.dumps(old)
+    assert Calibration.from_dict(old) == Calibration.from_dict(new) == Calibration.from_dict(json.loads(json.dumps(new)))
+    assert Calibration.from_dict(old).to_dict() == new
+
+
+@pytest.mark.parametrize("payload", ["{", '{"columns": {"zzz": {}}}', '{"columns": {"ffp": {"mean": 1}}}',
+                                     '{"columns": {"ffp": {"mean": 0, "std": 0, "threshold": 1, "support": "real"}}}'])
 def test_bad_calibration_files_raise(tmp_path, payload):
     p = tmp_path / "c.json"
     p.write_text(payload)
@@ -186,14 +201,14 @@ def test_calibrate_clips_lowpasses_int_per_clip(rng):
     assert unfiltered.lowpass_columns == ()
     assert unfiltered["int"].mean == pytest.approx(fit_expert(np.concatenate([c.columns["int"] for c in clips.values()]),
                                                               DEFAULT_SUPPORT["int"]).mean)
-    # fraction_above / fitted_signal rebuild the fitted signal from the calibration alone
-    assert np.array_equal(fitted_signal(clips, "int", cal), pooled[np.isfinite(pooled)])
+    # fraction_above / fitted_smoothed rebuild the fitted smoothed score from the calibration alone
+    assert np.array_equal(fitted_smoothed(clips, "int", cal), pooled[np.isfinite(pooled)])
     assert fraction_above(clips, cal)["int"] == pytest.approx(np.mean(pooled > cal["int"].threshold))
 
 
 def test_calibration_known_columns_and_unknown_support(rng):
-    d = {"experts": {"xyz": {"mean": 0.0, "std": 1.0, "threshold": 1.0, "support": "real"}}}
-    assert set(Calibration.from_dict(d).experts) == {"xyz"}
+    d = {"columns": {"xyz": {"mean": 0.0, "std": 1.0, "threshold": 1.0, "support": "real"}}}
+    assert set(Calibration.from_dict(d).columns) == {"xyz"}
     with pytest.raises(XenError, match="unknown score.*xyz.*expected any of ffp,str"):
         Calibration.from_dict(d, known=["ffp", "str"])
     with pytest.raises(XenError, match="'xyz' has no KDE support"):
@@ -217,15 +232,15 @@ def test_calibrate_clips_steady_start_is_stored_and_used(rng, tmp_path):
 
 
 def test_merge_checks_the_lowpass_only_between_lowpassed_sides():
-    """A scene calibration (no low-passed column, the trainer's default cutoff) merges with box calibrations of
-    another cutoff and the merged filter is theirs; two low-passed sides must agree; the rates always must."""
+    """A scene calibration (no low-passed column, the trainer's default cut-off) merges with box calibrations of
+    another cut-off and the merged filter is theirs; two low-passed sides must agree; the rates always must."""
     e = ExpertCalibration(0.0, 1.0, 2.0, "real", 0.95, 100, 0.1, None)
-    scene = Calibration({"ffp": e, "str": e}, lowpass_cutoff=0.2)
-    box = Calibration({"int": e}, lowpass_cutoff=1.0, lowpass_start="steady", lowpass_columns=("int",))
+    scene = Calibration({"ffp": e, "str": e}, cutoff_hz=0.2)
+    box = Calibration({"int": e}, cutoff_hz=1.0, lowpass_start="steady", lowpass_columns=("int",))
     for m in (scene.merged(box), box.merged(scene)):
-        assert set(m.experts) == {"ffp", "str", "int"}
-        assert (m.lowpass_cutoff, m.lowpass_start, m.lowpass_columns) == (1.0, "steady", ("int",))
-    with pytest.raises(XenError, match="lowpass_cutoff"):
-        box.merged(Calibration({"beh": e}, lowpass_cutoff=0.2, lowpass_columns=("beh",)))
+        assert set(m.columns) == {"ffp", "str", "int"}
+        assert (m.cutoff_hz, m.lowpass_start, m.lowpass_columns) == (1.0, "steady", ("int",))
+    with pytest.raises(XenError, match="cutoff_hz"):
+        box.merged(Calibration({"beh": e}, cutoff_hz=0.2, lowpass_columns=("beh",)))
     with pytest.raises(XenError, match="fs"):
         scene.merged(Calibration({"int": e}, fs=20.0, lowpass_columns=("int",)))

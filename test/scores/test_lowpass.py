@@ -85,7 +85,7 @@ def test_fusion_normalizer_uses_the_calibration_start(rng):
         np.testing.assert_allclose(online, smooth_clip(x, start=start), atol=1e-12)
 
 
-@pytest.mark.parametrize("kw", [{"fs": 0}, {"cutoff": 6.0}, {"cutoff": -1}, {"start": "warm"}])
+@pytest.mark.parametrize("kw", [{"fs": 0}, {"cutoff_hz": 6.0}, {"cutoff_hz": -1}, {"start": "warm"}])
 def test_bad_parameters_raise(kw):
     with pytest.raises(XenError):
         ButterworthLowPass(**kw)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from xen_core.errors import XenError
-from xen_core.scores.calibration import Calibration, calibrate_clips, clip_signal
+from xen_core.scores.calibration import Calibration, calibrate_clips, clip_smoothed
 from xen_core.scores.io import ClipScores
 from xen_core.scores.novelty import RunningMedianNovelty, novelty_clip
 
@@ -67,18 +67,18 @@ def test_calibration_fits_the_novelty_and_round_trips(rng):
     back = Calibration.from_dict(cal.to_dict())
     assert back.to_dict() == cal.to_dict() and back.novelty_settings == cal.novelty_settings
     assert "novelty" not in plain.to_dict()  # a calibration without it keeps its old JSON
-    np.testing.assert_array_equal(clip_signal(clips["c0"].columns["x"], "x", cal),
+    np.testing.assert_array_equal(clip_smoothed(clips["c0"].columns["x"], "x", cal),
                                   novelty_clip(clips["c0"].columns["x"], cal.fs))
 
 
 def test_merging_keeps_the_novelty_and_refuses_other_settings():
     a = Calibration(novelty_columns=("int",))
     b = Calibration(novelty_columns=("beh",))
-    a.experts["int"] = b.experts["beh"] = calibrate_clips(
+    a.columns["int"] = b.columns["beh"] = calibrate_clips(
         {"c": ClipScores(np.arange(5), {"v": np.arange(5.0)})}, support={"v": "real"})["v"]
     assert a.merged(b).novelty_columns == ("int", "beh")
     c = Calibration(novelty_columns=("beh",), novelty_window_s=3.0)
-    c.experts["beh"] = b.experts["beh"]
+    c.columns["beh"] = b.columns["beh"]
     with pytest.raises(XenError, match="novelty"):
         a.merged(c)
 
@@ -92,7 +92,7 @@ def test_the_normaliser_steps_the_novelty_and_freezes_above_tau(rng):
     x = -25 + 0.01 * rng.standard_normal(80)  # below tau until the anomaly
     x[30:] += 50  # a long anomaly: far above tau, frozen, so it does not fade
     sig = [n.update(float(v))[0] for v in x]
-    d = clip_signal(x, "ffp", cal)  # unfrozen reference
+    d = clip_smoothed(x, "ffp", cal)  # unfrozen reference
     np.testing.assert_allclose([np.nan if s is None else s for s in sig[:30]], d[:30], equal_nan=True)
     assert min(sig[30:]) > 45 and d[-1] < 45
 
@@ -100,10 +100,10 @@ def test_the_normaliser_steps_the_novelty_and_freezes_above_tau(rng):
 def test_a_calibration_naming_lowpass_columns_it_lacks_merges_with_any_filter():
     """A baseline's calibration listing int/beh as low-passed (it holds neither) says nothing about the filter."""
     ec = calibrate_clips({"c": ClipScores(np.arange(5), {"v": np.arange(5.0)})}, support={"v": "real"})["v"]
-    baseline = Calibration({"fol": ec}, lowpass_cutoff=1.0, lowpass_columns=("int", "beh"))
-    box = Calibration({"int": ec}, lowpass_cutoff=0.2, lowpass_columns=("int",))
+    baseline = Calibration({"fol": ec}, cutoff_hz=1.0, lowpass_columns=("int", "beh"))
+    box = Calibration({"int": ec}, cutoff_hz=0.2, lowpass_columns=("int",))
     for m in (baseline.merged(box), box.merged(baseline)):
-        assert m.lowpass_cutoff == 0.2 and set(m.experts) == {"fol", "int"}
-    other = Calibration({"beh": ec}, lowpass_cutoff=1.0, lowpass_columns=("beh",))
-    with pytest.raises(XenError, match="lowpass_cutoff"):
+        assert m.cutoff_hz == 0.2 and set(m.columns) == {"fol", "int"}
+    other = Calibration({"beh": ec}, cutoff_hz=1.0, lowpass_columns=("beh",))
+    with pytest.raises(XenError, match="cutoff_hz"):
         box.merged(other)

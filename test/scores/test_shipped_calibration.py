@@ -63,10 +63,31 @@ def test_shipped_threshold_fraction(name, shared_data):
         target = 1 - ck.calibration[col].alpha
         assert abs(f - target) <= 0.01, f"{name}/{col}: {100 * f:.2f} % of calibration frames above tau"
     refit = recalibrate_checkpoint(ck, stored)
-    for col, ec in refit.experts.items():
+    for col, ec in refit.columns.items():
         assert ec.threshold == pytest.approx(ck.calibration[col].threshold)
         assert ec.mean == pytest.approx(ck.calibration[col].mean)
         assert ec.std == pytest.approx(ck.calibration[col].std)
+
+
+@pytest.mark.parametrize("name", SHIPPED)
+def test_a_shipped_checkpoint_stores_the_older_keys_and_loads_through_the_reader(name):
+    """The shipped files are not rewritten: their calibration still names its score columns ``experts``, and
+    :func:`xen_core.config.current_keys` reads it to the calibration the current names give, value for value."""
+    import json
+
+    import torch
+
+    from xen_core.scores.calibration import Calibration
+
+    path = WEIGHTS_DIR / REGISTRY[name].checkpoint
+    stored = torch.load(path, map_location="cpu", weights_only=True)["calibration"]
+    assert "experts" in stored and "columns" not in stored and "experts" in stored["lowpass"]
+    cal = load_checkpoint(path, name).calibration
+    assert set(cal.columns) == set(stored["experts"]) and cal.lowpass_columns == tuple(stored["lowpass"]["experts"])
+    for col, d in stored["experts"].items():
+        assert {k: getattr(cal.columns[col], k) for k in d} == d
+    assert cal.cutoff_hz == stored["lowpass"]["cutoff_hz"]
+    assert Calibration.from_dict(json.loads(json.dumps(cal.to_dict()))) == cal
 
 
 def test_calibration_data_is_the_checkpoints_own():

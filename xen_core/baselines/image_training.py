@@ -76,7 +76,7 @@ class ImageTask:
     deviations: Callable = lambda config: []
 
 
-def load_clip(name: str, frames, size: tuple[int, int]) -> ClipFrames:
+def resized_clip(name: str, frames, size: tuple[int, int]) -> ClipFrames:
     """Keep ``frames`` (an iterable of :class:`~xen_core.inputs.video.Frame`) at ``size``."""
     numbers, images = [], []
     for fr in frames:
@@ -95,7 +95,7 @@ def load_sources(sources: Sequence, size: tuple[int, int], rate: float = MODEL_R
         if src.clip in seen:
             raise XenError(f"two sources have the clip name {src.clip!r}")
         seen.add(src.clip)
-        out.append(load_clip(src.clip, iter_frames(src, rate=rate), size))
+        out.append(resized_clip(src.clip, iter_frames(src, rate=rate), size))
     return out
 
 
@@ -294,7 +294,7 @@ def train_image(
         not_learned(why, o.max_steps, require_reference)
     t0 = time.time()
     scores = stream_scores(task.scorer(model), train)
-    cal = calibrate_clips(scores, support=DEFAULT_SUPPORT, fs=rate, experts=[task.kind])
+    cal = calibrate_clips(scores, support=DEFAULT_SUPPORT, fs=rate, columns=[task.kind])
     m = {"validation_loss": res.best_val,
          "validation_loss_kind": task.loss_kind if va_items else "train loss (no validation clip)",
          "validation_reference_loss": best.get("reference"), "validation_reference_kind": task.reference_kind,

@@ -34,7 +34,7 @@ from xen_core.scores.calibration import Calibration
 from xen_core.scores.io import ClipScores
 
 
-def load_state(model: torch.nn.Module, state: Mapping, what: str, where: str) -> torch.nn.Module:
+def load_weights(model: torch.nn.Module, state: Mapping, what: str, where: str) -> torch.nn.Module:
     """Load ``state`` into ``model`` (eval mode), or a one-line :class:`XenError` when it does not fit."""
     try:
         model.load_state_dict(dict(state))

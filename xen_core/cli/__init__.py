@@ -41,7 +41,7 @@ def save_trained(ckpt, path: str, summary: str) -> None:
     each of its score columns."""
     ckpt.save(path)
     cal = ", ".join(f"tau_{c} = {e.threshold:.4g} (mean {e.mean:.4g}, std {e.std:.4g})"
-                    for c, e in ckpt.calibration.experts.items())
+                    for c, e in ckpt.calibration.columns.items())
     print(f"wrote {path}: {summary}" + (f", calibrated {cal}" if cal else ""))
 
 

@@ -24,6 +24,7 @@ from xen_core import MODEL_RATE_HZ
 from xen_core.cli.defaults import CALIBRATION_ALPHA as DEFAULT_ALPHA
 from xen_core.experts import DEFAULT_SUPPORT, SUPPORTS
 from xen_core.cli.defaults import LOWPASS_STARTS
+from xen_core.config import LOWPASS_CUTOFF_HZ
 from xen_core.errors import XenError
 
 #: The ``--bag`` reader: ``(bags, score_clips, tmp=None, progress=True) -> {clip: ClipScores}``
@@ -90,8 +91,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--lowpass-start", choices=LOWPASS_STARTS, default=None,
                    help="initial state of the int/beh low-pass: zero (paper) or steady (first score held); "
                         "default: the shipped calibration's")
-    p.add_argument("--cutoff", type=float, default=None,
-                   help="low-pass cut-off of int/beh in Hz (the paper's 0.2); default: the shipped calibration's")
+    p.add_argument("--cutoff-hz", type=float, default=None,
+                   help=f"low-pass cut-off of int/beh in Hz (the paper's {LOWPASS_CUTOFF_HZ:g}); default: the shipped "
+                        "calibration's")
     p.add_argument("--novelty", default="shipped",
                    help="columns normalised as their temporal novelty (docs/fusion.md): shipped (the registry's: "
                         "int,beh), none, or a list")
@@ -163,7 +165,7 @@ def _auto_tracks(clips: list, args: argparse.Namespace) -> dict[str, float]:
     return {}
 
 
-def scores_from_bags(bags: list[str], args: argparse.Namespace) -> dict:
+def read_bags(bags: list[str], args: argparse.Namespace) -> dict:
     """``{clip: ClipScores}`` of each bag (its recorded expert scores, or its camera scored here) by the
     registered bag reader.
 
@@ -184,8 +186,8 @@ def shipped_lowpass() -> tuple[float, str]:
     for s in REGISTRY.values():
         if s.lowpass and s.checkpoint and (WEIGHTS_DIR / s.checkpoint).is_file():
             cal = load_checkpoint(WEIGHTS_DIR / s.checkpoint, s.name).calibration
-            return cal.lowpass_cutoff, cal.lowpass_start
-    return 0.2, "zero"
+            return cal.cutoff_hz, cal.lowpass_start
+    return LOWPASS_CUTOFF_HZ, "zero"
 
 
 def run(args: argparse.Namespace) -> int:
@@ -207,7 +209,7 @@ def run(args: argparse.Namespace) -> int:
         found = normal_clips(args.clips, args.input_fps)
         clips = _score_clips(found, args, _auto_tracks(found, args))
     else:
-        clips = scores_from_bags(args.bag, args)
+        clips = read_bags(args.bag, args)
     if args.save_scores:
         from xen_core.scores.io import write_scores_csv
 
@@ -218,27 +220,27 @@ def run(args: argparse.Namespace) -> int:
     if skipped:
         print(f"xen calibrate: skipping {','.join(skipped)} (a trivial reference of the evaluation report: "
               "no calibration)")
-    experts = [c for c in present if c in CALIBRATED_COLUMNS]
-    if not experts:
+    columns = [c for c in present if c in CALIBRATED_COLUMNS]
+    if not columns:
         raise XenError(f"no calibrated score column in the input; expected any of {','.join(CALIBRATED_COLUMNS)}")
-    cutoff, start = shipped_lowpass()
+    cutoff_hz, start = shipped_lowpass()
     novelty = NOVELTY_COLUMNS if args.novelty == "shipped" else (
         () if args.novelty == "none" else tuple(c.strip() for c in args.novelty.split(",") if c.strip()))
     bad = [c for c in novelty if c not in CALIBRATED_COLUMNS]
     if bad:
         raise XenError(f"--novelty: unknown column(s) {','.join(bad)}; expected shipped, none or any of "
                        f"{','.join(CALIBRATED_COLUMNS)}")
-    if args.cutoff is not None and not 0 < args.cutoff < args.fps / 2:
-        raise XenError(f"--cutoff must be in (0, {args.fps / 2:g}) Hz (below Nyquist at --fps {args.fps:g}), "
-                       f"got {args.cutoff:g}")
+    if args.cutoff_hz is not None and not 0 < args.cutoff_hz < args.fps / 2:
+        raise XenError(f"--cutoff-hz must be in (0, {args.fps / 2:g}) Hz (below Nyquist at --fps {args.fps:g}), "
+                       f"got {args.cutoff_hz:g}")
     cal = calibrate_clips(clips, alpha=args.alpha, fs=args.fps, support={**DEFAULT_SUPPORT, **support},
-                          experts=experts, cutoff=args.cutoff if args.cutoff is not None else cutoff,
+                          columns=columns, cutoff_hz=args.cutoff_hz if args.cutoff_hz is not None else cutoff_hz,
                           start=args.lowpass_start or start, lowpass=LOWPASS_COLUMNS, novelty=novelty)
     cal.save(args.output)
     frac = fraction_above(clips, cal)
     print(json.dumps({k: {"mean": round(v.mean, 6), "std": round(v.std, 6), "threshold": round(v.threshold, 6),
                           "support": v.support, "n": v.n, "p_zero": None if v.p_zero is None else round(v.p_zero, 4),
-                          "frames_above_threshold": round(frac[k], 4)} for k, v in cal.experts.items()}, indent=1))
-    print(f"wrote {args.output} ({len(clips)} clip(s), low-pass {cal.lowpass_cutoff:g} Hz from a {cal.lowpass_start} "
+                          "frames_above_threshold": round(frac[k], 4)} for k, v in cal.columns.items()}, indent=1))
+    print(f"wrote {args.output} ({len(clips)} clip(s), low-pass {cal.cutoff_hz:g} Hz from a {cal.lowpass_start} "
           f"start, novelty {','.join(cal.novelty_columns) or 'none'})")
     return 0

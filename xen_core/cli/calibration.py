@@ -27,23 +27,20 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     show.set_defaults(func=run)
 
 
-def merged_calibration(paths: list[str] | None = None) -> Calibration:
-    """Merge the calibrations of checkpoints (default: every shipped default checkpoint)."""
+def checkpoints_calibration(paths: list[str] | None = None) -> Calibration:
+    """The merged calibration of checkpoints (default: every shipped default checkpoint)."""
     from xen_core.checkpoint import default_checkpoint_path, load_checkpoint
-    from xen_core.scores.calibration import Calibration
+    from xen_core.scores.calibration import merged_calibration
 
     if not paths:
         paths = [str(default_checkpoint_path(e)) for e in FUSED_EXPERTS if default_checkpoint_path(e).is_file()]
         if not paths:
             raise XenError("no shipped checkpoint found; name checkpoint files")
-    cal = Calibration()
-    for p in paths:
-        cal = cal.merged(load_checkpoint(p).calibration)
-    return cal
+    return merged_calibration(load_checkpoint(p).calibration for p in paths)
 
 
 def run(args: argparse.Namespace) -> int:
-    cal = merged_calibration(args.checkpoints)
+    cal = checkpoints_calibration(args.checkpoints)
     print(json.dumps(cal.to_dict(), indent=2))
     if args.output:
         cal.save(args.output)

@@ -13,7 +13,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         sub, "classify", help="ego / non-ego anomaly type per clip from fused states",
         description="For each clip, take the mean of the top 10% of each Kalman state and decide\n"
                     "'ego' when m_ffp + m_str > m_int + m_beh, else 'non-ego' (eq. classifier-decision).\n"
-                    "Needs a fused CSV of all four experts (xen fuse --experts SIB).\n\n"
+                    "Needs a fused CSV of all four experts (xen fuse --columns SIB).\n\n"
                     "example:\n  xen classify fused.csv [--labels labels.csv]")
     p.add_argument("fused", help="fused CSV with x_ffp,x_str,x_int,x_beh columns")
     p.add_argument("--labels", help="labels CSV with an ego (or DoTA category) column: adds a confusion matrix")

@@ -30,12 +30,12 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def add_crossval_arguments(p: argparse.ArgumentParser) -> None:
-    """``--budget``, ``--cutoffs``, ``--novelty``, ``--headline``, ``--boot`` (``xen crossval``, ``xen evaluate``)."""
-    from xen_core.config import BUDGET_PER_HOUR, CUTOFFS_HZ as CUTOFFS
+    """``--budget``, ``--cutoffs-hz``, ``--novelty``, ``--headline``, ``--boot`` (``xen crossval``, ``xen evaluate``)."""
+    from xen_core.config import BUDGET_PER_HOUR, CUTOFFS_HZ
 
     p.add_argument("--budget", type=float, default=BUDGET_PER_HOUR,
                    help="false alarms per hour of normal driving that set every row's τ on the training folds")
-    p.add_argument("--cutoffs", default=",".join(f"{c:g}" for c in CUTOFFS),
+    p.add_argument("--cutoffs-hz", default=",".join(f"{c:g}" for c in CUTOFFS_HZ),
                    help="candidate low-pass cut-offs of int/beh in Hz, chosen per fold on the training folds")
     p.add_argument("--novelty", default="shipped",
                    help="score columns normalised as their temporal novelty (the score minus the median of its "
@@ -53,7 +53,7 @@ def config_from_args(args: argparse.Namespace):
     kw = {"select_on": args.headline} if args.headline else {}
     if args.novelty != "shipped":
         kw["novelty"] = () if args.novelty == "none" else tuple(c.strip() for c in args.novelty.split(",") if c.strip())
-    return CVConfig(cutoffs=parse_cutoffs(args.cutoffs), budget_per_hour=args.budget, n_boot=args.boot, **kw)
+    return CVConfig(cutoffs_hz=parse_cutoffs(args.cutoffs_hz), budget_per_hour=args.budget, n_boot=args.boot, **kw)
 
 
 def parse_cutoffs(text: str) -> tuple[float, ...]:
@@ -61,9 +61,9 @@ def parse_cutoffs(text: str) -> tuple[float, ...]:
     try:
         out = tuple(float(x) for x in text.split(",") if x.strip())
     except ValueError:
-        raise XenError(f"--cutoffs takes numbers in Hz separated by commas, got {text!r}") from None
+        raise XenError(f"--cutoffs-hz takes numbers in Hz separated by commas, got {text!r}") from None
     if not out or any(c <= 0 for c in out):
-        raise XenError(f"--cutoffs must be positive frequencies, got {text!r}")
+        raise XenError(f"--cutoffs-hz must be positive frequencies, got {text!r}")
     return out
 
 

@@ -9,7 +9,6 @@ Floats are written with ``repr``, which round-trips exactly: a clip read back ha
 from __future__ import annotations
 
 import csv
-import hashlib
 import io
 import json
 import math
@@ -28,15 +27,6 @@ from xen_core.scores.io import ClipScores
 HEADER = "# xen clip scores "
 
 
-def file_sha256(path: str | Path) -> str:
-    """SHA-256 (hex) of a file's bytes."""
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for block in iter(lambda: f.read(1 << 20), b""):
-            h.update(block)
-    return h.hexdigest()
-
-
 def checkpoint_stamp(names: Sequence[str], checkpoints: str | Path | None = None,
                      rate: float = MODEL_RATE_HZ) -> dict[str, Any]:
     """What a clip's raw scores depend on besides the clip: the model rate and, per scorer, the SHA-256 of
@@ -44,6 +34,7 @@ def checkpoint_stamp(names: Sequence[str], checkpoints: str | Path | None = None
     :func:`xen_core.experts.offline.load_scorers` picks it)."""
     from xen_core.checkpoint import WEIGHTS_DIR
     from xen_core.experts import get
+    from xen_core.inputs.detect import file_sha256
 
     sums = {}
     for n in names:

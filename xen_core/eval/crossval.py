@@ -5,7 +5,7 @@ camera (:mod:`xen_core.eval.camera_set`), and for each camera :math:`g` (a *fold
 data is fitted on the clips of the other cameras only, then applied to the clips of :math:`g`:
 
 * the KDE normalisation of every score column (Sec. 5.1, eq. score-normalization), on the normal clips;
-* the low-pass cut-off of ``int`` / ``beh``: each candidate of ``cutoffs`` is calibrated on the training
+* the low-pass cut-off of ``int`` / ``beh``: each candidate of ``cutoffs_hz`` is calibrated on the training
   normal clips and the one that detects most training crashes at the budget (ties: the higher training
   clip AUC, then the lower cut-off) is kept;
 * every row's alarm threshold τ, set for a **false-alarm budget**: the lowest τ with at most
@@ -41,8 +41,6 @@ from xen_core.eval.metrics import roc_auc
 from xen_core.scores.io import ClipLabels, ClipScores
 from xen_core.scores.novelty import GAP_S, MIN_HISTORY_S, WINDOW_S
 
-CUTOFFS = CUTOFFS_HZ
-
 
 def _registry(name: str):
     import xen_core.experts as registry
@@ -63,7 +61,7 @@ class CVConfig:
     """What the cross-validation fits and how it measures.
 
     Attributes:
-        cutoffs: Candidate low-pass cut-offs (Hz), chosen per fold on the training folds.
+        cutoffs_hz: Candidate low-pass cut-offs (Hz), chosen per fold on the training folds.
         budget_per_hour: False-alarm budget that sets every row's τ on the training normal footage.
         lowpass_start: Low-pass initial state (``steady``: the shipped pipeline's).
         novelty: Columns normalised as their temporal novelty (:mod:`xen_core.scores.novelty`; default the
@@ -76,7 +74,7 @@ class CVConfig:
         clip_window_s: The clip score is the maximum over this last part of the clip.
     """
 
-    cutoffs: tuple[float, ...] = CUTOFFS
+    cutoffs_hz: tuple[float, ...] = CUTOFFS_HZ
     budget_per_hour: float = BUDGET_PER_HOUR
     lowpass_start: str = "steady"
     novelty: tuple[str, ...] = field(default_factory=lambda: _registry("NOVELTY_COLUMNS"))
@@ -108,7 +106,7 @@ class Fold:
 
     camera: str
     test_clips: list[str]
-    cutoff: float
+    cutoff_hz: float
     thresholds: dict[str, float]
     selection: dict[float, tuple[int, float]] = field(default_factory=dict)
 
@@ -161,8 +159,8 @@ def default_rows(columns: Iterable[str]) -> list[Row]:
 def row_scores(row: Row, clips: Mapping[str, ClipScores], cal, fps: Mapping[str, float]) -> dict[str, np.ndarray]:
     """``{clip: score array}`` of ``row`` under calibration ``cal`` (NaN where it has no score).
 
-    References are raw; an expert or baseline is its normalised (low-passed where the calibration says)
-    signal; a fused row is the Kalman fusion's final state :math:`s_t` (``immediate`` start, Sec. 5.2).
+    References are raw; an expert or baseline is its normalised smoothed score (low-passed where the calibration
+    says); a fused row is the Kalman fusion's final state :math:`s_t` (``immediate`` start, Sec. 5.2).
     """
     from xen_core.fusion.kalman import XenFusion, fuse_clip
 
@@ -193,10 +191,10 @@ def _hours(clips: Iterable[str], raw: Mapping[str, ClipScores], fps: Mapping[str
     return h
 
 
-def _calibrate(clips: Mapping[str, ClipScores], columns: Sequence[str], cutoff: float, config: "CVConfig"):
+def _calibrate(clips: Mapping[str, ClipScores], columns: Sequence[str], cutoff_hz: float, config: "CVConfig"):
     from xen_core.eval.recalibrate import calibrate_scores
 
-    return calibrate_scores(dict(clips), experts=list(columns), cutoff=cutoff, start=config.lowpass_start,
+    return calibrate_scores(dict(clips), columns=list(columns), cutoff_hz=cutoff_hz, start=config.lowpass_start,
                             novelty=config.novelty, novelty_settings=config.novelty_settings)
 
 
@@ -272,7 +270,7 @@ def run_folds(raw: Mapping[str, ClipScores], labels: Mapping[str, ClipLabels], c
 class Fitted:
     """What the benchmark fits on a set of clips: the cut-off, the calibration, every row's τ."""
 
-    cutoff: float
+    cutoff_hz: float
     calibration: object
     thresholds: dict[str, float]
     selection: dict[float, tuple[int, float]]
@@ -295,23 +293,23 @@ def fit(raw: Mapping[str, ClipScores], labels: Mapping[str, ClipLabels], fps: Ma
     select = next((r for r in rows if r.name == config.select_on), None)
     selection: dict[float, tuple[int, float]] = {}
     cals = {}
-    for cutoff in config.cutoffs:
-        cal = _calibrate(normal, calibrated, cutoff, config)
-        cals[cutoff] = cal
-        if select is None or len(config.cutoffs) == 1:
+    for cutoff_hz in config.cutoffs_hz:
+        cal = _calibrate(normal, calibrated, cutoff_hz, config)
+        cals[cutoff_hz] = cal
+        if select is None or len(config.cutoffs_hz) == 1:
             continue
         tr = row_scores(select, {c: raw[c] for c in clips}, cal, fps)
         tau = budget_threshold([tr[c] for c in normal], hours, config.budget_per_hour)
-        selection[cutoff] = (_detected(tr, raw, labels, tau),
-                             _clip_auc(tr, raw, labels, fps, config.clip_window_s))
-    cutoff = (max(config.cutoffs, key=lambda k: (selection[k][0], np.nan_to_num(selection[k][1], nan=-1), -k))
-              if selection else config.cutoffs[0])
-    cal = cals[cutoff]
+        selection[cutoff_hz] = (_detected(tr, raw, labels, tau),
+                                _clip_auc(tr, raw, labels, fps, config.clip_window_s))
+    cutoff_hz = (max(config.cutoffs_hz, key=lambda k: (selection[k][0], np.nan_to_num(selection[k][1], nan=-1), -k))
+                 if selection else config.cutoffs_hz[0])
+    cal = cals[cutoff_hz]
     taus = {}
     for r in rows:
         s = row_scores(r, normal, cal, fps)
         taus[r.name] = budget_threshold([s[c] for c in normal], hours, config.budget_per_hour)
-    return Fitted(cutoff, cal, taus, selection, list(normal))
+    return Fitted(cutoff_hz, cal, taus, selection, list(normal))
 
 
 def _fold(camera: str, raw, labels, cameras, fps, config: CVConfig, rows: Sequence[Row]):
@@ -327,7 +325,7 @@ def _fold(camera: str, raw, labels, cameras, fps, config: CVConfig, rows: Sequen
         s = row_scores(r, {c: raw[c] for c in test}, f.calibration, fps)
         margins[r.name] = {c: (np.asarray(s[c], float) - f.thresholds[r.name], np.asarray(s[c], float))
                            for c in test}
-    return Fold(camera, test, f.cutoff, f.thresholds, f.selection), margins
+    return Fold(camera, test, f.cutoff_hz, f.thresholds, f.selection), margins
 
 
 @dataclass
@@ -445,13 +443,14 @@ def cross_validate(raw: Mapping[str, ClipScores], labels: Mapping[str, ClipLabel
         vs = out_rows[r.name]["vs"]
         out_rows[r.name]["beats_references"] = (None if r.kind == "reference" else
                                                 all(vs[m]["clip_auc_diff"] > 0 for m in refs if m in vs))
-    return {"config": {"cutoffs": list(config.cutoffs), "budget_per_hour": config.budget_per_hour,
+    return {"config": {"cutoffs_hz": list(config.cutoffs_hz), "budget_per_hour": config.budget_per_hour,
                        "lowpass_start": config.lowpass_start, "novelty": list(config.novelty),
                        "novelty_settings": list(config.novelty_settings), "select_on": config.select_on,
                        "n_boot": config.n_boot, "seed": config.seed, "clip_window_s": config.clip_window_s},
             "headline": headline,
             "cameras": {g: sorted(c for c in raw if cameras[c] == g) for g in sorted(set(cameras[c] for c in raw))},
-            "folds": [{"camera": f.camera, "test_clips": f.test_clips, "cutoff": f.cutoff, "thresholds": f.thresholds,
+            "folds": [{"camera": f.camera, "test_clips": f.test_clips, "cutoff_hz": f.cutoff_hz,
+                       "thresholds": f.thresholds,
                        "selection": {str(k): list(v) for k, v in f.selection.items()}} for f in folds],
             "rows": out_rows,
             "margins": {n: {c: _json_list(s.columns["margin"]) for c, s in m.items()} for n, m in margins.items()},

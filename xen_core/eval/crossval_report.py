@@ -45,7 +45,7 @@ def crossval_markdown(result: Mapping, title: str = "camera-grouped cross-valida
     lines = [f"# {title}", "",
              f"{len(result['cameras'])} cameras, {any_r['n_crash']} crash clips, {any_r['n_normal']} normal clips "
              f"({60 * any_r['normal_hours']:.1f} min). Leave one camera out: for each camera, the normalisation "
-             f"(KDE), the int/beh low-pass cut-off (of {', '.join(f'{c:g}' for c in cfg['cutoffs'])} Hz, the one "
+             f"(KDE), the int/beh low-pass cut-off (of {', '.join(f'{c:g}' for c in cfg['cutoffs_hz'])} Hz, the one "
              f"that detects most training crashes with {cfg['select_on']}) and every row's τ (the lowest with at "
              f"most {cfg['budget_per_hour']:g} false alarms per hour on the training normal clips) are fitted on "
              "the other cameras' clips; its own clips are scored with them. Each clip is scored once, by the fold "
@@ -79,7 +79,7 @@ def crossval_markdown(result: Mapping, title: str = "camera-grouped cross-valida
               "|---|---|---|---|---|"]
     for f in result["folds"]:
         sel = ", ".join(f"{k} Hz: {v[0]}" for k, v in f["selection"].items())
-        lines.append(f"| {f['camera']} | {len(f['test_clips'])} | {f['cutoff']:g} | "
+        lines.append(f"| {f['camera']} | {len(f['test_clips'])} | {f['cutoff_hz']:g} | "
                      f"{f['thresholds'].get(head, float('nan')):.3f} | {sel} |")
     if dependence:
         videos = sorted({v for d in dependence.values() for v in d})

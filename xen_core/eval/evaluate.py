@@ -91,14 +91,14 @@ def methods(raw: Mapping[str, ClipScores], fused: Mapping[str, Mapping[str, Clip
         for name, sc in refs.items():
             rows.append(Method(name, sc, name, reference_threshold(sc, labels, name, calibration.alpha)))
     for e in CALIBRATED_COLUMNS:
-        if e not in calibration.experts or not all(e in c.columns for c in raw.values()):
+        if e not in calibration.columns or not all(e in c.columns for c in raw.values()):
             continue
         cal = calibration[e]
         sc = {}
         for name, c in raw.items():
             v = c.columns[e]
             if e in LOWPASS_COLUMNS:
-                v = smooth_clip(v, calibration.fs, calibration.lowpass_cutoff, calibration.lowpass_order,
+                v = smooth_clip(v, calibration.fs, calibration.cutoff_hz, calibration.lowpass_order,
                                 calibration.lowpass_start)
             sc[name] = ClipScores(c.frames, {e: v})
         rows.append(Method(e, sc, e, cal.threshold))
@@ -120,7 +120,7 @@ def build_report(rows: Sequence[Method], labels: Mapping[str, ClipLabels], calib
     report: dict = {"protocol": "realistic", "n_clips": len(labels), "methods": {}}
     rates = {c: (fps or {}).get(c, MODEL_RATE_HZ) for c in labels}
     for m in rows:
-        fill = calibration[m.column].mean if m.column in calibration.experts else None
+        fill = calibration[m.column].mean if m.column in calibration.columns else None
         r = evaluate(m.scores, labels, m.column, "realistic", m.threshold, fill)
         r["events"] = event_metrics(m.scores, labels, m.column, m.threshold, rates)
         r["reference"] = m.name in REFERENCES
@@ -199,9 +199,9 @@ def report_markdown(report: dict, title: str = "xen evaluation") -> str:
     return "\n".join(lines) + "\n"
 
 
-def plot_clip(path: Path, clip: str, fused: ClipScores, labels: ClipLabels | None, experts: Iterable[str],
+def plot_clip(path: Path, clip: str, fused: ClipScores, labels: ClipLabels | None, columns: Iterable[str],
               title: str | None = None) -> None:
-    """One PNG: each expert's normalised score, the fused score, τ, and the labelled anomaly shaded."""
+    """One PNG: each fused column's normalised score, the fused score, τ, and the labelled anomaly shaded."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -210,7 +210,7 @@ def plot_clip(path: Path, clip: str, fused: ClipScores, labels: ClipLabels | Non
     fig, ax = plt.subplots(figsize=(9, 3.6), dpi=100)
     f = fused.frames
     colors = colours()
-    for e in experts:
+    for e in columns:
         z = fused.columns.get(f"z_{e}")
         if z is not None:
             ax.plot(f, z, lw=1, alpha=0.8, color=colors[e], label=f"{e} (normalised)")
@@ -275,16 +275,16 @@ def write_report(out_dir: Path, raw: Mapping[str, ClipScores], labels: Mapping[s
     write_scores_csv(out_dir / "scores.csv", raw)
     # plot the shipped configuration (the fusion node's start mode) when it was evaluated
     name = plot_method or method_name(variants[-1], "immediate" if "immediate" in starts else starts[0])
-    experts = VARIANTS[variants[-1]]
+    columns = VARIANTS[variants[-1]]
     plots = out_dir.resolve() / "plots"  # absolute: a worker's working directory is not ours
-    jobs = [(plots / f"{clip}.png", clip, f, labels.get(clip), experts, f"{clip}: {name}")
+    jobs = [(plots / f"{clip}.png", clip, f, labels.get(clip), columns, f"{clip}: {name}")
             for clip, f in fused[name].items()]
     list((map_fn or map)(plot_clip_job, jobs))
     return report
 
 
 def plot_clip_job(job: tuple) -> None:
-    """:func:`plot_clip` of one ``(path, clip, fused, labels, experts, title)`` tuple (picklable, for workers)."""
+    """:func:`plot_clip` of one ``(path, clip, fused, labels, columns, title)`` tuple (picklable, for workers)."""
     plot_clip(*job)
 
 

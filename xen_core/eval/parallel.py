@@ -104,16 +104,6 @@ class ScoringRun:
         return out
 
 
-def merged_calibration(scorers: Mapping[str, Any]):
-    """The calibrations of ``scorers`` merged (:meth:`Calibration.merged`), in their order."""
-    from xen_core.scores.calibration import Calibration
-
-    cal = Calibration()
-    for s in scorers.values():
-        cal = cal.merged(s.calibration)
-    return cal
-
-
 def _last_line(e: BaseException) -> str:
     """The last non-empty line of an error's text (for a Ray error: the original exception)."""
     lines = [ln.strip() for ln in str(e).splitlines() if ln.strip()]
@@ -140,7 +130,9 @@ class ClipWorker:
         self.where = process_info(node)
 
     def calibration(self):
-        return merged_calibration(self.scorers)
+        from xen_core.scores.calibration import merged_calibration
+
+        return merged_calibration(s.calibration for s in self.scorers.values())
 
     def score(self, clip, names: Sequence[str] | None, rate: float, tracks_rate: float | None = None):
         """Score one clip (first its front-end tracks at ``tracks_rate`` when given and missing)."""
@@ -276,8 +268,10 @@ def score_clips(clips: Sequence[Any], *, scorers: Mapping[str, Any] | None = Non
             if workers or pool is not None:
                 _run_ray(todo, factory, workers or 0, ray_address, worker_threads, rate, store, got, run, bar, pool)
             elif todo or scorers is not None:
+                from xen_core.scores.calibration import merged_calibration
+
                 loaded = dict(scorers) if scorers is not None else dict(factory())
-                run.calibration = merged_calibration(loaded)
+                run.calibration = merged_calibration(s.calibration for s in loaded.values())
                 run.load_seconds = time.perf_counter() - t0
                 front_end, where = FrontEnd(), process_info(None)
                 for c, use, tracks_rate in todo:

@@ -165,7 +165,7 @@ def _box_only_clips(entry: Mapping[str, Any], tracks: Path) -> dict:
 
 def recalibrate_checkpoint(ck, scores: Mapping[str, ClipScores] | None = None, alpha: float | None = None,
                            lowpass_start: str | None = None, progress: bool = True,
-                           lowpass_cutoff: float | None = None) -> Calibration:
+                           cutoff_hz: float | None = None) -> Calibration:
     """A new calibration of ``ck``'s columns fitted on its calibration data (scored when ``scores`` is None).
 
     The low-pass settings and alpha of the checkpoint's calibration are kept unless overridden.
@@ -174,7 +174,7 @@ def recalibrate_checkpoint(ck, scores: Mapping[str, ClipScores] | None = None, a
     old = ck.calibration
     scores = scores if scores is not None else score_calibration_data(ck, progress=progress)
     return calibrate_clips(scores, support=DEFAULT_SUPPORT, alpha=alpha or old.alpha or DEFAULT_ALPHA, fs=old.fs,
-                           experts=list(spec.columns), cutoff=lowpass_cutoff or old.lowpass_cutoff,
+                           columns=list(spec.columns), cutoff_hz=cutoff_hz or old.cutoff_hz,
                            order=old.lowpass_order, start=lowpass_start or old.lowpass_start,
                            lowpass=spec.lowpass, novelty=spec.novelty)
 

@@ -69,8 +69,8 @@ VARIANTS: dict[str, tuple[str, ...]] = {
     for k in range(1, len(fused_experts()) + 1)}
 
 
-def parse_experts(text: str | Sequence[str]) -> tuple[str, ...]:
-    """Parse ``"ffp,str"`` or a variant name (``S``, ``SI``, ``SIB``) into expert names in state order."""
+def parse_columns(text: str | Sequence[str]) -> tuple[str, ...]:
+    """Parse ``"ffp,str"`` or a variant name (``S``, ``SI``, ``SIB``) into fused score columns in state order."""
     if isinstance(text, str):
         if text.upper() in VARIANTS:
             return VARIANTS[text.upper()]
@@ -87,23 +87,23 @@ def parse_experts(text: str | Sequence[str]) -> tuple[str, ...]:
 
 
 class KalmanFusion:
-    """The 5-state (n+1 for n experts) Kalman filter of Sec. 5.2 on normalised scores.
+    """The 5-state (n+1 for n score columns) Kalman filter of Sec. 5.2 on normalised scores.
 
     Args:
-        experts: Expert names in state order.
+        columns: Score columns in state order.
         start: ``"all"`` or ``"immediate"`` (see the module docstring).
         q: Process noise variance (Q = q I), 0.1 in the paper.
         r: Observation noise variance (R = r I), 1 in the paper.
         p0: Initial covariance (P(1|1) = p0 I), 0.1 in the paper.
     """
 
-    def __init__(self, experts: Sequence[str] = FUSED_COLUMNS, start: str = "immediate",
+    def __init__(self, columns: Sequence[str] = FUSED_COLUMNS, start: str = "immediate",
                  q: float = 0.1, r: float = 1.0, p0: float = 0.1) -> None:
         if start not in START_MODES:
             raise XenError(f"start mode must be one of {','.join(START_MODES)}, got {start!r}")
-        self.experts = tuple(experts)
+        self.columns = tuple(columns)
         self.start = start
-        n = self.n = len(self.experts)
+        n = self.n = len(self.columns)
         self.q, self.r, self.p0 = q, r, p0
         A = np.eye(n + 1)
         A[n, n] = 0.0
@@ -142,7 +142,7 @@ class KalmanFusion:
         """
         z = np.array([np.nan if v is None else float(v) for v in z], dtype=float)
         if z.shape != (self.n,):
-            raise XenError(f"expected {self.n} scores ({','.join(self.experts)}), got {len(z)}")
+            raise XenError(f"expected {self.n} scores ({','.join(self.columns)}), got {len(z)}")
         present = np.isfinite(z)
         self.seen |= present
         # Not ready yet, or missing: not observed (its state keeps the prior 0 / its last estimate).
@@ -172,10 +172,10 @@ class FusionStep:
         score: The final anomaly score :math:`s_t` (last Kalman state).
         threshold: The ensemble threshold :math:`\\tau`.
         alarm: ``score > threshold`` (the paper's rule).
-        states: ``{expert: x^exp_t}``.
-        normalized: ``{expert: normalised observation or None}`` as fed to the filter
+        states: ``{column: x^exp_t}``.
+        normalized: ``{column: normalised observation or None}`` as fed to the filter
             (after the low-pass for int/beh; None when the score was missing or not ready).
-        contributed: Experts whose score arrived this frame.
+        contributed: Columns whose score arrived this frame.
     """
 
     score: float
@@ -194,23 +194,23 @@ class XenFusion:
 
     Args:
         calibration: Per-expert mean, std and threshold (and the low-pass settings).
-        experts: Score columns to fuse (default: the shipped alarm's, ``ALARM_COLUMNS``, as the fusion node).
+        columns: Score columns to fuse (default: the shipped alarm's, ``ALARM_COLUMNS``, as the fusion node).
             Each needs a calibration.
         start: ``"immediate"`` (default, the fusion node's: the paper's starred variants) or ``"all"``.
         threshold: The alarm threshold τ of the fused score; None: Sec. 5.2's
             :math:`\tau = \frac1n\sum\bar\tau^{exp}` (:meth:`Calibration.ensemble_threshold`).
     """
 
-    def __init__(self, calibration: Calibration, experts: Sequence[str] = ALARM_COLUMNS, start: str = "immediate",
+    def __init__(self, calibration: Calibration, columns: Sequence[str] = ALARM_COLUMNS, start: str = "immediate",
                  threshold: float | None = None) -> None:
-        self.experts = parse_experts(list(experts))
+        self.columns = parse_columns(list(columns))
         self.calibration = calibration
-        for e in self.experts:
-            calibration[e]  # every expert in use needs a calibration (XenError otherwise)
-        self.normalizers = [ScoreNormalizer(e, calibration, LOWPASS_COLUMNS) for e in self.experts]
+        for e in self.columns:
+            calibration[e]  # every column in use needs a calibration (XenError otherwise)
+        self.normalizers = [ScoreNormalizer(e, calibration, LOWPASS_COLUMNS) for e in self.columns]
         # Sec. 5.2's rule, unless a threshold fitted on the fused score is given (fit_fused_threshold)
-        self.threshold = calibration.ensemble_threshold(self.experts) if threshold is None else float(threshold)
-        self.kalman = KalmanFusion(self.experts, start)
+        self.threshold = calibration.ensemble_threshold(self.columns) if threshold is None else float(threshold)
+        self.kalman = KalmanFusion(self.columns, start)
         self.reset()
 
     def reset(self) -> None:
@@ -220,14 +220,14 @@ class XenFusion:
             n.reset()
 
     def update(self, raw: Mapping[str, float | None]) -> FusionStep:
-        """Fuse one frame of raw scores ``{expert: score or None}`` (absent key = None)."""
-        z = [n.update(raw.get(e))[1] for e, n in zip(self.experts, self.normalizers)]
+        """Fuse one frame of raw scores ``{column: score or None}`` (absent key = None)."""
+        z = [n.update(raw.get(e))[1] for e, n in zip(self.columns, self.normalizers)]
         x = self.kalman.update(z)
         score = float(x[-1])
         return FusionStep(score, self.threshold, score > self.threshold,
-                          {e: float(x[i]) for i, e in enumerate(self.experts)},
-                          dict(zip(self.experts, z)),
-                          tuple(e for e, v in zip(self.experts, z) if v is not None))
+                          {e: float(x[i]) for i, e in enumerate(self.columns)},
+                          dict(zip(self.columns, z)),
+                          tuple(e for e, v in zip(self.columns, z) if v is not None))
 
 
 def fuse_clip(fusion: XenFusion, clip: "ClipScores", normalized: bool = False) -> "ClipScores":
@@ -247,17 +247,17 @@ def fuse_clip(fusion: XenFusion, clip: "ClipScores", normalized: bool = False) -
     fusion.reset()
     rows = []
     for i in range(len(clip)):
-        raw = {e: float(clip.columns[e][i]) if e in clip.columns else None for e in fusion.experts}
+        raw = {e: float(clip.columns[e][i]) if e in clip.columns else None for e in fusion.columns}
         rows.append(fusion.update(raw))
     cols = {
         "score": np.array([r.score for r in rows]),
         "threshold": np.array([r.threshold for r in rows]),
         "alarm": np.array([int(r.alarm) for r in rows]),
     }
-    for e in fusion.experts:
+    for e in fusion.columns:
         cols[f"x_{e}"] = np.array([r.states[e] for r in rows])
     if normalized:
-        for e in fusion.experts:
+        for e in fusion.columns:
             cols[f"z_{e}"] = np.array([np.nan if r.normalized[e] is None else r.normalized[e] for r in rows])
     return ClipScores(clip.frames.copy(), cols)
 
@@ -272,7 +272,7 @@ def fit_fused_threshold(fusion: XenFusion, clips: Mapping[str, "ClipScores"], al
     of every expert on the same clips) puts the same fraction ``1 - alpha`` of normal frames above it.
 
     Args:
-        fusion: The pipeline whose output is thresholded (calibration, experts, start mode).
+        fusion: The pipeline whose output is thresholded (calibration, columns, start mode).
         clips: Raw expert scores of normal clips (every expert of ``fusion``).
         alpha: Confidence level.
     """

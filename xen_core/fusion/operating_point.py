@@ -41,8 +41,8 @@ def from_option(value: str) -> "OperatingPoint | None":
     return OperatingPoint.load(None if value in ("", "shipped") else value)
 
 
-def key(experts: Sequence[str]) -> str:
-    return ",".join(experts)
+def key(columns: Sequence[str]) -> str:
+    return ",".join(columns)
 
 
 @dataclass
@@ -93,30 +93,30 @@ class OperatingPoint:
             raise XenError(f"{p}: cannot read the operating point ({type(e).__name__}: {e})") from None
         return cls.from_dict(d, str(p))
 
-    def threshold_for(self, experts: Sequence[str], start: str, calibration=None) -> tuple[float | None, str]:
+    def threshold_for(self, columns: Sequence[str], start: str, calibration=None) -> tuple[float | None, str]:
         """``(τ, "")`` when this operating point applies to the ensemble, else ``(None, why not)``.
 
         Args:
-            experts: The fused experts (score columns, state order).
+            columns: The fused score columns (state order).
             start: The fusion's start mode.
             calibration: The :class:`~xen_core.scores.calibration.Calibration` in use (None: not checked);
-                each expert's mean and std must be those the thresholds were fitted under.
+                each column's mean and std must be those the thresholds were fitted under.
         """
-        k = key(experts)
+        k = key(columns)
         if k not in self.thresholds:
             return None, f"no fused threshold for {k}"
         if start != self.start:
             return None, f"fitted for start mode {self.start!r}, not {start!r}"
         if calibration is not None:
-            for e in experts:
+            for e in columns:
                 ref = self.normalization.get(e)
-                c = calibration.experts.get(e)
+                c = calibration.columns.get(e)
                 if ref is None or c is None or not (math.isclose(c.mean, ref[0], rel_tol=1e-9, abs_tol=1e-12)
                                                     and math.isclose(c.std, ref[1], rel_tol=1e-9, abs_tol=1e-12)):
                     return None, f"fitted under another calibration of {e}"
         return self.thresholds[k], ""
 
 
-def normalization_of(calibration, experts: Sequence[str]) -> dict[str, list[float]]:
+def normalization_of(calibration, columns: Sequence[str]) -> dict[str, list[float]]:
     """``{column: [mean, std]}`` of ``calibration`` for :attr:`OperatingPoint.normalization`."""
-    return {e: [float(calibration[e].mean), float(calibration[e].std)] for e in experts}
+    return {e: [float(calibration[e].mean), float(calibration[e].std)] for e in columns}

@@ -77,7 +77,7 @@ from typing import TYPE_CHECKING, Iterable, Mapping
 import numpy as np
 from scipy import integrate, stats
 
-from xen_core.config import MODEL_RATE_HZ, SUPPORTS
+from xen_core.config import LOWPASS_CUTOFF_HZ, MODEL_RATE_HZ, SUPPORTS, current_keys
 from xen_core.errors import XenError
 from xen_core.scores.lowpass import LOWPASS_STARTS, smooth_clip
 from xen_core.scores.novelty import GAP_S, MIN_HISTORY_S, WINDOW_S, RunningMedianNovelty, novelty_clip
@@ -237,19 +237,21 @@ class Calibration:
     JSON form::
 
         {"alpha": 0.95, "fs": 10.0,
-         "lowpass": {"experts": ["int", "beh"], "order": 2, "cutoff_hz": 0.2, "start": "zero"},
-         "experts": {"ffp": {"mean": .., "std": .., "threshold": .., "support": "real"}, ...}}
+         "lowpass": {"columns": ["int", "beh"], "order": 2, "cutoff_hz": 0.2, "start": "zero"},
+         "columns": {"ffp": {"mean": .., "std": .., "threshold": .., "support": "real"}, ...}}
 
-    ``lowpass_columns`` (``lowpass.experts`` in JSON) are the columns that were low-passed per clip before the
-    fit (the registry's ``ExpertSpec.lowpass`` of the experts calibrated), so that the fitted signal can be
-    rebuilt from raw scores (:func:`fitted_signal`) without the registry.
+    ``columns`` holds the calibration of each score column. ``lowpass_columns`` (``lowpass.columns`` in JSON)
+    are the columns that were low-passed per clip before the fit (the registry's ``ExpertSpec.lowpass`` of the
+    columns calibrated), so that the fitted smoothed score can be rebuilt from raw scores
+    (:func:`fitted_smoothed`) without the registry. Files written with the older key names load through
+    :func:`xen_core.config.current_keys`.
     """
 
-    experts: dict[str, ExpertCalibration] = field(default_factory=dict)
+    columns: dict[str, ExpertCalibration] = field(default_factory=dict)
     alpha: float = DEFAULT_ALPHA
     fs: float = MODEL_RATE_HZ
     lowpass_order: int = 2
-    lowpass_cutoff: float = 0.2
+    cutoff_hz: float = LOWPASS_CUTOFF_HZ
     lowpass_start: str = "zero"
     lowpass_columns: tuple[str, ...] = ()
     novelty_columns: tuple[str, ...] = ()
@@ -276,16 +278,16 @@ class Calibration:
 
     def __getitem__(self, name: str) -> ExpertCalibration:
         try:
-            return self.experts[name]
+            return self.columns[name]
         except KeyError:
-            raise XenError(f"calibration has no expert {name!r}; it has {','.join(self.experts) or 'none'}") from None
+            raise XenError(f"calibration has no expert {name!r}; it has {','.join(self.columns) or 'none'}") from None
 
     def ensemble_threshold(self, names: list[str] | tuple[str, ...]) -> float:
-        """Sec. 5.2: :math:`\\tau = \\frac1n\\sum \\bar\\tau^{exp}` over the experts in use."""
+        """Sec. 5.2: :math:`\\tau = \\frac1n\\sum \\bar\\tau^{exp}` over the columns in use."""
         return float(np.mean([self[n].normalized_threshold for n in names]))
 
     def merged(self, other: "Calibration") -> "Calibration":
-        """A calibration holding both sets of experts (``other`` wins on a clash).
+        """A calibration holding both sets of columns (``other`` wins on a clash).
 
         The rates must agree. The low-pass settings must agree only where both sides hold low-passed columns
         (``lowpass_columns`` they have an entry for): a calibration without any (the scene expert's, a
@@ -296,17 +298,17 @@ class Calibration:
             XenError: On different rates, or different low-pass settings of two low-passed sides.
         """
         lp_self, lp_other = self._lowpassed(), other._lowpassed()
-        attrs = ("fs",) + (("lowpass_order", "lowpass_cutoff", "lowpass_start") if lp_self and lp_other else ()) + (
+        attrs = ("fs",) + (("lowpass_order", "cutoff_hz", "lowpass_start") if lp_self and lp_other else ()) + (
             ("novelty_settings",) if self.novelty_columns and other.novelty_columns else ())
         for attr in attrs:
-            if self.experts and other.experts and getattr(self, attr) != getattr(other, attr):
+            if self.columns and other.columns and getattr(self, attr) != getattr(other, attr):
                 raise XenError(f"cannot merge calibrations with different {attr}: "
                                f"{getattr(self, attr)} vs {getattr(other, attr)}")
-        rate = other if other.experts else self
-        lp = other if lp_other or (not lp_self and other.experts) else self
+        rate = other if other.columns else self
+        lp = other if lp_other or (not lp_self and other.columns) else self
         nov = other if other.novelty_columns else self
-        return Calibration({**self.experts, **other.experts}, rate.alpha, rate.fs,
-                           lp.lowpass_order, lp.lowpass_cutoff, lp.lowpass_start,
+        return Calibration({**self.columns, **other.columns}, rate.alpha, rate.fs,
+                           lp.lowpass_order, lp.cutoff_hz, lp.lowpass_start,
                            tuple(dict.fromkeys((*self.lowpass_columns, *other.lowpass_columns))),
                            tuple(dict.fromkeys((*self.novelty_columns, *other.novelty_columns))),
                            *nov.novelty_settings)
@@ -314,25 +316,26 @@ class Calibration:
     def _lowpassed(self) -> tuple[str, ...]:
         """The low-passed columns this calibration holds (a list naming columns it has no entry for says
         nothing about the filter)."""
-        return tuple(c for c in self.lowpass_columns if c in self.experts)
+        return tuple(c for c in self.lowpass_columns if c in self.columns)
 
     def to_dict(self) -> dict:
         d = {
             "alpha": self.alpha,
             "fs": self.fs,
-            "lowpass": {"experts": list(self.lowpass_columns), "order": self.lowpass_order,
-                        "cutoff_hz": self.lowpass_cutoff,
+            "lowpass": {"columns": list(self.lowpass_columns), "order": self.lowpass_order,
+                        "cutoff_hz": self.cutoff_hz,
                         "start": self.lowpass_start},
         }
         if self.novelty_columns:
-            d["novelty"] = {"experts": list(self.novelty_columns), "window_s": self.novelty_window_s,
+            d["novelty"] = {"columns": list(self.novelty_columns), "window_s": self.novelty_window_s,
                             "gap_s": self.novelty_gap_s, "min_history_s": self.novelty_min_history_s}
-        d["experts"] = {k: v.to_dict() for k, v in self.experts.items()}
+        d["columns"] = {k: v.to_dict() for k, v in self.columns.items()}
         return d
 
     @classmethod
     def from_dict(cls, d: Mapping, where: str = "calibration", known: Iterable[str] | None = None) -> "Calibration":
-        """The calibration of :meth:`to_dict` output.
+        """The calibration of :meth:`to_dict` output (or of an older file: its keys read by
+        :func:`~xen_core.config.current_keys`).
 
         Args:
             d: The JSON object.
@@ -342,19 +345,20 @@ class Calibration:
         Raises:
             XenError: On a malformed object or a column not in ``known``.
         """
-        if not isinstance(d, Mapping) or not isinstance(d.get("experts"), Mapping):
-            raise XenError(f"{where}: not a xen calibration (no 'experts' object)")
+        d = current_keys(d, "calibration") if isinstance(d, Mapping) else d
+        if not isinstance(d, Mapping) or not isinstance(d.get("columns"), Mapping):
+            raise XenError(f"{where}: not a xen calibration (no 'columns' object)")
         if known is not None:
             known = list(known)
-            unknown = [k for k in d["experts"] if k not in known]
+            unknown = [k for k in d["columns"] if k not in known]
             if unknown:
                 raise XenError(f"{where}: unknown score(s) {','.join(unknown)}; expected any of {','.join(known)}")
-        lp = d.get("lowpass", {})
-        nv = d.get("novelty", {})
-        return cls({k: ExpertCalibration.from_dict(v, f"{where}: expert {k}") for k, v in d["experts"].items()},
+        lp = current_keys(d.get("lowpass", {}), "calibration.lowpass")
+        nv = current_keys(d.get("novelty", {}), "calibration.novelty")
+        return cls({k: ExpertCalibration.from_dict(v, f"{where}: expert {k}") for k, v in d["columns"].items()},
                    float(d.get("alpha", DEFAULT_ALPHA)), float(d.get("fs", MODEL_RATE_HZ)),
-                   int(lp.get("order", 2)), float(lp.get("cutoff_hz", 0.2)), str(lp.get("start", "zero")),
-                   tuple(str(c) for c in lp.get("experts", ())), tuple(str(c) for c in nv.get("experts", ())),
+                   int(lp.get("order", 2)), float(lp.get("cutoff_hz", LOWPASS_CUTOFF_HZ)), str(lp.get("start", "zero")),
+                   tuple(str(c) for c in lp.get("columns", ())), tuple(str(c) for c in nv.get("columns", ())),
                    float(nv.get("window_s", WINDOW_S)), float(nv.get("gap_s", GAP_S)),
                    float(nv.get("min_history_s", MIN_HISTORY_S)))
 
@@ -376,13 +380,21 @@ class Calibration:
         return cls.from_dict(d, str(path), known)
 
 
+def merged_calibration(calibrations: Iterable[Calibration]) -> Calibration:
+    """The calibrations merged in their order (:meth:`Calibration.merged`: a later one wins on a clash)."""
+    cal = Calibration()
+    for c in calibrations:
+        cal = cal.merged(c)
+    return cal
+
+
 def calibrate_clips(
     clips: Mapping[str, "ClipScores"],
     alpha: float = DEFAULT_ALPHA,
     fs: float = MODEL_RATE_HZ,
     support: Mapping[str, str] | None = None,
-    experts: list[str] | None = None,
-    cutoff: float = 0.2,
+    columns: list[str] | None = None,
+    cutoff_hz: float = LOWPASS_CUTOFF_HZ,
     order: int = 2,
     start: str = "zero",
     threshold_method: str = DEFAULT_THRESHOLD_METHOD,
@@ -402,8 +414,8 @@ def calibrate_clips(
         fs: Score rate in Hz, for the low-pass.
         support: ``{column: KDE support}`` of every column to calibrate (the registry's
             ``xen_core.experts.DEFAULT_SUPPORT``, with any override).
-        experts: Columns to calibrate (default: every column present, in first-seen order).
-        cutoff, order: The low-pass of int/beh (0.2 Hz, order 2 in the paper).
+        columns: Columns to calibrate (default: every column present, in first-seen order).
+        cutoff_hz, order: The low-pass of int/beh (0.2 Hz, order 2 in the paper).
         start: Low-pass initial state, ``zero`` (paper) or ``steady``; stored in the calibration so that the
             fusion runs the same filter.
         threshold_method: ``empirical`` (default) or ``kde`` (see the module docstring).
@@ -416,49 +428,50 @@ def calibrate_clips(
         XenError: A column without a score or without a known support.
     """
     support = dict(support or {})
-    names = list(experts) if experts else list(dict.fromkeys(k for c in clips.values() for k in c.columns))
+    names = list(columns) if columns else list(dict.fromkeys(k for c in clips.values() for k in c.columns))
     lowpass = tuple(c for c in dict.fromkeys(lowpass) if c in names)
     novelty = tuple(c for c in dict.fromkeys(novelty) if c in names)
-    cal = Calibration(alpha=alpha, fs=fs, lowpass_order=order, lowpass_cutoff=cutoff, lowpass_start=start,
+    cal = Calibration(alpha=alpha, fs=fs, lowpass_order=order, cutoff_hz=cutoff_hz, lowpass_start=start,
                       lowpass_columns=lowpass, novelty_columns=novelty, novelty_window_s=novelty_settings[0],
                       novelty_gap_s=novelty_settings[1], novelty_min_history_s=novelty_settings[2])
     for name in names:
         if name not in support:
             raise XenError(f"score column {name!r} has no KDE support (one of {', '.join(SUPPORTS)}); give one, "
                            f"e.g. xen calibrate --support {name}=real")
-        values = fitted_signal(clips, name, cal)
+        values = fitted_smoothed(clips, name, cal)
         if len(values) == 0:
             raise XenError(f"expert {name!r} has no score to calibrate on")
         try:
-            cal.experts[name] = fit_expert(values, support[name], alpha, threshold_method)
+            cal.columns[name] = fit_expert(values, support[name], alpha, threshold_method)
         except XenError as e:
             raise XenError(f"expert {name!r}: {e}") from None
     return cal
 
 
-def fitted_signal(clips: Mapping[str, "ClipScores"], column: str, cal: Calibration) -> np.ndarray:
-    """The pooled signal a calibration of ``column`` is fitted on (:func:`clip_signal` per clip), NaN dropped."""
-    pooled = [clip_signal(c.columns[column], column, cal) for c in clips.values() if column in c.columns]
+def fitted_smoothed(clips: Mapping[str, "ClipScores"], column: str, cal: Calibration) -> np.ndarray:
+    """The pooled smoothed score a calibration of ``column`` is fitted on (:func:`clip_smoothed` per clip), NaN
+    dropped."""
+    pooled = [clip_smoothed(c.columns[column], column, cal) for c in clips.values() if column in c.columns]
     v = np.concatenate(pooled) if pooled else np.array([])
     return v[np.isfinite(v)]
 
 
-def clip_signal(raw: Iterable[float], column: str, cal: Calibration) -> np.ndarray:
+def clip_smoothed(raw: Iterable[float], column: str, cal: Calibration) -> np.ndarray:
     """One clip's raw ``column`` as the calibration describes it: low-passed when ``column`` is one of
     ``cal.lowpass_columns`` (with its filter), then its temporal novelty when one of ``cal.novelty_columns``
     (not frozen: what it is fitted on)."""
     v = np.asarray(list(raw) if not isinstance(raw, np.ndarray) else raw, dtype=float)
     if column in cal.lowpass_columns:
-        v = smooth_clip(v, cal.fs, cal.lowpass_cutoff, cal.lowpass_order, cal.lowpass_start)
+        v = smooth_clip(v, cal.fs, cal.cutoff_hz, cal.lowpass_order, cal.lowpass_start)
     if column in cal.novelty_columns:
         v = novelty_clip(v, cal.fs, *cal.novelty_settings)
     return v
 
 
 def fraction_above(clips: Mapping[str, "ClipScores"], cal: Calibration) -> dict[str, float]:
-    """``{column: fraction of the fitted signal above its threshold}`` for every column of ``cal``."""
+    """``{column: fraction of the fitted smoothed score above its threshold}`` for every column of ``cal``."""
     out = {}
-    for col, ec in cal.experts.items():
-        v = fitted_signal(clips, col, cal)
+    for col, ec in cal.columns.items():
+        v = fitted_smoothed(clips, col, cal)
         out[col] = float(np.mean(v > ec.threshold)) if len(v) else float("nan")
     return out

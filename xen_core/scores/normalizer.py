@@ -15,11 +15,11 @@ from xen_core.scores.lowpass import ButterworthLowPass
 
 
 class ScoreNormalizer:
-    r"""One expert's raw score -> the signal that the fusion normalises, step by step.
+    r"""One expert's raw score -> the smoothed score that the fusion normalises, step by step.
 
     The ``lowpass`` columns (``int`` and ``beh``) go through the causal Butterworth low-pass first; a column of the
     calibration's ``novelty_columns`` then becomes its temporal novelty (:mod:`xen_core.scores.novelty`; its
-    history frozen while the signal is above the expert's own threshold); then eq. (score-normalization)
+    history frozen while the smoothed score is above the expert's own threshold); then eq. (score-normalization)
     :math:`\bar s = (s - \mu)/\sigma`. A missing score (None/NaN) does not advance the filter. The fusion and
     each expert node's per-expert output use this one class.
 
@@ -33,9 +33,9 @@ class ScoreNormalizer:
 
     def __init__(self, expert: str, calibration: Calibration, lowpass: Collection[str]) -> None:
         self.expert = expert
-        self.cal = calibration.experts.get(expert)
+        self.cal = calibration.columns.get(expert)
         # The low-pass start (zero | steady) travels in the calibration, as used when it was fitted.
-        self.lowpass = (ButterworthLowPass(calibration.fs, calibration.lowpass_cutoff, calibration.lowpass_order,
+        self.lowpass = (ButterworthLowPass(calibration.fs, calibration.cutoff_hz, calibration.lowpass_order,
                                            calibration.lowpass_start)
                         if expert in lowpass else None)
         self.novelty = calibration.novelty() if expert in calibration.novelty_columns else None
@@ -47,7 +47,7 @@ class ScoreNormalizer:
             self.novelty.reset()
 
     def update(self, raw: float | None) -> tuple[float | None, float | None]:
-        """Returns ``(signal, normalised)``: the (low-passed, novelty) score and its normalised value, or Nones."""
+        """Returns ``(smoothed, normalised)``: the (low-passed, novelty) score and its normalised value, or Nones."""
         ok = raw is not None and np.isfinite(raw)
         if self.novelty is not None:  # a step of its window on every frame, scored or not
             v = self.lowpass.update(float(raw)) if (ok and self.lowpass is not None) else (float(raw) if ok else None)
@@ -58,6 +58,6 @@ class ScoreNormalizer:
         v = self.lowpass.update(float(raw)) if self.lowpass is not None else float(raw)
         return v, (None if self.cal is None else float(self.cal.normalize(v)))
 
-    def above_threshold(self, signal: float | None) -> bool:
-        """The expert alone alarms: its signal is above its own threshold τ_exp."""
-        return bool(self.cal is not None and signal is not None and signal > self.cal.threshold)
+    def above_threshold(self, smoothed: float | None) -> bool:
+        """The expert alone alarms: its smoothed score is above its own threshold τ_exp."""
+        return bool(self.cal is not None and smoothed is not None and smoothed > self.cal.threshold)

@@ -12,7 +12,7 @@ over a window of :math:`W` steps that ends :math:`g` steps before now (the gap k
 out of its own reference), once at least :math:`m` scored values are in it (None before: not ready). A step
 is one model-rate frame, scored or not. A value whose novelty is above ``freeze_above`` is not added to the
 history, and the window stops moving while it is, so that an anomaly does not become the reference of its own continuation: the normaliser freezes it
-while the expert's own signal is above its threshold (:class:`xen_core.scores.normalizer.ScoreNormalizer`).
+while the expert's own smoothed score is above its threshold (:class:`xen_core.scores.normalizer.ScoreNormalizer`).
 
 The calibration is fitted on :math:`d_t` of normal clips (``Calibration.novelty_columns``), without freezing.
 """

@@ -23,11 +23,11 @@ def calibration_to_msg(calibration: Any, columns: Sequence[str] | None = None):
     from std_msgs.msg import String
 
     if columns is not None:
-        missing = [c for c in columns if c not in calibration.experts]
+        missing = [c for c in columns if c not in calibration.columns]
         if missing:
-            raise XenError(f"calibration has no {','.join(missing)} (has {','.join(calibration.experts) or 'none'})")
+            raise XenError(f"calibration has no {','.join(missing)} (has {','.join(calibration.columns) or 'none'})")
         # every setting but the columns travels (the low-pass start included: the fusion runs the fitted filter)
-        calibration = dataclasses.replace(calibration, experts={c: calibration.experts[c] for c in columns})
+        calibration = dataclasses.replace(calibration, columns={c: calibration.columns[c] for c in columns})
     return String(data=json.dumps(calibration.to_dict()))
 
 

@@ -17,7 +17,7 @@ from __future__ import annotations
 from typing import Mapping, Sequence
 
 from xen_core.errors import XenError
-from xen_core.experts.behavior.model import BehaviorConfig, BehaviorModel, count_macs, parse_inputs
+from xen_core.experts.behavior.model import BehaviorConfig, BehaviorModel, macs_by_part, parse_inputs
 
 #: Table 7.
 PAPER_PARAMS = 5.2e6
@@ -56,7 +56,7 @@ def describe_profile(profile: str, inputs: Sequence[str] = ("box", "flow")) -> d
     """Params and MACs per object-step (behavior expert's convention, which reproduces Table 7)."""
     cfg = fol_config(profile, inputs)
     params = sum(p.numel() for p in BehaviorModel(cfg).parameters())
-    macs = sum(count_macs(cfg).values())
+    macs = sum(macs_by_part(cfg).values())
     return {"model": "fol", "profile": profile, "params": int(params), "flops": float(macs),
             "paper_params": PAPER_PARAMS, "paper_flops": PAPER_FLOPS,
             "note": (f"behavior model, inputs {'+'.join(cfg.inputs)}, hidden {cfg.hidden}, unscaled STD score; "

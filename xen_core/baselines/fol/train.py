@@ -135,7 +135,7 @@ def train_fol(
                  for c in tracks}
     else:
         clips = score_track_clips("fol", scorer, dict(tracks), o.model_rate_hz, progress=o.progress)
-    cal = calibrate_clips(clips, support=DEFAULT_SUPPORT, fs=o.model_rate_hz, experts=["fol"])
+    cal = calibrate_clips(clips, support=DEFAULT_SUPPORT, fs=o.model_rate_hz, columns=["fol"])
     m = {"validation_loss": res.best_val,
          "validation_loss_kind": ("MSE of normalised boxes over the delta=10 horizon" if w_val
                                   else "train loss (no validation window)"),

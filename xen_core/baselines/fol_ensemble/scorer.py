@@ -7,7 +7,7 @@ import numpy as np
 
 from xen_core.baselines.anopred.model import UNet
 from xen_core.baselines.anopred.scorer import AnoPredScorer
-from xen_core.baselines.scorer import BaselineScorer, load_state
+from xen_core.baselines.scorer import BaselineScorer, load_weights
 from xen_core.baselines.fol.model import model_from_config
 from xen_core.baselines.fol.scorer import FOLScorer
 from xen_core.baselines.fol_ensemble.model import SIGMA_SCALE, FOLEnsembleConfig, fuse_maps, object_map
@@ -44,7 +44,7 @@ class FOLEnsembleScorer(BaselineScorer):
             sub = {p: {k[len(p) + 1:]: v for k, v in state.items() if k.startswith(p + ".")} for p in ("anopred", "fol")}
         except (KeyError, TypeError, AttributeError) as e:
             raise XenError(f"{where}: not a fol_ensemble config ({type(e).__name__}: {e})") from None
-        unet = load_state(UNet(cfg.anopred), sub["anopred"], "anopred", where)
+        unet = load_weights(UNet(cfg.anopred), sub["anopred"], "anopred", where)
         fol = model_from_config(cfg.fol, sub["fol"], where)
         return cls(AnoPredScorer(unet), FOLScorer(fol), float(cfg.kappa_err), float(cfg.kappa_obj),
                    float(cfg.sigma_scale), calibration, meta)

@@ -84,7 +84,7 @@ def build_fol_ensemble(anopred_ck: Checkpoint, fol_ck: Checkpoint, sources: Mapp
              **{f"fol.{k}": v for k, v in fol_ck.state_dict.items()}}
     scorer = FOLEnsembleScorer.from_parts(config, state)
     clips = {c: score_source(scorer, src, tracks.get(c), rate_hz, progress=progress) for c, src in sources.items()}
-    cal = calibrate_clips(clips, support=DEFAULT_SUPPORT, fs=rate_hz, experts=["fol_ensemble"])
+    cal = calibrate_clips(clips, support=DEFAULT_SUPPORT, fs=rate_hz, columns=["fol_ensemble"])
     m = {"anopred_checkpoint": str(anopred_ck.path) if anopred_ck.path else None,
          "fol_checkpoint": str(fol_ck.path) if fol_ck.path else None,
          "anopred_meta": anopred_ck.meta, "fol_meta": fol_ck.meta,

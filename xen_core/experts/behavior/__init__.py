@@ -14,14 +14,14 @@ PAPER_FLOPS = 10.8e6
 def describe() -> list[dict]:
     """Parameter and compute counts of each Table 6 modality, next to Table 7 (for ``xen info``)."""
     from xen_core.experts.behavior.backbone import MobileNetV2Trunk
-    from xen_core.experts.behavior.model import count_macs
+    from xen_core.experts.behavior.model import macs_by_part
 
     backbone = sum(p.numel() for p in MobileNetV2Trunk().parameters())
     rows = []
     for inputs in MODALITIES:
         cfg = BehaviorConfig(inputs=inputs)
         params = sum(p.numel() for p in BehaviorModel(cfg).parameters())
-        macs = count_macs(cfg)
+        macs = macs_by_part(cfg)
         per_object = sum(v for k, v in macs.items() if k != "image_head_per_frame")
         note = ("flops = multiply-accumulates per tracked object and step (encoders + fusion + delta=10 "
                 "decoder steps), the convention that reproduces Table 7; x2 for add+multiply FLOPs.")

@@ -26,6 +26,7 @@ import torch
 from torch import nn
 
 from xen_core import MODEL_RATE_HZ
+from xen_core.complexity import count_macs
 from xen_core.config import ModelConfig
 from xen_core.nn import mlp
 
@@ -193,26 +194,25 @@ def constant_velocity_boxes(anchor: torch.Tensor, previous: torch.Tensor, delta:
 MIN_SIZE_RATIO = 0.25
 
 
-def count_macs(config: BehaviorConfig) -> dict[str, int]:
-    """Multiply-accumulates per object and step (Linear, GRU and conv products), by part."""
+def macs_by_part(config: BehaviorConfig) -> dict[str, int]:
+    """Multiply-accumulates per object and step, by part (:func:`xen_core.complexity.count_macs` of each part,
+    on the meta device): the encoders, the fusion, the ``delta`` decoder steps, and the image head once per frame."""
     c = config
+    with torch.device("meta"):
+        m = BehaviorModel(c)
 
-    def mlp(sizes):
-        return sum(a * b for a, b in zip(sizes[:-1], sizes[1:]))
+        def zeros(*shape: int) -> torch.Tensor:
+            return torch.zeros(*shape)
 
-    def gru(i, h):
-        return 3 * (i * h + h * h)
-
-    out = {"box_encoder": mlp([4 if c.box_input == "absolute" else 8, *c.box_fc]) + gru(c.box_fc[-1], c.hidden)}
-    if "flow" in c.inputs:
-        out["flow_encoder"] = mlp([c.flow_dim, *c.flow_fc]) + gru(c.flow_fc[-1], c.hidden)
-    fusion_in = c.hidden + (c.image_fc if "image" in c.inputs else 0)
-    out["fusion"] = mlp([fusion_in, *c.fusion_fc])
-    out["decoder"] = c.delta * (gru(4, c.fusion_fc[-1]) + mlp([c.fusion_fc[-1], *c.psi_fc]))
-    if "image" in c.inputs:  # once per frame, not per object
-        h, w = (s // STRIDE for s in c.image_size)
-        conv1 = h * w * OUT_CHANNELS * c.image_conv[0] * 9
-        conv2 = (h // 2) * (w // 2) * c.image_conv[0] * c.image_conv[1] * 9
-        gh, gw = c.image_grid
-        out["image_head_per_frame"] = conv1 + conv2 + c.image_conv[1] * gh * gw * c.image_fc
+        out = {"box_encoder": count_macs(m.phi_box, zeros(1, 4 if c.box_input == "absolute" else 8))
+               + count_macs(m.gru_box, (zeros(1, c.box_fc[-1]), zeros(1, c.hidden)))}
+        if m.use_flow:
+            out["flow_encoder"] = (count_macs(m.phi_flow, zeros(1, c.flow_dim))
+                                   + count_macs(m.gru_flow, (zeros(1, c.flow_fc[-1]), zeros(1, c.hidden))))
+        out["fusion"] = count_macs(m.phi_fusion, zeros(1, c.hidden + (c.image_fc if m.use_image else 0)))
+        out["decoder"] = c.delta * (count_macs(m.decoder, (zeros(1, 4), zeros(1, c.fusion_fc[-1])))
+                                    + count_macs(m.psi_box, zeros(1, c.fusion_fc[-1])))
+        if m.use_image:  # once per frame, not per object
+            h, w = (s // STRIDE for s in c.image_size)
+            out["image_head_per_frame"] = count_macs(m.phi_image, zeros(1, OUT_CHANNELS, h, w))
     return out

@@ -14,7 +14,9 @@ PAPER_FLOPS = 0.5e6
 
 def describe() -> list[dict]:
     """Parameter and compute counts of the interaction expert, next to Table 7 (for ``xen info``)."""
-    from xen_core.experts.interaction.model import count_macs
+    import torch
+
+    from xen_core.complexity import count_macs
 
     cfg = InteractionConfig()
     params = sum(p.numel() for p in GRUAE(cfg).parameters())
@@ -22,7 +24,7 @@ def describe() -> list[dict]:
         "model": "interaction",
         "profile": f"GRU-AE, T_int={cfg.t_int}, one pair",
         "params": int(params),
-        "flops": float(count_macs(cfg)),
+        "flops": float(count_macs(lambda: GRUAE(cfg), lambda: torch.zeros(1, cfg.t_int, 8))),
         "paper_params": PAPER_PARAMS,
         "paper_flops": PAPER_FLOPS,
         "note": ("flops = multiply-accumulates of one pair-window forward pass (Linear + GRU products), the "

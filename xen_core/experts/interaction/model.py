@@ -245,18 +245,3 @@ class GRUAE(nn.Module):
     def pair_loss(self, x: torch.Tensor) -> torch.Tensor:
         """(B,) eq. (im-loss) of each pair window: the training objective and the anomaly score."""
         return interaction_loss(self(x), x, self.config.tau_std)
-
-
-def count_macs(config: InteractionConfig | None = None) -> int:
-    """Multiply-accumulates of one pair-window forward pass (Linear and GRU matrix products only)."""
-    c = config or InteractionConfig()
-
-    def mlp(sizes):
-        return sum(a * b for a, b in zip(sizes[:-1], sizes[1:]))
-
-    def gru(i, h):
-        return 3 * (i * h + h * h)
-
-    enc = mlp([8, *c.encoder_fc]) + gru(c.encoder_fc[-1], c.hidden)
-    dec = mlp([8 + c.z_dim, *c.decoder_fc]) + gru(c.decoder_fc[-1], c.hidden) + mlp([c.hidden, *c.psi_fc])
-    return c.t_int * (enc + dec) + c.hidden * c.z_dim

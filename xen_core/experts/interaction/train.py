@@ -203,7 +203,7 @@ def train_interaction(
     scores = score_track_clips("interaction", scorer, calibration_clips or clips, rate,
                                None if calibration_clips else o.fps, progress=o.progress)
     spec = get("interaction")
-    calibration = calibrate_clips(scores, support=DEFAULT_SUPPORT, fs=rate, experts=["int"], lowpass=spec.lowpass,
+    calibration = calibrate_clips(scores, support=DEFAULT_SUPPORT, fs=rate, columns=["int"], lowpass=spec.lowpass,
                                   novelty=spec.novelty)
     m = {"validation_loss": res.best_val, "validation_copy_anchor": refs["copy_anchor"],
          "validation_linear_extrapolation": refs["linear_extrapolation"], "validation_linear_fit": refs["linear_fit"],

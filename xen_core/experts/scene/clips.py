@@ -1,4 +1,4 @@
-"""One clip's scene inputs at the model rate: computed once (:func:`extract_clip`), cached on disk (:func:`load_clip`).
+"""One clip's scene inputs at the model rate: computed once (:func:`extract_clip`), cached on disk (:func:`cached_clip`).
 
 The inputs are what :class:`~xen_core.experts.scene.scorer.SceneFeatures` computes online: the scene image,
 the DIS flow resized with scaling and the disparity. Training reads every clip through here, and so do
@@ -68,7 +68,7 @@ def _cache_key(source: Any, features: SceneFeatures, rate: float) -> str:
     return hashlib.sha1(json.dumps(desc, sort_keys=True, default=str).encode()).hexdigest()[:16]
 
 
-def load_clip(source: Any, features: SceneFeatures, rate: float, cache_dir: str | Path | None = None,
+def cached_clip(source: Any, features: SceneFeatures, rate: float, cache_dir: str | Path | None = None,
               progress: bool = False) -> ClipData:
     """:func:`extract_clip` of ``source`` at ``rate``, read from / written to ``cache_dir`` when given.
 

@@ -3,7 +3,7 @@ r"""Training the scene expert (Sec. 4.1, Sec. 6, Table 8) on normal driving clip
 1. Every clip is read at the model rate and its inputs are computed once
    (:class:`~xen_core.experts.scene.scorer.SceneFeatures`: scene image, DIS flow
    :math:`f_{t-1}` resized with scaling, disparity :math:`d_t`), optionally cached on disk
-   (:func:`xen_core.experts.scene.clips.load_clip`).
+   (:func:`xen_core.experts.scene.clips.cached_clip`).
 2. **FFP stage**: OFP and FFP jointly, Adam (no weight decay), batch 4, lr 2e-4
    (Table 8, :data:`~xen_core.train_options.SCENE_DEFAULTS`), loss :math:`L_2 + L_{grad} + L_{of}`
    with equal weights on the paper's sums (eq. L_ffp; ``losses.py`` divides the whole sum by
@@ -37,7 +37,7 @@ from tqdm import tqdm
 from xen_core.experts import DEFAULT_SUPPORT
 
 from xen_core import MODEL_RATE_HZ
-from xen_core.experts.scene.clips import ClipData, load_clip
+from xen_core.experts.scene.clips import ClipData, cached_clip
 from xen_core.scores.calibration import calibrate_clips
 from xen_core.checkpoint import Checkpoint
 from xen_core.inputs.depth import DepthProvider, make_depth_provider
@@ -368,7 +368,7 @@ def train_scene(sources: Sequence[Any], profile: SceneProfile, options: TrainOpt
         size: Scene resolution.
         hflip: Random horizontal-flip augmentation.
         log: Line logger.
-        cache_dir: Folder for the per-clip flow/disparity cache (:func:`~xen_core.experts.scene.clips.load_clip`);
+        cache_dir: Folder for the per-clip flow/disparity cache (:func:`~xen_core.experts.scene.clips.cached_clip`);
             None: no cache.
         crop: Train both stages on random ``crop`` x ``crop`` windows (a multiple of 8), ~(size/crop)^2
             times cheaper per step; validation, calibration and scoring use whole frames. None: whole frames.
@@ -401,7 +401,7 @@ def train_scene(sources: Sequence[Any], profile: SceneProfile, options: TrainOpt
     features = SceneFeatures(flow, depth, size)
     clips = []
     for s in tqdm(srcs, desc="clips", unit="clip", disable=not o.progress):
-        clip = load_clip(s, features, rate, cache_dir, o.progress)
+        clip = cached_clip(s, features, rate, cache_dir, o.progress)
         if len(clip) < T_FFP + 1:
             raise XenError(f"{s}: {len(clip)} frame(s) at {rate:g} Hz; FFP needs at least {T_FFP + 1}")
         clips.append(clip)
@@ -440,7 +440,7 @@ def train_scene(sources: Sequence[Any], profile: SceneProfile, options: TrainOpt
     scorer = SceneScorer(nets, config, None, flow, depth)
     train_names = [c.name for c in clips if c.name not in val] or [c.name for c in clips]
     scores = {c.name: calibration_scores(scorer, c) for c in clips if c.name in train_names}
-    calibration = calibrate_clips(scores, support=DEFAULT_SUPPORT, fs=rate, experts=["ffp", "str"])
+    calibration = calibrate_clips(scores, support=DEFAULT_SUPPORT, fs=rate, columns=["ffp", "str"])
     info = {
         "clips": {c.name: {"source": str(s), "frames": len(c), "first": int(c.numbers[0]), "last": int(c.numbers[-1]),
                            "role": "validation" if c.name in val else "train"} for s, c in zip(srcs, clips)},
