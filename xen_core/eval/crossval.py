@@ -92,7 +92,7 @@ class Row:
     Attributes:
         name: Row name (``ffp``, ``Xen-SIB*``, ``cv_box``).
         kind: ``reference``, ``expert``, ``baseline``, ``cue`` or ``fused``.
-        columns: Raw columns it reads (a fused row: its experts).
+        columns: Raw columns it reads (a fused row: the columns it fuses).
     """
 
     name: str

@@ -30,7 +30,7 @@ DEFAULT_PATH = Path(__file__).resolve().parents[1] / "weights" / "operating_poin
 #: What ``--operating-point`` (``xen evaluate``, ``xen fuse``) and the fusion node's ``operating_point`` take.
 OPTION_HELP = ("fused alarm threshold: 'shipped' (xen_core/weights/operating_point.json), a file of "
                "scripts/fit_operating_point.py, or 'paper' (Sec. 5.2: the mean of the normalised expert thresholds); "
-               "a file applies only to the experts, start mode and calibration it was fitted for, else the paper's "
+               "a file applies only to the columns, start mode and calibration it was fitted for, else the paper's "
                "rule is used")
 
 
