@@ -22,7 +22,7 @@ from pathlib import Path
 
 import pytest
 
-from test_parallel import _without_timing as without_timing, demo_frames, folder_bytes, make_clips
+from harness import demo_frames, folder_bytes, make_clips, without_timing
 
 REPO = Path(__file__).resolve().parents[2]
 RAY = Path(sys.executable).with_name("ray")

@@ -2,7 +2,8 @@
 whatever order the workers finish in; resume scores only the missing, stale or failed clips; a failed clip does
 not stop the others; without --workers Ray is never imported.
 
-Tiny generated clips and fake scorers (as test_evaluate.py); one local Ray cluster (2 CPUs) for the module.
+Tiny generated clips and fake scorers (``harness.make_clips``, ``harness.fake_load``); one local Ray cluster (2 CPUs)
+for the module.
 """
 from __future__ import annotations
 
@@ -16,10 +17,11 @@ import tempfile
 import time
 from pathlib import Path
 
-import cv2
 import numpy as np
 import pytest
 
+import harness
+from harness import LONG, LONG_T, SHORT_T, demo_frames, fake_load, folder_bytes, make_clips, without_timing
 from xen_core.errors import XenError
 from xen_core.eval.datasets import load_clips
 from xen_core.eval.evaluate import write_report
@@ -29,88 +31,17 @@ from xen_core.scores.io import ClipScores
 
 REPO = Path(__file__).resolve().parents[2]
 NAMES = ["scene", "interaction", "behavior"]
-LONG = "c00"  # the one clip with frames past SHORT_T: its scorer can tell it apart
-SHORT_T, LONG_T = 12, 40
-
-
-def make_clips(root: Path, n: int = 6) -> Path:
-    """``root/cNN/`` clips (clips format): PNG frames, meta.json (10 fps, anomaly 6-9), tracks.csv; c00 is long."""
-    rng = np.random.default_rng(1)
-    for i in range(n):
-        d = root / f"c{i:02d}"
-        d.mkdir(parents=True)
-        T = LONG_T if i == 0 else SHORT_T
-        base = rng.integers(0, 255, (24, 32, 3), dtype=np.uint8)
-        for f in range(T):
-            img = np.roll(base, (i + 1) * f, axis=1)
-            if 6 <= f < 9:
-                img = 255 - img
-            cv2.imwrite(str(d / f"{f:04d}.png"), img)
-        (d / "meta.json").write_text(json.dumps({"anomaly_start": 6, "anomaly_end": 9, "fps": 10, "category": "VO"}))
-        rows = ["frame,track_id,label,x1,y1,x2,y2,score"]
-        for f in range(T):
-            rows += [f"{f},1,car,{2 + f % 9},3,{9 + f % 9 + i},10,0.9", f"{f},2,car,20,8,{26 + (f >= 6) * 3},16,0.8"]
-        (d / "tracks.csv").write_text("\n".join(rows) + "\n")
-    return root
-
-
-class FakeScene:
-    """ffp: mean brightness (from frame 3 on), str: its spread; logs each clip it starts; can wait on a flag."""
-
-    def __init__(self, log: str | None, wait_for: list[str] | None):
-        self.log, self.wait_for = log, wait_for
-        self.calibration = Calibration({"ffp": ExpertCalibration(120.0, 15.0, 140.0, "real"),
-                                        "str": ExpertCalibration(70.0, 5.0, 78.0, "positive")})
-
-    def reset(self):
-        self.n = 0
-        if self.log:
-            with open(self.log, "a") as f:
-                f.write("clip\n")
-
-    def update(self, frame):
-        self.n += 1
-        if self.wait_for and frame.index == LONG_T - 1:  # only the long clip has this frame
-            t = time.monotonic()
-            while not all(os.path.exists(p) for p in self.wait_for):
-                assert time.monotonic() - t < 120, "the short clips never finished"
-                time.sleep(0.05)
-        img = frame.image.astype(float)
-        return {"ffp": img.mean() / 3.0 + np.sin(img[0, 0, 0]) if self.n >= 3 else None,
-                "str": float(img.std()) if self.n >= 2 else None}
-
-
-class FakeBoxes:
-    def __init__(self, column):
-        self.column = column
-        self.calibration = Calibration({column: ExpertCalibration(0.3, 0.1, 0.5, "positive")})
-
-    def reset(self):
-        self.prev = None
-
-    def update(self, frame):
-        w = sum(b[2] * b[3] for b in frame.boxes.values())
-        out = None if self.prev is None else abs(w - self.prev) * 7.3 + 0.1 * len(frame.boxes)
-        self.prev = w
-        return {self.column: out}
-
-
-def fake_load(names, checkpoints=None, *, log=None, wait_for=None, **options):
-    """Stands in for ``xen_core.experts.offline.load_scorers`` (same call) with the fakes above."""
-    from xen_core.eval.events import ConstantVelocityScorer
-
-    make = {"scene": lambda: FakeScene(log, wait_for), "interaction": lambda: FakeBoxes("int"),
-            "behavior": lambda: FakeBoxes("beh"), "cv_box": ConstantVelocityScorer}  # the reference: no weights
-    return {n: make[n]() for n in names}
 
 
 @pytest.fixture(scope="module")
 def ray_cluster():
-    """One local Ray cluster for the module (2 CPUs), its logs in a temp dir; fakes pickled by value."""
+    """One local Ray cluster for the module (2 CPUs), its logs in a temp dir; the fakes (this module's and the
+    harness's) pickled by value."""
     ray = pytest.importorskip("ray", reason="Ray is the optional extra xen[scale] (scripts/setup.sh installs it)")
     import ray.cloudpickle
 
-    ray.cloudpickle.register_pickle_by_value(sys.modules[__name__])
+    for module in (sys.modules[__name__], harness):
+        ray.cloudpickle.register_pickle_by_value(module)
     tmp = tempfile.mkdtemp(prefix="xr-")  # short: Ray's socket paths live under it
     ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False, _temp_dir=tmp,
              object_store_memory=OBJECT_STORE_BYTES)
@@ -215,12 +146,6 @@ def _evaluate(clips_root: Path, out: Path, *extra: str) -> int:
                  "--variants", "S,SIB", "-o", str(out), *extra])
 
 
-def _without_timing(p: Path) -> dict:
-    rep = json.loads(p.read_text())
-    rep.pop("timing")
-    return rep
-
-
 def test_evaluate_cli_workers_and_resume_equal_serial(ray_cluster, tmp_path, monkeypatch, capsys):
     from xen_core.experts import offline
 
@@ -228,8 +153,8 @@ def test_evaluate_cli_workers_and_resume_equal_serial(ray_cluster, tmp_path, mon
     monkeypatch.setattr(offline, "load_scorers", fake_load)
     assert _evaluate(root, tmp_path / "serial") == 0
     assert _evaluate(root, tmp_path / "par", "--workers", "2") == 0
-    ref = _without_timing(tmp_path / "serial" / "report.json")
-    assert _without_timing(tmp_path / "par" / "report.json") == ref
+    ref = without_timing(tmp_path / "serial" / "report.json")
+    assert without_timing(tmp_path / "par" / "report.json") == ref
     assert (tmp_path / "par" / "scores.csv").read_bytes() == (tmp_path / "serial" / "scores.csv").read_bytes()
     # where the time went: Ray's start and stop only with --workers, every phase a duration
     phases = {k: json.loads((tmp_path / k / "report.json").read_text())["timing"]["phases_s"] for k in ("serial", "par")}
@@ -242,14 +167,14 @@ def test_evaluate_cli_workers_and_resume_equal_serial(ray_cluster, tmp_path, mon
     assert _evaluate(root, tmp_path / "par", "--workers", "2", "--resume") == 0
     rep = json.loads((tmp_path / "par" / "report.json").read_text())
     assert rep["timing"]["clips_scored"] == 1 and rep["timing"]["clips_read_back"] == 3
-    assert _without_timing(tmp_path / "par" / "report.json") == ref
+    assert without_timing(tmp_path / "par" / "report.json") == ref
     assert "3 read back" in capsys.readouterr().out
 
 
 def test_without_workers_ray_is_not_imported(tmp_path):
     """The real CLI path (scorers patched to the fakes) in a fresh interpreter: no ``ray`` module, ever."""
     root = make_clips(tmp_path / "clips", n=2)
-    code = (f"import sys; sys.path.insert(0, {str(Path(__file__).parent)!r}); import test_parallel as t; "
+    code = (f"import sys; sys.path.insert(0, {str(Path(harness.__file__).parent)!r}); import harness as t; "
             "from xen_core.experts import offline; offline.load_scorers = t.fake_load; "
             "from xen_ros.cli import main; "
             f"rc = main(['evaluate', '--dataset', {str(root)!r}, '--format', 'clips', '--tracks', 'given', "
@@ -264,8 +189,8 @@ def test_without_workers_ray_is_not_imported(tmp_path):
 
 def test_workers_without_ray_says_what_to_install(tmp_path):
     root = make_clips(tmp_path / "clips", n=1)
-    code = (f"import sys; sys.modules['ray'] = None; sys.path.insert(0, {str(Path(__file__).parent)!r}); "
-            "import test_parallel as t; from xen_core.experts import offline; offline.load_scorers = t.fake_load; "
+    code = (f"import sys; sys.modules['ray'] = None; sys.path.insert(0, {str(Path(harness.__file__).parent)!r}); "
+            "import harness as t; from xen_core.experts import offline; offline.load_scorers = t.fake_load; "
             "from xen_ros.cli import main; "
             f"sys.exit(main(['evaluate', '--dataset', {str(root)!r}, '--format', 'clips', '--tracks', 'given', "
             f"'-o', {str(tmp_path / 'out')!r}, '--workers', '2']))")
@@ -343,7 +268,7 @@ def test_evaluate_killed_half_way_resumes_to_the_same_report(tmp_path):
     ref = subprocess.run([*base, "-o", str(tmp_path / "serial"), "--threads", "1"], env=env, cwd=tmp_path,
                          capture_output=True, text=True, timeout=900)
     assert ref.returncode == 0, ref.stderr[-2000:]
-    assert _without_timing(par / "report.json") == _without_timing(tmp_path / "serial" / "report.json")
+    assert without_timing(par / "report.json") == without_timing(tmp_path / "serial" / "report.json")
 
 
 def dad_cut(shared: Path, root: Path, clips: tuple[str, ...] = ("000478", "000493"), first: int = 71,
@@ -358,22 +283,6 @@ def dad_cut(shared: Path, root: Path, clips: tuple[str, ...] = ("000478", "00049
         rows = [r for r in (src / "labels.csv").read_text().splitlines()[1:] if first <= int(r.split(",")[1]) <= last]
         (d / "labels.csv").write_text("clip,frame,label\n" + "\n".join(rows) + "\n")
     return root
-
-
-def folder_bytes(d: Path) -> dict[str, bytes]:
-    return {p.name: p.read_bytes() for p in sorted(d.iterdir())}
-
-
-def demo_frames(d: Path) -> None:
-    """Replace the frames of clip folder ``d`` by as many frames of the bundled road video (cars in view, so
-    that the front-end tracks something)."""
-    frames = sorted(d.glob("*.png"))
-    cap = cv2.VideoCapture(str(REPO / "xen_core" / "data" / "demo" / "solidWhiteRight.mp4"))
-    for p in frames:
-        ok, img = cap.read()
-        assert ok, "the bundled demo video is unreadable"
-        cv2.imwrite(str(p), img)
-    cap.release()
 
 
 def test_front_end_on_the_workers_loads_the_detector_once_per_actor(ray_cluster, tmp_path):
@@ -428,7 +337,7 @@ def test_tracks_auto_on_the_workers_equal_serial(ray_cluster, shared_data, tmp_p
     assert list(serial_tracks) == ["000478.tracks.csv", "000493.tracks.csv"]
     assert all(len(b.splitlines()) > 10 for b in serial_tracks.values())  # the detector found road users
     assert folder_bytes(tmp_path / "par" / "tracks") == serial_tracks
-    assert _without_timing(tmp_path / "par" / "report.json") == _without_timing(tmp_path / "serial" / "report.json")
+    assert without_timing(tmp_path / "par" / "report.json") == without_timing(tmp_path / "serial" / "report.json")
     assert (tmp_path / "par" / "scores.csv").read_bytes() == (tmp_path / "serial" / "scores.csv").read_bytes()
     timing = {k: json.loads((tmp_path / k / "report.json").read_text())["timing"] for k in ("serial", "par")}
     assert timing["serial"]["phases_s"]["tracks"] > 0.0 and not any(

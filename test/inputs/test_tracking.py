@@ -191,6 +191,13 @@ def test_rows_csv_round_trip_through_the_project_reader(tmp_path):
         np.testing.assert_allclose(got[tid], want[tid], atol=0.1 / 360)
 
 
+def test_tracks_csv_has_lf_line_ends(tmp_path):
+    p = tmp_path / "t.csv"
+    write_tracks_csv([(1, 3, "car", 1.0, 2.0, 3.0, 4.0, 0.9), (2, 3, "car", 1.5, 2.0, 3.0, 4.0, 0.8)], p)
+    data = p.read_bytes()
+    assert b"\r" not in data and data.count(b"\n") == 3, data
+
+
 # ------------------------------------------------------------------------------------------------ CLI
 def _video(path: Path, frames: list[np.ndarray], fps: float) -> None:
     w = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*"mp4v"), fps, (frames[0].shape[1], frames[0].shape[0]))

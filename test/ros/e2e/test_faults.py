@@ -1,12 +1,12 @@
-"""The fault suite (issue 11, point 8): for every fault, what a *planner* sees.
+"""The fault suite: for every fault, what a *planner* sees.
 
 Each case asserts the planner-facing outputs: ``/anomaly_score``, ``/anomaly_alarm``, the ``health`` of
 ``xen/fusion/state`` and the ``/diagnostics`` level of the node concerned. ``docs/reliability.md`` has the
 table of cases and how to run them.
 
-* In-process graphs (the four nodes with the fake scorers of ``test_ros_nodes`` in one executor, a test
-  publisher) for every case that a message can cause: fast and deterministic, no sleeps.
-* The fusion node alone on a simulated ``/clock`` (``test_fusion_node.Harness``) for "all inputs stop", so
+* In-process graphs (the four nodes with the fake scorers of ``harness`` in one executor, a test publisher:
+  ``ros_harness.Graph``) for every case that a message can cause: fast and deterministic, no sleeps.
+* The fusion node alone on a simulated ``/clock`` (``ros_harness.FusionHarness``) for "all inputs stop", so
   that "within ``stale_after`` + 1 frame" is counted in clock steps, not measured.
 * Subprocesses (``xen run``, the expert-node module) only for kill / SIGSTOP / restart / exit status. They
   follow ``ROS_DOMAIN_ID`` of the environment (``XEN_TEST_DOMAIN_ID`` pins it, as in ``test_ros_e2e``) and
@@ -28,22 +28,22 @@ import pytest
 
 rclpy = pytest.importorskip("rclpy", reason="rclpy (ros-jazzy-rclpy) not importable")
 
-from ros_harness import closing, LEVEL, level_name as _level, ros_context, ros_env, write_params  # noqa: E402
-from test_fusion_node import FRAME, Harness, cal as harness_cal  # noqa: E402
-from test_ros_nodes import FakeBehavior, FakeInteraction, FakeScene, Graph, make_clip, offline_fused  # noqa: E402
+from harness import (fake_calibration as harness_cal, FakeBehavior, FakeInteraction, FakeScene, make_clip,  # noqa: E402
+                     offline_fused)
+from ros_harness import (closing, FRAME, FusionHarness, Graph, LEVEL, level_name as _level, ros_context,  # noqa: E402
+                         ros_env, write_params)
 
 from xen_core.errors import XenError  # noqa: E402
 
 pytestmark = pytest.mark.ros
 
-REPO = Path(__file__).resolve().parents[2]
 W, H = 32, 18
 COLUMNS = ("ffp", "str", "int", "beh")
 
 
 # ----------------------------------------------------------------------------------------------- helpers
 class PlannerGraph(Graph):
-    """:class:`test_ros_nodes.Graph` plus the alarm topic, and the planner's view of every fused frame."""
+    """:class:`ros_harness.Graph` plus the alarm topic, and the planner's view of every fused frame."""
 
     def __init__(self, overrides=None, cal=None, interaction=None):
         super().__init__(overrides, cal, interaction)
@@ -108,7 +108,7 @@ def pgraph():
 # ----------------------------------------------------------------------------------------------- stamps
 def test_stray_old_stamp_on_one_expert(pgraph):
     """One image stamped 5 s in the past reaches the scene expert only: nothing lost for the other experts, and
-    the scene expert itself drops it as stray (counted, WARN) without resetting its stream (issue 20)."""
+    the scene expert itself drops it as stray (counted, WARN) without resetting its stream."""
     from xen_ros.messages.images import rgb_to_image
 
     n = 12
@@ -306,7 +306,7 @@ def planner_ok_but(g: PlannerGraph, n: int, column: str, frames) -> list[dict]:
 # ----------------------------------------------------------------------------------------------- blind
 @pytest.fixture()
 def harness():
-    yield from closing(Harness)
+    yield from closing(FusionHarness)
 
 
 @pytest.mark.parametrize("policy", ["raise", "hold", "clear"])
@@ -315,7 +315,7 @@ def test_all_inputs_stop(harness, policy):
     the ``alarm_when_blind`` policy (hold = the last fused alarm, here on), and no made-up score."""
     stale = 0.5
     # thresholds far below the scores: the alarm is on while fused, so that hold and clear differ
-    h = harness(calibration=harness_cal(-5.0), sim_time=True,
+    h = harness(calibration=harness_cal(shift=-5.0), sim_time=True,
                 overrides={"stale_after": stale, "max_wait": 0.3, "alarm_when_blind": policy})
     t0 = 100.0
     for k in range(5):
@@ -456,9 +456,9 @@ class LiveGraph:
         cal.save(tmp / "cal.json")
         box = {"image_width": W, "image_height": H}
         params = write_params(tmp / "params.yaml", {
-            "scene_expert": {"scorer_class": "test_ros_nodes:FakeScene"},
-            "interaction_expert": {"scorer_class": "test_ros_nodes:FakeInteraction", **box},
-            "behavior_expert": {"scorer_class": "test_ros_nodes:FakeBehavior", **box},
+            "scene_expert": {"scorer_class": "harness:FakeScene"},
+            "interaction_expert": {"scorer_class": "harness:FakeInteraction", **box},
+            "behavior_expert": {"scorer_class": "harness:FakeBehavior", **box},
             "fusion": {"calibration_file": str(tmp / "cal.json"), "max_wait": self.MAX_WAIT,
                        "stale_after": self.STALE_AFTER}})
         self.log = open(tmp / "run.log", "w+")

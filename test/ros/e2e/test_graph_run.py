@@ -1,4 +1,4 @@
-"""Issue 20 through real processes: ``xen run`` as an integrator runs it, with the shipped ``config/xen.yaml``.
+"""Real processes: ``xen run`` as an integrator runs it, with the shipped ``config/xen.yaml``.
 
 * ``test_box_experts_only_lockstep_dad_no_image_size_equals_offline``: ``xen run --experts
   interaction,behavior`` (shipped parameters: no ``image_width``/``image_height``) on a DAD-layout clip's bag,
@@ -22,8 +22,8 @@ import pytest
 
 pytest.importorskip("rclpy", reason="rclpy (ros-jazzy-rclpy) not importable")
 
-from ros_harness import gone_within as _gone_within, offline_contributed  # noqa: E402
-from test_ros_e2e import _env, _xen, offline_reference  # noqa: E402
+from ros_harness import (gone_within as _gone_within, offline_contributed, offline_reference, ros_env,  # noqa: E402
+                         xen_cli as _xen)
 
 pytestmark = [pytest.mark.slow, pytest.mark.ros]
 
@@ -48,7 +48,7 @@ def test_box_experts_only_lockstep_dad_no_image_size_equals_offline(tmp_path, sh
     from xen_ros.tools.bag import read_outputs
 
     clip = shared_data / "dad" / "000493"
-    env = _env(tmp_path, 61)
+    env = ros_env(tmp_path, 61)
     raw, off, bag = offline_reference(tmp_path, clip, clip / "tracks.csv", ("interaction", "behavior"), "int,beh",
                                       env)
     cols = dict(raw.columns)
@@ -97,7 +97,7 @@ def test_box_experts_only_lockstep_dad_no_image_size_equals_offline(tmp_path, sh
 
 
 def test_sigkill_of_xen_run_leaves_no_node_and_a_second_run_warns(tmp_path):
-    env = _env(tmp_path, 61)
+    env = ros_env(tmp_path, 61)
     log = tmp_path / "run.log"
     with open(log, "w") as lf:
         run = subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "run", "--experts", "interaction"], env=env,

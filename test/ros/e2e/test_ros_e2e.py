@@ -5,9 +5,9 @@
   come from ``xen score`` + ``xen fuse``; the graph output must be the same per
   frame (float32) and have the same count.
 * ``test_e2e_fake_scorers_match_offline``: the same graph with the fake scorers
-  of ``test_ros_nodes`` (``scorer_class`` parameter), compared with XenFusion
-  stepped offline over the same fakes. Exercises the process/bag machinery
-  even when an expert package cannot train here.
+  of ``harness`` (``scorer_class`` parameter), compared with XenFusion
+  stepped offline over the same fakes: the process/bag machinery without
+  the networks.
 * ``[single-2]``: the fake-scorer lockstep tests also run the graph as ``xen run --single-process
   --executor-threads 2`` (every node in one process, two callbacks at once, one per node): still equal offline.
 * ``test_fault_kill_interaction_expert``: the interaction expert is killed
@@ -33,11 +33,12 @@ import pytest
 
 pytest.importorskip("rclpy", reason="rclpy (ros-jazzy-rclpy) not importable")
 
-from ros_harness import offline_contributed, ros_env, write_params as harness_params  # noqa: E402
+from harness import FakeBehavior, FakeInteraction, FakeScene, offline_fused  # noqa: E402
+from ros_harness import (offline_contributed, offline_reference, read_fused_csv, ros_env,  # noqa: E402
+                         write_params as harness_params, xen_cli as _xen)
 
 pytestmark = [pytest.mark.slow, pytest.mark.ros]
 
-REPO = Path(__file__).resolve().parents[2]
 W, H, FPS = 320, 180, 10.0
 
 
@@ -45,14 +46,6 @@ def _env(tmp: Path, domain: int) -> dict:
     """:func:`ros_harness.ros_env` on ``domain`` (``XEN_TEST_DOMAIN_ID`` pins it: a shared machine hands each
     engineer one)."""
     return ros_env(tmp, domain)
-
-
-def _xen(*args, env, timeout=300, check=True) -> subprocess.CompletedProcess:
-    r = subprocess.run([sys.executable, "-m", "xen_ros.cli", *map(str, args)], env=env, capture_output=True,
-                       text=True, timeout=timeout)
-    if check and r.returncode != 0:
-        raise AssertionError(f"xen {' '.join(map(str, args))} failed ({r.returncode}):\n{r.stdout}\n{r.stderr}")
-    return r
 
 
 def make_clip(tmp: Path, n: int, seed: int = 0) -> tuple[Path, Path]:
@@ -79,30 +72,6 @@ def make_clip(tmp: Path, n: int, seed: int = 0) -> tuple[Path, Path]:
     return frames, tracks
 
 
-def offline_reference(tmp_path: Path, clip: Path, tracks: Path, experts, variant: str, env: dict):
-    """The offline reference of a 20 fps clip and its bag: ``(raw ClipScores, fused rows, bag path)``.
-
-    Offline, the clip's frames drive the clock and each frame's boxes go to the box experts, exactly as
-    ``xen evaluate`` and ``xen calibrate --clips`` score a clip (a tracks-only ``xen score`` cannot know that the
-    video goes on after its last box); ``xen fuse`` with the checkpoints' calibrations (``variant``) fuses them;
-    ``xen bag from-video`` makes the bag the graph replays.
-    """
-    from xen_core.checkpoint import WEIGHTS_DIR
-    from xen_core.eval.datasets import EvalClip
-    from xen_core.eval.evaluate import score_clip
-    from xen_core.experts.offline import load_scorers
-    from xen_core.scores.io import ClipScores, write_scores_csv
-
-    raw = score_clip(EvalClip(clip.name, clip, 20.0, None, tracks), load_scorers(list(experts), threads=1))
-    write_scores_csv(tmp_path / "offline_scores.csv", {"clip": ClipScores(raw.frames, dict(raw.columns))})
-    _xen("calibration", "show", *(WEIGHTS_DIR / f"{e}.pt" for e in experts), "-o", tmp_path / "cal.json", env=env)
-    _xen("fuse", tmp_path / "offline_scores.csv", "--calibration", tmp_path / "cal.json", "--experts", variant,
-         "-o", tmp_path / "offline_fused.csv", env=env)
-    bag = tmp_path / "bag"
-    _xen("bag", "from-video", clip, "--fps", 20, "--tracks", tracks, "-o", bag, env=env)
-    return raw, read_fused_csv(tmp_path / "offline_fused.csv"), bag
-
-
 def write_params(path: Path, node_params: dict) -> Path:
     """:func:`ros_harness.write_params` with a deep queue (a whole clip may wait for a slow expert)."""
     return harness_params(path, node_params, qos_depth=200)
@@ -115,8 +84,6 @@ def fake_graph_on_clip(tmp: Path, n: int, domain: int, max_wait: float, stale_af
 
     Returns ``(env, frames, tracks, bag, params)``.
     """
-    from test_ros_nodes import FakeBehavior, FakeInteraction, FakeScene
-
     env = _env(tmp, domain)
     frames, tracks = make_clip(tmp, n)
     bag = tmp / "bag"
@@ -125,10 +92,10 @@ def fake_graph_on_clip(tmp: Path, n: int, domain: int, max_wait: float, stale_af
     cal.save(tmp / "cal.json")
     box = {"image_width": W, "image_height": H}
     params = write_params(tmp / "params.yaml", {
-        "scene_expert": {"scorer_class": "test_ros_nodes:FakeScene", "period": (periods or {}).get("scene", 0)},
-        "interaction_expert": {"scorer_class": "test_ros_nodes:FakeInteraction", **box,
+        "scene_expert": {"scorer_class": "harness:FakeScene", "period": (periods or {}).get("scene", 0)},
+        "interaction_expert": {"scorer_class": "harness:FakeInteraction", **box,
                                "period": (periods or {}).get("interaction", 0)},
-        "behavior_expert": {"scorer_class": "test_ros_nodes:FakeBehavior", **box,
+        "behavior_expert": {"scorer_class": "harness:FakeBehavior", **box,
                             "period": (periods or {}).get("behavior", 0)},
         "fusion": {"calibration_file": str(tmp / "cal.json"), "max_wait": max_wait, "stale_after": stale_after}})
     return env, frames, tracks, bag, params
@@ -218,12 +185,6 @@ def play(bag: Path, env: dict, rate: float = 1.0) -> None:
          "--no-progress", env=env, timeout=600)
 
 
-def read_fused_csv(path: Path):
-    from xen_core.scores.io import read_scores_csv
-
-    return next(iter(read_scores_csv(path, ["score", "threshold", "alarm"]).values()))
-
-
 def _wait_fused(env: dict, n: int, start, timeout: float) -> int:
     """Run ``start()`` then count /xen/fusion/state messages until ``n`` arrived (or ``timeout``)."""
     import rclpy
@@ -296,8 +257,6 @@ GRAPH_MODES = pytest.mark.parametrize("executor_threads", [None, 2], ids=["proce
 
 @GRAPH_MODES
 def test_e2e_fake_scorers_match_offline(tmp_path, executor_threads):
-    from test_ros_nodes import offline_fused
-
     from xen_core.inputs.video import read_clip
 
     n = 30
@@ -317,12 +276,10 @@ def test_e2e_fake_scorers_match_offline(tmp_path, executor_threads):
 
 @GRAPH_MODES
 def test_e2e_multi_rate_fake_scorers_match_offline(tmp_path, executor_threads):
-    """Issue 18: slow experts (scene every 2nd frame, behavior every 3rd; the scene fake advances its state on
+    """Slow experts (scene every 2nd frame, behavior every 3rd; the scene fake advances its state on
     the others through the ``score=False`` hook, the behavior fake has none) replayed in lockstep: every fused
     frame equals ``score_frames`` with the same periods + ``fuse_clip``, frame by frame; the slow experts
     contribute on their frames only, and the fusion state says they stay fresh in between."""
-    from test_ros_nodes import FakeBehavior, FakeInteraction, FakeScene
-
     from xen_core.experts import FUSED_COLUMNS as EXPERTS
     from xen_core.experts.offline import score_frames
     from xen_core.fusion.kalman import XenFusion, fuse_clip
@@ -357,11 +314,8 @@ def test_e2e_multi_rate_fake_scorers_match_offline(tmp_path, executor_threads):
 
 # ----------------------------------------------------------------------------------------------- real experts
 def _train_real(tmp: Path, env: dict, frames: Path, tracks: Path) -> dict[str, Path]:
-    for mod in ("xen_core.cli.scene",):
-        try:
-            __import__(mod)
-        except ImportError as e:
-            pytest.skip(f"expert command {mod} not available yet ({e})")
+    """Tiny checkpoints for the real graph: a scene checkpoint trained here (a failed training fails the test with
+    its output), the shipped box checkpoints."""
     ck = {"scene": tmp / "scene.pt", "interaction": tmp / "interaction.pt", "behavior": tmp / "behavior.pt"}
     runs = {
         "scene": ["train", "scene", "--frames", f"{frames}@{FPS:g}", "--profile", "edge", "--size", 64, 64,
@@ -374,10 +328,8 @@ def _train_real(tmp: Path, env: dict, frames: Path, tracks: Path) -> dict[str, P
 
     for name in ("interaction", "behavior"):
         ck[name] = default_checkpoint_path(name)
-    for name, args in runs.items():
-        r = _xen(*args, env=env, timeout=600, check=False)
-        if r.returncode != 0:
-            pytest.skip(f"cannot train a tiny {name} checkpoint here: {(r.stderr or r.stdout).strip()[-300:]}")
+    for args in runs.values():
+        _xen(*args, env=env, timeout=600)
     return ck
 
 
@@ -481,7 +433,7 @@ def test_fault_kill_interaction_expert(tmp_path):
 
     The first replay is fused completely without ``int`` after the kill; the second one, after the restarted
     expert is up (its /diagnostics is the signal: the restart takes 10-30 s on a loaded machine, longer than
-    the rest of a replay), has ``int`` again. Issue 11: the fusion used to drop every later ``int`` score.
+    the rest of a replay), has ``int`` again: the fusion takes the restarted expert's scores.
     """
     from xen_ros.tools.bag import open_reader, read_outputs
 

@@ -1,4 +1,4 @@
-"""Message <-> NumPy conversions (xen_ros.messages), the alarm gate and the bag round trip."""
+"""Message <-> NumPy conversions (xen_ros.messages): images, boxes, scores, the fusion state, calibrations."""
 from __future__ import annotations
 
 import math
@@ -8,12 +8,14 @@ import pytest
 
 pytest.importorskip("rclpy", reason="rclpy (ros-jazzy-rclpy) not importable")
 
+from harness import fake_calibration as cal  # noqa: E402
 from xen_ros.messages.boxes import _track_int, Boxes, boxes_to_cloud, cloud_to_boxes, detections_to_boxes  # noqa: E402
 from xen_ros.messages.common import ConversionError  # noqa: E402
 from xen_ros.messages.diagnostics import (diagnostic_to_scores, fusion_state_to_msg, msg_to_fusion_state,  # noqa: E402
                                           nothing_to_score, scores_to_diagnostic, ScoreValue)
 from xen_ros.messages.images import compressed_to_rgb, image_to_rgb, rgb_to_compressed, rgb_to_image  # noqa: E402
-from xen_core.fusion.alarm import AlarmGate  # noqa: E402
+from xen_core.errors import XenError  # noqa: E402
+from xen_core.scores.calibration import Calibration  # noqa: E402
 
 
 def test_image_encodings_and_padding(rng):
@@ -140,43 +142,38 @@ def test_fusion_state_round_trip():
     assert st["nothing_to_score"] == ("int", "beh") and st["health"] == "ok"
 
 
-def test_alarm_gate_modes():
-    s = [0.0, 2.0, 0.9, 0.4, 2.0, 2.0, 0.0]
-    assert [AlarmGate().update(x, 1.0) for x in s] == [x > 1.0 for x in s]
-    g = AlarmGate("hysteresis", 0.0, 0.5)
-    assert [g.update(x, 1.0) for x in s] == [False, True, True, False, True, True, False]
-    g = AlarmGate("k_of_n", k=2, n=3)
-    assert [g.update(x, 1.0) for x in s] == [False, False, False, False, False, True, True]
+def test_heartbeat_state_round_trip():
+    from diagnostic_msgs.msg import DiagnosticStatus
+
+    m = fusion_state_to_msg(7, "cam", None, True, ("scene",), health="blind", stale=("scene",),
+                               experts=("ffp", "str"), threshold=1.25)
+    assert m.status[0].level == DiagnosticStatus.ERROR
+    stamp, st = msg_to_fusion_state(m)
+    assert stamp == 7 and st["fused"] is False and st["health"] == "blind" and st["alarm"] is True
+    assert np.isnan(st["score"]) and np.isnan(st["x_ffp"]) and st["threshold"] == 1.25
+    assert st["contributed"] == () and st["missing"] == ("scene",) and st["stale"] == ("scene",)
+    with pytest.raises(XenError):
+        fusion_state_to_msg(7, "cam", None, False, health="fine")
 
 
-@pytest.mark.parametrize("storage", ["mcap", "sqlite3"])
-def test_bag_from_frames_round_trip(tmp_path, rng, storage):
-    import cv2
+def test_calibration_message_round_trip():
+    from std_msgs.msg import String
 
-    from xen_ros.tools import bag
+    from xen_ros.messages.calibration import calibration_to_msg, msg_to_calibration
 
-    frames = tmp_path / "clip"
-    frames.mkdir()
-    for n in range(1, 5):
-        cv2.imwrite(str(frames / f"{n:03d}.png"), rng.integers(0, 256, (18, 32, 3), dtype=np.uint8))
-    tracks = tmp_path / "tracks.csv"
-    tracks.write_text("frame,track_id,label,x1,y1,x2,y2,score\n1,4,car,2,2,10,8,1\n3,4,car,4,2,12,8,1\n")
-    out = tmp_path / "b"
-    s = bag.from_video(str(frames), out, str(tracks), fps=10.0, storage=storage, progress=False)
-    assert s["frames"] == 4 and s["boxes"] == 2 and s["first_frame"] == 1
-    meta = bag.read_custom_data(out)
-    assert meta["xen.fps"] == "10.0" and meta["xen.first_frame"] == "1" and meta["xen.clip"] == "clip"
-    r = bag.open_reader(out)
-    try:
-        got = {}
-        for c, t, raw in r.messages():
-            got.setdefault(c.topic, []).append((t, r.deserialize(raw, c.msgtype)))
-    finally:
-        r.close()
-    assert [t for t, _ in got["/camera/image_raw"]] == [0, 100_000_000, 200_000_000, 300_000_000]
-    clouds = [m for _, m in got["/tracks"]]
-    assert [c.width for c in clouds] == [1, 0, 1, 0]  # every frame has a cloud, empty without objects
-    b = cloud_to_boxes(clouds[2])
-    np.testing.assert_allclose(b.xywh[0], [8.0, 5.0, 8.0, 6.0])
-    img = image_to_rgb(got["/camera/image_raw"][0][1])
-    np.testing.assert_array_equal(img, cv2.cvtColor(cv2.imread(str(frames / "001.png")), cv2.COLOR_BGR2RGB))
+    m = calibration_to_msg(cal(), ("ffp", "str"))
+    back = msg_to_calibration(m)
+    assert set(back.experts) == {"ffp", "str"} and back.experts["ffp"] == cal().experts["ffp"]
+    # every low-pass setting travels with the columns (without the start, online would differ from offline)
+    import dataclasses
+
+    lp = dataclasses.replace(cal(), lowpass_cutoff=1.0, lowpass_start="steady")
+    back = msg_to_calibration(calibration_to_msg(lp, ("ffp",)))
+    assert (back.lowpass_cutoff, back.lowpass_start, back.alpha, back.fs) == (1.0, "steady", lp.alpha, lp.fs)
+    with pytest.raises(ConversionError) as e:
+        msg_to_calibration(String(data="{not json"))
+    assert e.value.reason == "calibration"
+    with pytest.raises(ConversionError):
+        msg_to_calibration(String(data='{"experts": {"zzz": {}}}'))
+    with pytest.raises(XenError):
+        calibration_to_msg(Calibration({"ffp": cal().experts["ffp"]}), ("ffp", "str"))

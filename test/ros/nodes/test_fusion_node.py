@@ -10,148 +10,23 @@ import pytest
 
 rclpy = pytest.importorskip("rclpy", reason="rclpy (ros-jazzy-rclpy) not importable")
 
-from ros_harness import closing, InProcess, latched, reliable, ros_context, spin_until  # noqa: E402
+from harness import fake_calibration as cal, REPO  # noqa: E402
+from ros_harness import closing, FRAME, FusionHarness, param as _p, ros_context, row, SOURCES, spin_until  # noqa: E402
 from xen_core.errors import XenError  # noqa: E402
 from xen_core.fusion.kalman import XenFusion  # noqa: E402
-from xen_core.scores.calibration import Calibration, ExpertCalibration  # noqa: E402
+from xen_core.scores.calibration import Calibration  # noqa: E402
 
 pytestmark = pytest.mark.ros
-
-SOURCES = {"scene": ("ffp", "str"), "interaction": ("int",), "behavior": ("beh",)}
-FRAME = 100_000_000
-
-
-def cal(shift: float = 0.0) -> Calibration:
-    t = {"ffp": (-0.5, 0.2, -0.2, "real"), "str": (0.3, 0.1, 0.5, "positive"),
-         "int": (0.5, 0.2, 0.8, "positive"), "beh": (0.2, 0.1, 0.35, "positive")}
-    return Calibration({n: ExpertCalibration(m, s, th + shift, sup) for n, (m, s, th, sup) in t.items()})
-
-
-def row(k: int) -> dict[str, float]:
-    return {"ffp": -0.5 + 0.1 * np.sin(k), "str": 0.3 + 0.05 * np.cos(0.7 * k), "int": 0.5 + 0.02 * k,
-            "beh": 0.2 + 0.01 * (k % 3)}
-
-
-class Harness(InProcess):
-    """A FusionNode and a test node (score, calibration and /clock publishers; output subscribers)."""
-
-    def __init__(self, overrides: dict | None = None, calibration: Calibration | None = None,
-                 sim_time: bool = False) -> None:
-        from diagnostic_msgs.msg import DiagnosticArray
-        from rclpy.parameter import Parameter
-        from rosgraph_msgs.msg import Clock
-        from std_msgs.msg import Bool, Float32, String
-
-        from xen_ros.nodes.fusion_node import FusionNode
-
-        super().__init__("xen_fusion_test_io")
-        # every expert fused (the shipped alarm leaves the scene out): the node's mechanics on all four columns
-        ov = {"max_wait": 2.0, "stale_after": 100.0, "experts": "ffp,str,int,beh", **(overrides or {})}
-        if sim_time:
-            ov["use_sim_time"] = True
-        self.clock_pub = self.io.create_publisher(Clock, "/clock", 10)
-        self.fusion = FusionNode(calibration=calibration, context=self.ctx,
-                                 parameter_overrides=[Parameter(k, value=v) for k, v in ov.items()])
-        q = reliable(100)
-        self.score_pubs = {s: self.publisher(DiagnosticArray, f"xen/{s}/scores", q) for s in SOURCES}
-        self.cal_pubs = {s: self.publisher(String, f"xen/{s}/calibration", latched()) for s in SOURCES}
-        self.states = self.collect(DiagnosticArray, "xen/fusion/state", q)
-        self.alarms = self.collect(Bool, "anomaly_alarm", latched(), lambda m: m.data)
-        self.scores = self.collect(Float32, "anomaly_score", q, lambda m: m.data)
-        self.diags = self.collect(DiagnosticArray, "diagnostics", q)
-        self.add(self.fusion, self.io)
-        assert self.spin_until(lambda: all(p.get_subscription_count() for p in self.score_pubs.values()), 10.0)
-
-    def set_clock(self, t: float) -> None:
-        from builtin_interfaces.msg import Time
-        from rosgraph_msgs.msg import Clock
-
-        ns = int(round(t * 1e9))
-        self.clock_pub.publish(Clock(clock=Time(sec=ns // 10**9, nanosec=ns % 10**9)))
-        assert self.spin_until(lambda: self.fusion.now_ns() == ns), f"clock {t} not received"
-
-    def publish_calibrations(self, c: Calibration, sources=SOURCES) -> None:
-        from xen_ros.messages.calibration import calibration_to_msg
-
-        for s in sources:
-            self.cal_pubs[s].publish(calibration_to_msg(c, SOURCES[s]))
-
-    def publish(self, src: str, stamp: int, values: dict[str, float]) -> None:
-        from xen_ros.messages.diagnostics import scores_to_diagnostic, ScoreValue
-
-        self.score_pubs[src].publish(scores_to_diagnostic(
-            stamp, "camera", {c: ScoreValue(values[c]) for c in SOURCES[src]}))
-
-    def frame(self, k: int, stamp: int | None = None) -> None:
-        for s in SOURCES:
-            self.publish(s, k * FRAME if stamp is None else stamp, row(k))
-
-    def state(self, i: int):
-        from xen_ros.messages.diagnostics import msg_to_fusion_state
-
-        return msg_to_fusion_state(self.states[i])
-
-    def fused(self):
-        return [self.state(i) for i in range(len(self.states)) if self.state(i)[1]["fused"]]
-
-    def fusion_diag(self):
-        out = []
-        for m in self.diags:
-            for s in m.status:
-                if s.name == "xen: fusion":
-                    out.append((s.level, s.message, {kv.key: kv.value for kv in s.values}))
-        return out
 
 
 @pytest.fixture()
 def harness():
-    yield from closing(Harness)
+    yield from closing(FusionHarness)
 
 
 def offline(n: int, c: Calibration):
     f = XenFusion(c, ("ffp", "str", "int", "beh"))  # the harness fuses all four
     return [f.update(row(k)) for k in range(n)]
-
-
-# ----------------------------------------------------------------------------------------------- conversions
-def test_calibration_message_round_trip():
-    from std_msgs.msg import String
-
-    from xen_ros.messages.calibration import calibration_to_msg, msg_to_calibration
-    from xen_ros.messages.common import ConversionError
-
-    m = calibration_to_msg(cal(), ("ffp", "str"))
-    back = msg_to_calibration(m)
-    assert set(back.experts) == {"ffp", "str"} and back.experts["ffp"] == cal().experts["ffp"]
-    # every low-pass setting travels with the columns (the start was dropped once: online != offline)
-    import dataclasses
-
-    lp = dataclasses.replace(cal(), lowpass_cutoff=1.0, lowpass_start="steady")
-    back = msg_to_calibration(calibration_to_msg(lp, ("ffp",)))
-    assert (back.lowpass_cutoff, back.lowpass_start, back.alpha, back.fs) == (1.0, "steady", lp.alpha, lp.fs)
-    with pytest.raises(ConversionError) as e:
-        msg_to_calibration(String(data="{not json"))
-    assert e.value.reason == "calibration"
-    with pytest.raises(ConversionError):
-        msg_to_calibration(String(data='{"experts": {"zzz": {}}}'))
-    with pytest.raises(XenError):
-        calibration_to_msg(Calibration({"ffp": cal().experts["ffp"]}), ("ffp", "str"))
-
-
-def test_heartbeat_state_round_trip():
-    from diagnostic_msgs.msg import DiagnosticStatus
-
-    from xen_ros.messages.diagnostics import fusion_state_to_msg, msg_to_fusion_state
-
-    m = fusion_state_to_msg(7, "cam", None, True, ("scene",), health="blind", stale=("scene",),
-                               experts=("ffp", "str"), threshold=1.25)
-    assert m.status[0].level == DiagnosticStatus.ERROR
-    stamp, st = msg_to_fusion_state(m)
-    assert stamp == 7 and st["fused"] is False and st["health"] == "blind" and st["alarm"] is True
-    assert np.isnan(st["score"]) and np.isnan(st["x_ffp"]) and st["threshold"] == 1.25
-    assert st["contributed"] == () and st["missing"] == ("scene",) and st["stale"] == ("scene",)
-    with pytest.raises(XenError):
-        fusion_state_to_msg(7, "cam", None, False, health="fine")
 
 
 # ----------------------------------------------------------------------------------------------- calibration
@@ -188,7 +63,7 @@ def test_calibration_file_overrides_the_experts(harness, tmp_path):
 
 # ----------------------------------------------------------------------------------------------- alignment
 def test_stray_old_stamp_on_one_expert_loses_nothing(harness):
-    """Issue 11: one scene score stamped 5 s in the past; int and beh keep contributing."""
+    """One scene score stamped 5 s in the past; int and beh keep contributing."""
     h = harness(calibration=cal())
     base = 1000 * FRAME
     for k in range(30):
@@ -262,12 +137,6 @@ def test_stale_expert_is_degraded_and_diagnostics_stale(harness):
 
 
 # ----------------------------------------------------------------------------------------------- parameters
-def _p(name, value):
-    from rclpy.parameter import Parameter
-
-    return Parameter(name, value=value)
-
-
 def test_set_parameters_take_effect_or_are_rejected_with_reason(harness):
     h = harness(calibration=cal())
     f = h.fusion
@@ -312,7 +181,8 @@ def test_diagnostics_level_reflects_a_recent_window(harness):
 
 
 def test_int_for_float_in_a_yaml_params_file(tmp_path):
-    """Issue 11: ``max_wait: 1`` in the YAML crashed start-up with InvalidParameterTypeException."""
+    """``max_wait: 1`` (an int for a float parameter) in the YAML starts the node, with 1.0 (no
+    InvalidParameterTypeException)."""
     from xen_ros.nodes.fusion_node import FusionNode
 
     p = tmp_path / "params.yaml"
@@ -328,7 +198,7 @@ def test_int_for_float_in_a_yaml_params_file(tmp_path):
 
 # ----------------------------------------------------------------------------------------------- multi-rate
 def test_slow_expert_never_holds_the_others_back_beyond_its_period(harness):
-    """Issue 18, on a simulated clock (no timed assertion): with ``period_wait`` 1 and ``max_wait`` 30 s, a
+    """On a simulated clock (no timed assertion): with ``period_wait`` 1 and ``max_wait`` 30 s, a
     frame waits for the scene expert (period 2, said in its score messages) 0.2 s, not 30; its score of the
     last frame is still fresh (health ok); its late score is fused into the next frame while fresh."""
     from xen_ros.messages.diagnostics import scores_to_diagnostic, ScoreValue
@@ -412,9 +282,8 @@ def test_wait_timer_is_armed_only_while_active_and_a_frame_waits(harness):
 def ros_md_example(marker: str) -> str:
     """The python code block of ``docs/ros.md`` that contains ``marker``, as it stands in the doc."""
     import re
-    from pathlib import Path
 
-    text = (Path(__file__).resolve().parents[2] / "docs" / "ros.md").read_text()
+    text = (REPO / "docs" / "ros.md").read_text()
     blocks = [b for b in re.findall(r"```python\n(.*?)```", text, re.S) if marker in b]
     assert len(blocks) == 1, f"{len(blocks)} python blocks of docs/ros.md contain {marker!r}"
     return blocks[0]
@@ -439,7 +308,7 @@ def test_ros_md_fusion_watch_example():
             events["liveliness"].append(int(info.alive_count))
             super().on_liveliness(info)
 
-    h = Harness(calibration=cal(), overrides={"stale_after": 0.1})  # blind at once: the alarm every 0.1 s
+    h = FusionHarness(calibration=cal(), overrides={"stale_after": 0.1})  # blind at once: the alarm every 0.1 s
     rclpy.init()
     watch = Watch()
     ex = SingleThreadedExecutor()

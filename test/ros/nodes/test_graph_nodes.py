@@ -1,7 +1,7 @@
-"""Issue 20, in-process: parameter sets all-or-nothing, lifecycle nodes, empty clouds, the recent window of bad
+"""The nodes in-process: parameter sets all-or-nothing, lifecycle nodes, empty clouds, the recent window of bad
 boxes, boxes before the first camera_info, the fusion's first /diagnostics, the lost-message counter.
 
-Uses the fakes and harnesses of ``test_ros_nodes`` and ``test_fusion_node`` (one executor, no subprocess).
+Uses the fakes of ``harness`` and the graphs of ``ros_harness`` (one executor, no subprocess).
 """
 from __future__ import annotations
 
@@ -12,22 +12,21 @@ import pytest
 
 rclpy = pytest.importorskip("rclpy", reason="rclpy (ros-jazzy-rclpy) not importable")
 
-from ros_harness import closing, level_name as _lv, ros_context  # noqa: E402
-from test_fusion_node import Harness, _p, cal  # noqa: E402
-from test_ros_nodes import FakeInteraction, Graph, make_clip  # noqa: E402
+from harness import fake_calibration as cal, FakeInteraction, FakeScene, make_clip  # noqa: E402
+from ros_harness import closing, FusionHarness, Graph, level_name as _lv, param as _p, ros_context  # noqa: E402
 
 pytestmark = pytest.mark.ros
 
 
 @pytest.fixture()
 def harness():
-    yield from closing(Harness)
+    yield from closing(FusionHarness)
 
 
 # ----------------------------------------------------------------------------------------------- parameters
 def test_refused_atomic_set_has_no_side_effect(harness):
     """``[alarm_on_margin=0.7, alarm_n=2]`` with ``alarm_k = 3``: refused as a whole; the gate in use is the
-    same object with the same values as ``get`` reports (before: the margin's gate was already built)."""
+    same object with the same values as ``get`` reports (no gate of the refused margin is built)."""
     h = harness(calibration=cal())
     f = h.fusion
     gate, cfg = f.gate, dict(f.alarm_cfg)
@@ -44,7 +43,7 @@ def test_refused_atomic_set_has_no_side_effect(harness):
 
 
 def test_alarm_k_above_n_refused_in_every_mode(harness):
-    """``alarm_k > alarm_n`` is refused also in threshold mode (before: accepted, then k_of_n was refused)."""
+    """``alarm_k > alarm_n`` is refused also in threshold mode (so that a later switch to k_of_n cannot fail)."""
     h = harness(calibration=cal())
     f = h.fusion
     (r,) = f.set_parameters([_p("alarm_k", 9)])
@@ -204,7 +203,7 @@ def _bare_cloud(msg, stamp_ns: int):
 
 def test_one_nan_box_warns_for_the_window_not_forever():
     """One NaN box: the box experts WARN for ``diagnostics_window`` seconds, then OK (the lifetime count stays
-    in the values). Before: WARN for the rest of the run."""
+    in the values), not for the rest of the run."""
     from xen_ros.messages.boxes import Boxes, boxes_to_cloud
 
     g = Graph(overrides={"diagnostics_window": 0.5})
@@ -230,7 +229,7 @@ def test_one_nan_box_warns_for_the_window_not_forever():
 
 def test_boxes_before_the_first_camera_info_are_scored():
     """No image_width/height: box messages that come before the first camera_info wait for it and are scored
-    with its size (before: dropped as no_image_size, so int started a frame late)."""
+    with its size (not dropped as no_image_size: int starts on the first frame, as with the sizes given)."""
     from sensor_msgs.msg import CameraInfo, PointCloud2
     from rclpy.qos import QoSProfile, ReliabilityPolicy
 
@@ -278,7 +277,6 @@ def test_boxes_before_the_first_camera_info_are_scored():
 def test_message_lost_is_counted_at_the_input():
     """A message the middleware lost (a huge best-effort image) is counted as ``message_lost`` on the input."""
     from xen_ros.nodes.expert_node import GenericExpertNode
-    from test_ros_nodes import FakeScene
 
     with ros_context() as ctx:
         n = GenericExpertNode("scene", scorer=FakeScene(), context=ctx)

@@ -149,15 +149,3 @@ def test_real_detector_on_dad_frames_gives_cars(shared_data):
         assert (last.xywh[:, 0] > 0).all() and (last.xywh[:, 0] < 640).all()
     finally:
         rig.close()
-
-
-def test_launcher_starts_the_tracker_node_first(tmp_path):
-    from xen_ros.tools.launcher import Launcher
-
-    params = tmp_path / "p.yaml"
-    params.write_text("{}\n")
-    names = [c.name for c in Launcher(params, ["interaction"], tracker=True, env={}).children]
-    assert names == ["tracker", "interaction_expert", "fusion"]
-    assert [c.name for c in Launcher(params, ["interaction"], env={}).children] == ["interaction_expert", "fusion"]
-    cmd = Launcher(params, ["interaction"], tracker=True, env={}).children[0].cmd
-    assert cmd[1:3] == ["-m", "xen_ros.nodes.tracker_node"]

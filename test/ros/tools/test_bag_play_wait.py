@@ -1,11 +1,11 @@
-"""``xen bag play --wait-for-subscribers``: every subscriber of a topic, not the first (issue 18 flake).
+"""``xen bag play --wait-for-subscribers``: every subscriber of a topic, not the first.
 
-The ``tracks`` topic is read by two experts (interaction and behavior). Waiting for "a subscriber" let the
-replay start when only one of them was matched: the other lost the first box message (reliable QoS delivers
-only to matched readers). :func:`xen_ros.tools.bag_play.wait_for_subscribers` waits for as many as expected
-and as many as the ROS graph knows. The graph itself may know only the first reader when the wait starts (a
-fresh-clone CI run, wave 3: the behavior expert's scores started one frame late), so a lockstep replay also
-expects one subscriber per expert that is up on each of its input topics (:func:`expert_subscribers`).
+The ``tracks`` topic is read by two experts (interaction and behavior). A replay that starts when only one of
+them is matched loses the other's first box message (reliable QoS delivers only to matched readers), so
+:func:`xen_ros.tools.bag_play.wait_for_subscribers` waits for as many as expected and as many as the ROS graph
+knows. The graph itself may know only the first reader when the wait starts (the second expert's scores would
+start one frame late), so a lockstep replay also expects one subscriber per expert that is up on each of its
+input topics (:func:`expert_subscribers`).
 """
 from __future__ import annotations
 
@@ -15,8 +15,6 @@ import pytest
 
 pytest.importorskip("rclpy")
 
-from xen_core.errors import XenError
-from xen_ros.commands.bag import parse_subscribers
 from xen_ros.tools.bag_play import expert_subscribers, wait_for_subscribers
 
 
@@ -46,8 +44,8 @@ def test_waits_for_every_subscriber_the_graph_knows():
     assert pub.calls >= 6  # the first matched subscriber (call 3) was not enough: it went on to the second
 
 
-def test_old_behaviour_would_have_stopped_at_one():
-    """Same fake with one expected subscriber: returns at the first match (what the flake did with two)."""
+def test_one_expected_subscriber_returns_at_the_first_match():
+    """Same fake with one subscriber in the graph: the wait returns at the first match (with two it goes on)."""
     pub = FakePub(final=2)
     assert wait_for_subscribers(FakeNode({"/tracks": 1}), {"/tracks": pub}, timeout=10.0, poll=0.001) == {}
     assert pub.calls == 3
@@ -61,13 +59,6 @@ def test_expected_count_beyond_the_graph_and_timeout_reports_short():
     assert short == {"/tracks": (1, 2)}
     assert 0.15 <= time.monotonic() - t0 < 5.0
     assert wait_for_subscribers(FakeNode({}), {"/tracks": FakePub(0)}, timeout=0.0) == {}  # no wait asked
-
-
-def test_parse_subscribers():
-    assert parse_subscribers(["tracks=2", "/camera/image_raw=3"]) == {"tracks": 2, "/camera/image_raw": 3}
-    for bad in ("tracks", "tracks=0", "=2", "tracks=x"):
-        with pytest.raises(XenError, match="TOPIC=N"):
-            parse_subscribers([bad])
 
 
 def test_real_graph_two_subscriptions():

@@ -1,5 +1,5 @@
-"""Bag tools: ``xen bag record`` stops cleanly on SIGINT / SIGTERM, ``*.bag`` folder names work,
-``to-csv`` writes what the bag holds."""
+"""Bag tools: ``xen bag from-video`` round trip, ``xen bag record`` / ``play`` stop cleanly on SIGINT / SIGTERM,
+``*.bag`` folder names work, ``to-csv`` writes what the bag holds."""
 from __future__ import annotations
 
 import signal
@@ -17,8 +17,6 @@ pytest.importorskip("rclpy", reason="rclpy (ros-jazzy-rclpy) not importable")
 from ros_harness import ros_env  # noqa: E402
 from xen_core.errors import XenError  # noqa: E402
 from xen_ros.tools import bag  # noqa: E402
-
-REPO = Path(__file__).resolve().parents[2]
 
 
 class Lines:
@@ -101,6 +99,40 @@ def test_record_stops_cleanly_on_signal(tmp_path, sig):
     finally:
         r.close()
     assert msgs == [f"hello {i}" for i in range(25)]
+
+
+@pytest.mark.parametrize("storage", ["mcap", "sqlite3"])
+def test_bag_from_frames_round_trip(tmp_path, rng, storage):
+    import cv2
+
+    from xen_ros.messages.boxes import cloud_to_boxes
+    from xen_ros.messages.images import image_to_rgb
+
+    frames = tmp_path / "clip"
+    frames.mkdir()
+    for n in range(1, 5):
+        cv2.imwrite(str(frames / f"{n:03d}.png"), rng.integers(0, 256, (18, 32, 3), dtype=np.uint8))
+    tracks = tmp_path / "tracks.csv"
+    tracks.write_text("frame,track_id,label,x1,y1,x2,y2,score\n1,4,car,2,2,10,8,1\n3,4,car,4,2,12,8,1\n")
+    out = tmp_path / "b"
+    s = bag.from_video(str(frames), out, str(tracks), fps=10.0, storage=storage, progress=False)
+    assert s["frames"] == 4 and s["boxes"] == 2 and s["first_frame"] == 1
+    meta = bag.read_custom_data(out)
+    assert meta["xen.fps"] == "10.0" and meta["xen.first_frame"] == "1" and meta["xen.clip"] == "clip"
+    r = bag.open_reader(out)
+    try:
+        got = {}
+        for c, t, raw in r.messages():
+            got.setdefault(c.topic, []).append((t, r.deserialize(raw, c.msgtype)))
+    finally:
+        r.close()
+    assert [t for t, _ in got["/camera/image_raw"]] == [0, 100_000_000, 200_000_000, 300_000_000]
+    clouds = [m for _, m in got["/tracks"]]
+    assert [c.width for c in clouds] == [1, 0, 1, 0]  # every frame has a cloud, empty without objects
+    b = cloud_to_boxes(clouds[2])
+    np.testing.assert_allclose(b.xywh[0], [8.0, 5.0, 8.0, 6.0])
+    img = image_to_rgb(got["/camera/image_raw"][0][1])
+    np.testing.assert_array_equal(img, cv2.cvtColor(cv2.imread(str(frames / "001.png")), cv2.COLOR_BGR2RGB))
 
 
 def _frames(tmp: Path, n: int = 3) -> Path:

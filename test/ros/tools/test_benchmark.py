@@ -1,41 +1,13 @@
-"""``xen run --profile`` (deployment profiles) and ``xen bench``'s quiet-machine check and row labels (issue 18).
-No timing is asserted here (speed targets live in bench/)."""
+"""``xen bench`` (xen_ros/tools/benchmark.py): the quiet-machine check, the row labels, the busy threads, the
+scorers timed in turn, the malloc thresholds, the latency plots. No timing is asserted here (speed targets live in
+bench/)."""
 from __future__ import annotations
-
-from pathlib import Path
 
 import numpy as np
 import pytest
-import yaml
 
+from harness import REPO
 from xen_core.errors import XenError
-
-REPO = Path(__file__).resolve().parents[2]
-
-
-def test_edge2_profile_merges_over_the_params_and_keeps_the_users_env(tmp_path):
-    from xen_ros.tools.profiles import PROFILES, apply_profile, get_profile
-
-    params = tmp_path / "p.yaml"
-    params.write_text("fusion:\n  ros__parameters:\n    max_wait: 0.7\n    period_wait: 0.0\n"
-                      "scene_expert:\n  ros__parameters:\n    threads: 2\n    checkpoint: my.pt\n")
-    env = {"OMP_NUM_THREADS": "4"}
-    out = apply_profile(params, "edge2", env)
-    cfg = yaml.safe_load(out.read_text())
-    assert cfg["fusion"]["ros__parameters"] == {"max_wait": 0.7, "period_wait": 1.0}
-    assert cfg["scene_expert"]["ros__parameters"] == {"threads": 1, "checkpoint": "my.pt", "runtime": "auto"}
-    assert cfg["behavior_expert"]["ros__parameters"]["threads"] == 1 and cfg["tracker"]["ros__parameters"]["threads"] == 1
-    assert env["OMP_NUM_THREADS"] == "4" and env["OMP_WAIT_POLICY"] == "PASSIVE"  # the user's value wins
-    assert params.read_text().count("period_wait: 0.0") == 1  # the user's file is not changed
-    # every parameter a profile sets is declared by the node (no typo silently ignored)
-    shipped = yaml.safe_load((REPO / "config" / "xen.yaml").read_text())
-    for prof in PROFILES.values():
-        for node, values in prof.params.items():
-            if node in shipped:
-                known = set(shipped[node]["ros__parameters"])
-                assert set(values) <= known, (prof.name, node, set(values) - known)
-    with pytest.raises(XenError, match="unknown profile 'edge9'.*edge2"):
-        get_profile("edge9")
 
 
 def test_bench_refuses_a_loaded_machine_or_warns_loudly(monkeypatch):
@@ -101,27 +73,6 @@ def test_busy_threads_counts_the_threads_that_used_a_core_share():
 
     me = _thread_cpu(os.getpid())
     assert os.getpid() in me and me[os.getpid()][1] >= 0.0  # the main thread's tid is the pid
-
-
-def test_edge2_sets_two_executor_threads_and_xen_run_checks_the_option():
-    import argparse
-
-    from xen_ros.commands.run import check_options
-    from xen_ros.tools.profiles import get_profile
-
-    assert get_profile("edge2").executor_threads == 2
-    assert get_profile("edge2").threads_for(tracker=False) == 2 and get_profile("edge2").threads_for(tracker=True) == 3
-
-    def ns(**kw):
-        base = dict(single_process=True, no_restart=False, executor_threads=None, restart_delay=1.0,
-                    max_restarts=5, max_backoff=60.0, healthy_after=30.0, shutdown_timeout=20.0)
-        return argparse.Namespace(**{**base, **kw})
-
-    check_options(ns(executor_threads=2))
-    with pytest.raises(XenError, match="--executor-threads: only with --single-process"):
-        check_options(ns(single_process=False, executor_threads=2))
-    with pytest.raises(XenError, match=r"--executor-threads must be 1\.\.16, got 0"):
-        check_options(ns(executor_threads=0))
 
 
 def test_scorers_timed_in_turn_see_every_frame_in_order_and_alternate_who_goes_first():

@@ -9,10 +9,9 @@ from pathlib import Path
 
 import pytest
 
+from harness import REPO
 from xen_core.errors import XenError
 from xen_ros.tools import install
-
-REPO = Path(__file__).resolve().parents[2]
 
 
 def _share(tmp: Path, name: str) -> Path:

@@ -1,4 +1,5 @@
-"""``xen run``'s restart policy with fake node commands (tiny python scripts; no ROS).
+"""The launcher of ``xen run``: its restart policy with fake node commands (tiny python scripts; no ROS), the
+node commands and parameters it builds over the shipped ``config/xen.yaml``, and no node outliving it.
 
 No fixed sleeps: the tests poll for conditions, and check the *scheduled* back-off delays
 (``Child.delays``), which the launcher computes, rather than measured times.
@@ -14,6 +15,7 @@ from pathlib import Path
 
 import pytest
 
+from harness import FakeBehavior, FakeInteraction, FakeScene, REPO
 from xen_ros.tools.launcher import CONFIG_ERROR, Launcher
 
 
@@ -149,8 +151,19 @@ def test_no_restart_and_bad_options(tmp_path):
         _launcher(tmp_path, [("n", crash)], max_restarts=-1)
 
 
-# ----------------------------------------------------------------------------------------------- issue 20
-REPO = Path(__file__).resolve().parents[2]
+def test_launcher_starts_the_tracker_node_first(tmp_path):
+    from xen_ros.tools.launcher import Launcher
+
+    params = tmp_path / "p.yaml"
+    params.write_text("{}\n")
+    names = [c.name for c in Launcher(params, ["interaction"], tracker=True, env={}).children]
+    assert names == ["tracker", "interaction_expert", "fusion"]
+    assert [c.name for c in Launcher(params, ["interaction"], env={}).children] == ["interaction_expert", "fusion"]
+    cmd = Launcher(params, ["interaction"], tracker=True, env={}).children[0].cmd
+    assert cmd[1:3] == ["-m", "xen_ros.nodes.tracker_node"]
+
+
+# ----------------------------------------------------------------------------------------------- the graph's commands
 SHIPPED = REPO / "config" / "xen.yaml"
 
 
@@ -174,9 +187,9 @@ def _resolved(cmd: list[str], node: str, names: list[str]) -> dict:
 
 def test_every_option_reaches_its_node_over_the_shipped_yaml(tmp_path):
     """Against the shipped config/xen.yaml: ``--experts interaction,behavior`` gives a fusion that fuses int,beh
-    (the YAML's ``fusion: experts: ffp,str,int,beh`` used to win), a plain ``-p`` reaches every node that has
-    it (the YAML's per-node keys used to win), ``-p NODE:NAME:=V`` only that node, ``--use-sim-time`` and
-    ``--managed`` every node, ``--fusion-experts`` the fusion."""
+    (over the YAML's ``fusion: experts: ffp,str,int,beh``), a plain ``-p`` reaches every node that has it (over
+    the YAML's per-node keys), ``-p NODE:NAME:=V`` only that node, ``--use-sim-time`` and ``--managed`` every
+    node, ``--fusion-experts`` the fusion."""
     from xen_ros.tools.launcher import graph_commands
 
     cal = tmp_path / "cal.json"
@@ -216,37 +229,9 @@ def test_options_that_cannot_reach_a_node_are_refused_with_one_line(experts, ros
     assert words in str(e.value) and "\n" not in str(e.value), str(e.value)
 
 
-def _cli(*args: str, env: dict | None = None, timeout: float = 120) -> "subprocess.CompletedProcess":
-    import os
-    import subprocess
-
-    e = dict(os.environ if env is None else env)
-    e["PYTHONPATH"] = os.pathsep.join([str(REPO), e.get("PYTHONPATH", "")])
-    return subprocess.run([sys.executable, "-m", "xen_ros.cli", "run", *args], capture_output=True, text=True,
-                          timeout=timeout, env=e)
-
-
-@pytest.mark.parametrize("args,words", [
-    (["--experts", "interaction", "--ros-args", "-p", "no_such:=1"], "no xen node has a parameter"),
-    (["--single-process", "--max-restarts", "3"], "--max-restarts: no effect with --single-process"),
-    (["--single-process", "--no-restart"], "--no-restart: no effect with --single-process"),
-    (["--shutdown-timeout", "-1"], "--shutdown-timeout must be >= 0"),
-    (["--restart-delay", "-1"], "--restart-delay must be >= 0"),
-    (["--experts", "lidar"], "unknown expert"),
-    (["--params", "/no/such.yaml"], "no such params file"),
-])
-def test_xen_run_refuses_bad_options_before_starting_anything(args, words):
-    r = _cli(*args)
-    assert r.returncode != 0 and words in r.stderr, (r.stdout, r.stderr)
-    assert "started" not in r.stdout
-
-
 def test_every_declared_parameter_is_in_the_shipped_yaml():
     """The refusal of unknown ``-p`` names relies on config/xen.yaml listing every parameter of every node."""
     rclpy = pytest.importorskip("rclpy")
-    sys.path.insert(0, str(REPO / "test" / "ros"))
-    from test_ros_nodes import FakeBehavior, FakeInteraction, FakeScene
-
     from xen_ros.nodes.expert_node import GenericExpertNode
     from xen_ros.nodes.fusion_node import FusionNode
     from xen_ros.tools.launcher import ROS_PARAMETERS, known_parameters
@@ -305,8 +290,8 @@ def _alive(pid: int) -> bool:
 
 @pytest.mark.parametrize("sig", ["SIGHUP", "SIGTERM", "SIGINT", "SIGKILL"])
 def test_no_node_outlives_the_launcher(tmp_path, sig):
-    """SIGHUP (a closed terminal), SIGTERM, SIGINT or SIGKILL of the launcher: no node left after 5 s
-    (before: SIGHUP and SIGKILL left every node running with parent 1)."""
+    """SIGHUP (a closed terminal), SIGTERM, SIGINT or SIGKILL of the launcher: no node left after 5 s (none goes on
+    running with parent 1)."""
     import os
     import re
     import signal

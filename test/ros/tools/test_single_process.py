@@ -1,4 +1,4 @@
-"""``xen run --single-process`` on more than one executor thread (issue 18): :class:`NodeParallelExecutor`.
+"""``xen run --single-process`` on more than one executor thread: :class:`NodeParallelExecutor`.
 
 * ``test_nodes_run_side_by_side_one_callback_per_node_in_order``: three nodes whose callbacks sleep (the GIL
   released, as the networks release it) on a 2-thread executor: two callbacks run at once, never more, never
@@ -25,6 +25,7 @@ import pytest
 
 pytest.importorskip("rclpy", reason="rclpy (ros-jazzy-rclpy) not importable")
 
+from harness import FakeBehavior, FakeInteraction, FakeScene  # noqa: E402
 from ros_harness import reliable, ros_context, ros_env, write_params  # noqa: E402
 
 pytestmark = pytest.mark.ros
@@ -184,15 +185,13 @@ def test_check_one_group_per_node():
 
 
 def _fake_params(tmp: Path) -> Path:
-    from test_ros_nodes import FakeBehavior, FakeInteraction, FakeScene
-
     cal = FakeScene.calibration.merged(FakeInteraction.calibration).merged(FakeBehavior.calibration)
     cal.save(tmp / "cal.json")
     box = {"image_width": 64, "image_height": 48}
     return write_params(tmp / "params.yaml", {
-        "scene_expert": {"scorer_class": "test_ros_nodes:FakeScene"},
-        "interaction_expert": {"scorer_class": "test_ros_nodes:FakeInteraction", **box},
-        "behavior_expert": {"scorer_class": "test_ros_nodes:FakeBehavior", **box},
+        "scene_expert": {"scorer_class": "harness:FakeScene"},
+        "interaction_expert": {"scorer_class": "harness:FakeInteraction", **box},
+        "behavior_expert": {"scorer_class": "harness:FakeBehavior", **box},
         "fusion": {"calibration_file": str(tmp / "cal.json"), "max_wait": 0.5}})
 
 
