@@ -391,8 +391,7 @@ def test_shipped_checkpoint_scores_a_dad_clip(kind, shared_data):
     from xen_core.checkpoint import default_checkpoint_path
     from xen_core.inputs.tracks import read_tracks
 
-    if not default_checkpoint_path(kind).is_file():
-        pytest.skip(f"no shipped {kind} checkpoint")
+    assert default_checkpoint_path(kind).is_file(), f"no shipped {kind} checkpoint"
     clip = shared_data / "dad" / "000478"
     from xen_core.experts import get
 
@@ -454,7 +453,7 @@ def test_baseline_imports_flow_one_way_without_local_imports():
         assert not any(n.startswith("xen_core.baselines") for n in top + local), path
 
 
-# ------------------------------------------------------------------------------ D-residual (issue 18)
+# ------------------------------------------------------------------------------ D-residual
 APR = AnoPredConfig(past=4, size=(32, 32), features_root=4, levels=3, profile="test", residual=True)
 
 
@@ -497,8 +496,9 @@ def test_shipped_anopred_beats_copying_the_last_frame_on_held_out_data(shared_da
     from xen_core.inputs.video import iter_frames
 
     path = default_checkpoint_path("anopred")
-    if not path.is_file() or not (shared_data / clip).exists():
-        pytest.skip(f"no shipped anopred checkpoint or no {clip}")
+    assert path.is_file(), f"no shipped anopred checkpoint at {path}"
+    if not (shared_data / clip).exists():
+        pytest.skip(f"no {clip} in the shared data")
     ck = load_checkpoint(path, "anopred")
     assert Path(clip).stem not in ck.meta["train_clips"] + ck.meta["val_clips"]
     assert Path(clip).stem not in str(ck.meta.get("calibration_data"))

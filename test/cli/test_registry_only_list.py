@@ -1,4 +1,4 @@
-"""The registry is the only list of experts and score columns (issue 19).
+"""The registry is the only list of experts and score columns.
 
 Every string constant of the package code (``xen_core``, ``xen_ros``; docstrings aside) that equals a score
 column of :data:`xen_core.experts.REGISTRY` must stand in a module that belongs to the entry producing that

@@ -135,7 +135,7 @@ def test_hidden_state_carried_since_first_appearance_and_through_gaps():
 def test_no_objects_is_not_observed_and_bad_boxes_are_counted():
     s = BehaviorScorer(BehaviorModel(BehaviorConfig()))
     assert s.score({}) is None and s.score({}) is None
-    assert s.score({}) is None  # no object: nothing to score (issue 17: it was 0, a strongly normal value)
+    assert s.score({}) is None  # no object: nothing to score (not 0, which would be a strongly normal value)
     assert s.score({1: [np.nan, 0.5, 0.1, 0.1], 2: [2.0, 0.5, 0.1, 0.1]}) is None
     assert s.bad_boxes == 2 and s.bad_box_reasons == {"nonfinite": 1, "out_of_image": 1}
 
@@ -284,8 +284,7 @@ def test_describe_rows():
 def test_shipped_default_checkpoint_is_box_only():
     from xen_core.checkpoint import default_checkpoint_path
 
-    if not default_checkpoint_path("behavior").is_file():
-        pytest.skip("no shipped behavior checkpoint")
+    assert default_checkpoint_path("behavior").is_file(), "no shipped behavior checkpoint"
     s = BehaviorScorer.from_checkpoint(None)
     assert s.inputs == ("box",) and s.calibration["beh"].threshold > 0
     assert "non-commercial" in s.meta["licence"] and "0013" not in s.meta["train_clips"] + s.meta["val_clips"]

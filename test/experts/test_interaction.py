@@ -214,7 +214,7 @@ def test_config_deviations_and_legacy_checkpoints():
     assert cfg.latent_relu is False and cfg.input_norm == "anchor"
     assert [type(m).__name__ for m in GRUAE(cfg).phi_z] == ["Linear"]  # deviation 1: linear bottleneck
     assert InteractionConfig.from_dict(cfg.to_dict()) == cfg
-    # a checkpoint from before the deviations has neither key: it loads with the behaviour it was trained with
+    # a legacy checkpoint (none of the deviations' keys) loads with the behaviour it was trained with
     old = {k: v for k, v in cfg.to_dict().items() if k not in ("latent_relu", "input_norm", "input_gain", "residual")}
     legacy = InteractionConfig.from_dict(old)
     assert legacy.latent_relu is True and legacy.input_norm == "none" and legacy.residual == "none"
@@ -240,7 +240,7 @@ def test_reference_losses_hand_values():
 
 
 def test_collapsed_latent_stops_training(monkeypatch):
-    """A dead ReLU bottleneck (the shipped model of issue 14) must fail loudly, not ship."""
+    """A dead ReLU bottleneck (a latent that has collapsed to zero) must fail loudly, not ship."""
     from xen_core.experts.interaction import train as tr
 
     class DeadLatent(GRUAE):
@@ -319,8 +319,7 @@ def test_cli_errors_and_score(tmp_path, capsys):
 def test_shipped_default_checkpoint():
     from xen_core.checkpoint import default_checkpoint_path
 
-    if not default_checkpoint_path("interaction").is_file():
-        pytest.skip("no shipped interaction checkpoint")
+    assert default_checkpoint_path("interaction").is_file(), "no shipped interaction checkpoint"
     s = InteractionScorer.from_checkpoint(None)
     assert s.calibration["int"].threshold > 0 and "non-commercial" in s.meta["licence"]
     assert "0013" not in s.meta["train_clips"] + s.meta["val_clips"]  # held out for the false-alarm numbers

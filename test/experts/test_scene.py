@@ -97,7 +97,7 @@ def test_str_loss_matches_the_objective_by_hand():
 
 
 def test_reductions_keep_the_papers_relative_weights():
-    """Issue 14: the training reduction divides the paper's sums by one constant, so its weights stay."""
+    """The training reduction divides the paper's sums by one constant, so its weights stay."""
     h, w = 2, 3
     # STR: flow error a on both channels of every pixel, disparity error b: the paper's sum is
     # HW (lambda_d b + 2 a) (+ no TV: constant maps); flow weighs 2a against lambda_d b
@@ -336,8 +336,7 @@ def test_cli_errors_exit_2(tmp_path, capsys):
 
 def test_shipped_checkpoint_scores_a_dad_clip(shared_data):
     path = default_checkpoint_path("scene")
-    if not path.is_file():
-        pytest.skip(f"no shipped scene checkpoint at {path}")
+    assert path.is_file(), f"no shipped scene checkpoint at {path}"
     from xen_core.inputs.video import iter_frames
 
     scorer = SceneScorer.from_checkpoint(None)
@@ -385,7 +384,8 @@ def test_feature_cache_is_reused_and_keyed(tmp_path, rng):
 
 
 def test_checkpoint_with_the_old_loss_reduction_keeps_its_scale(rng):
-    """A checkpoint calibrated before issue 14 (element means) is scored on its own scale; new ones on sum / HW."""
+    """A checkpoint of the element-mean reduction (``loss_reduction`` "mean") is scored on its own scale, one of
+    the pixel reduction on sum / HW."""
     frames = _scene_frames(rng, 5)
     cfg = scene_config(TINY, DISFlow("ultrafast"), ExpansionDisparity(), SIZE)
     assert cfg["loss_reduction"] == "pixel"
@@ -404,7 +404,7 @@ def test_checkpoint_with_the_old_loss_reduction_keeps_its_scale(rng):
     assert old == pytest.approx(str_loss(rec, x, reduction="mean").item(), rel=1e-5)
 
 
-#: Normal clips held out of every shipped checkpoint (never trained, validated or calibrated on; issue 17).
+#: Normal clips held out of every shipped checkpoint (never trained, validated or calibrated on).
 HELD_OUT = ("udacity/solidWhiteRight.mp4", "normal_driving/driving_highway_640x360_24fps.mp4",
             "normal_driving/udacity_extra/night_rural_1080p_30fps.mp4")
 
@@ -412,8 +412,7 @@ HELD_OUT = ("udacity/solidWhiteRight.mp4", "normal_driving/driving_highway_640x3
 def _held_out_clip(shared_data, clip="udacity/solidWhiteRight.mp4"):
     """The shipped scorer and a held-out clip it never saw, streamed: (scorer, clip, ClipScores)."""
     path = default_checkpoint_path("scene")
-    if not path.is_file():
-        pytest.skip(f"no shipped scene checkpoint at {path}")
+    assert path.is_file(), f"no shipped scene checkpoint at {path}"
     if not (shared_data / clip).exists():
         pytest.skip(f"no {clip} in the shared data")
     from xen_core.inputs.video import iter_frames
@@ -456,7 +455,7 @@ def test_shipped_ffp_beats_copying_the_last_frame_on_held_out_data(shared_data, 
     assert np.mean(ffp[scored]) < np.mean(copy[scored - 1])
 
 
-# ------------------------------------------------------------------------------ D-residual (issue 18)
+# ------------------------------------------------------------------------------ D-residual
 def test_backward_warp_by_hand():
     img = torch.arange(12.0).view(1, 1, 3, 4)
     right = torch.zeros(1, 2, 3, 4)
@@ -534,7 +533,7 @@ def test_training_fails_loudly_when_ffp_does_not_beat_the_copy(tmp_path, rng):
 
 @pytest.mark.parametrize("period", [2, 3])
 def test_scheduled_scores_are_the_full_rate_scores_of_their_frames(rng, period):
-    """Issue 18: with ``period`` k the networks run on frames 0, k, 2k, ... only (``update(frame, score=False)``
+    """With ``period`` k the networks run on frames 0, k, 2k, ... only (``update(frame, score=False)``
     between: flow only); ``str`` of a scored frame and ``ffp`` of the frame after it (its prediction costs no
     network) are exactly the scores of every-frame scoring, the other frames have none."""
     from xen_core.experts.offline import ScoreSchedule, scheduled_update

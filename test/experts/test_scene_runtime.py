@@ -49,7 +49,7 @@ def moving_frames(n: int, rng: np.random.Generator, h: int = 120, w: int = 200) 
 
 
 class EagerReference:
-    """The scene step as it was before the runtimes (eager torch module by module), a reference."""
+    """The scene step in eager torch, module by module (no runtime): the reference of the runtimes."""
 
     def __init__(self, nets: SceneNets, t_ffp: int, lambda_d: float, lambda_tv: float,
                  reduction: str = "none") -> None:
@@ -150,8 +150,7 @@ def test_compiled_runtime_equals_eager_on_random_nets(name, tmp_path, rng):
 def test_compiled_runtime_equals_eager_on_real_frames(name, shared_data, tmp_path):
     """Shipped checkpoint, udacity/solidWhiteRight.mp4 at 10 Hz: every score within 1e-4 relative of eager."""
     path = default_checkpoint_path("scene")
-    if not path.is_file():
-        pytest.skip(f"no shipped scene checkpoint at {path}")
+    assert path.is_file(), f"no shipped scene checkpoint at {path}"
     from xen_core.inputs.video import iter_frames
 
     frames = [f.image for _, f in zip(range(12), iter_frames(shared_data / "udacity" / "solidWhiteRight.mp4", fps=10))]
@@ -374,8 +373,7 @@ def test_shipped_int8_scores_stay_within_tolerance_of_f32(shared_data, tmp_path)
     from xen_core.inputs.video import iter_frames
 
     path = default_checkpoint_path("scene")
-    if not int8_path(path).is_file():
-        pytest.skip(f"no shipped INT8 model at {int8_path(path)}")
+    assert int8_path(path).is_file(), f"no shipped INT8 model at {int8_path(path)}"
     frames = [f.image for _, f in zip(range(60), iter_frames(shared_data / "udacity" / "solidWhiteRight.mp4", fps=10))]
     ckpt = load_checkpoint(path, "scene")
     q = SceneScorer.from_loaded(ckpt, runtime="openvino", threads=1, cache=tmp_path, precision="auto")

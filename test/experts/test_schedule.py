@@ -1,4 +1,4 @@
-"""The multi-rate schedule (issue 18): registry ``period``, :class:`ScoreSchedule`, :func:`scheduled_update`,
+"""The multi-rate schedule: registry ``period``, :class:`ScoreSchedule`, :func:`scheduled_update`,
 and :func:`score_frames` running it (what the expert node runs live)."""
 from __future__ import annotations
 

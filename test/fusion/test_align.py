@@ -136,7 +136,7 @@ def test_late_duplicate_out_of_order_are_dropped_and_counted():
 
 
 def test_one_stray_past_stamp_removes_nothing():
-    """Issue 11: a single scene score stamped 5 s in the past must not drop int/beh afterwards."""
+    """A single scene score stamped 5 s in the past must not drop int/beh afterwards."""
     al = aligner()
     ev = []
     for k in range(100, 140):
@@ -361,7 +361,7 @@ def test_source_dead_through_a_silence_becomes_stale_after_stale_after_of_activi
 
 def test_forward_gap_held_by_several_sources_loses_none():
     """Every source jumps 30 s forward (a clock step): the first source's held stamp is confirmed by the
-    second one, and joins at once -- it is not lost as ``late`` after a ``max_wait`` stall (issue 11 point 8)."""
+    second one, and joins at once -- it is not lost as ``late`` after a ``max_wait`` stall."""
     al = aligner(max_wait=5.0)
     gap = 300 * FRAME
     events = [(0.1 * k + 0.01 * i, s, k * FRAME + (gap if k >= 4 else 0), part(s, k))

@@ -78,7 +78,7 @@ def test_immediate_filters_from_frame_two_and_all_waits():
     out = [imm.update(r) for r in z]
     assert imm.filtering
     # immediate: the not-ready ffp is not observed; its prior 0 has variance p0 + 2q = 0.3 at frame 3, so its
-    # first score moves it by the gain 0.3 / 1.3 (it was an observed 0, with a shrinking variance, before)
+    # first score moves it by the gain 0.3 / 1.3 (not observed as a 0 with a shrinking variance before it)
     assert out[1][0] == 0.0
     assert out[2][0] == pytest.approx(3.0 * 0.3 / 1.3)
     allm = KalmanFusion(("ffp", "str"), "all")

@@ -1,4 +1,4 @@
-"""Runtime / precision choice of the track front-end's detector (issue 18): ONNX Runtime f32 (shipped ``auto``),
+"""Runtime / precision choice of the track front-end's detector: ONNX Runtime f32 (shipped ``auto``),
 OpenVINO f32, and an INT8 IR (``scripts/quantize_detector.py``) accepted only when it belongs to the model."""
 from __future__ import annotations
 

@@ -98,7 +98,7 @@ def test_calibrate_errors(tmp_path, normal_dir, capsys, monkeypatch):
     (empty / "c" / "001.png").write_bytes(b"")
     with pytest.raises(XenError, match="without a rate"):
         normal_clips(empty)
-    # Frames without tracks and --tracks given (no front-end; the default runs it, issue 20): the box experts
+    # Frames without tracks and --tracks given (no front-end; the default runs it): the box experts
     # cannot be calibrated; a clear error names them.
     notracks = tmp_path / "nt"
     (notracks / "c").mkdir(parents=True)

@@ -91,7 +91,8 @@ def test_mixture_threshold_is_zero_when_alpha_below_p_zero(rng):
 
 
 def test_zero_spike_no_longer_inflates_the_threshold(rng):
-    # The issue-14 shape: 21 % exact zeros; the old floor + log gave a threshold far above the 95th percentile.
+    # 21 % exact zeros (a shape real scores have): a floor + log would put the threshold far above the 95th
+    # percentile; the mixture keeps 5 % above it.
     s = np.concatenate([np.zeros(2100), rng.gamma(4.0, 0.6, size=7900)])
     for support in ("positive", "nonnegative"):
         for method in ("kde", "empirical"):

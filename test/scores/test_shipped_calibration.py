@@ -1,4 +1,4 @@
-"""Every shipped checkpoint's thresholds mean what they say on its own calibration data (issue 14).
+"""Every shipped checkpoint's thresholds mean what they say on its own calibration data.
 
 For each checkpoint in ``xen_core/weights`` (scene, interaction, behavior, and the four baselines):
 

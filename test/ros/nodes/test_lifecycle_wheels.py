@@ -1,4 +1,4 @@
-"""Evidence for issue 11: ``rclpy.lifecycle`` works from the pip wheels (ros-jazzy-rclpy).
+"""``rclpy.lifecycle`` works from the pip wheels (ros-jazzy-rclpy), which the lifecycle nodes of xen rely on.
 
 A LifecycleNode is configured and activated through its own API, then driven through the standard
 ``get_state`` / ``change_state`` services from a second node, as ``ros2 lifecycle`` would.
