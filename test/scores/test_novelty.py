@@ -66,7 +66,7 @@ def test_calibration_fits_the_novelty_and_round_trips(rng):
     assert plain["x"].std > cal["x"].std
     back = Calibration.from_dict(cal.to_dict())
     assert back.to_dict() == cal.to_dict() and back.novelty_settings == cal.novelty_settings
-    assert "novelty" not in plain.to_dict()  # a calibration without it keeps its old JSON
+    assert "novelty" not in plain.to_dict()  # a calibration without the novelty writes no novelty key
     np.testing.assert_array_equal(clip_signal(clips["c0"].columns["x"], "x", cal),
                                   novelty_clip(clips["c0"].columns["x"], cal.fs))
 
