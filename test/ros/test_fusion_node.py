@@ -155,14 +155,41 @@ def test_heartbeat_state_round_trip():
 
 
 # ----------------------------------------------------------------------------------------------- calibration
+def test_calibration_intake_merges_in_registry_order_with_the_override_on_top():
+    from xen_ros.messages.common import ConversionError
+    from xen_ros.nodes.fusion_calibration import CALIBRATION_WAIT_BUFFER, CalibrationIntake
+
+    def of(cols, shift=0.0):
+        return Calibration({c: cal(shift).experts[c] for c in cols})
+
+    cols = {"scene": ("ffp", "str"), "interaction": ("int",)}
+    c = CalibrationIntake(cols, ("ffp", "str", "int"), None)
+    assert c.missing() == ["ffp", "str", "int"] and not c.overridden("scene")
+    with pytest.raises(ConversionError) as e:  # the interaction calibration must carry int
+        c.receive("interaction", of(("ffp",)))
+    assert e.value.reason == "calibration" and c.received == {}
+    assert c.receive("scene", of(("ffp", "str"))) and not c.receive("scene", of(("ffp", "str")))  # the same again
+    assert c.missing() == ["int"] and c.receive("scene", of(("ffp", "str", "int"), 0.1))
+    assert c.missing() == [] and c.receive("interaction", of(("int",)))
+    assert c.merged().experts["int"] == cal().experts["int"]  # registry order: interaction after scene
+    assert c.merged().experts["str"] == cal(0.1).experts["str"]
+    o = CalibrationIntake(cols, ("ffp", "str", "int"), of(("int",), 0.5))
+    assert o.overridden("interaction") and not o.overridden("scene") and o.missing() == ["ffp", "str"]
+    o.receive("interaction", of(("int",)))
+    assert o.merged().experts["int"] == cal(0.5).experts["int"]  # the override wins
+    n = CALIBRATION_WAIT_BUFFER * 2
+    assert not any(c.wait(("scene", k)) for k in range(n)) and c.wait(("scene", n))
+    assert c.waited == n + 1 and c.backlog()[0] == ("scene", 1) and c.backlog() == []
+
+
 def test_scores_wait_for_the_calibration_topics_then_fuse_as_offline(harness):
     h = harness()
     for k in range(4):
         h.frame(k)
-    assert h.spin_until(lambda: h.fusion.waiting_calibration == 12)
-    assert h.fused() == [] and h.fusion.calibration_missing() == ["ffp", "str", "int", "beh"]
+    assert h.spin_until(lambda: h.fusion.calibrations.waited == 12)
+    assert h.fused() == [] and h.fusion.calibrations.missing() == ["ffp", "str", "int", "beh"]
     h.publish_calibrations(cal(), ("scene", "interaction"))
-    assert h.spin_until(lambda: h.fusion.calibration_missing() == ["beh"])
+    assert h.spin_until(lambda: h.fusion.calibrations.missing() == ["beh"])
     assert h.fused() == []
     h.publish_calibrations(cal(), ("behavior",))
     assert h.spin_until(lambda: len(h.fused()) == 4)

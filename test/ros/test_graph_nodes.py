@@ -123,7 +123,8 @@ def test_lifecycle_transitions_of_a_managed_expert_and_fusion():
         assert not got
         assert inter.trigger_activate() == TransitionCallbackReturn.SUCCESS
         # the fusion (inactive) took the latched calibration the expert published on activate
-        assert spin_until(lambda: "interaction" in fusion.received), "calibration not taken while inactive"
+        assert spin_until(lambda: "interaction" in fusion.calibrations.received), \
+            "calibration not taken while inactive"
         assert fusion.trigger_activate() == TransitionCallbackReturn.SUCCESS
         assert spin_until(lambda: pub.get_subscription_count() >= 1)
         send(1)

@@ -233,7 +233,7 @@ def test_fusion_uses_the_calibrations_the_experts_publish():
 
     g = Graph(cal=False)
     try:
-        assert g.spin_until(lambda: g.fusion.fusion is not None, 10.0), g.fusion.calibration_missing()
+        assert g.spin_until(lambda: g.fusion.fusion is not None, 10.0), g.fusion.calibrations.missing()
         frames, boxes = make_clip(6)
         expect, cal = offline_fused(frames, boxes, 32, 18)
         assert g.fusion.fusion.threshold == pytest.approx(cal.ensemble_threshold(("ffp", "str", "int", "beh")))

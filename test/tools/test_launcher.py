@@ -281,7 +281,7 @@ def _owner_graph(tmp: Path, env: dict):
     node = _script(tmp, "node", f"""
         import signal, sys, time
         sys.path.insert(0, {str(REPO)!r})
-        from xen_ros.nodes.base import die_with_parent
+        from xen_ros.nodes.process import die_with_parent
         die_with_parent()
         signal.signal(signal.SIGINT, signal.SIG_IGN)
         print("node up", flush=True)

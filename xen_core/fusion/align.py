@@ -63,6 +63,7 @@ from typing import Mapping, Sequence
 
 from xen_core import MODEL_RATE_HZ
 from xen_core.errors import XenError
+from xen_core.fusion.stamps import DUPLICATE, HELD, JUMP_BACK, Held, StampGate, Verdict
 
 #: Drop reasons counted in :attr:`StampAligner.dropped`.
 DROP_REASONS = ("late", "duplicate", "out_of_order", "old_epoch", "stray", "unknown_source")
@@ -107,9 +108,10 @@ class _Pending:
     nothing: dict[str, tuple[str, ...]] = field(default_factory=dict)
 
 
-@dataclass
-class _Held:
-    stamp: int
+@dataclass(frozen=True)
+class _Message:
+    """What a held or accepted stamp of a source carries."""
+
     scores: dict[str, float | None]
     t: float
     nothing: tuple[str, ...] = ()
@@ -120,7 +122,7 @@ class SourceStatus:
     """Liveness of one source (read-only view for diagnostics).
 
     Attributes:
-        last_stamp: Its last accepted stamp in its epoch (ns), None before its first one.
+        gate: The order check of its stamps (its last accepted stamp, a held discontinuity).
         last_rx: ``now`` of its last message, None before its first one.
         epoch: The epoch its stamps belong to.
         messages: Messages received (all, dropped ones included).
@@ -128,13 +130,17 @@ class SourceStatus:
         stale_events: Times it became stale.
     """
 
-    last_stamp: int | None = None
+    gate: StampGate
     last_rx: float | None = None
     epoch: int = 0
     messages: int = 0
     stale: bool = False
     stale_events: int = 0
-    held: _Held | None = None
+
+    @property
+    def last_stamp(self) -> int | None:
+        """Its last accepted stamp in its epoch (ns), None before its first one."""
+        return self.gate.last
 
 
 class StampAligner:
@@ -164,7 +170,7 @@ class StampAligner:
         self.model_rate_hz = float(model_rate_hz)
         self.max_wait = float(max_wait)
         self.stale_after = float(stale_after)
-        self.jump_threshold = float(jump_threshold)
+        self._jump_threshold = float(jump_threshold)
         self.period_wait = float(period_wait)
         self.periods = {s: 1 for s in self.sources}
         for s, k in (periods or {}).items():
@@ -188,7 +194,8 @@ class StampAligner:
     # -- state
     def reset(self) -> None:
         """Forget everything: no source seen, epoch 0, the next emitted cell has ``reset = True``."""
-        self.status = {s: SourceStatus() for s in self.sources}
+        self.status = {s: SourceStatus(StampGate(self._jump_ns, forward_gaps=True, confirm_around=True,
+                                                 keep_held_on_old=True)) for s in self.sources}
         self.dropped: Counter = Counter()
         self.epoch = 0
         self.time_jumps = 0
@@ -222,6 +229,17 @@ class StampAligner:
             for p in self._pending.values():
                 p.t_first = min(p.t_first, now)
         self._now = now
+
+    @property
+    def jump_threshold(self) -> float:
+        """Seconds; a stamp this far from its source's previous one is a discontinuity (settable live)."""
+        return self._jump_threshold
+
+    @jump_threshold.setter
+    def jump_threshold(self, value: float) -> None:
+        self._jump_threshold = float(value)
+        for st in self.status.values():
+            st.gate.jump_ns = self._jump_ns
 
     @property
     def _jump_ns(self) -> int:
@@ -269,37 +287,26 @@ class StampAligner:
         st.last_rx = now
         vals = {c: scores.get(c) for c in self.columns[source] if c in scores}
         nothing = tuple(c for c in self.columns[source] if c in nothing_to_score and vals.get(c) is None)
-        j = self._jump_ns
+        gate = st.gate
         if st.epoch < self.epoch:  # this source has not followed the last time jump yet
-            near = self._newest is not None and abs(stamp - self._newest) <= j
-            if st.last_stamp is None or stamp < st.last_stamp - j or near:
-                st.epoch, st.last_stamp, st.held = self.epoch, None, None
-        last = st.last_stamp
-        if last is None:
-            return self._accept(source, stamp, vals, now, nothing)
-        if stamp == last:
-            return self._drop("duplicate")
-        if last - j <= stamp < last:
-            return self._drop("out_of_order")
-        if last < stamp <= last + j:  # the stream continues; a held discontinuity was stray
-            if st.held is not None:
-                st.held = None
-                self._drop("stray")
-            return self._accept(source, stamp, vals, now, nothing)
-        # a discontinuity: act on it only once confirmed
-        held, st.held = st.held, None
-        if held is not None and abs(held.stamp - stamp) > j:  # the held one led nowhere: it was stray
+            near = self._newest is not None and gate.near(stamp, self._newest)
+            if gate.last is None or gate.peek(stamp) == JUMP_BACK or near:
+                st.epoch = self.epoch
+                gate.reset()
+        v = gate.update(stamp, _Message(vals, now, nothing))
+        if v.stray is not None:  # the stream continued, or the held discontinuity led nowhere
             self._drop("stray")
-            held = None
-        if held is not None or self._corroborated(source, stamp, back=stamp < last):
-            msgs = [_Held(stamp, vals, now, nothing)] + ([held] if held is not None else [])
-            msgs.sort(key=lambda m: m.stamp)
-            if len(msgs) == 2 and msgs[0].stamp == msgs[1].stamp:
-                self._drop("duplicate")
-                msgs = msgs[:1]
-            return self._discontinuity(source, msgs)
-        st.held = _Held(stamp, vals, now, nothing)
-        return "held"
+        if v.kind == HELD:  # a discontinuity: act on it only once confirmed
+            if not self._corroborated(source, stamp, back=stamp < gate.last):
+                return "held"
+            v = gate.confirm()
+        if v.of_held:  # the held stamp again: it is confirmed, this message stands for it
+            self._drop("duplicate")
+        if v.jump is not None:
+            return self._discontinuity(source, v)
+        if not v.take:
+            return self._drop("duplicate" if v.kind == DUPLICATE else "out_of_order")
+        return self._take(source, v.take[0])
 
     def _corroborated(self, source: str, stamp: int, back: bool) -> bool:
         """Another source confirms a discontinuity of ``source`` to ``stamp``.
@@ -308,42 +315,44 @@ class StampAligner:
         is also confirmed by another source whose stream is already there (e.g. a restarted expert catching up).
         A source lagging behind never confirms a jump back: its stamps are not a jump.
         """
-        j = self._jump_ns
         for o, st in self.status.items():
             if o == source:
                 continue
-            if st.held is not None and abs(st.held.stamp - stamp) <= j:
+            h = st.gate.held
+            if h is not None and st.gate.near(h.stamp, stamp):
                 return True
             if (not back and st.epoch == self.epoch and st.last_stamp is not None
-                    and abs(st.last_stamp - stamp) <= j):
+                    and st.gate.near(st.last_stamp, stamp)):
                 return True
         return False
 
-    def _discontinuity(self, source: str, msgs: list[_Held]) -> str:
+    def _discontinuity(self, source: str, v: Verdict) -> str:
+        """A confirmed discontinuity of ``source``: ``v.take`` (its first stamps after it, in order)."""
         st = self.status[source]
-        j = self._jump_ns
-        if msgs[0].stamp < st.last_stamp:  # a confirmed jump back: a new epoch for everybody
+        first = v.take[0].stamp
+        if v.jump == JUMP_BACK:  # a confirmed jump back: a new epoch for everybody
             self._time_jump()
-            st.epoch, st.last_stamp = self.epoch, None
+            st.epoch = self.epoch
             for o, ost in self.status.items():  # sources that jumped with it join now
-                if o != source and ost.held is not None and abs(ost.held.stamp - msgs[0].stamp) <= j:
-                    h, ost.held = ost.held, None
-                    ost.epoch, ost.last_stamp = self.epoch, None
-                    self._accept(o, h.stamp, h.scores, h.t, h.nothing)
+                h = ost.gate.held
+                if o != source and h is not None and ost.gate.near(h.stamp, first):
+                    ost.epoch = self.epoch
+                    ost.gate.confirm()
+                    self._take(o, h)
         else:  # a confirmed forward gap: the stamp lag of the others counts from it (they are not stale
             # because the stream jumped), and the sources holding the same gap are confirmed by it too
             # (else their first score after the gap would be lost as late)
-            if self._lag_floor is None or msgs[0].stamp > self._lag_floor:
-                self._lag_floor = msgs[0].stamp
+            if self._lag_floor is None or first > self._lag_floor:
+                self._lag_floor = first
             for o, ost in self.status.items():
-                h = ost.held
-                if (o != source and h is not None and ost.epoch == self.epoch and abs(h.stamp - msgs[0].stamp) <= j
+                h = ost.gate.held
+                if (o != source and h is not None and ost.epoch == self.epoch and ost.gate.near(h.stamp, first)
                         and (ost.last_stamp is None or h.stamp > ost.last_stamp)):
-                    ost.held = None
-                    self._accept(o, h.stamp, h.scores, h.t, h.nothing)
+                    ost.gate.confirm()
+                    self._take(o, h)
         r = "ok"
-        for m in msgs:
-            r = self._accept(source, m.stamp, m.scores, m.t, m.nothing)
+        for m in v.take:
+            r = self._take(source, m)
         return r
 
     def _time_jump(self) -> None:
@@ -352,10 +361,13 @@ class StampAligner:
         self.time_jumps += 1
         self._newest = self._epoch_first = self._lag_floor = None
 
+    def _take(self, source: str, m: Held) -> str:
+        """Accept the message ``m`` of ``source`` that its stamp gate took (its stamp is the source's last)."""
+        return self._accept(source, m.stamp, m.payload.scores, m.payload.t, m.payload.nothing)
+
     def _accept(self, source: str, stamp: int, vals: dict[str, float | None], t: float,
                 nothing: tuple[str, ...] = ()) -> str:
         st = self.status[source]
-        st.last_stamp = stamp
         key = (st.epoch, self.cell_of(stamp))
         if st.epoch == self.epoch:
             self._newest = stamp if self._newest is None else max(self._newest, stamp)

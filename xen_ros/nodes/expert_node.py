@@ -6,187 +6,335 @@ The node is the same for every expert (``xen_core.experts.REGISTRY``); only the 
   ``xen_core/weights/<checkpoint>`` when empty) and publishes the calibration carried by the checkpoint once,
   latched (transient-local), on ``xen/<name>/calibration``, so that the fusion never loads weights;
 * it subscribes to what the scorer reads from a frame (``frame_inputs``: the camera image, the tracked boxes,
-  or both, paired by stamp), drops frames that are not on the model-rate grid *before* decoding them, builds
-  one :class:`xen_core.inputs.frame.Frame` per model-rate stamp and calls ``scorer.update(frame)``, exactly
-  as ``xen score`` does offline;
+  or both, paired by stamp: :mod:`xen_ros.nodes.expert_inputs`), drops frames that are not on the model-rate
+  grid *before* decoding them, builds one :class:`xen_core.inputs.frame.Frame` per model-rate stamp and calls
+  ``scorer.update(frame)``, exactly as ``xen score`` does offline;
 * it publishes the frame's raw and normalised scores on ``xen/<name>/scores``;
 * an expert of ``period`` k > 1 (the registry's, or the ``period`` parameter) scores every k-th model-rate frame
   and only advances its scorer on the others (:func:`xen_core.experts.offline.scheduled_update`, as offline),
-  still publishing one message per frame (no score: ``not scheduled``), so the fusion never waits for it.
+  still publishing one message per frame (no score: ``not scheduled``), so the fusion never waits for it;
+* it holds a time jump back until it is confirmed (:meth:`ExpertNode.admit`, :class:`xen_core.fusion.stamps.StampGate`):
+  by the next stamp continuing from it, or after ``jump_hold`` seconds without another stamp; an isolated stray
+  old stamp (the next one continues the old stream) is dropped and counted as ``stray``, never a stream reset.
 
-A frame whose conversion fails is still published, with no score, and counted in ``/diagnostics``; no
-callback ever raises.
+:class:`ExpertNode` is the common part (the scorer, the stamp and rate gate, the latched calibration, the score
+message), :class:`GenericExpertNode` adds the subscriptions of what the scorer reads. A frame whose conversion
+fails is still published, with no score, and counted in ``/diagnostics``; no callback ever raises.
 """
 from __future__ import annotations
 
+import math
 import sys
 import time
-from collections import deque
-from typing import Any, Callable
+from dataclasses import dataclass
+from typing import Any, Callable, Mapping
 
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
+from xen_core import MODEL_RATE_HZ
 from xen_core.errors import XenError
 from xen_core.experts import get
 from xen_core.experts.offline import scheduled_update
+from xen_core.fusion.kalman import ScoreNormalizer
+from xen_core.fusion.stamps import DUPLICATE, HELD, NEW, StampGate, Verdict
 from xen_core.inputs.frame import Frame
-from xen_ros.messages.boxes import cloud_to_boxes, detections_to_boxes
+from xen_core.inputs.timing import RateSubsampler
+from xen_core.scores.calibration import Calibration
+from xen_ros.messages.calibration import calibration_to_msg
 from xen_ros.messages.common import ConversionError, stamp_to_ns
-from xen_ros.messages.images import compressed_to_rgb, image_to_rgb
-from xen_ros.nodes.base import ExpertNode, die_with_parent, spin_node, steady_clock
+from xen_ros.messages.diagnostics import NOTHING_TO_SCORE, ScoreValue, scores_to_diagnostic
+from xen_ros.messages.qos import QOS_KINDS, subscription_qos
+from xen_ros.nodes.base import XenNode
+from xen_ros.nodes.diagnostics import diagnostic_array_type, steady_clock
+from xen_ros.nodes.expert_inputs import BoxesInput, ImageInput
+from xen_ros.nodes.process import die_with_parent, spin_node
 
 
-def lost_counter(node: ExpertNode, topic: str, owner: Any = None):
-    """Subscription event callbacks that count a message lost by the middleware as ``message_lost`` (an input-
-    level counter: such a message never reaches the callback, issue 20)."""
-    from rclpy.event_handler import SubscriptionEventCallbacks
+@dataclass(frozen=True)
+class ScorerBuild:
+    """What ``configure`` builds the scorer from: the expert's read-only parameters, or a ready scorer."""
 
-    def lost(info: Any) -> None:
-        n = int(getattr(info, "total_count_change", 0) or 0)
-        for _ in range(n):
-            node.bad("message_lost", f"message(s) on {topic} lost by the middleware")
+    checkpoint: str
+    scorer_class: str
+    threads: int
+    runtime: str
+    period: int
+    scorer: Any = None
 
-    return SubscriptionEventCallbacks(message_lost=owner.on_lost if owner is not None else lost)
 
+class ExpertNode(XenNode):
+    """Common part of the expert nodes: the scorer, the stamp and rate gate, the calibration and the score message.
 
-class BoxesInput:
-    """The box subscription of an expert node: message type, image size, the 1000-box guard."""
+    Args:
+        spec: The expert's registry entry (``xen_core.experts``).
+        scorer: A ready scorer object (tests); default: built by the entry (``spec.build``) from the
+            ``checkpoint`` parameter.
+    """
 
-    def __init__(self, node: ExpertNode, callback) -> None:
-        self.node = node
-        self.topic = node.declare_param("boxes_topic", "tracks", "tracked boxes topic (relative)", read_only=True)
-        kind = node.declare_param("boxes_type", "pointcloud2", "pointcloud2: sensor_msgs/PointCloud2 box cloud "
-                                  "(what every xen tool publishes); vision_msgs: vision_msgs/Detection2DArray",
-                                  read_only=True, choices=("pointcloud2", "vision_msgs"))
-        self.width = int(node.declare_param("image_width", 0, "image width (px) the boxes refer to; 0: from the "
-                                            "image or camera_info", min_value=0, max_value=65535,
-                                            on_set=lambda v: setattr(self, "width", v)))
-        self.height = int(node.declare_param("image_height", 0, "image height (px) the boxes refer to; 0: from "
-                                             "the image or camera_info", min_value=0, max_value=65535,
-                                             on_set=lambda v: setattr(self, "height", v)))
-        self.info_topic = node.declare_param("camera_info_topic", "camera/camera_info", "sensor_msgs/CameraInfo "
-                                             "giving the image size when image_width/height are 0", read_only=True)
-        self.max_boxes = int(node.declare_param("max_boxes", 256, "more boxes than this in one frame are cut to the "
-                                                "most confident ones (counted as too_many_boxes); 0: no limit",
-                                                min_value=0, max_value=100000,
-                                                on_set=lambda v: setattr(self, "max_boxes", v)))
-        if kind == "pointcloud2":
-            from sensor_msgs.msg import PointCloud2
+    def __init__(self, spec: Any, scorer: Any = None, **kwargs: Any) -> None:
+        super().__init__(spec.node, **kwargs)
+        self.spec = spec
+        ckpt = self.declare_param("checkpoint", "", f"{spec.name} expert checkpoint (.pt); empty: the shipped "
+                                  f"default xen_core/weights/{spec.checkpoint}", read_only=True)
+        cls_path = self.declare_param("scorer_class", "", "advanced/testing: module:Class of a scorer with the "
+                                      "from_checkpoint/reset/update(frame) API; empty: the real expert",
+                                      read_only=True)
+        self.model_rate_hz = float(self.declare_param("model_rate_hz", MODEL_RATE_HZ,
+                                                      "rate (Hz) the model was trained at; a faster input is "
+                                                      "subsampled by stamp; 0 keeps every frame", read_only=True,
+                                                      min_value=0.0, max_value=1000.0))
+        self.scores_topic = self.declare_param("scores_topic", spec.scores_topic,
+                                               "per-expert scores (diagnostic_msgs/DiagnosticArray)", read_only=True)
+        self.calibration_topic = self.declare_param("calibration_topic", spec.calibration_topic,
+                                                    "the checkpoint's calibration, published once, latched "
+                                                    "(std_msgs/String, JSON)", read_only=True)
+        threads = int(self.declare_param("threads", 1, "intra-op threads of this node's model (0: the runtime's "
+                                         "default). The nodes share the CPU: give each a budget that sums to the "
+                                         "cores", read_only=True, min_value=0, max_value=256))
+        period = int(self.declare_param("period", 0, "model-rate frames per scored frame (multi-rate ensemble): "
+                                        "k scores frames 0, k, 2k, ... after a reset and only advances the "
+                                        "scorer on the others, as xen score/evaluate do; 0: the registry's "
+                                        f"period ({spec.period})", read_only=True, min_value=0, max_value=1000))
+        runtime = self.declare_param("runtime", "auto", "inference runtime for experts that offer one",
+                                     read_only=True, choices=("auto", "torch", "onnxruntime", "openvino"))
+        self.qos_names = {k: self.declare_param(f"{k}_qos", "sensor_data", f"QoS of the {k} subscription: "
+                                                "sensor_data (best effort, REP 2003: connects to reliable and "
+                                                "best-effort publishers) | reliable | default", read_only=True,
+                                                choices=QOS_KINDS)
+                          for k in ("image", "boxes", "camera_info")}
+        self.jump_hold = float(self.declare_param(
+            "jump_hold", 0.5, "seconds (steady) a time jump back waits for the next stamp to confirm it; an "
+                              "isolated stray old stamp is dropped (counted as stray), not a stream reset",
+            min_value=0.0, max_value=60.0, on_set=lambda v: setattr(self, "jump_hold", v)))
+        self._build = ScorerBuild(ckpt, cls_path, threads, runtime, period, scorer)
+        self.scorer = scorer
+        self.stamp_gate: StampGate | None = None  # made by configure
+        self._held_since = 0.0  # steady time of the jump back the gate holds
+        self.stray = 0
+        self._bad_boxes_seen = 0
+        self.calibration_pub = None
+        self._cal_to_publish: Calibration | None = None
 
-            msg_type, self.convert = PointCloud2, cloud_to_boxes
-        elif kind == "vision_msgs":
+    def configure_node(self) -> None:
+        """Build the scorer from its checkpoint, the normalisers, the stamp gate and the score publisher."""
+        build, spec = self._build, self.spec
+        threads = build.threads
+        if threads > 0:
+            import torch
+
+            torch.set_num_threads(threads)
             try:
-                from vision_msgs.msg import Detection2DArray
+                import cv2
+
+                cv2.setNumThreads(threads)  # flow, resizes (process-wide, like torch's)
             except ImportError:
-                raise XenError("boxes_type vision_msgs: the vision_msgs package is not installed") from None
-            msg_type, self.convert = Detection2DArray, detections_to_boxes
-        self.info_wait = float(node.declare_param(
-            "camera_info_wait", 2.0, "seconds (steady) box messages wait for the first camera_info when the image "
-                                     "size is not known yet (image_width/height 0, no image); 0: do not wait",
-            min_value=0.0, max_value=60.0, on_set=lambda v: setattr(self, "info_wait", v)))
-        self.kind = kind
-        self.sub = node.create_subscription(msg_type, self.topic, node.guarded(callback), node.input_qos("boxes"),
-                                            event_callbacks=lost_counter(node, self.topic))
-        self.info_size: tuple[int, int] | None = None
-        #: box messages that came before the image size was known: (stamp, msg, t_in, then), in order
-        self.waiting: deque[tuple[int, Any, float, Callable[[int, Any, float], None]]] = deque()
-        self.waited = 0
-        if self.info_topic:
-            from sensor_msgs.msg import CameraInfo
+                pass
+        self.threads = threads
+        scorer = build.scorer
+        if scorer is None:
+            scorer = spec.build(build.checkpoint or None, build.scorer_class, threads=threads, runtime=build.runtime)
+        self.scorer = scorer
+        from xen_core.experts.offline import ScoreSchedule, takes_score_flag
 
-            self.info_sub = node.create_subscription(CameraInfo, self.info_topic, node.guarded(self.on_info),
-                                                     node.input_qos("camera_info"))
-            # armed only while box messages wait for a camera_info (no idle wake-ups of the executor)
-            self.wait_timer = node.create_timer(0.05, node.guarded(self.expire_wait), clock=steady_clock())
-            self.wait_timer.cancel()
+        self.schedule = ScoreSchedule(build.period or spec.period)
+        self.score_flag = takes_score_flag(scorer)
+        self.due = True  # the schedule's verdict on the frame being scored (score_frame)
+        self.unscheduled = 0
+        cal = getattr(scorer, "calibration", None) or Calibration()
+        self.cal = {e: cal.experts[e] for e in spec.columns if e in cal.experts}
+        self.normalizers = {e: ScoreNormalizer(e, cal) for e in spec.columns}
+        self.stamp_gate = StampGate(int(self.jump_threshold * 1e9))
+        self.subsampler = RateSubsampler(self.model_rate_hz or None, grid=True)
+        self.pub = self.create_publisher(diagnostic_array_type(), self.scores_topic, self.qos_depth)
+        self.skipped = 0
+        self.not_ready = 0
+        self.nothing_frames = 0  # frames the scorer looked at and found nothing to score in
+        if not self.cal:
+            self.get_logger().warning(f"the {spec.name} checkpoint has no calibration: scores are published "
+                                      "without normalised value or WARN level")
+        self._cal_to_publish = cal  # published on activate, once the subscriptions exist
+        # armed only while a jump back is held (admit), so an idle expert does not wake its executor 20 times a
+        # second (each wake-up of an rclpy executor rebuilds its wait set in Python)
+        self.hold_timer = self.create_timer(0.05, self.guarded(self.release_held), clock=steady_clock())
+        self.hold_timer.cancel()
 
-    def on_info(self, msg: Any) -> None:
-        if int(msg.width) > 0 and int(msg.height) > 0:
-            self.info_size = (int(msg.width), int(msg.height))
-            self.flush_waiting()
+    def on_activated(self) -> None:
+        """Publish the latched calibration (a lockstep player takes it as "ready")."""
+        if self.calibration_pub is None and self._cal_to_publish is not None:
+            self.calibration_pub = self.publish_calibration(self._cal_to_publish)
 
-    def size_known(self) -> bool:
-        return (self.width > 0 and self.height > 0) or self.info_size is not None
+    def cleanup_node(self) -> None:
+        if self.calibration_pub is not None:
+            self.destroy_publisher(self.calibration_pub)
+        self.calibration_pub = None
+        self.stamp_gate = None  # the next configure makes a new one
+        if self._build.scorer is None:
+            self.scorer = None  # the weights are loaded again by the next configure
 
-    def wait_for_size(self, stamp: int, msg: Any, t_in: float, then: Callable[[int, Any, float], None]) -> bool:
-        """Hold a box message while the image size is unknown (a camera_info may come just after the first
-        boxes: a bag replay, a tracker faster than the camera driver). True when held: ``then(stamp, msg,
-        t_in)`` runs once camera_info gives the size, or after ``camera_info_wait`` seconds (it then fails as
-        ``no_image_size``). Order is kept: once one message waits, every later one waits behind it."""
-        if not self.info_topic or self.info_wait <= 0 or (self.size_known() and not self.waiting):
-            return False
-        if len(self.waiting) >= max(1, self.node.qos_depth) * 10:  # bounded: the oldest goes on now
-            self._release(1)
-        self.waiting.append((stamp, msg, t_in, then))
-        self.waited += 1
-        self.wait_timer.reset()
-        return True
+    def set_jump_threshold(self, value: float) -> None:
+        super().set_jump_threshold(value)
+        if self.stamp_gate is not None:
+            self.stamp_gate.jump_ns = int(float(value) * 1e9)
 
-    def flush_waiting(self) -> None:
-        self._release(len(self.waiting))
+    def input_qos(self, kind: str) -> QoSProfile:
+        """QoS of the ``kind`` subscription from its ``<kind>_qos`` parameter (:func:`xen_ros.messages.qos.subscription_qos`)."""
+        return subscription_qos(self.qos_names.get(kind, "sensor_data"), self.qos_depth)
 
-    def _release(self, n: int) -> None:
-        for _ in range(min(n, len(self.waiting))):
-            stamp, msg, t_in, then = self.waiting.popleft()
-            then(stamp, msg, t_in)
+    def publish_calibration(self, cal: Calibration):
+        """Publish this expert's calibration once on its latched topic (``calibration_topic``).
 
-    def expire_wait(self) -> None:
-        """Timer: box messages that waited ``camera_info_wait`` for a camera_info go on (without a size)."""
-        now = time.monotonic()
-        while self.waiting and (self.size_known() or now - self.waiting[0][2] >= self.info_wait):
-            self._release(1)
-        if not self.waiting:
-            self.wait_timer.cancel()  # until a message waits again
+        The fusion node merges these instead of loading the checkpoints (weights) itself. Returns the
+        publisher (kept alive so that late subscribers still get the message), None without a calibration.
+        """
+        from std_msgs.msg import String
 
-    def size(self, image_size: tuple[int, int] | None = None) -> tuple[int, int]:
-        """The image size (W, H) for normalisation: parameters, else the image's, else camera_info."""
-        if self.width > 0 and self.height > 0:
-            return self.width, self.height
-        if image_size is not None:
-            return image_size
-        if self.info_size is not None:
-            return self.info_size
-        raise ConversionError("no_image_size", "image size unknown: set image_width/image_height or publish "
-                                                  f"sensor_msgs/CameraInfo on {self.info_topic}")
+        cols = [e for e in self.spec.columns if e in cal.experts]
+        if not cols:
+            return None
+        pub = self.create_publisher(String, self.calibration_topic, QoSProfile(
+            depth=1, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL))
+        pub.publish(calibration_to_msg(cal, cols))
+        return pub
 
-    def boxes(self, msg: Any, image_size: tuple[int, int] | None = None) -> dict[int, list[float]]:
-        """Convert one message to normalised boxes ``{track_id: [cx, cy, w, h]}`` (counting bad parts)."""
-        b = self.convert(msg)
-        if b.duplicates:
-            self.node.bad("duplicate_track_id", f"{b.duplicates} box(es) with a repeated track ID dropped")
-        b, cut = b.limit(self.max_boxes)
-        if cut:
-            self.node.bad("too_many_boxes", f"{cut + self.max_boxes} boxes in one frame, kept {self.max_boxes}")
-        w, h = self.size(image_size)
-        return b.normalized(w, h)
+    def reset_stream(self) -> None:
+        """A time jump: restart the scorer and the rate grid."""
+        self.scorer.reset()
+        self.subsampler.reset()
+        self.schedule.reset()
+        for n in self.normalizers.values():
+            n.reset()
+        self.resets += 1
+        self.get_logger().info("time jump back: stream reset")
 
+    def admit(self, stamp_ns: int, work: Callable[[], None]) -> None:
+        """Order and rate gate with a held time jump: run ``work`` (score the frame) when its stamp passes.
 
-class ImageInput:
-    """The camera subscription of an expert node (raw or compressed transport)."""
+        A stamp more than ``jump_threshold`` before the last one is held (with its ``work``) until the next
+        stamp: if that one continues from the held stamp, or none came within ``jump_hold`` seconds, the jump
+        is confirmed (the stream resets and the held frame is scored); if it continues the old stream, the
+        held stamp was stray: dropped and counted (``stray``), the stream goes on untouched.
+        """
+        v = self.stamp_gate.update(stamp_ns, work)
+        if v.stray is not None:
+            self.stray += 1
+            self.bad("stray", f"an isolated stamp {v.stray.stamp * 1e-9:.9f} s dropped" + (
+                f" (the stream continued at {stamp_ns * 1e-9:.9f} s)" if v.continued else ""))
+        if v.of_held:
+            self.bad(DUPLICATE, f"stamp {stamp_ns * 1e-9:.9f} s twice")
+            return
+        self._take(v)
+        if v.kind == HELD:
+            if self.jump_hold <= 0:
+                self._take(self.stamp_gate.confirm())
+            else:
+                self._held_since = time.monotonic()
+                self.hold_timer.reset()
+        elif v.kind != NEW:
+            self.bad(v.kind, f"stamp {stamp_ns * 1e-9:.9f} s is not after the last one "
+                             f"{self.stamp_gate.last * 1e-9:.9f} s")
 
-    def __init__(self, node: ExpertNode, callback) -> None:
-        self.topic = node.declare_param("image_topic", "camera/image_raw", "camera topic (relative)", read_only=True)
-        transport = node.declare_param("image_transport", "raw", "raw: sensor_msgs/Image on image_topic; "
-                                       "compressed: sensor_msgs/CompressedImage on <image_topic>/compressed",
-                                       read_only=True, choices=("raw", "compressed"))
-        if transport == "compressed":
-            from sensor_msgs.msg import CompressedImage
+    def _take(self, v: Verdict) -> None:
+        """Run the work of the frames the gate took, on the rate grid; the stream resets first after a jump."""
+        for i, m in enumerate(v.take):
+            if i == 0 and v.jump is not None:
+                self.reset_stream()
+            if not self.subsampler.update(m.stamp * 1e-9):
+                self.skipped += 1
+                continue
+            m.payload()
 
-            msg_type, topic, self.decode = CompressedImage, self.topic + "/compressed", compressed_to_rgb
-        elif transport == "raw":
-            from sensor_msgs.msg import Image
+    def release_held(self) -> None:
+        """Timer: a held jump back with no further stamp for ``jump_hold`` seconds is confirmed."""
+        if self.stamp_gate.held is not None and time.monotonic() - self._held_since >= self.jump_hold:
+            self._take(self.stamp_gate.confirm())
+        if self.stamp_gate.held is None:
+            self.hold_timer.cancel()  # until the next held jump
 
-            msg_type, topic, self.decode = Image, self.topic, image_to_rgb
-        self.node = node
-        self.sub = node.create_subscription(msg_type, topic, node.guarded(callback), node.input_qos("image"),
-                                            event_callbacks=lost_counter(node, topic, self))
+    def publish_scores(self, stamp_ns: int, frame_id: str, raw: Mapping[str, float | None], t_in: float,
+                       message: str = "", nothing_to_score: bool = False) -> None:
+        """Publish one frame's raw scores (None = no score) with normalised value and WARN level.
 
-    def on_lost(self, info: Any) -> None:
-        """Messages the middleware lost before the callback (a best-effort image too big for the transport)."""
-        n = int(getattr(info, "total_count_change", 0) or 0)
-        for _ in range(n):
-            self.node.bad("message_lost", f"{n} message(s) on {self.sub.topic_name} lost by the middleware "
-                                          f"({int(getattr(info, 'total_count', n))} in all): too big for the "
-                                          "transport? (config/fastdds_shm.xml sets a 32 MB shared-memory segment)")
+        ``message`` goes with the columns without a score, and ``nothing_to_score`` (the scorer looked and
+        found nothing to score) marks them; every status carries the expert's ``period`` (the fusion takes its
+        schedule from it)."""
+        values = {}
+        for e in self.spec.columns:
+            v = raw.get(e)
+            v = None if v is None or not math.isfinite(v) else float(v)
+            norm = self.normalizers[e]
+            signal, z = norm.update(v)
+            values[e] = ScoreValue(v, z, norm.above_threshold(signal), signal if norm.lowpass is not None else None,
+                                   message if v is None else "", nothing_to_score and v is None)
+        if all(s.raw is None for s in values.values()):
+            if not self.due:
+                self.unscheduled += 1
+            elif nothing_to_score:
+                self.nothing_frames += 1
+            else:
+                self.not_ready += 1
+        self.pub.publish(scores_to_diagnostic(stamp_ns, frame_id, values, self.get_name(),
+                                                 {"period": self.schedule.period, **(self.box_scores_extra(raw) or {})}))
+        self.meter("out").tick()
+        self.latency.add((time.monotonic() - t_in) * 1e3)
+
+    def box_scores_extra(self, raw: Mapping[str, float | None]) -> dict[str, str] | None:
+        """``{"box_scores": JSON {track_id: score / threshold}}`` of a box expert's frame (the overlay colours
+        boxes by it: :func:`xen_core.overlay.box_contributions`), None for other experts or without a score."""
+        if "boxes" not in self.spec.inputs or all(raw.get(e) is None for e in self.spec.columns):
+            return None
+        import json
+
+        from xen_core.overlay import box_contributions
+
+        col = self.spec.columns[0]
+        c = box_contributions(self.scorer, self.cal[col].threshold if col in self.cal else None)
+        return {"box_scores": json.dumps({str(k): round(v, 4) for k, v in c.items()})} if c else None
+
+    def score_frame(self, stamp_ns: int, frame_id: str, t_in: float, fn: Callable[[], Mapping[str, Any]]) -> None:
+        """Run ``fn`` (the scorer update, which reads :attr:`due`: the schedule's verdict on this frame) and
+        publish; a failure publishes an invalid score and is counted. The thread CPU time of it all (decode,
+        update, publish) goes to :attr:`cpu`."""
+        cpu0 = time.thread_time()
+        self.due = self.schedule.due()
+        nothing = False
+        try:
+            raw = fn()
+            # the scorer's own verdict on its None (no pair, no track long enough), read right after its update
+            nothing = self.due and bool(getattr(self.scorer, "nothing_to_score", False))
+            msg = (NOTHING_TO_SCORE if nothing else "") if self.due else "not scheduled"
+        except ConversionError as e:
+            self.bad(e.reason, str(e))
+            raw, msg = {}, f"bad input: {e.reason}"
+        except XenError as e:
+            self.bad("rejected", str(e))
+            raw, msg = {}, "bad input: rejected"
+        except Exception as e:
+            self.bad("internal_error", f"{type(e).__name__}: {e}")
+            raw, msg = {}, "internal error"
+        self.publish_scores(stamp_ns, frame_id, raw, t_in, msg, nothing)
+        self.cpu.add((time.thread_time() - cpu0) * 1e3)
+        bb = getattr(self.scorer, "bad_boxes", None)
+        if bb is not None:  # the scorer's lifetime counter -> the recent window
+            if int(bb) > self._bad_boxes_seen:
+                self.note_recent("bad_boxes", int(bb) - self._bad_boxes_seen)
+            self._bad_boxes_seen = int(bb)
+
+    def diagnostics_values(self) -> tuple[str, str, dict[str, Any]]:
+        level, msg, values = super().diagnostics_values()
+        values["skipped_by_rate"] = self.skipped
+        values["frames_not_ready"] = self.not_ready
+        values["frames_nothing_to_score"] = self.nothing_frames
+        values["period"] = self.schedule.period
+        values["threads"] = self.threads
+        values["runtime"] = str(getattr(getattr(self.scorer, "runtime", None), "name", "torch"))
+        values["frames_not_scheduled"] = self.unscheduled
+        values["stray"] = self.stray
+        bb = getattr(self.scorer, "bad_boxes", None)
+        if bb is not None:  # lifetime counts in the values; the level follows the recent window (bad_boxes)
+            values["bad_boxes"] = int(bb)
+            for k, v in (getattr(self.scorer, "bad_box_reasons", None) or {}).items():
+                values[f"bad_boxes_{k}"] = int(v)
+        return level, msg, values
 
 
 class GenericExpertNode(ExpertNode):
@@ -267,7 +415,7 @@ class GenericExpertNode(ExpertNode):
 
     # -- two inputs: pair by stamp
     def _add(self, stamp: int, key: str, msg: Any, t_in: float) -> None:
-        if self.pending and stamp < max(self.pending) - self.order.jump:
+        if self.pending and self.stamp_gate.jumps_back(stamp, max(self.pending)):
             for s in sorted(self.pending):  # a time jump back: finish the old stream first
                 self._process(s, paired=False)
         p = self.pending.setdefault(stamp, {"t": t_in})

@@ -22,35 +22,33 @@ from __future__ import annotations
 
 import sys
 import time
-from collections import deque
 from typing import Any
 
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
 from xen_core import MODEL_RATE_HZ
 from xen_core.errors import XenError
-from xen_core.experts import ALARM_COLUMNS, SCORE_COLUMNS, fused_experts
-from xen_core.fusion.alarm import ALARM_MODES, AlarmGate
+from xen_core.experts import SCORE_COLUMNS, fused_experts
+from xen_core.fusion.alarm import AlarmGate
 from xen_core.fusion.align import DROP_REASONS, FusedCell, StampAligner
 from xen_core.fusion.freshness import Freshness
-from xen_core.fusion.kalman import START_MODES, XenFusion, parse_experts
+from xen_core.fusion.kalman import XenFusion
 from xen_core.scores.calibration import Calibration
 from xen_ros.messages.calibration import msg_to_calibration
-from xen_ros.messages.common import ConversionError
 from xen_ros.messages.diagnostics import diagnostic_to_scores, fusion_state_to_msg, nothing_to_score, score_period
 from xen_ros.messages.qos import output_qos
-from xen_ros.nodes.base import Latency, XenNode, die_with_parent, spin_node
+from xen_ros.nodes.base import XenNode
+from xen_ros.nodes.diagnostics import Latency
+from xen_ros.nodes.fusion_calibration import CalibrationIntake
+from xen_ros.nodes.fusion_params import FusionParameters
+from xen_ros.nodes.process import die_with_parent, spin_node
 
-#: What the alarm topic carries while the fusion is blind.
-BLIND_POLICIES = ("raise", "hold", "clear")
-#: Score messages kept while a calibration is missing (per source).
-CALIBRATION_WAIT_BUFFER = 200
 #: Shortest delay of the wait timer (ns): a wait that ends now (a strict comparison, rounding) is polled
 #: again just after, never in a busy loop.
 MIN_WAIT_NS = 1_000_000
 
 
-class FusionNode(XenNode):
+class FusionNode(FusionParameters, XenNode):
     """The fusion node.
 
     Args:
@@ -60,74 +58,15 @@ class FusionNode(XenNode):
 
     def __init__(self, calibration: Calibration | None = None, **kwargs: Any) -> None:
         super().__init__("fusion", **kwargs)
-        P = self.declare_param
-        self.experts = parse_experts(P("experts", ",".join(ALARM_COLUMNS), "experts to fuse: a list like int,beh "
-                                       "or ffp,str,int or a variant S, SI, SIB (default: the shipped alarm's)",
-                                       read_only=True))
-        self.start = P("start", "immediate", f"Kalman start mode: {', '.join(START_MODES)}", read_only=True,
-                       choices=START_MODES)
-        from xen_core.fusion.operating_point import OPTION_HELP, from_option
-
-        # read once at start: a missing or corrupt file is one clear error here, not at the first frame
-        self.operating_point = from_option(P("operating_point", "shipped", OPTION_HELP, read_only=True))
+        self._outputs = self._declare_parameters(calibration)
         self.threshold_rule = "paper"
-        cal_file = P("calibration_file", "", "calibration JSON (xen calibrate / xen calibration show) that "
-                                             "overrides the calibrations the experts publish; empty: use theirs",
-                     read_only=True)
-        self.model_rate_hz = P("model_rate_hz", MODEL_RATE_HZ, "Hz of the experts' frame grid: scores in the "
-                               "same 1/rate cell are one frame; 0 matches exact stamps only; also the "
-                               "watchdog rate", read_only=True, min_value=0.0, max_value=1000.0)
-        max_wait = P("max_wait", 0.5, "seconds (node clock) a frame waits for every live expert after its first "
-                                      "score arrived", min_value=0.0, max_value=600.0, on_set=self._set_max_wait)
-        P("period_wait", 0.0, "a frame waits for an expert at most this many of its periods "
-                                            "(model-rate frames per score, from its score messages) after the "
-                                            "frame's first score, capped by max_wait: bounded latency with a slow "
-                                            "expert; 0: max_wait only", min_value=0.0, max_value=1000.0,
-                        on_set=self._set_period_wait)
-        self.stale_after = P("stale_after", 1.0, "an expert that sent nothing for this long (s, node clock, or "
-                                                 "stamp lag) is stale and not waited for; no fused frame for this "
-                                                 "long = blind", min_value=0.01, max_value=3600.0,
-                             on_set=self._set_stale_after)
-        self.alarm_cfg = {
-            "mode": P("alarm_mode", "threshold", f"alarm rule: {', '.join(ALARM_MODES)}; threshold = the paper's "
-                                                 "score > tau", choices=ALARM_MODES,
-                      on_set=lambda v: self._set_alarm("mode", v)),
-            "on_margin": P("alarm_on_margin", 0.0, "hysteresis: on above tau + margin", min_value=-1e6,
-                           max_value=1e6, on_set=lambda v: self._set_alarm("on_margin", v)),
-            "off_margin": P("alarm_off_margin", 0.0, "hysteresis: off below tau - margin", min_value=-1e6,
-                            max_value=1e6, on_set=lambda v: self._set_alarm("off_margin", v)),
-            "k": P("alarm_k", 3, "k-of-n: frames above tau needed", min_value=1, max_value=10000,
-                   on_set=lambda v: self._set_alarm("k", v)),
-            "n": P("alarm_n", 5, "k-of-n: window in frames", min_value=1, max_value=10000,
-                   on_set=lambda v: self._set_alarm("n", v)),
-        }
-        self.alarm_when_blind = P("alarm_when_blind", "raise", "alarm while blind (no fused frame for "
-                                  "stale_after): raise (fail-safe: a planner that gates on the alarm falls back), "
-                                  "hold (keep the last fused alarm), clear (false; the planner must watch health)",
-                                  choices=BLIND_POLICIES, on_set=lambda v: setattr(self, "alarm_when_blind", v))
-        latched = P("alarm_transient_local", True, "alarm publisher is transient-local (late joiners get the "
-                                                   "latest alarm)", read_only=True)
-        deadline = P("output_deadline", 0.3, "deadline (s) the score, alarm and state publishers offer (DDS "
-                                            "deadline QoS: at most this long between two messages; a few model "
-                                            "periods): a subscriber that requests a deadline >= this one gets a "
-                                            "deadline-missed event when the fusion stalls or dies; 0: none",
-                     read_only=True, min_value=0.0, max_value=3600.0)
-        lease = P("liveliness_lease", 1.0, "lease (s) of the AUTOMATIC liveliness the score, alarm and state "
-                                           "publishers offer: a subscriber that requests a lease >= this one gets "
-                                           "a liveliness-changed event this long after the fusion process is gone; "
-                                           "0: the middleware's default (infinite)",
-                  read_only=True, min_value=0.0, max_value=3600.0)
-        score_topic = P("score_topic", "anomaly_score", "final anomaly score (std_msgs/Float32)", read_only=True)
-        alarm_topic = P("alarm_topic", "anomaly_alarm", "alarm flag (std_msgs/Bool)", read_only=True)
-        state_topic = P("state_topic", "xen/fusion/state", "stamped fusion state (DiagnosticArray)", read_only=True)
         self.gate = AlarmGate(**self.alarm_cfg)
         self._alarm_dirty: list[str] = []
-        self._topics = (cal_file, latched, score_topic, alarm_topic, state_topic, calibration, deadline, lease)
         self.fusion: XenFusion | None = None
 
     def configure_node(self) -> None:
         """Load the calibration override, create the aligner, the subscriptions, the publishers and timers."""
-        cal_file, latched, score_topic, alarm_topic, state_topic, calibration, deadline, lease = self._topics
+        out = self._outputs
         max_wait = float(self.get_parameter("max_wait").value)
         period_wait = float(self.get_parameter("period_wait").value)
 
@@ -141,13 +80,11 @@ class FusionNode(XenNode):
                                    self.model_rate_hz)
         self.last_fresh: tuple[str, ...] = ()
         self.compute = Latency()  # fuse(): filter + alarm + publishing, per frame (latency = wait + this)
-        self.override = calibration if calibration is not None else (Calibration.load(cal_file, SCORE_COLUMNS) if cal_file
-                                                                     else None)
-        self.received: dict[str, Calibration] = {}
+        override = out.calibration if out.calibration is not None else (
+            Calibration.load(out.calibration_file, SCORE_COLUMNS) if out.calibration_file else None)
+        self.calibrations = CalibrationIntake({n: [c for c in s.columns if c in self.experts]
+                                               for n, s in self.specs.items()}, self.experts, override)
         self.fusion: XenFusion | None = None
-        self.waiting: deque[tuple[str, int, dict, float, str, tuple[str, ...]]] = deque(
-            maxlen=CALIBRATION_WAIT_BUFFER * len(self.sources))
-        self.waiting_calibration = 0
         self.fused = self.incomplete = self.alarms = self.heartbeats = 0
         self.frame_id = ""
         self.last_alarm = False
@@ -178,11 +115,11 @@ class FusionNode(XenNode):
                 cal_qos))
         # reliable; deadline and liveliness offered, so that a planner can ask the middleware whether the fusion
         # still publishes (docs/ros.md); a subscriber that asks for neither matches as before
-        rel = output_qos(self.qos_depth, deadline, lease)
-        self.score_pub = self.create_publisher(Float32, score_topic, rel)
-        self.alarm_pub = self.create_publisher(Bool, alarm_topic, output_qos(
-            1 if latched else self.qos_depth, deadline, lease, latched=latched))
-        self.state_pub = self.create_publisher(DiagnosticArray, state_topic, rel)
+        rel = output_qos(self.qos_depth, out.deadline, out.lease)
+        self.score_pub = self.create_publisher(Float32, out.score_topic, rel)
+        self.alarm_pub = self.create_publisher(Bool, out.alarm_topic, output_qos(
+            1 if out.alarm_latched else self.qos_depth, out.deadline, out.lease, latched=out.alarm_latched))
+        self.state_pub = self.create_publisher(DiagnosticArray, out.state_topic, rel)
         self.now()  # the watchdog's reference before the first frame
         self._build_fusion()
         # a frame waiting for a late score is fused by a message, or by this one-shot timer at the end of its
@@ -193,7 +130,7 @@ class FusionNode(XenNode):
         rate = self.model_rate_hz if self.model_rate_hz > 0 else MODEL_RATE_HZ
         self.watchdog = self.create_timer(1.0 / rate, self.guarded(self.on_watchdog))
         self.get_logger().info(f"fusing {','.join(self.experts)} ({self.start}) from {','.join(self.sources)}; "
-                               f"calibration: {'override' if self.override else 'from the experts'}; "
+                               f"calibration: {'override' if self.calibrations.override else 'from the experts'}; "
                                f"alarm {self.alarm_cfg['mode']}, when blind: {self.alarm_when_blind}")
 
     def _cb(self, src: str, fn):
@@ -206,85 +143,17 @@ class FusionNode(XenNode):
             self.t_start = t
         return t
 
-    # -- live parameters
-    def _set_max_wait(self, v: float) -> None:
-        if hasattr(self, "aligner"):
-            self.aligner.max_wait = v
-
-    def _set_period_wait(self, v: float) -> None:
-        if hasattr(self, "aligner"):
-            self.aligner.period_wait = v
-
-    def _set_stale_after(self, v: float) -> None:
-        self.stale_after = v
-        if hasattr(self, "aligner"):
-            self.aligner.stale_after = v
-
-    def set_jump_threshold(self, value: float) -> None:
-        super().set_jump_threshold(value)
-        if hasattr(self, "aligner"):
-            self.aligner.jump_threshold = float(value)
-
-    #: parameter name -> key of the alarm gate's configuration
-    ALARM_PARAMS = {"alarm_mode": "mode", "alarm_on_margin": "on_margin", "alarm_off_margin": "off_margin",
-                    "alarm_k": "k", "alarm_n": "n"}
-
-    def validate_parameters(self, batch: dict[str, Any]) -> str:
-        """The alarm gate's configuration after the whole batch must be valid (k <= n in every mode)."""
-        cfg = {**self.alarm_cfg, **{self.ALARM_PARAMS[k]: v for k, v in batch.items() if k in self.ALARM_PARAMS}}
-        try:
-            AlarmGate(**cfg)
-        except XenError as e:
-            return str(e)
-        return ""
-
-    def _set_alarm(self, key: str, value: Any) -> None:
-        """Stage one alarm value (validated with its batch); the gate restarts once per batch."""
-        self.alarm_cfg = {**self.alarm_cfg, key: value}
-        self._alarm_dirty.append(f"{key} = {value}")
-
-    def parameters_applied(self, names: list[str]) -> None:
-        if self._alarm_dirty:
-            self.gate = AlarmGate(**self.alarm_cfg)
-            self.get_logger().info(f"alarm {', '.join(self._alarm_dirty)}: alarm gate restarted")
-            self._alarm_dirty = []
-
     # -- calibration
     def on_calibration(self, src: str, msg: Any) -> None:
-        cal = msg_to_calibration(msg)
-        cols = [c for c in self.specs[src].columns if c in self.experts]
-        missing = [c for c in cols if c not in cal.experts]
-        if missing:
-            raise ConversionError("calibration", f"{src} calibration lacks {','.join(missing)}")
-        old = self.received.get(src)
-        if old is not None and old.to_dict() == cal.to_dict():
+        if not self.calibrations.receive(src, msg_to_calibration(msg)):
             return  # the same one again (an expert restarted)
-        self.received[src] = cal
-        self.get_logger().info(f"calibration of {src} received ({','.join(cols)})")
-        if self.fusion is None or self.override is None or not all(c in self.override.experts for c in cols):
+        self.get_logger().info(f"calibration of {src} received ({','.join(self.calibrations.columns[src])})")
+        if self.fusion is None or not self.calibrations.overridden(src):
             self._build_fusion(rebuild=self.fusion is not None)
-
-    def calibration(self) -> Calibration:
-        """The merged calibration: the experts' (registry order), then the override on top."""
-        cal = Calibration()
-        for name in self.sources:
-            if name in self.received:
-                cal = cal.merged(self.received[name])
-        if self.override is not None:
-            cal = cal.merged(self.override)
-        return cal
-
-    def calibration_missing(self) -> list[str]:
-        """Fused columns without a calibration yet."""
-        try:
-            cal = self.calibration()
-        except XenError:
-            cal = Calibration()
-        return [e for e in self.experts if e not in cal.experts]
 
     def _build_fusion(self, rebuild: bool = False) -> None:
         try:
-            cal = self.calibration()
+            cal = self.calibrations.merged()
         except XenError as e:
             self.bad("calibration", str(e))
             return
@@ -298,8 +167,7 @@ class FusionNode(XenNode):
             self.gate.reset()
             self.get_logger().warning("calibration changed: fusion restarted")
         self.get_logger().info(f"fusion ready, tau={self.fusion.threshold:.4f} ({self.threshold_rule})")
-        backlog, self.waiting = list(self.waiting), deque(maxlen=self.waiting.maxlen)
-        for src, stamp, values, t, frame_id, nothing in backlog:
+        for src, stamp, values, t, frame_id, nothing in self.calibrations.backlog():
             self._add(src, stamp, values, t, frame_id, nothing)
         self.step()
 
@@ -318,10 +186,8 @@ class FusionNode(XenNode):
                                    f"{self.freshness.fresh_for(self.specs[src].columns[0]):g} s")
         now = self.now()
         if self.fusion is None:
-            self.waiting_calibration += 1
-            if len(self.waiting) == self.waiting.maxlen:
+            if self.calibrations.wait((src, stamp, values, now, msg.header.frame_id, nothing)):
                 self.bad("calibration_wait_overflow", "scores waited too long for a calibration")
-            self.waiting.append((src, stamp, values, now, msg.header.frame_id, nothing))
             return
         self._add(src, stamp, values, now, msg.header.frame_id, nothing)
         self.step()
@@ -477,16 +343,16 @@ class FusionNode(XenNode):
         now = self.now()
         stale = self.stale_sources()
         blind = self.is_blind(now)
-        cal_missing = self.calibration_missing()
+        cal_missing = self.calibrations.missing()
         values.update({"health": "blind" if blind else self.health, "frames_fused": self.fused,
                        "frames_incomplete": self.incomplete, "alarm_frames": self.alarms,
                        "heartbeats": self.heartbeats, "pending": self.aligner.pending,
                        "threshold": self.fusion.threshold if self.fusion is not None else float("nan"),
                        "threshold_rule": self.threshold_rule,
                        "experts": ",".join(self.experts), "stale": ",".join(stale),
-                       "waiting_calibration": self.waiting_calibration,
+                       "waiting_calibration": self.calibrations.waited,
                        "calibration_missing": ",".join(cal_missing),
-                       "calibration_source": "override" if self.override is not None else "experts",
+                       "calibration_source": "override" if self.calibrations.override is not None else "experts",
                        "time_jumps": self.aligner.time_jumps, "alarm_when_blind": self.alarm_when_blind,
                        "fresh": ",".join(self.last_fresh), "nothing_to_score": ",".join(self.last_nothing),
                        "carried": self.aligner.carried,
@@ -502,7 +368,7 @@ class FusionNode(XenNode):
             values[f"{s}_stale"] = "true" if st.stale else "false"
             values[f"{s}_messages"] = st.messages
             values[f"{s}_stale_events"] = st.stale_events
-            values[f"{s}_calibration"] = "true" if s in self.received else "false"
+            values[f"{s}_calibration"] = "true" if s in self.calibrations.received else "false"
         tail = "" if msg == "ok" else "; " + msg
         if blind:
             why = (f"waiting for calibration of {','.join(cal_missing)}" if cal_missing

@@ -20,7 +20,8 @@ from xen_ros.messages.boxes import cloud_to_boxes
 from xen_ros.messages.common import stamp_to_ns
 from xen_ros.messages.diagnostics import msg_to_fusion_state
 from xen_ros.messages.images import compressed_to_rgb, image_to_rgb, rgb_to_image
-from xen_ros.nodes.base import XenNode, die_with_parent, spin_node
+from xen_ros.nodes.base import XenNode
+from xen_ros.nodes.process import die_with_parent, spin_node
 
 #: Images and box messages kept per stamp, waiting for their fused state.
 KEEP = 60

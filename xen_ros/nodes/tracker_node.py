@@ -20,11 +20,13 @@ from rclpy.qos import QoSProfile, ReliabilityPolicy
 
 from xen_core import MODEL_RATE_HZ
 from xen_core.errors import XenError
+from xen_core.fusion.stamps import HELD, NEW, StampGate
 from xen_core.inputs.timing import RateSubsampler
 from xen_ros.messages.boxes import Boxes, boxes_to_cloud
 from xen_ros.messages.common import stamp_to_ns
 from xen_ros.messages.images import compressed_to_rgb, image_to_rgb
-from xen_ros.nodes.base import StampOrder, XenNode, spin_node
+from xen_ros.nodes.base import XenNode
+from xen_ros.nodes.process import spin_node
 
 
 class TrackerNode(XenNode):
@@ -72,7 +74,7 @@ class TrackerNode(XenNode):
                               method=method, rate_hz=self.model_rate_hz or MODEL_RATE_HZ)
         self.threads = threads
         self.tracker = tracker
-        self.order = StampOrder(self.jump_threshold)
+        self.stamp_gate = StampGate(int(self.jump_threshold * 1e9))
         self.subsampler = RateSubsampler(self.model_rate_hz or None, grid=True)
         self.skipped = 0
         self.n_boxes = 0
@@ -99,14 +101,15 @@ class TrackerNode(XenNode):
         t_in, cpu0 = time.monotonic(), time.thread_time()
         self.meter("in").tick()
         stamp = stamp_to_ns(msg.header.stamp)
-        kind = self.order.classify(stamp)
-        if kind == StampOrder.RESET:
+        v = self.stamp_gate.update(stamp)
+        if v.kind == HELD:  # a time jump back is confirmed at once
+            self.stamp_gate.confirm()
             self.tracker.reset()
             self.subsampler.reset()
             self.resets += 1
             self.get_logger().info("time jump back: tracker reset")
-        elif kind != StampOrder.NEW:
-            self.bad(kind, f"stamp {stamp * 1e-9:.9f} s is not after the last one")
+        elif v.kind != NEW:
+            self.bad(v.kind, f"stamp {stamp * 1e-9:.9f} s is not after the last one")
             return
         if not self.subsampler.update(stamp * 1e-9):
             self.skipped += 1

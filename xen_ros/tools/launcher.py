@@ -29,7 +29,7 @@
   parameter of the params file (or a node that is not started), a malformed one, or fused experts whose
   expert node is not started, is refused with one line before anything starts (:func:`graph_ros_args`).
 * The launcher owns its children: each node sets ``PR_SET_PDEATHSIG`` (SIGTERM) on itself as it starts
-  (``XEN_PARENT_PID``, :func:`xen_ros.nodes.base.die_with_parent`), so a SIGKILL of ``xen run`` stops every
+  (``XEN_PARENT_PID``, :func:`xen_ros.nodes.process.die_with_parent`), so a SIGKILL of ``xen run`` stops every
   node; SIGHUP (a closed terminal), SIGTERM and SIGINT shut the graph down cleanly. While it runs, ``xen run``
   holds a lock per ``ROS_DOMAIN_ID`` (:func:`graph_lock`): a second ``xen run`` on the same domain warns that a
   graph is already running there.
