@@ -122,7 +122,8 @@ class SourceStatus:
     """Liveness of one source (read-only view for diagnostics).
 
     Attributes:
-        gate: The order check of its stamps (its last accepted stamp, a held discontinuity).
+        gate: The order check of its stamps: ``gate.last`` is its last accepted stamp in its epoch (ns), None
+            before its first one; ``gate.held`` a discontinuity waiting for confirmation.
         last_rx: ``now`` of its last message, None before its first one.
         epoch: The epoch its stamps belong to.
         messages: Messages received (all, dropped ones included).
@@ -137,14 +138,10 @@ class SourceStatus:
     stale: bool = False
     stale_events: int = 0
 
-    @property
-    def last_stamp(self) -> int | None:
-        """Its last accepted stamp in its epoch (ns), None before its first one."""
-        return self.gate.last
-
 
 class StampAligner:
-    """Aligns per-source score messages on the model-rate grid (module docstring: the rule).
+    """Aligns per-source score messages on the model-rate grid (module docstring: the rule; the stamp order of
+    each source, rules 3 and 4, is its :class:`xen_core.fusion.stamps.StampGate`).
 
     Args:
         sources: ``{source: score columns}``, e.g. ``{"scene": ("ffp", "str"), "interaction": ("int",)}``.
@@ -321,8 +318,8 @@ class StampAligner:
             h = st.gate.held
             if h is not None and st.gate.near(h.stamp, stamp):
                 return True
-            if (not back and st.epoch == self.epoch and st.last_stamp is not None
-                    and st.gate.near(st.last_stamp, stamp)):
+            if (not back and st.epoch == self.epoch and st.gate.last is not None
+                    and st.gate.near(st.gate.last, stamp)):
                 return True
         return False
 
@@ -347,7 +344,7 @@ class StampAligner:
             for o, ost in self.status.items():
                 h = ost.gate.held
                 if (o != source and h is not None and ost.epoch == self.epoch and ost.gate.near(h.stamp, first)
-                        and (ost.last_stamp is None or h.stamp > ost.last_stamp)):
+                        and (ost.gate.last is None or h.stamp > ost.gate.last)):
                     ost.gate.confirm()
                     self._take(o, h)
         r = "ok"
@@ -363,11 +360,7 @@ class StampAligner:
 
     def _take(self, source: str, m: Held) -> str:
         """Accept the message ``m`` of ``source`` that its stamp gate took (its stamp is the source's last)."""
-        return self._accept(source, m.stamp, m.payload.scores, m.payload.t, m.payload.nothing)
-
-    def _accept(self, source: str, stamp: int, vals: dict[str, float | None], t: float,
-                nothing: tuple[str, ...] = ()) -> str:
-        st = self.status[source]
+        st, stamp, vals, nothing = self.status[source], m.stamp, m.payload.scores, m.payload.nothing
         key = (st.epoch, self.cell_of(stamp))
         if st.epoch == self.epoch:
             self._newest = stamp if self._newest is None else max(self._newest, stamp)
@@ -384,7 +377,7 @@ class StampAligner:
             return self._drop("late" if st.epoch == self.epoch else "old_epoch")
         p = self._pending.get(key)
         if p is None:
-            p = self._pending[key] = _Pending(self._cells.setdefault(key, stamp), t)
+            p = self._pending[key] = _Pending(self._cells.setdefault(key, stamp), m.payload.t)
             if len(self._cells) > 4096:  # forget cells long emitted
                 for c in sorted(self._cells)[:2048]:
                     if c not in self._pending:
@@ -410,7 +403,7 @@ class StampAligner:
         else:
             stale = now - st.last_rx > s
         if not stale and self._newest is not None:
-            ref = st.last_stamp if (st.last_stamp is not None and st.epoch == self.epoch) else self._epoch_first
+            ref = st.gate.last if (st.gate.last is not None and st.epoch == self.epoch) else self._epoch_first
             if ref is not None and self._lag_floor is not None:
                 ref = max(ref, self._lag_floor)
             stale = ref is not None and (self._newest - ref) * 1e-9 > s
@@ -468,7 +461,7 @@ class StampAligner:
         st = self.status[source]
         if st.stale or st.epoch > key[0]:
             return False
-        return st.epoch < key[0] or st.last_stamp is None or self.cell_of(st.last_stamp) < key[1]
+        return st.epoch < key[0] or st.gate.last is None or self.cell_of(st.gate.last) < key[1]
 
     def _emit(self, key: tuple[int, int]) -> FusedCell:
         p = self._pending.pop(key)

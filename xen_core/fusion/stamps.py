@@ -95,11 +95,6 @@ class StampGate:
         self.keep_held_on_old = keep_held_on_old
         self.reset()
 
-    def reset(self) -> None:
-        """Forget the stream: no last stamp, nothing held."""
-        self.last: int | None = None
-        self.held: Held | None = None
-
     def peek(self, stamp: int) -> str:
         """The class of ``stamp`` against the last stamp, without taking it."""
         last = self.last
@@ -118,6 +113,11 @@ class StampGate:
     def near(self, a: int, b: int) -> bool:
         """The stamps ``a`` and ``b`` are within ``jump_ns`` of each other."""
         return abs(a - b) <= self.jump_ns
+
+    def reset(self) -> None:
+        """Forget the stream: no last stamp, nothing held."""
+        self.last: int | None = None
+        self.held: Held | None = None
 
     def update(self, stamp: int, payload: Any = None) -> Verdict:
         """Judge the next stamp of the stream (carrying ``payload``), first against a held one.

@@ -177,7 +177,8 @@ class ExpertNode(XenNode):
             self.stamp_gate.jump_ns = int(float(value) * 1e9)
 
     def input_qos(self, kind: str) -> QoSProfile:
-        """QoS of the ``kind`` subscription from its ``<kind>_qos`` parameter (:func:`xen_ros.messages.qos.subscription_qos`)."""
+        """QoS of the ``kind`` subscription from its ``<kind>_qos`` parameter
+        (:func:`xen_ros.messages.qos.subscription_qos`)."""
         return subscription_qos(self.qos_names.get(kind, "sensor_data"), self.qos_depth)
 
     def publish_calibration(self, cal: Calibration):

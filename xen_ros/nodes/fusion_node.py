@@ -3,13 +3,13 @@
 Glue only: the alignment of the score streams is :class:`xen_core.fusion.align.StampAligner`, the fusion
 :class:`xen_core.fusion.kalman.XenFusion` (the class ``xen fuse`` steps offline), the alarm rule
 :class:`xen_core.fusion.alarm.AlarmGate`. ``docs/fusion.md`` describes the rule, the health, the watchdog,
-the alarm policy and every parameter.
+the alarm policy and every parameter (declared in :mod:`xen_ros.nodes.fusion_params`).
 
 Inputs, from the expert registry :mod:`xen_core.experts` (the fused experts whose columns are in
 ``experts``): ``spec.scores_topic`` (``DiagnosticArray`` score messages) and ``spec.calibration_topic``
 (latched ``std_msgs/String``, the expert's calibration JSON). A ``calibration_file`` (``xen calibrate``
-output) overrides the received calibrations. Until every fused column has a calibration, scores wait
-(counted as ``waiting_calibration``) and the node is blind.
+output) overrides the received calibrations (:mod:`xen_ros.nodes.fusion_calibration`). Until every fused
+column has a calibration, scores wait (counted as ``waiting_calibration``) and the node is blind.
 
 Outputs: ``score_topic`` (``std_msgs/Float32``, one per fused frame), ``alarm_topic`` (``std_msgs/Bool``,
 per fused frame and, while blind, per watchdog tick with the ``alarm_when_blind`` policy; transient-local
