@@ -128,8 +128,8 @@ class StampGate:
         """
         this = Held(int(stamp), payload)
         h = self.held
-        stray, continued, confirmed = None, False, ()
-        jump = None
+        stray, continued, jump = None, False, None
+        confirmed: tuple[Held, ...] = ()  # a held stamp this one confirmed, then this one when it is new
         if h is not None:
             kind = self.peek(this.stamp)
             if kind == NEW:  # the old stream goes on: the held one was stray
