@@ -35,7 +35,7 @@ def test_calibration_intake_merges_in_registry_order_with_the_override_on_top():
     from xen_ros.nodes.fusion_calibration import CALIBRATION_WAIT_BUFFER, CalibrationIntake
 
     def of(cols, shift=0.0):
-        return Calibration({c: cal(shift).experts[c] for c in cols})
+        return Calibration({c: cal(shift=shift).experts[c] for c in cols})
 
     cols = {"scene": ("ffp", "str"), "interaction": ("int",)}
     c = CalibrationIntake(cols, ("ffp", "str", "int"), None)
@@ -47,11 +47,11 @@ def test_calibration_intake_merges_in_registry_order_with_the_override_on_top():
     assert c.missing() == ["int"] and c.receive("scene", of(("ffp", "str", "int"), 0.1))
     assert c.missing() == [] and c.receive("interaction", of(("int",)))
     assert c.merged().experts["int"] == cal().experts["int"]  # registry order: interaction after scene
-    assert c.merged().experts["str"] == cal(0.1).experts["str"]
+    assert c.merged().experts["str"] == cal(shift=0.1).experts["str"]
     o = CalibrationIntake(cols, ("ffp", "str", "int"), of(("int",), 0.5))
     assert o.overridden("interaction") and not o.overridden("scene") and o.missing() == ["ffp", "str"]
     o.receive("interaction", of(("int",)))
-    assert o.merged().experts["int"] == cal(0.5).experts["int"]  # the override wins
+    assert o.merged().experts["int"] == cal(shift=0.5).experts["int"]  # the override wins
     n = CALIBRATION_WAIT_BUFFER * 2
     assert not any(c.wait(("scene", k)) for k in range(n)) and c.wait(("scene", n))
     assert c.waited == n + 1 and c.backlog()[0] == ("scene", 1) and c.backlog() == []
