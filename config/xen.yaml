@@ -82,7 +82,7 @@ fusion:
     # Score sources and their calibration topics come from the expert registry (xen_core.experts);
     # docs/fusion.md: alignment rule, health, watchdog, alarm policy. (live) = takes effect when set
     # at run time (ros2 param set /fusion ...); every other fusion parameter is read-only.
-    experts: int,beh           # the shipped alarm (scene runs, publishes, is not fused); or ffp,str,int,beh, a variant S, SI, SIB (xen run sets it from --experts)
+    columns: int,beh           # score columns fused: the shipped alarm (scene runs, publishes, is not fused); or ffp,str,int,beh, a variant S, SI, SIB (xen run sets it from --experts)
     start: immediate           # immediate (paper ★, filter from the first score) | all (Table 2)
     operating_point: shipped   # shipped (xen_core/weights/operating_point.json) | a file | paper (Sec. 5.2 rule)
     calibration_file: ""       # calibration JSON (xen calibrate) overriding the experts' published ones

@@ -39,7 +39,7 @@ def _nodes(context):
     from xen_core.experts import alarm_columns
 
     scores = ",".join(alarm_columns(specs))
-    out.append(Node(package="xen", executable="fusion", name="fusion", parameters=common + [{"experts": scores}],
+    out.append(Node(package="xen", executable="fusion", name="fusion", parameters=common + [{"columns": scores}],
                     output="screen", respawn=True, respawn_delay=1.0))
     return out
 

@@ -142,12 +142,12 @@ def make_clip(n: int, w: int = 32, h: int = 18, seed: int = 0):
     return frames, boxes
 
 
-def offline_fused(frames, boxes, w, h, experts=("ffp", "str", "int", "beh"), interaction=None):
+def offline_fused(frames, boxes, w, h, columns=("ffp", "str", "int", "beh"), interaction=None):
     """What `xen score` + `xen fuse` compute with the fakes (``interaction``: another interaction fake):
     every frame scored, then XenFusion."""
     sc, it, bh = FakeScene(), interaction or FakeInteraction(), FakeBehavior()
     cal = sc.calibration.merged(it.calibration).merged(bh.calibration)
-    fusion = XenFusion(cal, experts)
+    fusion = XenFusion(cal, columns)
     out = []
     for rgb, fb in zip(frames, boxes):
         nb = {t: [b[0] / w, b[1] / h, b[2] / w, b[3] / h] for t, b in fb.items()}

@@ -224,7 +224,7 @@ class Graph(InProcess):
         super().__init__("xen_test_io")
         # every expert fused (the shipped alarm leaves the scene out): the graph's mechanics on all four columns
         ov = {"image_width": 32, "image_height": 18, "qos_depth": 50, "max_wait": 2.0, "stale_after": 100.0,
-              "experts": "ffp,str,int,beh", **(overrides or {})}
+              "columns": "ffp,str,int,beh", **(overrides or {})}
 
         def params(*names):
             return [Parameter(k, value=v) for k, v in ov.items() if k in names]
@@ -241,7 +241,7 @@ class Graph(InProcess):
             cal = FakeScene.calibration.merged(FakeInteraction.calibration).merged(FakeBehavior.calibration)
         # cal=False: the fusion gets the calibrations the expert nodes publish (xen/<expert>/calibration)
         self.fusion = FusionNode(calibration=cal or None, context=self.ctx, parameter_overrides=params(
-            *common, "max_wait", "stale_after", "alarm_mode", "experts"))
+            *common, "max_wait", "stale_after", "alarm_mode", "columns"))
         from diagnostic_msgs.msg import DiagnosticArray
         from sensor_msgs.msg import Image, PointCloud2
         from std_msgs.msg import Float32
@@ -292,7 +292,7 @@ class FusionHarness(InProcess):
 
         super().__init__("xen_fusion_test_io")
         # every expert fused (the shipped alarm leaves the scene out): the node's mechanics on all four columns
-        ov = {"max_wait": 2.0, "stale_after": 100.0, "experts": "ffp,str,int,beh", **(overrides or {})}
+        ov = {"max_wait": 2.0, "stale_after": 100.0, "columns": "ffp,str,int,beh", **(overrides or {})}
         if sim_time:
             ov["use_sim_time"] = True
         self.clock_pub = self.io.create_publisher(Clock, "/clock", 10)
@@ -384,20 +384,20 @@ def offline_reference(tmp_path: Path, clip: Path, tracks: Path, experts, variant
     raw = score_clip(EvalClip(clip.name, clip, 20.0, None, tracks), load_scorers(list(experts), threads=1))
     write_scores_csv(tmp_path / "offline_scores.csv", {"clip": ClipScores(raw.frames, dict(raw.columns))})
     xen_cli("calibration", "show", *(WEIGHTS_DIR / f"{e}.pt" for e in experts), "-o", tmp_path / "cal.json", env=env)
-    xen_cli("fuse", tmp_path / "offline_scores.csv", "--calibration", tmp_path / "cal.json", "--experts", variant,
+    xen_cli("fuse", tmp_path / "offline_scores.csv", "--calibration", tmp_path / "cal.json", "--columns", variant,
             "-o", tmp_path / "offline_fused.csv", env=env)
     bag = tmp_path / "bag"
     xen_cli("bag", "from-video", clip, "--fps", 20, "--tracks", tracks, "-o", bag, env=env)
     return raw, read_fused_csv(tmp_path / "offline_fused.csv"), bag
 
 
-def offline_contributed(raw: Any, calibration_json: Path, experts: tuple[str, ...]) -> list[set[str]]:
-    """Per frame, the experts the offline fusion observes (its ``contributed``): a raw score, normalised under
+def offline_contributed(raw: Any, calibration_json: Path, columns: tuple[str, ...]) -> list[set[str]]:
+    """Per frame, the columns the offline fusion observes (its ``contributed``): a raw score, normalised under
     the calibration (not before its temporal novelty is ready), as the fusion node's state says."""
     import numpy as np
 
     from xen_core.fusion.kalman import XenFusion, fuse_clip
     from xen_core.scores.calibration import Calibration
 
-    z = fuse_clip(XenFusion(Calibration.load(calibration_json), experts), raw, normalized=True).columns
-    return [{c for c in experts if np.isfinite(z[f"z_{c}"][k])} for k in range(len(raw))]
+    z = fuse_clip(XenFusion(Calibration.load(calibration_json), columns), raw, normalized=True).columns
+    return [{c for c in columns if np.isfinite(z[f"z_{c}"][k])} for k in range(len(raw))]

@@ -42,7 +42,7 @@ class ExpertSpec:
         novelty: Columns normalised as their temporal novelty, the score minus the median of its own recent
             past (:mod:`xen_core.scores.novelty`; a deviation, measured on the camera benchmark).
         alarm: Whether its columns are in the shipped alarm: fused by default (``xen run``, the fusion node's
-            ``experts``). An expert left out still runs and publishes its scores; ``--fusion-experts`` fuses it.
+            ``columns``). An expert left out still runs and publishes its scores; ``--fusion-columns`` fuses it.
         support: KDE support of each column, in the order of ``columns`` (one of :data:`SUPPORTS`).
         colours: Matplotlib colour of each column in the plots (``xen evaluate --plot``, ``xen demo``).
         cli: Module of its command-line hooks (``xen_core.cli.<module>``), each optional:

@@ -26,8 +26,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--params", default=None, help="params YAML (default: the shipped config/xen.yaml)")
     p.add_argument("--experts", default="scene,interaction,behavior",
                    help="expert nodes to start (comma-separated: scene, interaction, behavior)")
-    p.add_argument("--fusion-experts", default=None,
-                   help="scores the fusion fuses (default: those of the started experts, e.g. ffp,str,int)")
+    p.add_argument("--fusion-columns", default=None,
+                   help="score columns the fusion fuses (default: those of the started experts, e.g. ffp,str,int)")
     p.add_argument("--tracker", action="store_true",
                    help="also run the tracker node (detector + tracker: camera in, boxes on 'tracks' out), so a "
                         "camera topic alone drives the box experts")
@@ -137,15 +137,15 @@ def run(args: argparse.Namespace) -> int:
         from xen_ros.tools.single_process import run_single_process
 
         ensure_fastdds_profile()
-        cmds = dict(graph_commands(params, experts, ros_args, args.fusion_experts, args.tracker, args.overlay))
+        cmds = dict(graph_commands(params, experts, ros_args, args.fusion_columns, args.tracker, args.overlay))
         cmd = cmds["fusion"]
-        scores = cmd[-1].split(":=", 1)[1]  # the checked fused experts (graph_commands puts them last)
+        scores = cmd[-1].split(":=", 1)[1]  # the checked fused columns (graph_commands puts them last)
         node_args = cmd[cmd.index("--ros-args") + 3:-2]  # without --params-file PARAMS and that -p
         return run_single_process(params, experts, node_args, scores, tracker=args.tracker, overlay=args.overlay,
                                   executor_threads=executor_threads or 1)
     launcher = Launcher(params, experts, ros_args,
                         restart=not args.no_restart, restart_delay=opts["restart_delay"],
                         max_restarts=opts["max_restarts"], shutdown_timeout=opts["shutdown_timeout"],
-                        fusion_experts=args.fusion_experts, max_backoff=opts["max_backoff"],
+                        fusion_columns=args.fusion_columns, max_backoff=opts["max_backoff"],
                         healthy_after=opts["healthy_after"], tracker=args.tracker, overlay=args.overlay, env=env)
     return launcher.run()

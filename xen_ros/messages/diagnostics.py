@@ -130,12 +130,12 @@ HEALTH = ("ok", "degraded", "blind")
 
 def fusion_state_to_msg(stamp_ns: int, frame_id: str, step: Any, alarm: bool, missing: Sequence[str] = (),
                         reset: bool = False, hardware_id: str = "fusion", health: str = "ok",
-                        stale: Sequence[str] = (), experts: Sequence[str] = (), threshold: float | None = None,
+                        stale: Sequence[str] = (), columns: Sequence[str] = (), threshold: float | None = None,
                         fresh: Sequence[str] | None = None, fresh_for: Mapping[str, float] | None = None,
                         nothing_to_score: Sequence[str] = ()):
     """A :class:`xen_core.fusion.kalman.FusionStep` -> the fusion-state ``DiagnosticArray`` (layout in the module doc).
 
-    ``step = None`` is a watchdog heartbeat (``fused = false``): ``experts`` names the ``x_``/``norm_``
+    ``step = None`` is a watchdog heartbeat (``fused = false``): ``columns`` names the ``x_``/``norm_``
     keys (all ``nan``) and ``threshold`` the ensemble threshold. ``fresh``: the columns with a fresh score
     (key ``fresh``; default: those that contributed); ``fresh_for``: ``{column: seconds a score stays fresh}``
     (keys ``fresh_for_<column>``, the declared period of its expert); ``nothing_to_score``: the columns
@@ -150,8 +150,8 @@ def fusion_state_to_msg(stamp_ns: int, frame_id: str, step: Any, alarm: bool, mi
         nan = float("nan")
         kv = [("score", "nan"), ("threshold", fmt_float(threshold)), ("alarm", "true" if alarm else "false"),
               ("alarm_raw", "false")]
-        kv += [(f"x_{e}", "nan") for e in experts] + [("x_s", "nan")] + [(f"norm_{e}", fmt_float(nan))
-                                                                         for e in experts]
+        kv += [(f"x_{e}", "nan") for e in columns] + [("x_s", "nan")] + [(f"norm_{e}", fmt_float(nan))
+                                                                         for e in columns]
         kv += [("contributed", ""), ("missing", ",".join(missing)), ("reset", "false")]
     else:
         kv = [("score", fmt_float(step.score)), ("threshold", fmt_float(step.threshold)),

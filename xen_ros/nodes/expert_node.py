@@ -141,7 +141,7 @@ class ExpertNode(XenNode):
         self.due = True  # the schedule's verdict on the frame being scored (score_frame)
         self.unscheduled = 0
         cal = getattr(scorer, "calibration", None) or Calibration()
-        self.cal = {e: cal.experts[e] for e in spec.columns if e in cal.experts}
+        self.cal = {e: cal.columns[e] for e in spec.columns if e in cal.columns}
         self.normalizers = {e: ScoreNormalizer(e, cal, LOWPASS_COLUMNS) for e in spec.columns}
         self.stamp_gate = StampGate(int(self.jump_threshold * 1e9))
         self.subsampler = RateSubsampler(self.model_rate_hz or None, grid=True)
@@ -189,7 +189,7 @@ class ExpertNode(XenNode):
         """
         from std_msgs.msg import String
 
-        cols = [e for e in self.spec.columns if e in cal.experts]
+        cols = [e for e in self.spec.columns if e in cal.columns]
         if not cols:
             return None
         pub = self.create_publisher(String, self.calibration_topic, QoSProfile(
@@ -263,8 +263,8 @@ class ExpertNode(XenNode):
             v = raw.get(e)
             v = None if v is None or not math.isfinite(v) else float(v)
             norm = self.normalizers[e]
-            signal, z = norm.update(v)
-            values[e] = ScoreValue(v, z, norm.above_threshold(signal), signal if norm.lowpass is not None else None,
+            smoothed, z = norm.update(v)
+            values[e] = ScoreValue(v, z, norm.above_threshold(smoothed), smoothed if norm.lowpass is not None else None,
                                    message if v is None else "", nothing_to_score and v is None)
         if all(s.raw is None for s in values.values()):
             if not self.due:

@@ -23,18 +23,18 @@ class CalibrationIntake:
     """The calibrations the fusion node receives and the score messages that wait for them.
 
     Args:
-        columns: ``{source: its fused columns}`` in registry order.
-        experts: The fused columns.
+        sources: ``{source: its fused columns}`` in registry order.
+        columns: The fused columns.
         override: The ``calibration_file`` (or a test's) calibration, merged over the received ones; None: none.
     """
 
-    def __init__(self, columns: Mapping[str, Sequence[str]], experts: Sequence[str],
+    def __init__(self, sources: Mapping[str, Sequence[str]], columns: Sequence[str],
                  override: Calibration | None) -> None:
-        self.columns = {s: tuple(c) for s, c in columns.items()}
-        self.experts = tuple(experts)
+        self.sources = {s: tuple(c) for s, c in sources.items()}
+        self.columns = tuple(columns)
         self.override = override
         self.received: dict[str, Calibration] = {}
-        self.waiting: deque[tuple[Any, ...]] = deque(maxlen=CALIBRATION_WAIT_BUFFER * len(self.columns))
+        self.waiting: deque[tuple[Any, ...]] = deque(maxlen=CALIBRATION_WAIT_BUFFER * len(self.sources))
         self.waited = 0  # score messages that waited for a calibration
 
     def receive(self, source: str, cal: Calibration) -> bool:
@@ -43,7 +43,7 @@ class CalibrationIntake:
         Raises:
             ConversionError: It lacks one of the source's fused columns (reason ``calibration``).
         """
-        missing = [c for c in self.columns[source] if c not in cal.experts]
+        missing = [c for c in self.sources[source] if c not in cal.columns]
         if missing:
             raise ConversionError("calibration", f"{source} calibration lacks {','.join(missing)}")
         old = self.received.get(source)
@@ -54,12 +54,12 @@ class CalibrationIntake:
 
     def overridden(self, source: str) -> bool:
         """The override covers every fused column of ``source`` (its own calibration changes nothing)."""
-        return self.override is not None and all(c in self.override.experts for c in self.columns[source])
+        return self.override is not None and all(c in self.override.columns for c in self.sources[source])
 
     def merged(self) -> Calibration:
         """The merged calibration: the experts' (registry order), then the override on top."""
         cal = Calibration()
-        for name in self.columns:
+        for name in self.sources:
             if name in self.received:
                 cal = cal.merged(self.received[name])
         if self.override is not None:
@@ -72,7 +72,7 @@ class CalibrationIntake:
             cal = self.merged()
         except XenError:
             cal = Calibration()
-        return [e for e in self.experts if e not in cal.experts]
+        return [e for e in self.columns if e not in cal.columns]
 
     def wait(self, item: tuple[Any, ...]) -> bool:
         """Keep one score message until the fusion is built; True when the buffer was full (the oldest is lost)."""

@@ -6,7 +6,7 @@ Glue only: the alignment of the score streams is :class:`xen_core.fusion.align.S
 the alarm policy and every parameter (declared in :mod:`xen_ros.nodes.fusion_params`).
 
 Inputs, from the expert registry :mod:`xen_core.experts` (the fused experts whose columns are in
-``experts``): ``spec.scores_topic`` (``DiagnosticArray`` score messages) and ``spec.calibration_topic``
+``columns``): ``spec.scores_topic`` (``DiagnosticArray`` score messages) and ``spec.calibration_topic``
 (latched ``std_msgs/String``, the expert's calibration JSON). A ``calibration_file`` (``xen calibrate``
 output) overrides the received calibrations (:mod:`xen_ros.nodes.fusion_calibration`). Until every fused
 column has a calibration, scores wait (counted as ``waiting_calibration``) and the node is blind.
@@ -70,20 +70,20 @@ class FusionNode(FusionParameters, XenNode):
         max_wait = float(self.get_parameter("max_wait").value)
         period_wait = float(self.get_parameter("period_wait").value)
 
-        self.specs = {s.name: s for s in fused_experts() if set(s.columns) & set(self.experts)}
+        self.specs = {s.name: s for s in fused_experts() if set(s.columns) & set(self.columns)}
         self.sources = tuple(self.specs)
-        self.aligner = StampAligner({n: [c for c in s.columns if c in self.experts] for n, s in self.specs.items()},
+        self.aligner = StampAligner({n: [c for c in s.columns if c in self.columns] for n, s in self.specs.items()},
                                     self.model_rate_hz, max_wait, self.stale_after, self.jump_threshold,
                                     {n: s.period for n, s in self.specs.items()}, period_wait)
-        # which experts are fresh, and for how long a score stays fresh (the expert's period on the grid)
-        self.freshness = Freshness({c: s.period for s in self.specs.values() for c in s.columns if c in self.experts},
+        # which columns are fresh, and for how long a score stays fresh (the expert's period on the grid)
+        self.freshness = Freshness({c: s.period for s in self.specs.values() for c in s.columns if c in self.columns},
                                    self.model_rate_hz)
         self.last_fresh: tuple[str, ...] = ()
         self.compute = Latency()  # fuse(): filter + alarm + publishing, per frame (latency = wait + this)
         override = out.calibration if out.calibration is not None else (
             Calibration.load(out.calibration_file, SCORE_COLUMNS) if out.calibration_file else None)
-        self.calibrations = CalibrationIntake({n: [c for c in s.columns if c in self.experts]
-                                               for n, s in self.specs.items()}, self.experts, override)
+        self.calibrations = CalibrationIntake({n: [c for c in s.columns if c in self.columns]
+                                               for n, s in self.specs.items()}, self.columns, override)
         self.fusion: XenFusion | None = None
         self.fused = self.incomplete = self.alarms = self.heartbeats = 0
         self.frame_id = ""
@@ -129,7 +129,7 @@ class FusionNode(FusionParameters, XenNode):
         # the watchdog runs on the node clock (use_sim_time honoured)
         rate = self.model_rate_hz if self.model_rate_hz > 0 else MODEL_RATE_HZ
         self.watchdog = self.create_timer(1.0 / rate, self.guarded(self.on_watchdog))
-        self.get_logger().info(f"fusing {','.join(self.experts)} ({self.start}) from {','.join(self.sources)}; "
+        self.get_logger().info(f"fusing {','.join(self.columns)} ({self.start}) from {','.join(self.sources)}; "
                                f"calibration: {'override' if self.calibrations.override else 'from the experts'}; "
                                f"alarm {self.alarm_cfg['mode']}, when blind: {self.alarm_when_blind}")
 
@@ -147,7 +147,7 @@ class FusionNode(FusionParameters, XenNode):
     def on_calibration(self, src: str, msg: Any) -> None:
         if not self.calibrations.receive(src, msg_to_calibration(msg)):
             return  # the same one again (an expert restarted)
-        self.get_logger().info(f"calibration of {src} received ({','.join(self.calibrations.columns[src])})")
+        self.get_logger().info(f"calibration of {src} received ({','.join(self.calibrations.sources[src])})")
         if self.fusion is None or not self.calibrations.overridden(src):
             self._build_fusion(rebuild=self.fusion is not None)
 
@@ -157,12 +157,12 @@ class FusionNode(FusionParameters, XenNode):
         except XenError as e:
             self.bad("calibration", str(e))
             return
-        if any(e not in cal.experts for e in self.experts):
+        if any(e not in cal.columns for e in self.columns):
             return
-        tau, why = (self.operating_point.threshold_for(self.experts, self.start, cal) if self.operating_point
+        tau, why = (self.operating_point.threshold_for(self.columns, self.start, cal) if self.operating_point
                     else (None, "operating_point: paper"))
         self.threshold_rule = "operating point" if tau is not None else f"paper Sec. 5.2 ({why})"
-        self.fusion = XenFusion(cal, self.experts, self.start, tau)
+        self.fusion = XenFusion(cal, self.columns, self.start, tau)
         if rebuild:
             self.gate.reset()
             self.get_logger().warning("calibration changed: fusion restarted")
@@ -180,7 +180,7 @@ class FusionNode(FusionParameters, XenNode):
         if period is not None and period != self.aligner.periods[src]:
             self.aligner.set_period(src, period)
             for c in self.specs[src].columns:
-                if c in self.experts:
+                if c in self.columns:
                     self.freshness.set_period(c, period)
             self.get_logger().info(f"{src} expert scores one frame in {period}: fresh for "
                                    f"{self.freshness.fresh_for(self.specs[src].columns[0]):g} s")
@@ -275,14 +275,14 @@ class FusionNode(FusionParameters, XenNode):
         # nothing to score (no pair, no track long enough) is out of the score too, but that is the scene,
         # not a fault: named in nothing_to_score, health stays ok.
         nothing = self.freshness.nothing_to_score(cell.cell)
-        no_score = tuple(e for e in self.experts if e not in fresh and e not in nothing)
+        no_score = tuple(e for e in self.columns if e not in fresh and e not in nothing)
         health = "ok" if not no_score and not stale else "degraded"
         self.score_pub.publish(self.Float32(data=float(step.score)))
         self.alarm_pub.publish(self.Bool(data=bool(alarm)))
         self.state_pub.publish(fusion_state_to_msg(cell.stamp, self.frame_id, step, alarm, cell.missing,
                                                       cell.reset, self.get_name(), health, stale,
                                                       fresh=fresh, fresh_for={e: self.freshness.fresh_for(e)
-                                                                              for e in self.experts},
+                                                                              for e in self.columns},
                                                       nothing_to_score=nothing))
         self.last_fresh = fresh
         self.last_alarm, self.last_missing, self.last_fused_at, self.last_stamp = alarm, cell.missing, now, cell.stamp
@@ -324,7 +324,7 @@ class FusionNode(FusionParameters, XenNode):
         stale = list(self.sources) if self.fusion is None else self.stale_sources()
         self.state_pub.publish(fusion_state_to_msg(
             self.now_ns(), self.frame_id, None, alarm, self.sources, False, self.get_name(), "blind", stale,
-            self.experts, self.fusion.threshold if self.fusion is not None else None))
+            self.columns, self.fusion.threshold if self.fusion is not None else None))
         self.heartbeats += 1
         self._set_health("blind")
 
@@ -349,7 +349,7 @@ class FusionNode(FusionParameters, XenNode):
                        "heartbeats": self.heartbeats, "pending": self.aligner.pending,
                        "threshold": self.fusion.threshold if self.fusion is not None else float("nan"),
                        "threshold_rule": self.threshold_rule,
-                       "experts": ",".join(self.experts), "stale": ",".join(stale),
+                       "columns": ",".join(self.columns), "stale": ",".join(stale),
                        "waiting_calibration": self.calibrations.waited,
                        "calibration_missing": ",".join(cal_missing),
                        "calibration_source": "override" if self.calibrations.override is not None else "experts",

@@ -13,7 +13,7 @@ from xen_core import MODEL_RATE_HZ
 from xen_core.errors import XenError
 from xen_core.experts import ALARM_COLUMNS
 from xen_core.fusion.alarm import ALARM_MODES, AlarmGate
-from xen_core.fusion.kalman import START_MODES, parse_experts
+from xen_core.fusion.kalman import START_MODES, parse_columns
 from xen_core.scores.calibration import Calibration
 
 #: What the alarm topic carries while the fusion is blind.
@@ -40,9 +40,9 @@ class FusionParameters:
     def _declare_parameters(self, calibration: Calibration | None) -> FusionOutputs:
         """Declare every fusion parameter; the live ones become attributes, the output ones are returned."""
         P = self.declare_param
-        self.experts = parse_experts(P("experts", ",".join(ALARM_COLUMNS), "experts to fuse: a list like int,beh "
-                                       "or ffp,str,int or a variant S, SI, SIB (default: the shipped alarm's)",
-                                       read_only=True))
+        self.columns = parse_columns(P("columns", ",".join(ALARM_COLUMNS), "score columns to fuse: a list like "
+                                       "int,beh or ffp,str,int or a variant S, SI, SIB (default: the shipped "
+                                       "alarm's)", read_only=True))
         self.start = P("start", "immediate", f"Kalman start mode: {', '.join(START_MODES)}", read_only=True,
                        choices=START_MODES)
         from xen_core.fusion.operating_point import OPTION_HELP, from_option

@@ -145,9 +145,9 @@ def to_csv(bag: str | Path, output: str | Path | None, fused: str | Path | None 
         result["score_frames"] = sum(len(c) for c in clips.values())
     if fused is not None and states:
         segs = _merge(states)
-        experts = [e for s in fused_experts() for e in s.columns
-                   if any(f"x_{e}" in v for seg in segs for v in seg.values())]
-        columns = ["score", "threshold", "alarm"] + [f"x_{e}" for e in experts]
+        fused_columns = [e for s in fused_experts() for e in s.columns
+                         if any(f"x_{e}" in v for seg in segs for v in seg.values())]
+        columns = ["score", "threshold", "alarm"] + [f"x_{e}" for e in fused_columns]
         # the alarm column of `xen fuse` is the paper's rule: alarm_raw
         for seg in segs:
             for v in seg.values():

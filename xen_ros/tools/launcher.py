@@ -25,8 +25,8 @@
 * Every option reaches the node it names (issue 20): a plain ``--ros-args -p NAME:=V`` is rewritten into
   ``-p NODE:NAME:=V`` for every node of the graph, so that it beats the per-node keys of the params file
   (rcl applies a node's own section after ``/**``, whatever the order on the command line); the fusion's
-  ``experts`` (from ``--experts`` or ``--fusion-experts``) is passed the same way. A ``-p`` that names no
-  parameter of the params file (or a node that is not started), a malformed one, or fused experts whose
+  ``columns`` (from ``--experts`` or ``--fusion-columns``) is passed the same way. A ``-p`` that names no
+  parameter of the params file (or a node that is not started), a malformed one, or fused columns whose
   expert node is not started, is refused with one line before anything starts (:func:`graph_ros_args`).
 * The launcher owns its children: each node sets ``PR_SET_PDEATHSIG`` (SIGTERM) on itself as it starts
   (``XEN_PARENT_PID``, :func:`xen_ros.nodes.process.die_with_parent`), so a SIGKILL of ``xen run`` stops every
@@ -154,16 +154,16 @@ def graph_ros_args(ros_args: Sequence[str], nodes: Sequence[str], known: dict[st
     return out
 
 
-def check_fusion_experts(columns: str, experts: Sequence[str]) -> str:
-    """``columns`` (the fusion's ``experts``: a list or a variant) checked against the started expert nodes.
+def check_fusion_columns(columns: str, experts: Sequence[str]) -> str:
+    """``columns`` (the fusion's ``columns``: a list or a variant) checked against the started expert nodes.
 
     Raises:
         XenError: A column whose expert node is not started (the fusion would wait for it forever).
     """
     from xen_core.experts import expert_of_column
-    from xen_core.fusion.kalman import parse_experts
+    from xen_core.fusion.kalman import parse_columns
 
-    cols = parse_experts(columns)
+    cols = parse_columns(columns)
     missing = sorted({expert_of_column(c).name for c in cols} - set(experts))
     if missing:
         raise XenError(f"the fusion would fuse {','.join(cols)} but the {', '.join(missing)} expert is not "
@@ -171,13 +171,13 @@ def check_fusion_experts(columns: str, experts: Sequence[str]) -> str:
     return ",".join(cols)
 
 
-def _fusion_experts_arg(ros_args: Sequence[str]) -> str | None:
-    """The value of a ``-p [fusion:]experts:=V`` among ``ros_args`` (the last one), else None."""
+def _fusion_columns_arg(ros_args: Sequence[str]) -> str | None:
+    """The value of a ``-p [fusion:]columns:=V`` among ``ros_args`` (the last one), else None."""
     found = None
     for a, b in zip(ros_args, list(ros_args)[1:]):
         if a in ("-p", "--param") and ":=" in b:
             name, value = b.split(":=", 1)
-            if name in ("experts", "fusion:experts"):
+            if name in ("columns", "fusion:columns"):
                 found = value
     return found
 
@@ -232,7 +232,7 @@ class Child:
 
 
 def graph_commands(params: str | Path, experts: Sequence[str], ros_args: Sequence[str] = (),
-                   fusion_experts: str | None = None, tracker: bool = False,
+                   fusion_columns: str | None = None, tracker: bool = False,
                    overlay: bool = False) -> list[tuple[str, list[str]]]:
     """``[(node name, command line)]`` of the graph, every option checked (:func:`graph_ros_args`).
 
@@ -251,19 +251,19 @@ def graph_commands(params: str | Path, experts: Sequence[str], ros_args: Sequenc
     except XenError:
         pass
     args = graph_ros_args(ros_args, names, known_parameters(*files))
-    in_args = _fusion_experts_arg(ros_args)
-    if fusion_experts and in_args is not None:
-        raise XenError("give the fused experts once: --fusion-experts or --ros-args -p experts:=, not both")
+    in_args = _fusion_columns_arg(ros_args)
+    if fusion_columns and in_args is not None:
+        raise XenError("give the fused columns once: --fusion-columns or --ros-args -p columns:=, not both")
     from xen_core.experts import alarm_columns
 
-    scores = check_fusion_experts(fusion_experts or in_args or ",".join(alarm_columns(specs)),
+    scores = check_fusion_columns(fusion_columns or in_args or ",".join(alarm_columns(specs)),
                                   [s.name for s in specs])
     base = ["--ros-args", "--params-file", str(params), *args]
     out = [(s.node, [*expert_command(s.name), *base]) for s in specs]
     if tracker:
         out.insert(0, (TRACKER[0], [sys.executable, "-m", TRACKER[1], *base]))
     # node-named, after the user's: the fusion fuses what runs, whatever the params file's fusion section says
-    out.append((FUSION[0], [sys.executable, "-m", FUSION[1], *base, "-p", f"{FUSION[0]}:experts:={scores}"]))
+    out.append((FUSION[0], [sys.executable, "-m", FUSION[1], *base, "-p", f"{FUSION[0]}:columns:={scores}"]))
     if overlay:
         out.append((OVERLAY[0], [sys.executable, "-m", OVERLAY[1], *base]))
     return out
@@ -280,7 +280,7 @@ class Launcher:
         restart_delay: Seconds before the first restart; doubled for each further restart in a row.
         max_restarts: Give up on a node after this many restarts in a row (None: never).
         shutdown_timeout: Seconds to wait after SIGINT before SIGTERM (and again before SIGKILL).
-        fusion_experts: Override of the fusion's ``experts`` (default: the scores of ``experts`` in the shipped
+        fusion_columns: Override of the fusion's ``columns`` (default: the scores of ``experts`` in the shipped
             alarm, :func:`xen_core.experts.alarm_columns`).
         out: Where the launcher reports.
         env: Environment of the nodes (default: ``os.environ``).
@@ -296,7 +296,7 @@ class Launcher:
     def __init__(self, params: str | Path, experts: Sequence[str] = FUSED_EXPERTS,
                  ros_args: Sequence[str] = (),
                  restart: bool = True, restart_delay: float = 1.0, max_restarts: int | None = 5,
-                 shutdown_timeout: float = 20.0, fusion_experts: str | None = None, out: TextIO = sys.stdout,
+                 shutdown_timeout: float = 20.0, fusion_columns: str | None = None, out: TextIO = sys.stdout,
                  env: dict | None = None, max_backoff: float = 60.0, healthy_after: float = 30.0,
                  nodes: Sequence[tuple[str, Sequence[str]]] | None = None, err: TextIO | None = None,
                  tracker: bool = False, overlay: bool = False) -> None:
@@ -324,7 +324,7 @@ class Launcher:
             self.children = [Child(name, list(cmd)) for name, cmd in nodes]
         else:
             self.children = [Child(n, cmd) for n, cmd in graph_commands(self.params, experts, ros_args,
-                                                                         fusion_experts, tracker, overlay)]
+                                                                         fusion_columns, tracker, overlay)]
         self.stopping = False
         self._lock = threading.Lock()
 

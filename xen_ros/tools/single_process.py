@@ -161,7 +161,7 @@ def make_executor(threads: int) -> Executor:
 
 
 def run_single_process(params: str | Path, experts: Sequence[str], ros_args: Sequence[str] = (),
-                       fusion_experts: str = "", tracker: bool = False, overlay: bool = False,
+                       fusion_columns: str = "", tracker: bool = False, overlay: bool = False,
                        executor_threads: int = 1) -> int:
     """Build the expert nodes (and the tracker) and the fusion node in this process and spin them.
 
@@ -169,7 +169,7 @@ def run_single_process(params: str | Path, experts: Sequence[str], ros_args: Seq
         params: The parameters YAML (``config/xen.yaml``); applied to every node by node name.
         experts: Registry names of the experts to start.
         ros_args: Extra ``--ros-args`` arguments (remappings, ``use_sim_time``).
-        fusion_experts: The fusion's ``experts`` parameter (default: the columns of ``experts``).
+        fusion_columns: The fusion's ``columns`` parameter (default: the columns of ``experts``).
         tracker: Also start the tracker node (camera in, boxes out).
         overlay: Also start the overlay node (``xen/overlay``).
         executor_threads: Callbacks running at once (:func:`make_executor`; one per node at most).
@@ -186,7 +186,7 @@ def run_single_process(params: str | Path, experts: Sequence[str], ros_args: Seq
     from xen_ros.nodes.fusion_node import FusionNode
 
     specs = [get(e) for e in experts]
-    columns = fusion_experts or ",".join(c for s in specs for c in s.columns)
+    columns = fusion_columns or ",".join(c for s in specs for c in s.columns)
     args = ["xen", "--ros-args", "--params-file", str(params), *ros_args]
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     stopping = []
@@ -205,7 +205,7 @@ def run_single_process(params: str | Path, experts: Sequence[str], ros_args: Seq
             from xen_ros.nodes.tracker_node import TrackerNode
 
             nodes.append(TrackerNode())
-        nodes.append(FusionNode(parameter_overrides=[Parameter("experts", value=columns)]))
+        nodes.append(FusionNode(parameter_overrides=[Parameter("columns", value=columns)]))
         if overlay:
             from xen_ros.nodes.overlay_node import OverlayNode
 

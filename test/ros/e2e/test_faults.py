@@ -345,7 +345,7 @@ def test_all_inputs_stop(harness, policy):
 def test_corrupt_calibration_file_is_one_clear_line(tmp_path):
     from xen_ros.nodes.fusion_node import FusionNode
 
-    bad = {"not_json.json": "{ffp: 1,", "not_cal.json": '{"experts": 3}', "missing.json": None}
+    bad = {"not_json.json": "{ffp: 1,", "not_cal.json": '{"columns": 3}', "missing.json": None}
     with ros_context() as ctx:
         for name, text in bad.items():
             p = tmp_path / name
@@ -368,7 +368,7 @@ def test_corrupt_calibration_message(harness):
     h = harness(calibration=None, overrides={"stale_after": 0.3, "diagnostics_period": 0.1})
     h.cal_pubs["scene"].publish(String(data="{not json"))
     h.cal_pubs["interaction"].publish(calibration_to_msg(harness_cal(), ("beh",)))  # lacks int
-    h.cal_pubs["behavior"].publish(String(data='{"experts": {"beh": {"mean": "x"}}}'))
+    h.cal_pubs["behavior"].publish(String(data='{"columns": {"beh": {"mean": "x"}}}'))
     assert h.spin_until(lambda: h.fusion.bad_counts["calibration"] >= 3), h.fusion.bad_counts
     h.frame(0)
     assert h.spin_until(lambda: any(_level(lv) == "ERROR" and "waiting for calibration of ffp,str,int,beh" in m
@@ -463,7 +463,7 @@ class LiveGraph:
                        "stale_after": self.STALE_AFTER}})
         self.log = open(tmp / "run.log", "w+")
         self.proc = subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "run", "--params", str(params),
-                                      "--fusion-experts", ",".join(COLUMNS),  # all four, not only the alarm's
+                                      "--fusion-columns", ",".join(COLUMNS),  # all four, not only the alarm's
                                       "--restart-delay", "0.5", "--shutdown-timeout", "30"], env=self.env,
                                      stdout=self.log, stderr=subprocess.STDOUT, text=True)
         os.environ["ROS_DOMAIN_ID"] = self.env["ROS_DOMAIN_ID"]

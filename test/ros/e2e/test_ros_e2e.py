@@ -116,7 +116,7 @@ class Graph:
                 # a node takes ~5.5 s to stop on SIGINT at load 20 (2 cores, 8 users)
                 ["--restart-delay", "0.5", "--shutdown-timeout", "30"])
         self.run = subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "run", "--params", str(params),
-                                     "--use-sim-time", "--fusion-experts", "ffp,str,int,beh",  # every expert fused
+                                     "--use-sim-time", "--fusion-columns", "ffp,str,int,beh",  # every expert fused
                                      *mode], env=env, stdout=self.log,
                                     stderr=subprocess.STDOUT, text=True)
         self.out = tmp / "out_bag"

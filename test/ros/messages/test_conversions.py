@@ -146,7 +146,7 @@ def test_heartbeat_state_round_trip():
     from diagnostic_msgs.msg import DiagnosticStatus
 
     m = fusion_state_to_msg(7, "cam", None, True, ("scene",), health="blind", stale=("scene",),
-                               experts=("ffp", "str"), threshold=1.25)
+                               columns=("ffp", "str"), threshold=1.25)
     assert m.status[0].level == DiagnosticStatus.ERROR
     stamp, st = msg_to_fusion_state(m)
     assert stamp == 7 and st["fused"] is False and st["health"] == "blind" and st["alarm"] is True
@@ -163,17 +163,17 @@ def test_calibration_message_round_trip():
 
     m = calibration_to_msg(cal(), ("ffp", "str"))
     back = msg_to_calibration(m)
-    assert set(back.experts) == {"ffp", "str"} and back.experts["ffp"] == cal().experts["ffp"]
+    assert set(back.columns) == {"ffp", "str"} and back.columns["ffp"] == cal().columns["ffp"]
     # every low-pass setting travels with the columns (without the start, online would differ from offline)
     import dataclasses
 
-    lp = dataclasses.replace(cal(), lowpass_cutoff=1.0, lowpass_start="steady")
+    lp = dataclasses.replace(cal(), cutoff_hz=1.0, lowpass_start="steady")
     back = msg_to_calibration(calibration_to_msg(lp, ("ffp",)))
-    assert (back.lowpass_cutoff, back.lowpass_start, back.alpha, back.fs) == (1.0, "steady", lp.alpha, lp.fs)
+    assert (back.cutoff_hz, back.lowpass_start, back.alpha, back.fs) == (1.0, "steady", lp.alpha, lp.fs)
     with pytest.raises(ConversionError) as e:
         msg_to_calibration(String(data="{not json"))
     assert e.value.reason == "calibration"
     with pytest.raises(ConversionError):
-        msg_to_calibration(String(data='{"experts": {"zzz": {}}}'))
+        msg_to_calibration(String(data='{"columns": {"zzz": {}}}'))
     with pytest.raises(XenError):
-        calibration_to_msg(Calibration({"ffp": cal().experts["ffp"]}), ("ffp", "str"))
+        calibration_to_msg(Calibration({"ffp": cal().columns["ffp"]}), ("ffp", "str"))

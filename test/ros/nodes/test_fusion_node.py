@@ -35,7 +35,7 @@ def test_calibration_intake_merges_in_registry_order_with_the_override_on_top():
     from xen_ros.nodes.fusion_calibration import CALIBRATION_WAIT_BUFFER, CalibrationIntake
 
     def of(cols, shift=0.0):
-        return Calibration({c: cal(shift=shift).experts[c] for c in cols})
+        return Calibration({c: cal(shift=shift).columns[c] for c in cols})
 
     cols = {"scene": ("ffp", "str"), "interaction": ("int",)}
     c = CalibrationIntake(cols, ("ffp", "str", "int"), None)
@@ -46,12 +46,12 @@ def test_calibration_intake_merges_in_registry_order_with_the_override_on_top():
     assert c.receive("scene", of(("ffp", "str"))) and not c.receive("scene", of(("ffp", "str")))  # the same again
     assert c.missing() == ["int"] and c.receive("scene", of(("ffp", "str", "int"), 0.1))
     assert c.missing() == [] and c.receive("interaction", of(("int",)))
-    assert c.merged().experts["int"] == cal().experts["int"]  # registry order: interaction after scene
-    assert c.merged().experts["str"] == cal(shift=0.1).experts["str"]
+    assert c.merged().columns["int"] == cal().columns["int"]  # registry order: interaction after scene
+    assert c.merged().columns["str"] == cal(shift=0.1).columns["str"]
     o = CalibrationIntake(cols, ("ffp", "str", "int"), of(("int",), 0.5))
     assert o.overridden("interaction") and not o.overridden("scene") and o.missing() == ["ffp", "str"]
     o.receive("interaction", of(("int",)))
-    assert o.merged().experts["int"] == cal(shift=0.5).experts["int"]  # the override wins
+    assert o.merged().columns["int"] == cal(shift=0.5).columns["int"]  # the override wins
     n = CALIBRATION_WAIT_BUFFER * 2
     assert not any(c.wait(("scene", k)) for k in range(n)) and c.wait(("scene", n))
     assert c.waited == n + 1 and c.backlog()[0] == ("scene", 1) and c.backlog() == []
@@ -175,12 +175,12 @@ def test_set_parameters_take_effect_or_are_rejected_with_reason(harness):
     assert f.aligner.jump_threshold == 2.0
     for p, words in [(_p("max_wait", -1.0), "range"), (_p("max_wait", -1), "minimum"),
                      (_p("alarm_mode", "sometimes"), "not one of"), (_p("alarm_k", 9), "k <= n"),
-                     (_p("max_wait", "soon"), "number"), (_p("experts", "S"), "read-only"),
+                     (_p("max_wait", "soon"), "number"), (_p("columns", "S"), "read-only"),
                      (_p("alarm_when_blind", "panic"), "not one of"), (_p("calibration_file", "x.json"),
                                                                        "read-only")]:
         (r,) = f.set_parameters([p])
         assert not r.successful and words in r.reason, (p.name, r.reason)
-    assert f.aligner.max_wait == 2.5 and f.gate.k == 2 and f.experts == ("ffp", "str", "int", "beh")
+    assert f.aligner.max_wait == 2.5 and f.gate.k == 2 and f.columns == ("ffp", "str", "int", "beh")
     # the alarm rule in effect: k_of_n with k = 2 of n = 5 over the fused frames
     h.fusion.set_parameters([_p("alarm_n", 3)])
     assert f.gate.n == 3

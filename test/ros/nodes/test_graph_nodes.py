@@ -91,7 +91,7 @@ def test_lifecycle_transitions_of_a_managed_expert_and_fusion():
            Parameter("image_height", value=18)]
     inter = GenericExpertNode("interaction", scorer=FakeInteraction(), context=ctx, parameter_overrides=off)
     fusion = FusionNode(context=ctx, parameter_overrides=[Parameter("autostart", value=False),
-                                                          Parameter("experts", value="int")])
+                                                          Parameter("columns", value="int")])
     io = rclpy.create_node("xen_lc_io", context=ctx)
     q = QoSProfile(depth=50, reliability=ReliabilityPolicy.RELIABLE)
     pub = io.create_publisher(PointCloud2, "tracks", q)

@@ -22,7 +22,7 @@ def test_bench_refuses_a_loaded_machine_or_warns_loudly(monkeypatch):
     st = b.check_load(allow=True)
     assert st["per_core"] == pytest.approx(1.6) and "above 1.5 per core" in st["warning"]
     md = b.markdown({"machine": {"cpu": "x", "cores": cores, "python": "3"}, "time": "t", "load_start": st,
-                     "load_end": b.load_state(), "models": [], "profiles": {}})
+                     "load_end": b.load_average(), "models": [], "profiles": {}})
     assert md.startswith("> **WARNING: NOT A QUIET MACHINE.**")
     monkeypatch.setattr(os, "getloadavg", lambda: (1.4 * cores, 1.0, 1.0))
     assert "warning" not in b.check_load()

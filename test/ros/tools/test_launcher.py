@@ -187,9 +187,9 @@ def _resolved(cmd: list[str], node: str, names: list[str]) -> dict:
 
 def test_every_option_reaches_its_node_over_the_shipped_yaml(tmp_path):
     """Against the shipped config/xen.yaml: ``--experts interaction,behavior`` gives a fusion that fuses int,beh
-    (over the YAML's ``fusion: experts: ffp,str,int,beh``), a plain ``-p`` reaches every node that has it (over
+    (over the YAML's ``fusion: columns: ffp,str,int,beh``), a plain ``-p`` reaches every node that has it (over
     the YAML's per-node keys), ``-p NODE:NAME:=V`` only that node, ``--use-sim-time`` and ``--managed`` every
-    node, ``--fusion-experts`` the fusion."""
+    node, ``--fusion-columns`` the fusion."""
     from xen_ros.tools.launcher import graph_commands
 
     cal = tmp_path / "cal.json"
@@ -197,17 +197,17 @@ def test_every_option_reaches_its_node_over_the_shipped_yaml(tmp_path):
         "-p", f"calibration_file:={cal}", "-p", "max_boxes:=17", "-p", "behavior_expert:pair_timeout:=0.25",
         "-p", "use_sim_time:=true", "-p", "autostart:=false"]))
     assert list(cmds) == ["interaction_expert", "behavior_expert", "fusion"]
-    f = _resolved(cmds["fusion"], "fusion", ["experts", "calibration_file", "use_sim_time", "autostart"])
-    assert f == {"experts": "int,beh", "calibration_file": str(cal), "use_sim_time": True, "autostart": False}
+    f = _resolved(cmds["fusion"], "fusion", ["columns", "calibration_file", "use_sim_time", "autostart"])
+    assert f == {"columns": "int,beh", "calibration_file": str(cal), "use_sim_time": True, "autostart": False}
     i = _resolved(cmds["interaction_expert"], "interaction_expert", ["max_boxes", "pair_timeout", "use_sim_time"])
     b = _resolved(cmds["behavior_expert"], "behavior_expert", ["max_boxes", "pair_timeout"])
     assert i["max_boxes"] == 17 and b["max_boxes"] == 17 and i["use_sim_time"] is True
     assert b["pair_timeout"] == 0.25 and "pair_timeout" not in i
-    cmds = dict(graph_commands(SHIPPED, ["scene", "interaction"], [], fusion_experts="ffp,int"))
-    assert _resolved(cmds["fusion"], "fusion", ["experts"]) == {"experts": "ffp,int"}
-    cmds = dict(graph_commands(SHIPPED, ["interaction"], ["-p", "experts:=int"], tracker=True))
+    cmds = dict(graph_commands(SHIPPED, ["scene", "interaction"], [], fusion_columns="ffp,int"))
+    assert _resolved(cmds["fusion"], "fusion", ["columns"]) == {"columns": "ffp,int"}
+    cmds = dict(graph_commands(SHIPPED, ["interaction"], ["-p", "columns:=int"], tracker=True))
     assert list(cmds) == ["tracker", "interaction_expert", "fusion"]
-    assert _resolved(cmds["fusion"], "fusion", ["experts"]) == {"experts": "int"}
+    assert _resolved(cmds["fusion"], "fusion", ["columns"]) == {"columns": "int"}
 
 
 @pytest.mark.parametrize("experts,ros_args,fusion,words", [
@@ -216,8 +216,8 @@ def test_every_option_reaches_its_node_over_the_shipped_yaml(tmp_path):
     (["interaction"], ["-p"], None, "expected -p NAME:=VALUE"),
     (["interaction"], ["-p", "scene_expert:threads:=2"], None, "node 'scene_expert' is not started"),
     (["interaction"], [], "ffp,int", "the scene expert is not started"),
-    (["interaction", "behavior"], ["-p", "experts:=SIB"], None, "the scene expert is not started"),
-    (["interaction"], ["-p", "experts:=int"], "int", "give the fused experts once"),
+    (["interaction", "behavior"], ["-p", "columns:=SIB"], None, "the scene expert is not started"),
+    (["interaction"], ["-p", "columns:=int"], "int", "give the fused columns once"),
     (["interaction"], [], "int,xyz", "xyz"),
 ])
 def test_options_that_cannot_reach_a_node_are_refused_with_one_line(experts, ros_args, fusion, words):

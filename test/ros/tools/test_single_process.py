@@ -212,7 +212,7 @@ def test_sigterm_and_sigint_stop_the_single_process_graph_cleanly(tmp_path, sig)
     log = tmp_path / "run.log"
     with open(log, "w") as lf:
         run = subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "run", "--params", str(params),
-                                "--fusion-experts", "ffp,str,int,beh",  # every expert fused
+                                "--fusion-columns", "ffp,str,int,beh",  # every expert fused
                                 "--single-process", "--executor-threads", "2"], env=env, stdout=lf,
                                stderr=subprocess.STDOUT)
     os.environ["ROS_DOMAIN_ID"] = env["ROS_DOMAIN_ID"]

@@ -56,9 +56,9 @@ from xen_ros.tools.benchmark.offline import (fix_malloc_thresholds, offline_thro
                                              scene_vs_eager_fresh, timed_updates)
 from xen_ros.tools.benchmark.report import markdown, pct, plot_latency
 from xen_ros.tools.benchmark.suite import run_bench
-from xen_ros.tools.benchmark.system import LOAD_LIMIT_PER_CORE, busy_threads, check_load, load_state, machine
+from xen_ros.tools.benchmark.system import LOAD_LIMIT_PER_CORE, busy_threads, check_load, load_average, machine
 
 __all__ = ["FRAME_SIZE", "LOAD_LIMIT_PER_CORE", "busy_threads", "check_load", "demo_frames", "fix_malloc_thresholds",
-           "graph_run", "load_state", "machine", "markdown", "offline_throughput", "paper_scene_checkpoint",
+           "graph_run", "load_average", "machine", "markdown", "offline_throughput", "paper_scene_checkpoint",
            "params_for", "pct", "plot_latency", "run_bench", "scene_vs_eager", "scene_vs_eager_fresh",
            "timed_updates"]

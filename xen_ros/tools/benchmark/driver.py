@@ -28,7 +28,7 @@ def graph_command(params: Path, single: bool = False, run_profile: str | None = 
     """The ``xen run`` command line of a row (the options of :func:`graph_run`)."""
     # every expert fused, the scene expert too (the shipped alarm leaves it out): each must keep up
     return [sys.executable, "-m", "xen_ros.cli", "run", "--params", str(params),
-            "--fusion-experts", ",".join(ALL_COLUMNS),
+            "--fusion-columns", ",".join(ALL_COLUMNS),
             *(["--single-process"] if single else ["--no-restart"]),
             *(["--executor-threads", str(executor_threads)] if single and executor_threads else []),
             *(["--profile", run_profile] if run_profile else []), *(["--tracker"] if tracker else [])]

@@ -13,7 +13,7 @@ from xen_ros.tools.benchmark.driver import graph_run
 from xen_ros.tools.benchmark.inputs import demo_frames, paper_scene_checkpoint, params_for
 from xen_ros.tools.benchmark.offline import offline_throughput
 from xen_ros.tools.benchmark.report import markdown, plot_latency
-from xen_ros.tools.benchmark.system import check_load, load_state, machine
+from xen_ros.tools.benchmark.system import check_load, load_average, machine
 
 
 def run_bench(profiles=("edge", "paper"), rates=(10.0, 30.0), duration: float = 20.0,
@@ -60,7 +60,7 @@ def run_bench(profiles=("edge", "paper"), rates=(10.0, 30.0), duration: float = 
                         entry["graph"].append(graph_run(params, r, duration, frames, boxes, env, single=single,
                                                         run_profile=rp, tracker=tracker))
         report["profiles"][prof] = entry
-    report["load_end"] = load_state()
+    report["load_end"] = load_average()
     out_dir.mkdir(parents=True, exist_ok=True)
     stamp = time.strftime("%Y%m%d-%H%M%S")
     (out_dir / f"{stamp}.json").write_text(json.dumps(report, indent=2) + "\n")

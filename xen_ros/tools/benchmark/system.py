@@ -14,7 +14,7 @@ TICKS = os.sysconf("SC_CLK_TCK")
 LOAD_LIMIT_PER_CORE = 1.5
 
 
-def load_state() -> dict[str, Any]:
+def load_average() -> dict[str, Any]:
     """The load averages now, per core too."""
     one, five, fifteen = os.getloadavg()
     cores = os.cpu_count() or 1
@@ -24,7 +24,7 @@ def load_state() -> dict[str, Any]:
 def check_load(allow: bool = False, limit: float = LOAD_LIMIT_PER_CORE) -> dict[str, Any]:
     """The load before a bench: an error above ``limit`` per core, or with ``allow`` a warning (returned in
     ``warning``, written at the top of the results)."""
-    st = load_state()
+    st = load_average()
     st["limit_per_core"] = limit
     if st["per_core"] > limit:
         text = (f"load average {st['loadavg'][0]:.2f} on {st['cores']} cores ({st['per_core']:.2f} per core) is "
