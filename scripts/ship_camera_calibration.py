@@ -84,8 +84,9 @@ def main(argv: list[str] | None = None) -> int:
                        calibration_frames=int(sum(np.isfinite(s.columns[spec.columns[0]]).sum()
                                                   for s in scores.values())),
                        calibration_fraction_above=fraction_above(scores, new),
-                       calibration_recipe=f"camera benchmark normal clips, front-end tracks; cut-off {fitted.cutoff_hz:g} "
-                                          f"Hz chosen by the crashes detected; python {Path(__file__).name}")
+                       calibration_recipe=f"camera benchmark normal clips, front-end tracks; cut-off "
+                                          f"{fitted.cutoff_hz:g} Hz chosen by the crashes detected; python "
+                                          f"{Path(__file__).name}")
         ck.save(path)
         cal = new if cal is None else cal.merged(new)
         print(f"{path.name}: {', '.join(f'{c} mean {new[c].mean:.4g} std {new[c].std:.4g}' for c in spec.columns)}")

@@ -23,7 +23,7 @@ def test_budget_threshold_hand_computed():
     assert budget_threshold([np.array([np.nan, 1.0])], 0.01, 10) == 1.0
 
 
-def _synthetic(rng, n_cam_normal=4, clips_per_cam=3, n_crash=4, signal=3.0, frames=50):
+def _synthetic(rng, n_cam_normal=4, clips_per_cam=3, n_crash=4, rise=3.0, frames=50):
     """Clips of several cameras; column 'a' rises at the end of crash clips, 'b' is noise; each normal camera
     has its own offset on 'a' and 'b' (what a camera does to a score)."""
     raw, labels, cams, fps = {}, {}, {}, {}
@@ -39,7 +39,7 @@ def _synthetic(rng, n_cam_normal=4, clips_per_cam=3, n_crash=4, signal=3.0, fram
     for k in range(n_crash):
         c = f"crash{k}"
         a = 1 + 0.2 * rng.standard_normal(frames)
-        a[-5:] += signal
+        a[-5:] += rise
         raw[c] = ClipScores(f.copy(), {"a": a, "b": 1 + 0.2 * rng.standard_normal(frames)})
         lab = np.zeros(frames, np.int64)
         lab[-5:] = 1
@@ -100,7 +100,7 @@ def test_every_clip_is_scored_once_by_the_fold_of_its_camera(rng, monkeypatch):
 
 def test_bootstrap_point_and_interval_of_the_clip_auc_match_sklearn(rng, monkeypatch):
     _support(monkeypatch)
-    raw, labels, cams, fps = _synthetic(rng, signal=0.5)
+    raw, labels, cams, fps = _synthetic(rng, rise=0.5)
     margins, _ = run_folds(raw, labels, cams, fps, CVConfig(cutoffs_hz=(1.0,)), ROWS)
     per = {n: summarise(m, labels, fps) for n, m in margins.items()}
     boot = bootstrap(per, n_boot=300, seed=1, compare_to=["b"])

@@ -163,7 +163,8 @@ def test_a_file_with_the_older_key_names_loads_to_the_same_calibration(rng):
     for block in ("lowpass", "novelty"):
         old[block] = {("experts" if k == "columns" else k): v for k, v in new[block].items()}
     assert "columns" not in json.dumps(old)
-    assert Calibration.from_dict(old) == Calibration.from_dict(new) == Calibration.from_dict(json.loads(json.dumps(new)))
+    assert Calibration.from_dict(old) == Calibration.from_dict(new)
+    assert Calibration.from_dict(new) == Calibration.from_dict(json.loads(json.dumps(old)))
     assert Calibration.from_dict(old).to_dict() == new
 
 

@@ -30,7 +30,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def add_crossval_arguments(p: argparse.ArgumentParser) -> None:
-    """``--budget``, ``--cutoffs-hz``, ``--novelty``, ``--headline``, ``--boot`` (``xen crossval``, ``xen evaluate``)."""
+    """``--budget``, ``--cutoffs-hz``, ``--novelty``, ``--headline``, ``--boot`` (``xen crossval``,
+    ``xen evaluate``)."""
     from xen_core.config import BUDGET_PER_HOUR, CUTOFFS_HZ
 
     p.add_argument("--budget", type=float, default=BUDGET_PER_HOUR,

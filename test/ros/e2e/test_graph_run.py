@@ -2,7 +2,7 @@
 
 * ``test_box_experts_only_lockstep_dad_no_image_size_equals_offline``: ``xen run --experts
   interaction,behavior`` (shipped parameters: no ``image_width``/``image_height``) on a DAD-layout clip's bag,
-  replayed in lockstep, fuses int,beh on every frame and equals ``score_clip`` + ``xen fuse --experts int,beh``
+  replayed in lockstep, fuses int,beh on every frame and equals ``score_clip`` + ``xen fuse --columns int,beh``
   frame by frame; then ``kill -HUP`` of ``xen run`` leaves no node after 5 s.
 * ``test_sigkill_of_xen_run_leaves_no_node``: the same for SIGKILL (the parent-death signal), and a second
   ``xen run`` on the same domain warns that a graph is already running.

@@ -357,7 +357,7 @@ def test_e2e_real_experts_match_offline(tmp_path):
     write_scores_csv(tmp_path / "offline_scores.csv", {"clip": ClipScores(frames_idx, cols)})
     _xen("calibration", "show", ck["scene"], ck["interaction"], ck["behavior"], "-o", tmp_path / "cal.json",
          env=env)
-    _xen("fuse", tmp_path / "offline_scores.csv", "--calibration", tmp_path / "cal.json", "--experts", "SIB",
+    _xen("fuse", tmp_path / "offline_scores.csv", "--calibration", tmp_path / "cal.json", "--columns", "SIB",
          "-o", tmp_path / "offline_fused.csv", env=env)
     off = read_fused_csv(tmp_path / "offline_fused.csv")
     # online

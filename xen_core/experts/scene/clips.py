@@ -1,4 +1,4 @@
-"""One clip's scene inputs at the model rate: computed once (:func:`extract_clip`), cached on disk (:func:`cached_clip`).
+"""One clip's scene inputs at the model rate: computed once (:func:`extract_clip`), cached (:func:`cached_clip`).
 
 The inputs are what :class:`~xen_core.experts.scene.scorer.SceneFeatures` computes online: the scene image,
 the DIS flow resized with scaling and the disparity. Training reads every clip through here, and so do
