@@ -281,6 +281,33 @@ def test_describe_rows():
     assert rows["box+flow+image"]["flops"] == pytest.approx(10.74e6, rel=0.01)
 
 
+def test_macs_by_part_is_the_hand_count():
+    """The MAC counter's count of each part equals the hand count (Linear and GRU products, the image head's
+    convolutions at the trunk's stride)."""
+    from xen_core.experts.behavior.backbone import OUT_CHANNELS, STRIDE
+    from xen_core.experts.behavior.model import macs_by_part
+
+    def mlp(sizes):
+        return sum(a * b for a, b in zip(sizes[:-1], sizes[1:]))
+
+    def gru(i, h):
+        return 3 * (i * h + h * h)
+
+    for c in (BehaviorConfig(inputs=("box", "flow", "image")), BehaviorConfig(box_input="velocity", hidden=64)):
+        h, w = (s // STRIDE for s in c.image_size)
+        gh, gw = c.image_grid
+        want = {"box_encoder": mlp([4 if c.box_input == "absolute" else 8, *c.box_fc]) + gru(c.box_fc[-1], c.hidden),
+                "fusion": mlp([c.hidden + (c.image_fc if "image" in c.inputs else 0), *c.fusion_fc]),
+                "decoder": c.delta * (gru(4, c.fusion_fc[-1]) + mlp([c.fusion_fc[-1], *c.psi_fc]))}
+        if "flow" in c.inputs:
+            want["flow_encoder"] = mlp([c.flow_dim, *c.flow_fc]) + gru(c.flow_fc[-1], c.hidden)
+        if "image" in c.inputs:
+            want["image_head_per_frame"] = (h * w * OUT_CHANNELS * c.image_conv[0] * 9
+                                            + (h // 2) * (w // 2) * c.image_conv[0] * c.image_conv[1] * 9
+                                            + c.image_conv[1] * gh * gw * c.image_fc)
+        assert macs_by_part(c) == want
+
+
 def test_shipped_default_checkpoint_is_box_only():
     from xen_core.checkpoint import default_checkpoint_path
 

@@ -291,6 +291,17 @@ def test_describe_near_table7():
     gru = 3 * (64 * 128 + 128 * 128 + 2 * 128)
     assert row["params"] == 288 + 2112 + gru + 516 + 416 + 2112 + gru + 8256 + 520 + 8
     assert 0.15e6 < row["params"] < 0.25e6 and 0.4e6 < row["flops"] < 0.6e6
+    # the MAC counter's count is the hand count: per step, the encoder MLP + GRU and the decoder MLP + GRU + psi;
+    # phi_z once
+    c = InteractionConfig()
+
+    def mlp(sizes):
+        return sum(a * b for a, b in zip(sizes[:-1], sizes[1:]))
+
+    enc = mlp([8, *c.encoder_fc]) + 3 * (c.encoder_fc[-1] * c.hidden + c.hidden ** 2)
+    dec = (mlp([8 + c.z_dim, *c.decoder_fc]) + 3 * (c.decoder_fc[-1] * c.hidden + c.hidden ** 2)
+           + mlp([c.hidden, *c.psi_fc]))
+    assert row["flops"] == c.t_int * (enc + dec) + c.hidden * c.z_dim
 
 
 def test_cli_errors_and_score(tmp_path, capsys):
