@@ -269,7 +269,7 @@ def _owner_graph(tmp: Path, env: dict):
         from xen_ros.nodes.process import die_with_parent
         die_with_parent()
         signal.signal(signal.SIGINT, signal.SIG_IGN)
-        print("node up", flush=True)
+        sys.stdout.write("node up\n"); sys.stdout.flush()
         while True:
             time.sleep(0.05)
     """)
@@ -302,7 +302,8 @@ def test_no_node_outlives_the_launcher(tmp_path, sig):
     t = threading.Thread(target=lambda: lines.extend(iter(proc.stdout.readline, "")), daemon=True)
     t.start()
     try:
-        _poll(lambda: sum("node up" in ln for ln in lines) == 3, 60.0,
+        # three processes share one pipe: two lines can arrive joined, so count occurrences, not lines
+        _poll(lambda: sum(ln.count("node up") for ln in lines) == 3, 60.0,
               what=lambda: f"launcher alive: {proc.poll() is None}; its output: {lines[-40:]}")
         pids = [int(m) for ln in lines for m in re.findall(r"started \w+ \(pid (\d+)\)", ln)]
         assert len(pids) == 3
