@@ -269,7 +269,7 @@ def _owner_graph(tmp: Path, env: dict):
         from xen_ros.nodes.process import die_with_parent
         die_with_parent()
         signal.signal(signal.SIGINT, signal.SIG_IGN)
-        sys.stdout.write("node up\n"); sys.stdout.flush()
+        print("node up", flush=True)
         while True:
             time.sleep(0.05)
     """)
