@@ -7,8 +7,8 @@ machine; the table gives the median and p90 wall times and the ratio to the bare
 With ``--compare TREE`` (e.g. ``/work/main``) the same commands also run from another source
 tree in the same session, so that before/after is a ratio measured under the same load.
 Also lists which heavy modules building the parser imports (should be none). "bag record: ready"
-(spawn to the "recording" line) is timed for this tree only: an older recorder prints nothing
-until a publisher appears.
+(spawn to the "recording" line) is timed for this tree only: the recorder of another tree may print
+nothing until a publisher appears.
 
     python bench/bench_cli.py                         # this tree, 7 repeats
     python bench/bench_cli.py --compare /work/main --repeat 5
@@ -99,7 +99,7 @@ def main() -> int:
     tmp = Path(tempfile.mkdtemp(prefix="xen-bench-cli-"))
     times: dict[str, dict[str, list[float]]] = {t: {n: [] for n in COMMANDS} for t in trees}
     cpu: dict[str, dict[str, list[float]]] = {t: {n: [] for n in COMMANDS} for t in trees}
-    if not a.no_record:  # this tree only: an older recorder says nothing until a publisher appears
+    if not a.no_record:  # this tree only: another tree's recorder may say nothing until a publisher appears
         times["this"]["xen bag record: ready"] = []
     base: list[float] = []
     base_cpu: list[float] = []

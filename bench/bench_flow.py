@@ -6,7 +6,7 @@ the 256x256 scene grid with the values scaled, endnote 1) and scored by two accu
 
 * **EPE** against the slowest, most accurate setting (DIS ``medium`` at 384x672, the paper's working
   size), in pixels of the 256x256 scene grid;
-* **warp PSNR**: :math:`I_t` backward-warped by the flow (the FFP's base prediction since issue 18,
+* **warp PSNR**: :math:`I_t` backward-warped by the flow (the FFP's base prediction under D-residual,
   ``xen_core.experts.scene.model.backward_warp``) against :math:`I_{t+1}`, at 256x256 on [0, 1], next to
   the PSNR of copying :math:`I_t` (what a flow that helps the FFP has to beat).
 

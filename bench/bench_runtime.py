@@ -5,14 +5,15 @@ For each profile, thread count (1, 2) and installed backend of :mod:`xen_core.ru
 * the scene networks (OFP + FFP + STR as one :class:`SceneStep`, batch 1 at the scene size);
 * the whole ``SceneScorer.update`` on real frames (DIS flow, disparity, networks, losses);
 
-and the input stages of ``update()`` before and after the profiling cuts (flow prepared once per
-frame instead of twice; divergence by ``cv2.sepFilter2D`` instead of ``scipy.ndimage``).
+and the input stages of ``update()``, the shipped form (labelled "after") against a slower one (labelled
+"before"): flow prepared once per frame instead of twice; divergence by ``cv2.sepFilter2D`` instead of
+``scipy.ndimage``.
 
 Backends are timed round-robin (one call of each in turn), so that the load of this shared machine
 hits all of them alike: compare the ratios (speed-up vs eager torch, same run), not the absolute ms.
 glibc's malloc thresholds are fixed first (``xen_ros.tools.benchmark.fix_malloc_thresholds``; ``--default-malloc``
 keeps glibc's dynamic ones): otherwise eager torch pays a page fault per touched page of each fresh activation,
-depending on what the process freed before, which made it 15-25 % slower here (runs before 2026-12-18 03:40).
+depending on what the process freed before (measured: 15-25 % slower here; ``docs/runtime.md``).
 Writes ``bench/results/runtime-<time>.json`` and ``.md``.
 
     python bench/bench_runtime.py                        # edge profile, 60 frames, 1 and 2 threads
@@ -165,7 +166,8 @@ def _ckpt_like(nets: SceneNets, cfg: dict, int8: Path | None = None):
 
 
 def bench_inputs(name: str, cfg: dict, frames: list[np.ndarray], n: int, th: int) -> list[dict]:
-    """The non-network stages of update(), before (old) and after (new) the profiling cuts."""
+    """The non-network stages of update(): the slower forms ("old", labelled "before") and the shipped ones
+    ("new", labelled "after")."""
     fc = cfg.get("flow") or {}
     dis = DISFlow(fc.get("preset", "fast"), tuple(fc.get("size", (384, 672))))
     size = tuple(cfg.get("size", (256, 256)))

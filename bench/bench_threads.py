@@ -1,4 +1,4 @@
-"""Do two nodes' work run side by side in one Python process? Serial against two threads, no ROS (issue 18).
+"""Whether two nodes' work runs side by side in one Python process: serial against two threads, no ROS.
 
 The work of one frame of the single-process graph with the tracker node, split as two executor threads
 would split it: the scene expert's ``update`` on one thread, the track front-end (detect + ByteTrack) and the two

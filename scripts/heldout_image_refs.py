@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Held-out comparison of the image predictors with copying the last frame (evaluation only, issue 17/18).
+"""Held-out comparison of the image predictors with copying the last frame (evaluation only).
 
 For each held-out normal clip (never trained, validated or calibrated on) at 10 Hz:
 

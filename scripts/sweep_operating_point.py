@@ -40,7 +40,8 @@ from xen_core.scores.io import scores_from_meta  # noqa: E402
 
 def warmup(fused, labels, experts, fps, first_s=3.0) -> dict[str, float]:
     """Pooled over the normal clips: mean normalised score over the first ``first_s`` s minus the mean over the
-    rest, per expert (the ramp a zero-state filter or a warm-up bias gives; issue 17 asks for |Δ| <= 0.5σ)."""
+    rest, per expert (the ramp a zero-state filter or a warm-up bias gives; the target is |Δ| <= 0.5σ,
+    docs/evaluation.md)."""
     out = {}
     for e in experts:
         a, b = [], []

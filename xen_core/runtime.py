@@ -297,8 +297,8 @@ def compile_module(module: nn.Module, example_inputs: Sequence[np.ndarray], runt
         return TorchRuntime(module, threads)
     if threads is not None:
         _threads(threads)
-        # torch now only runs small pre/post-processing (losses on 256x256 maps: ~1 ms): one thread, so
-        # that no OpenMP pool spins next to the backend's (measured: docs/runtime.md)
+        # with a compiled backend torch only runs small pre/post-processing (losses on 256x256 maps: ~1 ms):
+        # one thread, so that no OpenMP pool spins next to the backend's (measured: docs/runtime.md)
         torch.set_num_threads(1)
     check = list(check) if check is not None else check_inputs(example_inputs)
     with torch.inference_mode():

@@ -39,7 +39,7 @@ Training may mix formats (no --format): each file is read in the format of its s
 
 
 def add_progress(p: argparse.ArgumentParser) -> None:
-    """``--no-progress`` (``args.no_progress``); ``--quiet`` is its hidden old spelling."""
+    """``--no-progress`` (``args.no_progress``); ``--quiet`` is its hidden alias."""
     p.add_argument("--no-progress", action="store_true", help="no progress bars")
     p.add_argument("--quiet", dest="no_progress", action="store_true", help=argparse.SUPPRESS)
 

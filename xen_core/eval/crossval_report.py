@@ -37,7 +37,7 @@ def camera_dependence(result: Mapping, sources: Mapping[str, str], labels: Mappi
 
 def crossval_markdown(result: Mapping, title: str = "camera-grouped cross-validation",
                       dependence: Mapping | None = None) -> str:
-    """The held-out tables of :func:`cross_validate` as Markdown."""
+    """The held-out tables of :func:`~xen_core.eval.crossval.cross_validate` as Markdown."""
     cfg, rows = result["config"], result["rows"]
     head = result["headline"]
     refs = [n for n, r in rows.items() if r["kind"] == "reference"]

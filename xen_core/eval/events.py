@@ -16,10 +16,10 @@ The alarm of a row is ``score > τ`` (the fusion's default ``alarm_mode: thresho
 calibrated threshold. :func:`detection_curve` sweeps τ: detection rate against false alarms per hour,
 what a planner team tunes.
 
-References (:func:`reference_scores`), as columns beside the methods:
+References (:data:`REFERENCES`), as columns beside the methods:
 
-* ``time``: the time since the clip start in seconds, the ramp that wins frame AUC on clips that end in
-  their anomaly;
+* ``time``: the time since the clip start in seconds (:func:`time_since_start`), the ramp that wins frame
+  AUC on clips that end in their anomaly;
 * ``cv_box``: the constant-velocity box reference, :class:`ConstantVelocityScorer`: each track's box
   predicted from its last two boxes, the error in units of the box height, the maximum over tracks.
 

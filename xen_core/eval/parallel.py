@@ -105,7 +105,8 @@ class ScoringRun:
 
 
 def merged_calibration(scorers: Mapping[str, Any]):
-    """The calibrations of ``scorers`` merged (:meth:`Calibration.merged`), in their order."""
+    """The calibrations of ``scorers`` merged (:meth:`~xen_core.scores.calibration.Calibration.merged`), in
+    their order."""
     from xen_core.scores.calibration import Calibration
 
     cal = Calibration()

@@ -140,9 +140,9 @@ class ExpertSpec:
         return cls.from_checkpoint(checkpoint or None, **{k: v for k, v in options.items() if k in accepted})
 
 
-#: Every entry scores every model-rate frame (``period=1``): measured on the quiet 2-core target, the scene
-#: expert's ``update`` p50 is ~100 ms (issue 18), so a live 10 Hz graph there needs ``period=2`` for it until
-#: its own speed-up lands; changing a period changes ``xen evaluate``'s numbers too (same schedule offline).
+#: Every entry scores every model-rate frame (``period=1``, the paper's schedule): measured on the quiet 2-core
+#: target, the shipped scene expert's ``update`` p50 is ~40 ms (``docs/runtime.md``), within a 10 Hz frame; a
+#: period above 1 changes ``xen evaluate``'s numbers too (same schedule offline; ``docs/ros.md``).
 #: KDE supports: ffp and AnoPred are -PSNR (real); str, Conv-AE's MSE, FOL's STD and the FOL-Ensemble map mean are
 #: positive; int / beh are normalised as their novelty, a difference (real); the looming rate is nonnegative.
 REGISTRY: dict[str, ExpertSpec] = {

@@ -6,7 +6,7 @@
 :class:`~xen_core.scores.io.ClipScores`. ``xen score``, ``xen evaluate``, ``xen calibrate`` and the
 trainers' calibration all go through these two functions, which is why online equals offline.
 
-**Schedule** (multi-rate ensemble, issue 18). An expert of registry ``period`` k scores the frames 0, k, 2k, ...
+**Schedule** (multi-rate ensemble). An expert of registry ``period`` k scores the frames 0, k, 2k, ...
 after a reset (:class:`ScoreSchedule`) and only advances its state on the others (:func:`scheduled_update`);
 the expert node runs the same two, so a slow expert's live scores equal these frame by frame.
 """

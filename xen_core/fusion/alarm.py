@@ -30,7 +30,7 @@ class AlarmGate:
                  k: int = 3, n: int = 5) -> None:
         if mode not in ALARM_MODES:
             raise XenError(f"alarm mode must be one of {','.join(ALARM_MODES)}, got {mode!r}")
-        # checked in every mode, so that any mode can be switched to later (issue 20)
+        # checked in every mode, so that any mode can be switched to later
         if not 1 <= k <= n:
             raise XenError(f"k-of-n alarm needs 1 <= k <= n, got k={k} n={n}")
         if on_margin < -off_margin:

@@ -1,4 +1,4 @@
-"""Freshness of the expert scores on the model-rate grid (multi-rate ensemble, issue 18).
+"""Freshness of the expert scores on the model-rate grid (multi-rate ensemble).
 
 An expert of registry ``period`` k (:class:`xen_core.experts.ExpertSpec`) scores one model-rate frame in k; its
 score of cell ``c`` stays **fresh** for the cells ``c, c+1, ..., c+k-1`` (k frames, ``k / model_rate_hz``

@@ -36,7 +36,7 @@ Start modes (Sec. 6.1):
 An expert that is not ready yet (no score since the clip start) is **not observed**: its row of :math:`H`
 is dropped, and its state keeps the prior of a normalised score on normal data, 0. (Deviation from the
 paper, which "assigns a score assuming that the frame is normal": an observed 0, or for a raw score at
-its point mass, a strongly negative one, which biased the start of every clip low, issue 17.) A score
+its point mass, a strongly negative one, which biases the start of every clip low; docs/fusion.md.) A score
 missing later in the stream (a dropped message, no object to score) is skipped the same way. During the
 ``all`` initialisation phase a missing component keeps its previous state value (0 before its first score).
 
@@ -268,8 +268,9 @@ def fit_fused_threshold(fusion: XenFusion, clips: Mapping[str, "ClipScores"], al
     Sec. 5.2 sets :math:`\tau = \frac1n\sum_{exp}\bar\tau^{exp}`: every expert at its own α-quantile at once.
     The fused score averages n roughly independent, Kalman-smoothed states, so on normal driving its spread
     is far below 1σ and that τ sits several of its own standard deviations out: it almost never fires, on
-    crashes too (issue 17). Fitting τ on the fused score of the normal calibration clips (raw expert scores
-    of every expert on the same clips) puts the same fraction ``1 - alpha`` of normal frames above it.
+    crashes too (measured: docs/evaluation.md). Fitting τ on the fused score of the normal calibration clips
+    (raw expert scores of every expert on the same clips) puts the same fraction ``1 - alpha`` of normal
+    frames above it.
 
     Args:
         fusion: The pipeline whose output is thresholded (calibration, experts, start mode).

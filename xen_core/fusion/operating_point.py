@@ -2,7 +2,7 @@
 
 Sec. 5.2's ensemble threshold, :math:`\\tau = \\frac1n\\sum\\bar\\tau^{exp}`, asks every expert to be at its own
 α-quantile at once; the fused score averages n roughly independent states, so that τ is several of its own
-standard deviations out and the alarm almost never fires (issue 17). The operating point instead holds, per
+standard deviations out and the alarm almost never fires (docs/evaluation.md). The operating point instead holds, per
 ensemble (``"ffp,str,int,beh"``), the upper ``alpha``-quantile of the fused score on normal calibration clips
 (:func:`xen_core.fusion.kalman.fit_fused_threshold`), with the start mode it was fitted for and the
 normalisation (each expert's calibrated mean and std) it was fitted under. A deviation from the paper, named in

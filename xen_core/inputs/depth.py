@@ -90,9 +90,9 @@ def flow_divergence(flow: np.ndarray, sigma: float = 4.0) -> np.ndarray:
     """Divergence :math:`\\partial_x u + \\partial_y v` of a (H, W, 2) flow, smoothed at ``sigma`` pixels.
 
     Derivative-of-Gaussian filters (separable: derivative along one axis,
-    smoothing along the other), nearest-edge extension, in float32 (issue 18: 5x quicker than the
-    float64 filtering before; they differ by float32 rounding, < 1e-6 absolute on divergences up to ~4 of
-    real DIS flows). OpenCV's ``sepFilter2D`` (a correlation; ``BORDER_REPLICATE`` is scipy's
+    smoothing along the other), nearest-edge extension, in float32 (measured: 5x quicker than the
+    float64 filtering; they differ by float32 rounding, < 1e-6 absolute on divergences up to ~4 of
+    real DIS flows; ``docs/runtime.md``). OpenCV's ``sepFilter2D`` (a correlation; ``BORDER_REPLICATE`` is scipy's
     ``mode="nearest"``) computes what :func:`flow_divergence_scipy` does.
     """
     g, dg = (k.astype(np.float32) for k in _gaussian_kernels(float(sigma)))

@@ -6,7 +6,7 @@ kernel density estimate :math:`\hat p` (bandwidth by Scott's rule, as
 integration on a fine grid,
 
 * the mean :math:`\mu = \int s\,\hat p(s)\,ds` and the standard deviation
-  :math:`\sigma`, used to normalise a score, eq. (score-normalization):
+  :math:`\sigma`, which normalise a score, eq. (score-normalization):
   :math:`\bar s = (s - \mu) / \sigma`;
 * the threshold :math:`\tau = U(\alpha)`, the upper :math:`\alpha`-quantile,
   i.e. the score with :math:`\int_{-\infty}^{\tau} \hat p = \alpha`
@@ -63,8 +63,8 @@ for short-tailed or small samples the KDE quantile lies above (almost) every nor
 :math:`1-\alpha` of the calibration frames above :math:`\tau`, which is what the threshold is for.
 Mean and standard deviation always come from the KDE mixture (eq. score-normalization).
 
-Calibrations written before the mixture (with a ``floor``) still load; their
-``floor`` is kept for information only.
+A calibration fitted without the mixture carries a ``floor`` (the value its scores were clipped
+at); it loads, and its ``floor`` is kept for information only.
 """
 from __future__ import annotations
 
@@ -106,7 +106,7 @@ class ExpertCalibration:
         bandwidth: Kernel standard deviation (in log units for ``positive``).
         p_zero: :math:`p_0`, the fraction of scores <= 0 (point mass at 0; not for ``real``).
         threshold_method: ``empirical`` or ``kde`` (see the module docstring).
-        floor: Legacy (calibrations before the mixture clipped scores at this value); unused.
+        floor: The clipping value of a calibration fitted without the mixture; kept for information, unused.
     """
 
     mean: float

@@ -9,7 +9,7 @@ to every frame it does to the frames before too, so the difference to the recent
     d_t = x_t - \operatorname{median}\{x_k : t - W \le k \le t - g,\ x_k \text{ scored}\},
 
 over a window of :math:`W` steps that ends :math:`g` steps before now (the gap keeps the onset of an event
-out of its own reference), once at least :math:`m` scored values are in it (None before: not ready). A step
+out of its own reference), once at least :math:`m` scored values are in it (None until then: not ready). A step
 is one model-rate frame, scored or not. A value whose novelty is above ``freeze_above`` is not added to the
 history, and the window stops moving while it is, so that an anomaly does not become the reference of its own continuation: the normaliser freezes it
 while the expert's own signal is above its threshold (:class:`xen_core.scores.normalizer.ScoreNormalizer`).

@@ -2,7 +2,8 @@
 
 * :mod:`~xen_ros.messages.images`, :mod:`~xen_ros.messages.boxes`, :mod:`~xen_ros.messages.diagnostics`
   (scores, fusion state, ``/diagnostics``), :mod:`~xen_ros.messages.calibration`;
-* :mod:`~xen_ros.messages.common` (:class:`ConversionError`, stamps) and :mod:`~xen_ros.messages.qos`.
+* :mod:`~xen_ros.messages.common` (:class:`~xen_ros.messages.common.ConversionError`, stamps) and
+  :mod:`~xen_ros.messages.qos`.
 
 Import what you use from its module (this package re-exports nothing).
 
@@ -11,9 +12,9 @@ it can be imported):
 
 * **Camera**: ``sensor_msgs/Image`` (``rgb8``, ``bgr8``, ``mono8``) or
   ``sensor_msgs/CompressedImage`` (JPEG/PNG) -> RGB ``uint8`` HxWx3
-  (:func:`image_to_rgb`, :func:`compressed_to_rgb`).
+  (:func:`~xen_ros.messages.images.image_to_rgb`, :func:`~xen_ros.messages.images.compressed_to_rgb`).
 * **Tracked boxes**: the *box cloud*, a ``sensor_msgs/PointCloud2`` with one
-  point per tracked object and the fields (:data:`BOX_FIELDS`, little endian,
+  point per tracked object and the fields (:data:`~xen_ros.messages.boxes.BOX_FIELDS`, little endian,
   ``height = 1``, ``width = N``, ``point_step = 28``)::
 
       offset  name      type     meaning
@@ -30,7 +31,7 @@ it can be imported):
   a frame). Readers accept any layout that has ``track_id x y w h`` (any
   numeric datatype, either endianness, extra fields ignored).
   ``vision_msgs/Detection2DArray`` converts to the same boxes
-  (:func:`detections_to_boxes`: ``Detection2D.id`` = track ID,
+  (:func:`~xen_ros.messages.boxes.detections_to_boxes`: ``Detection2D.id`` = track ID,
   ``bbox.center.position`` / ``size_x`` / ``size_y``, ``results[0].hypothesis``).
 * **Per-expert scores**: ``diagnostic_msgs/DiagnosticArray`` stamped with the
   source image stamp (and its ``frame_id``), one status per score named
@@ -41,9 +42,9 @@ it can be imported):
   ``repr`` so that they round-trip exactly; an invalid score (expert not
   ready, bad input, not scheduled) has ``valid = false``, ``raw = nan`` and
   ``nothing_to_score`` (``true`` when the expert looked and found nothing to
-  score: no pair, no track long enough; :func:`nothing_to_score`).
+  score: no pair, no track long enough; :func:`~xen_ros.messages.diagnostics.nothing_to_score`).
   Every status also carries ``period``, the expert's model-rate frames per
-  scored frame (:func:`score_period`).
+  scored frame (:func:`~xen_ros.messages.diagnostics.score_period`).
 * **Fusion state** (``xen/fusion/state``): a ``DiagnosticArray`` with one
   status ``xen/fusion`` (level WARN while the alarm is on) whose values are,
   in this order: ``score``, ``threshold``, ``alarm`` (``true``/``false``, the
@@ -58,7 +59,7 @@ it can be imported):
   ``fused`` (``false`` for a watchdog heartbeat: no frame was fused, the
   stamp is the node clock, score and states are ``nan``) and ``stale``
   (comma-separated stale score sources), ``fresh`` (comma-separated columns
-  whose last score is fresh: scored within its expert's period, issue 18),
+  whose last score is fresh: scored within its expert's period),
   ``nothing_to_score`` (comma-separated columns whose expert found nothing
   to score: not a fault, ``health`` stays ``ok``)
   and one ``fresh_for_<expert>`` per column (seconds a score of it stays
@@ -66,8 +67,9 @@ it can be imported):
   while the alarm is on, else OK.
 * **Calibration** (``xen/<expert>/calibration``, latched): ``std_msgs/String``
   holding ``json.dumps(Calibration.to_dict())`` restricted to that expert's
-  score columns (:func:`calibration_to_msg`, :func:`msg_to_calibration`).
+  score columns (:func:`~xen_ros.messages.calibration.calibration_to_msg`,
+  :func:`~xen_ros.messages.calibration.msg_to_calibration`).
 
-Conversion errors raise :class:`ConversionError`, whose ``reason`` is the
+Conversion errors raise :class:`~xen_ros.messages.common.ConversionError`, whose ``reason`` is the
 short key under which the nodes count bad messages in ``/diagnostics``.
 """

@@ -164,9 +164,9 @@ def read_camera(bag: str | Path, frames_dir: str | Path, tracks_csv: str | Path 
                 progress: bool = True) -> dict[str, Any]:
     """Write a camera bag's images as numbered PNG files (and its box clouds as a ``tracks.csv``).
 
-    The inverse of :func:`from_video` for ``xen calibrate --bag``: frame numbers come from the stamps and the
-    bag's ``custom_data`` (``frame = first_frame + round((stamp - start) * fps)``, 10 Hz / 1 / 0 s when absent);
-    the tracks file is ``frame,track_id,label,x1,y1,x2,y2,score`` in pixels.
+    The inverse of :func:`~xen_ros.tools.bag_write.from_video` for ``xen calibrate --bag``: frame numbers come
+    from the stamps and the bag's ``custom_data`` (``frame = first_frame + round((stamp - start) * fps)``,
+    10 Hz / 1 / 0 s when absent); the tracks file is ``frame,track_id,label,x1,y1,x2,y2,score`` in pixels.
 
     Returns:
         ``{"clip", "fps", "frames", "boxes", "image_topic", "boxes_topic"}`` (``boxes_topic`` None: no boxes).

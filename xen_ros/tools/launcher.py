@@ -5,7 +5,7 @@
   ``python -m xen_ros.nodes.fusion_node ...``, each in
   its own session, so a terminal Ctrl-C reaches only the launcher, which forwards SIGINT to every
   node, waits ``shutdown_timeout`` seconds, then escalates to SIGTERM and SIGKILL.
-* Restart policy (issue 11: a bad config crash-looped forever, once a second):
+* Restart policy (a bad config must not crash-loop forever, once a second):
 
   - exit status 2 is a **configuration error** (a node's ``XenError``: bad checkpoint, bad
     parameter): it is reported once, with the node's last error line, and **never restarted**
@@ -22,7 +22,7 @@
   configuration error, else 1.
 * Each node's stderr passes through the launcher (line by line, unchanged), which keeps the last
   non-empty line for its reports.
-* Every option reaches the node it names (issue 20): a plain ``--ros-args -p NAME:=V`` is rewritten into
+* Every option reaches the node it names: a plain ``--ros-args -p NAME:=V`` is rewritten into
   ``-p NODE:NAME:=V`` for every node of the graph, so that it beats the per-node keys of the params file
   (rcl applies a node's own section after ``/**``, whatever the order on the command line); the fusion's
   ``experts`` (from ``--experts`` or ``--fusion-experts``) is passed the same way. A ``-p`` that names no

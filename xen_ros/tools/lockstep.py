@@ -130,7 +130,7 @@ class LockstepGate:
         return [s.name for s in experts if s.name not in seen]
 
     def reset(self) -> None:
-        """A new pass of a looped bag: a new grid, and earlier fused stamps no longer count."""
+        """A new pass of a looped bag: a new grid, and the fused stamps of earlier passes stop counting."""
         self.grid.reset()
         self.last_fused = None
         self.pending = None

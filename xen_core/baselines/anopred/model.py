@@ -20,12 +20,12 @@ that the CPU budget here does not allow). Score: :math:`-\mathrm{PSNR} = 10 \log
 :math:`\hat I_t` against :math:`I_t` on [0, 1] images, as ``s^ffp``; the per-pixel squared error map
 (mean over the colour channels) is what FOL-Ensemble averages with FOL's object map.
 
-**D-residual** (``residual=True``, the shipped ``edge`` and ``paper`` profiles since issue 18): the u-net
+**D-residual** (``residual=True`` in the shipped ``edge`` and ``paper`` profiles; ``docs/baselines.md``): the u-net
 predicts a correction of the last past frame, :math:`\hat I_t = \mathrm{clip}_{[-1,1]}(I_{t-1} + g(I_{t-4:t-1}))`,
 with the last convolution zero-initialised, so an untrained network *is* the copy of the last frame (the
 trivial reference) and training can only move away from it where that helps. Liu et al.'s generator
 outputs :math:`\tanh(g)`; trained on minutes of CPU time it never reached the copy's PSNR. A config
-without the key (a checkpoint from before) keeps the original ``tanh`` output.
+without the key keeps the original ``tanh`` output.
 """
 from __future__ import annotations
 

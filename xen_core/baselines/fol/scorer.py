@@ -19,7 +19,7 @@ class FOLScorer(BaselineScorer):
 
     With a box+flow model the flow is computed with :class:`~xen_core.inputs.flow.DISFlow` (the
     default provider, as in training) from the previous frame when ``flow`` is None, so
-    ``update(rgb, boxes)`` is enough. Ready from the 3rd frame (two predictions of an object).
+    ``update(frame)`` (its image and boxes) is enough. Ready from the 3rd frame (two predictions of an object).
 
     Attributes:
         behavior: The wrapped :class:`~xen_core.experts.behavior.scorer.BehaviorScorer`.

@@ -69,9 +69,9 @@ class BehaviorConfig(ModelConfig):
     velocity_prior: bool = False  # deviation: decode a residual over constant velocity (see BehaviorModel.decode)
     box_input: str = "absolute"  # "absolute" (paper: X_t) | "velocity" (deviation: X_t and its last step, box_features)
     # An object counts in s^beh once it has this many predictions for the step (paper's footnote: 2). With
-    # delta (deviation, issue 17) only objects tracked for the whole horizon count: with fewer, only the
+    # delta (deviation, docs/behavior.md) only objects tracked for the whole horizon count: with fewer, only the
     # near-horizon predictions exist, they agree more, and every new track (all of them at a clip start)
-    # scored low, a warm-up ramp of about delta steps.
+    # would score low, a warm-up ramp of about delta steps.
     min_predictions: int = 2
     model_rate_hz: float = MODEL_RATE_HZ
 

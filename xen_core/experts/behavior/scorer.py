@@ -13,8 +13,8 @@ Per step (one frame at the model rate), for time :math:`t`:
    :math:`\frac14 \sum_{\hat y} \mathrm{STD}(\hat y_{t|t-k})` (population STD over its predictions),
    divided by :math:`\lambda_{\hat h}`, the mean predicted height over the same predictions.
    ``score="unscaled"`` gives eq. (fol-anomaly-score) without the division (FOL baseline, Table 6 last row).
-   :math:`s_t` is the mean over the :math:`N` objects; None (not observed) when :math:`N = 0` (deviation,
-   issue 17: it was 0, a strongly "normal" observation after normalisation whenever no object was tracked).
+   :math:`s_t` is the mean over the :math:`N` objects; None (not observed) when :math:`N = 0` (deviation:
+   the paper's 0 is a strongly "normal" observation after normalisation whenever no object is tracked).
 3. **predict**: every object present at :math:`t` updates its encoder GRUs with :math:`X_t` (and
    :math:`f^{obj}_t`), hidden states carried since its first appearance (zeros then), and the decoder
    predicts :math:`\hat X_{t+1|t} .. \hat X_{t+\delta|t}` with the anchor :math:`X_t`; all present objects
@@ -225,7 +225,7 @@ class BehaviorScorer:
                 unscaled.append(object_score(p, False))
                 self.last_object_scores[tid] = scaled[-1] if self.score_mode == "scaled" else unscaled[-1]
             for s in [s for s in self.preds[tid] if t - s >= self.delta]:
-                del self.preds[tid][s]  # no longer needed for any future step
+                del self.preds[tid][s]  # not needed for any future step
         self.last_objects = len(scaled)
         self.last_scores = {"scaled": float(np.mean(scaled)) if scaled else None,
                             "unscaled": float(np.mean(unscaled)) if unscaled else None}

@@ -20,7 +20,7 @@ Pure PyTorch, no I/O. Sizes are those of Sec. 6 ("Interaction expert"):
   last layer of :math:`\psi_{decoder}` starts at zero, so an untrained model reconstructs that line exactly.
   The AE then only has to encode how a pair's motion departs from uniform motion (shared ego-motion
   curvature is normal; two boxes bending toward each other is not). Without it the 4-unit bottleneck did
-  not beat the line (eq. im-loss 0.973 against 0.169 on held-out KITTI windows, issue 17).
+  not beat the line (measured: eq. im-loss 0.973 against 0.169 on held-out KITTI windows, ``docs/interaction.md``).
 """
 from __future__ import annotations
 
@@ -40,7 +40,7 @@ from xen_core.nn import mlp
 #: from a static one under detector quantisation/jitter, so a smaller lambda_std is noise, and 1/lambda_std
 #: would make the loss of a parked car explode. Measured on the KITTI training windows (0000-0012) it clips
 #: ~10% of the queued pairs (lambda_std median 3.9e-3), bounding their weight at ~2x that of a median pair.
-#: See docs/interaction_behavior.md.
+#: See docs/interaction.md.
 TAU_STD = 1e-3
 
 

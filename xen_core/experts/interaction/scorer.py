@@ -9,8 +9,8 @@ Per step (one frame at the model rate):
    (ties broken by track IDs, so the choice is deterministic);
 4. all queued pairs go through the GRU-AE in one batch; :math:`L^{ij}_{int}` (eq. im-loss) is each pair's score;
 5. :math:`s^{int}_t` is their mean; None (not observed) when no pair is present for the whole window.
-   Deviation (issue 17): it used to be 0, which the calibration's point mass turned into a strongly
-   "normal" observation (about -1.6σ) whenever the road was empty, biasing the fused score low.
+   Deviation: the paper's 0 there is, through the calibration's point mass, a strongly "normal"
+   observation (about -1.6σ) whenever the road is empty, which biases the fused score low.
 
 A None has one of two causes, told apart by :attr:`InteractionScorer.nothing_to_score`: the first
 :math:`T_{int} - 1` frames after ``reset()`` (the expert is not ready: no window yet) or a window without a

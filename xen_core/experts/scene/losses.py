@@ -8,13 +8,14 @@ eq. (L_ffp) equally and those of eq. (str-objective) by :math:`\lambda_d`, :math
 * ``"pixel"`` (training default): the same sum divided by the number of pixels :math:`H W` of the
   image and by the batch size. The divisor is one constant for every term, so the paper's relative
   weights are kept (L_of with its 2 flow channels, L_2 and L_grad with their 3 colour channels,
-  the 1-channel disparity and the 2-channel flow of L_str keep their channel sums), and the loss no
-  longer grows with the resolution or the batch.
+  the 1-channel disparity and the 2-channel flow of L_str keep their channel sums), and the loss does
+  not grow with the resolution or the batch.
 * ``"none"``: the ``"pixel"`` value of each sample, shape (B,): the per-frame score
   :math:`s^{str}_t = L_{str} / (H W)`, a constant multiple of the paper's score (same ranking).
-* ``"mean"``: the mean over *elements* of each term (the reduction shipped before issue 14). It
-  changes the paper's weights: in L_str flow gets half its weight relative to disparity; in L_ffp
-  L_of gains x1.5 relative to L_2 and L_grad. Kept only to measure that change; nothing uses it.
+* ``"mean"``: the mean over *elements* of each term. It changes the paper's weights: in L_str flow
+  gets half its weight relative to disparity; in L_ffp L_of gains x1.5 relative to L_2 and L_grad.
+  :class:`~xen_core.experts.scene.scorer.SceneScorer` scores a checkpoint whose config has no
+  ``loss_reduction`` with it, the scale that checkpoint was calibrated on (``docs/scene.md``).
 """
 from __future__ import annotations
 

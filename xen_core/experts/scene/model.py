@@ -17,8 +17,8 @@ The figures with the channel widths are not available, so the widths are
 profiles (:data:`PROFILES`); see ``docs/scene.md`` for how ``paper`` was sized
 against Table 7.
 
-**D-residual** (``residual=True``, every checkpoint trained since issue 18; a config without the key
-keeps the original meaning): OFP predicts a correction of the last past flow,
+**D-residual** (``residual=True``, the training default and every shipped checkpoint; a config without
+the key keeps the original meaning): OFP predicts a correction of the last past flow,
 :math:`\hat f_t = f_{t-1} + g(f_{t-3:t-1})`, and FFP a correction of :math:`I_t` backward-warped by
 :math:`\hat f_t` (:func:`backward_warp`: the paper motivates FFP as "shifting pixels" by the flow),
 :math:`\hat I_{t+1} = \mathrm{clip}_{[-1,1]}(W(I_t, \hat f_t) + h(I_t, \hat f_t))`, instead of
@@ -91,7 +91,7 @@ class OFP(nn.Module):
 
     def unet(self, flows: torch.Tensor, decode) -> torch.Tensor:
         """:meth:`forward` with its decoder step ``decode(dec, skip, upsampled)`` given (the export runs one
-        without ``Concat``: ``xen_core.experts.scene.scorer``)."""
+        without ``Concat``: :mod:`xen_core.experts.scene.export`)."""
         x = flows / self.flow_scale
         skips = []
         for i, block in enumerate(self.down):
@@ -225,7 +225,7 @@ PROFILES: dict[str, SceneProfile] = {
     # with its 12-channel input and 3-channel output our counter gives that u-net 7.70M params and
     # 42.0 GMACs in thop's convention, which is AnoPred's row of Table 7 (7.7M / 42.2G): Table 7
     # counts MACs the way thop does. FFP (64 filters, as the u-net's top level) and STR fill the
-    # remaining ~0.4M / ~16G; STR (64-32-16-8, bottleneck 8 x 16x16) was the closest Conv-AE-shaped
+    # remaining ~0.4M / ~16G; STR (64-32-16-8, bottleneck 8 x 16x16) is the closest Conv-AE-shaped
     # encoder on a width grid (see docs/scene.md).
     "paper": SceneProfile("paper", (64, 128, 256, 512), 64, (64, 32, 16, 8), "medium",
                           "widths sized to Table 7 (Figs. 3-5 unavailable)"),

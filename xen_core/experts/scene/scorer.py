@@ -21,7 +21,7 @@ on a :mod:`xen_core.runtime` backend: ``runtime="auto"`` (the default of
 :meth:`SceneScorer.from_checkpoint`) picks the fastest installed one
 (OpenVINO, then ONNX Runtime, then eager torch), ``threads`` is its intra-op
 thread budget (``docs/runtime.md``). Scores equal eager torch within float32
-rounding (checked at load and by ``test/test_scene_runtime.py``).
+rounding (checked at load and by ``test/experts/test_scene_runtime.py``).
 """
 from __future__ import annotations
 
@@ -195,7 +195,8 @@ class SceneScorer:
         self.lambda_d = float(config.get("lambda_d", LAMBDA_D))
         self.lambda_tv = float(config.get("lambda_tv", LAMBDA_TV))
         # s_str on the scale the checkpoint was calibrated with: "pixel" (the paper's sum / HW, losses.py);
-        # checkpoints from before issue 14 used the per-term element mean (batch 1 here: "mean")
+        # a config without loss_reduction was trained and calibrated with the per-term element mean (batch 1
+        # here: "mean"; docs/scene.md)
         self.str_reduction = "none" if config.get("loss_reduction", "mean") == "pixel" else "mean"
         self.features = SceneFeatures(flow or make_flow_provider(config.get("flow")),
                                       depth or make_depth_provider(config.get("depth")), self.size)

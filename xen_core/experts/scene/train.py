@@ -274,7 +274,7 @@ def train_str(nets: SceneNets, clips: Sequence[ClipData], train: Sequence[tuple[
 def scene_config(profile: SceneProfile, flow: FlowProvider, depth: DepthProvider,
                  size: tuple[int, int] = SCENE_SIZE, rate: float = MODEL_RATE_HZ,
                  residual: bool = True) -> dict[str, Any]:
-    """The checkpoint config: everything :func:`build_nets` and the scorer need."""
+    """The checkpoint config: everything :func:`~xen_core.experts.scene.scorer.build_nets` and the scorer need."""
     return {
         "model": "xen-scene",
         "profile": profile.to_dict(),

@@ -18,7 +18,7 @@ Readers (:func:`read_tracks`) turn the three user formats into
   ``obj_track_id`` and ``bbox`` x1y1x2y2 on 1280x720).
 
 A file that cannot be read (missing file or column, a non-numeric or NaN
-coordinate, no object at all) raises :class:`XenError` with a one-line reason.
+coordinate, no object at all) raises :class:`~xen_core.errors.XenError` with a one-line reason.
 Geometrically bad boxes (zero size, outside the image) are *kept* by the
 readers and dropped, counted, by :func:`sanitize_boxes` inside the stream,
 so that offline scoring sees exactly what the online node sees.

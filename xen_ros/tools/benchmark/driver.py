@@ -304,8 +304,7 @@ def graph_run(params: Path, rate_hz: float, duration: float, frames, boxes, env:
         pids = {"graph (one process)": graph.pid} if single else _children(graph.pid)
         before, threads0 = sample(pids)
         # CPU % is per second of input: the CPU seconds of the whole run (the feed and the drain after it) over
-        # the feed's duration, the share of a core a node needs at this input rate (rows before 2026-12-18 01:20
-        # divided by the feed + the 5 s drain: 0.8x these for a 20 s feed)
+        # the feed's duration, the share of a core a node needs at this input rate (docs/ros.md)
         published, stamps, wall = driver.feed(frames, boxes, rate_hz, duration, tracker)
         driver.drain(5.0)
         stats, threads1 = sample(pids)

@@ -16,7 +16,8 @@ def pct(values, q: float) -> float:
 
 def plot_latency(report: dict[str, Any], path: Path, target_ms: float = 200.0) -> bool:
     """The end-to-end latency of every graph row as a distribution (empirical CDF, image stamp ->
-    ``/anomaly_score``), with the issue-18 target and each row's share of fused frames fresh from every expert.
+    ``/anomaly_score``), with the ``target_ms`` line (the 200 ms end-to-end target) and each row's share of
+    fused frames fresh from every expert.
     Returns False when there is no graph row."""
     rows = [(prof, g) for prof, e in report["profiles"].items() for g in e["graph"] if g.get("latency_ms")]
     if not rows:

@@ -10,7 +10,7 @@ from typing import Any
 from xen_core.errors import XenError
 
 TICKS = os.sysconf("SC_CLK_TCK")
-#: ``xen bench`` refuses to run above this 1-minute load average per core (issue 18).
+#: ``xen bench`` refuses to run above this 1-minute load average per core (``--allow-load`` measures anyway).
 LOAD_LIMIT_PER_CORE = 1.5
 
 
