@@ -2,7 +2,7 @@
 
 Building the ``xen`` parser must not import torch, scipy or numpy (``xen --help`` would take seconds):
 the modules that own these values import them at module level. Each value is a copy of the
-owner's constant; ``test/tools/test_cli_lazy.py`` checks every copy against its owner. The trainers'
+owner's constant; ``test/cli/test_cli_lazy.py`` checks every copy against its owner. The trainers'
 defaults are not copied: ``xen train`` reads them from :mod:`xen_core.train_options`, which is light.
 """
 from __future__ import annotations

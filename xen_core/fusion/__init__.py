@@ -1,1 +1,1 @@
-"""Fusion of the expert score streams (Sec. 5.2): stamp alignment, the Kalman filter, freshness and the alarm."""
+"""Fusion of the expert score streams (Sec. 5.2): stamp order and alignment, the Kalman filter and the alarm."""

@@ -14,7 +14,7 @@ Alignment rule:
    score still lands in the same cell. The cell is stamped with the first stamp seen in it.
    ``model_rate_hz = 0`` matches exact stamps only.
 2. **Order.** Cells are emitted in increasing order. The oldest pending cell is emitted as soon as every
-   source has reported for it or can no longer report for it (it is *stale*, or it already reported a later
+   source has reported for it or cannot report for it any more (it is *stale*, or it already reported a later
    cell: each source's stream is in stamp order), or when ``max_wait`` seconds have passed since its first
    score arrived.
 3. **Drops** (each counted in :attr:`StampAligner.dropped`): a score for a cell already emitted (``late``),
@@ -42,7 +42,7 @@ Alignment rule:
    camera stopped), the first message after the silence restarts these clocks: the sources that come back
    a little later are waited for, not taken as stale.
 
-6. **Multi-rate sources** (issue 18). Each source has a ``period`` (model-rate frames per score; 1 by default,
+6. **Multi-rate sources**. Each source has a ``period`` (model-rate frames per score; 1 by default,
    :meth:`StampAligner.set_period`). With ``period_wait > 0`` a cell waits for source ``s`` at most
    ``period_wait * period_s / model_rate_hz`` seconds after its first score (and never more than ``max_wait``):
    a slow expert never holds the others back beyond its declared period. A score of a source of period

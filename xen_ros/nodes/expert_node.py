@@ -425,7 +425,7 @@ class GenericExpertNode(ExpertNode):
             return
         p[key] = msg
         if "boxes" in p and "image" in p:
-            # Box messages of earlier stamps can no longer be paired in order: score them without the image.
+            # Box messages of earlier stamps cannot be paired in order any more: score them without the image.
             for s in sorted(k for k in self.pending if k < stamp):
                 self._process(s, paired=False)
             self._process(stamp, paired=True)

@@ -208,7 +208,7 @@ class FusionNode(FusionParameters, XenNode):
 
     def _count_drops(self, src: str, stamp: int) -> None:
         """Count every aligner drop as a bad message, also those decided later than their own message (a held
-        stamp found stray when the next one continues the stream: issue 11 point 8, it was not counted)."""
+        stamp found stray when the next one continues the stream)."""
         for reason, n in self.aligner.dropped.items():
             for _ in range(n - self._drops_counted.get(reason, 0)):
                 self.bad(reason, f"{src} score stamped {stamp * 1e-9:.9f} s" if reason != "stray"
