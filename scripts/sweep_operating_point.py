@@ -41,7 +41,8 @@ from xen_core.scores.io import scores_from_meta  # noqa: E402
 
 def warmup(fused, labels, columns, fps, first_s=3.0) -> dict[str, float]:
     """Pooled over the normal clips: mean normalised score over the first ``first_s`` s minus the mean over the
-    rest, per column (the ramp a zero-state filter or a warm-up bias gives; issue 17 asks for |Δ| <= 0.5σ)."""
+    rest, per column (the ramp a zero-state filter or a warm-up bias gives; the target is |Δ| <= 0.5σ,
+    docs/evaluation.md)."""
     out = {}
     for e in columns:
         a, b = [], []
