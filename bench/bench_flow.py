@@ -44,7 +44,7 @@ def frames_of(n: int) -> list[tuple[str, list[np.ndarray]]]:
 
     out = []
     for c in CLIPS:
-        fr = [f.image for f in iter_frames(DATA / c, rate=10.0)][: n + 1]
+        fr = [f.image for f in iter_frames(DATA / c, model_rate_hz=10.0)][: n + 1]
         out.append((c, fr))
     return out
 

@@ -30,7 +30,7 @@ def main() -> int:
     scene = REGISTRY["scene"].build(None, threads=1)
     inter = REGISTRY["interaction"].build(None, threads=1)
     beh = REGISTRY["behavior"].build(None, threads=1)
-    trk = Tracker(Detector(None, threads=1), rate_hz=10.0)
+    trk = Tracker(Detector(None, threads=1), model_rate_hz=10.0)
 
     def scene_work(k: int) -> None:
         scene.update(Frame(k / 10, frames[k], None, k))

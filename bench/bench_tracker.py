@@ -92,8 +92,8 @@ def speed_only(args: argparse.Namespace) -> int:
     det = Detector(args.model, threads=args.threads, tiles=0)
     wall, cpu = [], []
     for d in sorted((data / "dad").iterdir()):
-        tr = Tracker(det, rate_hz=args.rate)
-        for k, fr in enumerate(iter_frames(d, 20.0, args.rate)):
+        tr = Tracker(det, model_rate_hz=args.model_rate_hz)
+        for k, fr in enumerate(iter_frames(d, 20.0, args.model_rate_hz)):
             if k >= args.speed_only:
                 break
             t0, c0 = time.perf_counter(), time.process_time()
@@ -117,7 +117,7 @@ def main() -> int:
     ap.add_argument("--tiles", default="0,2", help="detector configurations to run")
     ap.add_argument("--threads", type=int, default=1)
     ap.add_argument("--model", default=None, help="detector ONNX (default: the shipped one)")
-    ap.add_argument("--rate", type=float, default=MODEL_RATE_HZ)
+    ap.add_argument("--model-rate-hz", type=float, default=MODEL_RATE_HZ)
     ap.add_argument("--limit", type=int, default=None, help="frames per clip (quick runs)")
     ap.add_argument("--cache", default=None, help="folder caching the detections per clip and configuration "
                                                   "(re-runs of the trackers skip the detector; timings are kept)")
@@ -136,8 +136,9 @@ def main() -> int:
                   data / "udacity" / "solidWhiteRight.tracks.csv"))
     from tqdm import tqdm
 
-    results: dict = {"rate_hz": args.rate, "threads": args.threads, "omp_num_threads": os.environ.get("OMP_NUM_THREADS"),
-                     "load_avg_start": os.getloadavg(), "configs": {}}
+    results: dict = {"model_rate_hz": args.model_rate_hz, "threads": args.threads,
+                     "omp_num_threads": os.environ.get("OMP_NUM_THREADS"), "load_avg_start": os.getloadavg(),
+                     "configs": {}}
     for tiles in (int(t) for t in args.tiles.split(",")):
         det = Detector(args.model, threads=args.threads, tiles=tiles)
         cfg = {"detector_ms": {}, "trackers": {m: {"clips": {}, "track_ms": []} for m in METHODS}}
@@ -153,7 +154,7 @@ def main() -> int:
                 cpath = Path(args.cache) / f"{name}_tiles{tiles}_{Path(det.path).stem}_{args.limit}.pkl"
                 cached = pickle.loads(cpath.read_bytes()) if cpath.is_file() else None
                 fresh: list = []
-            for k, fr in enumerate(tqdm(iter_frames(src, fps, args.rate), desc=f"detect tiles={tiles} {name}",
+            for k, fr in enumerate(tqdm(iter_frames(src, fps, args.model_rate_hz), desc=f"detect tiles={tiles} {name}",
                                         leave=False)):
                 if args.limit and k >= args.limit:
                     break
@@ -175,7 +176,7 @@ def main() -> int:
                 cpath.parent.mkdir(parents=True, exist_ok=True)
                 cpath.write_bytes(pickle.dumps(fresh))
             for m in METHODS:
-                tr = Tracker(det, method=m, rate_hz=args.rate)
+                tr = Tracker(det, method=m, model_rate_hz=args.model_rate_hz)
                 ours: dict[int, list] = {}
                 ids = set()
                 for k, (f, d, rgb) in enumerate(zip(frames, dets, rgbs)):
@@ -211,7 +212,7 @@ def main() -> int:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     (out / "tracker.json").write_text(json.dumps(results, indent=1))
-    lines = [f"# Track front-end (rate {args.rate:g} Hz, detector threads {args.threads}, load avg "
+    lines = [f"# Track front-end (model rate {args.model_rate_hz:g} Hz, detector threads {args.threads}, load avg "
              f"{results['load_avg_start'][0]:.1f} -> {results['load_avg_end'][0]:.1f})", "",
              "| detector | tracker | recall@0.5 | precision | ID sw. / 100 fr | tracks (ref) | det ms p50 / p99 (DAD) "
              "| track ms p50 / p99 | front-end ms p50 / p99 (DAD) |", "|---|---|---|---|---|---|---|---|---|"]

@@ -232,7 +232,7 @@ def main(argv=None) -> int:
     cal0 = (int_s or beh_s).calibration  # the fusion's low-pass settings (every fused checkpoint carries the same)
 
     def lp(x):
-        return smooth_clip(x, cal0.fs, cal0.lowpass_cutoff, cal0.lowpass_order, cal0.lowpass_start)
+        return smooth_clip(x, cal0.model_rate_hz, cal0.lowpass_cutoff, cal0.lowpass_order, cal0.lowpass_start)
 
     report: dict = {"held_out": sorted(clips), "n_frames": {k: int(len(v.frame_range())) for k, v in clips.items()},
                     "variants": {k: len(v) for k, v in injected.items()}, "false_alarms": {}, "auc": {},

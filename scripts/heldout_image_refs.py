@@ -41,7 +41,7 @@ def eval_anopred(path, clip) -> dict:
 
     sc = AnoPredScorer.from_checkpoint(path)
     model, copy, prev = [], [], None
-    for fr in iter_frames(DATA / clip, rate=10.0):
+    for fr in iter_frames(DATA / clip, model_rate_hz=10.0):
         s = sc.score(fr.image)
         small = resize_rgb(fr.image, sc.config.size).astype(np.float64) / 255
         if s is not None:
@@ -64,7 +64,7 @@ def eval_conv_ae(path, clip) -> dict:
     train = [parse_source(d) for d in ck.meta["data"] if parse_source(d).clip in ck.meta["train_clips"]]
     mean = mean_frame(load_sources(train, tuple(sc.config.size))).permute(1, 2, 0).numpy().astype(np.float64)
     model, ref = [], []
-    for fr in iter_frames(DATA / clip, rate=10.0):
+    for fr in iter_frames(DATA / clip, model_rate_hz=10.0):
         s = sc.score(fr.image)
         if s is not None:
             model.append(s)
@@ -81,7 +81,7 @@ def eval_scene(path, clip, runtime: str = "torch") -> dict:
     from xen_core.inputs.video import iter_frames
 
     sc = SceneScorer.from_checkpoint(path, runtime=runtime, threads=1)
-    c = extract_clip(Path(clip).stem, iter_frames(DATA / clip, rate=10.0), sc.features)
+    c = extract_clip(Path(clip).stem, iter_frames(DATA / clip, model_rate_hz=10.0), sc.features)
     s = calibration_scores(sc, c)
     ffp, strs = s.columns["ffp"], s.columns["str"]
     imgs = (image_tensor(c.images) + 1) / 2

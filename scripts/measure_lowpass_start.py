@@ -23,16 +23,18 @@ from xen_core.scores.io import read_scores_csv
 from xen_core.scores.lowpass import LOWPASS_STARTS, smooth_clip
 
 
-def measure(clips, column: str, head_s: float = 2.0, fs: float = MODEL_RATE_HZ) -> dict[str, dict[str, float]]:
+def measure(clips, column: str, head_s: float = 2.0,
+            model_rate_hz: float = MODEL_RATE_HZ) -> dict[str, dict[str, float]]:
     """``{start: {"head": mean over the first head_s, "rest": mean after, "head_std", "rest_std", "frames"}}``."""
     clips = {k: c for k, c in clips.items() if column in c.columns}
-    n_head = int(round(head_s * fs))
+    n_head = int(round(head_s * model_rate_hz))
     out = {}
     for start in LOWPASS_STARTS:
-        cal = calibrate_clips(clips, support=DEFAULT_SUPPORT, fs=fs, experts=[column], start=start, lowpass=[column])[column]
+        cal = calibrate_clips(clips, support=DEFAULT_SUPPORT, model_rate_hz=model_rate_hz, experts=[column], start=start,
+                              lowpass=[column])[column]
         heads, rests = [], []
         for c in clips.values():
-            z = cal.normalize(smooth_clip(c.columns[column], fs, start=start))
+            z = cal.normalize(smooth_clip(c.columns[column], model_rate_hz, start=start))
             heads.append(z[:n_head])
             rests.append(z[n_head:])
         h, r = np.concatenate(heads), np.concatenate(rests)

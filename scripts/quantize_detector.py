@@ -41,8 +41,8 @@ HELD_OUT = ("solidWhiteRight", "driving_highway_640x360_24fps", "night_rural_108
 HEAD_PATTERNS = (".*CenternetHead/centernet_cls_output.*", ".*CenternetHead/centernet_wh_output.*")
 
 
-def calibration_frames(data: Path, input_hw: tuple[int, int], per_clip: int, rate: float) -> list[np.ndarray]:
-    """Detector inputs ``(1, H, W, 3)`` float32 of the first ``per_clip`` frames at ``rate`` Hz of each clip."""
+def calibration_frames(data: Path, input_hw: tuple[int, int], per_clip: int, read_rate_hz: float) -> list[np.ndarray]:
+    """Detector inputs ``(1, H, W, 3)`` float32 of the first ``per_clip`` frames at ``read_rate_hz`` of each clip."""
     out = []
     for rel, fps in CALIBRATION_CLIPS:
         if "dad" in Path(rel).parts or any(h in rel for h in HELD_OUT):
@@ -50,7 +50,7 @@ def calibration_frames(data: Path, input_hw: tuple[int, int], per_clip: int, rat
         src = data / rel
         if not src.exists():
             raise XenError(f"calibration clip {src} not found (--data)")
-        for k, fr in enumerate(iter_frames(src, fps, rate)):
+        for k, fr in enumerate(iter_frames(src, fps, read_rate_hz)):
             if k >= per_clip:
                 break
             img = cv2.resize(fr.image, (input_hw[1], input_hw[0]), interpolation=cv2.INTER_LINEAR)

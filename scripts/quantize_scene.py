@@ -90,7 +90,7 @@ def main(argv: list[str] | None = None) -> int:
             raise XenError(f"clip {name}: {src.path} not found (run from the repository root)")
         scorer.reset()
         steps.clear()
-        for fr in iter_frames(src, rate=scorer.rate):
+        for fr in iter_frames(src, model_rate_hz=scorer.model_rate_hz):
             scorer.update(fr)
         if role == "train":
             calibration += [x for x, _ in steps[:: args.every]]

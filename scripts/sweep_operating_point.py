@@ -83,7 +83,8 @@ def main(argv=None) -> int:
                                            [float(a) for a in args.alphas.split(",")]):
         cal = Calibration()
         for name, (sc, cols, old) in stored.items():
-            cal = cal.merged(calibrate_clips(sc, support=DEFAULT_SUPPORT, alpha=old.alpha, fs=old.fs, experts=cols, cutoff=cutoff,
+            cal = cal.merged(calibrate_clips(sc, support=DEFAULT_SUPPORT, alpha=old.alpha,
+                                             model_rate_hz=old.model_rate_hz, experts=cols, cutoff=cutoff,
                                              order=old.lowpass_order, start=old.lowpass_start,
                                              lowpass=old.lowpass_columns))
         paper = XenFusion(cal, experts, args.start)

@@ -15,6 +15,10 @@ on: ``[{"frames": .., "fps": .., "tracks": .., "tracks_format": ..}]``, paths re
 data folder, never ``dad/``), ``calibration_scores`` (the raw scores fitted, ``{clip: {"frames": [..],
 <column>: [..]}}``), ``calibration_frames`` and ``calibration_fraction_above`` (per column).
 
+Keys of ``config`` and ``meta`` that older checkpoints wrote under another name (the shipped ones among them)
+are read under their current name: :func:`load_checkpoint` maps them once, through
+:func:`xen_core.config.current_keys`; the calibration maps its own (:meth:`Calibration.from_dict`).
+
 It is loaded with ``weights_only=True``, so a file cannot run code. A missing,
 truncated or foreign file raises :class:`XenError` at start-up, never a silent
 default.
@@ -23,8 +27,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Mapping
 
+from xen_core.config import current_keys
 from xen_core.scores.calibration import Calibration
 from xen_core.errors import XenError
 
@@ -111,7 +116,10 @@ def load_checkpoint(path: str | Path, expert: str | None = None) -> Checkpoint:
     if expert is not None and d["expert"] != expert:
         raise XenError(f"{path}: checkpoint is for the {d['expert']!r} expert, not {expert!r}")
     calibration = Calibration.from_dict(d["calibration"], f"{path}: calibration")
-    return Checkpoint(d["expert"], d["config"], d["state_dict"], calibration, d.get("meta", {}), path)
+    config, meta = d["config"], d.get("meta", {})
+    config = current_keys(config, "config") if isinstance(config, Mapping) else config
+    meta = current_keys(meta, "meta") if isinstance(meta, Mapping) else meta
+    return Checkpoint(d["expert"], config, d["state_dict"], calibration, meta, path)
 
 
 def default_checkpoint_path(expert: str) -> Path:

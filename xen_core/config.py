@@ -28,7 +28,13 @@ CUTOFFS_HZ = (0.2, 0.5, 1.0, 2.0)
 #: Keys that older checkpoints, calibration files and messages wrote under another name: ``{part: {old: new}}``,
 #: where ``part`` names the dict that holds them (``config``, ``meta``, ``calibration``, ``calibration.lowpass``,
 #: ...). :func:`current_keys` is the one place that reads them; writers write the new names only.
-RENAMED_KEYS: dict[str, dict[str, str]] = {}
+RENAMED_KEYS: dict[str, dict[str, str]] = {
+    # the model rate: a checkpoint's config and meta (scene, the baselines), a calibration, a clip cache stamp
+    "config": {"rate_hz": "model_rate_hz"},
+    "meta": {"rate_hz": "model_rate_hz"},
+    "calibration": {"fs": "model_rate_hz"},
+    "clip_stamp": {"rate_hz": "model_rate_hz"},
+}
 
 
 def current_keys(d: Mapping[str, Any], part: str) -> dict[str, Any]:

@@ -145,7 +145,7 @@ def test_clip_csv_round_trip_is_exact(tmp_path):
     v[[0, 7]] = np.nan
     v[3] = -0.0
     s = ClipScores(np.arange(50, dtype=np.int64) * 2 + 5, {"ffp": v, "int": rng.random(50) / 3})
-    stamp = {"rate_hz": 10.0, "checkpoints": {"scene": "ab" * 32}}
+    stamp = {"model_rate_hz": 10.0, "checkpoints": {"scene": "ab" * 32}}
     write_clip_csv(tmp_path / "x.csv", "a clip/1", s, stamp)
     name, st, back = read_clip_csv(tmp_path / "x.csv")
     assert name == "a clip/1" and st == stamp and list(back.columns) == ["ffp", "int"]
@@ -154,9 +154,22 @@ def test_clip_csv_round_trip_is_exact(tmp_path):
     store.save("a clip/1", s)
     assert store.path("a clip/1").parent == tmp_path / "clips"  # the name is quoted into one file name
     assert bits(store.load("a clip/1")) == bits(s)
-    assert ClipStore(tmp_path / "clips", {**stamp, "rate_hz": 20.0}).load("a clip/1") is None  # stale
+    assert ClipStore(tmp_path / "clips", {**stamp, "model_rate_hz": 20.0}).load("a clip/1") is None  # stale
     store.path("a clip/1").write_text("garbage\n")
     assert store.load("a clip/1") is None
+
+
+def test_a_clip_file_with_an_old_stamp_is_still_a_hit(tmp_path):
+    """A file written before the stamp's model rate was called ``model_rate_hz`` is read under the current key."""
+    s = ClipScores(np.array([1, 3], dtype=np.int64), {"ffp": np.array([0.5, -1.25])})
+    sums = {"scene": "cd" * 32}
+    old = {"rate_hz": 10.0, "checkpoints": sums}
+    store = ClipStore(tmp_path, {"model_rate_hz": 10.0, "checkpoints": sums})
+    write_clip_csv(store.path("c"), "c", s, old)
+    assert '"rate_hz": 10.0' in store.path("c").read_text().splitlines()[0]
+    assert read_clip_csv(store.path("c"))[1] == store.stamp
+    assert bits(store.load("c")) == bits(s)
+    assert ClipStore(tmp_path, {"model_rate_hz": 20.0, "checkpoints": sums}).load("c") is None
 
 
 def test_two_workers_give_the_serial_report_bit_for_bit(ray_cluster, data, tmp_path):

@@ -27,7 +27,7 @@ TINY_SIZE = (64, 96)
 
 
 def tiny_config() -> dict:
-    return {"profile": TINY.to_dict(), "size": list(TINY_SIZE), "t_ffp": 4, "rate_hz": 10.0,
+    return {"profile": TINY.to_dict(), "size": list(TINY_SIZE), "t_ffp": 4, "model_rate_hz": 10.0,
             "flow": {"name": "dis", "preset": "ultrafast", "size": [96, 160]}, "depth": {"name": "expansion"}}
 
 

@@ -7,6 +7,7 @@ from xen_core.checkpoint import Checkpoint, load_checkpoint, resolve_checkpoint
 from xen_core.errors import XenError
 from xen_core.scores.io import ClipScores, read_labels_csv, read_scores_csv, write_scores_csv
 from xen_core.inputs.timing import RateSubsampler
+from xen_core.config import MODEL_RATE_HZ
 
 
 def test_scores_roundtrip_keeps_empty_cells(tmp_path):
@@ -64,8 +65,8 @@ def test_checkpoint_roundtrip_and_errors(tmp_path):
         resolve_checkpoint(tmp_path / "none.pt", "scene")
 
 
-def _kept(stamps, rate):
-    s = RateSubsampler(rate)
+def _kept(stamps, model_rate_hz):
+    s = RateSubsampler(model_rate_hz)
     return [t for t in stamps if s.update(t)]
 
 
@@ -96,6 +97,11 @@ def test_subsampler_resets_on_backwards_jump_and_is_causal():
     prefix = _kept(np.arange(40) / 30.0, 10.0)
     assert prefix == _kept(np.arange(80) / 30.0, 10.0)[: len(prefix)]
     assert _kept([0.0, 0.01, 0.02], 0) == [0.0, 0.01, 0.02]
+
+
+def test_subsampler_interval_is_seconds_and_defaults_to_the_model_rate():
+    assert RateSubsampler().interval_s == 1.0 / MODEL_RATE_HZ
+    assert RateSubsampler(20.0).interval_s == 0.05 and RateSubsampler(None).interval_s == 0.0
 
 
 def test_grid_anchor_keeps_the_same_stamps_when_the_first_frames_are_missed():

@@ -83,7 +83,7 @@ def test_real_formats(shared_data):
     ego = clips["0RJPQ_97dcs_000199"]  # an ego clip without any annotated object is a valid, empty clip
     assert len(list(ego.iter_frames())) == 107 and not any(ego.boxes.values())
     dad = read_tracks(shared_data / "dad/000478/tracks.csv", "csv", "640x360", fps=20)["000478"]
-    kept = [f for f, _ in dad.iter_frames(rate_hz=10)]
+    kept = [f for f, _ in dad.iter_frames(model_rate_hz=10)]
     assert kept[:3] == [1, 3, 5]  # 20 fps -> 10 Hz keeps every other frame, by stamp
 
 

@@ -33,7 +33,7 @@ def _video(tmp_path: Path, n: int, fps: float, name: str = "drive.avi") -> Path:
 
 def test_folder_resampled_by_stamp_keeps_file_numbers(tmp_path):
     d = _folder(tmp_path, 30)
-    frames = read_clip(d, fps=30, rate=10)
+    frames = read_clip(d, fps=30, model_rate_hz=10)
     assert [f.index for f in frames] == list(range(1, 31, 3))
     assert np.allclose([f.stamp for f in frames], [(n - 1) / 30 for n in range(1, 31, 3)])
     assert frames[0].image.dtype == np.uint8 and frames[0].image.shape == (24, 32, 3)
@@ -48,7 +48,7 @@ def test_folder_15fps_to_10hz_alternates(tmp_path):
 
 def test_rate_none_keeps_every_frame(tmp_path):
     d = _folder(tmp_path, 5, start=7)
-    assert [f.index for f in iter_frames(d, fps=20, rate=None)] == [7, 8, 9, 10, 11]
+    assert [f.index for f in iter_frames(d, fps=20, model_rate_hz=None)] == [7, 8, 9, 10, 11]
 
 
 def test_spec_fps_and_range(tmp_path):
@@ -63,14 +63,14 @@ def test_spec_fps_and_range(tmp_path):
 def test_video_numbers_are_one_based_and_own_fps_wins(tmp_path):
     v = _video(tmp_path, 50, 25)
     assert source_fps(parse_source(v, fps=99)) == pytest.approx(25)
-    frames = read_clip(v, fps=99, rate=10)
+    frames = read_clip(v, fps=99, model_rate_hz=10)
     # 25 -> 10 Hz: stamps (n-1)/25 against the 0.1 s grid with a quarter-period (0.025 s)
     # tolerance: frame 3 (0.08 s) is due for 0.1, frame 6 (0.2), frame 8 (0.28 s) for 0.3, ...
     nums = [f.index for f in frames]
     assert nums[:5] == [1, 3, 6, 8, 11]
     assert len(nums) == 20
     assert parse_source(v).clip == "drive"
-    assert [f.index for f in iter_frames(f"{v}:10-20", rate=None)] == list(range(10, 21))
+    assert [f.index for f in iter_frames(f"{v}:10-20", model_rate_hz=None)] == list(range(10, 21))
 
 
 def test_errors(tmp_path):

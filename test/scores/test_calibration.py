@@ -191,6 +191,15 @@ def test_calibrate_clips_lowpasses_int_per_clip(rng):
     assert fraction_above(clips, cal)["int"] == pytest.approx(np.mean(pooled > cal["int"].threshold))
 
 
+def test_calibration_json_model_rate_under_its_one_name_and_the_old_key_still_read():
+    e = {"mean": 0.0, "std": 1.0, "threshold": 1.0, "support": "real"}
+    d = Calibration({"ffp": ExpertCalibration.from_dict(e)}, model_rate_hz=20.0).to_dict()
+    assert list(d)[:2] == ["alpha", "model_rate_hz"] and d["model_rate_hz"] == 20.0 and "fs" not in d
+    old = {"alpha": 0.9, "fs": 20.0, "experts": {"ffp": e}}  # a calibration file written before the rename
+    assert Calibration.from_dict(old).model_rate_hz == 20.0
+    assert Calibration.from_dict(old).to_dict() == {**d, "alpha": 0.9}
+
+
 def test_calibration_known_columns_and_unknown_support(rng):
     d = {"experts": {"xyz": {"mean": 0.0, "std": 1.0, "threshold": 1.0, "support": "real"}}}
     assert set(Calibration.from_dict(d).experts) == {"xyz"}
@@ -227,5 +236,5 @@ def test_merge_checks_the_lowpass_only_between_lowpassed_sides():
         assert (m.lowpass_cutoff, m.lowpass_start, m.lowpass_columns) == (1.0, "steady", ("int",))
     with pytest.raises(XenError, match="lowpass_cutoff"):
         box.merged(Calibration({"beh": e}, lowpass_cutoff=0.2, lowpass_columns=("beh",)))
-    with pytest.raises(XenError, match="fs"):
-        scene.merged(Calibration({"int": e}, fs=20.0, lowpass_columns=("int",)))
+    with pytest.raises(XenError, match="model_rate_hz"):
+        scene.merged(Calibration({"int": e}, model_rate_hz=20.0, lowpass_columns=("int",)))

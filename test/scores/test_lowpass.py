@@ -6,29 +6,29 @@ from xen_core.errors import XenError
 from xen_core.scores.lowpass import ButterworthLowPass, smooth_clip
 
 
-@pytest.mark.parametrize("fs", [10.0, 30.0])
-def test_matches_scipy_lfilter_whole_sequence(fs, rng):
+@pytest.mark.parametrize("model_rate_hz", [10.0, 30.0])
+def test_matches_scipy_lfilter_whole_sequence(model_rate_hz, rng):
     x = rng.normal(size=500).cumsum()
-    b, a = signal.butter(2, 0.2, btype="low", fs=fs)
+    b, a = signal.butter(2, 0.2, btype="low", fs=model_rate_hz)
     ref = signal.lfilter(b, a, x)  # zero initial state
-    got = ButterworthLowPass(fs=fs).filter_sequence(x)
+    got = ButterworthLowPass(model_rate_hz=model_rate_hz).filter_sequence(x)
     np.testing.assert_allclose(got, ref, atol=1e-9, rtol=0)
 
 
 def test_coefficients_are_second_order_butterworth_at_0p2hz():
-    lp = ButterworthLowPass(fs=10.0)
+    lp = ButterworthLowPass(model_rate_hz=10.0)
     assert len(lp.b) == 3 and len(lp.a) == 3
     w, h = signal.freqz(lp.b, lp.a, worN=[0.2], fs=10.0)
     assert abs(abs(h[0]) - 1 / np.sqrt(2)) < 1e-9  # -3 dB at the cut-off
     assert abs(lp.b.sum() / lp.a.sum() - 1) < 1e-12  # unit DC gain
 
 
-@pytest.mark.parametrize("fs", [10.0, 30.0])
-def test_steady_start_matches_scipy_lfilter_with_zi(fs, rng):
+@pytest.mark.parametrize("model_rate_hz", [10.0, 30.0])
+def test_steady_start_matches_scipy_lfilter_with_zi(model_rate_hz, rng):
     x = 3.0 + rng.normal(size=300).cumsum() * 0.1
-    b, a = signal.butter(2, 0.2, btype="low", fs=fs)
+    b, a = signal.butter(2, 0.2, btype="low", fs=model_rate_hz)
     ref, _ = signal.lfilter(b, a, x, zi=signal.lfilter_zi(b, a) * x[0])
-    got = ButterworthLowPass(fs=fs, start="steady").filter_sequence(x)
+    got = ButterworthLowPass(model_rate_hz=model_rate_hz, start="steady").filter_sequence(x)
     np.testing.assert_allclose(got, ref, atol=1e-9, rtol=0)
 
 
@@ -85,7 +85,7 @@ def test_fusion_normalizer_uses_the_calibration_start(rng):
         np.testing.assert_allclose(online, smooth_clip(x, start=start), atol=1e-12)
 
 
-@pytest.mark.parametrize("kw", [{"fs": 0}, {"cutoff": 6.0}, {"cutoff": -1}, {"start": "warm"}])
+@pytest.mark.parametrize("kw", [{"model_rate_hz": 0}, {"cutoff": 6.0}, {"cutoff": -1}, {"start": "warm"}])
 def test_bad_parameters_raise(kw):
     with pytest.raises(XenError):
         ButterworthLowPass(**kw)

@@ -24,7 +24,7 @@ def test_hand_computed_window_gap_and_min_history():
 def test_against_a_direct_reference_and_prefix_invariance(rng):
     x = rng.standard_normal(80).cumsum()
     x[[5, 17, 40]] = np.nan
-    d = novelty_clip(x, fs=10.0, window_s=2.0, gap_s=0.5, min_history_s=1.0)
+    d = novelty_clip(x, model_rate_hz=10.0, window_s=2.0, gap_s=0.5, min_history_s=1.0)
     ref = np.full(len(x), np.nan)
     for t in range(len(x)):
         h = x[max(0, t - 20): max(0, t - 5 + 1)]
@@ -68,7 +68,7 @@ def test_calibration_fits_the_novelty_and_round_trips(rng):
     assert back.to_dict() == cal.to_dict() and back.novelty_settings == cal.novelty_settings
     assert "novelty" not in plain.to_dict()  # a calibration without it keeps its old JSON
     np.testing.assert_array_equal(clip_signal(clips["c0"].columns["x"], "x", cal),
-                                  novelty_clip(clips["c0"].columns["x"], cal.fs))
+                                  novelty_clip(clips["c0"].columns["x"], cal.model_rate_hz))
 
 
 def test_merging_keeps_the_novelty_and_refuses_other_settings():

@@ -87,7 +87,7 @@ def load_clip(name: str, frames, size: tuple[int, int]) -> ClipFrames:
     return ClipFrames(name, np.array(numbers, np.int64), np.stack(images))
 
 
-def load_sources(sources: Sequence, size: tuple[int, int], rate: float = MODEL_RATE_HZ,
+def load_sources(sources: Sequence, size: tuple[int, int], model_rate_hz: float = MODEL_RATE_HZ,
                  progress: bool = False) -> list[ClipFrames]:
     """Every source at the model rate and ``size``; clip names must be unique."""
     out, seen = [], set()
@@ -95,7 +95,7 @@ def load_sources(sources: Sequence, size: tuple[int, int], rate: float = MODEL_R
         if src.clip in seen:
             raise XenError(f"two sources have the clip name {src.clip!r}")
         seen.add(src.clip)
-        out.append(load_clip(src.clip, iter_frames(src, rate=rate), size))
+        out.append(load_clip(src.clip, iter_frames(src, model_rate_hz=model_rate_hz), size))
     return out
 
 
@@ -240,14 +240,14 @@ def train_image(
         scorer, the same code path as ``xen score``).
     """
     o = TrainOptions.resolve(options, train_options, IMAGE_DEFAULTS)
-    batch, lr, rate = o.batch_size, o.lr, o.model_rate_hz
+    batch, lr, model_rate_hz = o.batch_size, o.lr, o.model_rate_hz
     if o.epochs < 1 or batch < 1 or not lr > 0:
         raise XenError("epochs and batch must be >= 1 and lr > 0")
     torch.manual_seed(o.seed)
     rng = np.random.default_rng(o.seed)
     model, first = task.build(config), task.first(config)
     if clips is None:
-        clips = load_sources(sources, tuple(config.size), rate, o.progress)
+        clips = load_sources(sources, tuple(config.size), model_rate_hz, o.progress)
     train, valc = split_val(clips, val_clips, first)
     tr_items, va_items = sample_indices(train, first), sample_indices(valc, first)
     if not tr_items:
@@ -294,7 +294,7 @@ def train_image(
         not_learned(why, o.max_steps, require_reference)
     t0 = time.time()
     scores = stream_scores(task.scorer(model), train)
-    cal = calibrate_clips(scores, support=DEFAULT_SUPPORT, fs=rate, experts=[task.kind])
+    cal = calibrate_clips(scores, support=DEFAULT_SUPPORT, model_rate_hz=model_rate_hz, experts=[task.kind])
     m = {"validation_loss": res.best_val,
          "validation_loss_kind": task.loss_kind if va_items else "train loss (no validation clip)",
          "validation_reference_loss": best.get("reference"), "validation_reference_kind": task.reference_kind,
@@ -302,7 +302,8 @@ def train_image(
          "val_score_per_epoch": [h.get("score") for h in res.history],
          "best_epoch": res.best_epoch + 1, "epochs": len(res.history), "steps": res.steps, "batch_size": batch,
          "lr": lr, "optimizer": "Adam (no weight decay)", "trainer": "xen_core.training.fit", "seed": o.seed,
-         "rate_hz": rate, "hflip": hflip, "train_clips": hist["train_clips"], "val_clips": hist["val_clips"],
+         "model_rate_hz": model_rate_hz, "hflip": hflip, "train_clips": hist["train_clips"],
+         "val_clips": hist["val_clips"],
          "frames_train": int(sum(len(c) for c in train)), "frames_val": int(sum(len(c) for c in valc)),
          "train_loss_first10": float(np.mean(hist["train_loss"][:10])),
          "train_loss_last10": float(np.mean(hist["train_loss"][-10:])), "val_loss_per_epoch": hist["val_loss"],

@@ -52,7 +52,7 @@ class BaselineScorer:
     def _init_common(self, calibration: Calibration | None, meta: dict | None) -> None:
         self.calibration = calibration or Calibration()
         self.meta = dict(meta or {})
-        self.rate = float(self.meta.get("rate_hz", MODEL_RATE_HZ))
+        self.model_rate_hz = float(self.meta.get("model_rate_hz", MODEL_RATE_HZ))
         self.bad_frames = 0
 
     @classmethod
@@ -103,7 +103,7 @@ class ImageScorer(BaselineScorer):
 
 
 def score_source(scorer, source, tracks: Mapping[int, Mapping[int, Sequence[float]]] | None = None,
-                 rate: float | None = None, progress: bool = False) -> ClipScores:
+                 model_rate_hz: float | None = None, progress: bool = False) -> ClipScores:
     """Score one clip frame by frame: ``ClipScores(frames, {scorer.column: values})`` (NaN = not ready).
 
     The frames drive the clock (:func:`xen_core.experts.offline.clip_frames` at the model rate) and each kept
@@ -113,8 +113,8 @@ def score_source(scorer, source, tracks: Mapping[int, Mapping[int, Sequence[floa
         scorer: Any baseline scorer.
         source: A frames folder / video, a ``PATH[@FPS][:FIRST-LAST]`` spec or a ``video.Source``.
         tracks: ``{frame: {track_id: box}}`` (``TrackClip.boxes``); None: no object.
-        rate: Model rate (default: the scorer's).
+        model_rate_hz: Model rate (default: the scorer's).
         progress: A tqdm bar over the frames.
     """
-    frames = clip_frames(source, tracks or {}, model_rate_hz=rate or scorer.rate)
+    frames = clip_frames(source, tracks or {}, model_rate_hz=model_rate_hz or scorer.model_rate_hz)
     return score_frames({scorer.column: scorer}, frames, progress=progress, desc=f"score {scorer.column}")

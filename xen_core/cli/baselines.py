@@ -76,8 +76,8 @@ def run_train_image(args: argparse.Namespace) -> int:
     set_threads(args.threads)
     if args.max_steps is not None and args.max_steps < 1:
         raise XenError("--max-steps must be >= 1")
-    if args.rate <= 0:
-        raise XenError("--rate must be > 0")
+    if args.model_rate_hz <= 0:
+        raise XenError("--model-rate-hz must be > 0")
     mod = conv_ae if args.baseline == "conv_ae" else anopred
     config = mod.get_profile(args.profile)
     if getattr(args, "no_residual", False):
@@ -94,7 +94,8 @@ def run_train_image(args: argparse.Namespace) -> int:
     meta = {"command": _command(), "data": [str(s) for s in sources], "profile": args.profile,
             "licence": args.licence}
     options = TrainOptions(epochs=args.epochs, max_steps=args.max_steps, batch_size=args.batch, lr=args.lr,
-                           seed=args.seed, model_rate_hz=args.rate, progress=not args.no_progress, meta=meta)
+                           seed=args.seed, model_rate_hz=args.model_rate_hz, progress=not args.no_progress,
+                           meta=meta)
     ckpt, hist = train_image_baseline(args.baseline, sources, config, options, val_clips=args.val,
                                       hflip=not args.no_hflip, log=None if args.no_progress else print)
     m = ckpt.meta
@@ -185,7 +186,7 @@ def run_train_fol(args: argparse.Namespace) -> int:
     meta = {"command": _command(), "data": [str(t) for t in [*args.tracks, *args.box_tracks]]
             + [str(f) for f in (args.frames or [])], "licence": args.licence}
     options = TrainOptions(epochs=args.epochs, max_steps=args.max_steps, batch_size=args.batch, lr=args.lr,
-                           val_fraction=args.val_fraction, seed=args.seed, model_rate_hz=args.rate,
+                           val_fraction=args.val_fraction, seed=args.seed, model_rate_hz=args.model_rate_hz,
                            progress=not args.no_progress, meta=meta)
     ckpt, hist = train_fol(tracks, args.profile, options, inputs=config.inputs, frames=frames, sources=sources)
     m = ckpt.meta
@@ -231,8 +232,8 @@ def run_train_ensemble(args: argparse.Namespace) -> int:
     paired = _paired_tracks(srcs, args.tracks, args.tracks_format, args.image_size)
     tracks = {c: (t.boxes if t is not None else None) for c, t in paired.items()}
     meta = {"command": _command(), "data": [str(s) for s in srcs] + [str(t) for t in (args.tracks or [])],
-            "rate_hz": args.rate, "licence": args.licence}
-    ckpt = build_fol_ensemble(ap, fol, {s.clip: s for s in srcs}, tracks, args.rate, args.sigma_scale,
+            "model_rate_hz": args.model_rate_hz, "licence": args.licence}
+    ckpt = build_fol_ensemble(ap, fol, {s.clip: s for s in srcs}, tracks, args.model_rate_hz, args.sigma_scale,
                               progress=not args.no_progress, meta=meta)
     sc = ckpt.meta["scales"]
     save_trained(ckpt, args.output, f"fol_ensemble, kappa_E {sc['kappa_err']:.5g} over {sc['frames']} frames, "

@@ -86,7 +86,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--tracks-cache", default=None,
                    help="folder of the front-end tracks (default: OUTPUT without .json + '.tracks/')")
     p.add_argument("--alpha", type=float, default=DEFAULT_ALPHA, help="confidence level of the thresholds")
-    p.add_argument("--fps", type=float, default=MODEL_RATE_HZ, help="score rate in Hz (for the low-pass)")
+    p.add_argument("--model-rate-hz", type=float, default=MODEL_RATE_HZ, help="score rate in Hz (for the low-pass)")
     p.add_argument("--lowpass-start", choices=LOWPASS_STARTS, default=None,
                    help="initial state of the int/beh low-pass: zero (paper) or steady (first score held); "
                         "default: the shipped calibration's")
@@ -108,7 +108,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def _score_clips(clips, args: argparse.Namespace, auto_tracks: dict[str, float] | None = None) -> dict:
-    """Raw scores of ``clips``, serially or on ``--workers``; ``auto_tracks``: ``{clip: rate}`` whose front-end
+    """Raw scores of ``clips``, serially or on ``--workers``; ``auto_tracks``: ``{clip: model_rate_hz}`` whose front-end
     tracks the workers make before scoring them (:func:`_auto_tracks`)."""
     from xen_core.eval.recalibrate import score_normal_clips
     from xen_core.experts import parse_expert_names
@@ -132,7 +132,7 @@ def _score_clips(clips, args: argparse.Namespace, auto_tracks: dict[str, float] 
               + (f", front-end tracks made for {len(run.tracks_made)}" if run.tracks_made else ""))
         return run.scores
     scorers = load_scorers(names, args.checkpoints)
-    return score_normal_clips(clips, scorers, args.fps, progress=not args.no_progress)
+    return score_normal_clips(clips, scorers, args.model_rate_hz, progress=not args.no_progress)
 
 
 def _auto_tracks(clips: list, args: argparse.Namespace) -> dict[str, float]:
@@ -141,7 +141,7 @@ def _auto_tracks(clips: list, args: argparse.Namespace) -> dict[str, float]:
     Serially they are made here; with ``--workers`` each clip's are made on the worker that scores it.
 
     Returns:
-        ``{clip: rate}`` of the clips whose tracks the workers are to make (empty without ``--workers``).
+        ``{clip: model_rate_hz}`` of the clips whose tracks the workers are to make (empty without ``--workers``).
     """
     from xen_core.experts import parse_expert_names
 
@@ -158,8 +158,8 @@ def _auto_tracks(clips: list, args: argparse.Namespace) -> dict[str, float]:
         print(f"xen calibrate: {message}")
 
     if getattr(args, "workers", None):
-        return defer_auto_tracks(clips, cache, rate=args.fps, say=say)
-    add_auto_tracks(clips, cache, rate=args.fps, say=say)
+        return defer_auto_tracks(clips, cache, model_rate_hz=args.model_rate_hz, say=say)
+    add_auto_tracks(clips, cache, model_rate_hz=args.model_rate_hz, say=say)
     return {}
 
 
@@ -228,11 +228,12 @@ def run(args: argparse.Namespace) -> int:
     if bad:
         raise XenError(f"--novelty: unknown column(s) {','.join(bad)}; expected shipped, none or any of "
                        f"{','.join(CALIBRATED_COLUMNS)}")
-    if args.cutoff is not None and not 0 < args.cutoff < args.fps / 2:
-        raise XenError(f"--cutoff must be in (0, {args.fps / 2:g}) Hz (below Nyquist at --fps {args.fps:g}), "
-                       f"got {args.cutoff:g}")
-    cal = calibrate_clips(clips, alpha=args.alpha, fs=args.fps, support={**DEFAULT_SUPPORT, **support},
-                          experts=experts, cutoff=args.cutoff if args.cutoff is not None else cutoff,
+    if args.cutoff is not None and not 0 < args.cutoff < args.model_rate_hz / 2:
+        raise XenError(f"--cutoff must be in (0, {args.model_rate_hz / 2:g}) Hz (below Nyquist at --model-rate-hz "
+                       f"{args.model_rate_hz:g}), got {args.cutoff:g}")
+    cal = calibrate_clips(clips, alpha=args.alpha, model_rate_hz=args.model_rate_hz,
+                          support={**DEFAULT_SUPPORT, **support}, experts=experts,
+                          cutoff=args.cutoff if args.cutoff is not None else cutoff,
                           start=args.lowpass_start or start, lowpass=LOWPASS_COLUMNS, novelty=novelty)
     cal.save(args.output)
     frac = fraction_above(clips, cal)

@@ -197,7 +197,7 @@ def score_dataset(clips, names, args: argparse.Namespace, store_dir: Path | None
                   experts_of=None, progress: bool = True, pool=None, auto_tracks=None):
     """Score ``clips`` with the scorers ``names`` serially (as before) or on ``args.workers`` Ray actors
     (:func:`xen_core.eval.parallel.score_clips`); each clip's scores go to ``store_dir/<clip>.csv``;
-    ``auto_tracks``: ``{clip: rate}`` whose front-end tracks the scoring process makes first
+    ``auto_tracks``: ``{clip: model_rate_hz}`` whose front-end tracks the scoring process makes first
     (:func:`xen_core.eval.datasets.defer_auto_tracks`)."""
     from xen_core.eval.clip_cache import ClipStore, checkpoint_stamp
     from xen_core.eval.parallel import score_clips

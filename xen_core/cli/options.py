@@ -67,8 +67,8 @@ def add_tracks_format(p: argparse.ArgumentParser, image_size_help: str) -> None:
 
 
 def add_train_tail(p: argparse.ArgumentParser) -> None:
-    """The last flags of a trainer: ``--rate`` (the model rate), ``--licence``, ``--threads``, ``--no-progress``."""
-    p.add_argument("--rate", type=float, default=MODEL_RATE_HZ, help="model rate in Hz")
+    """The last flags of a trainer: ``--model-rate-hz``, ``--licence``, ``--threads``, ``--no-progress``."""
+    p.add_argument("--model-rate-hz", type=float, default=MODEL_RATE_HZ, help="model rate in Hz")
     p.add_argument("--licence", default=None, help="licence of the training data, stored in the checkpoint meta")
     add_threads(p)
     add_progress(p)
@@ -227,7 +227,7 @@ def paired_tracks(sources: list[Any], tracks: list[str] | None, fmt: str | None,
             raise XenError(f"{t}: cannot tell the tracks format from the suffix; give --format kitti|csv|dota")
         sz = size
         if sz is None and f == "csv":
-            first = next(iter(iter_frames(src, rate=None)))
+            first = next(iter(iter_frames(src, model_rate_hz=None)))
             sz = (first.image.shape[1], first.image.shape[0])
         clip = next(iter(read_tracks(t, f, sz, source_fps(src)).values()))
         out[src.clip] = restrict_tracks(clip, src.first, src.last, src.clip)

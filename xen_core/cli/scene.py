@@ -35,7 +35,7 @@ def add_train(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--batch", type=int, default=SCENE_DEFAULTS.batch_size, help="batch size (Table 8)")
     p.add_argument("--lr", type=float, default=SCENE_DEFAULTS.lr, help="Adam learning rate (Table 8)")
     p.add_argument("--seed", type=int, default=SCENE_DEFAULTS.seed, help="random seed")
-    p.add_argument("--rate", type=float, default=SCENE_DEFAULTS.model_rate_hz, help="model rate in Hz")
+    p.add_argument("--model-rate-hz", type=float, default=SCENE_DEFAULTS.model_rate_hz, help="model rate in Hz")
     p.add_argument("--size", type=int, nargs=2, default=[256, 256], metavar=("H", "W"),
                    help="scene resolution (the paper: 256 256)")
     p.add_argument("--flow", choices=["dis", "raft"], default="dis", help="flow provider")
@@ -56,7 +56,7 @@ def add_train(sub: argparse._SubParsersAction) -> None:
                    help="the paper's network outputs instead of D-residual (OFP: f_{t-1} + correction, FFP: I_t "
                         "warped by f^_t + correction; docs/scene.md)")
     p.add_argument("--cache", type=Path, default=None, metavar="DIR",
-                   help="cache each clip's flow/disparity here (keyed by source, providers, size, rate) and "
+                   help="cache each clip's flow/disparity here (keyed by source, providers, size, model rate) and "
                         "reuse it in later runs")
     add_threads(p)
     add_progress(p)
@@ -82,7 +82,7 @@ def run_train(args: argparse.Namespace) -> int:
     sources = parse_sources(args.frames, args.fps, check=False)
     command = command_line()
     options = TrainOptions(epochs=args.epochs_ffp, max_steps=args.max_steps, batch_size=args.batch, lr=args.lr,
-                           seed=args.seed, model_rate_hz=args.rate, progress=not args.no_progress,
+                           seed=args.seed, model_rate_hz=args.model_rate_hz, progress=not args.no_progress,
                            meta={"command": command})
     ckpt, _ = train_scene(sources, profile, options, val_clips=args.val, epochs_str=args.epochs_str, flow=flow,
                           depth=depth, size=tuple(args.size), hflip=not args.no_hflip,

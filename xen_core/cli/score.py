@@ -104,7 +104,7 @@ def run(args: argparse.Namespace) -> int:
     paired = paired_tracks(sources, tracks, args.format, args.image_size) if sources and tracks else None
     kwargs = spec.cli_hook("score_kwargs")
     scorer = spec.build(str(args.checkpoint) if args.checkpoint else None, **(kwargs(args) if kwargs else {}))
-    rate = getattr(scorer, "rate", None) or MODEL_RATE_HZ
+    model_rate_hz = getattr(scorer, "model_rate_hz", None) or MODEL_RATE_HZ
     needs = tuple(getattr(scorer, "frame_inputs", spec.inputs))
     progress = not args.no_progress
     if sources is not None:
@@ -112,15 +112,16 @@ def run(args: argparse.Namespace) -> int:
         for s in sources:
             t = paired[s.clip] if paired else None
             boxes = t.boxes if t is not None else ({} if "boxes" in spec.inputs else None)
-            clips[s.clip] = score_frames({spec.name: scorer}, clip_frames(s, boxes, model_rate_hz=rate),
+            clips[s.clip] = score_frames({spec.name: scorer}, clip_frames(s, boxes, model_rate_hz=model_rate_hz),
                                          progress=progress, desc=f"score {s.clip}")
     else:
         if "image" in needs:
             raise XenError(f"this checkpoint reads {'+'.join(needs)}: give --frames (one source per tracks file)")
-        clips = score_track_clips(spec.name, scorer, load_clips(args), rate, progress=progress)
+        clips = score_track_clips(spec.name, scorer, load_clips(args), model_rate_hz, progress=progress)
     write_scores_csv(args.output, clips, list(spec.columns))
     n = sum(len(c) for c in clips.values())
-    msg = f"wrote {args.output}: {len(clips)} clip(s), {n} frames at {rate:g} Hz (raw {', '.join(spec.columns)})"
+    msg = (f"wrote {args.output}: {len(clips)} clip(s), {n} frames at {model_rate_hz:g} Hz "
+           f"(raw {', '.join(spec.columns)})")
     print(msg + _counts(scorer))
     return 0
 

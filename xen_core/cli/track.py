@@ -26,7 +26,7 @@ def add_tracker_args(p: argparse.ArgumentParser) -> None:
                    help="auto: the INT8 IR next to the detector when valid; f32; int8 (required)")
 
 
-def build_tracker(args: argparse.Namespace, rate: float | None):
+def build_tracker(args: argparse.Namespace, model_rate_hz: float | None):
     """A :class:`xen_core.inputs.track.Tracker` from the options of :func:`add_tracker_args`."""
     from xen_core.inputs.detect import Detector
     from xen_core.inputs.track import Tracker
@@ -34,7 +34,7 @@ def build_tracker(args: argparse.Namespace, rate: float | None):
     det = Detector(args.detector, threads=args.detector_threads, score_threshold=args.score_threshold,
                    tiles=args.tiles, runtime=getattr(args, "detector_runtime", "auto"),
                    precision=getattr(args, "detector_precision", "auto"))
-    return Tracker(det, method=args.tracker, rate_hz=rate or MODEL_RATE_HZ)
+    return Tracker(det, method=args.tracker, model_rate_hz=model_rate_hz or MODEL_RATE_HZ)
 
 
 DESCRIPTION = """\
@@ -58,7 +58,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
         description=DESCRIPTION)
     p.add_argument("source", help="video file or frame folder: PATH[@FPS][:FIRST-LAST]")
     p.add_argument("--fps", type=float, default=None, help="frame rate of a frame folder (a video's own rate wins)")
-    p.add_argument("--rate", type=float, default=MODEL_RATE_HZ,
+    p.add_argument("--model-rate-hz", type=float, default=MODEL_RATE_HZ,
                    help="frames per second tracked (by stamp, as the nodes do); 0: every input frame")
     p.add_argument("-o", "--output", required=True, help="tracks CSV to write")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -69,17 +69,17 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 def run(args: argparse.Namespace) -> int:
     from xen_core.inputs.track import track_source
 
-    if args.rate < 0:
-        raise XenError(f"--rate must be >= 0, got {args.rate}")
-    rate = args.rate or None
-    if rate is None:  # every input frame: the tracker's clock is the input's frame rate
+    if args.model_rate_hz < 0:
+        raise XenError(f"--model-rate-hz must be >= 0, got {args.model_rate_hz}")
+    model_rate_hz = args.model_rate_hz or None
+    if model_rate_hz is None:  # every input frame: the tracker's clock is the input's frame rate
         from xen_core.inputs.video import parse_source, source_fps
 
         tracker = build_tracker(args, source_fps(parse_source(args.source, args.fps)))
     else:
-        tracker = build_tracker(args, rate)
+        tracker = build_tracker(args, model_rate_hz)
     t0 = time.monotonic()
-    rows, (w, h), n = track_source(args.source, args.output, args.fps, rate, tracker,
+    rows, (w, h), n = track_source(args.source, args.output, args.fps, model_rate_hz, tracker,
                                    progress=not args.no_progress)
     dt = time.monotonic() - t0
     ids = len({r[1] for r in rows})

@@ -3,7 +3,8 @@
 A :class:`ClipStore` keeps each clip's raw scores in ``folder/<clip>.csv`` (``OUTPUT/clips/`` of ``xen
 evaluate``; written atomically by :func:`write_clip_csv`). The first line records the stamp
 (:func:`checkpoint_stamp`: the model rate and the SHA-256 of every scorer's checkpoint); a file is read back
-(:meth:`ClipStore.load`) only when it has the store's stamp, so a changed checkpoint scores the clip again.
+(:meth:`ClipStore.load`) only when it has the store's stamp, so a changed checkpoint scores the clip again; a
+stamp that an older file wrote under other key names is read under the current ones (``current_keys``).
 Floats are written with ``repr``, which round-trips exactly: a clip read back has the scores it was written with.
 """
 from __future__ import annotations
@@ -21,6 +22,7 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 
 from xen_core import MODEL_RATE_HZ
+from xen_core.config import current_keys
 from xen_core.errors import XenError
 from xen_core.scores.io import ClipScores
 
@@ -38,7 +40,7 @@ def file_sha256(path: str | Path) -> str:
 
 
 def checkpoint_stamp(names: Sequence[str], checkpoints: str | Path | None = None,
-                     rate: float = MODEL_RATE_HZ) -> dict[str, Any]:
+                     model_rate_hz: float = MODEL_RATE_HZ) -> dict[str, Any]:
     """What a clip's raw scores depend on besides the clip: the model rate and, per scorer, the SHA-256 of
     the checkpoint it loads (``<checkpoints>/<file>`` when that exists, else the shipped default, as
     :func:`xen_core.experts.offline.load_scorers` picks it)."""
@@ -51,7 +53,7 @@ def checkpoint_stamp(names: Sequence[str], checkpoints: str | Path | None = None
         cand = Path(checkpoints) / spec.checkpoint if checkpoints is not None else None
         path = cand if cand is not None and cand.is_file() else WEIGHTS_DIR / spec.checkpoint
         sums[n] = file_sha256(path) if path.is_file() else "missing"
-    return {"rate_hz": float(rate), "checkpoints": sums}
+    return {"model_rate_hz": float(model_rate_hz), "checkpoints": sums}
 
 
 def _normal(stamp: Mapping[str, Any]) -> Any:
@@ -83,7 +85,7 @@ def write_clip_csv(path: str | Path, clip: str, scores: ClipScores, stamp: Mappi
 
 
 def read_clip_csv(path: str | Path) -> tuple[str, dict[str, Any], ClipScores]:
-    """``(clip, stamp, scores)`` of a file written by :func:`write_clip_csv`.
+    """``(clip, stamp, scores)`` of a file written by :func:`write_clip_csv` (the stamp under its current keys).
 
     Raises:
         XenError: When the file is not such a file (no header line, bad cells).
@@ -100,8 +102,8 @@ def read_clip_csv(path: str | Path) -> tuple[str, dict[str, Any], ClipScores]:
         frames = np.array([int(r[1]) for r in rows[1:]], dtype=np.int64)
         values = {c: np.array([float(r[2 + j]) if r[2 + j] != "" else np.nan for r in rows[1:]], dtype=float)
                   for j, c in enumerate(cols)}
-        return str(head["clip"]), head["stamp"], ClipScores(frames, values)
-    except (ValueError, KeyError, IndexError, TypeError) as e:
+        return str(head["clip"]), current_keys(head["stamp"], "clip_stamp"), ClipScores(frames, values)
+    except (ValueError, KeyError, IndexError, TypeError, AttributeError) as e:  # AttributeError: a stamp not a dict
         raise XenError(f"{path}: unreadable clip scores file ({e})") from None
 
 

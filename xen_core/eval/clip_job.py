@@ -29,8 +29,8 @@ class FrontEnd:
     def __init__(self) -> None:
         self.trackers: dict[float, Any] = {}
 
-    def ensure(self, clip, rate: float) -> tuple[float, bool] | None:
-        """Make ``clip.tracks`` at ``rate`` unless the file is there.
+    def ensure(self, clip, model_rate_hz: float) -> tuple[float, bool] | None:
+        """Make ``clip.tracks`` at ``model_rate_hz`` unless the file is there.
 
         Returns:
             ``(seconds, loaded)``: the time it took and whether the detector was loaded for it (this process's
@@ -42,15 +42,15 @@ class FrontEnd:
         from xen_core.inputs.track import Tracker
 
         t = time.perf_counter()
-        tracker = self.trackers.get(rate)
+        tracker = self.trackers.get(model_rate_hz)
         loaded = tracker is None
         if loaded:
-            tracker = self.trackers[rate] = Tracker(rate_hz=rate)
-        make_auto_tracks(clip, clip.tracks, rate, tracker, progress=False)
+            tracker = self.trackers[model_rate_hz] = Tracker(model_rate_hz=model_rate_hz)
+        make_auto_tracks(clip, clip.tracks, model_rate_hz, tracker, progress=False)
         return time.perf_counter() - t, loaded
 
 
-def score_one(scorers: Mapping[str, Any], clip, names: Sequence[str] | None, rate: float,
+def score_one(scorers: Mapping[str, Any], clip, names: Sequence[str] | None, model_rate_hz: float,
               tracks_rate: float | None = None, front_end: FrontEnd | None = None,
               where: Mapping[str, Any] | None = None):
     """``("ok", ClipScores, costs)`` or ``("error", line, traceback)``: an error never escapes.
@@ -65,7 +65,7 @@ def score_one(scorers: Mapping[str, Any], clip, names: Sequence[str] | None, rat
         made = front_end.ensure(clip, tracks_rate) if tracks_rate is not None and front_end is not None else None
         t = time.perf_counter()
         use = dict(scorers) if names is None else {n: scorers[n] for n in names}
-        scores = score_clip(clip, use, rate)
+        scores = score_clip(clip, use, model_rate_hz)
         costs = {"tracks_made": made is not None, "tracks_s": made[0] if made else 0.0,
                  "detector_loaded": bool(made and made[1]), "scoring_s": time.perf_counter() - t,
                  "frames": len(scores)}

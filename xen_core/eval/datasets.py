@@ -31,6 +31,7 @@ from typing import Iterator
 
 import numpy as np
 
+from xen_core.config import MODEL_RATE_HZ
 from xen_core.errors import XenError
 from xen_core.scores.io import ClipLabels, read_labels_csv
 
@@ -53,7 +54,7 @@ DAD_FPS = 20.0
 
 @dataclass
 class EvalClip:
-    """One clip to evaluate: where its frames and tracks are, its rate and its labels."""
+    """One clip to evaluate: where its frames and tracks are, its frame rate and its labels."""
 
     name: str
     frames: Path
@@ -198,8 +199,9 @@ def auto_tracks_path(folder: str | Path, clip: str) -> Path:
     return Path(folder) / f"{clip}.tracks.csv"
 
 
-def make_auto_tracks(clip: EvalClip, path: str | Path, rate: float, tracker=None, progress: bool = True) -> Path:
-    """Run the track front-end (detector + tracker) over ``clip.frames`` at ``rate`` into ``path``.
+def make_auto_tracks(clip: EvalClip, path: str | Path, model_rate_hz: float, tracker=None,
+                     progress: bool = True) -> Path:
+    """Run the track front-end (detector + tracker) over ``clip.frames`` at ``model_rate_hz`` into ``path``.
 
     The file is written to a temporary name and renamed, so a killed run never leaves a partial cache file
     that a later run would take for the clip's tracks.
@@ -207,7 +209,7 @@ def make_auto_tracks(clip: EvalClip, path: str | Path, rate: float, tracker=None
     Args:
         clip: The clip (its ``frames`` and ``fps`` are read).
         path: The tracks CSV to write.
-        rate: Model rate of the front-end, Hz.
+        model_rate_hz: Model rate of the front-end, Hz.
         tracker: A :class:`xen_core.inputs.track.Tracker` (reset here); None: a new one with the shipped detector.
         progress: A bar over the clip's frames.
 
@@ -223,7 +225,7 @@ def make_auto_tracks(clip: EvalClip, path: str | Path, rate: float, tracker=None
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(path.name + ".tmp")
     try:
-        track_source(clip.frames, tmp, clip.fps, rate, tracker, progress=progress)
+        track_source(clip.frames, tmp, clip.fps, model_rate_hz, tracker, progress=progress)
         os.replace(tmp, path)
     finally:
         tmp.unlink(missing_ok=True)
@@ -244,11 +246,11 @@ def _without_tracks(clips: list[EvalClip], folder: str | Path, say) -> Iterator[
         clip.tracks = path
 
 
-def add_auto_tracks(clips: list[EvalClip], folder: str | Path, rate: float = 10.0, tracker=None,
+def add_auto_tracks(clips: list[EvalClip], folder: str | Path, model_rate_hz: float = MODEL_RATE_HZ, tracker=None,
                     say=print) -> list[str]:
     """Give every clip without tracks the tracks of the front-end (``xen track``), cached in ``folder``.
 
-    ``folder/<clip>.tracks.csv`` is made once (detector + tracker over the clip at ``rate``) and reused.
+    ``folder/<clip>.tracks.csv`` is made once (detector + tracker over the clip at ``model_rate_hz``) and reused.
     Returns the names of the clips that got front-end tracks; ``say`` reports each one.
     """
     from xen_core.inputs.track import Tracker
@@ -256,21 +258,22 @@ def add_auto_tracks(clips: list[EvalClip], folder: str | Path, rate: float = 10.
     done = []
     for clip, path, cached in _without_tracks(clips, folder, say):
         if not cached:
-            tracker = tracker or Tracker(rate_hz=rate)
+            tracker = tracker or Tracker(model_rate_hz=model_rate_hz)
             say(f"{clip.name}: no tracks given; running the track front-end (detector + {tracker.method}) -> {path}")
-            make_auto_tracks(clip, path, rate, tracker)
+            make_auto_tracks(clip, path, model_rate_hz, tracker)
         done.append(clip.name)
     return done
 
 
-def defer_auto_tracks(clips: list[EvalClip], folder: str | Path, rate: float = 10.0, say=print) -> dict[str, float]:
+def defer_auto_tracks(clips: list[EvalClip], folder: str | Path, model_rate_hz: float = MODEL_RATE_HZ,
+                      say=print) -> dict[str, float]:
     """:func:`add_auto_tracks` for the workers: every clip without tracks gets its cache path
     ``folder/<clip>.tracks.csv`` as ``tracks`` now, and the front-end is left to the process that scores the clip
     (:func:`xen_core.eval.parallel.score_clips`, ``auto_tracks``), which makes the file when it is missing.
 
     Returns:
-        ``{clip: rate}`` of the clips whose cache file is missing (the front-end runs on them); ``say`` reports
-        each clip without tracks.
+        ``{clip: model_rate_hz}`` of the clips whose cache file is missing (the front-end runs on them); ``say``
+        reports each clip without tracks.
     """
     from xen_core.inputs.track import DEFAULT_METHOD
 
@@ -279,5 +282,5 @@ def defer_auto_tracks(clips: list[EvalClip], folder: str | Path, rate: float = 1
         if not cached:
             say(f"{clip.name}: no tracks given; the track front-end (detector + {DEFAULT_METHOD}) runs on the "
                 f"worker that scores it -> {path}")
-            todo[clip.name] = float(rate)
+            todo[clip.name] = float(model_rate_hz)
     return todo

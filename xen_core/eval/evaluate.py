@@ -98,7 +98,7 @@ def methods(raw: Mapping[str, ClipScores], fused: Mapping[str, Mapping[str, Clip
         for name, c in raw.items():
             v = c.columns[e]
             if e in LOWPASS_COLUMNS:
-                v = smooth_clip(v, calibration.fs, calibration.lowpass_cutoff, calibration.lowpass_order,
+                v = smooth_clip(v, calibration.model_rate_hz, calibration.lowpass_cutoff, calibration.lowpass_order,
                                 calibration.lowpass_start)
             sc[name] = ClipScores(c.frames, {e: v})
         rows.append(Method(e, sc, e, cal.threshold))

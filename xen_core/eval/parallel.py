@@ -142,9 +142,9 @@ class ClipWorker:
     def calibration(self):
         return merged_calibration(self.scorers)
 
-    def score(self, clip, names: Sequence[str] | None, rate: float, tracks_rate: float | None = None):
+    def score(self, clip, names: Sequence[str] | None, model_rate_hz: float, tracks_rate: float | None = None):
         """Score one clip (first its front-end tracks at ``tracks_rate`` when given and missing)."""
-        return score_one(self.scorers, clip, names, rate, tracks_rate, self.front_end, self.where)
+        return score_one(self.scorers, clip, names, model_rate_hz, tracks_rate, self.front_end, self.where)
 
     def call(self, fn: Callable[[Any], Any], item: Any) -> Any:
         """``fn(item)`` in this worker (other per-clip work of a run, e.g. a plot: :meth:`WorkerPool.map`)."""
@@ -218,7 +218,7 @@ def score_clips(clips: Sequence[Any], *, scorers: Mapping[str, Any] | None = Non
                 factory: Callable[[], Mapping[str, Any]] | None = None, workers: int | None = None,
                 ray_address: str | None = None, worker_threads: int | None = None,
                 store: ClipStore | None = None, resume: bool = False,
-                experts_of: Mapping[str, Sequence[str]] | None = None, rate: float = MODEL_RATE_HZ,
+                experts_of: Mapping[str, Sequence[str]] | None = None, model_rate_hz: float = MODEL_RATE_HZ,
                 progress: bool = True, desc: str = "score", pool: "WorkerPool | None" = None,
                 auto_tracks: Mapping[str, float] | None = None) -> ScoringRun:
     """Score ``clips`` (``EvalClip``) serially or on ``workers`` Ray actors; see the module docstring.
@@ -233,13 +233,13 @@ def score_clips(clips: Sequence[Any], *, scorers: Mapping[str, Any] | None = Non
         store: Where each clip's scores are written as they arrive (None: nowhere).
         resume: Read the clips whose stored file is present and current instead of scoring them.
         experts_of: ``{clip: scorer names}`` to run on that clip (default: all); a clip with none is skipped.
-        rate: Model rate in Hz.
+        model_rate_hz: Model rate in Hz.
         progress: The bar over clips (on stderr).
         desc: Its label.
         pool: A started :class:`WorkerPool` to score on (its actors stay up for other work of the caller,
             :meth:`WorkerPool.map`); implies parallel scoring, ``workers`` / ``ray_address`` / ``worker_threads``
             are the pool's.
-        auto_tracks: ``{clip: rate}`` of clips whose ``tracks`` file (the front-end's cache,
+        auto_tracks: ``{clip: model_rate_hz}`` of clips whose ``tracks`` file (the front-end's cache,
             :func:`xen_core.eval.datasets.defer_auto_tracks`) is made by the track front-end at that rate, when
             missing, by the process that scores the clip, just before scoring it (on a worker: its detector
             loaded once per actor).
@@ -274,7 +274,8 @@ def score_clips(clips: Sequence[Any], *, scorers: Mapping[str, Any] | None = Non
     try:
         with _SigtermAsInterrupt():
             if workers or pool is not None:
-                _run_ray(todo, factory, workers or 0, ray_address, worker_threads, rate, store, got, run, bar, pool)
+                _run_ray(todo, factory, workers or 0, ray_address, worker_threads, model_rate_hz, store, got, run, bar,
+                         pool)
             elif todo or scorers is not None:
                 loaded = dict(scorers) if scorers is not None else dict(factory())
                 run.calibration = merged_calibration(loaded)
@@ -282,7 +283,8 @@ def score_clips(clips: Sequence[Any], *, scorers: Mapping[str, Any] | None = Non
                 front_end, where = FrontEnd(), process_info(None)
                 for c, use, tracks_rate in todo:
                     bar.started()
-                    _arrived(c, score_one(loaded, c, use, rate, tracks_rate, front_end, where), store, got, run, bar)
+                    _arrived(c, score_one(loaded, c, use, model_rate_hz, tracks_rate, front_end, where), store, got,
+                             run, bar)
     finally:
         bar.close()
     run.scores = {n: got[n] for n in names if n in got}
@@ -418,7 +420,8 @@ class WorkerPool:
             done(i, result)
             submit(actor)
 
-    def score(self, todo, rate: float, store: ClipStore | None, got: dict, run: ScoringRun, bar: _Progress) -> None:
+    def score(self, todo, model_rate_hz: float, store: ClipStore | None, got: dict, run: ScoringRun,
+              bar: _Progress) -> None:
         """Score ``todo`` (``(clip, names, tracks_rate)`` items) into ``got`` / ``run``, the longest clips first, so
         that no worker is left with a long clip at the end while the others idle (the caller restores the clips'
         order).
@@ -434,7 +437,7 @@ class WorkerPool:
 
         def call(actor, item):
             bar.started()
-            return actor.score.remote(item[0], item[1], rate, item[2])
+            return actor.score.remote(item[0], item[1], model_rate_hz, item[2])
 
         def done(i, result):
             if isinstance(result, Exception):
@@ -465,12 +468,12 @@ class WorkerPool:
         return out
 
 
-def _run_ray(todo, factory, workers: int, address: str | None, threads: int | None, rate: float,
+def _run_ray(todo, factory, workers: int, address: str | None, threads: int | None, model_rate_hz: float,
              store: ClipStore | None, got: dict, run: ScoringRun, bar: _Progress, pool: WorkerPool | None = None) -> None:
     if pool is not None:
-        pool.score(todo, rate, store, got, run, bar)
+        pool.score(todo, model_rate_hz, store, got, run, bar)
         return
     if factory is None:
         raise ValueError("--workers needs a scorer factory (the actors load their own scorers)")
     with WorkerPool(factory, min(workers, max(1, len(todo))), address, threads) as own:
-        own.score(todo, rate, store, got, run, bar)
+        own.score(todo, model_rate_hz, store, got, run, bar)

@@ -87,7 +87,7 @@ def _scorer(ck):
 
 
 def score_calibration_data(ck, data: Sequence[Mapping[str, Any]] | None = None, root: Path | None = None,
-                           rate: float = MODEL_RATE_HZ, progress: bool = True,
+                           model_rate_hz: float = MODEL_RATE_HZ, progress: bool = True,
                            max_seconds: float | None = None) -> dict[str, ClipScores]:
     """Raw scores of a checkpoint's scorer on its calibration data, ``{clip: ClipScores}`` (NaN = no score).
 
@@ -95,7 +95,7 @@ def score_calibration_data(ck, data: Sequence[Mapping[str, Any]] | None = None, 
         ck: A loaded :class:`xen_core.checkpoint.Checkpoint` (with its ``path``).
         data: Entries as in ``meta["calibration_data"]`` (default: :func:`calibration_data`).
         root: Folder relative paths are resolved against (default: :func:`shared_data_root`).
-        rate: Model rate.
+        model_rate_hz: Model rate.
         progress: tqdm bars.
         max_seconds: Score only the first ``max_seconds`` of each clip (a prefix: the streaming scorers are
             causal, so these are the first scores of the whole clip; for quick checks).
@@ -125,9 +125,9 @@ def score_calibration_data(ck, data: Sequence[Mapping[str, Any]] | None = None, 
             clips = _box_only_clips(e, tracks)
             if max_seconds is not None:
                 clips = {k: dataclasses.replace(c, boxes={f: b for f, b in c.boxes.items()
-                                                          if f < c.start + max_seconds * (c.fps or rate)})
+                                                          if f < c.start + max_seconds * (c.fps or model_rate_hz)})
                          for k, c in clips.items()}
-            res = score_track_clips(spec.name, scorer, clips, rate)
+            res = score_track_clips(spec.name, scorer, clips, model_rate_hz)
             out.update(res)
             continue
         src: Path | Source = frames
@@ -137,7 +137,7 @@ def score_calibration_data(ck, data: Sequence[Mapping[str, Any]] | None = None, 
             first = next(iter_frames(parsed, in_fps, None)).index
             src = Source(parsed.path, parsed.fps, None, int(first + max_seconds * in_fps))
         clip = EvalClip(clip_name(frames), src, float(e.get("fps", 10.0)), None, tracks)
-        res = score_clip(clip, {spec.name: scorer}, rate)
+        res = score_clip(clip, {spec.name: scorer}, model_rate_hz)
         out[clip.name] = ClipScores(res.frames, {c: res.columns[c] for c in column})
     return out
 
@@ -173,8 +173,9 @@ def recalibrate_checkpoint(ck, scores: Mapping[str, ClipScores] | None = None, a
     spec = get(ck.expert)
     old = ck.calibration
     scores = scores if scores is not None else score_calibration_data(ck, progress=progress)
-    return calibrate_clips(scores, support=DEFAULT_SUPPORT, alpha=alpha or old.alpha or DEFAULT_ALPHA, fs=old.fs,
-                           experts=list(spec.columns), cutoff=lowpass_cutoff or old.lowpass_cutoff,
+    return calibrate_clips(scores, support=DEFAULT_SUPPORT, alpha=alpha or old.alpha or DEFAULT_ALPHA,
+                           model_rate_hz=old.model_rate_hz, experts=list(spec.columns),
+                           cutoff=lowpass_cutoff or old.lowpass_cutoff,
                            order=old.lowpass_order, start=lowpass_start or old.lowpass_start,
                            lowpass=spec.lowpass, novelty=spec.novelty)
 
@@ -233,14 +234,14 @@ def normal_clips(folder: str | Path, input_fps: float | None = None):
     return out
 
 
-def score_normal_clips(clips, scorers: Mapping[str, Any], rate: float = MODEL_RATE_HZ,
+def score_normal_clips(clips, scorers: Mapping[str, Any], model_rate_hz: float = MODEL_RATE_HZ,
                        progress: bool = True) -> dict[str, ClipScores]:
     """Raw scores of the experts on normal clips, frame by frame (the box experts only on clips with tracks).
 
     Args:
         clips: ``[EvalClip]`` (:func:`normal_clips`).
         scorers: ``{expert: scorer}`` (:func:`xen_core.experts.offline.load_scorers`).
-        rate: Model rate in Hz.
+        model_rate_hz: Model rate in Hz.
         progress: A tqdm bar over the clips.
 
     Raises:
@@ -255,7 +256,7 @@ def score_normal_clips(clips, scorers: Mapping[str, Any], rate: float = MODEL_RA
     for c in tqdm(clips, desc="score normal clips", unit="clip", disable=not progress):
         use = {n: scorers[n] for n in experts_of[c.name]}
         if use:
-            out[c.name] = score_clip(c, use, rate)
+            out[c.name] = score_clip(c, use, model_rate_hz)
     return out
 
 

@@ -54,12 +54,12 @@ class TrackedBox:
         return (x1 + x2) / 2, (y1 + y2) / 2, x2 - x1, y2 - y1
 
 
-def make_backend(method: str, rate_hz: float, lost_s: float = 0.5, min_hits: int = 2) -> Any:
-    """A tracker of the ``trackers`` library configured for frames at ``rate_hz``.
+def make_backend(method: str, model_rate_hz: float, lost_s: float = 0.5, min_hits: int = 2) -> Any:
+    """A tracker of the ``trackers`` library configured for frames at ``model_rate_hz``.
 
     Args:
         method: One of :data:`METHODS`.
-        rate_hz: Frame rate of the calls to ``update`` (the model rate online).
+        model_rate_hz: Frame rate of the calls to ``update`` (the model rate).
         lost_s: Seconds a lost track is kept for re-association.
         min_hits: Consecutive matches before a track gets an ID (and is output).
 
@@ -68,8 +68,8 @@ def make_backend(method: str, rate_hz: float, lost_s: float = 0.5, min_hits: int
     """
     if method not in METHODS:
         raise XenError(f"unknown tracker {method!r}; choose from {', '.join(METHODS)}")
-    if not rate_hz or rate_hz <= 0:
-        raise XenError(f"tracker frame rate must be > 0, got {rate_hz}")
+    if not model_rate_hz or model_rate_hz <= 0:
+        raise XenError(f"tracker frame rate must be > 0, got {model_rate_hz}")
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
@@ -77,7 +77,7 @@ def make_backend(method: str, rate_hz: float, lost_s: float = 0.5, min_hits: int
     except ImportError:
         raise XenError("the 'trackers' package is not installed (pip install trackers): the tracker needs it") from None
     # The library counts lost_track_buffer in frames of a 30 fps video and rescales it by frame_rate.
-    common = {"lost_track_buffer": max(1, int(round(lost_s * 30))), "frame_rate": float(rate_hz),
+    common = {"lost_track_buffer": max(1, int(round(lost_s * 30))), "frame_rate": float(model_rate_hz),
               "minimum_consecutive_frames": int(min_hits)}
     if method == "sort":
         return trackers.SORTTracker(track_activation_threshold=0.3, minimum_iou_threshold=0.3, **common)
@@ -97,22 +97,23 @@ class Tracker:
         detector: A :class:`Detector` (or any object with ``detect(rgb) -> Detections``); None: the shipped
             detector with ``threads`` threads.
         method: Tracker of the ``trackers`` library (:data:`METHODS`).
-        rate_hz: Rate of the frames fed to :meth:`update` (the model rate, 10 Hz, by default).
+        model_rate_hz: Rate of the frames fed to :meth:`update` (the model rate).
         lost_s: Seconds a lost track is kept for re-association.
         min_hits: Consecutive matches before a track is output.
         threads: Detector threads when ``detector`` is None.
     """
 
-    def __init__(self, detector: Any = None, method: str = DEFAULT_METHOD, rate_hz: float = MODEL_RATE_HZ,
+    def __init__(self, detector: Any = None, method: str = DEFAULT_METHOD, model_rate_hz: float = MODEL_RATE_HZ,
                  lost_s: float = 0.5, min_hits: int = 2, threads: int = 1) -> None:
         self.detector = detector if detector is not None else Detector(threads=threads)
-        self.method, self.rate_hz, self.lost_s, self.min_hits = method, float(rate_hz), float(lost_s), int(min_hits)
-        self.backend = make_backend(method, self.rate_hz, self.lost_s, self.min_hits)
+        self.method, self.model_rate_hz = method, float(model_rate_hz)
+        self.lost_s, self.min_hits = float(lost_s), int(min_hits)
+        self.backend = make_backend(method, self.model_rate_hz, self.lost_s, self.min_hits)
         self.frames = 0
 
     def reset(self) -> None:
         """Forget every track (a new clip, a time jump); IDs start again at 1."""
-        self.backend = make_backend(self.method, self.rate_hz, self.lost_s, self.min_hits)
+        self.backend = make_backend(self.method, self.model_rate_hz, self.lost_s, self.min_hits)
         self.frames = 0
 
     def update(self, rgb: np.ndarray) -> list[TrackedBox]:
@@ -199,7 +200,7 @@ def track_frames(frames: Iterable[Any], tracker: Tracker, progress: bool = False
         yield fr, tracker.update(fr.image)
 
 
-def count_model_frames(source: Any, fps: float | None, rate: float | None) -> int | None:
+def count_model_frames(source: Any, fps: float | None, model_rate_hz: float | None) -> int | None:
     """How many frames :func:`xen_core.inputs.video.iter_frames` keeps (for the progress bar), or None."""
     from xen_core.inputs.video import parse_source, source_fps, list_frame_files
     from xen_core.inputs.timing import RateSubsampler
@@ -221,16 +222,16 @@ def count_model_frames(source: Any, fps: float | None, rate: float | None) -> in
             numbers = list(range(lo, hi + 1))
         if not numbers:
             return None
-        sub = RateSubsampler(rate)
+        sub = RateSubsampler(model_rate_hz)
         return sum(sub.update((k - numbers[0]) / f) for k in numbers)
     except XenError:
         return None
 
 
 def track_source(source: Any, out: str | Path | None = None, fps: float | None = None,
-                 rate: float | None = MODEL_RATE_HZ, tracker: Tracker | None = None,
+                 model_rate_hz: float | None = MODEL_RATE_HZ, tracker: Tracker | None = None,
                  progress: bool = True) -> tuple[list[tuple], tuple[int, int], int]:
-    """Track a video or frame folder (spec ``PATH[@FPS][:FIRST-LAST]``) at ``rate``; optionally write the CSV.
+    """Track a video or frame folder (``PATH[@FPS][:FIRST-LAST]``) at ``model_rate_hz``; optionally write the CSV.
 
     Returns:
         ``(rows, (width, height), frames)``: the track rows, the image size, the number of frames processed.
@@ -240,13 +241,13 @@ def track_source(source: Any, out: str | Path | None = None, fps: float | None =
     """
     from xen_core.inputs.video import iter_frames
 
-    tracker = tracker or Tracker(rate_hz=rate or MODEL_RATE_HZ)
+    tracker = tracker or Tracker(model_rate_hz=model_rate_hz or MODEL_RATE_HZ)
     tracker.reset()
     rows: list[tuple] = []
     size = (0, 0)
     n = 0
-    total = count_model_frames(source, fps, rate) if progress else None
-    for fr, boxes in track_frames(iter_frames(source, fps, rate), tracker, progress, total):
+    total = count_model_frames(source, fps, model_rate_hz) if progress else None
+    for fr, boxes in track_frames(iter_frames(source, fps, model_rate_hz), tracker, progress, total):
         size = (fr.image.shape[1], fr.image.shape[0])
         rows.extend(rows_for_frame(fr.index, boxes))
         n += 1

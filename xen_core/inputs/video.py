@@ -139,14 +139,14 @@ def _in_range(n: int, src: Source) -> bool:
 
 
 def iter_frames(source: str | Path | Source, fps: float | None = None,
-                rate: float | None = MODEL_RATE_HZ) -> Iterator[Frame]:
-    """Yield a clip's frames, resampled to ``rate`` by stamp.
+                model_rate_hz: float | None = MODEL_RATE_HZ) -> Iterator[Frame]:
+    """Yield a clip's frames, resampled to ``model_rate_hz`` by stamp.
 
     Args:
         source: A :class:`Source`, a spec ``PATH[@FPS][:FIRST-LAST]`` or a path.
         fps: The input's frame rate when the source has none of its own
             (a video's own rate is used when it has one).
-        rate: Model rate in Hz; ``None`` or 0 keeps every frame.
+        model_rate_hz: Model rate in Hz; ``None`` or 0 keeps every frame.
 
     Raises:
         XenError: Missing path, not a video/folder, unreadable or empty video,
@@ -156,7 +156,7 @@ def iter_frames(source: str | Path | Source, fps: float | None = None,
     if src.fps is None and fps is not None:
         src = Source(src.path, fps, src.first, src.last)
     f = source_fps(src)
-    sub = RateSubsampler(rate)
+    sub = RateSubsampler(model_rate_hz)
     count = 0
     if src.path.is_dir():
         files = [(n, p) for n, p in list_frame_files(src.path) if _in_range(n, src)]
@@ -202,6 +202,6 @@ def iter_frames(source: str | Path | Source, fps: float | None = None,
 
 
 def read_clip(source: str | Path | Source, fps: float | None = None,
-              rate: float | None = MODEL_RATE_HZ) -> list[Frame]:
+              model_rate_hz: float | None = MODEL_RATE_HZ) -> list[Frame]:
     """All frames of :func:`iter_frames` as a list."""
-    return list(iter_frames(source, fps, rate))
+    return list(iter_frames(source, fps, model_rate_hz))

@@ -77,7 +77,7 @@ from typing import TYPE_CHECKING, Iterable, Mapping
 import numpy as np
 from scipy import integrate, stats
 
-from xen_core.config import MODEL_RATE_HZ, SUPPORTS
+from xen_core.config import MODEL_RATE_HZ, SUPPORTS, current_keys
 from xen_core.errors import XenError
 from xen_core.scores.lowpass import LOWPASS_STARTS, smooth_clip
 from xen_core.scores.novelty import GAP_S, MIN_HISTORY_S, WINDOW_S, RunningMedianNovelty, novelty_clip
@@ -236,7 +236,7 @@ class Calibration:
 
     JSON form::
 
-        {"alpha": 0.95, "fs": 10.0,
+        {"alpha": 0.95, "model_rate_hz": 10.0,
          "lowpass": {"experts": ["int", "beh"], "order": 2, "cutoff_hz": 0.2, "start": "zero"},
          "experts": {"ffp": {"mean": .., "std": .., "threshold": .., "support": "real"}, ...}}
 
@@ -247,7 +247,7 @@ class Calibration:
 
     experts: dict[str, ExpertCalibration] = field(default_factory=dict)
     alpha: float = DEFAULT_ALPHA
-    fs: float = MODEL_RATE_HZ
+    model_rate_hz: float = MODEL_RATE_HZ
     lowpass_order: int = 2
     lowpass_cutoff: float = 0.2
     lowpass_start: str = "zero"
@@ -271,8 +271,8 @@ class Calibration:
         return (self.novelty_window_s, self.novelty_gap_s, self.novelty_min_history_s)
 
     def novelty(self):
-        """A fresh :class:`~xen_core.scores.novelty.RunningMedianNovelty` with these settings at ``fs``."""
-        return RunningMedianNovelty.from_seconds(self.fs, *self.novelty_settings)
+        """A fresh :class:`~xen_core.scores.novelty.RunningMedianNovelty` with these settings at ``model_rate_hz``."""
+        return RunningMedianNovelty.from_seconds(self.model_rate_hz, *self.novelty_settings)
 
     def __getitem__(self, name: str) -> ExpertCalibration:
         try:
@@ -296,16 +296,17 @@ class Calibration:
             XenError: On different rates, or different low-pass settings of two low-passed sides.
         """
         lp_self, lp_other = self._lowpassed(), other._lowpassed()
-        attrs = ("fs",) + (("lowpass_order", "lowpass_cutoff", "lowpass_start") if lp_self and lp_other else ()) + (
+        attrs = ("model_rate_hz",) + (
+            ("lowpass_order", "lowpass_cutoff", "lowpass_start") if lp_self and lp_other else ()) + (
             ("novelty_settings",) if self.novelty_columns and other.novelty_columns else ())
         for attr in attrs:
             if self.experts and other.experts and getattr(self, attr) != getattr(other, attr):
                 raise XenError(f"cannot merge calibrations with different {attr}: "
                                f"{getattr(self, attr)} vs {getattr(other, attr)}")
-        rate = other if other.experts else self
+        side = other if other.experts else self
         lp = other if lp_other or (not lp_self and other.experts) else self
         nov = other if other.novelty_columns else self
-        return Calibration({**self.experts, **other.experts}, rate.alpha, rate.fs,
+        return Calibration({**self.experts, **other.experts}, side.alpha, side.model_rate_hz,
                            lp.lowpass_order, lp.lowpass_cutoff, lp.lowpass_start,
                            tuple(dict.fromkeys((*self.lowpass_columns, *other.lowpass_columns))),
                            tuple(dict.fromkeys((*self.novelty_columns, *other.novelty_columns))),
@@ -319,7 +320,7 @@ class Calibration:
     def to_dict(self) -> dict:
         d = {
             "alpha": self.alpha,
-            "fs": self.fs,
+            "model_rate_hz": self.model_rate_hz,
             "lowpass": {"experts": list(self.lowpass_columns), "order": self.lowpass_order,
                         "cutoff_hz": self.lowpass_cutoff,
                         "start": self.lowpass_start},
@@ -344,6 +345,7 @@ class Calibration:
         """
         if not isinstance(d, Mapping) or not isinstance(d.get("experts"), Mapping):
             raise XenError(f"{where}: not a xen calibration (no 'experts' object)")
+        d = current_keys(d, "calibration")
         if known is not None:
             known = list(known)
             unknown = [k for k in d["experts"] if k not in known]
@@ -352,7 +354,7 @@ class Calibration:
         lp = d.get("lowpass", {})
         nv = d.get("novelty", {})
         return cls({k: ExpertCalibration.from_dict(v, f"{where}: expert {k}") for k, v in d["experts"].items()},
-                   float(d.get("alpha", DEFAULT_ALPHA)), float(d.get("fs", MODEL_RATE_HZ)),
+                   float(d.get("alpha", DEFAULT_ALPHA)), float(d.get("model_rate_hz", MODEL_RATE_HZ)),
                    int(lp.get("order", 2)), float(lp.get("cutoff_hz", 0.2)), str(lp.get("start", "zero")),
                    tuple(str(c) for c in lp.get("experts", ())), tuple(str(c) for c in nv.get("experts", ())),
                    float(nv.get("window_s", WINDOW_S)), float(nv.get("gap_s", GAP_S)),
@@ -379,7 +381,7 @@ class Calibration:
 def calibrate_clips(
     clips: Mapping[str, "ClipScores"],
     alpha: float = DEFAULT_ALPHA,
-    fs: float = MODEL_RATE_HZ,
+    model_rate_hz: float = MODEL_RATE_HZ,
     support: Mapping[str, str] | None = None,
     experts: list[str] | None = None,
     cutoff: float = 0.2,
@@ -399,7 +401,7 @@ def calibrate_clips(
     Args:
         clips: ``{clip: ClipScores}`` of normal data (e.g. from ``read_scores_csv``).
         alpha: Confidence level of the thresholds.
-        fs: Score rate in Hz, for the low-pass.
+        model_rate_hz: Score rate in Hz (the model rate), for the low-pass.
         support: ``{column: KDE support}`` of every column to calibrate (the registry's
             ``xen_core.experts.DEFAULT_SUPPORT``, with any override).
         experts: Columns to calibrate (default: every column present, in first-seen order).
@@ -419,9 +421,10 @@ def calibrate_clips(
     names = list(experts) if experts else list(dict.fromkeys(k for c in clips.values() for k in c.columns))
     lowpass = tuple(c for c in dict.fromkeys(lowpass) if c in names)
     novelty = tuple(c for c in dict.fromkeys(novelty) if c in names)
-    cal = Calibration(alpha=alpha, fs=fs, lowpass_order=order, lowpass_cutoff=cutoff, lowpass_start=start,
-                      lowpass_columns=lowpass, novelty_columns=novelty, novelty_window_s=novelty_settings[0],
-                      novelty_gap_s=novelty_settings[1], novelty_min_history_s=novelty_settings[2])
+    cal = Calibration(alpha=alpha, model_rate_hz=model_rate_hz, lowpass_order=order, lowpass_cutoff=cutoff,
+                      lowpass_start=start, lowpass_columns=lowpass, novelty_columns=novelty,
+                      novelty_window_s=novelty_settings[0], novelty_gap_s=novelty_settings[1],
+                      novelty_min_history_s=novelty_settings[2])
     for name in names:
         if name not in support:
             raise XenError(f"score column {name!r} has no KDE support (one of {', '.join(SUPPORTS)}); give one, "
@@ -449,9 +452,9 @@ def clip_signal(raw: Iterable[float], column: str, cal: Calibration) -> np.ndarr
     (not frozen: what it is fitted on)."""
     v = np.asarray(list(raw) if not isinstance(raw, np.ndarray) else raw, dtype=float)
     if column in cal.lowpass_columns:
-        v = smooth_clip(v, cal.fs, cal.lowpass_cutoff, cal.lowpass_order, cal.lowpass_start)
+        v = smooth_clip(v, cal.model_rate_hz, cal.lowpass_cutoff, cal.lowpass_order, cal.lowpass_start)
     if column in cal.novelty_columns:
-        v = novelty_clip(v, cal.fs, *cal.novelty_settings)
+        v = novelty_clip(v, cal.model_rate_hz, *cal.novelty_settings)
     return v
 
 

@@ -29,6 +29,7 @@ from typing import Iterable
 import numpy as np
 from scipy import signal
 
+from xen_core.config import MODEL_RATE_HZ
 from xen_core.errors import XenError
 
 #: Initial-state modes of the low-pass (see the module docstring).
@@ -39,21 +40,23 @@ class ButterworthLowPass:
     """Order-``order`` Butterworth low-pass, stepped one sample at a time.
 
     Args:
-        fs: Sample rate of the score stream in Hz (the model rate, 10 Hz by default).
+        model_rate_hz: Sample rate of the score stream in Hz: the model rate.
         cutoff: Cut-off frequency in Hz (0.2 Hz in the paper).
         order: Filter order (2 in the paper).
         start: ``"zero"`` (paper) or ``"steady"`` initial state (see the module docstring).
     """
 
-    def __init__(self, fs: float = 10.0, cutoff: float = 0.2, order: int = 2, start: str = "zero") -> None:
+    def __init__(self, model_rate_hz: float = MODEL_RATE_HZ, cutoff: float = 0.2, order: int = 2,
+                 start: str = "zero") -> None:
         if start not in LOWPASS_STARTS:
             raise XenError(f"low-pass start must be one of {','.join(LOWPASS_STARTS)}, got {start!r}")
-        if not fs > 0:
-            raise XenError(f"low-pass sample rate must be > 0 Hz, got {fs}")
-        if not 0 < cutoff < fs / 2:
-            raise XenError(f"low-pass cut-off must be in (0, fs/2) = (0, {fs / 2}) Hz, got {cutoff}")
-        self.fs, self.cutoff, self.order, self.start = float(fs), float(cutoff), int(order), start
-        b, a = signal.butter(self.order, self.cutoff, btype="low", fs=self.fs)
+        if not model_rate_hz > 0:
+            raise XenError(f"low-pass sample rate must be > 0 Hz, got {model_rate_hz}")
+        if not 0 < cutoff < model_rate_hz / 2:
+            raise XenError(f"low-pass cut-off must be in (0, model_rate_hz/2) = (0, {model_rate_hz / 2}) Hz, "
+                           f"got {cutoff}")
+        self.model_rate_hz, self.cutoff, self.order, self.start = float(model_rate_hz), float(cutoff), int(order), start
+        b, a = signal.butter(self.order, self.cutoff, btype="low", fs=self.model_rate_hz)
         self.b = b / a[0]
         self.a = a / a[0]
         self.z = np.zeros(max(len(self.a), len(self.b)) - 1)
@@ -85,7 +88,7 @@ class ButterworthLowPass:
         return np.array([self.update(x) for x in xs], dtype=float)
 
 
-def smooth_clip(values: Iterable[float], fs: float = 10.0, cutoff: float = 0.2, order: int = 2,
+def smooth_clip(values: Iterable[float], model_rate_hz: float = MODEL_RATE_HZ, cutoff: float = 0.2, order: int = 2,
                 start: str = "zero") -> np.ndarray:
     """Low-pass one clip's raw scores as the fusion sees them.
 
@@ -94,7 +97,7 @@ def smooth_clip(values: Iterable[float], fs: float = 10.0, cutoff: float = 0.2, 
     the clip's first score. ``xen calibrate`` and the fusion both use this rule, so the
     calibration is fitted on exactly the signal that the fusion normalises.
     """
-    lp = ButterworthLowPass(fs, cutoff, order, start)
+    lp = ButterworthLowPass(model_rate_hz, cutoff, order, start)
     out = []
     for v in values:
         out.append(np.nan if v is None or np.isnan(v) else lp.update(v))

@@ -25,7 +25,7 @@ class ScoreNormalizer:
 
     Args:
         expert: ``ffp``, ``str``, ``int`` or ``beh``.
-        calibration: Its ``fs`` and low-pass settings are used; without an entry for
+        calibration: Its ``model_rate_hz`` and low-pass settings are used; without an entry for
             ``expert`` the normalised value is None.
         lowpass: The columns low-passed before normalisation (the registry's ``LOWPASS_COLUMNS``, from the
             caller).
@@ -35,8 +35,8 @@ class ScoreNormalizer:
         self.expert = expert
         self.cal = calibration.experts.get(expert)
         # The low-pass start (zero | steady) travels in the calibration, as used when it was fitted.
-        self.lowpass = (ButterworthLowPass(calibration.fs, calibration.lowpass_cutoff, calibration.lowpass_order,
-                                           calibration.lowpass_start)
+        self.lowpass = (ButterworthLowPass(calibration.model_rate_hz, calibration.lowpass_cutoff,
+                                           calibration.lowpass_order, calibration.lowpass_start)
                         if expert in lowpass else None)
         self.novelty = calibration.novelty() if expert in calibration.novelty_columns else None
 

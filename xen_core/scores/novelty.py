@@ -46,10 +46,11 @@ class RunningMedianNovelty:
         self.reset()
 
     @classmethod
-    def from_seconds(cls, fs: float, window_s: float = WINDOW_S, gap_s: float = GAP_S,
+    def from_seconds(cls, model_rate_hz: float, window_s: float = WINDOW_S, gap_s: float = GAP_S,
                      min_history_s: float = MIN_HISTORY_S) -> "RunningMedianNovelty":
-        """Window, gap and minimum history in seconds at rate ``fs`` (rounded to steps)."""
-        return cls(int(round(window_s * fs)), int(round(gap_s * fs)), int(round(min_history_s * fs)))
+        """Window, gap and minimum history in seconds at the model rate ``model_rate_hz`` (rounded to steps)."""
+        return cls(int(round(window_s * model_rate_hz)), int(round(gap_s * model_rate_hz)),
+                   int(round(min_history_s * model_rate_hz)))
 
     def reset(self) -> None:
         self.step = 0
@@ -74,9 +75,9 @@ class RunningMedianNovelty:
         return d
 
 
-def novelty_clip(values: Iterable[float], fs: float, window_s: float = WINDOW_S, gap_s: float = GAP_S,
+def novelty_clip(values: Iterable[float], model_rate_hz: float, window_s: float = WINDOW_S, gap_s: float = GAP_S,
                  min_history_s: float = MIN_HISTORY_S) -> np.ndarray:
     """:class:`RunningMedianNovelty` over one clip from a reset (NaN = missing in and not ready out)."""
-    f = RunningMedianNovelty.from_seconds(fs, window_s, gap_s, min_history_s)
+    f = RunningMedianNovelty.from_seconds(model_rate_hz, window_s, gap_s, min_history_s)
     out = [f.update(None if not np.isfinite(v) else float(v)) for v in np.asarray(list(values), float)]
     return np.array([np.nan if v is None else v for v in out], dtype=float)

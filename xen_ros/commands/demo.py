@@ -102,7 +102,8 @@ def run(args: argparse.Namespace) -> int:
     print(f"[xen demo] 1/4 building a bag from {clip}" + (f" with tracks {tracks}" if tracks else " (no tracks)"))
     # The bag holds the model-rate frames only: the nodes would drop the others anyway, and on a small CPU
     # the extra image traffic costs the scene expert its real-time budget.
-    info = from_video(source, bag, tracks=str(tracks) if tracks else None, fps=args.fps, rate=MODEL_RATE_HZ, progress=True)
+    info = from_video(source, bag, tracks=str(tracks) if tracks else None, fps=args.fps, bag_rate_hz=MODEL_RATE_HZ,
+                      progress=True)
     print(f"[xen demo] 2/4 starting the graph ({args.experts} + fusion)")
     log = open(out / "graph.log", "w")
     # The box experts normalise by the image size: give it to them, so that the first frames do not wait
@@ -164,11 +165,11 @@ class OverlayVideo:
 
 
 def _watch_and_play(bag: Path, env: dict[str, str], graph: subprocess.Popen, startup: float,
-                    rate: float | None = None, experts: str = ",".join(FUSED_EXPERTS),
+                    speed: float | None = None, experts: str = ",".join(FUSED_EXPERTS),
                     video: "OverlayVideo | None" = None) -> list[dict]:
     """Subscribe to the fusion outputs, replay the bag with /clock, and collect one row per fused frame.
 
-    ``rate`` None replays in lockstep (``xen bag play --lockstep``): every expert scores every frame before the
+    ``speed`` None replays in lockstep (``xen bag play --lockstep``): every expert scores every frame before the
     next is published, so the run is deterministic and equals the offline scores on any machine.
     """
     import rclpy
@@ -216,12 +217,12 @@ def _watch_and_play(bag: Path, env: dict[str, str], graph: subprocess.Popen, sta
             rclpy.spin_once(node, timeout_sec=0.5)
         else:
             raise XenError(f"the nodes did not come up within {startup:.0f} s; see graph.log")
-        if rate is None:
+        if speed is None:
             print("[xen demo] 3/4 replaying the bag with /clock in lockstep (each frame once the previous is fused)")
             mode = ["--lockstep", "--lockstep-experts", experts, "--delay", "0.5"]
         else:
-            print(f"[xen demo] 3/4 replaying the bag with /clock at {rate:g}x speed")
-            mode = ["--rate", str(rate), "--delay", "2.0"]
+            print(f"[xen demo] 3/4 replaying the bag with /clock at {speed:g}x speed")
+            mode = ["--rate", str(speed), "--delay", "2.0"]
         player = subprocess.Popen(_xen("bag", "play", str(bag), "--clock", "--no-progress", *mode,
                                        "--wait-for-subscribers", "20"), env=env)
         while player.poll() is None:

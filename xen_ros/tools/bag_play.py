@@ -35,7 +35,7 @@ class _Converter:
         return serialize_message(boxes_to_cloud(boxes, stamp_to_ns(msg.header.stamp), msg.header.frame_id))
 
 
-def play(bag: str | Path, rate: float = 1.0, clock: bool = False, loop: bool = False,
+def play(bag: str | Path, speed: float = 1.0, clock: bool = False, loop: bool = False,
          topics: Sequence[str] | None = None, delay: float = 0.5, wait_subscribers: float = 0.0,
          clock_hz: float = 50.0, qos_depth: int = 100, progress: bool = True, loops: int | None = None,
          boxes_type: str = "pointcloud2", lockstep: bool = False, lockstep_timeout: float = 10.0,
@@ -44,7 +44,7 @@ def play(bag: str | Path, rate: float = 1.0, clock: bool = False, loop: bool = F
     """Publish a bag at its timing. Returns the number of messages published.
 
     Args:
-        rate: Speed factor (2 = twice as fast).
+        speed: Speed factor (2 = twice as fast).
         clock: Also publish ``/clock`` (rosgraph_msgs/Clock) from the bag time.
         loop: Start again at the end (until interrupted or ``loops`` passes).
         topics: Only these topics (default: all).
@@ -62,7 +62,7 @@ def play(bag: str | Path, rate: float = 1.0, clock: bool = False, loop: bool = F
             published as the box cloud (``sensor_msgs/PointCloud2``), whether vision_msgs is installed
             or not; ``vision_msgs``: detections are published as they are (needs vision_msgs).
         lockstep: Publish the next frame only when the fusion has fused the previous model-rate frame
-            (:mod:`xen_ros.tools.lockstep`); ``rate`` is then unused and the replay is deterministic.
+            (:mod:`xen_ros.tools.lockstep`); ``speed`` is then unused and the replay is deterministic.
         lockstep_timeout: Seconds to wait for one fused frame before going on (counted and reported).
         lockstep_experts: Registry names of the experts to wait for before the first frame (default: the
             ensemble's experts).
@@ -74,8 +74,8 @@ def play(bag: str | Path, rate: float = 1.0, clock: bool = False, loop: bool = F
     from rclpy.signals import SignalHandlerOptions
     from tqdm import tqdm
 
-    if not rate > 0:
-        raise XenError(f"--rate must be > 0, got {rate}")
+    if not speed > 0:
+        raise XenError(f"--rate must be > 0, got {speed}")
     if boxes_type not in BOX_TYPES:
         raise XenError(f"boxes type must be one of {'|'.join(BOX_TYPES)}, got {boxes_type!r}")
     if boxes_type == "vision_msgs" and msg_class(VISION_DETECTIONS) is None:
@@ -149,7 +149,7 @@ def play(bag: str | Path, rate: float = 1.0, clock: bool = False, loop: bool = F
         if delay > 0:
             time.sleep(delay)
         total = sum(1 for _ in reader.messages(connections=conns))
-        print(f"xen bag play: playing {bag}: {total} messages on {len(by_topic)} topic(s) at {rate:g}x"
+        print(f"xen bag play: playing {bag}: {total} messages on {len(by_topic)} topic(s) at {speed:g}x"
               + (" with /clock" if clock else "") + (" in lockstep" if lockstep else ""), file=sys.stderr,
               flush=True)
         n_pass = 0
@@ -166,8 +166,8 @@ def play(bag: str | Path, rate: float = 1.0, clock: bool = False, loop: bool = F
                 if t0_bag is None:
                     t0_bag = ts_ns
                 if gate is None:
-                    target = t0_wall + (ts_ns - t0_bag) * 1e-9 / rate
-                    _sleep_until(target, clock_pub, t0_bag, t0_wall, rate, clock_hz)
+                    target = t0_wall + (ts_ns - t0_bag) * 1e-9 / speed
+                    _sleep_until(target, clock_pub, t0_bag, t0_wall, speed, clock_hz)
                     if clock_pub is not None:
                         clock_pub.publish(_clock_msg(ts_ns))
                 else:
@@ -306,7 +306,7 @@ def wait_for_subscribers(node: Any, pubs: dict[str, Any], timeout: float,
         time.sleep(poll)
 
 
-def _sleep_until(target: float, clock_pub: Any, t0_bag: int, t0_wall: float, rate: float, clock_hz: float) -> None:
+def _sleep_until(target: float, clock_pub: Any, t0_bag: int, t0_wall: float, speed: float, clock_hz: float) -> None:
     while True:
         now = time.monotonic()
         if now >= target:
@@ -316,4 +316,4 @@ def _sleep_until(target: float, clock_pub: Any, t0_bag: int, t0_wall: float, rat
             return
         time.sleep(min(target - now, 1.0 / clock_hz))
         now = min(time.monotonic(), target)
-        clock_pub.publish(_clock_msg(t0_bag + int((now - t0_wall) * rate * 1e9)))
+        clock_pub.publish(_clock_msg(t0_bag + int((now - t0_wall) * speed * 1e9)))

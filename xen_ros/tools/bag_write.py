@@ -18,7 +18,7 @@ from xen_ros.tools.bag_common import CUSTOM_KEYS, DEFAULT_TOPICS, POINTCLOUD2, a
 
 
 def from_video(source: str, output: str | Path, tracks: str | None = None, tracks_format: str = "csv",
-               fps: float | None = None, rate: float | None = None, start: float = 0.0,
+               fps: float | None = None, bag_rate_hz: float | None = None, start: float = 0.0,
                image_topic: str = DEFAULT_TOPICS["image"], info_topic: str = DEFAULT_TOPICS["info"],
                boxes_topic: str = DEFAULT_TOPICS["boxes"], transport: str = "raw", encoding: str = "rgb8",
                frame_id: str = "camera", storage: str = "mcap", progress: bool = True) -> dict[str, Any]:
@@ -30,7 +30,7 @@ def from_video(source: str, output: str | Path, tracks: str | None = None, track
         tracks: Optional tracks file (``xen_core.inputs.tracks`` formats); a box cloud is
             written for **every** frame (empty when the frame has no object).
         fps: Frame rate of a folder (a video's own rate wins).
-        rate: Subsample to this rate in the bag (default: keep every frame; the
+        bag_rate_hz: Subsample to this rate in the bag (default: keep every frame; the
             nodes subsample by stamp themselves).
         start: Stamp (s) of the first frame.
         transport: ``raw`` (sensor_msgs/Image) or ``compressed`` (JPEG on ``<image_topic>/compressed``).
@@ -49,7 +49,7 @@ def from_video(source: str, output: str | Path, tracks: str | None = None, track
 
     src = parse_source(source, fps)
     in_fps = source_fps(src)
-    frames = iter_frames(src, in_fps, rate or None)
+    frames = iter_frames(src, in_fps, bag_rate_hz or None)
     try:
         first = next(frames)
     except StopIteration:

@@ -135,7 +135,7 @@ def train_fol(
                  for c in tracks}
     else:
         clips = score_track_clips("fol", scorer, dict(tracks), o.model_rate_hz, progress=o.progress)
-    cal = calibrate_clips(clips, support=DEFAULT_SUPPORT, fs=o.model_rate_hz, experts=["fol"])
+    cal = calibrate_clips(clips, support=DEFAULT_SUPPORT, model_rate_hz=o.model_rate_hz, experts=["fol"])
     m = {"validation_loss": res.best_val,
          "validation_loss_kind": ("MSE of normalised boxes over the delta=10 horizon" if w_val
                                   else "train loss (no validation window)"),
@@ -146,7 +146,8 @@ def train_fol(
          "n_val_windows": len(w_val), "steps": res.steps, "epochs": len(res.history),
          "best_epoch": res.best_epoch + 1, "batch_size": o.batch_size, "lr": o.lr,
          "optimizer": "Adam (no weight decay)",
-         "trainer": "xen_core.training.fit", "seed": o.seed, "rate_hz": o.model_rate_hz, "inputs": list(config.inputs),
+         "trainer": "xen_core.training.fit", "seed": o.seed, "model_rate_hz": o.model_rate_hz,
+         "inputs": list(config.inputs),
          "profile": profile, "calibration_clips": sorted(clips),
          "train_loss_first10": float(np.mean(hist["train_loss"][:10])),
          "train_loss_last10": float(np.mean(hist["train_loss"][-10:])),

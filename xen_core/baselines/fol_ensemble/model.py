@@ -52,7 +52,7 @@ class FOLEnsembleConfig(ModelConfig):
         kappa_err: :math:`\\kappa_E`, AnoPred's mean frame MSE on the normal clips.
         kappa_obj: :math:`\\kappa_M`, FOL's mean positive object term on the normal clips.
         sigma_scale: Gaussian sigma as a fraction of the box size.
-        rate_hz: Model rate.
+        model_rate_hz: Model rate.
     """
 
     anopred: AnoPredConfig
@@ -60,7 +60,7 @@ class FOLEnsembleConfig(ModelConfig):
     kappa_err: float
     kappa_obj: float
     sigma_scale: float = SIGMA_SCALE
-    rate_hz: float = MODEL_RATE_HZ
+    model_rate_hz: float = MODEL_RATE_HZ
 
 
 def object_map(objects: Sequence[tuple[np.ndarray, float]], size: tuple[int, int],

@@ -34,14 +34,14 @@ class EnsembleScales:
 
 def measure_scales(anopred_scorer: AnoPredScorer, fol_scorer: FOLScorer, sources: Mapping[str, object],
                    tracks: Mapping[str, Mapping[int, Mapping[int, np.ndarray]] | None],
-                   rate_hz: float = MODEL_RATE_HZ, progress: bool = False) -> EnsembleScales:
+                   model_rate_hz: float = MODEL_RATE_HZ, progress: bool = False) -> EnsembleScales:
     """Stream the clips through AnoPred and FOL and average the frame MSE and the positive object terms."""
     errs, objs = [], []
     for name, src in tqdm(sources.items(), desc="ensemble scales", unit="clip", disable=not progress):
         anopred_scorer.reset()
         fol_scorer.reset()
         boxes = tracks.get(name) or {}
-        for fr in iter_frames(src, rate=rate_hz):
+        for fr in iter_frames(src, model_rate_hz=model_rate_hz):
             a = anopred_scorer.score(fr.image)
             fol_scorer.score(fr.image, boxes.get(fr.index, {}))
             if a is not None:
@@ -56,7 +56,7 @@ def measure_scales(anopred_scorer: AnoPredScorer, fol_scorer: FOLScorer, sources
 
 
 def build_fol_ensemble(anopred_ck: Checkpoint, fol_ck: Checkpoint, sources: Mapping[str, object],
-                       tracks: Mapping[str, Mapping | None], rate_hz: float = MODEL_RATE_HZ,
+                       tracks: Mapping[str, Mapping | None], model_rate_hz: float = MODEL_RATE_HZ,
                        sigma_scale: float = SIGMA_SCALE, progress: bool = True, meta: dict | None = None) -> Checkpoint:
     """Bundle AnoPred + FOL checkpoints, measure :math:`\\kappa_E, \\kappa_M` and calibrate ``fol_ensemble``.
 
@@ -64,7 +64,7 @@ def build_fol_ensemble(anopred_ck: Checkpoint, fol_ck: Checkpoint, sources: Mapp
         anopred_ck, fol_ck: Trained checkpoints (``expert`` ``anopred`` / ``fol``).
         sources: ``{clip: video.Source}`` normal clips.
         tracks: ``{clip: TrackClip.boxes}`` (None for a clip without tracks).
-        rate_hz: Model rate.
+        model_rate_hz: Model rate.
         sigma_scale: Gaussian sigma as a fraction of the box size.
         progress: tqdm bars.
         meta: Extra checkpoint meta (command, data, licence).
@@ -77,14 +77,15 @@ def build_fol_ensemble(anopred_ck: Checkpoint, fol_ck: Checkpoint, sources: Mapp
     t0 = time.time()
     ap = AnoPredScorer.from_checkpoint_obj(anopred_ck)
     fol = FOLScorer.from_checkpoint_obj(fol_ck)
-    scales = measure_scales(ap, fol, sources, tracks, rate_hz, progress)
+    scales = measure_scales(ap, fol, sources, tracks, model_rate_hz, progress)
     config = FOLEnsembleConfig(ap.config, dict(fol_ck.config), scales.kappa_err, scales.kappa_obj,
-                               float(sigma_scale), rate_hz).to_dict()
+                               float(sigma_scale), model_rate_hz).to_dict()
     state = {**{f"anopred.{k}": v for k, v in anopred_ck.state_dict.items()},
              **{f"fol.{k}": v for k, v in fol_ck.state_dict.items()}}
     scorer = FOLEnsembleScorer.from_parts(config, state)
-    clips = {c: score_source(scorer, src, tracks.get(c), rate_hz, progress=progress) for c, src in sources.items()}
-    cal = calibrate_clips(clips, support=DEFAULT_SUPPORT, fs=rate_hz, experts=["fol_ensemble"])
+    clips = {c: score_source(scorer, src, tracks.get(c), model_rate_hz, progress=progress)
+             for c, src in sources.items()}
+    cal = calibrate_clips(clips, support=DEFAULT_SUPPORT, model_rate_hz=model_rate_hz, experts=["fol_ensemble"])
     m = {"anopred_checkpoint": str(anopred_ck.path) if anopred_ck.path else None,
          "fol_checkpoint": str(fol_ck.path) if fol_ck.path else None,
          "anopred_meta": anopred_ck.meta, "fol_meta": fol_ck.meta,

@@ -409,8 +409,9 @@ def train_behavior(
                             dict(frames or {}) if len(config.inputs) > 1 else None, o.progress)
     other = "unscaled" if config.score == "scaled" else "scaled"
     spec = get("behavior")
-    cal, cal_other = (calibrate_clips(modes[m], support=DEFAULT_SUPPORT, fs=o.model_rate_hz, experts=["beh"],
-                                      lowpass=spec.lowpass, novelty=spec.novelty) for m in (config.score, other))
+    cal, cal_other = (calibrate_clips(modes[m], support=DEFAULT_SUPPORT, model_rate_hz=o.model_rate_hz,
+                                      experts=["beh"], lowpass=spec.lowpass, novelty=spec.novelty)
+                      for m in (config.score, other))
     m = {"validation_loss": res.best_val, "validation_loss_kind": "MSE of normalised boxes over the delta horizon",
          "validation_constant_velocity": best["cv"], "validation_copy_last_box": best["copy"],
          "validation_per_horizon": best["per_horizon"], "beats_constant_velocity": best["loss"] < best["cv"],

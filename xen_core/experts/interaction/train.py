@@ -139,10 +139,10 @@ def train_interaction(
     o = TrainOptions.resolve(options, train_options, INTERACTION_DEFAULTS)
     if o.model_rate_hz is not None:
         config.model_rate_hz = float(o.model_rate_hz)
-    rate = config.model_rate_hz
+    model_rate_hz = config.model_rate_hz
     torch.manual_seed(o.seed)
     rng = np.random.default_rng(o.seed)
-    samples = pair_samples(clips, config, rate, o.fps)
+    samples = pair_samples(clips, config, model_rate_hz, o.fps)
     if not samples:
         raise XenError("no pair of tracks is present for a whole window in the training clips")
     if val_clips is not None:
@@ -200,11 +200,11 @@ def train_interaction(
 
     # Calibrate on the model's own raw scores on all its training clips, streamed as online.
     scorer = InteractionScorer(model)
-    scores = score_track_clips("interaction", scorer, calibration_clips or clips, rate,
+    scores = score_track_clips("interaction", scorer, calibration_clips or clips, model_rate_hz,
                                None if calibration_clips else o.fps, progress=o.progress)
     spec = get("interaction")
-    calibration = calibrate_clips(scores, support=DEFAULT_SUPPORT, fs=rate, experts=["int"], lowpass=spec.lowpass,
-                                  novelty=spec.novelty)
+    calibration = calibrate_clips(scores, support=DEFAULT_SUPPORT, model_rate_hz=model_rate_hz, experts=["int"],
+                                  lowpass=spec.lowpass, novelty=spec.novelty)
     m = {"validation_loss": res.best_val, "validation_copy_anchor": refs["copy_anchor"],
          "validation_linear_extrapolation": refs["linear_extrapolation"], "validation_linear_fit": refs["linear_fit"],
          "validation_latent_var": best["latent_var"],
@@ -214,6 +214,6 @@ def train_interaction(
          "val_loss_per_epoch": hist["val_loss"], "latent_var_per_epoch": [r["latent_var"] for r in res.history],
          "steps": res.steps, "seed": o.seed, "batch_size": o.batch_size, "lr": o.lr,
          "optimizer": "Adam (no weight decay)",
-         "model_rate_hz": rate, "bad_boxes_in_calibration": scorer.bad_boxes, **(o.meta or {})}
+         "model_rate_hz": model_rate_hz, "bad_boxes_in_calibration": scorer.bad_boxes, **(o.meta or {})}
     ck = Checkpoint("interaction", config.to_dict(), model.state_dict(), calibration, m)
     return ck, hist

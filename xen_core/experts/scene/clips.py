@@ -56,38 +56,39 @@ def extract_clip(name: str, frames: Iterable[Frame], features: SceneFeatures, pr
                     np.stack(flows) if flows else np.zeros((0, h, w, 2), np.float32), np.stack(disps))
 
 
-def _cache_key(source: Any, features: SceneFeatures, rate: float) -> str:
-    """A key that changes with the source (path, size, mtime, fps, range), the providers, size and rate."""
+def _cache_key(source: Any, features: SceneFeatures, model_rate_hz: float) -> str:
+    """A key that changes with the source (path, size, mtime, fps, range), the providers, size and model rate."""
     path = Path(source.path)
     stat = path.stat()
     files = sorted(path.iterdir()) if path.is_dir() else [path]
     desc = {"source": str(source), "path": str(path.resolve()), "n": len(files),
             "size": sum(f.stat().st_size for f in files), "mtime": stat.st_mtime_ns,
             "flow": features.flow.config(), "depth": features.depth.config(), "scene_size": list(features.size),
-            "rate": float(rate), "version": 1}
+            # the model rate is hashed as "rate": the name is part of the key of the caches already written
+            "rate": float(model_rate_hz), "version": 1}
     return hashlib.sha1(json.dumps(desc, sort_keys=True, default=str).encode()).hexdigest()[:16]
 
 
-def load_clip(source: Any, features: SceneFeatures, rate: float, cache_dir: str | Path | None = None,
+def load_clip(source: Any, features: SceneFeatures, model_rate_hz: float, cache_dir: str | Path | None = None,
               progress: bool = False) -> ClipData:
-    """:func:`extract_clip` of ``source`` at ``rate``, read from / written to ``cache_dir`` when given.
+    """:func:`extract_clip` of ``source`` at ``model_rate_hz``, read from / written to ``cache_dir`` when given.
 
     The cache file ``<clip>-<key>.npz`` is keyed by the source (path, file sizes, mtime, frame rate and
-    range), the flow and disparity providers' configs, the scene size and the rate, so a changed input
+    range), the flow and disparity providers' configs, the scene size and the model rate, so a changed input
     or provider never reuses a stale cache.
     """
     from xen_core.inputs.video import iter_frames
 
     if cache_dir is None:
-        return extract_clip(source.clip, iter_frames(source, rate=rate), features, progress)
-    cache = Path(cache_dir) / f"{source.clip}-{_cache_key(source, features, rate)}.npz"
+        return extract_clip(source.clip, iter_frames(source, model_rate_hz=model_rate_hz), features, progress)
+    cache = Path(cache_dir) / f"{source.clip}-{_cache_key(source, features, model_rate_hz)}.npz"
     if cache.is_file():
         try:
             with np.load(cache) as z:
                 return ClipData(source.clip, z["numbers"], z["images"], z["flows"], z["disps"])
         except (OSError, ValueError, KeyError) as e:
             raise XenError(f"{cache}: unreadable feature cache ({e}); delete it") from None
-    clip = extract_clip(source.clip, iter_frames(source, rate=rate), features, progress)
+    clip = extract_clip(source.clip, iter_frames(source, model_rate_hz=model_rate_hz), features, progress)
     cache.parent.mkdir(parents=True, exist_ok=True)
     tmp = cache.with_suffix(".tmp.npz")
     np.savez(tmp, numbers=clip.numbers, images=clip.images, flows=clip.flows, disps=clip.disps)

@@ -157,7 +157,7 @@ class SceneScorer:
 
     Args:
         nets: Trained OFP/FFP/STR.
-        config: The checkpoint config (size, t_ffp, rate, providers, lambdas).
+        config: The checkpoint config (size, t_ffp, model rate, providers, lambdas).
         calibration: The checkpoint's calibration of ``ffp`` and ``str``.
         flow: Flow provider (default: from ``config``).
         depth: Disparity provider (default: from ``config``).
@@ -191,7 +191,7 @@ class SceneScorer:
         self.calibration = calibration if calibration is not None else Calibration()
         self.size = tuple(config.get("size", SCENE_SIZE))
         self.t_ffp = int(config.get("t_ffp", T_FFP))
-        self.rate = float(config.get("rate_hz", MODEL_RATE_HZ))
+        self.model_rate_hz = float(config.get("model_rate_hz", MODEL_RATE_HZ))
         self.lambda_d = float(config.get("lambda_d", LAMBDA_D))
         self.lambda_tv = float(config.get("lambda_tv", LAMBDA_TV))
         # s_str on the scale the checkpoint was calibrated with: "pixel" (the paper's sum / HW, losses.py);

@@ -272,7 +272,7 @@ def train_str(nets: SceneNets, clips: Sequence[ClipData], train: Sequence[tuple[
 
 
 def scene_config(profile: SceneProfile, flow: FlowProvider, depth: DepthProvider,
-                 size: tuple[int, int] = SCENE_SIZE, rate: float = MODEL_RATE_HZ,
+                 size: tuple[int, int] = SCENE_SIZE, model_rate_hz: float = MODEL_RATE_HZ,
                  residual: bool = True) -> dict[str, Any]:
     """The checkpoint config: everything :func:`build_nets` and the scorer need."""
     return {
@@ -280,7 +280,7 @@ def scene_config(profile: SceneProfile, flow: FlowProvider, depth: DepthProvider
         "profile": profile.to_dict(),
         "size": [int(size[0]), int(size[1])],
         "t_ffp": T_FFP,
-        "rate_hz": float(rate),
+        "model_rate_hz": float(model_rate_hz),
         "flow_scale": 10.0,
         "flow": flow.config(),
         "depth": depth.config(),
@@ -384,7 +384,7 @@ def train_scene(sources: Sequence[Any], profile: SceneProfile, options: TrainOpt
     from xen_core.inputs.video import Source, parse_source
 
     o = TrainOptions.resolve(options, train_options, SCENE_DEFAULTS)
-    rate = o.model_rate_hz
+    model_rate_hz = o.model_rate_hz
     t0 = time.time()
     torch.set_flush_denormal(True)  # subnormals slow CPU convs 5-10x (see SceneScorer)
     torch.manual_seed(o.seed)
@@ -401,9 +401,9 @@ def train_scene(sources: Sequence[Any], profile: SceneProfile, options: TrainOpt
     features = SceneFeatures(flow, depth, size)
     clips = []
     for s in tqdm(srcs, desc="clips", unit="clip", disable=not o.progress):
-        clip = load_clip(s, features, rate, cache_dir, o.progress)
+        clip = load_clip(s, features, model_rate_hz, cache_dir, o.progress)
         if len(clip) < T_FFP + 1:
-            raise XenError(f"{s}: {len(clip)} frame(s) at {rate:g} Hz; FFP needs at least {T_FFP + 1}")
+            raise XenError(f"{s}: {len(clip)} frame(s) at {model_rate_hz:g} Hz; FFP needs at least {T_FFP + 1}")
         clips.append(clip)
     val = val_clips
     if val is None:
@@ -418,7 +418,7 @@ def train_scene(sources: Sequence[Any], profile: SceneProfile, options: TrainOpt
     if not tr_f:
         raise XenError("no training sample (clips too short)")
     if log:
-        log(f"{len(clips)} clip(s), {sum(len(c) for c in clips)} frames at {rate:g} Hz; "
+        log(f"{len(clips)} clip(s), {sum(len(c) for c in clips)} frames at {model_rate_hz:g} Hz; "
             f"FFP samples {len(tr_f)} train / {len(va_f)} val; validation: {','.join(val) or 'last 15% of the clip'}")
     nets = SceneNets(profile, residual=residual)
     r_ffp = train_ffp(nets, clips, tr_f, va_f, o.epochs, o.batch_size, o.lr, rng, hflip, o.max_steps, o.progress, log,
@@ -434,13 +434,13 @@ def train_scene(sources: Sequence[Any], profile: SceneProfile, options: TrainOpt
         not_learned(why, o.max_steps, require_reference)
     r_str = train_str(nets, clips, tr_s, va_s, epochs_str, o.batch_size, o.lr, rng=rng, hflip=hflip,
                       max_steps=o.max_steps, progress=o.progress, log=log, crop=crop)
-    config = scene_config(profile, flow, depth, size, rate, residual)
+    config = scene_config(profile, flow, depth, size, model_rate_hz, residual)
     config["deviations"] = [d for d in config["deviations"] if d] + training_deviations(o.lr, crop, hflip)
     nets.eval()
     scorer = SceneScorer(nets, config, None, flow, depth)
     train_names = [c.name for c in clips if c.name not in val] or [c.name for c in clips]
     scores = {c.name: calibration_scores(scorer, c) for c in clips if c.name in train_names}
-    calibration = calibrate_clips(scores, support=DEFAULT_SUPPORT, fs=rate, experts=["ffp", "str"])
+    calibration = calibrate_clips(scores, support=DEFAULT_SUPPORT, model_rate_hz=model_rate_hz, experts=["ffp", "str"])
     info = {
         "clips": {c.name: {"source": str(s), "frames": len(c), "first": int(c.numbers[0]), "last": int(c.numbers[-1]),
                            "role": "validation" if c.name in val else "train"} for s, c in zip(srcs, clips)},

@@ -66,8 +66,9 @@ class TrackClip:
         """Every frame from the clip's first image to the last box (frames without boxes included)."""
         return range(self.start, self.last_frame + 1)
 
-    def iter_frames(self, fps: float | None = None, rate_hz: float | None = None) -> Iterator[tuple[int, dict[int, np.ndarray]]]:
-        """Yield ``(frame, boxes)`` for every frame of the range kept at ``rate_hz``.
+    def iter_frames(self, fps: float | None = None,
+                    model_rate_hz: float | None = None) -> Iterator[tuple[int, dict[int, np.ndarray]]]:
+        """Yield ``(frame, boxes)`` for every frame of the range kept at ``model_rate_hz``.
 
         Frames without boxes yield an empty dict. Resampling uses
         :class:`xen_core.inputs.timing.RateSubsampler` on stamps ``(frame - start) / fps``:
@@ -78,9 +79,9 @@ class TrackClip:
         from xen_core.inputs.timing import RateSubsampler
 
         fps = fps or self.fps
-        sub = RateSubsampler(rate_hz if (rate_hz and fps) else None)
+        sub = RateSubsampler(model_rate_hz if (model_rate_hz and fps) else None)
         for f in self.frame_range():
-            if fps and rate_hz and not sub.update((f - self.start) / fps):
+            if fps and model_rate_hz and not sub.update((f - self.start) / fps):
                 continue
             yield f, self.boxes.get(f, {})
 

@@ -169,13 +169,13 @@ class DriverNode:
         from xen_ros.messages.images import camera_info, rgb_to_image
 
         h, w = FRAME_SIZE
-        period, k, published, stamps = 1.0 / rate_hz, 0, 0, []
+        interval_s, k, published, stamps = 1.0 / rate_hz, 0, 0, []
         bar = tqdm(total=int(round(duration * rate_hz)), desc="  live input", unit="frame", mininterval=1.0,
                    leave=False, disable=not sys.stderr.isatty())
         t_start = time.monotonic()
         wall0 = time.time()
         while time.monotonic() - t_start < duration:
-            due = t_start + k * period
+            due = t_start + k * interval_s
             while time.monotonic() < due:
                 self.spin_once(max(0.0, min(0.005, due - time.monotonic())))
             ns = time.time_ns()
