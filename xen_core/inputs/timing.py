@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import math
 
-from xen_core.config import MODEL_RATE_HZ
+from xen_core import MODEL_RATE_HZ
 
 
 class RateSubsampler:
