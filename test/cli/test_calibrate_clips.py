@@ -34,7 +34,7 @@ def test_calibrate_clips_runs_the_front_end_for_clips_without_tracks(tmp_path, m
 
     calls = []
 
-    def fake_auto(clips, folder, rate=10.0, tracker=None, say=print):
+    def fake_auto(clips, folder, model_rate_hz=10.0, tracker=None, say=print):
         calls.append((Path(folder), [c.name for c in clips if c.tracks is None]))
         for c in clips:
             if c.tracks is None:

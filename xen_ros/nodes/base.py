@@ -13,7 +13,7 @@
   its counters and ``/diagnostics`` status are :mod:`xen_ros.nodes.diagnostics`.
 * Message stamps are checked by :class:`xen_core.fusion.stamps.StampGate` (``jump_threshold``) and frames are
   subsampled to the model rate by :class:`xen_core.inputs.timing.RateSubsampler` with ``grid=True`` (anchored on
-  ``k / rate``): every node (and the offline tools, whose clips start at t = 0) keeps the same stamps of a faster
+  ``k / model_rate_hz``): every node (and the offline tools, whose clips start at t = 0) keeps the same stamps of a faster
   camera, even when a node missed the first frame.
 """
 from __future__ import annotations
@@ -67,15 +67,15 @@ class XenNode(NodeParameters, NodeDiagnostics, LifecycleNode, metaclass=_AutoSta
             "jump_threshold", 1.0, "a stamp earlier than the last one by more than this (s) is a time jump "
                                    "(bag loop): the streams reset; smaller steps back are dropped as out of order",
             min_value=0.001, max_value=3600.0, on_set=self.set_jump_threshold))
-        period = float(self.declare_param("diagnostics_period", 1.0, "seconds between /diagnostics messages",
-                                          min_value=0.01, max_value=3600.0, on_set=self._set_diag_period))
+        interval_s = float(self.declare_param("diagnostics_period", 1.0, "seconds between /diagnostics messages",
+                                              min_value=0.01, max_value=3600.0, on_set=self._set_diag_period))
         self.diag_window = float(self.declare_param(
             "diagnostics_window", 10.0, "seconds of recent history that set the diagnostics level (a bad "
                                         "message makes the node WARN for this long)", min_value=0.1,
             max_value=86400.0, on_set=lambda v: setattr(self, "diag_window", v)))
         self.diag_topic = self.declare_param("diagnostics_topic", "diagnostics", "diagnostics topic (relative)",
                                              read_only=True)
-        self._start_diagnostics(period)
+        self._start_diagnostics(interval_s)
 
     # -- lifecycle
     def configure_node(self) -> None:

@@ -79,8 +79,8 @@ class NodeDiagnostics:
     """The counters and the ``/diagnostics`` status of :class:`xen_ros.nodes.base.XenNode` (a mixin of it:
     the status reads the node's lifecycle state, ``active``, ``config_error`` and ``inactive_drops``)."""
 
-    def _start_diagnostics(self, period: float) -> None:
-        """The counters, meters and the status publisher on ``diag_topic``, every ``period`` seconds."""
+    def _start_diagnostics(self, interval_s: float) -> None:
+        """The counters, meters and the status publisher on ``diag_topic``, every ``interval_s`` seconds."""
         self.bad_counts: Counter = Counter()
         self.recent_bad: deque[tuple[float, str]] = deque(maxlen=10000)  # (steady time, reason)
         self.meters: dict[str, RateMeter] = {}
@@ -90,7 +90,7 @@ class NodeDiagnostics:
         self.cpu = Latency()
         self.resets = 0
         self._diag_pub = self.create_publisher(diagnostic_array_type(), self.diag_topic, 10)
-        self._diag_timer = self.create_timer(period, self._publish_diagnostics, clock=steady_clock())
+        self._diag_timer = self.create_timer(interval_s, self._publish_diagnostics, clock=steady_clock())
 
     def _set_diag_period(self, value: float) -> None:
         self.destroy_timer(self._diag_timer)

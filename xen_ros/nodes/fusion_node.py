@@ -127,8 +127,8 @@ class FusionNode(FusionParameters, XenNode):
         # is pending, so an idle or a complete stream never wakes the executor for it
         self.wait_timer = self.create_timer(1.0, self.guarded(self.step), autostart=False)
         # the watchdog runs on the node clock (use_sim_time honoured)
-        rate = self.model_rate_hz if self.model_rate_hz > 0 else MODEL_RATE_HZ
-        self.watchdog = self.create_timer(1.0 / rate, self.guarded(self.on_watchdog))
+        tick_hz = self.model_rate_hz if self.model_rate_hz > 0 else MODEL_RATE_HZ  # one tick per model-rate frame
+        self.watchdog = self.create_timer(1.0 / tick_hz, self.guarded(self.on_watchdog))
         self.get_logger().info(f"fusing {','.join(self.experts)} ({self.start}) from {','.join(self.sources)}; "
                                f"calibration: {'override' if self.calibrations.override else 'from the experts'}; "
                                f"alarm {self.alarm_cfg['mode']}, when blind: {self.alarm_when_blind}")

@@ -2,7 +2,7 @@
 
 Subscribes (SensorDataQoS) to ``image_topic`` (``sensor_msgs/Image``) or, with ``image_transport:
 compressed``, to ``<image_topic>/compressed``. Frames are subsampled by stamp to ``model_rate_hz`` on the
-``k / rate`` grid (:class:`xen_core.inputs.timing.RateSubsampler`, as every expert node does, so the box
+``k / model_rate_hz`` grid (:class:`xen_core.inputs.timing.RateSubsampler`, as every expert node does, so the box
 experts receive a cloud for exactly the frames they score) and fed to
 :class:`xen_core.inputs.track.Tracker` (the detector + tracker that ``xen track`` steps offline). Each processed
 frame is published on ``boxes_topic`` as the box cloud (``sensor_msgs/PointCloud2``,
@@ -71,7 +71,7 @@ class TrackerNode(XenNode):
 
             tracker = Tracker(Detector(model or None, threads=threads, score_threshold=score, tiles=tiles,
                                        runtime=runtime, precision=precision),
-                              method=method, rate_hz=self.model_rate_hz or MODEL_RATE_HZ)
+                              method=method, model_rate_hz=self.model_rate_hz or MODEL_RATE_HZ)
         self.threads = threads
         self.tracker = tracker
         self.stamp_gate = StampGate(int(self.jump_threshold * 1e9))

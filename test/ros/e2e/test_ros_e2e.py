@@ -180,8 +180,8 @@ def _spin(node, ctx) -> None:
     ex.remove_node(node)
 
 
-def play(bag: Path, env: dict, rate: float = 1.0) -> None:
-    _xen("bag", "play", bag, "--clock", "--rate", rate, "--wait-for-subscribers", 10, "--delay", 1.0,
+def play(bag: Path, env: dict, speed: float = 1.0) -> None:
+    _xen("bag", "play", bag, "--clock", "--rate", speed, "--wait-for-subscribers", 10, "--delay", 1.0,
          "--no-progress", env=env, timeout=600)
 
 
@@ -211,7 +211,7 @@ def _wait_fused(env: dict, n: int, start, timeout: float) -> int:
 
 
 def run_graph_on_bag(tmp: Path, env: dict, params: Path, bag: Path, settle: float = 3.0, during=None,
-                     rate: float = 1.0, n: int | None = None, lockstep: bool = False,
+                     speed: float = 1.0, n: int | None = None, lockstep: bool = False,
                      executor_threads: int | None = None):
     g = Graph(tmp, env, params, executor_threads)
     try:
@@ -221,11 +221,11 @@ def run_graph_on_bag(tmp: Path, env: dict, params: Path, bag: Path, settle: floa
                  "--no-progress", env=env, timeout=900)
         elif during is None and n is not None:  # slow experts: wait for every fused frame, then settle
             _wait_fused(env, n, lambda: subprocess.Popen(
-                [sys.executable, "-m", "xen_ros.cli", "bag", "play", str(bag), "--clock", "--rate", str(rate),
+                [sys.executable, "-m", "xen_ros.cli", "bag", "play", str(bag), "--clock", "--rate", str(speed),
                  "--wait-for-subscribers", "10", "--delay", "1", "--no-progress"], env=env,
                 stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL), timeout=300)
         elif during is None:
-            play(bag, env, rate)
+            play(bag, env, speed)
         else:
             during(g)
         time.sleep(settle)  # the last frames (bounded wait) and the recorder's queue

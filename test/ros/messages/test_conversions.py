@@ -1,6 +1,7 @@
 """Message <-> NumPy conversions (xen_ros.messages): images, boxes, scores, the fusion state, calibrations."""
 from __future__ import annotations
 
+import json
 import math
 
 import numpy as np
@@ -169,7 +170,14 @@ def test_calibration_message_round_trip():
 
     lp = dataclasses.replace(cal(), lowpass_cutoff=1.0, lowpass_start="steady")
     back = msg_to_calibration(calibration_to_msg(lp, ("ffp",)))
-    assert (back.lowpass_cutoff, back.lowpass_start, back.alpha, back.fs) == (1.0, "steady", lp.alpha, lp.fs)
+    assert (back.lowpass_cutoff, back.lowpass_start, back.alpha) == (1.0, "steady", lp.alpha)
+    assert back.model_rate_hz == lp.model_rate_hz
+    # the model rate travels as model_rate_hz; an older publisher's "fs" is read under that name
+    d = json.loads(calibration_to_msg(lp, ("ffp",)).data)
+    assert "fs" not in d and d["model_rate_hz"] == lp.model_rate_hz
+    d["fs"] = 20.0
+    del d["model_rate_hz"]
+    assert msg_to_calibration(String(data=json.dumps(d))).model_rate_hz == 20.0
     with pytest.raises(ConversionError) as e:
         msg_to_calibration(String(data="{not json"))
     assert e.value.reason == "calibration"
