@@ -85,8 +85,9 @@ def main(argv=None) -> int:
                                            [float(a) for a in args.alphas.split(",")]):
         cal = Calibration()
         for name, (sc, cols, old) in stored.items():
-            cal = cal.merged(calibrate_clips(sc, support=DEFAULT_SUPPORT, alpha=old.alpha, fs=old.fs, columns=cols,
-                                             cutoff_hz=cutoff_hz, order=old.lowpass_order, start=old.lowpass_start,
+            cal = cal.merged(calibrate_clips(sc, support=DEFAULT_SUPPORT, alpha=old.alpha,
+                                             model_rate_hz=old.model_rate_hz, columns=cols, cutoff_hz=cutoff_hz,
+                                             order=old.lowpass_order, start=old.lowpass_start,
                                              lowpass=old.lowpass_columns))
         paper = XenFusion(cal, columns, args.start)
         tau = fit_fused_threshold(paper, calib_clips, alpha)

@@ -32,10 +32,15 @@ CUTOFFS_HZ = (LOWPASS_CUTOFF_HZ, 0.5, 1.0, 2.0)
 #: where ``part`` names the dict that holds them (``config``, ``meta``, ``calibration``, ``calibration.lowpass``,
 #: ...). :func:`current_keys` is the one place that reads them; writers write the new names only.
 RENAMED_KEYS: dict[str, dict[str, str]] = {
-    # A calibration's score columns (and its low-passed and novelty columns), once written as "experts".
-    "calibration": {"experts": "columns"},
+    # A calibration's score columns (and its low-passed and novelty columns), once written as "experts"; the model
+    # rate (a checkpoint's config and meta: scene, the baselines; a calibration; a clip cache stamp), once "rate_hz"
+    # or "fs".
+    "calibration": {"experts": "columns", "fs": "model_rate_hz"},
     "calibration.lowpass": {"experts": "columns"},
     "calibration.novelty": {"experts": "columns"},
+    "config": {"rate_hz": "model_rate_hz"},
+    "meta": {"rate_hz": "model_rate_hz"},
+    "clip_stamp": {"rate_hz": "model_rate_hz"},
 }
 
 

@@ -236,7 +236,7 @@ class Calibration:
 
     JSON form::
 
-        {"alpha": 0.95, "fs": 10.0,
+        {"alpha": 0.95, "model_rate_hz": 10.0,
          "lowpass": {"columns": ["int", "beh"], "order": 2, "cutoff_hz": 0.2, "start": "zero"},
          "columns": {"ffp": {"mean": .., "std": .., "threshold": .., "support": "real"}, ...}}
 
@@ -249,7 +249,7 @@ class Calibration:
 
     columns: dict[str, ExpertCalibration] = field(default_factory=dict)
     alpha: float = DEFAULT_ALPHA
-    fs: float = MODEL_RATE_HZ
+    model_rate_hz: float = MODEL_RATE_HZ
     lowpass_order: int = 2
     cutoff_hz: float = LOWPASS_CUTOFF_HZ
     lowpass_start: str = "zero"
@@ -273,8 +273,8 @@ class Calibration:
         return (self.novelty_window_s, self.novelty_gap_s, self.novelty_min_history_s)
 
     def novelty(self):
-        """A fresh :class:`~xen_core.scores.novelty.RunningMedianNovelty` with these settings at ``fs``."""
-        return RunningMedianNovelty.from_seconds(self.fs, *self.novelty_settings)
+        """A fresh :class:`~xen_core.scores.novelty.RunningMedianNovelty` with these settings at ``model_rate_hz``."""
+        return RunningMedianNovelty.from_seconds(self.model_rate_hz, *self.novelty_settings)
 
     def __getitem__(self, name: str) -> ExpertCalibration:
         try:
@@ -298,16 +298,17 @@ class Calibration:
             XenError: On different rates, or different low-pass settings of two low-passed sides.
         """
         lp_self, lp_other = self._lowpassed(), other._lowpassed()
-        attrs = ("fs",) + (("lowpass_order", "cutoff_hz", "lowpass_start") if lp_self and lp_other else ()) + (
+        attrs = ("model_rate_hz",) + (
+            ("lowpass_order", "cutoff_hz", "lowpass_start") if lp_self and lp_other else ()) + (
             ("novelty_settings",) if self.novelty_columns and other.novelty_columns else ())
         for attr in attrs:
             if self.columns and other.columns and getattr(self, attr) != getattr(other, attr):
                 raise XenError(f"cannot merge calibrations with different {attr}: "
                                f"{getattr(self, attr)} vs {getattr(other, attr)}")
-        rate = other if other.columns else self
+        side = other if other.columns else self
         lp = other if lp_other or (not lp_self and other.columns) else self
         nov = other if other.novelty_columns else self
-        return Calibration({**self.columns, **other.columns}, rate.alpha, rate.fs,
+        return Calibration({**self.columns, **other.columns}, side.alpha, side.model_rate_hz,
                            lp.lowpass_order, lp.cutoff_hz, lp.lowpass_start,
                            tuple(dict.fromkeys((*self.lowpass_columns, *other.lowpass_columns))),
                            tuple(dict.fromkeys((*self.novelty_columns, *other.novelty_columns))),
@@ -321,7 +322,7 @@ class Calibration:
     def to_dict(self) -> dict:
         d = {
             "alpha": self.alpha,
-            "fs": self.fs,
+            "model_rate_hz": self.model_rate_hz,
             "lowpass": {"columns": list(self.lowpass_columns), "order": self.lowpass_order,
                         "cutoff_hz": self.cutoff_hz,
                         "start": self.lowpass_start},
@@ -356,7 +357,7 @@ class Calibration:
         lp = current_keys(d.get("lowpass", {}), "calibration.lowpass")
         nv = current_keys(d.get("novelty", {}), "calibration.novelty")
         return cls({k: ExpertCalibration.from_dict(v, f"{where}: expert {k}") for k, v in d["columns"].items()},
-                   float(d.get("alpha", DEFAULT_ALPHA)), float(d.get("fs", MODEL_RATE_HZ)),
+                   float(d.get("alpha", DEFAULT_ALPHA)), float(d.get("model_rate_hz", MODEL_RATE_HZ)),
                    int(lp.get("order", 2)), float(lp.get("cutoff_hz", LOWPASS_CUTOFF_HZ)), str(lp.get("start", "zero")),
                    tuple(str(c) for c in lp.get("columns", ())), tuple(str(c) for c in nv.get("columns", ())),
                    float(nv.get("window_s", WINDOW_S)), float(nv.get("gap_s", GAP_S)),
@@ -391,7 +392,7 @@ def merged_calibration(calibrations: Iterable[Calibration]) -> Calibration:
 def calibrate_clips(
     clips: Mapping[str, "ClipScores"],
     alpha: float = DEFAULT_ALPHA,
-    fs: float = MODEL_RATE_HZ,
+    model_rate_hz: float = MODEL_RATE_HZ,
     support: Mapping[str, str] | None = None,
     columns: list[str] | None = None,
     cutoff_hz: float = LOWPASS_CUTOFF_HZ,
@@ -411,7 +412,7 @@ def calibrate_clips(
     Args:
         clips: ``{clip: ClipScores}`` of normal data (e.g. from ``read_scores_csv``).
         alpha: Confidence level of the thresholds.
-        fs: Score rate in Hz, for the low-pass.
+        model_rate_hz: Score rate in Hz (the model rate), for the low-pass.
         support: ``{column: KDE support}`` of every column to calibrate (the registry's
             ``xen_core.experts.DEFAULT_SUPPORT``, with any override).
         columns: Columns to calibrate (default: every column present, in first-seen order).
@@ -431,9 +432,10 @@ def calibrate_clips(
     names = list(columns) if columns else list(dict.fromkeys(k for c in clips.values() for k in c.columns))
     lowpass = tuple(c for c in dict.fromkeys(lowpass) if c in names)
     novelty = tuple(c for c in dict.fromkeys(novelty) if c in names)
-    cal = Calibration(alpha=alpha, fs=fs, lowpass_order=order, cutoff_hz=cutoff_hz, lowpass_start=start,
-                      lowpass_columns=lowpass, novelty_columns=novelty, novelty_window_s=novelty_settings[0],
-                      novelty_gap_s=novelty_settings[1], novelty_min_history_s=novelty_settings[2])
+    cal = Calibration(alpha=alpha, model_rate_hz=model_rate_hz, lowpass_order=order, cutoff_hz=cutoff_hz,
+                      lowpass_start=start, lowpass_columns=lowpass, novelty_columns=novelty,
+                      novelty_window_s=novelty_settings[0], novelty_gap_s=novelty_settings[1],
+                      novelty_min_history_s=novelty_settings[2])
     for name in names:
         if name not in support:
             raise XenError(f"score column {name!r} has no KDE support (one of {', '.join(SUPPORTS)}); give one, "
@@ -462,9 +464,9 @@ def clip_smoothed(raw: Iterable[float], column: str, cal: Calibration) -> np.nda
     (not frozen: what it is fitted on)."""
     v = np.asarray(list(raw) if not isinstance(raw, np.ndarray) else raw, dtype=float)
     if column in cal.lowpass_columns:
-        v = smooth_clip(v, cal.fs, cal.cutoff_hz, cal.lowpass_order, cal.lowpass_start)
+        v = smooth_clip(v, cal.model_rate_hz, cal.cutoff_hz, cal.lowpass_order, cal.lowpass_start)
     if column in cal.novelty_columns:
-        v = novelty_clip(v, cal.fs, *cal.novelty_settings)
+        v = novelty_clip(v, cal.model_rate_hz, *cal.novelty_settings)
     return v
 
 
