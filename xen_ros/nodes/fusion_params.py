@@ -40,6 +40,8 @@ class FusionParameters:
     def _declare_parameters(self, calibration: Calibration | None) -> FusionOutputs:
         """Declare every fusion parameter; the live ones become attributes, the output ones are returned."""
         P = self.declare_param
+        if "experts" in getattr(self, "_parameter_overrides", {}):  # a params file that predates the name
+            raise XenError("the fusion's parameter 'experts' is called 'columns' (the score columns to fuse)")
         self.columns = parse_columns(P("columns", ",".join(ALARM_COLUMNS), "score columns to fuse: a list like "
                                        "int,beh or ffp,str,int or a variant S, SI, SIB (default: the shipped "
                                        "alarm's)", read_only=True))

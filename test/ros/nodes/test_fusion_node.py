@@ -193,6 +193,8 @@ def test_int_for_float_parameter_and_bad_start_value(harness):
         harness(calibration=cal(), overrides={"max_wait": -3})
     with pytest.raises(XenError, match="alarm"):
         harness(calibration=cal(), overrides={"alarm_mode": "k_of_n", "alarm_k": 7, "alarm_n": 5})
+    with pytest.raises(XenError, match="'experts' is called 'columns'"):  # not silently the default columns
+        harness(calibration=cal(), overrides={"experts": "ffp,str,int,beh"})
 
 
 def test_diagnostics_level_reflects_a_recent_window(harness):
