@@ -132,8 +132,9 @@ def test_xenfusion_lowpasses_int_beh_then_normalises(rng):
 def test_parse_columns_variants_and_errors():
     assert parse_columns("SI") == ("ffp", "str", "int")
     assert parse_columns("beh,ffp") == ("ffp", "beh")
-    for bad in ("", "xyz", "ffp,ffp"):
-        with pytest.raises(XenError):
+    for bad, says in (("", "unknown score column"), ("xyz", "unknown score column"),
+                      ("ffp,ffp", "score column listed twice")):
+        with pytest.raises(XenError, match=says):
             parse_columns(bad)
     with pytest.raises(XenError):
         XenFusion(Calibration({"ffp": _cal()["ffp"]}), ("ffp", "str"))

@@ -93,9 +93,7 @@ def run_train_image(args: argparse.Namespace) -> int:
     sources = _sources(args.frames, args.fps)
     meta = {"command": _command(), "data": [str(s) for s in sources], "profile": args.profile,
             "licence": args.licence}
-    options = TrainOptions(epochs=args.epochs, max_steps=args.max_steps, batch_size=args.batch, lr=args.lr,
-                           seed=args.seed, model_rate_hz=args.model_rate_hz, progress=not args.no_progress,
-                           meta=meta)
+    options = _train_options(args, meta)
     ckpt, hist = train_image_baseline(args.baseline, sources, config, options, val_clips=args.val,
                                       hflip=not args.no_hflip, log=None if args.no_progress else print)
     m = ckpt.meta
@@ -103,6 +101,13 @@ def run_train_image(args: argparse.Namespace) -> int:
                  f"{m['frames_val']} val frames, {m['steps']} steps, val loss {m['validation_loss']:.5f}, "
                  f"{m['train_seconds']:.0f} s")
     return 0
+
+
+def _train_options(args: argparse.Namespace, meta: dict, **extra) -> TrainOptions:
+    """The :class:`~xen_core.train_options.TrainOptions` of a baseline's ``xen train`` flags (:func:`_add_options`)."""
+    return TrainOptions(epochs=args.epochs, max_steps=args.max_steps, batch_size=args.batch, lr=args.lr,
+                        seed=args.seed, model_rate_hz=args.model_rate_hz, progress=not args.no_progress, meta=meta,
+                        **extra)
 
 
 def _add_fol_train(sub) -> None:
@@ -185,9 +190,7 @@ def run_train_fol(args: argparse.Namespace) -> int:
         raise XenError("no tracks to train on")
     meta = {"command": _command(), "data": [str(t) for t in [*args.tracks, *args.box_tracks]]
             + [str(f) for f in (args.frames or [])], "licence": args.licence}
-    options = TrainOptions(epochs=args.epochs, max_steps=args.max_steps, batch_size=args.batch, lr=args.lr,
-                           val_fraction=args.val_fraction, seed=args.seed, model_rate_hz=args.model_rate_hz,
-                           progress=not args.no_progress, meta=meta)
+    options = _train_options(args, meta, val_fraction=args.val_fraction)
     ckpt, hist = train_fol(tracks, args.profile, options, inputs=config.inputs, frames=frames, sources=sources)
     m = ckpt.meta
     save_trained(ckpt, args.output, f"fol profile {args.profile}, inputs {'+'.join(config.inputs)}, "

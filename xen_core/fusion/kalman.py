@@ -79,10 +79,10 @@ def parse_columns(text: str | Sequence[str]) -> tuple[str, ...]:
         names = list(text)
     bad = [n for n in names if n not in FUSED_COLUMNS]
     if bad or not names:
-        raise XenError(f"unknown expert(s) {','.join(bad) or '(none)'}; choose from {','.join(FUSED_COLUMNS)} "
+        raise XenError(f"unknown score column(s) {','.join(bad) or '(none)'}; choose from {','.join(FUSED_COLUMNS)} "
                        f"or a variant {','.join(VARIANTS)}")
     if len(set(names)) != len(names):
-        raise XenError(f"expert listed twice in {','.join(names)}")
+        raise XenError(f"score column listed twice in {','.join(names)}")
     return tuple(e for e in FUSED_COLUMNS if e in names)
 
 
