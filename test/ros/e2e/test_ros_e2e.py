@@ -441,9 +441,12 @@ def test_fault_kill_interaction_expert(tmp_path):
     env, frames, tracks, bag, params = fake_graph_on_clip(tmp_path, n, 90 + os.getpid() % 9, max_wait=0.3,
                                                           stale_after=0.6)
 
-    def player():
+    def player():  # each replay is a new player: it waits for both box experts' /tracks readers (interaction and
+        # behavior), since the graph it has discovered may still show only the first one matched, and a reliable
+        # message published before the second match is lost to it (beh missing on a run of frames)
         return subprocess.Popen([sys.executable, "-m", "xen_ros.cli", "bag", "play", str(bag), "--clock",
-                                 "--wait-for-subscribers", "10", "--delay", "1", "--no-progress"], env=env,
+                                 "--wait-for-subscribers", "10", "--subscribers", "tracks=2", "--delay", "1",
+                                 "--no-progress"], env=env,
                                 stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
 
     def during(g: Graph) -> None:
